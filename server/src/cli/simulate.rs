@@ -1,0 +1,81 @@
+//! `preshape simulate --scene FILE [--out DIR] [--frames N] [--preset P]`.
+
+use anyhow::{Context, Result};
+use indicatif::{ProgressBar, ProgressStyle};
+use sim::scene::{self, Preset};
+use sim::Simulation;
+use std::path::PathBuf;
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// Scene JSON file; the SPEC's example scene when omitted.
+    #[arg(long)]
+    scene: Option<PathBuf>,
+    /// Directory for result.json, the pictures and the VTK frames.
+    #[arg(long)]
+    out: Option<PathBuf>,
+    /// Number of VTK particle frames to write into DIR/frames (needs --out).
+    #[arg(long, default_value_t = 0)]
+    frames: usize,
+    /// Resolution preset overriding the scene's spacing: fast, standard or accurate.
+    #[arg(long, value_parser = parse_preset)]
+    preset: Option<Preset>,
+}
+
+pub fn parse_preset(s: &str) -> Result<Preset, String> {
+    Preset::parse(s).ok_or_else(|| format!("unknown preset '{s}'; expected fast, standard or accurate"))
+}
+
+pub fn run(a: Args) -> Result<()> {
+    if a.frames > 0 && a.out.is_none() {
+        anyhow::bail!("--frames: needs --out DIR to write the frames into");
+    }
+    let json = match &a.scene {
+        Some(p) => std::fs::read_to_string(p).with_context(|| format!("--scene: cannot read {}", p.display()))?,
+        None => scene::EXAMPLE_SCENE_JSON.to_string(),
+    };
+    let mut spec = scene::parse_spec(&json)?;
+    if a.preset.is_some() {
+        spec.preset = a.preset;
+    }
+    let checked = sim::Scene::check(&spec)?;
+    let duration = checked.duration;
+    let mut sim = Simulation::new(checked)?;
+    let mut frames = match &a.out {
+        Some(dir) => {
+            std::fs::create_dir_all(dir).with_context(|| format!("--out: cannot create {}", dir.display()))?;
+            Some(sim::output::FrameWriter::new(dir.join("frames"), a.frames, &sim)?)
+        }
+        None => None,
+    };
+    let bar = ProgressBar::new(1000);
+    bar.set_style(
+        ProgressStyle::with_template("{spinner} simulated {msg} [{bar:30}] {percent}% {elapsed} (eta {eta})")
+            .unwrap_or_else(|_| ProgressStyle::default_bar()),
+    );
+    let mut frame_error = None;
+    let result = sim.run(|s| {
+        bar.set_position((1000.0 * s.time() / duration) as u64);
+        bar.set_message(format!("{:.3} s", s.time()));
+        if let Some(f) = frames.as_mut() {
+            if let Err(e) = f.observe(s) {
+                frame_error.get_or_insert(e);
+            }
+        }
+    });
+    bar.finish_and_clear();
+    let result = result?;
+    if let Some(e) = frame_error {
+        return Err(e).context("writing VTK frames");
+    }
+    let text = serde_json::to_string_pretty(&result)?;
+    if let Some(dir) = &a.out {
+        if let Some(f) = frames.as_mut() {
+            f.finish(&sim)?;
+        }
+        std::fs::write(dir.join("result.json"), &text)?;
+        sim::output::write_pictures(dir, &sim, &result)?;
+    }
+    println!("{text}");
+    Ok(())
+}

@@ -1,0 +1,39 @@
+//! preshape's fluid simulator: 2D weakly compressible SPH of a robot hand closing on an object
+//! suspended in water, measuring the moment the pushed water gives the object before any finger
+//! touches it (Ph.D. thesis in `shared/seed`, chapters 4 and 6).
+//!
+//! The key design decision: fingers, object and tank walls are "solidified fluid" particles
+//! whose pressure is extrapolated from the fluid (Adami et al. 2012), and the force on the object
+//! is the exact reaction of the fluid-solid pair forces, summed per surface cell. Momentum is
+//! therefore exchanged between fluid and bodies, never created, and the moment on the object is
+//! the sum of `r x F` over its cells (thesis eqs. 4.7-4.8).
+//!
+//! Flow: [`scene::parse`] checks a JSON scene into a [`Scene`]; [`Simulation::new`] builds the
+//! particles; [`Simulation::run`] steps to contact or `duration_s` and returns a [`SimResult`];
+//! [`output`] writes pictures and ParaView files.
+
+pub mod bodies;
+pub mod error;
+pub mod fluid;
+pub mod geometry;
+pub mod hand;
+pub mod kernel;
+pub mod measure;
+pub mod neighbors;
+pub mod output;
+pub mod physics;
+pub mod result;
+pub mod scene;
+pub mod simulation;
+pub mod units;
+
+pub use error::{Instability, SceneError, SimError};
+pub use result::SimResult;
+pub use scene::Scene;
+pub use simulation::Simulation;
+
+/// Parses, checks and runs a scene: the one call most users need.
+pub fn simulate_json(json: &str) -> Result<SimResult, SimError> {
+    let scene = scene::parse(json)?;
+    Simulation::new(scene)?.run(|_| {})
+}

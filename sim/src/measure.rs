@@ -1,0 +1,185 @@
+//! What the product measures: the force and moment of the fluid on the object, per surface cell
+//! and in total about its centre of gravity, and their history over the run.
+//!
+//! The load of record follows the thesis's definition (eqs. 4.7-4.8): each surface cell carries
+//! `F_i = -p_i A_i n_i` and `M = sum_i r_i x F_i`, with the pressure sampled at points along the
+//! outline by a Shepard-normalised kernel average of the fluid around each point. Summing the
+//! particle pair reactions instead gives the same mean but carries the particle-scale noise of
+//! the pair forces; it is kept as a cross-check (`Loads::of_reactions`).
+
+use crate::bodies::Solids;
+use crate::fluid::Fluid;
+use crate::geometry::SurfacePoint;
+use crate::neighbors::Grid;
+use crate::physics::{Params, CHUNK};
+use crate::scene::Object;
+use crate::units::{cross, rotate, Real, Vec2};
+use rayon::prelude::*;
+
+/// The loads on the object at one instant.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Loads {
+    /// Net force per surface cell (N/m).
+    pub cell_forces: Vec<Vec2>,
+    /// Moment of each cell's particle forces about the centre of gravity (N*m/m).
+    pub cell_moments: Vec<Real>,
+    pub force: Vec2,
+    pub moment: Real,
+}
+
+impl Loads {
+    fn empty(cells: usize) -> Loads {
+        Loads {
+            cell_forces: vec![Vec2::ZERO; cells],
+            cell_moments: vec![0.0; cells],
+            ..Loads::default()
+        }
+    }
+
+    fn add(&mut self, cell: usize, arm: Vec2, f: Vec2) {
+        self.cell_forces[cell] += f;
+        self.cell_moments[cell] += cross(arm, f);
+    }
+
+    fn close(mut self) -> Loads {
+        self.force = self.cell_forces.iter().fold(Vec2::ZERO, |a, b| a + *b);
+        self.moment = self.cell_moments.iter().sum();
+        self
+    }
+
+    /// Sums the pair reaction forces on the object's particles into their surface cells.
+    pub fn of_reactions(solids: &Solids, cells: usize, center_of_gravity: Vec2) -> Loads {
+        let mut l = Loads::empty(cells);
+        for i in solids.object.clone() {
+            l.add(solids.cell[i] as usize, solids.pos[i] - center_of_gravity, solids.force[i]);
+        }
+        l.close()
+    }
+
+    /// Integrates the gauge pressure `p - p_b` over the object's outline (thesis eq. 4.8).
+    pub fn of_surface_pressure(
+        object: &Object,
+        points: &[SurfacePoint],
+        fluid: &Fluid,
+        grid: &Grid,
+        prm: &Params,
+    ) -> Loads {
+        let k = prm.kernel;
+        let support = k.support();
+        let pressures: Vec<Real> = points
+            .par_iter()
+            .with_min_len(CHUNK / 8)
+            .map(|pt| {
+                let x = object.to_world(pt.local);
+                let (mut sw, mut sp) = (0.0, 0.0);
+                grid.for_each_fluid(x, &fluid.pos, support, |f, _, r| {
+                    let wv = k.w(r) * fluid.mass / fluid.rho[f];
+                    sw += wv;
+                    sp += wv * fluid.pressure[f];
+                });
+                // A point the fluid has left (squeezed out of a closing gap) carries no load.
+                if sw > 1e-3 {
+                    sp / sw - prm.eos.background
+                } else {
+                    0.0
+                }
+            })
+            .collect();
+        let cog = object.center_of_gravity();
+        let mut l = Loads::empty(object.shape.cell_count());
+        for (pt, p) in points.iter().zip(pressures) {
+            let x = object.to_world(pt.local);
+            let f = -rotate(pt.normal, object.angle) * (p * pt.length);
+            l.add(pt.cell, x - cog, f);
+        }
+        l.close()
+    }
+}
+
+/// The loads at every step, for the time series and the end-of-run window averages.
+#[derive(Debug, Clone, Default)]
+pub struct History {
+    pub t: Vec<Real>,
+    pub loads: Vec<Loads>,
+    /// Moment from the particle pair reactions, the cross-check of `loads[k].moment`.
+    pub reaction_moment: Vec<Real>,
+}
+
+impl History {
+    pub fn push(&mut self, t: Real, loads: Loads, reaction_moment: Real) {
+        self.t.push(t);
+        self.loads.push(loads);
+        self.reaction_moment.push(reaction_moment);
+    }
+
+    /// Time average of `value` over the last `window` seconds (trapezoid rule, the window's
+    /// start interpolated); the whole run if it is shorter. Returns `(average, window used)`.
+    pub fn window_average(&self, window: Real, value: impl Fn(&Loads) -> Real) -> (Real, Real) {
+        let v: Vec<Real> = self.loads.iter().map(value).collect();
+        window_average(&self.t, &v, window)
+    }
+
+    /// Time-weighted standard deviation of the moment over the last `window` seconds.
+    pub fn moment_window_std(&self, window: Real) -> Real {
+        let (mean, _) = self.window_average(window, |l| l.moment);
+        let (sq, _) = self.window_average(window, |l| (l.moment - mean).powi(2));
+        sq.max(0.0).sqrt()
+    }
+
+    /// `int_0^T M dt` by the trapezoid rule (N*m*s/m).
+    pub fn angular_impulse(&self) -> Real {
+        let m: Vec<Real> = self.loads.iter().map(|l| l.moment).collect();
+        trapezoid(&self.t, &m)
+    }
+}
+
+/// `int v dt` by the trapezoid rule.
+pub fn trapezoid(t: &[Real], v: &[Real]) -> Real {
+    t.windows(2)
+        .zip(v.windows(2))
+        .map(|(t, v)| 0.5 * (v[0] + v[1]) * (t[1] - t[0]))
+        .sum()
+}
+
+/// Time average of samples `v` at times `t` over `[t_end - window, t_end]`.
+pub fn window_average(t: &[Real], v: &[Real], window: Real) -> (Real, Real) {
+    let n = t.len();
+    if n == 0 {
+        return (0.0, 0.0);
+    }
+    let t_end = t[n - 1];
+    let t0 = (t_end - window).max(t[0]);
+    if n == 1 || t_end - t0 <= 0.0 {
+        return (v[n - 1], 0.0);
+    }
+    let mut integral = 0.0;
+    for k in 1..n {
+        let (a, b) = (t[k - 1], t[k]);
+        if b <= t0 {
+            continue;
+        }
+        let (mut ta, mut va) = (a, v[k - 1]);
+        if a < t0 {
+            let s = (t0 - a) / (b - a);
+            va += s * (v[k] - v[k - 1]);
+            ta = t0;
+        }
+        integral += 0.5 * (va + v[k]) * (b - ta);
+    }
+    (integral / (t_end - t0), t_end - t0)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn window_average_of_a_ramp_is_its_midpoint() {
+        let t: Vec<Real> = (0..=100).map(|k| k as Real * 0.01).collect();
+        let v: Vec<Real> = t.iter().map(|t| 3.0 * t).collect();
+        let (avg, w) = window_average(&t, &v, 0.155);
+        assert!((w - 0.155).abs() < 1e-12);
+        assert!((avg - 3.0 * (1.0 - 0.155 / 2.0)).abs() < 1e-12, "{avg}");
+        assert!((trapezoid(&t, &v) - 1.5).abs() < 1e-12);
+    }
+}

@@ -1,0 +1,181 @@
+//! Neighbour search by cell lists (thesis figure 6.3): square cells as wide as the kernel
+//! support, so every neighbour of a particle lies in its own cell or the eight around it.
+//!
+//! Fluid particles are physically reordered by cell every step, so a cell's fluid is one
+//! contiguous slice; solids, fewer and partly static, are binned through an index array.
+//! Iteration order is fixed (cells row by row, then index order), so a particle's sums do not
+//! depend on how many threads run: serial and parallel runs agree bit for bit.
+
+use crate::bodies::Solids;
+use crate::fluid::Fluid;
+use crate::units::{Real, Vec2};
+
+#[derive(Debug, Clone)]
+pub struct Grid {
+    origin: Vec2,
+    cell: Real,
+    nx: usize,
+    ny: usize,
+    fluid_start: Vec<u32>,
+    solid_start: Vec<u32>,
+    solid_index: Vec<u32>,
+    keys: Vec<u32>,
+    order: Vec<u32>,
+}
+
+/// A particle that left the grid: the simulation has gone wrong.
+#[derive(Debug, Clone, Copy)]
+pub struct OutOfGrid {
+    pub position: Vec2,
+}
+
+impl Grid {
+    /// A grid covering `[lo, hi]` with cells of side `cell` (at least the kernel support).
+    pub fn new(lo: Vec2, hi: Vec2, cell: Real) -> Grid {
+        let nx = ((hi.x - lo.x) / cell).ceil() as usize + 1;
+        let ny = ((hi.y - lo.y) / cell).ceil() as usize + 1;
+        Grid {
+            origin: lo,
+            cell,
+            nx,
+            ny,
+            fluid_start: vec![0; nx * ny + 1],
+            solid_start: vec![0; nx * ny + 1],
+            solid_index: Vec::new(),
+            keys: Vec::new(),
+            order: Vec::new(),
+        }
+    }
+
+    #[inline]
+    fn coords(&self, p: Vec2) -> Option<(usize, usize)> {
+        let q = (p - self.origin) / self.cell;
+        if !(q.x >= 0.0 && q.y >= 0.0) {
+            return None; // also catches NaN
+        }
+        let (i, j) = (q.x as usize, q.y as usize);
+        (i < self.nx && j < self.ny).then_some((i, j))
+    }
+
+    /// Counting sort of `positions` by cell: fills `start` (prefix sums) and `self.order`.
+    fn bin(&mut self, positions: &[Vec2], which: Bin) -> Result<(), OutOfGrid> {
+        let ncell = self.nx * self.ny;
+        self.keys.clear();
+        for p in positions {
+            let (i, j) = self.coords(*p).ok_or(OutOfGrid { position: *p })?;
+            self.keys.push((j * self.nx + i) as u32);
+        }
+        let start = match which {
+            Bin::Fluid => &mut self.fluid_start,
+            Bin::Solid => &mut self.solid_start,
+        };
+        start.iter_mut().for_each(|c| *c = 0);
+        for &k in &self.keys {
+            start[k as usize + 1] += 1;
+        }
+        for c in 0..ncell {
+            start[c + 1] += start[c];
+        }
+        self.order.clear();
+        self.order.resize(positions.len(), 0);
+        let mut next = start[..ncell].to_vec();
+        for (idx, &k) in self.keys.iter().enumerate() {
+            let slot = &mut next[k as usize];
+            self.order[*slot as usize] = idx as u32;
+            *slot += 1;
+        }
+        Ok(())
+    }
+
+    /// Reorders the fluid by cell and bins the solids. Fails if any particle left the grid.
+    pub fn rebuild(&mut self, fluid: &mut Fluid, solids: &Solids) -> Result<(), OutOfGrid> {
+        self.bin(&fluid.pos, Bin::Fluid)?;
+        let order = std::mem::take(&mut self.order);
+        fluid.permute(&order);
+        self.order = order;
+        self.bin(&solids.pos, Bin::Solid)?;
+        std::mem::swap(&mut self.solid_index, &mut self.order);
+        Ok(())
+    }
+
+    /// The 3x3 block of cells around `p`, clamped to the grid.
+    #[inline]
+    fn block(&self, p: Vec2) -> (usize, usize, usize, usize) {
+        let q = (p - self.origin) / self.cell;
+        let i = (q.x.max(0.0) as usize).min(self.nx - 1);
+        let j = (q.y.max(0.0) as usize).min(self.ny - 1);
+        (i.saturating_sub(1), (i + 1).min(self.nx - 1), j.saturating_sub(1), (j + 1).min(self.ny - 1))
+    }
+
+    /// Calls `f(j, x_i - x_j, r)` for every fluid particle `j` within `radius` of `p`.
+    #[inline]
+    pub fn for_each_fluid(&self, p: Vec2, pos: &[Vec2], radius: Real, mut f: impl FnMut(usize, Vec2, Real)) {
+        let r2max = radius * radius;
+        let (i0, i1, j0, j1) = self.block(p);
+        for cj in j0..=j1 {
+            // A row's cells are adjacent, so the fluid of cells i0..=i1 is one slice.
+            let a = self.fluid_start[cj * self.nx + i0] as usize;
+            let b = self.fluid_start[cj * self.nx + i1 + 1] as usize;
+            for (k, q) in pos[a..b].iter().enumerate() {
+                let d = p - *q;
+                let r2 = d.length_squared();
+                if r2 < r2max {
+                    f(a + k, d, r2.sqrt());
+                }
+            }
+        }
+    }
+
+    /// Calls `f(w, x_i - x_w, r)` for every solid particle `w` within `radius` of `p`.
+    #[inline]
+    pub fn for_each_solid(&self, p: Vec2, pos: &[Vec2], radius: Real, mut f: impl FnMut(usize, Vec2, Real)) {
+        let r2max = radius * radius;
+        let (i0, i1, j0, j1) = self.block(p);
+        for cj in j0..=j1 {
+            let a = self.solid_start[cj * self.nx + i0] as usize;
+            let b = self.solid_start[cj * self.nx + i1 + 1] as usize;
+            for &w in &self.solid_index[a..b] {
+                let d = p - pos[w as usize];
+                let r2 = d.length_squared();
+                if r2 < r2max {
+                    f(w as usize, d, r2.sqrt());
+                }
+            }
+        }
+    }
+}
+
+#[derive(Clone, Copy)]
+enum Bin {
+    Fluid,
+    Solid,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The cell list finds exactly the pairs a brute-force search finds.
+    #[test]
+    fn finds_the_same_neighbours_as_brute_force() {
+        let lattice = Vec2::splat(0.01);
+        let mut fluid = Fluid::fill(30, 20, lattice, 1000.0, |p| (p.x * 7.3 + p.y * 3.1).sin() > -0.5);
+        // Jitter positions deterministically.
+        for (k, p) in fluid.pos.iter_mut().enumerate() {
+            *p += Vec2::new(((k * 37) % 11) as Real, ((k * 53) % 7) as Real) * 3e-4;
+        }
+        let solids = Solids::default();
+        let radius = 0.026;
+        let mut grid = Grid::new(Vec2::splat(-0.05), Vec2::new(0.35, 0.25), radius);
+        grid.rebuild(&mut fluid, &solids).expect("inside grid");
+        for i in 0..fluid.len() {
+            let mut found = Vec::new();
+            grid.for_each_fluid(fluid.pos[i], &fluid.pos, radius, |j, _, _| found.push(j));
+            found.sort_unstable();
+            let brute: Vec<usize> = (0..fluid.len())
+                .filter(|&j| (fluid.pos[i] - fluid.pos[j]).length() < radius)
+                .collect();
+            assert_eq!(found, brute, "particle {i}");
+        }
+    }
+}

@@ -1,0 +1,8 @@
+//! What people look at: pictures (particles coloured by speed, the moment over time, the
+//! per-cell moments) and ParaView-readable VTK particle frames.
+
+mod frames;
+mod pictures;
+
+pub use frames::FrameWriter;
+pub use pictures::{draw_particles_in, write_pictures, Field};

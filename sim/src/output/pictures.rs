@@ -1,0 +1,229 @@
+//! PNG pictures: the particles coloured by speed (thesis figures 4.4, 6.5) or by pressure, the
+//! moment on the object over time (figure 4.6) and the per-cell moments (figure 4.5).
+
+use crate::result::SimResult;
+use crate::units::Real;
+use crate::Simulation;
+use plotters::prelude::*;
+use std::path::Path;
+use std::sync::Once;
+
+/// DejaVu Sans (Bitstream Vera licence, `sim/assets/DejaVuSans-LICENSE.txt`), embedded so that
+/// labels render the same on every machine, fonts installed or not.
+const FONT: &[u8] = include_bytes!("../../assets/DejaVuSans.ttf");
+
+fn register_font() {
+    static ONCE: Once = Once::new();
+    ONCE.call_once(|| {
+        if plotters::style::register_font("sans-serif", FontStyle::Normal, FONT).is_err() {
+            tracing::warn!("embedded font rejected; pictures will lack labels");
+        }
+    });
+}
+
+fn io_err(e: impl std::fmt::Display) -> std::io::Error {
+    std::io::Error::other(e.to_string())
+}
+
+/// Writes `particles.png`, `pressure.png`, `moment.png` and (with an object) `cell_moments.png`.
+pub fn write_pictures(dir: &Path, sim: &Simulation, result: &SimResult) -> std::io::Result<()> {
+    register_font();
+    draw_particles(&dir.join("particles.png"), sim, Field::Speed).map_err(io_err)?;
+    draw_particles(&dir.join("pressure.png"), sim, Field::Pressure).map_err(io_err)?;
+    draw_moment(&dir.join("moment.png"), result).map_err(io_err)?;
+    if !result.cell_moments.is_empty() {
+        draw_cell_moments(&dir.join("cell_moments.png"), result).map_err(io_err)?;
+    }
+    Ok(())
+}
+
+/// What colours the fluid particles.
+#[derive(Clone, Copy, PartialEq)]
+pub enum Field {
+    Speed,
+    Pressure,
+}
+
+/// Blue (0) through cyan, green and yellow to red (1), like the thesis's contour plots.
+fn jet(x: Real) -> RGBColor {
+    let x = x.clamp(0.0, 1.0);
+    let f = |c: Real| ((1.5 - (4.0 * x - c).abs()).clamp(0.0, 1.0) * 255.0) as u8;
+    RGBColor(f(3.0), f(2.0), f(1.0))
+}
+
+type DrawResult = Result<(), Box<dyn std::error::Error>>;
+
+pub fn draw_particles(path: &Path, sim: &Simulation, field: Field) -> DrawResult {
+    let tank = sim.scene().tank;
+    let pad = 3.0 * sim.scene().spacing;
+    draw_particles_in(path, sim, field, (-pad, -pad), (tank.width + pad, tank.height + pad))
+}
+
+/// Draws the particles inside the box `lo..hi` (m).
+pub fn draw_particles_in(
+    path: &Path,
+    sim: &Simulation,
+    field: Field,
+    lo_corner: (Real, Real),
+    hi_corner: (Real, Real),
+) -> DrawResult {
+    let (bw, bh) = (hi_corner.0 - lo_corner.0, hi_corner.1 - lo_corner.1);
+    let px_per_m = 900.0 / bw.max(bh);
+    let w = (bw * px_per_m) as u32 + 190;
+    let h = (bh * px_per_m) as u32 + 60;
+    let root = BitMapBackend::new(path, (w, h)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let (plot, bar) = root.split_horizontally(w - 140);
+    let f = sim.fluid();
+    let values: Vec<Real> = match field {
+        Field::Speed => f.vel.iter().map(|v| v.length()).collect(),
+        Field::Pressure => f.pressure.iter().map(|p| p - sim.params().eos.background).collect(),
+    };
+    let (lo, hi) = match field {
+        Field::Speed => (0.0, values.iter().cloned().fold(1e-9, Real::max)),
+        Field::Pressure => {
+            let m = values.iter().map(|p| p.abs()).fold(1e-9, Real::max);
+            (-m, m)
+        }
+    };
+    let title = match field {
+        Field::Speed => format!("speed, t = {:.3} s", sim.time()),
+        Field::Pressure => format!("gauge pressure, t = {:.3} s", sim.time()),
+    };
+    let mut chart = ChartBuilder::on(&plot)
+        .caption(title, ("sans-serif", 22))
+        .margin(10)
+        .x_label_area_size(30)
+        .y_label_area_size(45)
+        .build_cartesian_2d(lo_corner.0..hi_corner.0, lo_corner.1..hi_corner.1)?;
+    chart
+        .configure_mesh()
+        .disable_mesh()
+        .x_desc("x (m)")
+        .y_desc("y (m)")
+        .label_style(("sans-serif", 14))
+        .draw()?;
+    let radius = ((0.5 * sim.scene().spacing * px_per_m).round() as i32).max(1);
+    let scale = |v: Real| (v - lo) / (hi - lo);
+    let inside = |p: &crate::units::Vec2| {
+        p.x > lo_corner.0 && p.y > lo_corner.1 && p.x < hi_corner.0 && p.y < hi_corner.1
+    };
+    chart.draw_series(
+        f.pos
+            .iter()
+            .zip(&values)
+            .filter(|(p, _)| inside(p))
+            .map(|(p, v)| Circle::new((p.x, p.y), radius, jet(scale(*v)).filled())),
+    )?;
+    let s = sim.solids();
+    let solid_colour = |i: usize| {
+        if s.walls.contains(&i) {
+            RGBColor(150, 150, 150)
+        } else if s.object.contains(&i) {
+            BLACK
+        } else {
+            RGBColor(200, 0, 0)
+        }
+    };
+    chart.draw_series(
+        s.pos
+            .iter()
+            .enumerate()
+            .filter(|(_, p)| inside(p))
+            .map(|(i, p)| Circle::new((p.x, p.y), radius, solid_colour(i).filled())),
+    )?;
+    // Colour bar.
+    let unit = if field == Field::Speed { "m/s" } else { "Pa" };
+    let mut cb = ChartBuilder::on(&bar)
+        .margin_top(40)
+        .margin_bottom(40)
+        .margin_right(10)
+        .y_label_area_size(85)
+        .caption(unit, ("sans-serif", 16))
+        .build_cartesian_2d(0.0..1.0, lo..hi)?;
+    cb.configure_mesh()
+        .disable_mesh()
+        .disable_x_axis()
+        .y_labels(8)
+        .y_label_style(("sans-serif", 14))
+        .y_label_formatter(&|v| format!("{v:.3}"))
+        .draw()?;
+    let n = 100;
+    cb.draw_series((0..n).map(|k| {
+        let a = lo + (hi - lo) * k as Real / n as Real;
+        let b = lo + (hi - lo) * (k + 1) as Real / n as Real;
+        Rectangle::new([(0.0, a), (1.0, b)], jet((k as Real + 0.5) / n as Real).filled())
+    }))?;
+    root.present()?;
+    Ok(())
+}
+
+fn span(values: &[Real]) -> (Real, Real) {
+    let lo = values.iter().cloned().fold(0.0, Real::min);
+    let hi = values.iter().cloned().fold(0.0, Real::max);
+    let pad = 0.05 * (hi - lo).max(1e-12);
+    (lo - pad, hi + pad)
+}
+
+pub fn draw_moment(path: &Path, r: &SimResult) -> DrawResult {
+    let root = BitMapBackend::new(path, (900, 500)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let s = &r.series;
+    let t_end = s.t.last().copied().unwrap_or(1.0).max(1e-9);
+    let (lo, hi) = span(&s.moment_z);
+    let mut chart = ChartBuilder::on(&root)
+        .caption("moment on the object about its centre of gravity", ("sans-serif", 22))
+        .margin(15)
+        .x_label_area_size(40)
+        .y_label_area_size(80)
+        .build_cartesian_2d(0.0..t_end, lo..hi)?;
+    chart.configure_mesh().x_desc("t (s)").y_desc("M_z (N m / m)").draw()?;
+    let w0 = t_end - r.resolution.moment_window_s;
+    chart.draw_series(std::iter::once(Rectangle::new(
+        [(w0, lo), (t_end, hi)],
+        RGBColor(255, 235, 200).filled(),
+    )))?;
+    chart
+        .draw_series(LineSeries::new(s.t.iter().cloned().zip(s.moment_z.iter().cloned()), BLUE.stroke_width(2)))?
+        .label("M_z")
+        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLUE));
+    chart
+        .draw_series(LineSeries::new(
+            [(w0, r.moment_z), (t_end, r.moment_z)],
+            RED.stroke_width(3),
+        ))?
+        .label(format!("window average {:.4}", r.moment_z))
+        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], RED));
+    chart.draw_series(LineSeries::new([(0.0, 0.0), (t_end, 0.0)], BLACK.mix(0.4)))?;
+    chart.configure_series_labels().background_style(WHITE.mix(0.8)).border_style(BLACK).draw()?;
+    root.present()?;
+    Ok(())
+}
+
+pub fn draw_cell_moments(path: &Path, r: &SimResult) -> DrawResult {
+    let root = BitMapBackend::new(path, (900, 500)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let m = &r.cell_moments;
+    let (lo, hi) = span(m);
+    let n = m.len();
+    let mut chart = ChartBuilder::on(&root)
+        .caption("moment of each surface cell (cell order of thesis table 4.1)", ("sans-serif", 20))
+        .margin(15)
+        .x_label_area_size(40)
+        .y_label_area_size(80)
+        .build_cartesian_2d(0.0..n as Real, lo..hi)?;
+    chart
+        .configure_mesh()
+        .disable_x_mesh()
+        .x_labels(n.min(32))
+        .x_label_formatter(&|x| format!("{}", (*x as usize) + 1))
+        .x_desc("cell")
+        .y_desc("M (N m / m)")
+        .draw()?;
+    chart.draw_series(m.iter().enumerate().map(|(k, v)| {
+        let colour = if *v >= 0.0 { RGBColor(40, 110, 200) } else { RGBColor(210, 70, 50) };
+        Rectangle::new([(k as Real + 0.1, 0.0), (k as Real + 0.9, *v)], colour.filled())
+    }))?;
+    root.present()?;
+    Ok(())
+}

@@ -1,0 +1,171 @@
+//! The result of a run (SPEC section 3), independent of the method that produced it.
+
+use crate::units::Real;
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+
+/// Why a run ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum EndReason {
+    /// A finger came within one particle spacing of the object (thesis step 6).
+    Contact,
+    /// `duration_s` elapsed without contact.
+    MaxTime,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ParticleCounts {
+    pub fluid: usize,
+    pub wall: usize,
+    pub object: usize,
+    pub fingers: usize,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Rotation {
+    Clockwise,
+    Counterclockwise,
+    None,
+}
+
+/// Which way the object would go if let free.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Tendency {
+    /// From the sign of `moment_z`; `none` when the net moment is under 5% of the sum of the
+    /// cells' absolute moments (the cells' moments cancel).
+    pub rotation: Rotation,
+    /// Unit vector of the net force; `null` when it is under 5% of the sum of the cells'
+    /// absolute forces.
+    pub translation: Option<[Real; 2]>,
+}
+
+/// Time series, one entry per step (thinned evenly to at most 4000 points on long runs).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+pub struct Series {
+    pub t: Vec<Real>,
+    pub moment_z: Vec<Real>,
+    pub force_x: Vec<Real>,
+    pub force_y: Vec<Real>,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Diagnostics {
+    /// Largest `|rho - rho0| / rho0` of any fluid particle over the run.
+    pub max_density_deviation: Real,
+    /// Smallest time step taken (s).
+    pub min_dt: Real,
+    /// Largest time step taken (s).
+    pub max_dt: Real,
+    /// Largest fluid speed over the run (m/s).
+    pub max_speed: Real,
+    /// Artificial sound speed c0 (m/s).
+    pub sound_speed: Real,
+    /// `max_speed / sound_speed`: should stay under 0.1 for weak compressibility.
+    pub max_mach: Real,
+    /// True when the density deviation stayed within 3% and the Mach number within 0.2: the
+    /// weakly compressible regime whose pressures can be trusted.
+    pub stable: bool,
+    /// Smallest gap between the hand and the object at the end (m); null without both.
+    pub final_gap: Option<Real>,
+    /// `moment_z` estimated instead from the particle pair reactions on the object (same
+    /// window): a cross-check of the surface-pressure moment.
+    pub reaction_moment_z: Real,
+    /// Standard deviation of the moment inside the averaging window (N*m/m): how much
+    /// acoustic ringing the window average smooths away.
+    pub moment_window_std: Real,
+}
+
+/// How the run was discretised.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Resolution {
+    pub method: String,
+    pub preset: Option<String>,
+    /// Particle spacing (m).
+    pub spacing: Real,
+    /// Smoothing length h (m).
+    pub smoothing_length: Real,
+    pub kernel: String,
+    pub cfl: Real,
+    /// Length of the end-of-run averaging window actually used (s).
+    pub moment_window_s: Real,
+}
+
+/// The hand at the start and the end of the run.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct HandSummary {
+    pub aperture_start: Real,
+    pub aperture_end: Real,
+    pub joints_end_deg: [Real; 4],
+    /// Window-averaged force the fluid exerts on the hand (N/m): what the actuators push against.
+    pub force: [Real; 2],
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SimResult {
+    pub end_reason: EndReason,
+    pub contact_time_s: Option<Real>,
+    pub steps: u64,
+    pub sim_time_s: Real,
+    pub wall_time_s: Real,
+    pub particles: ParticleCounts,
+    /// The physical effects that ran.
+    pub effects: Vec<String>,
+    /// Moment on the object about its centre of gravity, averaged over the last
+    /// `resolution.moment_window_s` (N*m/m, counter-clockwise positive).
+    pub moment_z: Real,
+    /// `int M dt` over the whole run (N*m*s/m).
+    pub angular_impulse_z: Real,
+    /// Net force on the object, same window average (N/m).
+    pub force: [Real; 2],
+    /// Per surface cell, same window average, in cell order (thesis table 4.1 for a rectangle).
+    pub cell_moments: Vec<Real>,
+    pub cell_forces: Vec<[Real; 2]>,
+    pub tendency: Tendency,
+    pub series: Series,
+    pub diagnostics: Diagnostics,
+    pub resolution: Resolution,
+    /// Wall time spent in each stage of the step (s).
+    pub timings: BTreeMap<String, Real>,
+    pub hand: Option<HandSummary>,
+}
+
+impl SimResult {
+    /// Whether every number in the result is finite. (JSON writes NaN as `null`, so this is
+    /// checked on the values themselves; the simulator never returns a result that fails it.)
+    pub fn all_finite(&self) -> bool {
+        let d = &self.diagnostics;
+        let scalars = [
+            self.sim_time_s,
+            self.wall_time_s,
+            self.moment_z,
+            self.angular_impulse_z,
+            self.force[0],
+            self.force[1],
+            d.max_density_deviation,
+            d.min_dt,
+            d.max_dt,
+            d.max_speed,
+            d.sound_speed,
+            d.max_mach,
+            d.reaction_moment_z,
+            d.moment_window_std,
+            d.final_gap.unwrap_or(0.0),
+            self.contact_time_s.unwrap_or(0.0),
+        ];
+        let s = &self.series;
+        scalars.iter().all(|x| x.is_finite())
+            && self.cell_moments.iter().all(|x| x.is_finite())
+            && self.cell_forces.iter().flatten().all(|x| x.is_finite())
+            && [&s.t, &s.moment_z, &s.force_x, &s.force_y]
+                .iter()
+                .all(|v| v.iter().all(|x| x.is_finite()))
+            && self.hand.as_ref().is_none_or(|h| {
+                [h.aperture_start, h.aperture_end, h.force[0], h.force[1]]
+                    .iter()
+                    .chain(h.joints_end_deg.iter())
+                    .all(|x| x.is_finite())
+            })
+    }
+}

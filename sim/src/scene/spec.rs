@@ -1,0 +1,348 @@
+//! The scene file as users write it (SPEC section 2). Every struct rejects unknown fields and
+//! documents the default of each omitted field; the defaults are the SPEC's example scene.
+//! These types are checked into [`crate::scene::Scene`] before anything runs.
+
+use crate::kernel::KernelKind;
+use crate::units::Real;
+use serde::{Deserialize, Serialize};
+
+/// A whole scene file.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct SceneSpec {
+    /// Spatial dimension; only `2` runs today (default 2). 3D scenes are planned.
+    #[serde(default = "default_dimension")]
+    pub dimension: u32,
+    #[serde(default)]
+    pub tank: TankSpec,
+    #[serde(default)]
+    pub fluid: FluidSpec,
+    /// The object; absent means a plain tank (validation cases).
+    #[serde(default)]
+    pub object: Option<ObjectSpec>,
+    /// The hand; absent means no hand.
+    #[serde(default)]
+    pub hand: Option<HandSpec>,
+    /// Longest simulated time (s), default 2.0. The run ends earlier at contact.
+    #[serde(default = "default_duration")]
+    pub duration_s: Real,
+    /// A resolution preset (`fast`, `standard`, `accurate`); when given it sets
+    /// `fluid.spacing` and `numerics.cfl`.
+    #[serde(default)]
+    pub preset: Option<Preset>,
+    #[serde(default)]
+    pub numerics: NumericsSpec,
+}
+
+fn default_dimension() -> u32 {
+    2
+}
+fn default_duration() -> Real {
+    2.0
+}
+
+impl Default for SceneSpec {
+    /// The SPEC's example: a square under a symmetric two-finger pinch.
+    fn default() -> Self {
+        Self {
+            dimension: 2,
+            tank: TankSpec::default(),
+            fluid: FluidSpec::default(),
+            object: Some(ObjectSpec::default()),
+            hand: Some(HandSpec::default()),
+            duration_s: default_duration(),
+            preset: None,
+            numerics: NumericsSpec::default(),
+        }
+    }
+}
+
+/// The tank `[0, width] x [0, height]` (m), default 1 x 1.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct TankSpec {
+    pub width: Real,
+    pub height: Real,
+}
+
+impl Default for TankSpec {
+    fn default() -> Self {
+        Self {
+            width: 1.0,
+            height: 1.0,
+        }
+    }
+}
+
+/// The water.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct FluidSpec {
+    /// Rest density rho0 (kg/m^3), default 1000.
+    pub density: Real,
+    /// Initial particle spacing (m), the resolution; default 0.01.
+    pub spacing: Real,
+    /// Kinematic viscosity (m^2/s), default 0 (inviscid; artificial viscosity only).
+    pub viscosity: Real,
+    /// Water depth (m) with air above; `null` (default) fills the tank.
+    pub fill_height: Option<Real>,
+    /// `[x_min, y_min, x_max, y_max]`: fill only this box with water; default `null`.
+    pub region: Option<[Real; 4]>,
+}
+
+impl Default for FluidSpec {
+    fn default() -> Self {
+        Self {
+            density: 1000.0,
+            spacing: 0.01,
+            viscosity: 0.0,
+            fill_height: None,
+            region: None,
+        }
+    }
+}
+
+/// The object's outline family.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum ShapeKind {
+    #[default]
+    Rectangle,
+    Circle,
+    Polygon,
+}
+
+/// How the object moves.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum Motion {
+    /// Held in place; the moment on it is measured (default).
+    #[default]
+    Fixed,
+    /// Turns and drifts under the fluid's force (eqs. 4.9-4.11).
+    Free,
+}
+
+/// A damped spring network (section 4.3.8).
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct ComplianceSpec {
+    /// Spring stiffness (N/m per metre of depth).
+    pub stiffness: Real,
+    /// Spring damping (N*s/m per metre of depth).
+    pub damping: Real,
+}
+
+/// The object. Which size fields apply depends on `shape`; a field of another shape is an error.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct ObjectSpec {
+    /// `rectangle` (default), `circle` or `polygon`.
+    #[serde(default)]
+    pub shape: ShapeKind,
+    /// Rectangle width (m), default 0.2.
+    #[serde(default)]
+    pub width: Option<Real>,
+    /// Rectangle height (m), default 0.2.
+    #[serde(default)]
+    pub height: Option<Real>,
+    /// Circle radius (m), default 0.1.
+    #[serde(default)]
+    pub radius: Option<Real>,
+    /// Polygon vertices in the object frame (m), counter-clockwise; required for a polygon.
+    #[serde(default)]
+    pub vertices: Option<Vec<[Real; 2]>>,
+    /// Rectangle surface cells per face, default 4 (thesis table 4.1).
+    #[serde(default)]
+    pub cells_per_face: Option<u32>,
+    /// Circle surface cells, default 16 (section 4.3.6).
+    #[serde(default)]
+    pub cells: Option<u32>,
+    /// Polygon surface cells per edge, default 4.
+    #[serde(default)]
+    pub cells_per_edge: Option<u32>,
+    /// Where the object frame's origin is (m), default (0.5, 0.4).
+    #[serde(default = "default_center")]
+    pub center: [Real; 2],
+    /// Object frame rotation (degrees, counter-clockwise), default 0.
+    #[serde(default)]
+    pub angle_deg: Real,
+    /// `fixed` (default) or `free`.
+    #[serde(default)]
+    pub motion: Motion,
+    /// Object density (kg/m^3); default the fluid's.
+    #[serde(default)]
+    pub density: Option<Real>,
+    /// Deformable surface; default none (rigid).
+    #[serde(default)]
+    pub compliance: Option<ComplianceSpec>,
+}
+
+fn default_center() -> [Real; 2] {
+    [0.5, 0.4]
+}
+
+impl Default for ObjectSpec {
+    fn default() -> Self {
+        Self {
+            shape: ShapeKind::Rectangle,
+            width: Some(0.2),
+            height: Some(0.2),
+            radius: None,
+            vertices: None,
+            cells_per_face: Some(4),
+            cells: None,
+            cells_per_edge: None,
+            center: default_center(),
+            angle_deg: 0.0,
+            motion: Motion::Fixed,
+            density: None,
+            compliance: None,
+        }
+    }
+}
+
+/// The palm: its wrist point, where it points and how fast it moves that way.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct PalmSpec {
+    /// Wrist point (m), default (0.5, 0.7).
+    pub position: [Real; 2],
+    /// Direction the hand points and moves in (degrees from +x), default -90 (down).
+    pub approach_deg: Real,
+    /// Distance between the two finger bases (m), default 0.04.
+    pub width: Real,
+    /// Palm speed along the approach direction (m/s), default 0.
+    pub speed: Real,
+}
+
+impl Default for PalmSpec {
+    fn default() -> Self {
+        Self {
+            position: [0.5, 0.7],
+            approach_deg: -90.0,
+            width: 0.04,
+            speed: 0.0,
+        }
+    }
+}
+
+/// The two-finger, two-link planar hand (thesis figure 4.2b).
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct HandSpec {
+    pub palm: PalmSpec,
+    /// Proximal and distal link lengths (m), default [0.14, 0.12].
+    pub links: [Real; 2],
+    /// Finger thickness (m), default 0.03.
+    pub thickness: Real,
+    /// `[t1, t2, t3, t4]` (degrees): left base from the approach direction, left distal from the
+    /// left proximal link, then the same for the right finger; default [55, -55, -55, 55].
+    pub joints_deg: [Real; 4],
+    /// Joint speeds (rad/s), default [-0.4, 0, 0.4, 0]: both base joints close at 0.4 rad/s.
+    pub joint_speeds_rad_s: [Real; 4],
+    /// Time over which the joint and palm speeds rise smoothly from rest (s), default 0.05.
+    /// Real joints accelerate in finite time; 0 starts impulsively (see the README).
+    pub start_ramp_s: Real,
+    /// Flexible distal links; default none (rigid).
+    pub compliance: Option<ComplianceSpec>,
+}
+
+impl Default for HandSpec {
+    fn default() -> Self {
+        Self {
+            palm: PalmSpec::default(),
+            links: [0.14, 0.12],
+            thickness: 0.03,
+            joints_deg: [55.0, -55.0, -55.0, 55.0],
+            joint_speeds_rad_s: [-0.4, 0.0, 0.4, 0.0],
+            start_ramp_s: 0.05,
+            compliance: None,
+        }
+    }
+}
+
+/// Resolution presets: accuracy traded for time (SPEC section 4).
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum Preset {
+    Fast,
+    Standard,
+    Accurate,
+}
+
+impl Preset {
+    pub const ALL: [Preset; 3] = [Preset::Fast, Preset::Standard, Preset::Accurate];
+
+    /// `(spacing m, CFL safety factor)` of the preset.
+    pub fn settings(self) -> (Real, Real) {
+        match self {
+            Preset::Fast => (0.02, 0.3),
+            Preset::Standard => (0.01, 0.25),
+            Preset::Accurate => (0.006, 0.2),
+        }
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Preset::Fast => "fast",
+            Preset::Standard => "standard",
+            Preset::Accurate => "accurate",
+        }
+    }
+
+    pub fn parse(s: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|p| p.name() == s)
+    }
+}
+
+/// Numerical settings; every one has a physically chosen default.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct NumericsSpec {
+    /// Smoothing kernel, default `wendland_c2`.
+    pub kernel: KernelKind,
+    /// Smoothing length over spacing, `h / dx`, default 1.3.
+    pub smoothing_ratio: Real,
+    /// CFL safety factor on `h / (c0 + v_max)` and `sqrt(h / a_max)`, default 0.25.
+    pub cfl: Real,
+    /// Artificial sound speed c0 (m/s); default `null` = `sound_speed_factor` times the largest
+    /// speed the hand's kinematics reach (and never below 1 m/s).
+    pub sound_speed: Option<Real>,
+    /// c0 over the largest body speed, default 100. Water squeezed out between closing fingers
+    /// and the object moves up to about ten times as fast as the fingers (measured: 1.3 m/s
+    /// jets for 0.1 m/s fingertips in the example), and c0 must stay ten times above that.
+    pub sound_speed_factor: Real,
+    /// Tait exponent gamma, default 7.
+    pub eos_exponent: Real,
+    /// Background pressure (Pa) that keeps the absolute pressure positive; default `null` =
+    /// `rho0 (5 v_body)^2` with `v_body` the largest hand speed.
+    pub background_pressure: Option<Real>,
+    /// Monaghan artificial viscosity alpha, default 0.02.
+    pub artificial_viscosity: Real,
+    /// delta-SPH density diffusion coefficient (Molteni & Colagrossi 2009), default 0.1.
+    pub density_diffusion: Real,
+    /// Particle shifting (Sun et al. 2017) keeps particles evenly spread, default true.
+    pub particle_shifting: bool,
+    /// Window at the end of the run over which `moment_z`, `force` and `cell_moments` are
+    /// averaged (s), default 0.05.
+    pub moment_window_s: Real,
+}
+
+impl Default for NumericsSpec {
+    fn default() -> Self {
+        Self {
+            kernel: KernelKind::WendlandC2,
+            smoothing_ratio: 1.3,
+            cfl: 0.25,
+            sound_speed: None,
+            sound_speed_factor: 100.0,
+            eos_exponent: 7.0,
+            background_pressure: None,
+            artificial_viscosity: 0.02,
+            density_diffusion: 0.1,
+            particle_shifting: true,
+            moment_window_s: 0.05,
+        }
+    }
+}

@@ -1,0 +1,566 @@
+//! One run of a scene: building the particles, stepping them, measuring the object, ending at
+//! contact or at `duration_s`, and summarising the result.
+//!
+//! The step is kick-drift-kick velocity Verlet (symplectic, one force evaluation per step;
+//! Adami, Hu & Adams 2013) and reads top to bottom as its stages.
+
+use crate::bodies::{hand_outline, hand_sdf, Solids};
+use crate::error::{Instability, SceneError, SimError};
+use crate::fluid::Fluid;
+use crate::geometry::SurfacePoint;
+use crate::measure::{window_average, History, Loads};
+use crate::neighbors::Grid;
+use crate::physics::{self, Gauge, Params, Tait};
+use crate::result::{
+    Diagnostics, EndReason, HandSummary, ParticleCounts, Resolution, Rotation, Series, SimResult,
+    Tendency,
+};
+use crate::scene::Scene;
+use crate::units::{Real, Vec2};
+use crate::kernel::Kernel;
+use std::collections::BTreeMap;
+use std::time::{Duration, Instant};
+
+/// A fluid particle whose density strays this far from rest means the run has broken down
+/// (it is stopped); the trusted regime is under 3%.
+const DENSITY_DEVIATION_LIMIT: Real = 0.2;
+/// Fluid is kept this many spacings clear of solid outlines when the tank is filled.
+const FILL_CLEARANCE: Real = 0.45;
+/// Automatic background pressure: `rho0 (k v_body)^2`, several times the deepest suction
+/// `rho v^2 / 2` of fluid squeezed out at a few times the fingers' speed.
+const BACKGROUND_SPEED_FACTOR: Real = 5.0;
+/// Slowest sound speed chosen automatically (m/s), for scenes whose bodies barely move.
+const MIN_SOUND_SPEED: Real = 1.0;
+
+/// The stages of a step, timed separately.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+pub enum Stage {
+    Integrate,
+    Shifting,
+    Bodies,
+    Neighbours,
+    Continuity,
+    Momentum,
+    Measure,
+}
+
+impl Stage {
+    fn name(self) -> &'static str {
+        match self {
+            Stage::Integrate => "integrate",
+            Stage::Shifting => "shifting",
+            Stage::Bodies => "bodies",
+            Stage::Neighbours => "neighbours",
+            Stage::Continuity => "continuity",
+            Stage::Momentum => "momentum",
+            Stage::Measure => "measure",
+        }
+    }
+}
+
+/// A running simulation. The scene and particles belong to it; outputs read it between steps.
+pub struct Simulation {
+    scene: Scene,
+    prm: Params,
+    fluid: Fluid,
+    solids: Solids,
+    grid: Grid,
+    time: Real,
+    steps: u64,
+    dt: Real,
+    dt_floor: Real,
+    history: History,
+    timings: BTreeMap<Stage, Duration>,
+    outline: Vec<(usize, Vec2)>,
+    /// Where the object's surface pressure is sampled.
+    surface: Vec<SurfacePoint>,
+    gap: Option<Real>,
+    max_density_deviation: Real,
+    max_speed: Real,
+    /// Largest fluid speed at the last step (m/s).
+    max_speed_now: Real,
+    min_dt: Real,
+    max_dt: Real,
+    effects: Vec<&'static str>,
+}
+
+impl Simulation {
+    /// Builds the particles of a checked scene and evaluates the forces at t = 0.
+    pub fn new(scene: Scene) -> Result<Simulation, SimError> {
+        let dx = scene.spacing;
+        let nx = (scene.tank.width / dx).round() as usize;
+        let ny = (scene.tank.height / dx).round() as usize;
+        let lattice = Vec2::new(scene.tank.width / nx as Real, scene.tank.height / ny as Real);
+        let kernel = Kernel::new(scene.numerics.kernel, scene.smoothing_length());
+        let support = kernel.support();
+        let layers = (support / lattice.min_element()).ceil() as usize;
+        let rho0 = scene.density;
+        let solids = Solids::build(
+            &scene.tank,
+            lattice,
+            layers,
+            scene.object.as_ref(),
+            scene.hand.as_ref(),
+            dx,
+            support + dx,
+        );
+        let links0 = scene.hand.as_ref().map(|h| h.links_at(0.0));
+        let fluid = Fluid::fill(nx, ny, lattice, rho0, |p| {
+            let clear_of_object = scene
+                .object
+                .as_ref()
+                .is_none_or(|o| o.sdf(p) >= FILL_CLEARANCE * dx);
+            let clear_of_hand = match (&scene.hand, &links0) {
+                (Some(h), Some(l)) => hand_sdf(h, l, p) >= FILL_CLEARANCE * dx,
+                _ => true,
+            };
+            clear_of_object && clear_of_hand
+        });
+        let total = fluid.len() + solids.len();
+        if total > crate::scene::MAX_PARTICLES {
+            return Err(SceneError::new(
+                "fluid.spacing",
+                format!("{total} particles exceed the limit of {}", crate::scene::MAX_PARTICLES),
+            )
+            .into());
+        }
+        let body_speed = scene
+            .hand
+            .as_ref()
+            .map_or(0.0, |h| h.max_point_speed(scene.duration));
+        let c0 = scene
+            .numerics
+            .sound_speed
+            .unwrap_or((scene.numerics.sound_speed_factor * body_speed).max(MIN_SOUND_SPEED));
+        let background = scene
+            .numerics
+            .background_pressure
+            .unwrap_or(rho0 * (BACKGROUND_SPEED_FACTOR * body_speed).powi(2));
+        let prm = Params {
+            kernel,
+            eos: Tait::new(rho0, c0, scene.numerics.eos_exponent, background),
+            fluid_mass: fluid.mass,
+            alpha: scene.numerics.artificial_viscosity,
+            delta: scene.numerics.density_diffusion,
+            gravity: Vec2::ZERO,
+            spacing: dx,
+        };
+        let pad = (layers as Real + 2.0) * lattice.max_element() + support;
+        let grid = Grid::new(
+            Vec2::splat(-pad),
+            Vec2::new(scene.tank.width + pad, scene.tank.height + pad),
+            support,
+        );
+        let dt0 = physics::stable_time_step(scene.numerics.cfl, kernel.h(), c0, body_speed, 0.0);
+        let mut effects = vec!["pressure", "artificial_viscosity", "wall_boundary"];
+        if prm.delta > 0.0 {
+            effects.push("density_diffusion");
+        }
+        if scene.numerics.particle_shifting {
+            effects.push("particle_shifting");
+        }
+        if scene.hand.is_some() {
+            effects.push("hand_kinematics");
+        }
+        let outline = scene
+            .hand
+            .as_ref()
+            .map(|h| hand_outline(h, dx))
+            .unwrap_or_default();
+        let surface = scene
+            .object
+            .as_ref()
+            .map(|o| o.shape.surface_points(0.5 * dx))
+            .unwrap_or_default();
+        let mut sim = Simulation {
+            scene,
+            prm,
+            fluid,
+            solids,
+            grid,
+            time: 0.0,
+            steps: 0,
+            dt: dt0,
+            dt_floor: 1e-4 * dt0,
+            history: History::default(),
+            timings: BTreeMap::new(),
+            outline,
+            surface,
+            gap: None,
+            max_density_deviation: 0.0,
+            max_speed: 0.0,
+            max_speed_now: 0.0,
+            min_dt: Real::INFINITY,
+            max_dt: 0.0,
+            effects,
+        };
+        sim.rebuild_neighbours()?;
+        sim.update_pressure();
+        sim.compute_forces();
+        sim.measure()?;
+        Ok(sim)
+    }
+
+    /// Advances one time step.
+    pub fn step(&mut self) -> Result<(), Instability> {
+        let dt = self.dt.min(self.scene.duration - self.time).max(1e-12);
+        self.timed(Stage::Integrate, |s| s.kick_and_drift(dt));
+        self.timed(Stage::Shifting, |s| s.shift_particles(dt));
+        self.time += dt;
+        self.steps += 1;
+        self.timed(Stage::Bodies, |s| s.move_bodies());
+        self.timed(Stage::Neighbours, |s| s.rebuild_neighbours())?;
+        self.timed(Stage::Continuity, |s| {
+            s.integrate_density(dt);
+            s.update_pressure();
+        });
+        self.timed(Stage::Momentum, |s| s.compute_forces());
+        self.timed(Stage::Integrate, |s| s.kick(dt));
+        self.min_dt = self.min_dt.min(dt);
+        self.max_dt = self.max_dt.max(dt);
+        self.timed(Stage::Measure, |s| s.measure())
+    }
+
+    /// Why the run is over, or `None` while it goes on.
+    pub fn end_reason(&self) -> Option<EndReason> {
+        if self.gap.is_some_and(|g| g <= self.scene.spacing) {
+            Some(EndReason::Contact)
+        } else if self.time >= self.scene.duration * (1.0 - 1e-12) {
+            Some(EndReason::MaxTime)
+        } else {
+            None
+        }
+    }
+
+    /// Steps until contact or `duration_s`, calling `observe` after every step.
+    pub fn run(&mut self, mut observe: impl FnMut(&Simulation)) -> Result<SimResult, SimError> {
+        let start = Instant::now();
+        while self.end_reason().is_none() {
+            self.step()?;
+            observe(self);
+        }
+        Ok(self.result(start.elapsed()))
+    }
+
+    // ----- the stages -----
+
+    fn timed<T>(&mut self, stage: Stage, f: impl FnOnce(&mut Self) -> T) -> T {
+        let t0 = Instant::now();
+        let r = f(self);
+        *self.timings.entry(stage).or_default() += t0.elapsed();
+        r
+    }
+
+    /// `v += dt/2 a; x += dt v`.
+    fn kick_and_drift(&mut self, dt: Real) {
+        let f = &mut self.fluid;
+        for ((x, v), a) in f.pos.iter_mut().zip(f.vel.iter_mut()).zip(&f.acc) {
+            *v += *a * (0.5 * dt);
+            *x += *v * dt;
+        }
+    }
+
+    /// Particle shifting with the concentration gradient of the last evaluation.
+    fn shift_particles(&mut self, dt: Real) {
+        if self.scene.numerics.particle_shifting {
+            let u = self.max_speed_now;
+            physics::shifting::shift(&mut self.fluid, self.prm.kernel.h(), self.scene.spacing, u, dt);
+        }
+    }
+
+    /// `v += dt/2 a`.
+    fn kick(&mut self, dt: Real) {
+        let f = &mut self.fluid;
+        for (v, a) in f.vel.iter_mut().zip(&f.acc) {
+            *v += *a * (0.5 * dt);
+        }
+    }
+
+    /// Places the hand's particles by its exact kinematics at the current time.
+    fn move_bodies(&mut self) {
+        if let Some(h) = &self.scene.hand {
+            self.solids.move_hand(&h.links_at(self.time));
+        }
+    }
+
+    fn rebuild_neighbours(&mut self) -> Result<(), Instability> {
+        self.grid
+            .rebuild(&mut self.fluid, &self.solids)
+            .map_err(|e| self.instability(e.position, "a particle left the tank"))
+    }
+
+    fn integrate_density(&mut self, dt: Real) {
+        physics::density_rate(&mut self.fluid, &self.solids, &self.grid, &self.prm);
+        let f = &mut self.fluid;
+        for (r, d) in f.rho.iter_mut().zip(&f.drho) {
+            *r += dt * d;
+        }
+    }
+
+    fn update_pressure(&mut self) {
+        let eos = self.prm.eos;
+        let f = &mut self.fluid;
+        for (p, r) in f.pressure.iter_mut().zip(&f.rho) {
+            *p = eos.pressure(*r);
+        }
+    }
+
+    fn compute_forces(&mut self) {
+        physics::fluid_accelerations(&mut self.fluid, &self.solids, &self.grid, &self.prm);
+        let measured = self.solids.object.start..self.solids.hand.end;
+        physics::solid_forces(
+            &mut self.solids,
+            measured,
+            &self.fluid,
+            &self.grid,
+            &self.prm,
+            Gauge::Relative,
+        );
+    }
+
+    /// Records the loads, checks that the state is still physical and picks the next step.
+    fn measure(&mut self) -> Result<(), Instability> {
+        let rho0 = self.prm.eos.rho0;
+        let (mut vmax, mut amax, mut dev) = (0.0 as Real, 0.0 as Real, 0.0 as Real);
+        let mut worst = 0;
+        for i in 0..self.fluid.len() {
+            let (v, a, r) = (self.fluid.vel[i], self.fluid.acc[i], self.fluid.rho[i]);
+            if !(v.is_finite() && a.is_finite() && r.is_finite()) {
+                return Err(self.instability(self.fluid.pos[i], "a non-finite velocity or density"));
+            }
+            let d = (r - rho0).abs() / rho0;
+            if d > dev {
+                dev = d;
+                worst = i;
+            }
+            vmax = vmax.max(v.length());
+            amax = amax.max(a.length());
+        }
+        if dev > DENSITY_DEVIATION_LIMIT {
+            return Err(self.instability(
+                self.fluid.pos[worst],
+                &format!(
+                    "density {:.1}% from rest (limit {:.0}%): the flow outran the sound speed \
+                     {:.2} m/s; raise numerics.sound_speed_factor or lower the speeds",
+                    100.0 * dev,
+                    100.0 * DENSITY_DEVIATION_LIMIT,
+                    self.prm.eos.c0
+                ),
+            ));
+        }
+        self.max_density_deviation = self.max_density_deviation.max(dev);
+        self.max_speed = self.max_speed.max(vmax);
+        self.max_speed_now = vmax;
+        let body_speed = self.solids.vel[self.solids.hand.clone()]
+            .iter()
+            .fold(0.0 as Real, |m, v| m.max(v.length()));
+        self.dt = physics::stable_time_step(
+            self.scene.numerics.cfl,
+            self.prm.kernel.h(),
+            self.prm.eos.c0,
+            vmax.max(body_speed),
+            amax,
+        );
+        if self.dt < self.dt_floor {
+            return Err(self.instability(
+                self.fluid.pos[worst],
+                &format!(
+                    "the time step collapsed to {:.3e} s (accelerations up to {amax:.3e} m/s^2)",
+                    self.dt
+                ),
+            ));
+        }
+        if let Some(obj) = &self.scene.object {
+            let loads =
+                Loads::of_surface_pressure(obj, &self.surface, &self.fluid, &self.grid, &self.prm);
+            let reaction =
+                Loads::of_reactions(&self.solids, obj.shape.cell_count(), obj.center_of_gravity());
+            self.history.push(self.time, loads, reaction.moment);
+            if let Some(h) = &self.scene.hand {
+                let links = h.links_at(self.time);
+                self.gap = Some(
+                    self.outline
+                        .iter()
+                        .map(|(l, p)| obj.sdf(links[*l].position(*p)))
+                        .fold(Real::INFINITY, Real::min),
+                );
+            }
+        } else {
+            self.history.push(self.time, Loads::default(), 0.0);
+        }
+        Ok(())
+    }
+
+    fn instability(&self, position: Vec2, what: &str) -> Instability {
+        Instability {
+            step: self.steps,
+            time_s: self.time,
+            position,
+            what: what.to_string(),
+        }
+    }
+
+    // ----- the summary -----
+
+    fn result(&self, wall: Duration) -> SimResult {
+        let window = self.scene.numerics.moment_window;
+        let h = &self.history;
+        let (moment_z, used) = h.window_average(window, |l| l.moment);
+        let fx = h.window_average(window, |l| l.force.x).0;
+        let fy = h.window_average(window, |l| l.force.y).0;
+        let cells = self.scene.object.as_ref().map_or(0, |o| o.shape.cell_count());
+        let cell_moments: Vec<Real> = (0..cells)
+            .map(|c| h.window_average(window, |l| l.cell_moments[c]).0)
+            .collect();
+        let cell_forces: Vec<[Real; 2]> = (0..cells)
+            .map(|c| {
+                [
+                    h.window_average(window, |l| l.cell_forces[c].x).0,
+                    h.window_average(window, |l| l.cell_forces[c].y).0,
+                ]
+            })
+            .collect();
+        let end_reason = self.end_reason().unwrap_or(EndReason::MaxTime);
+        let stride = h.t.len().div_ceil(4000).max(1);
+        let keep = |k: usize| k % stride == 0 || k + 1 == h.t.len();
+        let pick = |f: &dyn Fn(usize) -> Real| -> Vec<Real> {
+            (0..h.t.len()).filter(|k| keep(*k)).map(f).collect()
+        };
+        let series = Series {
+            t: pick(&|k| h.t[k]),
+            moment_z: pick(&|k| h.loads[k].moment),
+            force_x: pick(&|k| h.loads[k].force.x),
+            force_y: pick(&|k| h.loads[k].force.y),
+        };
+        let gross_moment: Real = cell_moments.iter().map(|m| m.abs()).sum();
+        let gross_force: Real = cell_forces.iter().map(|f| Vec2::from(*f).length()).sum();
+        let rotation = if moment_z.abs() <= 0.05 * gross_moment || gross_moment == 0.0 {
+            Rotation::None
+        } else if moment_z > 0.0 {
+            Rotation::Counterclockwise
+        } else {
+            Rotation::Clockwise
+        };
+        let force = Vec2::new(fx, fy);
+        let translation = (force.length() > 0.05 * gross_force && gross_force > 0.0)
+            .then(|| force.normalize().to_array());
+        let c0 = self.prm.eos.c0;
+        let hand = self.scene.hand.as_ref().map(|hd| {
+            let hand_force = self.solids.force[self.solids.hand.clone()]
+                .iter()
+                .fold(Vec2::ZERO, |a, b| a + *b);
+            HandSummary {
+                aperture_start: hd.aperture_at(0.0),
+                aperture_end: hd.aperture_at(self.time),
+                joints_end_deg: hd.joints_at(self.time).map(|a| a.to_degrees()),
+                force: hand_force.to_array(),
+            }
+        });
+        SimResult {
+            end_reason,
+            contact_time_s: (end_reason == EndReason::Contact).then_some(self.time),
+            steps: self.steps,
+            sim_time_s: self.time,
+            wall_time_s: wall.as_secs_f64(),
+            particles: ParticleCounts {
+                fluid: self.fluid.len(),
+                wall: self.solids.walls.len(),
+                object: self.solids.object.len(),
+                fingers: self.solids.hand.len(),
+            },
+            effects: self.effects.iter().map(|s| s.to_string()).collect(),
+            moment_z,
+            angular_impulse_z: h.angular_impulse(),
+            force: force.to_array(),
+            cell_moments,
+            cell_forces,
+            tendency: Tendency {
+                rotation,
+                translation,
+            },
+            series,
+            diagnostics: Diagnostics {
+                max_density_deviation: self.max_density_deviation,
+                min_dt: if self.min_dt.is_finite() { self.min_dt } else { 0.0 },
+                max_dt: self.max_dt,
+                max_speed: self.max_speed,
+                sound_speed: c0,
+                max_mach: self.max_speed / c0,
+                stable: self.max_density_deviation <= 0.03 && self.max_speed / c0 <= 0.2,
+                final_gap: self.gap,
+                reaction_moment_z: window_average(&h.t, &h.reaction_moment, window).0,
+                moment_window_std: h.moment_window_std(window),
+            },
+            resolution: Resolution {
+                method: "wcsph".into(),
+                preset: self.scene.preset.map(|p| p.name().to_string()),
+                spacing: self.scene.spacing,
+                smoothing_length: self.prm.kernel.h(),
+                kernel: format!("{:?}", self.prm.kernel.kind()),
+                cfl: self.scene.numerics.cfl,
+                moment_window_s: used,
+            },
+            timings: self
+                .timings
+                .iter()
+                .map(|(k, v)| (k.name().to_string(), v.as_secs_f64()))
+                .collect(),
+            hand,
+        }
+    }
+
+    // ----- read access for outputs and tests -----
+
+    pub fn scene(&self) -> &Scene {
+        &self.scene
+    }
+    pub fn fluid(&self) -> &Fluid {
+        &self.fluid
+    }
+    pub fn solids(&self) -> &Solids {
+        &self.solids
+    }
+    pub fn params(&self) -> &Params {
+        &self.prm
+    }
+    pub fn time(&self) -> Real {
+        self.time
+    }
+    pub fn steps(&self) -> u64 {
+        self.steps
+    }
+    pub fn history(&self) -> &History {
+        &self.history
+    }
+
+    /// Sum of the fluid forces on every solid particle, walls included (N/m). Computed on
+    /// demand: a run needs only the object's and the hand's.
+    pub fn total_solid_force(&self) -> Vec2 {
+        let mut s = self.solids.clone();
+        let all = 0..s.len();
+        physics::solid_forces(&mut s, all, &self.fluid, &self.grid, &self.prm, Gauge::Absolute);
+        s.force.iter().fold(Vec2::ZERO, |a, b| a + *b)
+    }
+
+    /// Sum of `m a` over the fluid (N/m).
+    pub fn fluid_force(&self) -> Vec2 {
+        self.fluid.acc.iter().fold(Vec2::ZERO, |s, a| s + *a) * self.fluid.mass
+    }
+
+    /// Gives a fluid particle a velocity (tests and validation cases start from a flow).
+    pub fn set_fluid_velocity(&mut self, f: impl Fn(Vec2) -> Vec2) {
+        for (v, x) in self.fluid.vel.iter_mut().zip(&self.fluid.pos) {
+            *v = f(*x);
+        }
+        self.compute_forces();
+    }
+
+    /// Sets every fluid particle's density (tests start from a pressure field).
+    pub fn set_fluid_density(&mut self, f: impl Fn(Vec2) -> Real) {
+        for (r, x) in self.fluid.rho.iter_mut().zip(&self.fluid.pos) {
+            *r = f(*x);
+        }
+        self.update_pressure();
+        self.compute_forces();
+    }
+}
