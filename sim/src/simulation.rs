@@ -221,6 +221,28 @@ impl Simulation {
         self.timed(Stage::Measure, |s| s.measure())
     }
 
+    /// When the run will end: the first time the hand's exact kinematics bring it within one
+    /// spacing of the (fixed) object, or `duration_s`.
+    pub fn predicted_end_time(&self) -> Real {
+        let (Some(h), Some(obj)) = (&self.scene.hand, &self.scene.object) else {
+            return self.scene.duration;
+        };
+        let n = 400;
+        for k in 0..=n {
+            let t = self.scene.duration * k as Real / n as Real;
+            let links = h.links_at(t);
+            let gap = self
+                .outline
+                .iter()
+                .map(|(l, p)| obj.sdf(links[*l].position(*p)))
+                .fold(Real::INFINITY, Real::min);
+            if gap <= self.scene.spacing {
+                return t;
+            }
+        }
+        self.scene.duration
+    }
+
     /// Why the run is over, or `None` while it goes on.
     pub fn end_reason(&self) -> Option<EndReason> {
         if self.gap.is_some_and(|g| g <= self.scene.spacing) {
@@ -533,18 +555,26 @@ impl Simulation {
         &self.history
     }
 
-    /// Sum of the fluid forces on every solid particle, walls included (N/m). Computed on
-    /// demand: a run needs only the object's and the hand's.
-    pub fn total_solid_force(&self) -> Vec2 {
+    /// The loads on the object now (surface pressure, thesis eq. 4.8), or `None` without one.
+    pub fn current_loads(&self) -> Option<Loads> {
+        self.scene
+            .object
+            .as_ref()
+            .map(|o| Loads::of_surface_pressure(o, &self.surface, &self.fluid, &self.grid, &self.prm))
+    }
+
+    /// The momentum exchange of the current state: `(sum of m a over the fluid, sum of the
+    /// fluid's forces on every solid particle, walls included)` (N/m), both evaluated afresh
+    /// (the stored accelerations belong to the half-step velocities). By Newton's third law
+    /// they cancel. Computed on demand: a run needs only the object's and the hand's loads.
+    pub fn momentum_exchange(&self) -> (Vec2, Vec2) {
+        let mut f = self.fluid.clone();
+        physics::fluid_accelerations(&mut f, &self.solids, &self.grid, &self.prm);
+        let fluid = f.acc.iter().fold(Vec2::ZERO, |s, a| s + *a) * f.mass;
         let mut s = self.solids.clone();
         let all = 0..s.len();
         physics::solid_forces(&mut s, all, &self.fluid, &self.grid, &self.prm, Gauge::Absolute);
-        s.force.iter().fold(Vec2::ZERO, |a, b| a + *b)
-    }
-
-    /// Sum of `m a` over the fluid (N/m).
-    pub fn fluid_force(&self) -> Vec2 {
-        self.fluid.acc.iter().fold(Vec2::ZERO, |s, a| s + *a) * self.fluid.mass
+        (fluid, s.force.iter().fold(Vec2::ZERO, |a, b| a + *b))
     }
 
     /// Gives a fluid particle a velocity (tests and validation cases start from a flow).

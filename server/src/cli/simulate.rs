@@ -44,7 +44,9 @@ pub fn run(a: Args) -> Result<()> {
     let mut frames = match &a.out {
         Some(dir) => {
             std::fs::create_dir_all(dir).with_context(|| format!("--out: cannot create {}", dir.display()))?;
-            Some(sim::output::FrameWriter::new(dir.join("frames"), a.frames, &sim)?)
+            let mut w = sim::output::FrameWriter::new(dir.join("frames"), a.frames, &sim)?;
+            w.observe(&sim)?;
+            Some(w)
         }
         None => None,
     };

@@ -4,5 +4,5 @@
 mod frames;
 mod pictures;
 
-pub use frames::FrameWriter;
+pub use frames::{write_vtk, FrameWriter};
 pub use pictures::{draw_particles_in, write_pictures, Field};

@@ -1,0 +1,26 @@
+//! Helpers shared by the physics tests.
+#![allow(dead_code)]
+
+use sim::scene::{parse_spec, Scene, SceneSpec};
+use sim::{SimResult, Simulation};
+
+/// The SPEC example at the `fast` preset, modified by `f`.
+pub fn example(f: impl FnOnce(&mut SceneSpec)) -> Scene {
+    let mut spec = parse_spec(sim::scene::EXAMPLE_SCENE_JSON).expect("example parses");
+    spec.preset = Some(sim::scene::Preset::Fast);
+    f(&mut spec);
+    Scene::check(&spec).expect("scene is valid")
+}
+
+pub fn run(scene: Scene) -> SimResult {
+    Simulation::new(scene).expect("builds").run(|_| {}).expect("runs")
+}
+
+/// A deterministic pseudo-random number in [-1, 1) from an integer (no rand dependency).
+pub fn hash_unit(k: u64) -> f64 {
+    let mut x = k.wrapping_mul(0x9E37_79B9_7F4A_7C15) ^ 0xD1B5_4A32_D192_ED03;
+    x ^= x >> 31;
+    x = x.wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    x ^= x >> 27;
+    (x >> 11) as f64 / (1u64 << 52) as f64 - 1.0
+}

@@ -1,0 +1,199 @@
+//! Physics tests of the simulator: rest, conservation, the pressure load on a body, symmetry,
+//! determinism. Each states its tolerance and why.
+
+mod common;
+
+use common::{example, hash_unit, run};
+use sim::units::Vec2;
+use sim::Simulation;
+
+/// A still tank with a fixed object and a motionless hand stays exactly still: every force of
+/// the discretisation cancels at rest (no spurious currents at all, tolerance 0).
+#[test]
+fn still_water_stays_still() {
+    let scene = example(|s| {
+        s.hand.as_mut().expect("hand").joint_speeds_rad_s = [0.0; 4];
+        s.object = Some(sim::scene::spec::ObjectSpec {
+            shape: sim::scene::spec::ShapeKind::Circle,
+            radius: Some(0.1),
+            width: None,
+            height: None,
+            cells_per_face: None,
+            ..Default::default()
+        });
+        s.duration_s = 0.2;
+    });
+    let r = run(scene);
+    assert_eq!(r.diagnostics.max_speed, 0.0);
+    assert_eq!(r.diagnostics.max_density_deviation, 0.0);
+    assert!(r.series.moment_z.iter().all(|m| *m == 0.0));
+}
+
+/// Random velocity noise in a closed tank decays: with no energy source, kinetic energy never
+/// exceeds its initial value by more than 1% (the acoustic exchange with compression energy),
+/// and after 0.3 s is lower than at the start.
+#[test]
+fn velocity_noise_decays_without_a_source() {
+    let scene = example(|s| {
+        s.hand = None;
+        s.duration_s = 0.3;
+        s.numerics.sound_speed = Some(5.0);
+    });
+    let mut sim = Simulation::new(scene).expect("builds");
+    sim.set_fluid_velocity(|x| {
+        let k = ((x.x * 1e4) as u64) * 100_003 + (x.y * 1e4) as u64;
+        Vec2::new(hash_unit(2 * k), hash_unit(2 * k + 1)) * 1e-2
+    });
+    let e0 = sim.fluid().kinetic_energy();
+    let mut emax: f64 = 0.0;
+    while sim.end_reason().is_none() {
+        sim.step().expect("stable");
+        emax = emax.max(sim.fluid().kinetic_energy());
+    }
+    let e1 = sim.fluid().kinetic_energy();
+    assert!(emax <= 1.01 * e0, "kinetic energy grew: {emax} > {e0}");
+    assert!(e1 < e0, "no dissipation: {e1} vs {e0}");
+}
+
+/// Momentum is exchanged, never made: the fluid's total `m a` is exactly the opposite of the
+/// sum of the pair forces it puts on every solid particle (walls, object, hand), to rounding
+/// (1e-9 of the largest of them), at every step of a driven run.
+#[test]
+fn fluid_and_solids_exchange_momentum_exactly() {
+    let scene = example(|s| s.duration_s = 0.1);
+    let mut sim = Simulation::new(scene).expect("builds");
+    for _ in 0..40 {
+        sim.step().expect("stable");
+        let (fluid, solids) = sim.momentum_exchange();
+        let scale = fluid.length().max(solids.length()).max(1e-12);
+        assert!(
+            (fluid + solids).length() <= 1e-9 * scale,
+            "t = {}: fluid {fluid} vs solids {solids}",
+            sim.time()
+        );
+    }
+}
+
+/// A uniform gauge pressure p pushes every face of the square inwards with p times its length
+/// and gives no net force or moment (thesis eq. 4.8). Tolerance 1% on each face, from the
+/// kernel average at a surface with fluid on one side.
+#[test]
+fn uniform_pressure_loads_each_face_with_p_times_its_length() {
+    let scene = example(|s| s.hand = None);
+    let mut sim = Simulation::new(scene).expect("builds");
+    let rho = 1000.0 * (1.0 + 1e-3);
+    sim.set_fluid_density(|_| rho);
+    let eos = sim.params().eos;
+    let p = eos.pressure(rho) - eos.background;
+    let loads = sim.current_loads().expect("object");
+    let face = |k: usize| {
+        loads.cell_forces[4 * k..4 * k + 4]
+            .iter()
+            .fold(Vec2::ZERO, |a, b| a + *b)
+    };
+    let inward = [Vec2::X, Vec2::Y, -Vec2::X, -Vec2::Y]; // left, bottom, right, top faces
+    for (k, n) in inward.iter().enumerate() {
+        let f = face(k);
+        let expected = *n * (p * 0.2);
+        assert!(
+            (f - expected).length() <= 0.01 * expected.length(),
+            "face {k}: {f} vs {expected}"
+        );
+    }
+    assert!(loads.force.length() <= 1e-9 * p);
+    assert!(loads.moment.abs() <= 1e-9 * p);
+}
+
+fn mirror_cell(c: usize) -> usize {
+    match c {
+        0..=3 => 11 - c,
+        4..=7 => 11 - c,
+        8..=11 => 11 - c,
+        _ => 27 - c,
+    }
+}
+
+/// A symmetric pinch over a symmetric square gives no moment (thesis figure 6.7b): the net
+/// moment is under 1e-6 of the cells' gross moment and the tendency is `none`.
+#[test]
+fn symmetric_pinch_gives_no_moment() {
+    let r = run(example(|_| {}));
+    let gross: f64 = r.cell_moments.iter().map(|m| m.abs()).sum();
+    assert!(gross > 0.0);
+    assert!(r.moment_z.abs() <= 1e-6 * gross, "{} vs gross {gross}", r.moment_z);
+    assert_eq!(r.tendency.rotation, sim::result::Rotation::None);
+    for c in 0..16 {
+        let (a, b) = (r.cell_moments[c], r.cell_moments[mirror_cell(c)]);
+        assert!((a + b).abs() <= 1e-6 * gross, "cells {c}: {a} vs {b}");
+    }
+}
+
+/// Mirroring a scene about the object's vertical axis mirrors the result: the moment and the
+/// horizontal force change sign, the cells trade places (tolerance 1e-6 of the gross moment:
+/// the discretisation is itself mirror-symmetric, so only rounding separates the two runs).
+#[test]
+fn mirrored_scene_gives_the_opposite_moment() {
+    let tilted = |s: &mut sim::scene::SceneSpec| {
+        let h = s.hand.as_mut().expect("hand");
+        h.palm.position = [0.53, 0.72];
+        h.palm.approach_deg = -95.0;
+        h.joint_speeds_rad_s = [-0.4, 0.0, 0.25, 0.0];
+    };
+    let a = run(example(tilted));
+    let b = run(example(|s| {
+        tilted(s);
+        let h = s.hand.as_mut().expect("hand");
+        h.palm.position[0] = 1.0 - h.palm.position[0];
+        h.palm.approach_deg = -180.0 - h.palm.approach_deg;
+        let (j, w) = (h.joints_deg, h.joint_speeds_rad_s);
+        h.joints_deg = [-j[2], -j[3], -j[0], -j[1]];
+        h.joint_speeds_rad_s = [-w[2], -w[3], -w[0], -w[1]];
+    }));
+    let gross: f64 = a.cell_moments.iter().map(|m| m.abs()).sum();
+    assert!(a.moment_z.abs() > 1e-3 * gross, "the tilted scene should turn the object");
+    assert!((a.moment_z + b.moment_z).abs() <= 1e-6 * gross, "{} vs {}", a.moment_z, b.moment_z);
+    assert!((a.force[0] + b.force[0]).abs() <= 1e-6 * gross / 0.1);
+    assert!((a.force[1] - b.force[1]).abs() <= 1e-6 * gross / 0.1);
+    for c in 0..16 {
+        let (x, y) = (a.cell_moments[c], b.cell_moments[mirror_cell(c)]);
+        assert!((x + y).abs() <= 1e-6 * gross, "cell {c}: {x} vs {y}");
+    }
+    let (ta, tb) = (a.contact_time_s.expect("contact"), b.contact_time_s.expect("contact"));
+    assert!((ta - tb).abs() <= 1e-12, "{ta} vs {tb}");
+}
+
+/// Serial and parallel runs give the same numbers bit for bit (every stage is a gather in a
+/// fixed order).
+#[test]
+fn serial_and_parallel_runs_agree_bit_for_bit() {
+    let go = |threads: usize| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .expect("pool")
+            .install(|| run(example(|s| s.duration_s = 0.08)))
+    };
+    let (a, b) = (go(1), go(2));
+    assert_eq!(a.series, b.series);
+    assert_eq!(a.cell_moments, b.cell_moments);
+    assert_eq!(a.steps, b.steps);
+}
+
+/// Every number of a result is finite and the effects list names what ran, and only that: a
+/// full tank with a fixed object runs no gravity, free surface, rigid body, springs or laminar
+/// viscosity.
+#[test]
+fn result_is_finite_and_lists_its_effects() {
+    let r = run(example(|_| {}));
+    assert!(r.all_finite());
+    assert_eq!(r.end_reason, sim::result::EndReason::Contact);
+    for absent in ["gravity", "free_surface", "rigid_body", "springs", "laminar_viscosity"] {
+        assert!(!r.effects.iter().any(|e| e == absent), "{absent} ran");
+    }
+    for present in ["pressure", "artificial_viscosity", "hand_kinematics"] {
+        assert!(r.effects.iter().any(|e| e == present), "{present} missing");
+    }
+    assert_eq!(r.cell_moments.len(), 16);
+    let sum: f64 = r.cell_moments.iter().sum();
+    assert!((sum - r.moment_z).abs() <= 1e-9 * (1.0 + r.moment_z.abs()));
+}
