@@ -26,7 +26,13 @@ pub struct Fluid {
 impl Fluid {
     /// Fluid at rest at density `rho0` on the lattice `(i + 1/2, j + 1/2) * lattice` inside
     /// `[0, nx) x [0, ny)` wherever `keep` says there is water.
-    pub fn fill(nx: usize, ny: usize, lattice: Vec2, rho0: Real, keep: impl Fn(Vec2) -> bool) -> Fluid {
+    pub fn fill(
+        nx: usize,
+        ny: usize,
+        lattice: Vec2,
+        rho0: Real,
+        keep: impl Fn(Vec2) -> bool,
+    ) -> Fluid {
         let mut pos = Vec::with_capacity(nx * ny);
         for j in 0..ny {
             for i in 0..nx {

@@ -181,7 +181,8 @@ impl Shape {
                 let m = ((arc / step).ceil() as usize).max(1);
                 for c in 0..*cells {
                     for k in 0..m {
-                        let a = 2.0 * PI * (c as Real + (k as Real + 0.5) / m as Real) / *cells as Real;
+                        let a =
+                            2.0 * PI * (c as Real + (k as Real + 0.5) / m as Real) / *cells as Real;
                         let n = Vec2::new(a.cos(), a.sin());
                         out.push(SurfacePoint {
                             local: n * *radius,
@@ -205,7 +206,8 @@ impl Shape {
                     let m = ((cell_len / step).ceil() as usize).max(1);
                     for c in 0..*cells_per_edge {
                         for k in 0..m {
-                            let s = (c as Real + (k as Real + 0.5) / m as Real) / *cells_per_edge as Real;
+                            let s = (c as Real + (k as Real + 0.5) / m as Real)
+                                / *cells_per_edge as Real;
                             out.push(SurfacePoint {
                                 local: a + edge * s,
                                 normal,
@@ -332,7 +334,9 @@ pub fn sample_disc(center: Vec2, radius: Real, dx: Real, depth: Real) -> Vec<Sam
 
 /// Signed area of a polygon (positive when counter-clockwise).
 pub fn signed_area(vertices: &[Vec2]) -> Real {
-    0.5 * polygon_edges(vertices).map(|(a, b)| cross(a, b)).sum::<Real>()
+    0.5 * polygon_edges(vertices)
+        .map(|(a, b)| cross(a, b))
+        .sum::<Real>()
 }
 
 /// Whether a polygon's edges cross each other (it is not simple).
@@ -459,7 +463,11 @@ mod tests {
             },
         ] {
             let v: Real = s.sample(dx, 1.0).iter().map(|p| p.volume).sum();
-            assert!((v - s.area()).abs() < 1e-9 * s.area().max(1.0), "{v} vs {}", s.area());
+            assert!(
+                (v - s.area()).abs() < 1e-9 * s.area().max(1.0),
+                "{v} vs {}",
+                s.area()
+            );
         }
     }
 

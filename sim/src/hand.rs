@@ -201,7 +201,13 @@ impl Hand {
 
     /// Whether world point `p` lies in the fillet of `(link, other)` for link states `links`,
     /// and its signed distance to the fillet (an intersection of a disc and two half-planes).
-    pub fn fillet_sdf(&self, links: &[LinkState; LINK_COUNT], link: usize, other: usize, p: Vec2) -> Real {
+    pub fn fillet_sdf(
+        &self,
+        links: &[LinkState; LINK_COUNT],
+        link: usize,
+        other: usize,
+        p: Vec2,
+    ) -> Real {
         let side = Self::outer_side(link);
         let own = rotate(p - links[link].origin, -links[link].angle);
         let theirs = rotate(p - links[other].origin, -links[other].angle);
@@ -209,7 +215,10 @@ impl Hand {
         // Outside a half-plane is positive distance.
         let behind_own = -side * own.y;
         let beside_other = if other == PALM {
-            let base = rotate(links[link].origin - links[other].origin, -links[other].angle);
+            let base = rotate(
+                links[link].origin - links[other].origin,
+                -links[other].angle,
+            );
             -(theirs.x - base.x)
         } else {
             -side * theirs.y
@@ -263,7 +272,10 @@ mod tests {
     #[test]
     fn example_tips_straddle_the_square() {
         let [l, r] = example().tips_at(0.0);
-        assert!((l.y - 0.5).abs() < 1e-3 && (r.y - 0.5).abs() < 1e-3, "{l} {r}");
+        assert!(
+            (l.y - 0.5).abs() < 1e-3 && (r.y - 0.5).abs() < 1e-3,
+            "{l} {r}"
+        );
         assert!((l.x - 0.6 - 0.0347).abs() < 1e-3, "left tip {l}");
         assert!((0.4 - r.x - 0.0347).abs() < 1e-3, "right tip {r}");
     }
@@ -283,8 +295,14 @@ mod tests {
                 let fd_v = (x(t + eps) - x(t - eps)) / (2.0 * eps);
                 let fd_a = (v(t + eps) - v(t - eps)) / (2.0 * eps);
                 let s = h.links_at(t)[link];
-                assert!((fd_v - s.velocity_at(local)).length() < 1e-7, "v link {link}");
-                assert!((fd_a - s.acceleration_at(local)).length() < 1e-5, "a link {link}");
+                assert!(
+                    (fd_v - s.velocity_at(local)).length() < 1e-7,
+                    "v link {link}"
+                );
+                assert!(
+                    (fd_a - s.acceleration_at(local)).length() < 1e-5,
+                    "a link {link}"
+                );
             }
         }
     }

@@ -170,18 +170,24 @@ mod tests {
                 let fd = (k.w(r + eps) - k.w(r - eps)) / (2.0 * eps);
                 let an = k.dw_dr(r);
                 let scale = k.w(0.0) / k.h();
-                assert!((fd - an).abs() < 1e-5 * scale, "{kind:?} r={r}: fd {fd} vs {an}");
+                assert!(
+                    (fd - an).abs() < 1e-5 * scale,
+                    "{kind:?} r={r}: fd {fd} vs {an}"
+                );
             }
         }
     }
 
-    /// The kernel vanishes at and beyond the support and is continuous there.
+    /// The kernel vanishes at and beyond the support and is continuous there: just inside the
+    /// cut it is within a first-order term of zero (the Gaussian reaches zero with a slope, the
+    /// polynomial kernels smoothly).
     #[test]
     fn compact_support_is_continuous() {
         for kind in KINDS {
             let k = Kernel::new(kind, 0.01);
+            let eps = 1e-6;
             assert_eq!(k.w(k.support()), 0.0);
-            assert!(k.w(k.support() * (1.0 - 1e-6)) < 1e-9 * k.w(0.0));
+            assert!(k.w(k.support() * (1.0 - eps)) < 10.0 * eps * k.w(0.0));
             assert_eq!(k.dw_dr(k.support() * 1.01), 0.0);
         }
     }

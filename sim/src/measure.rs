@@ -51,7 +51,11 @@ impl Loads {
     pub fn of_reactions(solids: &Solids, cells: usize, center_of_gravity: Vec2) -> Loads {
         let mut l = Loads::empty(cells);
         for i in solids.object.clone() {
-            l.add(solids.cell[i] as usize, solids.pos[i] - center_of_gravity, solids.force[i]);
+            l.add(
+                solids.cell[i] as usize,
+                solids.pos[i] - center_of_gravity,
+                solids.force[i],
+            );
         }
         l.close()
     }

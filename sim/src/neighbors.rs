@@ -104,12 +104,23 @@ impl Grid {
         let q = (p - self.origin) / self.cell;
         let i = (q.x.max(0.0) as usize).min(self.nx - 1);
         let j = (q.y.max(0.0) as usize).min(self.ny - 1);
-        (i.saturating_sub(1), (i + 1).min(self.nx - 1), j.saturating_sub(1), (j + 1).min(self.ny - 1))
+        (
+            i.saturating_sub(1),
+            (i + 1).min(self.nx - 1),
+            j.saturating_sub(1),
+            (j + 1).min(self.ny - 1),
+        )
     }
 
     /// Calls `f(j, x_i - x_j, r)` for every fluid particle `j` within `radius` of `p`.
     #[inline]
-    pub fn for_each_fluid(&self, p: Vec2, pos: &[Vec2], radius: Real, mut f: impl FnMut(usize, Vec2, Real)) {
+    pub fn for_each_fluid(
+        &self,
+        p: Vec2,
+        pos: &[Vec2],
+        radius: Real,
+        mut f: impl FnMut(usize, Vec2, Real),
+    ) {
         let r2max = radius * radius;
         let (i0, i1, j0, j1) = self.block(p);
         for cj in j0..=j1 {
@@ -128,7 +139,13 @@ impl Grid {
 
     /// Calls `f(w, x_i - x_w, r)` for every solid particle `w` within `radius` of `p`.
     #[inline]
-    pub fn for_each_solid(&self, p: Vec2, pos: &[Vec2], radius: Real, mut f: impl FnMut(usize, Vec2, Real)) {
+    pub fn for_each_solid(
+        &self,
+        p: Vec2,
+        pos: &[Vec2],
+        radius: Real,
+        mut f: impl FnMut(usize, Vec2, Real),
+    ) {
         let r2max = radius * radius;
         let (i0, i1, j0, j1) = self.block(p);
         for cj in j0..=j1 {
@@ -159,7 +176,9 @@ mod tests {
     #[test]
     fn finds_the_same_neighbours_as_brute_force() {
         let lattice = Vec2::splat(0.01);
-        let mut fluid = Fluid::fill(30, 20, lattice, 1000.0, |p| (p.x * 7.3 + p.y * 3.1).sin() > -0.5);
+        let mut fluid = Fluid::fill(30, 20, lattice, 1000.0, |p| {
+            (p.x * 7.3 + p.y * 3.1).sin() > -0.5
+        });
         // Jitter positions deterministically.
         for (k, p) in fluid.pos.iter_mut().enumerate() {
             *p += Vec2::new(((k * 37) % 11) as Real, ((k * 53) % 7) as Real) * 3e-4;

@@ -8,6 +8,7 @@ use crate::bodies::{hand_outline, hand_sdf, Solids};
 use crate::error::{Instability, SceneError, SimError};
 use crate::fluid::Fluid;
 use crate::geometry::SurfacePoint;
+use crate::kernel::Kernel;
 use crate::measure::{window_average, History, Loads};
 use crate::neighbors::Grid;
 use crate::physics::{self, Gauge, Params, Tait};
@@ -17,7 +18,6 @@ use crate::result::{
 };
 use crate::scene::Scene;
 use crate::units::{Real, Vec2};
-use crate::kernel::Kernel;
 use std::collections::BTreeMap;
 use std::time::{Duration, Instant};
 
@@ -90,7 +90,10 @@ impl Simulation {
         let dx = scene.spacing;
         let nx = (scene.tank.width / dx).round() as usize;
         let ny = (scene.tank.height / dx).round() as usize;
-        let lattice = Vec2::new(scene.tank.width / nx as Real, scene.tank.height / ny as Real);
+        let lattice = Vec2::new(
+            scene.tank.width / nx as Real,
+            scene.tank.height / ny as Real,
+        );
         let kernel = Kernel::new(scene.numerics.kernel, scene.smoothing_length());
         let support = kernel.support();
         let layers = (support / lattice.min_element()).ceil() as usize;
@@ -120,7 +123,10 @@ impl Simulation {
         if total > crate::scene::MAX_PARTICLES {
             return Err(SceneError::new(
                 "fluid.spacing",
-                format!("{total} particles exceed the limit of {}", crate::scene::MAX_PARTICLES),
+                format!(
+                    "{total} particles exceed the limit of {}",
+                    crate::scene::MAX_PARTICLES
+                ),
             )
             .into());
         }
@@ -286,7 +292,13 @@ impl Simulation {
     fn shift_particles(&mut self, dt: Real) {
         if self.scene.numerics.particle_shifting {
             let u = self.max_speed_now;
-            physics::shifting::shift(&mut self.fluid, self.prm.kernel.h(), self.scene.spacing, u, dt);
+            physics::shifting::shift(
+                &mut self.fluid,
+                self.prm.kernel.h(),
+                self.scene.spacing,
+                u,
+                dt,
+            );
         }
     }
 
@@ -395,8 +407,11 @@ impl Simulation {
         if let Some(obj) = &self.scene.object {
             let loads =
                 Loads::of_surface_pressure(obj, &self.surface, &self.fluid, &self.grid, &self.prm);
-            let reaction =
-                Loads::of_reactions(&self.solids, obj.shape.cell_count(), obj.center_of_gravity());
+            let reaction = Loads::of_reactions(
+                &self.solids,
+                obj.shape.cell_count(),
+                obj.center_of_gravity(),
+            );
             self.history.push(self.time, loads, reaction.moment);
             if let Some(h) = &self.scene.hand {
                 let links = h.links_at(self.time);
@@ -430,7 +445,11 @@ impl Simulation {
         let (moment_z, used) = h.window_average(window, |l| l.moment);
         let fx = h.window_average(window, |l| l.force.x).0;
         let fy = h.window_average(window, |l| l.force.y).0;
-        let cells = self.scene.object.as_ref().map_or(0, |o| o.shape.cell_count());
+        let cells = self
+            .scene
+            .object
+            .as_ref()
+            .map_or(0, |o| o.shape.cell_count());
         let cell_moments: Vec<Real> = (0..cells)
             .map(|c| h.window_average(window, |l| l.cell_moments[c]).0)
             .collect();
@@ -503,7 +522,11 @@ impl Simulation {
             series,
             diagnostics: Diagnostics {
                 max_density_deviation: self.max_density_deviation,
-                min_dt: if self.min_dt.is_finite() { self.min_dt } else { 0.0 },
+                min_dt: if self.min_dt.is_finite() {
+                    self.min_dt
+                } else {
+                    0.0
+                },
                 max_dt: self.max_dt,
                 max_speed: self.max_speed,
                 sound_speed: c0,
@@ -557,10 +580,9 @@ impl Simulation {
 
     /// The loads on the object now (surface pressure, thesis eq. 4.8), or `None` without one.
     pub fn current_loads(&self) -> Option<Loads> {
-        self.scene
-            .object
-            .as_ref()
-            .map(|o| Loads::of_surface_pressure(o, &self.surface, &self.fluid, &self.grid, &self.prm))
+        self.scene.object.as_ref().map(|o| {
+            Loads::of_surface_pressure(o, &self.surface, &self.fluid, &self.grid, &self.prm)
+        })
     }
 
     /// The momentum exchange of the current state: `(sum of m a over the fluid, sum of the
@@ -573,7 +595,14 @@ impl Simulation {
         let fluid = f.acc.iter().fold(Vec2::ZERO, |s, a| s + *a) * f.mass;
         let mut s = self.solids.clone();
         let all = 0..s.len();
-        physics::solid_forces(&mut s, all, &self.fluid, &self.grid, &self.prm, Gauge::Absolute);
+        physics::solid_forces(
+            &mut s,
+            all,
+            &self.fluid,
+            &self.grid,
+            &self.prm,
+            Gauge::Absolute,
+        );
         (fluid, s.force.iter().fold(Vec2::ZERO, |a, b| a + *b))
     }
 

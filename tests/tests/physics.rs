@@ -120,7 +120,11 @@ fn symmetric_pinch_gives_no_moment() {
     let r = run(example(|_| {}));
     let gross: f64 = r.cell_moments.iter().map(|m| m.abs()).sum();
     assert!(gross > 0.0);
-    assert!(r.moment_z.abs() <= 1e-6 * gross, "{} vs gross {gross}", r.moment_z);
+    assert!(
+        r.moment_z.abs() <= 1e-6 * gross,
+        "{} vs gross {gross}",
+        r.moment_z
+    );
     assert_eq!(r.tendency.rotation, sim::result::Rotation::None);
     for c in 0..16 {
         let (a, b) = (r.cell_moments[c], r.cell_moments[mirror_cell(c)]);
@@ -150,15 +154,26 @@ fn mirrored_scene_gives_the_opposite_moment() {
         h.joint_speeds_rad_s = [-w[2], -w[3], -w[0], -w[1]];
     }));
     let gross: f64 = a.cell_moments.iter().map(|m| m.abs()).sum();
-    assert!(a.moment_z.abs() > 1e-3 * gross, "the tilted scene should turn the object");
-    assert!((a.moment_z + b.moment_z).abs() <= 1e-6 * gross, "{} vs {}", a.moment_z, b.moment_z);
+    assert!(
+        a.moment_z.abs() > 1e-3 * gross,
+        "the tilted scene should turn the object"
+    );
+    assert!(
+        (a.moment_z + b.moment_z).abs() <= 1e-6 * gross,
+        "{} vs {}",
+        a.moment_z,
+        b.moment_z
+    );
     assert!((a.force[0] + b.force[0]).abs() <= 1e-6 * gross / 0.1);
     assert!((a.force[1] - b.force[1]).abs() <= 1e-6 * gross / 0.1);
     for c in 0..16 {
         let (x, y) = (a.cell_moments[c], b.cell_moments[mirror_cell(c)]);
         assert!((x + y).abs() <= 1e-6 * gross, "cell {c}: {x} vs {y}");
     }
-    let (ta, tb) = (a.contact_time_s.expect("contact"), b.contact_time_s.expect("contact"));
+    let (ta, tb) = (
+        a.contact_time_s.expect("contact"),
+        b.contact_time_s.expect("contact"),
+    );
     assert!((ta - tb).abs() <= 1e-12, "{ta} vs {tb}");
 }
 
@@ -187,7 +202,13 @@ fn result_is_finite_and_lists_its_effects() {
     let r = run(example(|_| {}));
     assert!(r.all_finite());
     assert_eq!(r.end_reason, sim::result::EndReason::Contact);
-    for absent in ["gravity", "free_surface", "rigid_body", "springs", "laminar_viscosity"] {
+    for absent in [
+        "gravity",
+        "free_surface",
+        "rigid_body",
+        "springs",
+        "laminar_viscosity",
+    ] {
         assert!(!r.effects.iter().any(|e| e == absent), "{absent} ran");
     }
     for present in ["pressure", "artificial_viscosity", "hand_kinematics"] {

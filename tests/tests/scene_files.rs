@@ -17,7 +17,10 @@ fn files(dir: &str) -> Vec<PathBuf> {
 
 #[test]
 fn good_scenes_are_accepted() {
-    for p in files("scenes/good").into_iter().chain(files("../examples/scenes")) {
+    for p in files("scenes/good")
+        .into_iter()
+        .chain(files("../examples/scenes"))
+    {
         let json = std::fs::read_to_string(&p).expect("readable");
         if let Err(e) = sim::scene::parse(&json) {
             panic!("{} was refused: {e}", p.display());

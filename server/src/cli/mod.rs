@@ -7,7 +7,11 @@ use clap::{Parser, Subcommand};
 use std::process::ExitCode;
 
 #[derive(Parser)]
-#[command(name = "preshape", version, about = "Which hand preshape gives an underwater object the moment you want, proven by simulation")]
+#[command(
+    name = "preshape",
+    version,
+    about = "Which hand preshape gives an underwater object the moment you want, proven by simulation"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,

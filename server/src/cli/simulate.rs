@@ -23,7 +23,8 @@ pub struct Args {
 }
 
 pub fn parse_preset(s: &str) -> Result<Preset, String> {
-    Preset::parse(s).ok_or_else(|| format!("unknown preset '{s}'; expected fast, standard or accurate"))
+    Preset::parse(s)
+        .ok_or_else(|| format!("unknown preset '{s}'; expected fast, standard or accurate"))
 }
 
 pub fn run(a: Args) -> Result<()> {
@@ -31,7 +32,8 @@ pub fn run(a: Args) -> Result<()> {
         anyhow::bail!("--frames: needs --out DIR to write the frames into");
     }
     let json = match &a.scene {
-        Some(p) => std::fs::read_to_string(p).with_context(|| format!("--scene: cannot read {}", p.display()))?,
+        Some(p) => std::fs::read_to_string(p)
+            .with_context(|| format!("--scene: cannot read {}", p.display()))?,
         None => scene::EXAMPLE_SCENE_JSON.to_string(),
     };
     let mut spec = scene::parse_spec(&json)?;
@@ -43,7 +45,8 @@ pub fn run(a: Args) -> Result<()> {
     let mut sim = Simulation::new(checked)?;
     let mut frames = match &a.out {
         Some(dir) => {
-            std::fs::create_dir_all(dir).with_context(|| format!("--out: cannot create {}", dir.display()))?;
+            std::fs::create_dir_all(dir)
+                .with_context(|| format!("--out: cannot create {}", dir.display()))?;
             let mut w = sim::output::FrameWriter::new(dir.join("frames"), a.frames, &sim)?;
             w.observe(&sim)?;
             Some(w)
@@ -52,8 +55,10 @@ pub fn run(a: Args) -> Result<()> {
     };
     let bar = ProgressBar::new(1000);
     bar.set_style(
-        ProgressStyle::with_template("{spinner} simulated {msg} [{bar:30}] {percent}% {elapsed} (eta {eta})")
-            .unwrap_or_else(|_| ProgressStyle::default_bar()),
+        ProgressStyle::with_template(
+            "{spinner} simulated {msg} [{bar:30}] {percent}% {elapsed} (eta {eta})",
+        )
+        .unwrap_or_else(|_| ProgressStyle::default_bar()),
     );
     let mut frame_error = None;
     let result = sim.run(|s| {

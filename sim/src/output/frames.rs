@@ -28,7 +28,11 @@ impl FrameWriter {
             std::fs::create_dir_all(&dir)?;
         }
         let end = sim.predicted_end_time();
-        let interval = if count > 1 { end / (count - 1) as Real } else { end };
+        let interval = if count > 1 {
+            end / (count - 1) as Real
+        } else {
+            end
+        };
         Ok(Self {
             dir,
             interval,
@@ -94,7 +98,11 @@ pub fn write_vtk(w: &mut impl std::io::Write, sim: &Simulation) -> std::io::Resu
     for v in f.vel.iter().chain(&s.vel) {
         writeln!(w, "{} {} 0", v.x, v.y)?;
     }
-    let scalars = |w: &mut dyn std::io::Write, name: &str, fluid: &mut dyn Iterator<Item = Real>, solid: Real| -> std::io::Result<()> {
+    let scalars = |w: &mut dyn std::io::Write,
+                   name: &str,
+                   fluid: &mut dyn Iterator<Item = Real>,
+                   solid: Real|
+     -> std::io::Result<()> {
         writeln!(w, "SCALARS {name} double 1\nLOOKUP_TABLE default")?;
         for x in fluid {
             writeln!(w, "{x}")?;
@@ -105,7 +113,12 @@ pub fn write_vtk(w: &mut impl std::io::Write, sim: &Simulation) -> std::io::Resu
         Ok(())
     };
     scalars(w, "pressure", &mut f.pressure.iter().map(|p| p - pb), 0.0)?;
-    scalars(w, "density", &mut f.rho.iter().copied(), sim.params().eos.rho0)?;
+    scalars(
+        w,
+        "density",
+        &mut f.rho.iter().copied(),
+        sim.params().eos.rho0,
+    )?;
     writeln!(w, "SCALARS kind int 1\nLOOKUP_TABLE default")?;
     for _ in 0..f.len() {
         writeln!(w, "0")?;

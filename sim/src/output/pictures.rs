@@ -56,7 +56,13 @@ type DrawResult = Result<(), Box<dyn std::error::Error>>;
 pub fn draw_particles(path: &Path, sim: &Simulation, field: Field) -> DrawResult {
     let tank = sim.scene().tank;
     let pad = 3.0 * sim.scene().spacing;
-    draw_particles_in(path, sim, field, (-pad, -pad), (tank.width + pad, tank.height + pad))
+    draw_particles_in(
+        path,
+        sim,
+        field,
+        (-pad, -pad),
+        (tank.width + pad, tank.height + pad),
+    )
 }
 
 /// Draws the particles inside the box `lo..hi` (m).
@@ -77,7 +83,11 @@ pub fn draw_particles_in(
     let f = sim.fluid();
     let values: Vec<Real> = match field {
         Field::Speed => f.vel.iter().map(|v| v.length()).collect(),
-        Field::Pressure => f.pressure.iter().map(|p| p - sim.params().eos.background).collect(),
+        Field::Pressure => f
+            .pressure
+            .iter()
+            .map(|p| p - sim.params().eos.background)
+            .collect(),
     };
     let (lo, hi) = match field {
         Field::Speed => (0.0, values.iter().cloned().fold(1e-9, Real::max)),
@@ -152,7 +162,10 @@ pub fn draw_particles_in(
     cb.draw_series((0..n).map(|k| {
         let a = lo + (hi - lo) * k as Real / n as Real;
         let b = lo + (hi - lo) * (k + 1) as Real / n as Real;
-        Rectangle::new([(0.0, a), (1.0, b)], jet((k as Real + 0.5) / n as Real).filled())
+        Rectangle::new(
+            [(0.0, a), (1.0, b)],
+            jet((k as Real + 0.5) / n as Real).filled(),
+        )
     }))?;
     root.present()?;
     Ok(())
@@ -172,19 +185,29 @@ pub fn draw_moment(path: &Path, r: &SimResult) -> DrawResult {
     let t_end = s.t.last().copied().unwrap_or(1.0).max(1e-9);
     let (lo, hi) = span(&s.moment_z);
     let mut chart = ChartBuilder::on(&root)
-        .caption("moment on the object about its centre of gravity", ("sans-serif", 22))
+        .caption(
+            "moment on the object about its centre of gravity",
+            ("sans-serif", 22),
+        )
         .margin(15)
         .x_label_area_size(40)
         .y_label_area_size(80)
         .build_cartesian_2d(0.0..t_end, lo..hi)?;
-    chart.configure_mesh().x_desc("t (s)").y_desc("M_z (N m / m)").draw()?;
+    chart
+        .configure_mesh()
+        .x_desc("t (s)")
+        .y_desc("M_z (N m / m)")
+        .draw()?;
     let w0 = t_end - r.resolution.moment_window_s;
     chart.draw_series(std::iter::once(Rectangle::new(
         [(w0, lo), (t_end, hi)],
         RGBColor(255, 235, 200).filled(),
     )))?;
     chart
-        .draw_series(LineSeries::new(s.t.iter().cloned().zip(s.moment_z.iter().cloned()), BLUE.stroke_width(2)))?
+        .draw_series(LineSeries::new(
+            s.t.iter().cloned().zip(s.moment_z.iter().cloned()),
+            BLUE.stroke_width(2),
+        ))?
         .label("M_z")
         .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLUE));
     chart
@@ -195,7 +218,11 @@ pub fn draw_moment(path: &Path, r: &SimResult) -> DrawResult {
         .label(format!("window average {:.4}", r.moment_z))
         .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], RED));
     chart.draw_series(LineSeries::new([(0.0, 0.0), (t_end, 0.0)], BLACK.mix(0.4)))?;
-    chart.configure_series_labels().background_style(WHITE.mix(0.8)).border_style(BLACK).draw()?;
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .draw()?;
     root.present()?;
     Ok(())
 }
@@ -207,7 +234,10 @@ pub fn draw_cell_moments(path: &Path, r: &SimResult) -> DrawResult {
     let (lo, hi) = span(m);
     let n = m.len();
     let mut chart = ChartBuilder::on(&root)
-        .caption("moment of each surface cell (cell order of thesis table 4.1)", ("sans-serif", 20))
+        .caption(
+            "moment of each surface cell (cell order of thesis table 4.1)",
+            ("sans-serif", 20),
+        )
         .margin(15)
         .x_label_area_size(40)
         .y_label_area_size(80)
@@ -221,8 +251,15 @@ pub fn draw_cell_moments(path: &Path, r: &SimResult) -> DrawResult {
         .y_desc("M (N m / m)")
         .draw()?;
     chart.draw_series(m.iter().enumerate().map(|(k, v)| {
-        let colour = if *v >= 0.0 { RGBColor(40, 110, 200) } else { RGBColor(210, 70, 50) };
-        Rectangle::new([(k as Real + 0.1, 0.0), (k as Real + 0.9, *v)], colour.filled())
+        let colour = if *v >= 0.0 {
+            RGBColor(40, 110, 200)
+        } else {
+            RGBColor(210, 70, 50)
+        };
+        Rectangle::new(
+            [(k as Real + 0.1, 0.0), (k as Real + 0.9, *v)],
+            colour.filled(),
+        )
     }))?;
     root.present()?;
     Ok(())

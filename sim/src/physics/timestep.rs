@@ -7,6 +7,10 @@ use crate::units::Real;
 /// speed `v_max` and acceleration `a_max`, with safety factor `cfl`.
 pub fn stable_time_step(cfl: Real, h: Real, c0: Real, v_max: Real, a_max: Real) -> Real {
     let acoustic = h / (c0 + v_max);
-    let force = if a_max > 0.0 { (h / a_max).sqrt() } else { Real::INFINITY };
+    let force = if a_max > 0.0 {
+        (h / a_max).sqrt()
+    } else {
+        Real::INFINITY
+    };
     cfl * acoustic.min(force)
 }

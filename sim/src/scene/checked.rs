@@ -282,7 +282,13 @@ fn check_numerics(n: &NumericsSpec) -> Result<Numerics, SceneError> {
             "",
         )?,
         particle_shifting: n.particle_shifting,
-        moment_window: in_range("numerics.moment_window_s", n.moment_window_s, 0.0, 10.0, "s")?,
+        moment_window: in_range(
+            "numerics.moment_window_s",
+            n.moment_window_s,
+            0.0,
+            10.0,
+            "s",
+        )?,
     })
 }
 
@@ -332,7 +338,10 @@ fn reject_field<T>(field: &str, value: &Option<T>, shape: &str) -> Result<(), Sc
 fn cells(field: &str, value: Option<u32>, default: u32) -> Result<usize, SceneError> {
     let n = value.unwrap_or(default);
     if n == 0 || n > 1000 {
-        return Err(err(field, format!("{n} is out of range; expected 1 to 1000 cells")));
+        return Err(err(
+            field,
+            format!("{n} is out of range; expected 1 to 1000 cells"),
+        ));
     }
     Ok(n as usize)
 }
@@ -352,7 +361,11 @@ fn check_object(o: &ObjectSpec, tank: &Tank, spacing: Real) -> Result<Object, Sc
             reject_field("object.width", &o.width, "circle")?;
             reject_field("object.height", &o.height, "circle")?;
             reject_field("object.vertices", &o.vertices, "circle")?;
-            reject_field("object.cells_per_face", &o.cells_per_face, "circle (use cells)")?;
+            reject_field(
+                "object.cells_per_face",
+                &o.cells_per_face,
+                "circle (use cells)",
+            )?;
             reject_field("object.cells_per_edge", &o.cells_per_edge, "circle")?;
             Shape::Circle {
                 radius: positive("object.radius", o.radius.unwrap_or(0.1), 100.0, "m")?,
@@ -364,7 +377,11 @@ fn check_object(o: &ObjectSpec, tank: &Tank, spacing: Real) -> Result<Object, Sc
             reject_field("object.height", &o.height, "polygon")?;
             reject_field("object.radius", &o.radius, "polygon")?;
             reject_field("object.cells", &o.cells, "polygon (use cells_per_edge)")?;
-            reject_field("object.cells_per_face", &o.cells_per_face, "polygon (use cells_per_edge)")?;
+            reject_field(
+                "object.cells_per_face",
+                &o.cells_per_face,
+                "polygon (use cells_per_edge)",
+            )?;
             let Some(raw) = &o.vertices else {
                 return Err(err("object.vertices", "a polygon needs its vertices"));
             };
@@ -377,7 +394,13 @@ fn check_object(o: &ObjectSpec, tank: &Tank, spacing: Real) -> Result<Object, Sc
             let mut vertices = Vec::with_capacity(raw.len());
             for (i, v) in raw.iter().enumerate() {
                 for (k, c) in v.iter().enumerate() {
-                    in_range(&format!("object.vertices[{i}][{k}]"), *c, -100.0, 100.0, "m")?;
+                    in_range(
+                        &format!("object.vertices[{i}][{k}]"),
+                        *c,
+                        -100.0,
+                        100.0,
+                        "m",
+                    )?;
                 }
                 vertices.push(Vec2::new(v[0], v[1]));
             }
@@ -388,7 +411,10 @@ fn check_object(o: &ObjectSpec, tank: &Tank, spacing: Real) -> Result<Object, Sc
                 ));
             }
             if self_intersects(&vertices) {
-                return Err(err("object.vertices", "edges cross each other; the polygon must be simple"));
+                return Err(err(
+                    "object.vertices",
+                    "edges cross each other; the polygon must be simple",
+                ));
             }
             Shape::Polygon {
                 vertices,
@@ -418,7 +444,10 @@ fn check_object(o: &ObjectSpec, tank: &Tank, spacing: Real) -> Result<Object, Sc
         in_range("object.density", d, 1.0, 1.0e5, "kg/m^3")?;
     }
     if o.compliance.is_some() {
-        return Err(err("object.compliance", "compliant objects are not available yet; use null"));
+        return Err(err(
+            "object.compliance",
+            "compliant objects are not available yet; use null",
+        ));
     }
     let position = Vec2::new(
         in_range("object.center[0]", o.center[0], 0.0, tank.width, "m")?,
@@ -434,7 +463,10 @@ fn check_object(o: &ObjectSpec, tank: &Tank, spacing: Real) -> Result<Object, Sc
     let probe = object.shape.sample(spacing, spacing);
     for s in probe {
         let w = object.to_world(s.local);
-        if w.x < spacing || w.y < spacing || w.x > tank.width - spacing || w.y > tank.height - spacing
+        if w.x < spacing
+            || w.y < spacing
+            || w.x > tank.width - spacing
+            || w.y > tank.height - spacing
         {
             return Err(err(
                 "object.center",
@@ -448,13 +480,36 @@ fn check_object(o: &ObjectSpec, tank: &Tank, spacing: Real) -> Result<Object, Sc
     Ok(object)
 }
 
-fn check_hand(h: &HandSpec, tank: &Tank, spacing: Real, _duration: Real) -> Result<Hand, SceneError> {
+fn check_hand(
+    h: &HandSpec,
+    tank: &Tank,
+    spacing: Real,
+    _duration: Real,
+) -> Result<Hand, SceneError> {
     let size = tank.width.max(tank.height);
     let wrist = Vec2::new(
-        in_range("hand.palm.position[0]", h.palm.position[0], 0.0, tank.width, "m")?,
-        in_range("hand.palm.position[1]", h.palm.position[1], 0.0, tank.height, "m")?,
+        in_range(
+            "hand.palm.position[0]",
+            h.palm.position[0],
+            0.0,
+            tank.width,
+            "m",
+        )?,
+        in_range(
+            "hand.palm.position[1]",
+            h.palm.position[1],
+            0.0,
+            tank.height,
+            "m",
+        )?,
     );
-    let approach = in_range("hand.palm.approach_deg", h.palm.approach_deg, -360.0, 360.0, "deg")?;
+    let approach = in_range(
+        "hand.palm.approach_deg",
+        h.palm.approach_deg,
+        -360.0,
+        360.0,
+        "deg",
+    )?;
     let palm_width = in_range("hand.palm.width", h.palm.width, 0.0, size, "m")?;
     let palm_speed = in_range("hand.palm.speed", h.palm.speed, -10.0, 10.0, "m/s")?;
     let links = [
@@ -482,9 +537,14 @@ fn check_hand(h: &HandSpec, tank: &Tank, spacing: Real, _duration: Real) -> Resu
     let mut joints = [0.0; 4];
     let mut speeds = [0.0; 4];
     for k in 0..4 {
-        joints[k] =
-            in_range(&format!("hand.joints_deg[{k}]"), h.joints_deg[k], -180.0, 180.0, "deg")?
-                .to_radians();
+        joints[k] = in_range(
+            &format!("hand.joints_deg[{k}]"),
+            h.joints_deg[k],
+            -180.0,
+            180.0,
+            "deg",
+        )?
+        .to_radians();
         speeds[k] = in_range(
             &format!("hand.joint_speeds_rad_s[{k}]"),
             h.joint_speeds_rad_s[k],
@@ -495,7 +555,10 @@ fn check_hand(h: &HandSpec, tank: &Tank, spacing: Real, _duration: Real) -> Resu
     }
     let start_ramp = in_range("hand.start_ramp_s", h.start_ramp_s, 0.0, 10.0, "s")?;
     if h.compliance.is_some() {
-        return Err(err("hand.compliance", "flexible fingers are not available yet; use null"));
+        return Err(err(
+            "hand.compliance",
+            "flexible fingers are not available yet; use null",
+        ));
     }
     Ok(Hand {
         wrist,

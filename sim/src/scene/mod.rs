@@ -18,7 +18,11 @@ pub fn parse_spec(json: &str) -> Result<SceneSpec, SceneError> {
     let de = &mut serde_json::Deserializer::from_str(json);
     serde_path_to_error::deserialize(de).map_err(|e| {
         let path = e.path().to_string();
-        let field = if path == "." { "scene".to_string() } else { path };
+        let field = if path == "." {
+            "scene".to_string()
+        } else {
+            path
+        };
         SceneError::new(field, e.into_inner().to_string())
     })
 }

@@ -13,7 +13,10 @@ pub fn example(f: impl FnOnce(&mut SceneSpec)) -> Scene {
 }
 
 pub fn run(scene: Scene) -> SimResult {
-    Simulation::new(scene).expect("builds").run(|_| {}).expect("runs")
+    Simulation::new(scene)
+        .expect("builds")
+        .run(|_| {})
+        .expect("runs")
 }
 
 /// A deterministic pseudo-random number in [-1, 1) from an integer (no rand dependency).
