@@ -145,6 +145,21 @@ pub fn trapezoid(t: &[Real], v: &[Real]) -> Real {
         .sum()
 }
 
+/// Time average of samples `v` at times `t` over `[a, b]` (trapezoid rule, ends interpolated).
+pub fn interval_average(t: &[Real], v: &[Real], a: Real, b: Real) -> Real {
+    let mut integral = 0.0;
+    for k in 1..t.len() {
+        let (t0, t1) = (t[k - 1], t[k]);
+        if t1 <= a || t0 >= b || t1 <= t0 {
+            continue;
+        }
+        let at = |x: Real| v[k - 1] + (v[k] - v[k - 1]) * (x - t0) / (t1 - t0);
+        let (lo, hi) = (t0.max(a), t1.min(b));
+        integral += 0.5 * (at(lo) + at(hi)) * (hi - lo);
+    }
+    integral / (b - a)
+}
+
 /// Time average of samples `v` at times `t` over `[t_end - window, t_end]`.
 pub fn window_average(t: &[Real], v: &[Real], window: Real) -> (Real, Real) {
     let n = t.len();
@@ -185,5 +200,6 @@ mod tests {
         assert!((w - 0.155).abs() < 1e-12);
         assert!((avg - 3.0 * (1.0 - 0.155 / 2.0)).abs() < 1e-12, "{avg}");
         assert!((trapezoid(&t, &v) - 1.5).abs() < 1e-12);
+        assert!((interval_average(&t, &v, 0.205, 0.5) - 3.0 * 0.3525).abs() < 1e-12);
     }
 }

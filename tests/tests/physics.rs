@@ -218,3 +218,49 @@ fn result_is_finite_and_lists_its_effects() {
     let sum: f64 = r.cell_moments.iter().sum();
     assert!((sum - r.moment_z).abs() <= 1e-9 * (1.0 + r.moment_z.abs()));
 }
+
+/// The unequal-speed pinch (thesis figure 4.9): the right-hand finger closes at `w`, the
+/// left-hand one at `w / 2`, and the run lasts `duration` s.
+fn unequal_speeds(spacing: f64, w: f64, duration: f64) -> sim::Scene {
+    example(|s| {
+        s.preset = None;
+        s.fluid.spacing = spacing;
+        s.duration_s = duration;
+        s.hand.as_mut().expect("hand").joint_speeds_rad_s = [-w, 0.0, 0.5 * w, 0.0];
+    })
+}
+
+fn mean_moment(r: &sim::SimResult) -> f64 {
+    let s = &r.series;
+    let end = *s.t.last().expect("samples");
+    sim::measure::interval_average(&s.t, &s.moment_z, 0.0, end)
+}
+
+/// A faster closing gives a larger moment (thesis section 4.4). Over the same joint travel
+/// (0.06 rad), closing twice as fast should give about four times the mean moment, since the
+/// pressures the fingers make scale with the square of their speed; the test asks for more
+/// than twice, with the same (clockwise) sign. Measured at `fast`: 3.7 times.
+#[test]
+fn faster_closing_gives_a_larger_moment() {
+    let fast = run(unequal_speeds(0.02, 0.4, 0.15));
+    let slow = run(unequal_speeds(0.02, 0.2, 0.3));
+    let (mf, ms) = (mean_moment(&fast), mean_moment(&slow));
+    assert!(mf < 0.0 && ms < 0.0, "clockwise expected: {mf}, {ms}");
+    assert!(mf.abs() > 2.0 * ms.abs(), "fast {mf} vs slow {ms}");
+}
+
+/// The moment converges as the spacing shrinks: the mean moment over the first 0.15 s of the
+/// unequal-speed pinch changes less from spacing 0.01 to 0.007 than from 0.014 to 0.01, and
+/// keeps its sign. Measured: -0.067, -0.114, -0.127 N m/m.
+#[test]
+fn moment_converges_with_resolution() {
+    let m: Vec<f64> = [0.014, 0.01, 0.007]
+        .iter()
+        .map(|dx| mean_moment(&run(unequal_speeds(*dx, 0.4, 0.15))))
+        .collect();
+    assert!(m.iter().all(|x| *x < 0.0), "{m:?}");
+    assert!(
+        (m[2] - m[1]).abs() < (m[1] - m[0]).abs(),
+        "not converging: {m:?}"
+    );
+}
