@@ -34,7 +34,7 @@ pub enum Rotation {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Tendency {
     /// From the sign of `moment_z`; `none` when the net moment is under 5% of the sum of the
-    /// cells' absolute moments (the cells' moments cancel).
+    /// cells' absolute moments (the cells' moments cancel) or at rounding level.
     pub rotation: Rotation,
     /// Unit vector of the net force; `null` when it is under 5% of the sum of the cells'
     /// absolute forces.

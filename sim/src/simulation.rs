@@ -463,7 +463,7 @@ impl Simulation {
             .collect();
         let end_reason = self.end_reason().unwrap_or(EndReason::MaxTime);
         let stride = h.t.len().div_ceil(4000).max(1);
-        let keep = |k: usize| k % stride == 0 || k + 1 == h.t.len();
+        let keep = |k: usize| k.is_multiple_of(stride) || k + 1 == h.t.len();
         let pick = |f: &dyn Fn(usize) -> Real| -> Vec<Real> {
             (0..h.t.len()).filter(|k| keep(*k)).map(f).collect()
         };
@@ -475,7 +475,15 @@ impl Simulation {
         };
         let gross_moment: Real = cell_moments.iter().map(|m| m.abs()).sum();
         let gross_force: Real = cell_forces.iter().map(|f| Vec2::from(*f).length()).sum();
-        let rotation = if moment_z.abs() <= 0.05 * gross_moment || gross_moment == 0.0 {
+        // A moment is also "none" when it is rounding-level against the forces times the
+        // object's size (a circle's pressure forces all pass through its centre).
+        let size = self
+            .scene
+            .object
+            .as_ref()
+            .map_or(0.0, |o| o.shape.area().sqrt());
+        let negligible = 1e-9 * gross_force * size;
+        let rotation = if moment_z.abs() <= 0.05 * gross_moment || moment_z.abs() <= negligible {
             Rotation::None
         } else if moment_z > 0.0 {
             Rotation::Counterclockwise

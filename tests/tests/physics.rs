@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::{example, hash_unit, run};
+use common::{circle_object, example, hash_unit, run};
 use sim::units::Vec2;
 use sim::Simulation;
 
@@ -13,14 +13,7 @@ use sim::Simulation;
 fn still_water_stays_still() {
     let scene = example(|s| {
         s.hand.as_mut().expect("hand").joint_speeds_rad_s = [0.0; 4];
-        s.object = Some(sim::scene::spec::ObjectSpec {
-            shape: sim::scene::spec::ShapeKind::Circle,
-            radius: Some(0.1),
-            width: None,
-            height: None,
-            cells_per_face: None,
-            ..Default::default()
-        });
+        s.object = Some(circle_object());
         s.duration_s = 0.2;
     });
     let r = run(scene);
@@ -263,4 +256,24 @@ fn moment_converges_with_resolution() {
         (m[2] - m[1]).abs() < (m[1] - m[0]).abs(),
         "not converging: {m:?}"
     );
+}
+
+/// A circle takes a smaller moment than the square under the same hand (thesis section 4.3.6):
+/// the pressure on a circle pushes along its radius, through its centre, so its pressure moment
+/// vanishes (to rounding) while the square's is clearly clockwise.
+#[test]
+fn circle_takes_a_smaller_moment_than_the_square() {
+    let square = run(unequal_speeds(0.02, 0.4, 0.15));
+    let circle = run({
+        let mut s = sim::scene::parse_spec(sim::scene::EXAMPLE_SCENE_JSON).expect("parses");
+        s.fluid.spacing = 0.02;
+        s.duration_s = 0.15;
+        s.hand.as_mut().expect("hand").joint_speeds_rad_s = [-0.4, 0.0, 0.2, 0.0];
+        s.object = Some(circle_object());
+        sim::Scene::check(&s).expect("valid")
+    });
+    let (ms, mc) = (mean_moment(&square), mean_moment(&circle));
+    assert!(mc.abs() < 0.01 * ms.abs(), "circle {mc} vs square {ms}");
+    assert_eq!(circle.tendency.rotation, sim::result::Rotation::None);
+    assert!(circle.force[1] < 0.0, "the water pushed down on the circle");
 }

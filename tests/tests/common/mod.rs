@@ -27,3 +27,15 @@ pub fn hash_unit(k: u64) -> f64 {
     x ^= x >> 27;
     (x >> 11) as f64 / (1u64 << 52) as f64 - 1.0
 }
+
+/// A circle of radius 0.1 m where the example's square is.
+pub fn circle_object() -> sim::scene::spec::ObjectSpec {
+    sim::scene::spec::ObjectSpec {
+        shape: sim::scene::spec::ShapeKind::Circle,
+        radius: Some(0.1),
+        width: None,
+        height: None,
+        cells_per_face: None,
+        ..Default::default()
+    }
+}
