@@ -1,0 +1,95 @@
+//! The `preshape` binary end to end: `simulate` prints a result and writes its outputs; bad
+//! input exits non-zero naming the field or flag.
+
+use std::process::Command;
+
+fn preshape() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_preshape"))
+}
+
+#[test]
+fn simulate_writes_result_pictures_and_frames() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = preshape()
+        .args(["simulate", "--preset", "fast", "--frames", "3", "--out"])
+        .arg(dir.path())
+        .output()
+        .expect("runs");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let printed: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON on stdout");
+    let saved: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(dir.path().join("result.json")).expect("result.json"),
+    )
+    .expect("JSON");
+    assert_eq!(printed, saved);
+    for key in [
+        "end_reason",
+        "moment_z",
+        "angular_impulse_z",
+        "force",
+        "cell_moments",
+        "tendency",
+        "series",
+        "diagnostics",
+        "particles",
+        "effects",
+    ] {
+        assert!(printed.get(key).is_some(), "missing {key}");
+    }
+    for png in [
+        "particles.png",
+        "pressure.png",
+        "moment.png",
+        "cell_moments.png",
+    ] {
+        let bytes = std::fs::read(dir.path().join(png)).expect(png);
+        assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n", "{png} is not a PNG");
+    }
+    let frames = dir.path().join("frames");
+    let pvd = std::fs::read_to_string(frames.join("frames.pvd")).expect("pvd");
+    assert_eq!(pvd.matches("<DataSet").count(), 3);
+    let p = &printed["particles"];
+    let n: u64 = ["fluid", "wall", "object", "fingers"]
+        .iter()
+        .map(|k| p[k].as_u64().expect("count"))
+        .sum();
+    let vtk = std::fs::read_to_string(frames.join("frame_0002.vtk")).expect("last frame");
+    assert!(vtk.contains(&format!("POINTS {n} double")));
+    assert!(vtk.contains(&format!("POINT_DATA {n}")));
+}
+
+#[test]
+fn bad_scene_fails_naming_the_field() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let scene = dir.path().join("bad.json");
+    std::fs::write(&scene, r#"{"hand": {"thickness": -1}}"#).expect("write");
+    let out = preshape()
+        .args(["simulate", "--scene"])
+        .arg(&scene)
+        .output()
+        .expect("runs");
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("hand.thickness"), "{err}");
+    assert!(out.stdout.is_empty());
+}
+
+#[test]
+fn bad_flag_fails_naming_the_flag() {
+    let out = preshape()
+        .args(["simulate", "--preset", "ultra"])
+        .output()
+        .expect("runs");
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--preset"));
+    let out = preshape()
+        .args(["simulate", "--frames", "2"])
+        .output()
+        .expect("runs");
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--frames"));
+}
