@@ -1,0 +1,197 @@
+//! Hard cases (issue 4): each scene either runs to a result whose every number is finite and
+//! whose density stayed within the stated bound, or is refused / stopped with an error that
+//! names the field, or the step, time and place. Never silent garbage.
+
+mod common;
+
+use common::example;
+use sim::scene::SceneSpec;
+use sim::{SimError, Simulation};
+
+/// Density may deviate at most this much from rest in a run that returns a result; beyond
+/// 20% the simulator stops the run itself.
+const DENSITY_BOUND: f64 = 0.2;
+
+fn check_outcome(name: &str, scene: sim::Scene) -> Result<sim::SimResult, SimError> {
+    let r = Simulation::new(scene).and_then(|mut s| s.run(|_| {}));
+    match &r {
+        Ok(res) => {
+            assert!(res.all_finite(), "{name}: non-finite numbers");
+            assert!(
+                res.diagnostics.max_density_deviation <= DENSITY_BOUND,
+                "{name}"
+            );
+            assert!(res.diagnostics.min_dt > 0.0, "{name}: time step collapsed");
+        }
+        Err(SimError::Unstable(i)) => {
+            assert!(
+                i.time_s.is_finite() && i.position.is_finite(),
+                "{name}: {i}"
+            );
+            assert!(!i.what.is_empty());
+        }
+        Err(SimError::Scene(e)) => assert!(!e.field.is_empty(), "{name}: {e}"),
+    }
+    r
+}
+
+fn scene(f: impl FnOnce(&mut SceneSpec)) -> sim::Scene {
+    example(f)
+}
+
+/// Fingers closing ten times faster than the default (4 rad/s): the automatic sound speed
+/// follows the hand, so the run stays weakly compressible and ends at contact.
+#[test]
+fn fingers_ten_times_faster() {
+    let r = check_outcome(
+        "fast fingers",
+        scene(|s| s.hand.as_mut().expect("hand").joint_speeds_rad_s = [-4.0, 0.0, 4.0, 0.0]),
+    )
+    .expect("runs");
+    assert_eq!(r.end_reason, sim::result::EndReason::Contact);
+    assert!(r.diagnostics.max_density_deviation < 0.05);
+}
+
+/// A fingertip starting about 1.5 spacings from the object: contact comes within a few steps
+/// and the result is finite.
+#[test]
+fn finger_starting_next_to_the_object() {
+    let r = check_outcome(
+        "near contact",
+        scene(|s| {
+            s.preset = None;
+            s.fluid.spacing = 0.01;
+            s.object.as_mut().expect("object").center = [0.52, 0.4];
+        }),
+    )
+    .expect("runs");
+    assert_eq!(r.end_reason, sim::result::EndReason::Contact);
+    assert!(r.contact_time_s.expect("contact") < 0.2);
+}
+
+/// A very stiff equation of state (c0 = 1000 x the hand's speed): many more, smaller steps,
+/// and the density stays within 0.1% of rest.
+#[test]
+fn very_stiff_equation_of_state() {
+    let r = check_outcome(
+        "stiff EOS",
+        scene(|s| {
+            s.numerics.sound_speed_factor = 1000.0;
+            s.duration_s = 0.05;
+        }),
+    )
+    .expect("runs");
+    assert!(r.diagnostics.max_density_deviation < 1e-3);
+}
+
+/// A run ten times longer than the default (20 s of a hand opening away from the object):
+/// the state stays finite and quiet, and the time step does not collapse.
+#[test]
+fn run_ten_times_longer() {
+    let r = check_outcome(
+        "long run",
+        scene(|s| {
+            s.duration_s = 20.0;
+            s.numerics.sound_speed = Some(2.0);
+            let h = s.hand.as_mut().expect("hand");
+            h.joint_speeds_rad_s = [0.01, 0.0, -0.01, 0.0];
+        }),
+    )
+    .expect("runs");
+    assert_eq!(r.end_reason, sim::result::EndReason::MaxTime);
+    assert!(r.diagnostics.max_density_deviation < 0.01);
+}
+
+/// A small object at coarse resolution: two spacings across is accepted and runs; less is
+/// refused naming the object.
+#[test]
+fn small_object_at_coarse_resolution() {
+    let small = |w: f64| {
+        sim::Scene::check(&{
+            let mut s = sim::scene::parse_spec(sim::scene::EXAMPLE_SCENE_JSON).expect("parses");
+            s.preset = Some(sim::scene::Preset::Fast);
+            s.duration_s = 0.3;
+            let o = s.object.as_mut().expect("object");
+            o.width = Some(w);
+            o.height = Some(w);
+            o.center = [0.5, 0.45];
+            s
+        })
+    };
+    check_outcome("small object", small(0.04).expect("two spacings is enough")).expect("runs");
+    let e = small(0.03).expect_err("1.5 spacings is refused");
+    assert_eq!(e.field, "object");
+}
+
+/// Fingers exactly one spacing thick (the thinnest accepted) keep the fluid out: no fluid
+/// particle ends inside a finger.
+#[test]
+fn thin_fingers_keep_the_fluid_out() {
+    let sc = scene(|s| {
+        s.preset = None;
+        s.fluid.spacing = 0.015;
+        s.hand.as_mut().expect("hand").thickness = 0.015;
+    });
+    let hand = sc.hand.clone().expect("hand");
+    let mut sim = Simulation::new(sc).expect("builds");
+    let r = sim.run(|_| {}).expect("runs");
+    assert!(r.all_finite());
+    let links = hand.links_at(sim.time());
+    let inside = sim
+        .fluid()
+        .pos
+        .iter()
+        .filter(|p| sim::bodies::hand_sdf(&hand, &links, **p) < 0.0)
+        .count();
+    assert_eq!(inside, 0, "{inside} fluid particles inside the fingers");
+    let thicker = sim::Scene::check(&{
+        let mut s = sim::scene::parse_spec(sim::scene::EXAMPLE_SCENE_JSON).expect("parses");
+        s.fluid.spacing = 0.015;
+        s.hand.as_mut().expect("hand").thickness = 0.01;
+        s
+    });
+    assert_eq!(
+        thicker.expect_err("thinner than a spacing").field,
+        "hand.thickness"
+    );
+}
+
+/// Effects that are not available yet (a free object set spinning, the stiffest compliance)
+/// are refused naming their field, never run as something else.
+#[test]
+fn unavailable_effects_are_refused() {
+    for (json, field) in [
+        (r#"{"object": {"motion": "free"}}"#, "object.motion"),
+        (
+            r#"{"object": {"compliance": {"stiffness": 1e9, "damping": 1.0}}}"#,
+            "object.compliance",
+        ),
+        (
+            r#"{"hand": {"compliance": {"stiffness": 1e9, "damping": 1.0}}}"#,
+            "hand.compliance",
+        ),
+    ] {
+        assert_eq!(sim::scene::parse(json).expect_err(json).field, field);
+    }
+}
+
+/// A run that does go unstable (a sound speed far too low for fingers this fast) is stopped
+/// with an error that says when and where, instead of returning numbers.
+#[test]
+fn an_unstable_run_is_stopped_with_when_and_where() {
+    let r = check_outcome(
+        "too soft",
+        scene(|s| {
+            s.numerics.sound_speed = Some(0.05);
+            s.hand.as_mut().expect("hand").joint_speeds_rad_s = [-2.0, 0.0, 2.0, 0.0];
+        }),
+    );
+    match r {
+        Err(SimError::Unstable(i)) => {
+            assert!(i.step > 0 && i.time_s > 0.0);
+            let text = i.to_string();
+            assert!(text.contains("step") && text.contains("near"), "{text}");
+        }
+        other => panic!("expected an instability, got {other:?}"),
+    }
+}

@@ -1,0 +1,159 @@
+//! Property test (issue 4): random scenes, valid and invalid, either run to a finite result or
+//! are refused with an error naming a field (or stopped naming when and where); nothing panics.
+
+use proptest::prelude::*;
+use serde_json::{json, Value};
+use sim::SimError;
+
+fn object() -> impl Strategy<Value = Value> {
+    prop_oneof![
+        (
+            0.04f64..0.3,
+            0.04f64..0.3,
+            0.3f64..0.7,
+            0.2f64..0.45,
+            -180.0f64..180.0,
+            1u32..6
+        )
+            .prop_map(
+                |(w, h, x, y, a, c)| json!({"shape": "rectangle", "width": w, "height": h,
+                "center": [x, y], "angle_deg": a, "cells_per_face": c})
+            ),
+        (0.03f64..0.15, 0.3f64..0.7, 0.2f64..0.45, 1u32..40).prop_map(|(r, x, y, c)| json!({
+            "shape": "circle", "radius": r, "center": [x, y], "cells": c})),
+        (0.05f64..0.15, 3usize..8, 0.3f64..0.7, 0.2f64..0.45).prop_map(|(r, n, x, y)| {
+            // A regular polygon, counter-clockwise.
+            let v: Vec<Value> = (0..n)
+                .map(|k| {
+                    let a = std::f64::consts::TAU * k as f64 / n as f64;
+                    json!([r * a.cos(), r * a.sin()])
+                })
+                .collect();
+            json!({"shape": "polygon", "vertices": v, "center": [x, y]})
+        }),
+    ]
+}
+
+fn hand() -> impl Strategy<Value = Value> {
+    (
+        (
+            0.3f64..0.7,
+            0.65f64..0.8,
+            -120.0f64..-60.0,
+            0.0f64..0.08,
+            -0.1f64..0.1,
+        ),
+        (0.05f64..0.16, 0.05f64..0.14, 0.02f64..0.05),
+        proptest::array::uniform4(-90.0f64..90.0),
+        proptest::array::uniform4(-2.0f64..2.0),
+        0.0f64..0.1,
+    )
+        .prop_map(|((x, y, a, w, v), (l1, l2, t), joints, speeds, ramp)| {
+            json!({"palm": {"position": [x, y], "approach_deg": a, "width": w, "speed": v},
+                   "links": [l1, l2], "thickness": t, "joints_deg": joints,
+                   "joint_speeds_rad_s": speeds, "start_ramp_s": ramp})
+        })
+}
+
+/// One way to break a scene: a JSON pointer and the bad value put there.
+fn corruption() -> impl Strategy<Value = Option<(&'static str, Value)>> {
+    proptest::option::weighted(
+        0.5,
+        prop_oneof![
+            Just(("/fluid/spacing", json!(-0.01))),
+            Just(("/fluid/spacing", json!(0.5))),
+            Just(("/fluid/density", json!(1e9))),
+            Just(("/tank/width", json!(0.0))),
+            Just(("/duration_s", json!(-1.0))),
+            Just(("/duration_s", json!("long"))),
+            Just(("/fluid/viscosty", json!(0.0))),
+            Just(("/object/radius", json!(-0.1))),
+            Just(("/object/cells_per_face", json!(0))),
+            Just(("/object/center", json!([5.0, 5.0]))),
+            Just(("/hand/thickness", json!(0.001))),
+            Just(("/hand/joints_deg", json!([400.0, 0.0, 0.0, 0.0]))),
+            Just(("/hand/palm/position", json!([0.5, 0.4]))),
+            Just(("/hand/palm/speed", json!(8.0))),
+            Just(("/numerics/cfl", json!(2.0))),
+            Just(("/numerics/kernel", json!("spline"))),
+            Just(("/dimension", json!(3))),
+        ],
+    )
+}
+
+fn scene() -> impl Strategy<Value = Value> {
+    (
+        (0.8f64..1.3, 0.9f64..1.3),
+        (0.018f64..0.03, 800.0f64..1200.0),
+        proptest::option::of(object()),
+        proptest::option::of(hand()),
+        0.005f64..0.03,
+        corruption(),
+    )
+        .prop_map(|((w, h), (dx, rho), obj, hand, dur, bad)| {
+            let mut s = json!({"tank": {"width": w, "height": h},
+                "fluid": {"spacing": dx, "density": rho}, "duration_s": dur,
+                "numerics": {}});
+            if let Some(o) = obj {
+                s["object"] = o;
+            }
+            if let Some(hd) = hand {
+                s["hand"] = hd;
+            }
+            if let Some((path, v)) = bad {
+                let (parent, key) = path.rsplit_once('/').expect("pointer");
+                if let Some(Value::Object(m)) =
+                    s.pointer_mut(if parent.is_empty() { "" } else { parent })
+                {
+                    m.insert(key.to_string(), v);
+                }
+            }
+            s
+        })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 64, failure_persistence: None, ..ProptestConfig::default() })]
+
+    #[test]
+    fn random_scenes_run_finite_or_are_refused_naming_a_field(s in scene()) {
+        match sim::simulate_json(&s.to_string()) {
+            Ok(r) => {
+                prop_assert!(r.all_finite(), "non-finite result for {s}");
+                prop_assert!(r.diagnostics.max_density_deviation <= 0.2);
+            }
+            Err(SimError::Scene(e)) => prop_assert!(!e.field.is_empty() && !e.reason.is_empty(), "{e}"),
+            Err(SimError::Unstable(i)) => prop_assert!(i.time_s.is_finite(), "{i}"),
+        }
+    }
+}
+
+/// A plain tank with every field valid runs (the generator above does reach valid scenes).
+#[test]
+fn a_valid_random_scene_runs() {
+    let s = json!({"tank": {"width": 0.5, "height": 0.4}, "fluid": {"spacing": 0.02},
+        "object": {"shape": "circle", "radius": 0.05, "center": [0.25, 0.2]}, "duration_s": 0.01});
+    let r = sim::simulate_json(&s.to_string()).expect("runs");
+    assert!(r.all_finite());
+}
+
+/// The generator covers both sides: of 64 random scenes, some run and some are refused.
+#[test]
+fn random_scenes_cover_both_runs_and_refusals() {
+    use proptest::strategy::ValueTree;
+    use proptest::test_runner::{Config, TestRng, TestRunner};
+    let mut runner = TestRunner::new_with_rng(
+        Config::default(),
+        TestRng::deterministic_rng(Config::default().rng_algorithm),
+    );
+    let (mut ran, mut refused) = (0, 0);
+    for _ in 0..64 {
+        let s = scene().new_tree(&mut runner).expect("tree").current();
+        match sim::simulate_json(&s.to_string()) {
+            Ok(_) | Err(SimError::Unstable(_)) => ran += 1,
+            Err(SimError::Scene(_)) => refused += 1,
+        }
+    }
+    eprintln!("ran {ran}, refused {refused}");
+    assert!(ran >= 4 && refused >= 4, "ran {ran}, refused {refused}");
+}
