@@ -25,6 +25,7 @@ pub mod physics;
 pub mod result;
 pub mod scene;
 pub mod simulation;
+pub mod study;
 pub mod units;
 
 pub use error::{Instability, SceneError, SimError};

@@ -33,8 +33,9 @@ pub enum Rotation {
 /// Which way the object would go if let free.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Tendency {
-    /// From the sign of `moment_z`; `none` when the net moment is under 5% of the sum of the
-    /// cells' absolute moments (the cells' moments cancel) or at rounding level.
+    /// From the sign of `angular_impulse_z`, the spin the object would gain if free; `none`
+    /// when the impulse is under 0.5% of the cells' gross impulse (their moments cancel) or at
+    /// rounding level.
     pub rotation: Rotation,
     /// Unit vector of the net force; `null` when it is under 5% of the sum of the cells'
     /// absolute forces.
@@ -90,6 +91,19 @@ pub struct Resolution {
     pub cfl: Real,
     /// Length of the end-of-run averaging window actually used (s).
     pub moment_window_s: Real,
+    /// For a run that names a preset: the relative error that preset's moments carried in the
+    /// committed accuracy study.
+    pub preset_error: Option<PresetError>,
+}
+
+/// The error a preset carried in the accuracy study (`docs/accuracy/accuracy.md`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PresetError {
+    /// Relative error of the mean moment over the interval all runs cover.
+    pub mean_moment_rel_error: Real,
+    /// Relative error of the end-window `moment_z`.
+    pub moment_z_rel_error: Real,
+    pub source: String,
 }
 
 /// The hand at the start and the end of the run.

@@ -13,8 +13,8 @@ use crate::measure::{window_average, History, Loads};
 use crate::neighbors::Grid;
 use crate::physics::{self, Gauge, Params, Tait};
 use crate::result::{
-    Diagnostics, EndReason, HandSummary, ParticleCounts, Resolution, Rotation, Series, SimResult,
-    Tendency,
+    Diagnostics, EndReason, HandSummary, ParticleCounts, PresetError, Resolution, Rotation, Series,
+    SimResult, Tendency,
 };
 use crate::scene::Scene;
 use crate::units::{Real, Vec2};
@@ -24,6 +24,10 @@ use std::time::{Duration, Instant};
 /// A fluid particle whose density strays this far from rest means the run has broken down
 /// (it is stopped); the trusted regime is under 3%.
 const DENSITY_DEVIATION_LIMIT: Real = 0.2;
+/// Net angular impulse, as a share of the cells' gross impulse, under which the rotation
+/// tendency is "none". The symmetric pinch gives 1e-16; the tilted and unequal-speed pinches
+/// 1.8% and 1.4% at the `fast` preset; rounding-level chaos at fine resolution stays under 0.5%.
+const ROTATION_THRESHOLD: Real = 0.005;
 /// Fluid is kept this many spacings clear of solid outlines when the tank is filled.
 const FILL_CLEARANCE: Real = 0.45;
 /// Automatic background pressure: `rho0 (k v_body)^2`, several times the deepest suction
@@ -473,23 +477,40 @@ impl Simulation {
             force_x: pick(&|k| h.loads[k].force.x),
             force_y: pick(&|k| h.loads[k].force.y),
         };
-        let gross_moment: Real = cell_moments.iter().map(|m| m.abs()).sum();
         let gross_force: Real = cell_forces.iter().map(|f| Vec2::from(*f).length()).sum();
-        // A moment is also "none" when it is rounding-level against the forces times the
-        // object's size (a circle's pressure forces all pass through its centre).
+        // The rotation tendency is the sign of the angular impulse: the spin the object would
+        // have gained if it were free (eqs. 4.9-4.10), which integrates away the acoustic
+        // ringing that the end-window moment keeps. It is "none" when the impulse is under
+        // ROTATION_THRESHOLD of the cells' gross impulse (they cancel) or at rounding level.
+        let impulse = h.angular_impulse();
+        let gross_impulse = crate::measure::trapezoid(
+            &h.t,
+            &h.loads
+                .iter()
+                .map(|l| l.cell_moments.iter().map(|m| m.abs()).sum())
+                .collect::<Vec<Real>>(),
+        );
         let size = self
             .scene
             .object
             .as_ref()
             .map_or(0.0, |o| o.shape.area().sqrt());
-        let negligible = 1e-9 * gross_force * size;
-        let rotation = if moment_z.abs() <= 0.05 * gross_moment || moment_z.abs() <= negligible {
-            Rotation::None
-        } else if moment_z > 0.0 {
-            Rotation::Counterclockwise
-        } else {
-            Rotation::Clockwise
-        };
+        let gross_force_impulse = crate::measure::trapezoid(
+            &h.t,
+            &h.loads
+                .iter()
+                .map(|l| l.cell_forces.iter().map(|f| f.length()).sum())
+                .collect::<Vec<Real>>(),
+        );
+        let negligible = 1e-9 * gross_force_impulse * size;
+        let rotation =
+            if impulse.abs() <= ROTATION_THRESHOLD * gross_impulse || impulse.abs() <= negligible {
+                Rotation::None
+            } else if impulse > 0.0 {
+                Rotation::Counterclockwise
+            } else {
+                Rotation::Clockwise
+            };
         let force = Vec2::new(fx, fy);
         let translation = (force.length() > 0.05 * gross_force && gross_force > 0.0)
             .then(|| force.normalize().to_array());
@@ -519,7 +540,7 @@ impl Simulation {
             },
             effects: self.effects.iter().map(|s| s.to_string()).collect(),
             moment_z,
-            angular_impulse_z: h.angular_impulse(),
+            angular_impulse_z: impulse,
             force: force.to_array(),
             cell_moments,
             cell_forces,
@@ -552,6 +573,14 @@ impl Simulation {
                 kernel: format!("{:?}", self.prm.kernel.kind()),
                 cfl: self.scene.numerics.cfl,
                 moment_window_s: used,
+                preset_error: self.scene.preset.map(|p| {
+                    let (mean, end) = p.measured_error();
+                    PresetError {
+                        mean_moment_rel_error: mean,
+                        moment_z_rel_error: end,
+                        source: "docs/accuracy/accuracy.md".into(),
+                    }
+                }),
             },
             timings: self
                 .timings

@@ -277,3 +277,32 @@ fn circle_takes_a_smaller_moment_than_the_square() {
     assert_eq!(circle.tendency.rotation, sim::result::Rotation::None);
     assert!(circle.force[1] < 0.0, "the water pushed down on the circle");
 }
+
+/// The tilted, offset pinch (thesis figures 6.8-6.9) turns the square clockwise, at every
+/// spacing tried, and its mirror image counter-clockwise: the rotation tendency comes from the
+/// angular impulse, whose sign the acoustic ringing does not flip.
+#[test]
+fn tilted_pinch_turns_the_object_clockwise_at_every_spacing() {
+    let tilted = |dx: f64, mirror: bool| {
+        let mut s = sim::scene::parse_spec(include_str!(
+            "../../examples/scenes/pinch_offset_tilted.json"
+        ))
+        .expect("parses");
+        s.fluid.spacing = dx;
+        if mirror {
+            let h = s.hand.as_mut().expect("hand");
+            h.palm.position[0] = 1.0 - h.palm.position[0];
+            h.palm.approach_deg = -180.0 - h.palm.approach_deg;
+        }
+        sim::Scene::check(&s).expect("valid")
+    };
+    use sim::result::Rotation;
+    for dx in [0.02, 0.014] {
+        let r = run(tilted(dx, false));
+        assert_eq!(r.tendency.rotation, Rotation::Clockwise, "spacing {dx}");
+        let mean = sim::measure::interval_average(&r.series.t, &r.series.moment_z, 0.0, 0.2);
+        assert!(mean < 0.0, "spacing {dx}: mean moment {mean}");
+    }
+    let m = run(tilted(0.02, true));
+    assert_eq!(m.tendency.rotation, Rotation::Counterclockwise);
+}

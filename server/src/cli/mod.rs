@@ -2,6 +2,7 @@
 
 mod bench;
 mod simulate;
+mod study;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -21,6 +22,9 @@ struct Cli {
 enum Command {
     /// Simulate a scene and print its result JSON (the SPEC example when no scene is given).
     Simulate(simulate::Args),
+    /// Studies of the simulator itself.
+    #[command(subcommand)]
+    Study(study::Study),
     /// Measure simulator speed: particle-steps per second and the example scene at three
     /// spacings.
     Bench(bench::Args),
@@ -37,6 +41,7 @@ pub fn main() -> ExitCode {
     let r = match cli.command {
         Command::Simulate(a) => simulate::run(a),
         Command::Bench(a) => bench::run(a),
+        Command::Study(s) => study::run(s),
     };
     match r {
         Ok(()) => ExitCode::SUCCESS,

@@ -264,3 +264,107 @@ pub fn draw_cell_moments(path: &Path, r: &SimResult) -> DrawResult {
     root.present()?;
     Ok(())
 }
+
+/// Log-log plot of each run's relative error against its wall time (the accuracy study).
+pub fn draw_study(path: &Path, report: &crate::study::StudyReport) -> DrawResult {
+    register_font();
+    let root = BitMapBackend::new(path, (900, 600)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let floor = 1e-4;
+    // The spacing ladder is the first run of each spacing; later rows vary the CFL.
+    let ladder_cfl = report.rows.first().map_or(0.0, |r| r.cfl);
+    let pts =
+        |f: &dyn Fn(&crate::study::StudyRow) -> Real, ladder: bool| -> Vec<(Real, Real, String)> {
+            report
+                .rows
+                .iter()
+                .filter(|r| (r.cfl == ladder_cfl) == ladder)
+                .filter(|r| r.rel_error_mean > 0.0 || r.rel_error > 0.0)
+                .map(|r| {
+                    let label = if ladder {
+                        format!("{}", r.spacing)
+                    } else {
+                        format!("cfl {}", r.cfl)
+                    };
+                    (r.wall_time_s.max(1e-3), f(r).max(floor), label)
+                })
+                .collect()
+        };
+    let mean = pts(&|r| r.rel_error_mean, true);
+    let end = pts(&|r| r.rel_error, true);
+    let mean_cfl = pts(&|r| r.rel_error_mean, false);
+    let end_cfl = pts(&|r| r.rel_error, false);
+    let tmax = report
+        .rows
+        .iter()
+        .map(|r| r.wall_time_s)
+        .fold(1.0, Real::max)
+        * 2.0;
+    let tmin = report
+        .rows
+        .iter()
+        .map(|r| r.wall_time_s)
+        .fold(Real::INFINITY, Real::min)
+        .max(1e-3)
+        / 2.0;
+    let emax = mean
+        .iter()
+        .chain(&end)
+        .chain(&mean_cfl)
+        .chain(&end_cfl)
+        .map(|p| p.1)
+        .fold(0.1, Real::max)
+        * 2.0;
+    let mut chart = ChartBuilder::on(&root)
+        .caption(
+            "what accuracy costs: error of the moment against wall time",
+            ("sans-serif", 22),
+        )
+        .margin(15)
+        .x_label_area_size(45)
+        .y_label_area_size(70)
+        .build_cartesian_2d((tmin..tmax).log_scale(), (floor..emax).log_scale())?;
+    chart
+        .configure_mesh()
+        .x_desc("wall time (s)")
+        .y_desc("relative error vs finest run")
+        .label_style(("sans-serif", 14))
+        .draw()?;
+    for (data, colour, label) in [
+        (&mean, BLUE, "mean moment over [0, t_common]"),
+        (&end, RED, "moment_z (end window)"),
+    ] {
+        chart
+            .draw_series(LineSeries::new(
+                data.iter().map(|p| (p.0, p.1)),
+                colour.stroke_width(2),
+            ))?
+            .label(label)
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour));
+        chart.draw_series(
+            data.iter()
+                .map(|p| Circle::new((p.0, p.1), 4, colour.filled())),
+        )?;
+        chart.draw_series(
+            data.iter()
+                .map(|p| Text::new(p.2.clone(), (p.0, p.1 * 1.15), ("sans-serif", 13))),
+        )?;
+    }
+    for (data, colour) in [(&mean_cfl, BLUE), (&end_cfl, RED)] {
+        chart.draw_series(
+            data.iter()
+                .map(|p| TriangleMarker::new((p.0, p.1), 6, colour.filled())),
+        )?;
+        chart.draw_series(
+            data.iter()
+                .map(|p| Text::new(p.2.clone(), (p.0, p.1 * 0.8), ("sans-serif", 12))),
+        )?;
+    }
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .draw()?;
+    root.present()?;
+    Ok(())
+}

@@ -1,0 +1,206 @@
+//! The accuracy study: one scene run at a ladder of spacings (and of time-step safety factors),
+//! each run's wall time against the error of its moment relative to the finest run, with the
+//! observed order of convergence and a Richardson extrapolation (SPEC section 4, issue 4).
+//!
+//! Runs at different spacings end at different times (contact is "within one spacing"), so
+//! besides the end-window `moment_z` the study compares the mean moment and the angular impulse
+//! over the interval every run covers, `[0, t_common]`.
+
+use crate::measure::interval_average;
+use crate::scene::{Scene, SceneSpec};
+use crate::units::Real;
+use crate::{SimError, Simulation};
+use serde::Serialize;
+
+/// One run of the study.
+#[derive(Debug, Clone, Serialize)]
+pub struct StudyRow {
+    pub spacing: Real,
+    pub cfl: Real,
+    pub particles: usize,
+    pub steps: u64,
+    pub wall_time_s: Real,
+    pub sim_time_s: Real,
+    /// End-of-run window average (the result's `moment_z`).
+    pub moment_z: Real,
+    pub angular_impulse_z: Real,
+    /// Mean moment over `[0, t_common]`.
+    pub mean_moment: Real,
+    /// Angular impulse over `[0, t_common]`.
+    pub impulse_common: Real,
+    /// `|moment_z - finest| / |finest|`.
+    pub rel_error: Real,
+    /// The same for `mean_moment`.
+    pub rel_error_mean: Real,
+    /// The same for `impulse_common`.
+    pub rel_error_impulse: Real,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct StudyReport {
+    pub rows: Vec<StudyRow>,
+    pub t_common: Real,
+    /// Observed order of convergence of `mean_moment` from the three finest spacings.
+    pub observed_order: Option<Real>,
+    /// Richardson extrapolation of `mean_moment` to zero spacing.
+    pub richardson_mean_moment: Option<Real>,
+}
+
+/// Runs `spec` at every spacing of `spacings` (with its own CFL) and at every CFL of `cfls`
+/// (at `cfl_spacing`); `progress` hears about each run as it finishes.
+pub fn accuracy_study(
+    spec: &SceneSpec,
+    spacings: &[Real],
+    cfls: &[Real],
+    cfl_spacing: Real,
+    mut progress: impl FnMut(&str),
+) -> Result<StudyReport, SimError> {
+    let mut runs = Vec::new();
+    let mut configs: Vec<(Real, Real)> =
+        spacings.iter().map(|dx| (*dx, spec.numerics.cfl)).collect();
+    configs.extend(cfls.iter().map(|c| (cfl_spacing, *c)));
+    for (dx, cfl) in configs {
+        let mut s = spec.clone();
+        s.preset = None;
+        s.fluid.spacing = dx;
+        s.numerics.cfl = cfl;
+        let scene = Scene::check(&s)?;
+        let mut sim = Simulation::new(scene)?;
+        let particles = sim.fluid().len() + sim.solids().len();
+        let r = sim.run(|_| {})?;
+        progress(&format!(
+            "spacing {dx} cfl {cfl}: {:.1} s wall",
+            r.wall_time_s
+        ));
+        runs.push((dx, cfl, particles, r));
+    }
+    let t_common = runs
+        .iter()
+        .map(|(_, _, _, r)| r.sim_time_s)
+        .fold(Real::INFINITY, Real::min);
+    let summary: Vec<(Real, Real)> = runs
+        .iter()
+        .map(|(_, _, _, r)| {
+            let s = &r.series;
+            let mean = interval_average(&s.t, &s.moment_z, 0.0, t_common);
+            (mean, mean * t_common)
+        })
+        .collect();
+    // The reference is the finest spacing at the default CFL.
+    let finest = (0..spacings.len())
+        .min_by(|a, b| spacings[*a].total_cmp(&spacings[*b]))
+        .unwrap_or(0);
+    let reference = (&runs[finest].3, summary[finest]);
+    let rel = |x: Real, r: Real| {
+        if r != 0.0 {
+            (x - r).abs() / r.abs()
+        } else {
+            (x - r).abs()
+        }
+    };
+    let rows = runs
+        .iter()
+        .zip(&summary)
+        .map(|((dx, cfl, n, r), (mean, imp))| StudyRow {
+            spacing: *dx,
+            cfl: *cfl,
+            particles: *n,
+            steps: r.steps,
+            wall_time_s: r.wall_time_s,
+            sim_time_s: r.sim_time_s,
+            moment_z: r.moment_z,
+            angular_impulse_z: r.angular_impulse_z,
+            mean_moment: *mean,
+            impulse_common: *imp,
+            rel_error: rel(r.moment_z, reference.0.moment_z),
+            rel_error_mean: rel(*mean, reference.1 .0),
+            rel_error_impulse: rel(*imp, reference.1 .1),
+        })
+        .collect::<Vec<_>>();
+    let (observed_order, richardson_mean_moment) = richardson(spacings, &summary[..spacings.len()]);
+    Ok(StudyReport {
+        rows,
+        t_common,
+        observed_order,
+        richardson_mean_moment,
+    })
+}
+
+/// Observed order `p = ln(|e_12| / |e_23|) / ln(r)` from the three finest spacings (mean
+/// spacing ratio `r`) and the extrapolation `M_3 + (M_3 - M_2) / (r^p - 1)`; `None` when the
+/// differences do not shrink.
+fn richardson(spacings: &[Real], summary: &[(Real, Real)]) -> (Option<Real>, Option<Real>) {
+    let mut idx: Vec<usize> = (0..spacings.len()).collect();
+    idx.sort_by(|a, b| spacings[*b].total_cmp(&spacings[*a]));
+    if idx.len() < 3 {
+        return (None, None);
+    }
+    let k = &idx[idx.len() - 3..];
+    let (h1, h2, h3) = (spacings[k[0]], spacings[k[1]], spacings[k[2]]);
+    let (m1, m2, m3) = (summary[k[0]].0, summary[k[1]].0, summary[k[2]].0);
+    let r = ((h1 / h2) * (h2 / h3)).sqrt();
+    let (e12, e23) = ((m1 - m2).abs(), (m2 - m3).abs());
+    if e23 <= 0.0 || e12 <= e23 || r <= 1.0 {
+        return (None, None);
+    }
+    let p = (e12 / e23).ln() / r.ln();
+    (Some(p), Some(m3 + (m3 - m2) / (r.powf(p) - 1.0)))
+}
+
+impl StudyReport {
+    /// CSV with one row per run.
+    pub fn to_csv(&self) -> String {
+        let mut s = String::from(
+            "spacing,cfl,particles,steps,wall_time_s,sim_time_s,moment_z,angular_impulse_z,mean_moment,impulse_common,rel_error,rel_error_mean,rel_error_impulse\n",
+        );
+        for r in &self.rows {
+            s.push_str(&format!(
+                "{},{},{},{},{:.4},{:.5},{:.6e},{:.6e},{:.6e},{:.6e},{:.4},{:.4},{:.4}\n",
+                r.spacing,
+                r.cfl,
+                r.particles,
+                r.steps,
+                r.wall_time_s,
+                r.sim_time_s,
+                r.moment_z,
+                r.angular_impulse_z,
+                r.mean_moment,
+                r.impulse_common,
+                r.rel_error,
+                r.rel_error_mean,
+                r.rel_error_impulse
+            ));
+        }
+        s
+    }
+
+    /// A Markdown table with the summary lines.
+    pub fn to_markdown(&self) -> String {
+        let mut s = String::from(
+            "| spacing (m) | CFL | particles | steps | wall (s) | moment_z (N m/m) | rel. error | mean moment | rel. error | impulse to t_common | rel. error |\n|---|---|---|---|---|---|---|---|---|---|---|\n",
+        );
+        for r in &self.rows {
+            s.push_str(&format!(
+                "| {} | {} | {} | {} | {:.2} | {:.4} | {:.1}% | {:.4} | {:.1}% | {:.3e} | {:.1}% |\n",
+                r.spacing,
+                r.cfl,
+                r.particles,
+                r.steps,
+                r.wall_time_s,
+                r.moment_z,
+                100.0 * r.rel_error,
+                r.mean_moment,
+                100.0 * r.rel_error_mean,
+                r.impulse_common,
+                100.0 * r.rel_error_impulse
+            ));
+        }
+        s.push_str(&format!(
+            "\nt_common = {:.4} s (the earliest end of any run). Observed order of the mean moment: {}. Richardson extrapolation: {}.\n",
+            self.t_common,
+            self.observed_order.map_or("none (differences do not shrink)".into(), |p| format!("{p:.2}")),
+            self.richardson_mean_moment.map_or("none".into(), |m| format!("{m:.4} N m/m")),
+        ));
+        s
+    }
+}
