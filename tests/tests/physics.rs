@@ -244,7 +244,8 @@ fn faster_closing_gives_a_larger_moment() {
 
 /// The moment converges as the spacing shrinks: the mean moment over the first 0.15 s of the
 /// unequal-speed pinch changes less from spacing 0.01 to 0.007 than from 0.014 to 0.01, and
-/// keeps its sign. Measured: -0.067, -0.114, -0.127 N m/m.
+/// keeps its sign. Measured: -0.067, -0.114, -0.127 N m/m. (Over the longer interval of the
+/// accuracy study, `docs/accuracy/`, spacing 0.005 moves back by 10%: the method's scatter.)
 #[test]
 fn moment_converges_with_resolution() {
     let m: Vec<f64> = [0.014, 0.01, 0.007]

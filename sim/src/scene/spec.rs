@@ -262,10 +262,12 @@ impl Default for HandSpec {
     }
 }
 
-/// Relative errors measured for each preset by `preshape study accuracy` (docs/accuracy).
-const FAST_ERR: (Real, Real) = (0.0, 0.0);
-const STANDARD_ERR: (Real, Real) = (0.0, 0.0);
-const ACCURATE_ERR: (Real, Real) = (0.0, 0.0);
+/// Relative errors measured for each preset by `preshape study accuracy`: the larger of the two
+/// committed studies (`docs/accuracy/`, the unequal-speed pinch against spacing 0.005, and
+/// `docs/accuracy/tilted/`, the tilted pinch against 0.007), as (mean moment, end-window moment).
+const FAST_ERR: (Real, Real) = (0.349, 3.378);
+const STANDARD_ERR: (Real, Real) = (0.046, 9.098);
+const ACCURATE_ERR: (Real, Real) = (0.107, 1.148);
 
 /// Resolution presets: accuracy traded for time (SPEC section 4).
 #[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq)]
@@ -288,9 +290,8 @@ impl Preset {
         }
     }
 
-    /// The relative errors of the preset's moments measured by the accuracy study committed in
-    /// `docs/accuracy/` (the unequal-speed pinch against spacing 0.005): `(mean moment over the
-    /// common interval, end-window moment_z)`.
+    /// The relative errors of the preset's moments measured by the accuracy studies committed
+    /// in `docs/accuracy/`: `(mean moment over the common interval, end-window moment_z)`.
     pub fn measured_error(self) -> (Real, Real) {
         match self {
             Preset::Fast => (FAST_ERR.0, FAST_ERR.1),
