@@ -1,6 +1,8 @@
 //! Subcommands. Raw flags are parsed by clap here, then validated into library types.
 
 mod bench;
+mod dataset;
+mod generate;
 mod simulate;
 mod study;
 
@@ -22,6 +24,11 @@ struct Cli {
 enum Command {
     /// Simulate a scene and print its result JSON (the SPEC example when no scene is given).
     Simulate(simulate::Args),
+    /// Generate a dataset of simulated samples for one inverse map.
+    Generate(generate::Args),
+    /// Merge, inspect or export datasets.
+    #[command(subcommand)]
+    Dataset(dataset::Dataset),
     /// Studies of the simulator itself.
     #[command(subcommand)]
     Study(study::Study),
@@ -42,6 +49,8 @@ pub fn main() -> ExitCode {
         Command::Simulate(a) => simulate::run(a),
         Command::Bench(a) => bench::run(a),
         Command::Study(s) => study::run(s),
+        Command::Generate(a) => generate::run(a),
+        Command::Dataset(d) => dataset::run(d),
     };
     match r {
         Ok(()) => ExitCode::SUCCESS,

@@ -12,7 +12,8 @@ use std::sync::Once;
 /// labels render the same on every machine, fonts installed or not.
 const FONT: &[u8] = include_bytes!("../../assets/DejaVuSans.ttf");
 
-fn register_font() {
+/// Registers the embedded font with plotters (once); every picture calls it.
+pub fn register_font() {
     static ONCE: Once = Once::new();
     ONCE.call_once(|| {
         if plotters::style::register_font("sans-serif", FontStyle::Normal, FONT).is_err() {

@@ -1,0 +1,250 @@
+//! `preshape generate`: simulate a design's samples in parallel, appending them in index order
+//! so that an interrupted run resumes where it stopped and ends with exactly the file an
+//! uninterrupted run writes; `--shard I/N` computes every N-th sample from the I-th.
+
+use super::design::Design;
+use super::error::DatasetError;
+use super::manifest::{sha256_hex, Counts, Manifest, Timing, SCHEMA_VERSION};
+use super::sample::{features, Sample, SampleResult};
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+use sim::result::EndReason;
+use sim::{SimError, Simulation};
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+/// Share `index` of `count` (0-based): samples `k` with `k % count == index`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Shard {
+    pub index: usize,
+    pub count: usize,
+}
+
+impl Shard {
+    /// Parses `I/N` with `0 <= I < N`.
+    pub fn parse(s: &str) -> Result<Shard, DatasetError> {
+        let bad = || DatasetError::invalid("--shard", format!("'{s}' is not I/N with 0 <= I < N"));
+        let (i, n) = s.split_once('/').ok_or_else(bad)?;
+        let (index, count) = (
+            i.trim().parse().map_err(|_| bad())?,
+            n.trim().parse().map_err(|_| bad())?,
+        );
+        if count == 0 || index >= count {
+            return Err(bad());
+        }
+        Ok(Shard { index, count })
+    }
+
+    fn contains(&self, k: usize) -> bool {
+        k % self.count == self.index
+    }
+}
+
+pub struct GenerateOptions {
+    pub design: Design,
+    pub shard: Option<Shard>,
+    pub out: PathBuf,
+    /// Stop after this many new samples (tests use it to interrupt a run).
+    pub stop_after: Option<usize>,
+    /// The command line, recorded in the manifest.
+    pub command: String,
+}
+
+/// Progress: `(samples done, samples in this share)`.
+pub type Progress<'a> = &'a (dyn Fn(usize, usize) + Sync);
+
+/// Simulates one design point into a sample; never fails: what goes wrong is its `reason`.
+fn simulate(design: &Design, index: usize, u: &[f64; 13]) -> Sample {
+    let spec = match design.scene(u) {
+        Ok(s) => s,
+        Err(reason) => {
+            return Sample {
+                index,
+                features: Default::default(),
+                scene: None,
+                usable: false,
+                reason: Some(format!("unreachable: {reason}")),
+                result: None,
+            }
+        }
+    };
+    let features = features(&spec);
+    let outcome = sim::Scene::check(&spec)
+        .map_err(SimError::from)
+        .and_then(|scene| Simulation::new(scene)?.run(|_| {}));
+    let (usable, reason, result) = match outcome {
+        Ok(r)
+            if r.end_reason == EndReason::Contact
+                && r.sim_time_s < design.ranges.min_contact_time_s =>
+        {
+            (
+                false,
+                Some(format!(
+                    "early contact at {:.3} s, before min_contact_time_s = {} s",
+                    r.sim_time_s, design.ranges.min_contact_time_s
+                )),
+                Some(SampleResult::from_result(&r)),
+            )
+        }
+        Ok(r) if r.end_reason == EndReason::Contact => {
+            (true, None, Some(SampleResult::from_result(&r)))
+        }
+        Ok(r) => (
+            false,
+            Some(format!(
+                "no contact within duration_s = {} s",
+                spec.duration_s
+            )),
+            Some(SampleResult::from_result(&r)),
+        ),
+        Err(SimError::Scene(e)) => (false, Some(format!("refused: {e}")), None),
+        Err(SimError::Unstable(e)) => (false, Some(format!("unstable: {e}")), None),
+    };
+    Sample {
+        index,
+        features,
+        scene: Some(spec),
+        usable,
+        reason,
+        result,
+    }
+}
+
+/// Reads the complete lines of an existing samples file that continue `expected` in order,
+/// truncating anything after them (a partial line from a crash, or a line out of place).
+fn resume_prefix(path: &Path, expected: &[usize]) -> Result<Vec<Sample>, DatasetError> {
+    let Ok(bytes) = std::fs::read(path) else {
+        return Ok(Vec::new());
+    };
+    let mut kept = Vec::new();
+    let mut good_len = 0;
+    let mut start = 0;
+    while let Some(nl) = bytes[start..].iter().position(|b| *b == b'\n') {
+        let line = &bytes[start..start + nl];
+        let Ok(s) = serde_json::from_slice::<Sample>(line) else {
+            break;
+        };
+        if expected.get(kept.len()) != Some(&s.index) {
+            break;
+        }
+        kept.push(s);
+        start += nl + 1;
+        good_len = start;
+    }
+    let f = std::fs::OpenOptions::new()
+        .write(true)
+        .open(path)
+        .map_err(|e| DatasetError::io(path, e))?;
+    f.set_len(good_len as u64)
+        .map_err(|e| DatasetError::io(path, e))?;
+    Ok(kept)
+}
+
+fn line(s: &Sample) -> Result<String, DatasetError> {
+    serde_json::to_string(s).map_err(|e| DatasetError::invalid("sample", e.to_string()))
+}
+
+/// Generates (or resumes) a dataset. Returns its manifest; `complete` is false if
+/// `stop_after` cut it short.
+pub fn generate(opts: &GenerateOptions, progress: Progress) -> Result<Manifest, DatasetError> {
+    let d = &opts.design;
+    if d.samples == 0 {
+        return Err(DatasetError::invalid("--samples", "must be at least 1"));
+    }
+    let out = &opts.out;
+    std::fs::create_dir_all(out).map_err(|e| DatasetError::io(out, e))?;
+    let indices: Vec<usize> = (0..d.samples)
+        .filter(|k| opts.shard.is_none_or(|s| s.contains(*k)))
+        .collect();
+    let mut manifest = Manifest {
+        schema_version: SCHEMA_VERSION,
+        map: d.map,
+        generator_version: format!("preshape {}", env!("CARGO_PKG_VERSION")),
+        seed: d.seed,
+        preset: d.preset,
+        spacing: d.preset.settings().0,
+        design_samples: d.samples,
+        ranges: d.ranges.clone(),
+        shard: opts.shard,
+        sample_count: 0,
+        complete: false,
+        samples_sha256: String::new(),
+        counts: Counts::default(),
+        timing: Timing {
+            wall_time_s: 0.0,
+            simulated: 0,
+            samples_per_minute: 0.0,
+            threads: rayon::current_num_threads(),
+        },
+        command: opts.command.clone(),
+    };
+    let samples_path = out.join("samples.jsonl");
+    if let Ok(old) = Manifest::read(out) {
+        if old.design() != manifest.design()
+            || old.shard != manifest.shard
+            || old.generator_version != manifest.generator_version
+        {
+            return Err(DatasetError::invalid(
+                "--out",
+                format!("{} holds a different dataset (map, seed, samples, preset, shard or generator); choose another directory", out.display()),
+            ));
+        }
+    } else if samples_path.exists() {
+        return Err(DatasetError::invalid(
+            "--out",
+            format!(
+                "{} has samples but no manifest; refusing to overwrite them",
+                out.display()
+            ),
+        ));
+    }
+    manifest.write(out)?;
+    let mut done = resume_prefix(&samples_path, &indices)?;
+    let points = d.unit_points();
+    let mut file = std::fs::OpenOptions::new()
+        .create(true)
+        .append(true)
+        .open(&samples_path)
+        .map_err(|e| DatasetError::io(&samples_path, e))?;
+    let t0 = Instant::now();
+    let todo: Vec<usize> = indices[done.len()..].to_vec();
+    let limit = opts.stop_after.unwrap_or(usize::MAX).min(todo.len());
+    let chunk = (2 * rayon::current_num_threads()).max(4);
+    let mut simulated = 0;
+    progress(done.len(), indices.len());
+    for block in todo[..limit].chunks(chunk) {
+        let new: Vec<Sample> = block
+            .par_iter()
+            .map(|k| simulate(d, *k, &points[*k]))
+            .collect();
+        let mut text = String::new();
+        for s in &new {
+            text.push_str(&line(s)?);
+            text.push('\n');
+        }
+        file.write_all(text.as_bytes())
+            .map_err(|e| DatasetError::io(&samples_path, e))?;
+        file.flush()
+            .map_err(|e| DatasetError::io(&samples_path, e))?;
+        simulated += new.len();
+        done.extend(new);
+        progress(done.len(), indices.len());
+    }
+    drop(file);
+    let wall = t0.elapsed().as_secs_f64();
+    let bytes = std::fs::read(&samples_path).map_err(|e| DatasetError::io(&samples_path, e))?;
+    manifest.sample_count = done.len();
+    manifest.complete = done.len() == indices.len();
+    manifest.samples_sha256 = sha256_hex(&bytes);
+    manifest.counts = Counts::of(&done);
+    manifest.timing.wall_time_s = wall;
+    manifest.timing.simulated = simulated;
+    manifest.timing.samples_per_minute = if wall > 0.0 {
+        60.0 * simulated as f64 / wall
+    } else {
+        0.0
+    };
+    manifest.write(out)?;
+    Ok(manifest)
+}

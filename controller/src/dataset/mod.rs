@@ -1,0 +1,15 @@
+//! Datasets (SPEC section 5): a directory with `manifest.json` and `samples.jsonl`.
+
+mod design;
+mod error;
+mod generate;
+mod info;
+mod manifest;
+mod sample;
+
+pub use design::{Design, MapKind, Ranges};
+pub use error::DatasetError;
+pub use generate::{generate, GenerateOptions, Progress, Shard};
+pub use info::{export_csv, info, Info};
+pub use manifest::{merge, read_dataset, sha256_hex, Counts, Manifest, SCHEMA_VERSION};
+pub use sample::{Sample, SampleResult};

@@ -1,0 +1,111 @@
+//! One line of `samples.jsonl`: a forward simulation stored in full, minus anything that
+//! depends on the machine (wall times), so the file is reproducible byte for byte.
+
+use serde::{Deserialize, Serialize};
+use sim::result::{Diagnostics, EndReason, HandSummary, Tendency};
+use sim::scene::SceneSpec;
+use sim::units::Real;
+use sim::SimResult;
+use std::collections::BTreeMap;
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Sample {
+    /// Position in the design, 0-based.
+    pub index: usize,
+    /// Flat named inputs for learning (degrees and metres; `object_circle` is 0 or 1).
+    pub features: BTreeMap<String, Real>,
+    /// The whole scene that was simulated.
+    pub scene: Option<SceneSpec>,
+    /// Whether training should use the sample.
+    pub usable: bool,
+    /// Why not, when it is not.
+    pub reason: Option<String>,
+    pub result: Option<SampleResult>,
+}
+
+/// The parts of a [`SimResult`] a dataset keeps.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SampleResult {
+    pub end_reason: EndReason,
+    pub contact_time_s: Option<Real>,
+    pub steps: u64,
+    pub sim_time_s: Real,
+    pub moment_z: Real,
+    /// Mean moment over the whole run: reproducible across resolutions where `moment_z` is
+    /// not (README, "Accuracy and what it costs").
+    pub mean_moment_z: Real,
+    pub angular_impulse_z: Real,
+    pub force: [Real; 2],
+    pub cell_moments: Vec<Real>,
+    pub tendency: Tendency,
+    pub diagnostics: Diagnostics,
+    pub hand: Option<HandSummary>,
+}
+
+impl SampleResult {
+    pub fn from_result(r: &SimResult) -> Self {
+        let s = &r.series;
+        let end = s.t.last().copied().unwrap_or(0.0);
+        let mean = if end > 0.0 {
+            sim::measure::interval_average(&s.t, &s.moment_z, 0.0, end)
+        } else {
+            0.0
+        };
+        SampleResult {
+            end_reason: r.end_reason,
+            contact_time_s: r.contact_time_s,
+            steps: r.steps,
+            sim_time_s: r.sim_time_s,
+            moment_z: r.moment_z,
+            mean_moment_z: mean,
+            angular_impulse_z: r.angular_impulse_z,
+            force: r.force,
+            cell_moments: r.cell_moments.clone(),
+            tendency: r.tendency.clone(),
+            diagnostics: r.diagnostics.clone(),
+            hand: r.hand.clone(),
+        }
+    }
+}
+
+/// The flat features of a scene: what a model sees of it.
+pub fn features(scene: &SceneSpec) -> BTreeMap<String, Real> {
+    let mut f = BTreeMap::new();
+    if let Some(o) = &scene.object {
+        let circle = o.shape == sim::scene::spec::ShapeKind::Circle;
+        f.insert("object_circle".into(), if circle { 1.0 } else { 0.0 });
+        let r = o.radius.unwrap_or(0.1);
+        f.insert(
+            "object_width".into(),
+            if circle {
+                2.0 * r
+            } else {
+                o.width.unwrap_or(0.2)
+            },
+        );
+        f.insert(
+            "object_height".into(),
+            if circle {
+                2.0 * r
+            } else {
+                o.height.unwrap_or(0.2)
+            },
+        );
+        f.insert("object_x".into(), o.center[0]);
+        f.insert("object_y".into(), o.center[1]);
+        f.insert("object_angle_deg".into(), o.angle_deg);
+    }
+    if let Some(h) = &scene.hand {
+        f.insert("palm_x".into(), h.palm.position[0]);
+        f.insert("palm_y".into(), h.palm.position[1]);
+        f.insert("approach_deg".into(), h.palm.approach_deg);
+        for (k, j) in h.joints_deg.iter().enumerate() {
+            f.insert(format!("t{}_deg", k + 1), *j);
+        }
+        f.insert(
+            "aperture".into(),
+            crate::dataset::design::aperture_of_spec(h),
+        );
+    }
+    f
+}
