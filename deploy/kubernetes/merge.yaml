@@ -1,0 +1,23 @@
+# Joins the shards written by deploy/kubernetes/generate.yaml.
+apiVersion: batch/v1
+kind: Job
+metadata:
+  name: preshape-merge
+spec:
+  backoffLimit: 2
+  template:
+    spec:
+      restartPolicy: OnFailure
+      containers:
+        - name: merge
+          image: preshape:latest
+          command: ["sh", "-c"]
+          args:
+            - >-
+              preshape dataset merge /data/preshape-fast-20000/shards/* --out /data/preshape-fast-20000
+              && preshape dataset info /data/preshape-fast-20000 > /data/preshape-fast-20000/info.json
+          volumeMounts:
+            - { name: data, mountPath: /data }
+      volumes:
+        - name: data
+          persistentVolumeClaim: { claimName: preshape-data }
