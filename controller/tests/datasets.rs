@@ -46,16 +46,28 @@ fn same_seed_same_file_other_seed_other_samples() {
     let ma = gen(design(MapKind::Preshape, 5, 6), &a, None);
     gen(design(MapKind::Preshape, 5, 6), &b, None);
     gen(design(MapKind::Preshape, 6, 6), &c, None);
-    assert!(samples_bytes(&a) == samples_bytes(&b), "same seed, different files");
-    assert!(samples_bytes(&a) != samples_bytes(&c), "other seed, same file");
+    assert!(
+        samples_bytes(&a) == samples_bytes(&b),
+        "same seed, different files"
+    );
+    assert!(
+        samples_bytes(&a) != samples_bytes(&c),
+        "other seed, same file"
+    );
     assert!(ma.complete);
     assert_eq!(ma.sample_count, 6);
     assert_eq!(ma.samples_sha256, dataset::sha256_hex(&samples_bytes(&a)));
     let (_, samples) = dataset::read_dataset(&a).expect("reads back");
     assert_eq!(samples.len(), 6);
     assert!(samples.iter().any(|s| s.result.is_some()), "no sample ran");
-    assert!(samples.iter().all(|s| s.usable || s.reason.is_some()), "unusable without a reason");
-    assert!(samples.iter().filter(|s| s.usable).all(|s| s.result.is_some() && s.scene.is_some()));
+    assert!(
+        samples.iter().all(|s| s.usable || s.reason.is_some()),
+        "unusable without a reason"
+    );
+    assert!(samples
+        .iter()
+        .filter(|s| s.usable)
+        .all(|s| s.result.is_some() && s.scene.is_some()));
 }
 
 #[test]
@@ -66,7 +78,10 @@ fn kill_and_resume_equals_an_uninterrupted_run() {
     let d = design(MapKind::Approach, 9, 8);
     let m = dataset::generate(&opts(d.clone(), &resumed, None, Some(4)), &|_, _| {}).expect("part");
     assert!(!m.complete);
-    assert!(dataset::read_dataset(&resumed).is_err(), "an incomplete dataset must not load");
+    assert!(
+        dataset::read_dataset(&resumed).is_err(),
+        "an incomplete dataset must not load"
+    );
     // A crash in the middle of writing leaves a partial line.
     let mut f = std::fs::OpenOptions::new()
         .append(true)
@@ -76,7 +91,10 @@ fn kill_and_resume_equals_an_uninterrupted_run() {
     drop(f);
     let m = dataset::generate(&opts(d, &resumed, None, None), &|_, _| {}).expect("resumes");
     assert!(m.complete);
-    assert!(samples_bytes(&whole) == samples_bytes(&resumed), "resumed file differs");
+    assert!(
+        samples_bytes(&whole) == samples_bytes(&resumed),
+        "resumed file differs"
+    );
 }
 
 #[test]
@@ -87,7 +105,11 @@ fn shards_merge_into_the_unsharded_file() {
     let shards: Vec<_> = (0..3)
         .map(|i| {
             let dir = t.path().join(format!("shard{i}"));
-            gen(design(MapKind::Preshape, 3, 7), &dir, Some(Shard { index: i, count: 3 }));
+            gen(
+                design(MapKind::Preshape, 3, 7),
+                &dir,
+                Some(Shard { index: i, count: 3 }),
+            );
             dir
         })
         .collect();
@@ -95,7 +117,10 @@ fn shards_merge_into_the_unsharded_file() {
     let refs: Vec<&Path> = shards.iter().map(|p| p.as_path()).collect();
     let m = dataset::merge(&refs, &merged).expect("merges");
     assert_eq!(m.sample_count, 7);
-    assert!(samples_bytes(&whole) == samples_bytes(&merged), "merged shards differ from the unsharded file");
+    assert!(
+        samples_bytes(&whole) == samples_bytes(&merged),
+        "merged shards differ from the unsharded file"
+    );
     // A missing shard is refused.
     let e = dataset::merge(&refs[..2], &t.path().join("bad")).expect_err("incomplete");
     assert!(e.to_string().contains("missing"), "{e}");
@@ -122,16 +147,25 @@ fn corrupted_or_truncated_files_are_detected() {
 #[test]
 fn bad_arguments_name_their_flag() {
     for s in ["3/2", "1", "a/b", "0/0"] {
-        assert!(Shard::parse(s).expect_err(s).to_string().starts_with("--shard"));
+        assert!(Shard::parse(s)
+            .expect_err(s)
+            .to_string()
+            .starts_with("--shard"));
     }
     let t = tempfile::tempdir().expect("tmp");
-    let e = dataset::generate(&opts(design(MapKind::Preshape, 1, 0), t.path(), None, None), &|_, _| {})
-        .expect_err("zero samples");
+    let e = dataset::generate(
+        &opts(design(MapKind::Preshape, 1, 0), t.path(), None, None),
+        &|_, _| {},
+    )
+    .expect_err("zero samples");
     assert!(e.to_string().starts_with("--samples"), "{e}");
     let dir = t.path().join("d");
     gen(design(MapKind::Preshape, 1, 2), &dir, None);
-    let e = dataset::generate(&opts(design(MapKind::Preshape, 2, 2), &dir, None, None), &|_, _| {})
-        .expect_err("different dataset");
+    let e = dataset::generate(
+        &opts(design(MapKind::Preshape, 2, 2), &dir, None, None),
+        &|_, _| {},
+    )
+    .expect_err("different dataset");
     assert!(e.to_string().starts_with("--out"), "{e}");
 }
 

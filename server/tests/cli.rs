@@ -93,3 +93,84 @@ fn bad_flag_fails_naming_the_flag() {
     assert!(!out.status.success());
     assert!(String::from_utf8_lossy(&out.stderr).contains("--frames"));
 }
+
+#[test]
+fn generate_flags_are_checked_and_a_small_dataset_round_trips() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = preshape()
+        .args([
+            "generate",
+            "--map",
+            "preshape",
+            "--samples",
+            "2",
+            "--seed",
+            "1",
+            "--preset",
+            "fast",
+            "--shard",
+            "2/2",
+            "--out",
+        ])
+        .arg(dir.path().join("x"))
+        .output()
+        .expect("runs");
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--shard"));
+    let out = preshape()
+        .args([
+            "generate",
+            "--map",
+            "grasp",
+            "--samples",
+            "2",
+            "--seed",
+            "1",
+            "--preset",
+            "fast",
+            "--out",
+        ])
+        .arg(dir.path().join("y"))
+        .output()
+        .expect("runs");
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--map"));
+    let data = dir.path().join("d");
+    let out = preshape()
+        .args([
+            "generate",
+            "--map",
+            "approach",
+            "--samples",
+            "2",
+            "--seed",
+            "1",
+            "--preset",
+            "fast",
+            "--out",
+        ])
+        .arg(&data)
+        .output()
+        .expect("runs");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let info = preshape()
+        .args(["dataset", "info"])
+        .arg(&data)
+        .output()
+        .expect("runs");
+    assert!(info.status.success());
+    let v: serde_json::Value = serde_json::from_slice(&info.stdout).expect("JSON");
+    assert_eq!(v["samples"], 2);
+    assert!(data.join("info.png").exists());
+    let csv = preshape()
+        .args(["dataset", "export"])
+        .arg(&data)
+        .arg("--csv")
+        .output()
+        .expect("runs");
+    assert_eq!(String::from_utf8_lossy(&csv.stdout).lines().count(), 3);
+}
