@@ -130,10 +130,15 @@ impl History {
         sq.max(0.0).sqrt()
     }
 
-    /// `int_0^T M dt` by the trapezoid rule (N*m*s/m).
+    /// `int_0^T value dt` by the trapezoid rule.
+    pub fn integral(&self, value: impl Fn(&Loads) -> Real) -> Real {
+        let v: Vec<Real> = self.loads.iter().map(value).collect();
+        trapezoid(&self.t, &v)
+    }
+
+    /// `int_0^T M dt` (N*m*s/m).
     pub fn angular_impulse(&self) -> Real {
-        let m: Vec<Real> = self.loads.iter().map(|l| l.moment).collect();
-        trapezoid(&self.t, &m)
+        self.integral(|l| l.moment)
     }
 }
 

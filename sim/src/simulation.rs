@@ -483,25 +483,13 @@ impl Simulation {
         // ringing that the end-window moment keeps. It is "none" when the impulse is under
         // ROTATION_THRESHOLD of the cells' gross impulse (they cancel) or at rounding level.
         let impulse = h.angular_impulse();
-        let gross_impulse = crate::measure::trapezoid(
-            &h.t,
-            &h.loads
-                .iter()
-                .map(|l| l.cell_moments.iter().map(|m| m.abs()).sum())
-                .collect::<Vec<Real>>(),
-        );
+        let gross_impulse = h.integral(|l| l.cell_moments.iter().map(|m| m.abs()).sum());
         let size = self
             .scene
             .object
             .as_ref()
             .map_or(0.0, |o| o.shape.area().sqrt());
-        let gross_force_impulse = crate::measure::trapezoid(
-            &h.t,
-            &h.loads
-                .iter()
-                .map(|l| l.cell_forces.iter().map(|f| f.length()).sum())
-                .collect::<Vec<Real>>(),
-        );
+        let gross_force_impulse = h.integral(|l| l.cell_forces.iter().map(|f| f.length()).sum());
         let negligible = 1e-9 * gross_force_impulse * size;
         let rotation =
             if impulse.abs() <= ROTATION_THRESHOLD * gross_impulse || impulse.abs() <= negligible {

@@ -308,7 +308,7 @@ mod tests {
         let d = design(7, 50);
         let pts = d.unit_points();
         for dim in 0..DIMS {
-            let mut seen = vec![false; 50];
+            let mut seen = [false; 50];
             for p in &pts {
                 assert!((0.0..1.0).contains(&p[dim]));
                 seen[(p[dim] * 50.0) as usize] = true;

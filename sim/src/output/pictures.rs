@@ -242,12 +242,12 @@ pub fn draw_cell_moments(path: &Path, r: &SimResult) -> DrawResult {
         .margin(15)
         .x_label_area_size(40)
         .y_label_area_size(80)
-        .build_cartesian_2d(0.0..n as Real, lo..hi)?;
+        .build_cartesian_2d(0.5..n as Real + 0.5, lo..hi)?;
     chart
         .configure_mesh()
         .disable_x_mesh()
         .x_labels(n.min(32))
-        .x_label_formatter(&|x| format!("{}", (*x as usize) + 1))
+        .x_label_formatter(&|x| format!("{}", x.round() as usize))
         .x_desc("cell")
         .y_desc("M (N m / m)")
         .draw()?;
