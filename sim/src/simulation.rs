@@ -444,7 +444,7 @@ impl Simulation {
     // ----- the summary -----
 
     fn result(&self, wall: Duration) -> SimResult {
-        let window = self.scene.numerics.moment_window;
+        let window = self.scene.numerics.moment_window_s;
         let h = &self.history;
         let (moment_z, used) = h.window_average(window, |l| l.moment);
         let fx = h.window_average(window, |l| l.force.x).0;

@@ -6,7 +6,6 @@ use super::spec::{FluidSpec, HandSpec, Motion, NumericsSpec, ObjectSpec, SceneSp
 use crate::error::SceneError;
 use crate::geometry::{self_intersects, signed_area, Shape};
 use crate::hand::Hand;
-use crate::kernel::KernelKind;
 use crate::units::{rotate, Real, Vec2};
 
 /// The most particles (fluid and solid together) one run may have. At about 250 bytes each
@@ -27,7 +26,8 @@ pub struct Scene {
     pub duration: Real,
     /// The preset that set the resolution, if any.
     pub preset: Option<super::Preset>,
-    pub numerics: Numerics,
+    /// The numerical settings, checked (their ranges are those of [`check_numerics`]).
+    pub numerics: NumericsSpec,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -64,22 +64,6 @@ impl Object {
     pub fn sdf(&self, world: Vec2) -> Real {
         self.shape.sdf(self.to_local(world))
     }
-}
-
-/// Checked numerical settings.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Numerics {
-    pub kernel: KernelKind,
-    pub smoothing_ratio: Real,
-    pub cfl: Real,
-    pub sound_speed: Option<Real>,
-    pub sound_speed_factor: Real,
-    pub eos_exponent: Real,
-    pub background_pressure: Option<Real>,
-    pub artificial_viscosity: Real,
-    pub density_diffusion: Real,
-    pub particle_shifting: bool,
-    pub moment_window: Real,
 }
 
 fn err(field: &str, reason: impl Into<String>) -> SceneError {
@@ -243,53 +227,46 @@ impl Scene {
     }
 }
 
-fn check_numerics(n: &NumericsSpec) -> Result<Numerics, SceneError> {
+/// Checks every numerical setting's range; the settings themselves are kept as given.
+fn check_numerics(n: &NumericsSpec) -> Result<NumericsSpec, SceneError> {
     if let Some(c) = n.sound_speed {
         positive("numerics.sound_speed", c, 1.0e4, "m/s")?;
     }
-    Ok(Numerics {
-        kernel: n.kernel,
-        smoothing_ratio: in_range("numerics.smoothing_ratio", n.smoothing_ratio, 1.0, 2.0, "")?,
-        cfl: {
-            positive("numerics.cfl", n.cfl, 0.5, "")?;
-            n.cfl
-        },
-        sound_speed: n.sound_speed,
-        sound_speed_factor: in_range(
-            "numerics.sound_speed_factor",
-            n.sound_speed_factor,
-            10.0,
-            1000.0,
-            "",
-        )?,
-        eos_exponent: in_range("numerics.eos_exponent", n.eos_exponent, 1.0, 7.0, "")?,
-        background_pressure: n
-            .background_pressure
-            .map(|p| in_range("numerics.background_pressure", p, 0.0, 1.0e7, "Pa"))
-            .transpose()?,
-        artificial_viscosity: in_range(
-            "numerics.artificial_viscosity",
-            n.artificial_viscosity,
-            0.0,
-            1.0,
-            "",
-        )?,
-        density_diffusion: in_range(
-            "numerics.density_diffusion",
-            n.density_diffusion,
-            0.0,
-            1.0,
-            "",
-        )?,
-        particle_shifting: n.particle_shifting,
-        moment_window: in_range(
-            "numerics.moment_window_s",
-            n.moment_window_s,
-            0.0,
-            10.0,
-            "s",
-        )?,
-    })
+    if let Some(p) = n.background_pressure {
+        in_range("numerics.background_pressure", p, 0.0, 1.0e7, "Pa")?;
+    }
+    in_range("numerics.smoothing_ratio", n.smoothing_ratio, 1.0, 2.0, "")?;
+    positive("numerics.cfl", n.cfl, 0.5, "")?;
+    in_range(
+        "numerics.sound_speed_factor",
+        n.sound_speed_factor,
+        10.0,
+        1000.0,
+        "",
+    )?;
+    in_range("numerics.eos_exponent", n.eos_exponent, 1.0, 7.0, "")?;
+    in_range(
+        "numerics.artificial_viscosity",
+        n.artificial_viscosity,
+        0.0,
+        1.0,
+        "",
+    )?;
+    in_range(
+        "numerics.density_diffusion",
+        n.density_diffusion,
+        0.0,
+        1.0,
+        "",
+    )?;
+    in_range(
+        "numerics.moment_window_s",
+        n.moment_window_s,
+        0.0,
+        10.0,
+        "s",
+    )?;
+    Ok(n.clone())
 }
 
 fn check_fluid(f: &FluidSpec, tank: &Tank) -> Result<(Real, Real, Real), SceneError> {

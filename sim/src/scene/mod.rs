@@ -4,7 +4,7 @@
 mod checked;
 pub mod spec;
 
-pub use checked::{Numerics, Object, Scene, Tank, MAX_PARTICLES};
+pub use checked::{Object, Scene, Tank, MAX_PARTICLES};
 pub use spec::{Preset, SceneSpec};
 
 use crate::error::SceneError;
