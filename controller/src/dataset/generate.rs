@@ -160,6 +160,8 @@ pub fn generate(opts: &GenerateOptions, progress: Progress) -> Result<Manifest, 
     let mut manifest = Manifest {
         schema_version: SCHEMA_VERSION,
         map: d.map,
+        // Any change to the design or to the simulator's numbers changes the samples: bump the
+        // workspace version with it, so that resuming or merging refuses to mix the two.
         generator_version: format!("preshape {}", env!("CARGO_PKG_VERSION")),
         seed: d.seed,
         preset: d.preset,
