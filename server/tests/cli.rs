@@ -94,64 +94,38 @@ fn bad_flag_fails_naming_the_flag() {
     assert!(String::from_utf8_lossy(&out.stderr).contains("--frames"));
 }
 
+/// `preshape generate --map MAP --samples 2 --seed 1 --preset fast [extra...] --out OUT`.
+fn generate(map: &str, out: &std::path::Path, extra: &[&str]) -> std::process::Output {
+    preshape()
+        .args([
+            "generate",
+            "--map",
+            map,
+            "--samples",
+            "2",
+            "--seed",
+            "1",
+            "--preset",
+            "fast",
+        ])
+        .args(extra)
+        .arg("--out")
+        .arg(out)
+        .output()
+        .expect("runs")
+}
+
 #[test]
 fn generate_flags_are_checked_and_a_small_dataset_round_trips() {
     let dir = tempfile::tempdir().expect("tempdir");
-    let out = preshape()
-        .args([
-            "generate",
-            "--map",
-            "preshape",
-            "--samples",
-            "2",
-            "--seed",
-            "1",
-            "--preset",
-            "fast",
-            "--shard",
-            "2/2",
-            "--out",
-        ])
-        .arg(dir.path().join("x"))
-        .output()
-        .expect("runs");
+    let out = generate("preshape", &dir.path().join("x"), &["--shard", "2/2"]);
     assert!(!out.status.success());
     assert!(String::from_utf8_lossy(&out.stderr).contains("--shard"));
-    let out = preshape()
-        .args([
-            "generate",
-            "--map",
-            "grasp",
-            "--samples",
-            "2",
-            "--seed",
-            "1",
-            "--preset",
-            "fast",
-            "--out",
-        ])
-        .arg(dir.path().join("y"))
-        .output()
-        .expect("runs");
+    let out = generate("grasp", &dir.path().join("y"), &[]);
     assert!(!out.status.success());
     assert!(String::from_utf8_lossy(&out.stderr).contains("--map"));
     let data = dir.path().join("d");
-    let out = preshape()
-        .args([
-            "generate",
-            "--map",
-            "approach",
-            "--samples",
-            "2",
-            "--seed",
-            "1",
-            "--preset",
-            "fast",
-            "--out",
-        ])
-        .arg(&data)
-        .output()
-        .expect("runs");
+    let out = generate("approach", &data, &[]);
     assert!(
         out.status.success(),
         "{}",

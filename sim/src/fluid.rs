@@ -81,11 +81,6 @@ impl Fluid {
         apply(&mut self.drho, &mut self.scratch_real, order);
     }
 
-    /// Total linear momentum (kg*m/s per metre), summed serially in index order.
-    pub fn momentum(&self) -> Vec2 {
-        self.vel.iter().fold(Vec2::ZERO, |s, v| s + *v * self.mass)
-    }
-
     /// Total kinetic energy (J per metre).
     pub fn kinetic_energy(&self) -> Real {
         0.5 * self.mass * self.vel.iter().map(|v| v.length_squared()).sum::<Real>()

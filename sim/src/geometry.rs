@@ -150,28 +150,6 @@ impl Shape {
         }
     }
 
-    /// The centre of each surface cell on the outline (body frame), in cell order.
-    pub fn cell_centers(&self) -> Vec<Vec2> {
-        match self {
-            Shape::Circle { radius, cells } => (0..*cells)
-                .map(|k| {
-                    let a = (k as Real + 0.5) / *cells as Real * 2.0 * PI;
-                    Vec2::new(a.cos(), a.sin()) * *radius
-                })
-                .collect(),
-            Shape::Polygon {
-                vertices,
-                cells_per_edge,
-                ..
-            } => polygon_edges(vertices)
-                .flat_map(|(a, b)| {
-                    let n = *cells_per_edge;
-                    (0..n).map(move |k| a + (b - a) * ((k as Real + 0.5) / n as Real))
-                })
-                .collect(),
-        }
-    }
-
     /// Points along the outline about `step` apart, each cell split evenly, in cell order.
     pub fn surface_points(&self, step: Real) -> Vec<SurfacePoint> {
         let mut out = Vec::new();

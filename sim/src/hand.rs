@@ -99,11 +99,6 @@ fn ramp(t: Real, duration: Real) -> (Real, Real, Real) {
 }
 
 impl Hand {
-    /// Unit vector across the approach axis towards the left finger.
-    pub fn left_normal(&self) -> Vec2 {
-        unit(self.approach + std::f64::consts::FRAC_PI_2)
-    }
-
     /// Joint angles at time `t` (rad).
     pub fn joints_at(&self, t: Real) -> [Real; 4] {
         let (_, dist, _) = ramp(t, self.start_ramp);

@@ -68,8 +68,8 @@ fn fluid_and_solids_exchange_momentum_exactly() {
 }
 
 /// A uniform gauge pressure p pushes every face of the square inwards with p times its length
-/// and gives no net force or moment (thesis eq. 4.8). Tolerance 1% on each face, from the
-/// kernel average at a surface with fluid on one side.
+/// and gives no net force or moment (thesis eq. 4.8). The Shepard-normalised sample of a
+/// constant pressure is that constant, so the tolerance is rounding (1e-9).
 #[test]
 fn uniform_pressure_loads_each_face_with_p_times_its_length() {
     let scene = example(|s| s.hand = None);
@@ -89,7 +89,7 @@ fn uniform_pressure_loads_each_face_with_p_times_its_length() {
         let f = face(k);
         let expected = *n * (p * 0.2);
         assert!(
-            (f - expected).length() <= 0.01 * expected.length(),
+            (f - expected).length() <= 1e-9 * expected.length(),
             "face {k}: {f} vs {expected}"
         );
     }

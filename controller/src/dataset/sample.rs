@@ -74,23 +74,14 @@ pub fn features(scene: &SceneSpec) -> BTreeMap<String, Real> {
     if let Some(o) = &scene.object {
         let circle = o.shape == sim::scene::spec::ShapeKind::Circle;
         f.insert("object_circle".into(), if circle { 1.0 } else { 0.0 });
-        let r = o.radius.unwrap_or(0.1);
-        f.insert(
-            "object_width".into(),
-            if circle {
-                2.0 * r
-            } else {
-                o.width.unwrap_or(0.2)
-            },
-        );
-        f.insert(
-            "object_height".into(),
-            if circle {
-                2.0 * r
-            } else {
-                o.height.unwrap_or(0.2)
-            },
-        );
+        let (w, h) = if circle {
+            let d = 2.0 * o.radius.unwrap_or(0.1);
+            (d, d)
+        } else {
+            (o.width.unwrap_or(0.2), o.height.unwrap_or(0.2))
+        };
+        f.insert("object_width".into(), w);
+        f.insert("object_height".into(), h);
         f.insert("object_x".into(), o.center[0]);
         f.insert("object_y".into(), o.center[1]);
         f.insert("object_angle_deg".into(), o.angle_deg);
