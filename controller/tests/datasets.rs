@@ -27,6 +27,7 @@ fn opts(d: Design, out: &Path, shard: Option<Shard>, stop_after: Option<usize>) 
         shard,
         out: out.to_path_buf(),
         stop_after,
+        cancel: None,
         command: "test".into(),
     }
 }

@@ -41,4 +41,7 @@ pub enum SimError {
     Scene(#[from] SceneError),
     #[error(transparent)]
     Unstable(#[from] Instability),
+    /// The caller stopped the run (a deadline passed, a job was cancelled).
+    #[error("stopped at t = {time_s} s: {reason}")]
+    Stopped { time_s: f64, reason: String },
 }

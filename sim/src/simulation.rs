@@ -274,6 +274,22 @@ impl Simulation {
         Ok(self.result(start.elapsed()))
     }
 
+    /// Like [`Simulation::run`], but asks `stop` before every step and ends with
+    /// [`SimError::Stopped`] when it gives a reason (a deadline passed, a job was cancelled).
+    pub fn run_or_stop(&mut self, stop: &dyn Fn() -> Option<String>) -> Result<SimResult, SimError> {
+        let start = Instant::now();
+        while self.end_reason().is_none() {
+            if let Some(reason) = stop() {
+                return Err(SimError::Stopped {
+                    time_s: self.time,
+                    reason,
+                });
+            }
+            self.step()?;
+        }
+        Ok(self.result(start.elapsed()))
+    }
+
     // ----- the stages -----
 
     fn timed<T>(&mut self, stage: Stage, f: impl FnOnce(&mut Self) -> T) -> T {

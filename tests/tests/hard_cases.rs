@@ -31,6 +31,7 @@ fn check_outcome(name: &str, scene: sim::Scene) -> Result<sim::SimResult, SimErr
             assert!(!i.what.is_empty());
         }
         Err(SimError::Scene(e)) => assert!(!e.field.is_empty(), "{name}: {e}"),
+        Err(e @ SimError::Stopped { .. }) => panic!("{name}: nothing stops this run: {e}"),
     }
     r
 }

@@ -124,6 +124,7 @@ proptest! {
             }
             Err(SimError::Scene(e)) => prop_assert!(!e.field.is_empty() && !e.reason.is_empty(), "{e}"),
             Err(SimError::Unstable(i)) => prop_assert!(i.time_s.is_finite(), "{i}"),
+            Err(e @ SimError::Stopped { .. }) => prop_assert!(false, "nothing stops this run: {e}"),
         }
     }
 }
@@ -152,6 +153,7 @@ fn random_scenes_cover_both_runs_and_refusals() {
         match sim::simulate_json(&s.to_string()) {
             Ok(_) | Err(SimError::Unstable(_)) => ran += 1,
             Err(SimError::Scene(_)) => refused += 1,
+            Err(e @ SimError::Stopped { .. }) => panic!("nothing stops this run: {e}"),
         }
     }
     eprintln!("ran {ran}, refused {refused}");

@@ -9,9 +9,13 @@ use super::sample::{features, Sample, SampleResult};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use sim::result::EndReason;
+use sim::scene::SceneSpec;
+use sim::units::Real;
 use sim::{SimError, Simulation};
 use std::io::Write;
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
 use std::time::Instant;
 
 /// Share `index` of `count` (0-based): samples `k` with `k % count == index`.
@@ -49,6 +53,9 @@ pub struct GenerateOptions {
     pub stop_after: Option<usize>,
     /// The command line, recorded in the manifest.
     pub command: String,
+    /// Set from another thread to stop after the samples in flight (a cancelled job); the
+    /// dataset is left incomplete and the same call resumes it.
+    pub cancel: Option<Arc<AtomicBool>>,
 }
 
 /// Progress: `(samples done, samples in this share)`.
@@ -69,6 +76,13 @@ fn simulate(design: &Design, index: usize, u: &[f64; 13]) -> Sample {
             }
         }
     };
+    simulate_spec(index, spec, design.ranges.min_contact_time_s)
+}
+
+/// Simulates one scene into a sample labelled as the generator labels it: usable when the
+/// fingers touch the object, but not sooner than `min_contact_time_s`. Evaluation re-simulates
+/// a model's answers through this same call.
+pub fn simulate_spec(index: usize, spec: SceneSpec, min_contact_time_s: Real) -> Sample {
     let features = features(&spec);
     let outcome = sim::Scene::check(&spec)
         .map_err(SimError::from)
@@ -76,13 +90,13 @@ fn simulate(design: &Design, index: usize, u: &[f64; 13]) -> Sample {
     let (usable, reason, result) = match outcome {
         Ok(r)
             if r.end_reason == EndReason::Contact
-                && r.sim_time_s < design.ranges.min_contact_time_s =>
+                && r.sim_time_s < min_contact_time_s =>
         {
             (
                 false,
                 Some(format!(
                     "early contact at {:.3} s, before min_contact_time_s = {} s",
-                    r.sim_time_s, design.ranges.min_contact_time_s
+                    r.sim_time_s, min_contact_time_s
                 )),
                 Some(SampleResult::from_result(&r)),
             )
@@ -100,6 +114,7 @@ fn simulate(design: &Design, index: usize, u: &[f64; 13]) -> Sample {
         ),
         Err(SimError::Scene(e)) => (false, Some(format!("refused: {e}")), None),
         Err(SimError::Unstable(e)) => (false, Some(format!("unstable: {e}")), None),
+        Err(e @ SimError::Stopped { .. }) => (false, Some(e.to_string()), None),
     };
     Sample {
         index,
@@ -216,6 +231,9 @@ pub fn generate(opts: &GenerateOptions, progress: Progress) -> Result<Manifest, 
     let mut simulated = 0;
     progress(done.len(), indices.len());
     for block in todo[..limit].chunks(chunk) {
+        if opts.cancel.as_ref().is_some_and(|c| c.load(Ordering::Relaxed)) {
+            break;
+        }
         let new: Vec<Sample> = block
             .par_iter()
             .map(|k| simulate(d, *k, &points[*k]))

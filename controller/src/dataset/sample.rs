@@ -3,6 +3,7 @@
 
 use serde::{Deserialize, Serialize};
 use sim::result::{Diagnostics, EndReason, HandSummary, Tendency};
+use sim::scene::spec::{ObjectSpec, ShapeKind};
 use sim::scene::SceneSpec;
 use sim::units::Real;
 use sim::SimResult;
@@ -70,22 +71,7 @@ impl SampleResult {
 
 /// The flat features of a scene: what a model sees of it.
 pub fn features(scene: &SceneSpec) -> BTreeMap<String, Real> {
-    let mut f = BTreeMap::new();
-    if let Some(o) = &scene.object {
-        let circle = o.shape == sim::scene::spec::ShapeKind::Circle;
-        f.insert("object_circle".into(), if circle { 1.0 } else { 0.0 });
-        let (w, h) = if circle {
-            let d = 2.0 * o.radius.unwrap_or(0.1);
-            (d, d)
-        } else {
-            (o.width.unwrap_or(0.2), o.height.unwrap_or(0.2))
-        };
-        f.insert("object_width".into(), w);
-        f.insert("object_height".into(), h);
-        f.insert("object_x".into(), o.center[0]);
-        f.insert("object_y".into(), o.center[1]);
-        f.insert("object_angle_deg".into(), o.angle_deg);
-    }
+    let mut f = scene.object.as_ref().map(object_features).unwrap_or_default();
     if let Some(h) = &scene.hand {
         f.insert("palm_x".into(), h.palm.position[0]);
         f.insert("palm_y".into(), h.palm.position[1]);
@@ -98,5 +84,24 @@ pub fn features(scene: &SceneSpec) -> BTreeMap<String, Real> {
             crate::dataset::design::aperture_of_spec(h),
         );
     }
+    f
+}
+
+/// The flat features of an object: shape flag, size across and along, centre and angle.
+pub fn object_features(o: &ObjectSpec) -> BTreeMap<String, Real> {
+    let mut f = BTreeMap::new();
+    let circle = o.shape == ShapeKind::Circle;
+    f.insert("object_circle".into(), if circle { 1.0 } else { 0.0 });
+    let (w, h) = if circle {
+        let d = 2.0 * o.radius.unwrap_or(0.1);
+        (d, d)
+    } else {
+        (o.width.unwrap_or(0.2), o.height.unwrap_or(0.2))
+    };
+    f.insert("object_width".into(), w);
+    f.insert("object_height".into(), h);
+    f.insert("object_x".into(), o.center[0]);
+    f.insert("object_y".into(), o.center[1]);
+    f.insert("object_angle_deg".into(), o.angle_deg);
     f
 }

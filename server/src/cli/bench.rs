@@ -8,7 +8,10 @@ use sim::Simulation;
 use std::time::Instant;
 
 #[derive(clap::Args)]
+#[command(args_conflicts_with_subcommands = true)]
 pub struct Args {
+    #[command(subcommand)]
+    what: Option<What>,
     /// Steps of the throughput measurement.
     #[arg(long, default_value_t = 200)]
     steps: u64,
@@ -20,7 +23,20 @@ pub struct Args {
     json: bool,
 }
 
+#[derive(clap::Subcommand)]
+enum What {
+    /// The neuro-controller: training samples per second and query latency.
+    Controller(super::bench_controller::Args),
+    /// The HTTP service under a bounded loopback load: throughput and p50/p99 per preset.
+    Service(super::bench_service::Args),
+}
+
 pub fn run(a: Args) -> Result<()> {
+    match a.what {
+        Some(What::Controller(c)) => return super::bench_controller::run(c),
+        Some(What::Service(s)) => return super::bench_service::run(s),
+        None => {}
+    }
     let threads = rayon::current_num_threads();
     let spec = scene::parse_spec(scene::EXAMPLE_SCENE_JSON)?;
     let mut rows = Vec::new();

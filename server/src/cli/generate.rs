@@ -50,6 +50,7 @@ pub fn run(a: Args) -> Result<()> {
         shard,
         out: a.out.clone(),
         stop_after: None,
+        cancel: None,
         command,
     };
     let bar = ProgressBar::new(0);

@@ -1,10 +1,15 @@
 //! Subcommands. Raw flags are parsed by clap here, then validated into library types.
 
 mod bench;
+mod bench_controller;
+mod bench_service;
 mod dataset;
+mod evaluate;
 mod generate;
+mod serve;
 mod simulate;
 mod study;
+mod train;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -29,6 +34,12 @@ enum Command {
     /// Merge, inspect or export datasets.
     #[command(subcommand)]
     Dataset(dataset::Dataset),
+    /// Serve recommendations over HTTP, each proven by re-simulation.
+    Serve(serve::Args),
+    /// Train a map's MLP on a dataset into a checkpoint directory.
+    Train(train::Args),
+    /// Re-simulate a model's answers for held-out targets; desired against actual moment.
+    Evaluate(evaluate::Args),
     /// Studies of the simulator itself.
     #[command(subcommand)]
     Study(study::Study),
@@ -51,6 +62,9 @@ pub fn main() -> ExitCode {
         Command::Study(s) => study::run(s),
         Command::Generate(a) => generate::run(a),
         Command::Dataset(d) => dataset::run(d),
+        Command::Train(a) => train::run(a),
+        Command::Serve(a) => serve::run(a),
+        Command::Evaluate(a) => evaluate::run(a),
     };
     match r {
         Ok(()) => ExitCode::SUCCESS,

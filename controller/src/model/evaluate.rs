@@ -1,0 +1,341 @@
+//! `preshape evaluate`: the thesis's test (tables 5.1 and 5.3) made a report. For held-out
+//! targets the model answers, the answer is simulated by the real simulator exactly as the
+//! samples were, and the desired moment is compared with the moment it actually produces.
+//! Parameter error is reported as a diagnostic only: the inverse is many-to-one, so a right
+//! moment from other joint angles is a right answer.
+
+use super::checkpoint::Checkpoint;
+use super::error::ModelError;
+use super::schema::{Encoding, Query};
+use crate::dataset::{read_dataset, simulate_spec, Sample};
+use plotters::prelude::*;
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+use sim::scene::Preset;
+use sim::units::Real;
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+pub struct EvalOptions {
+    pub model: PathBuf,
+    pub data: PathBuf,
+    pub out: Option<PathBuf>,
+    /// Evaluate only the first N held-out targets.
+    pub limit: Option<usize>,
+    /// Re-simulate at this preset instead of the dataset's.
+    pub preset: Option<Preset>,
+}
+
+/// One held-out target, as in the thesis's tables 5.1 and 5.3.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct EvalRow {
+    pub index: usize,
+    pub desired: Real,
+    /// The re-simulated moment; `None` when the answer could not be simulated.
+    pub actual: Option<Real>,
+    pub abs_error: Option<Real>,
+    pub rel_error: Option<Real>,
+    pub direction_agrees: Option<bool>,
+    pub contact_time_s: Option<Real>,
+    /// Why the answer's simulation is not a clean approach to contact, when it is not.
+    pub note: Option<String>,
+    pub extrapolation: bool,
+    /// The dataset's parameters for this target and the model's.
+    pub params_dataset: BTreeMap<String, Real>,
+    pub params_model: BTreeMap<String, Real>,
+    pub sim_wall_time_s: f64,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct EvalSummary {
+    pub model: String,
+    pub dataset: String,
+    pub target: String,
+    pub preset: Preset,
+    /// Held-out targets evaluated, and those whose answer could not be simulated at all.
+    pub queries: usize,
+    pub failed: usize,
+    /// Answers simulated without reaching contact, or reaching it before the samples' minimum.
+    pub not_clean: usize,
+    pub median_abs_error: Real,
+    pub p95_abs_error: Real,
+    pub median_rel_error: Real,
+    pub p95_rel_error: Real,
+    /// Shares of all queries (failures count as misses).
+    pub within_5pct: Real,
+    pub within_10pct: Real,
+    pub direction_agreement: Real,
+    /// Standard deviation of the desired moments: the scale the absolute errors compare with.
+    pub desired_std: Real,
+    /// Mean time of one single-query inference (microseconds).
+    pub query_time_us: f64,
+    /// Mean simulator wall time per answer (s), and the whole evaluation's wall time.
+    pub sim_wall_time_s: f64,
+    pub wall_time_s: f64,
+    /// Root mean square parameter error per output (diagnostic).
+    pub parameter_rmse: BTreeMap<String, Real>,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Evaluation {
+    pub summary: EvalSummary,
+    pub rows: Vec<EvalRow>,
+}
+
+/// The held-out samples: the model's own test split when `data` is its training dataset,
+/// otherwise every usable sample of `data`.
+fn held_out(ck: &Checkpoint, data: &Path) -> Result<Vec<Sample>, ModelError> {
+    let (manifest, samples) = read_dataset(data)?;
+    if manifest.map != ck.meta.schema.map {
+        return Err(ModelError::mismatch(
+            "data",
+            format!(
+                "{} is a {} dataset; the model answers the {} map",
+                data.display(),
+                manifest.map.name(),
+                ck.meta.schema.map.name()
+            ),
+        ));
+    }
+    if manifest.samples_sha256 == ck.meta.dataset.samples_sha256 {
+        let test: std::collections::BTreeSet<usize> = ck.meta.split.test.iter().copied().collect();
+        Ok(samples
+            .into_iter()
+            .filter(|s| test.contains(&s.index))
+            .collect())
+    } else {
+        Ok(samples.into_iter().filter(|s| s.usable).collect())
+    }
+}
+
+fn quantile(sorted: &[Real], q: Real) -> Real {
+    if sorted.is_empty() {
+        return Real::NAN;
+    }
+    let pos = q * (sorted.len() - 1) as Real;
+    let (lo, hi) = (pos.floor() as usize, pos.ceil() as usize);
+    sorted[lo] + (sorted[hi] - sorted[lo]) * (pos - lo as Real)
+}
+
+/// Evaluates a checkpoint against held-out targets; `progress(done, total)` after each answer.
+pub fn evaluate(
+    opts: &EvalOptions,
+    progress: &(dyn Fn(usize, usize) + Sync),
+) -> Result<Evaluation, ModelError> {
+    let started = Instant::now();
+    let ck = Checkpoint::load(&opts.model)?;
+    let mut samples = held_out(&ck, &opts.data)?;
+    if let Some(n) = opts.limit {
+        samples.truncate(n);
+    }
+    let schema = &ck.meta.schema;
+    let queries: Vec<(Sample, Query)> = samples
+        .into_iter()
+        .filter_map(|s| {
+            let q = schema.query_of(&s)?;
+            Some((s, q))
+        })
+        .collect();
+    if queries.is_empty() {
+        return Err(ModelError::invalid("data", "no held-out target to evaluate"));
+    }
+    // Single-query latency, as the service sees it.
+    let t0 = Instant::now();
+    let predictions: Vec<_> = queries.iter().map(|(_, q)| ck.predict(q)).collect();
+    let query_time_us = t0.elapsed().as_secs_f64() * 1e6 / queries.len() as f64;
+    let preset = opts.preset.unwrap_or(ck.meta.dataset.preset);
+    let done = std::sync::atomic::AtomicUsize::new(0);
+    let total = queries.len();
+    let rows: Vec<EvalRow> = queries
+        .par_iter()
+        .zip(predictions.par_iter())
+        .map(|((sample, q), prediction)| {
+            let row = eval_row(&ck, sample, q, prediction, preset);
+            progress(done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1, total);
+            row
+        })
+        .collect();
+    let summary = summarise(&ck, opts, preset, &rows, query_time_us, started);
+    let evaluation = Evaluation { summary, rows };
+    if let Some(out) = &opts.out {
+        std::fs::create_dir_all(out).map_err(|e| ModelError::io(out, e))?;
+        let path = out.join("evaluation.json");
+        let json = serde_json::to_vec_pretty(&evaluation)
+            .map_err(|e| ModelError::invalid("evaluation", e.to_string()))?;
+        std::fs::write(&path, json).map_err(|e| ModelError::io(&path, e))?;
+        let png = out.join("desired_vs_actual.png");
+        draw(&png, &evaluation)
+            .map_err(|e| ModelError::invalid("desired_vs_actual.png", e.to_string()))?;
+    }
+    Ok(evaluation)
+}
+
+fn eval_row(
+    ck: &Checkpoint,
+    sample: &Sample,
+    q: &Query,
+    prediction: &Result<super::predict::Prediction, ModelError>,
+    preset: Preset,
+) -> EvalRow {
+    let schema = &ck.meta.schema;
+    let desired = q.desired();
+    let params_dataset: BTreeMap<String, Real> = schema
+        .outputs
+        .iter()
+        .filter_map(|c| Some((c.name.clone(), *sample.features.get(&c.name)?)))
+        .collect();
+    let mut row = EvalRow {
+        index: sample.index,
+        desired,
+        actual: None,
+        abs_error: None,
+        rel_error: None,
+        direction_agrees: None,
+        contact_time_s: None,
+        note: None,
+        extrapolation: false,
+        params_dataset,
+        params_model: BTreeMap::new(),
+        sim_wall_time_s: 0.0,
+    };
+    let p = match prediction {
+        Ok(p) => p,
+        Err(e) => {
+            row.note = Some(format!("no answer: {e}"));
+            return row;
+        }
+    };
+    row.params_model = p.answer.outputs.clone();
+    row.extrapolation = p.extrapolation();
+    let spec = ck.scene_for(q, &p.answer, preset);
+    let t0 = Instant::now();
+    let simulated = simulate_spec(sample.index, spec, ck.meta.min_contact_time_s);
+    row.sim_wall_time_s = t0.elapsed().as_secs_f64();
+    row.note = simulated.reason.clone();
+    if let Some(r) = &simulated.result {
+        let actual = schema.target.of(r);
+        row.actual = Some(actual);
+        row.abs_error = Some((actual - desired).abs());
+        row.rel_error = Some((actual - desired).abs() / desired.abs().max(Real::MIN_POSITIVE));
+        row.direction_agrees = Some(actual.signum() == desired.signum());
+        row.contact_time_s = r.contact_time_s;
+    }
+    row
+}
+
+fn summarise(
+    ck: &Checkpoint,
+    opts: &EvalOptions,
+    preset: Preset,
+    rows: &[EvalRow],
+    query_time_us: f64,
+    started: Instant,
+) -> EvalSummary {
+    let sorted = |f: &dyn Fn(&EvalRow) -> Option<Real>| {
+        let mut v: Vec<Real> = rows.iter().filter_map(f).collect();
+        v.sort_by(|a, b| a.total_cmp(b));
+        v
+    };
+    let abs = sorted(&|r| r.abs_error);
+    let rel = sorted(&|r| r.rel_error);
+    let n = rows.len() as Real;
+    let share = |t: Real| rel.iter().filter(|e| **e <= t).count() as Real / n;
+    let simulated = rows.iter().filter(|r| r.actual.is_some()).count();
+    let agree = rows.iter().filter(|r| r.direction_agrees == Some(true)).count();
+    let mean_desired = rows.iter().map(|r| r.desired).sum::<Real>() / n;
+    let desired_std =
+        (rows.iter().map(|r| (r.desired - mean_desired).powi(2)).sum::<Real>() / n).sqrt();
+    let mut parameter_rmse = BTreeMap::new();
+    for c in &ck.meta.schema.outputs {
+        let errs: Vec<Real> = rows
+            .iter()
+            .filter_map(|r| {
+                let mut e = r.params_model.get(&c.name)? - r.params_dataset.get(&c.name)?;
+                if c.encoding == Encoding::Angle {
+                    e = (e + 180.0).rem_euclid(360.0) - 180.0;
+                }
+                Some(e * e)
+            })
+            .collect();
+        if !errs.is_empty() {
+            parameter_rmse.insert(
+                c.name.clone(),
+                (errs.iter().sum::<Real>() / errs.len() as Real).sqrt(),
+            );
+        }
+    }
+    EvalSummary {
+        model: ck.meta.name.clone(),
+        dataset: opts.data.display().to_string(),
+        target: ck.meta.schema.target.name().into(),
+        preset,
+        queries: rows.len(),
+        failed: rows.len() - simulated,
+        not_clean: rows
+            .iter()
+            .filter(|r| r.actual.is_some() && r.note.is_some())
+            .count(),
+        median_abs_error: quantile(&abs, 0.5),
+        p95_abs_error: quantile(&abs, 0.95),
+        median_rel_error: quantile(&rel, 0.5),
+        p95_rel_error: quantile(&rel, 0.95),
+        within_5pct: share(0.05),
+        within_10pct: share(0.10),
+        direction_agreement: agree as Real / n,
+        desired_std,
+        query_time_us,
+        sim_wall_time_s: rows.iter().map(|r| r.sim_wall_time_s).sum::<f64>() / n,
+        wall_time_s: started.elapsed().as_secs_f64(),
+        parameter_rmse,
+    }
+}
+
+fn draw(path: &Path, e: &Evaluation) -> Result<(), Box<dyn std::error::Error>> {
+    sim::output::register_font();
+    let pts: Vec<(Real, Real)> = e
+        .rows
+        .iter()
+        .filter_map(|r| Some((r.desired, r.actual?)))
+        .collect();
+    let (lo, hi) = pts
+        .iter()
+        .fold((Real::MAX, Real::MIN), |a, p| (a.0.min(p.0.min(p.1)), a.1.max(p.0.max(p.1))));
+    let root = BitMapBackend::new(path, (800, 800)).into_drawing_area();
+    root.fill(&WHITE)?;
+    if pts.is_empty() || hi <= lo {
+        root.present()?;
+        return Ok(());
+    }
+    let pad = 0.05 * (hi - lo);
+    let s = &e.summary;
+    let mut chart = ChartBuilder::on(&root)
+        .caption(
+            format!(
+                "{}: {} desired vs re-simulated (median rel. error {:.0}%)",
+                s.model,
+                s.target,
+                100.0 * s.median_rel_error
+            ),
+            ("sans-serif", 18),
+        )
+        .margin(12)
+        .x_label_area_size(40)
+        .y_label_area_size(70)
+        .build_cartesian_2d(lo - pad..hi + pad, lo - pad..hi + pad)?;
+    chart
+        .configure_mesh()
+        .x_desc("desired (N m / m)")
+        .y_desc("actual, re-simulated (N m / m)")
+        .draw()?;
+    chart.draw_series(LineSeries::new(
+        [(lo - pad, lo - pad), (hi + pad, hi + pad)],
+        BLACK.mix(0.5),
+    ))?;
+    chart.draw_series(
+        pts.iter()
+            .map(|p| Circle::new(*p, 3, BLUE.mix(0.6).filled())),
+    )?;
+    root.present()?;
+    Ok(())
+}

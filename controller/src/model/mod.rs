@@ -1,0 +1,22 @@
+//! The neuro-controller (thesis section 5.1, SPEC section 6): one burn MLP per inverse map,
+//! trained with Adam on a dataset, saved as a checkpoint directory, answering queries and
+//! evaluated by re-simulating its answers.
+
+mod checkpoint;
+mod curve;
+mod error;
+mod evaluate;
+mod mlp;
+mod normalise;
+mod predict;
+mod schema;
+mod train;
+
+pub use checkpoint::{Checkpoint, DatasetRef, Meta, Split, TestMetrics, META_FILE, WEIGHTS_FILE};
+pub use error::ModelError;
+pub use evaluate::{evaluate, EvalOptions, EvalRow, EvalSummary, Evaluation};
+pub use mlp::{Activation, Mlp, MlpConfig};
+pub use normalise::Standardiser;
+pub use predict::Prediction;
+pub use schema::{Answer, Column, Encoding, FeatureSchema, Query, Target};
+pub use train::{train, EpochProgress, EpochRecord, TrainConfig, TrainOptions, TrainOutcome};

@@ -1,0 +1,533 @@
+//! `preshape train`: Adam on mini-batches of standardised rows, a seeded split into training,
+//! validation and test samples, early stopping on the validation loss (the best epoch's weights
+//! are kept), and the learning rate halved when the validation loss stalls.
+//!
+//! Repeatable: weights come from the seed, each epoch's batch order from `(seed, epoch)`, and
+//! after every epoch the run's state (weights, Adam's moments, curve, best weights) is saved
+//! under `resume/`, so that a run killed at any point and started again with the same command
+//! ends with the weights an uninterrupted run gives.
+
+use super::checkpoint::{
+    load_weights, save_weights, Checkpoint, DatasetRef, Meta, Split, TestMetrics,
+    CHECKPOINT_VERSION, META_FILE,
+};
+use super::error::ModelError;
+use super::mlp::{Activation, Mlp, MlpConfig};
+use super::normalise::Standardiser;
+use super::schema::{Encoding, FeatureSchema, Target};
+use crate::dataset::{read_dataset, Manifest, Sample};
+use burn::module::Module;
+use burn::optim::{AdamConfig, GradientsParams, ModuleOptimizer};
+use burn::optim::decay::WeightDecayConfig;
+use burn::tensor::{Device, Tensor, TensorData};
+use rand::seq::SliceRandom;
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+use sim::scene::spec::HandSpec;
+use sim::units::Real;
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
+use std::time::Instant;
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TrainConfig {
+    pub hidden: Vec<usize>,
+    pub activation: Activation,
+    pub learning_rate: f64,
+    pub batch_size: usize,
+    pub max_epochs: usize,
+    /// Stop after this many epochs without a better validation loss.
+    pub patience: usize,
+    /// Halve the learning rate after this many epochs without improvement.
+    pub lr_patience: usize,
+    pub weight_decay: f64,
+    pub validation_share: f64,
+    pub test_share: f64,
+    pub seed: u64,
+    pub target: Target,
+}
+
+impl Default for TrainConfig {
+    fn default() -> Self {
+        TrainConfig {
+            // Chosen by validation loss over a small sweep (README, "The neuro-controller").
+            hidden: vec![64, 64, 64],
+            activation: Activation::Tanh,
+            learning_rate: 1e-3,
+            batch_size: 64,
+            max_epochs: 600,
+            patience: 80,
+            lr_patience: 25,
+            weight_decay: 1e-5,
+            validation_share: 0.15,
+            test_share: 0.15,
+            seed: 2026,
+            target: Target::MeanMomentZ,
+        }
+    }
+}
+
+impl TrainConfig {
+    pub fn check(&self) -> Result<(), ModelError> {
+        let bad = |f: &str, r: &str| Err(ModelError::invalid(f, r));
+        if self.hidden.is_empty() || self.hidden.contains(&0) {
+            return bad("hidden", "needs at least one hidden layer, each wider than 0");
+        }
+        if !(self.learning_rate > 0.0 && self.learning_rate < 1.0) {
+            return bad("learning_rate", "must lie in (0, 1)");
+        }
+        if self.batch_size == 0 {
+            return bad("batch_size", "must be at least 1");
+        }
+        if self.max_epochs == 0 {
+            return bad("max_epochs", "must be at least 1");
+        }
+        if !(0.0..1.0).contains(&self.weight_decay) {
+            return bad("weight_decay", "must lie in [0, 1)");
+        }
+        let shares_ok = self.validation_share > 0.0
+            && self.test_share >= 0.0
+            && self.validation_share + self.test_share < 0.9;
+        if !shares_ok {
+            return bad(
+                "validation_share",
+                "validation must be > 0 and validation + test below 0.9",
+            );
+        }
+        Ok(())
+    }
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct EpochRecord {
+    pub epoch: usize,
+    pub train_loss: f64,
+    pub validation_loss: f64,
+    pub learning_rate: f64,
+    pub wall_time_s: f64,
+}
+
+pub struct TrainOptions {
+    pub data: PathBuf,
+    pub out: PathBuf,
+    pub config: TrainConfig,
+    /// The command line, recorded in the checkpoint.
+    pub command: String,
+    /// Stop after this many epochs of this call (tests use it to interrupt a run).
+    pub stop_after_epochs: Option<usize>,
+    /// Set from another thread to stop after the epoch in flight (a cancelled job); the
+    /// same call resumes.
+    pub cancel: Option<Arc<AtomicBool>>,
+}
+
+/// How a call to [`train`] ended.
+#[derive(Debug)]
+pub enum TrainOutcome {
+    Finished(Box<Meta>),
+    /// Stopped by `stop_after_epochs`; the same call again resumes.
+    Interrupted { epochs_done: usize },
+}
+
+/// Per-epoch progress: the epoch just finished and the epoch limit.
+pub type EpochProgress<'a> = &'a dyn Fn(&EpochRecord, usize);
+
+/// The rows of one map's dataset: standardisable network columns per usable sample.
+pub struct Rows {
+    pub index: Vec<usize>,
+    pub x: Vec<Vec<f32>>,
+    pub y: Vec<Vec<f32>>,
+    /// Physical inputs (for the training ranges) and outputs (for the test errors).
+    pub inputs: Vec<Vec<Real>>,
+    pub outputs: Vec<Vec<Real>>,
+}
+
+impl Rows {
+    pub fn of(schema: &FeatureSchema, samples: &[Sample]) -> Rows {
+        let mut rows = Rows {
+            index: Vec::new(),
+            x: Vec::new(),
+            y: Vec::new(),
+            inputs: Vec::new(),
+            outputs: Vec::new(),
+        };
+        for s in samples.iter().filter(|s| s.usable) {
+            let Some(q) = schema.query_of(s) else { continue };
+            let (Ok(inputs), Some(outputs)) = (schema.input_values(&q), schema.output_values(s))
+            else {
+                continue;
+            };
+            rows.index.push(s.index);
+            rows.x.push(FeatureSchema::encode(&schema.inputs, &inputs));
+            rows.y.push(FeatureSchema::encode(&schema.outputs, &outputs));
+            rows.inputs.push(inputs);
+            rows.outputs.push(outputs);
+        }
+        rows
+    }
+    fn pick(&self, positions: &[usize]) -> (Vec<Vec<f32>>, Vec<Vec<f32>>) {
+        (
+            positions.iter().map(|&p| self.x[p].clone()).collect(),
+            positions.iter().map(|&p| self.y[p].clone()).collect(),
+        )
+    }
+}
+
+/// The hand every sample of a dataset shares, pose cleared; an error if they differ.
+fn dataset_hand(samples: &[Sample]) -> Result<HandSpec, ModelError> {
+    let mut hands = samples
+        .iter()
+        .filter(|s| s.usable)
+        .filter_map(|s| s.scene.as_ref()?.hand.as_ref());
+    let first = hands
+        .next()
+        .ok_or_else(|| ModelError::invalid("data", "the dataset has no usable sample"))?;
+    let same = |h: &HandSpec| {
+        h.links == first.links
+            && h.thickness == first.thickness
+            && h.palm.width == first.palm.width
+            && h.palm.speed == first.palm.speed
+            && h.joint_speeds_rad_s == first.joint_speeds_rad_s
+            && h.start_ramp_s == first.start_ramp_s
+    };
+    if !hands.all(|h| same(h)) {
+        return Err(ModelError::mismatch(
+            "data",
+            "the samples use more than one hand geometry; a model is trained for one hand",
+        ));
+    }
+    let mut hand = first.clone();
+    hand.palm.position = [0.0, 0.0];
+    hand.palm.approach_deg = -90.0;
+    hand.joints_deg = [0.0; 4];
+    Ok(hand)
+}
+
+/// Seeded split of row positions into (train, validation, test).
+fn split(n: usize, cfg: &TrainConfig) -> (Vec<usize>, Vec<usize>, Vec<usize>) {
+    let mut order: Vec<usize> = (0..n).collect();
+    order.shuffle(&mut ChaCha8Rng::seed_from_u64(cfg.seed ^ 0x5EED_5EED));
+    let n_test = (n as f64 * cfg.test_share).round() as usize;
+    let n_val = ((n as f64 * cfg.validation_share).round() as usize).max(1);
+    let test = order[..n_test].to_vec();
+    let val = order[n_test..n_test + n_val].to_vec();
+    let train = order[n_test + n_val..].to_vec();
+    (train, val, test)
+}
+
+fn tensor(rows: &[Vec<f32>], device: &Device) -> Tensor<2> {
+    let width = rows.first().map_or(0, Vec::len);
+    let flat: Vec<f32> = rows.iter().flatten().copied().collect();
+    Tensor::from_data(TensorData::new(flat, [rows.len(), width]), device)
+}
+
+fn scalar(t: Tensor<1>) -> f64 {
+    t.into_data().iter::<f32>().next().unwrap_or(f32::NAN) as f64
+}
+
+/// Mean squared error of `model` on standardised rows, without gradients.
+fn mse(model: &Mlp, x: &[Vec<f32>], y: &[Vec<f32>], device: &Device) -> f64 {
+    if x.is_empty() {
+        return f64::NAN;
+    }
+    let d = model.forward(tensor(x, device)) - tensor(y, device);
+    scalar((d.clone() * d).mean())
+}
+
+/// The state of a run in progress, saved after every epoch.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+struct ResumeState {
+    config: TrainConfig,
+    samples_sha256: String,
+    epochs_done: usize,
+    learning_rate: f64,
+    best_validation: f64,
+    best_epoch: usize,
+    epochs_since_best: usize,
+    since_lr_change: usize,
+    curve: Vec<EpochRecord>,
+    wall_time_s: f64,
+}
+
+const RESUME_DIR: &str = "resume";
+
+/// Trains (or resumes training) a model for the dataset in `opts.data` into `opts.out`.
+pub fn train(opts: &TrainOptions, progress: EpochProgress) -> Result<TrainOutcome, ModelError> {
+    let cfg = &opts.config;
+    cfg.check()?;
+    if opts.out.join(META_FILE).exists() {
+        return Err(ModelError::invalid(
+            "out",
+            format!(
+                "{} already holds a trained checkpoint; choose another --out",
+                opts.out.display()
+            ),
+        ));
+    }
+    let (manifest, samples) = read_dataset(&opts.data)?;
+    let schema = FeatureSchema::for_map(manifest.map, cfg.target);
+    let rows = Rows::of(&schema, &samples);
+    if rows.x.len() < 20 {
+        return Err(ModelError::invalid(
+            "data",
+            format!("{} usable samples; training needs at least 20", rows.x.len()),
+        ));
+    }
+    let hand = dataset_hand(&samples)?;
+    let (train_pos, val_pos, test_pos) = split(rows.x.len(), cfg);
+    let (train_x, train_y) = rows.pick(&train_pos);
+    let input_norm = Standardiser::fit(&train_x);
+    let output_norm = Standardiser::fit(&train_y);
+    let norm = |rows: Vec<Vec<f32>>, s: &Standardiser| -> Vec<Vec<f32>> {
+        rows.iter().map(|r| s.apply(r)).collect()
+    };
+    let train_x = norm(train_x, &input_norm);
+    let train_y = norm(train_y, &output_norm);
+    let (val_x, val_y) = rows.pick(&val_pos);
+    let (val_x, val_y) = (norm(val_x, &input_norm), norm(val_y, &output_norm));
+
+    let mlp = MlpConfig {
+        inputs: schema.input_width(),
+        outputs: schema.output_width(),
+        hidden: cfg.hidden.clone(),
+        activation: cfg.activation,
+    };
+    let device = Device::flex().autodiff();
+    let plain = Device::flex();
+    let resume_dir = opts.out.join(RESUME_DIR);
+    std::fs::create_dir_all(&resume_dir).map_err(|e| ModelError::io(&resume_dir, e))?;
+    let state_path = resume_dir.join("state.json");
+    let fresh_optimizer = || -> ModuleOptimizer {
+        AdamConfig::new()
+            .with_weight_decay(Some(WeightDecayConfig::new(cfg.weight_decay as f32)))
+            .init()
+    };
+    let (mut model, mut optim, mut best, mut state) = if state_path.exists() {
+        let text =
+            std::fs::read_to_string(&state_path).map_err(|e| ModelError::io(&state_path, e))?;
+        let state: ResumeState = serde_json::from_str(&text)
+            .map_err(|e| ModelError::corrupt(&state_path, e.to_string()))?;
+        if state.config != *cfg || state.samples_sha256 != manifest.samples_sha256 {
+            return Err(ModelError::mismatch(
+                "out",
+                format!(
+                    "{} holds an interrupted run with another configuration or dataset; choose another --out",
+                    opts.out.display()
+                ),
+            ));
+        }
+        let model = load_weights(&mlp, &resume_dir.join("model.bpk"), None, &device)?;
+        let best = load_weights(&mlp, &resume_dir.join("best.bpk"), None, &plain)?;
+        let opt_path = resume_dir.join("optimizer.bpk");
+        let optim = fresh_optimizer()
+            .load(&opt_path)
+            .map_err(|e| ModelError::corrupt(&opt_path, e.to_string()))?;
+        (model, optim, best, state)
+    } else {
+        let model = mlp.init(cfg.seed, &device);
+        let best = model.valid();
+        let state = ResumeState {
+            config: cfg.clone(),
+            samples_sha256: manifest.samples_sha256.clone(),
+            epochs_done: 0,
+            learning_rate: cfg.learning_rate,
+            best_validation: f64::INFINITY,
+            best_epoch: 0,
+            epochs_since_best: 0,
+            since_lr_change: 0,
+            curve: Vec::new(),
+            wall_time_s: 0.0,
+        };
+        (model, fresh_optimizer(), best, state)
+    };
+
+    let started = Instant::now();
+    let wall_before = state.wall_time_s;
+    let mut epochs_this_call = 0;
+    let mut stop_reason = String::from("max_epochs reached");
+    while state.epochs_done < cfg.max_epochs {
+        if state.epochs_since_best >= cfg.patience {
+            stop_reason = format!("early stop: no better validation loss for {} epochs", cfg.patience);
+            break;
+        }
+        let cancelled = opts.cancel.as_ref().is_some_and(|c| c.load(Ordering::Relaxed));
+        if cancelled || opts.stop_after_epochs == Some(epochs_this_call) {
+            return Ok(TrainOutcome::Interrupted {
+                epochs_done: state.epochs_done,
+            });
+        }
+        let epoch = state.epochs_done + 1;
+        let mut order: Vec<usize> = (0..train_x.len()).collect();
+        order.shuffle(&mut ChaCha8Rng::seed_from_u64(
+            cfg.seed.wrapping_mul(0x9E37_79B9).wrapping_add(epoch as u64),
+        ));
+        let mut loss_sum = 0.0;
+        for batch in order.chunks(cfg.batch_size) {
+            let bx: Vec<Vec<f32>> = batch.iter().map(|&k| train_x[k].clone()).collect();
+            let by: Vec<Vec<f32>> = batch.iter().map(|&k| train_y[k].clone()).collect();
+            let d = model.forward(tensor(&bx, &device)) - tensor(&by, &device);
+            let loss = (d.clone() * d).mean();
+            let grads = GradientsParams::from_grads(loss.backward(), &model);
+            loss_sum += scalar(loss.detach()) * batch.len() as f64;
+            model = optim.step(state.learning_rate, model, grads);
+        }
+        let train_loss = loss_sum / train_x.len() as f64;
+        let current = model.valid();
+        let validation_loss = mse(&current, &val_x, &val_y, &plain);
+        if !(train_loss.is_finite() && validation_loss.is_finite()) {
+            return Err(ModelError::invalid(
+                "learning_rate",
+                format!("the loss became non-finite at epoch {epoch}; lower the learning rate"),
+            ));
+        }
+        state.epochs_done = epoch;
+        if validation_loss < state.best_validation {
+            state.best_validation = validation_loss;
+            state.best_epoch = epoch;
+            state.epochs_since_best = 0;
+            state.since_lr_change = 0;
+            best = current;
+        } else {
+            state.epochs_since_best += 1;
+            state.since_lr_change += 1;
+            if state.since_lr_change >= cfg.lr_patience {
+                state.learning_rate *= 0.5;
+                state.since_lr_change = 0;
+            }
+        }
+        let record = EpochRecord {
+            epoch,
+            train_loss,
+            validation_loss,
+            learning_rate: state.learning_rate,
+            wall_time_s: wall_before + started.elapsed().as_secs_f64(),
+        };
+        state.wall_time_s = record.wall_time_s;
+        state.curve.push(record.clone());
+        save_weights(&model.valid(), &resume_dir.join("model.bpk"))?;
+        save_weights(&best, &resume_dir.join("best.bpk"))?;
+        let opt_path = resume_dir.join("optimizer.bpk");
+        optim
+            .save(&opt_path)
+            .map_err(|e| ModelError::corrupt(&opt_path, e.to_string()))?;
+        let json = serde_json::to_vec_pretty(&state)
+            .map_err(|e| ModelError::invalid("state", e.to_string()))?;
+        let tmp = state_path.with_extension("tmp");
+        std::fs::write(&tmp, json).map_err(|e| ModelError::io(&tmp, e))?;
+        std::fs::rename(&tmp, &state_path).map_err(|e| ModelError::io(&state_path, e))?;
+        progress(&record, cfg.max_epochs);
+        epochs_this_call += 1;
+    }
+    if state.epochs_since_best >= cfg.patience {
+        stop_reason = format!("early stop: no better validation loss for {} epochs", cfg.patience);
+    }
+
+    let (test_x, test_y) = rows.pick(&test_pos);
+    let test_truth: Vec<Vec<Real>> = test_pos.iter().map(|&p| rows.outputs[p].clone()).collect();
+    let test_metrics = test_metrics(
+        &best,
+        &schema,
+        (&input_norm, &output_norm),
+        &test_x,
+        &test_y,
+        &test_truth,
+    );
+    let mut input_ranges: BTreeMap<String, [Real; 2]> = BTreeMap::new();
+    for &p in &train_pos {
+        for (c, v) in schema.inputs.iter().zip(&rows.inputs[p]) {
+            let e = input_ranges
+                .entry(c.name.clone())
+                .or_insert([Real::INFINITY, Real::NEG_INFINITY]);
+            e[0] = e[0].min(*v);
+            e[1] = e[1].max(*v);
+        }
+    }
+    let ranges = manifest.design().ranges;
+    let indices = |pos: &[usize]| pos.iter().map(|&p| rows.index[p]).collect::<Vec<_>>();
+    let mut meta = Meta {
+        checkpoint_version: CHECKPOINT_VERSION,
+        name: opts
+            .out
+            .file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_else(|| "model".into()),
+        created_by: format!("preshape {}", env!("CARGO_PKG_VERSION")),
+        command: opts.command.clone(),
+        schema,
+        model: mlp,
+        train: cfg.clone(),
+        seed: cfg.seed,
+        input_norm,
+        output_norm,
+        input_ranges,
+        hand,
+        duration_s: ranges.duration_s,
+        min_contact_time_s: ranges.min_contact_time_s,
+        dataset: dataset_ref(&opts.data, &manifest, rows.x.len()),
+        split: Split {
+            train: indices(&train_pos),
+            validation: indices(&val_pos),
+            test: indices(&test_pos),
+        },
+        curve: state.curve.clone(),
+        best_epoch: state.best_epoch,
+        stop_reason,
+        test_metrics,
+        training_wall_time_s: state.wall_time_s,
+        weights_sha256: String::new(),
+    };
+    Checkpoint::save(&opts.out, &best, &mut meta)?;
+    super::curve::write_curve(&opts.out, &meta.curve, meta.best_epoch)?;
+    std::fs::remove_dir_all(&resume_dir).map_err(|e| ModelError::io(&resume_dir, e))?;
+    Ok(TrainOutcome::Finished(Box::new(meta)))
+}
+
+fn dataset_ref(dir: &Path, m: &Manifest, usable: usize) -> DatasetRef {
+    DatasetRef {
+        path: dir.display().to_string(),
+        samples_sha256: m.samples_sha256.clone(),
+        generator_version: m.generator_version.clone(),
+        preset: m.preset,
+        usable,
+    }
+}
+
+/// Loss (on encoded rows `x`, `y`) and per-output RMSE against the physical `truth` (angles
+/// wrapped) of `model` on the test rows.
+fn test_metrics(
+    model: &Mlp,
+    schema: &FeatureSchema,
+    (input_norm, output_norm): (&Standardiser, &Standardiser),
+    x: &[Vec<f32>],
+    y: &[Vec<f32>],
+    truth: &[Vec<Real>],
+) -> TestMetrics {
+    let device = Device::flex();
+    let xs: Vec<Vec<f32>> = x.iter().map(|r| input_norm.apply(r)).collect();
+    let ys: Vec<Vec<f32>> = y.iter().map(|r| output_norm.apply(r)).collect();
+    let loss = mse(model, &xs, &ys, &device);
+    let mut rmse = BTreeMap::new();
+    if !xs.is_empty() {
+        let pred = model.forward(tensor(&xs, &device)).into_data();
+        let pred: Vec<f32> = pred.iter::<f32>().collect();
+        let w = schema.output_width();
+        let mut sums = vec![0.0; schema.outputs.len()];
+        for (k, t) in truth.iter().enumerate() {
+            let p = output_norm.invert(&pred[k * w..(k + 1) * w]);
+            let p = FeatureSchema::decode(&schema.outputs, &p);
+            for (j, c) in schema.outputs.iter().enumerate() {
+                let mut e = p[j] - t[j];
+                if c.encoding == Encoding::Angle {
+                    e = (e + 180.0).rem_euclid(360.0) - 180.0;
+                }
+                sums[j] += e * e / y.len() as f64;
+            }
+        }
+        for (c, s) in schema.outputs.iter().zip(sums) {
+            rmse.insert(c.name.clone(), s.sqrt());
+        }
+    }
+    TestMetrics { loss, rmse }
+}
