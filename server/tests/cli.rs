@@ -148,3 +148,58 @@ fn generate_flags_are_checked_and_a_small_dataset_round_trips() {
         .expect("runs");
     assert_eq!(String::from_utf8_lossy(&csv.stdout).lines().count(), 3);
 }
+
+/// `preshape train` then `preshape evaluate` on the committed dataset: a checkpoint with its
+/// curve, an evaluation with its picture, and flag errors naming the flag.
+#[test]
+fn train_and_evaluate_end_to_end() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let data = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../datasets/preshape-fast-2000");
+    let model = dir.path().join("m");
+    let out = preshape()
+        .args(["train", "--max-epochs", "3", "--hidden", "8,8", "--data"])
+        .arg(&data)
+        .arg("--out")
+        .arg(&model)
+        .output()
+        .expect("runs");
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    for f in ["model.bpk", "meta.json", "curve.csv", "curve.png"] {
+        assert!(model.join(f).exists(), "{f}");
+    }
+    let eval = dir.path().join("e");
+    let out = preshape()
+        .args(["evaluate", "--limit", "1", "--model"])
+        .arg(&model)
+        .arg("--data")
+        .arg(&data)
+        .arg("--out")
+        .arg(&eval)
+        .output()
+        .expect("runs");
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let summary: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
+    assert_eq!(summary["queries"], 1);
+    for k in ["median_rel_error", "p95_rel_error", "within_5pct", "within_10pct", "direction_agreement", "query_time_us"] {
+        assert!(summary.get(k).is_some(), "{k}");
+    }
+    assert!(eval.join("evaluation.json").exists() && eval.join("desired_vs_actual.png").exists());
+    let out = preshape()
+        .args(["train", "--activation", "sigmoid", "--data"])
+        .arg(&data)
+        .arg("--out")
+        .arg(dir.path().join("n"))
+        .output()
+        .expect("runs");
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--activation"));
+    let out = preshape()
+        .args(["evaluate", "--model"])
+        .arg(dir.path().join("missing"))
+        .arg("--data")
+        .arg(&data)
+        .output()
+        .expect("runs");
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("meta.json"));
+}

@@ -17,8 +17,12 @@ mod recommend;
 mod registry;
 mod simulate;
 
+pub use jobs::Jobs;
+pub use metrics::Metrics;
+pub use pool::SimPool;
 pub use problem::Problem;
 pub use recommend::{ApproachAnswer, PreshapeAnswer, Validation};
+pub use registry::Registry;
 
 use axum::extract::{DefaultBodyLimit, Path as UrlPath, Request, State};
 use axum::http::{header, HeaderValue, StatusCode};
@@ -27,11 +31,9 @@ use axum::response::{IntoResponse, Response};
 use axum::routing::{get, post};
 use axum::{Json, Router};
 use db::Db;
-use jobs::{job_json, JobRequest, Jobs};
-use metrics::{EndpointLabels, Metrics, RequestLabels};
-use pool::SimPool;
+use jobs::{job_json, JobRequest};
+use metrics::{EndpointLabels, RequestLabels};
 use problem::ApiJson;
-use registry::Registry;
 use serde_json::json;
 use std::net::SocketAddr;
 use std::path::PathBuf;

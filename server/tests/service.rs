@@ -1,0 +1,442 @@
+//! The HTTP service (issue 7), driven through the router (`oneshot`) and through a real socket
+//! on 127.0.0.1: answers proven by re-simulation and checked against direct simulator calls,
+//! a table of bad requests with their status and field, jobs with token, cancel and restart,
+//! a model switch while a request is in flight, a full pool, readiness, metrics and the
+//! OpenAPI document.
+
+use axum::body::Body;
+use axum::http::{header, Request, StatusCode};
+use axum::Router;
+use controller::model::{Checkpoint, Query};
+use http_body_util::BodyExt;
+use serde_json::{json, Value};
+use server::loopback;
+use server::service::{self, AppState, Config};
+use sim::scene::Preset;
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
+use tower::ServiceExt;
+
+fn repo() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
+}
+
+fn config(dir: &Path) -> Config {
+    let mut c = Config::new(dir.to_path_buf());
+    c.default_models = Some(repo().join("models"));
+    c.committed_datasets = Some(repo().join("datasets"));
+    c
+}
+
+async fn call(app: &Router, method: &str, path: &str, body: Option<&str>, token: Option<&str>) -> (StatusCode, axum::http::HeaderMap, Value) {
+    let mut b = Request::builder().method(method).uri(path);
+    if body.is_some() {
+        b = b.header(header::CONTENT_TYPE, "application/json");
+    }
+    if let Some(t) = token {
+        b = b.header(header::AUTHORIZATION, format!("Bearer {t}"));
+    }
+    let req = b.body(Body::from(body.unwrap_or("").to_string())).expect("request");
+    let r = app.clone().oneshot(req).await.expect("answers");
+    let status = r.status();
+    let headers = r.headers().clone();
+    let bytes = r.into_body().collect().await.expect("body").to_bytes();
+    let value = serde_json::from_slice(&bytes).unwrap_or_else(|_| Value::String(String::from_utf8_lossy(&bytes).into_owned()));
+    (status, headers, value)
+}
+
+fn object() -> Value {
+    json!({ "shape": "rectangle", "width": 0.2, "height": 0.2, "center": [0.5, 0.4] })
+}
+
+fn preshape_request(preset: &str) -> Value {
+    json!({ "desired": { "moment_z": -0.1 }, "object": object(),
+            "palm": { "position": [0.5, 0.7], "approach_deg": -90.0 }, "preset": preset })
+}
+
+fn mean_moment(scene: &sim::scene::SceneSpec) -> f64 {
+    let r = sim::Simulation::new(sim::Scene::check(scene).expect("valid"))
+        .expect("builds")
+        .run(|_| {})
+        .expect("runs");
+    let end = *r.series.t.last().expect("series");
+    sim::measure::interval_average(&r.series.t, &r.series.moment_z, 0.0, end)
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_preshape_answer_is_the_re_simulation_of_the_models_answer() {
+    let t = tempfile::tempdir().expect("tmp");
+    let app = service::router(AppState::open(config(t.path())).expect("opens"));
+    let (s, _, v) = call(&app, "POST", "/v1/preshape", Some(&preshape_request("fast").to_string()), None).await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    let val = &v["validation"];
+    for k in ["moment_z", "abs_error", "rel_error", "direction_agrees", "contact_time_s", "preset", "wall_time_s"] {
+        assert!(val.get(k).is_some(), "validation.{k} missing: {v}");
+    }
+    assert_eq!(v["model"]["name"], "preshape-default");
+    // The same answer and the same moment from the library and the simulator directly.
+    let ck = Checkpoint::load(&repo().join("models/preshape-default")).expect("model");
+    let q: Query = serde_json::from_value(json!({ "map": "preshape", "desired": -0.1, "object": object(),
+        "palm": { "position": [0.5, 0.7], "approach_deg": -90.0 } })).expect("query");
+    let p = ck.predict(&q).expect("predicts");
+    let joints: Vec<f64> = serde_json::from_value(v["joints_deg"].clone()).expect("joints");
+    assert_eq!(joints, p.answer.hand.joints_deg.to_vec());
+    let actual = mean_moment(&ck.scene_for(&q, &p.answer, Preset::Fast));
+    assert_eq!(val["moment_z"].as_f64(), Some(actual));
+    assert_eq!(val["abs_error"].as_f64(), Some((actual + 0.1).abs()));
+    assert_eq!(val["direction_agrees"].as_bool(), Some(actual < 0.0));
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn an_approach_answer_is_the_re_simulation_of_the_models_answer() {
+    let t = tempfile::tempdir().expect("tmp");
+    let app = service::router(AppState::open(config(t.path())).expect("opens"));
+    let body = json!({ "desired": { "moment_z": 0.05 }, "object": object(),
+                       "preshape": { "joints_deg": [50.0, -55.0, -50.0, 55.0] } });
+    let (s, _, v) = call(&app, "POST", "/v1/approach", Some(&body.to_string()), None).await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    let ck = Checkpoint::load(&repo().join("models/approach-default")).expect("model");
+    let q: Query = serde_json::from_value(json!({ "map": "approach", "desired": 0.05, "object": object(),
+        "joints_deg": [50.0, -55.0, -50.0, 55.0] })).expect("query");
+    let p = ck.predict(&q).expect("predicts");
+    let h = &p.answer.hand;
+    assert_eq!(v["palm"]["position"], json!(h.palm.position));
+    assert_eq!(v["palm"]["approach_deg"], json!(h.palm.approach_deg));
+    assert_eq!(v["joints_deg"], json!(h.joints_deg));
+    // The preshape's distal joints are kept; the base joints open to the aperture.
+    assert_eq!(h.joints_deg[1], -55.0);
+    assert_eq!(h.joints_deg[3], 55.0);
+    let aperture = controller::dataset::aperture_of_spec(h);
+    assert!((aperture - v["aperture"].as_f64().expect("aperture")).abs() < 1e-6, "{aperture} {v}");
+    let actual = mean_moment(&ck.scene_for(&q, &p.answer, Preset::Fast));
+    assert_eq!(v["validation"]["moment_z"].as_f64(), Some(actual));
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn simulate_returns_what_the_simulator_returns() {
+    let t = tempfile::tempdir().expect("tmp");
+    let app = service::router(AppState::open(config(t.path())).expect("opens"));
+    let mut scene: Value = serde_json::from_str(sim::scene::EXAMPLE_SCENE_JSON).expect("example");
+    scene["duration_s"] = json!(0.1);
+    scene["preset"] = json!("fast");
+    let (s, _, v) = call(&app, "POST", "/v1/simulate", Some(&scene.to_string()), None).await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    let direct = sim::simulate_json(&scene.to_string()).expect("runs");
+    assert_eq!(v["moment_z"].as_f64(), Some(direct.moment_z));
+    assert_eq!(v["steps"].as_u64(), Some(direct.steps));
+}
+
+/// Every bad request gets a 4xx problem+json naming the field and the reason; none is a 500.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn bad_requests_get_problems_naming_the_field() {
+    let t = tempfile::tempdir().expect("tmp");
+    let mut c = config(t.path());
+    c.max_body_bytes = 4096;
+    let app = service::router(AppState::open(c).expect("opens"));
+    let good = preshape_request("fast");
+    let with = |f: &dyn Fn(&mut Value)| {
+        let mut v = good.clone();
+        f(&mut v);
+        v.to_string()
+    };
+    let huge = format!("{{\"pad\": \"{}\"}}", "x".repeat(10_000));
+    let cases: Vec<(&str, &str, String, u16, &str)> = vec![
+        ("/v1/preshape", "malformed JSON", "{\"desired\": ".into(), 400, "body"),
+        ("/v1/preshape", "trailing garbage", format!("{} x", good), 400, "body"),
+        ("/v1/preshape", "NaN literal", good.to_string().replace("-0.1", "NaN"), 400, "body"),
+        ("/v1/preshape", "number beyond f64", good.to_string().replace("-0.1", "1e999"), 400, "body"),
+        ("/v1/preshape", "wrong type", with(&|v| v["desired"]["moment_z"] = json!("big")), 422, "desired.moment_z"),
+        ("/v1/preshape", "missing field", with(&|v| { v.as_object_mut().map(|o| o.remove("palm")); }), 422, "body"),
+        ("/v1/preshape", "unknown field", with(&|v| v["palm"]["colour"] = json!("red")), 422, "palm"),
+        ("/v1/preshape", "out of range moment", with(&|v| v["desired"]["moment_z"] = json!(1e6)), 422, "desired.moment_z"),
+        ("/v1/preshape", "unknown preset", with(&|v| v["preset"] = json!("exact")), 422, "preset"),
+        ("/v1/preshape", "negative width", with(&|v| v["object"]["width"] = json!(-0.2)), 422, "object.width"),
+        ("/v1/preshape", "object outside the tank", with(&|v| v["object"]["center"] = json!([5.0, 0.4])), 422, "object"),
+        ("/v1/preshape", "another hand", with(&|v| v["hand"] = json!({ "links": [0.2, 0.12], "thickness": 0.03 })), 422, "hand"),
+        ("/v1/preshape", "another palm width", with(&|v| v["palm"]["width"] = json!(0.08)), 422, "hand"),
+        ("/v1/preshape", "oversized body", huge.clone(), 413, "body"),
+        ("/v1/approach", "joint out of range", json!({ "desired": { "moment_z": 0.1 }, "object": object(),
+            "preshape": { "joints_deg": [50.0, -55.0, 500.0, 55.0] } }).to_string(), 422, "preshape.joints_deg[2]"),
+        ("/v1/approach", "three joints", json!({ "desired": { "moment_z": 0.1 }, "object": object(),
+            "preshape": { "joints_deg": [50.0, -55.0, 55.0] } }).to_string(), 422, "preshape.joints_deg"),
+        ("/v1/simulate", "bad scene value", json!({ "fluid": { "spacing": -1.0 } }).to_string(), 422, "fluid.spacing"),
+        ("/v1/simulate", "unknown scene field", json!({ "gravity": 9.81 }).to_string(), 422, "gravity"),
+        ("/v1/jobs/abc", "job id not a number", String::new(), 400, "id"),
+    ];
+    for (path, what, body, status, field) in cases {
+        let method = if path.starts_with("/v1/jobs/") { "GET" } else { "POST" };
+        let body = (method == "POST").then_some(body.as_str());
+        let (s, h, v) = call(&app, method, path, body, None).await;
+        assert_eq!(s.as_u16(), status, "{what}: {v}");
+        assert_eq!(h.get(header::CONTENT_TYPE).and_then(|v| v.to_str().ok()), Some("application/problem+json"), "{what}");
+        let got = v["field"].as_str().unwrap_or("");
+        assert!(got.starts_with(field), "{what}: field '{got}', expected '{field}': {v}");
+        assert!(!v["detail"].as_str().unwrap_or("").is_empty(), "{what}: no reason");
+    }
+    // Not JSON at all.
+    let req = Request::builder().method("POST").uri("/v1/preshape").header(header::CONTENT_TYPE, "text/plain")
+        .body(Body::from(good.to_string())).expect("request");
+    assert_eq!(app.clone().oneshot(req).await.expect("answers").status(), StatusCode::UNSUPPORTED_MEDIA_TYPE);
+    let (s, _, _) = call(&app, "GET", "/v1/nothing", None, None).await;
+    assert_eq!(s, StatusCode::NOT_FOUND);
+}
+
+/// A request that outlives its time limit is stopped between two steps and answered 504.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_slow_simulation_is_stopped_at_the_request_time_limit() {
+    let t = tempfile::tempdir().expect("tmp");
+    let mut c = config(t.path());
+    c.request_timeout = Duration::from_millis(300);
+    let app = service::router(AppState::open(c).expect("opens"));
+    let mut scene: Value = serde_json::from_str(sim::scene::EXAMPLE_SCENE_JSON).expect("example");
+    scene["preset"] = json!("accurate");
+    let t0 = Instant::now();
+    let (s, _, v) = call(&app, "POST", "/v1/simulate", Some(&scene.to_string()), None).await;
+    assert_eq!(s, StatusCode::GATEWAY_TIMEOUT, "{v}");
+    assert!(t0.elapsed() < Duration::from_secs(20), "took {:?}", t0.elapsed());
+}
+
+/// With one worker and no queue, concurrent simulations beyond the first are refused with 503
+/// and Retry-After, never queued without bound; the admitted one still answers.
+#[tokio::test(flavor = "multi_thread", worker_threads = 4)]
+async fn a_full_pool_answers_503_with_retry_after() {
+    let t = tempfile::tempdir().expect("tmp");
+    let mut c = config(t.path());
+    c.workers = 1;
+    c.queue = 0;
+    let app = service::router(AppState::open(c).expect("opens"));
+    let mut scene: Value = serde_json::from_str(sim::scene::EXAMPLE_SCENE_JSON).expect("example");
+    scene["duration_s"] = json!(0.3);
+    scene["preset"] = json!("fast");
+    let body = scene.to_string();
+    let calls: Vec<_> = (0..4)
+        .map(|_| {
+            let (app, body) = (app.clone(), body.clone());
+            tokio::spawn(async move { call(&app, "POST", "/v1/simulate", Some(&body), None).await })
+        })
+        .collect();
+    let mut ok = 0;
+    let mut busy = 0;
+    for c in calls {
+        let (s, h, v) = c.await.expect("joins");
+        match s {
+            StatusCode::OK => ok += 1,
+            StatusCode::SERVICE_UNAVAILABLE => {
+                busy += 1;
+                assert!(h.get(header::RETRY_AFTER).is_some(), "{v}");
+            }
+            other => panic!("unexpected {other}: {v}"),
+        }
+    }
+    assert!(ok >= 1 && busy >= 1, "{ok} answered, {busy} refused");
+}
+
+async fn wait_for_job(app: &Router, id: i64, until: &dyn Fn(&Value) -> bool, limit: Duration) -> Value {
+    let t0 = Instant::now();
+    loop {
+        let (_, _, v) = call(app, "GET", &format!("/v1/jobs/{id}"), None, None).await;
+        if until(&v) {
+            return v;
+        }
+        assert!(t0.elapsed() < limit, "job {id} did not get there: {v}");
+        tokio::time::sleep(Duration::from_millis(100)).await;
+    }
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn jobs_need_the_token_and_a_cancelled_job_keeps_its_samples() {
+    let t = tempfile::tempdir().expect("tmp");
+    let mut c = config(t.path());
+    c.token = Some("s3cret".into());
+    let state = AppState::open(c).expect("opens");
+    let _runner = state.start_jobs();
+    let app = service::router(state);
+    let job = json!({ "kind": "generate", "name": "big", "map": "preshape", "samples": 400, "seed": 1, "preset": "fast" }).to_string();
+    let (s, _, v) = call(&app, "POST", "/v1/jobs", Some(&job), None).await;
+    assert_eq!(s, StatusCode::UNAUTHORIZED, "{v}");
+    let (s, _, v) = call(&app, "POST", "/v1/jobs", Some(&job), Some("wrong")).await;
+    assert_eq!(s, StatusCode::UNAUTHORIZED, "{v}");
+    for (bad, field) in [
+        (json!({ "kind": "generate", "name": "../escape", "map": "preshape", "samples": 4 }), "name"),
+        (json!({ "kind": "generate", "name": "a/b", "map": "preshape", "samples": 4 }), "name"),
+        (json!({ "kind": "train", "name": "m", "dataset": "../../etc" }), "dataset"),
+        (json!({ "kind": "train", "name": "m", "dataset": "no-such-dataset" }), "dataset"),
+        (json!({ "kind": "generate", "name": "x", "map": "preshape", "samples": 0 }), "samples"),
+        (json!({ "kind": "bake", "name": "x" }), "kind"),
+    ] {
+        let (s, _, v) = call(&app, "POST", "/v1/jobs", Some(&bad.to_string()), Some("s3cret")).await;
+        assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY, "{bad}: {v}");
+        assert_eq!(v["field"], field, "{bad}: {v}");
+    }
+    let (s, h, v) = call(&app, "POST", "/v1/jobs", Some(&job), Some("s3cret")).await;
+    assert_eq!(s, StatusCode::ACCEPTED, "{v}");
+    let id = v["id"].as_i64().expect("id");
+    assert_eq!(h.get(header::LOCATION).and_then(|l| l.to_str().ok()), Some(format!("/v1/jobs/{id}").as_str()));
+    wait_for_job(&app, id, &|v| v["progress"]["done"].as_u64() >= Some(1), Duration::from_secs(60)).await;
+    let (s, _, v) = call(&app, "POST", &format!("/v1/jobs/{id}/cancel"), None, None).await;
+    assert_eq!(s, StatusCode::UNAUTHORIZED, "{v}");
+    let (s, _, v) = call(&app, "POST", &format!("/v1/jobs/{id}/cancel"), None, Some("s3cret")).await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    let v = wait_for_job(&app, id, &|v| v["state"] == "cancelled", Duration::from_secs(60)).await;
+    let done = v["progress"]["done"].as_u64().expect("done");
+    assert!(done > 0 && done < 400, "{v}");
+    // The samples finished before the cancel are kept, in a dataset that can be resumed.
+    let m = controller::dataset::Manifest::read(&t.path().join("datasets/big")).expect("manifest");
+    assert!(!m.complete && m.sample_count as u64 >= done, "{m:?}");
+    let (s, _, v) = call(&app, "POST", &format!("/v1/jobs/{id}/cancel"), None, Some("s3cret")).await;
+    assert_eq!(s, StatusCode::CONFLICT, "{v}");
+    let (_, _, list) = call(&app, "GET", "/v1/jobs", None, None).await;
+    assert_eq!(list["jobs"].as_array().map(Vec::len), Some(1));
+}
+
+/// A generation job stopped by a shutdown is queued again, resumes at the next start from its
+/// finished samples and completes; the dataset reads back whole.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_job_in_flight_resumes_after_a_restart() {
+    let t = tempfile::tempdir().expect("tmp");
+    let job = json!({ "kind": "generate", "name": "small", "map": "preshape", "samples": 12, "seed": 3, "preset": "fast" }).to_string();
+    let id;
+    {
+        let state = AppState::open(config(t.path())).expect("opens");
+        let runner = state.start_jobs();
+        let app = service::router(state.clone());
+        let (s, _, v) = call(&app, "POST", "/v1/jobs", Some(&job), None).await;
+        assert_eq!(s, StatusCode::ACCEPTED, "{v}");
+        id = v["id"].as_i64().expect("id");
+        wait_for_job(&app, id, &|v| v["progress"]["done"].as_u64() >= Some(1), Duration::from_secs(60)).await;
+        state.shutdown(Duration::from_secs(60)).await;
+        runner.abort();
+        let (_, _, v) = call(&app, "GET", &format!("/v1/jobs/{id}"), None, None).await;
+        assert_eq!(v["state"], "queued", "{v}");
+        assert!(v["progress"]["done"].as_u64() < Some(12), "finished before the shutdown: {v}");
+    }
+    let state = AppState::open(config(t.path())).expect("reopens");
+    let _runner = state.start_jobs();
+    let app = service::router(state);
+    let v = wait_for_job(&app, id, &|v| v["state"] == "succeeded", Duration::from_secs(120)).await;
+    assert_eq!(v["result"]["samples"], 12, "{v}");
+    let (m, samples) = controller::dataset::read_dataset(&t.path().join("datasets/small")).expect("reads");
+    assert!(m.complete && samples.len() == 12);
+    assert!(m.timing.simulated < 12, "the restart simulated everything again: {}", m.timing.simulated);
+}
+
+/// A request in flight finishes on the model it started with; the next gets the new one.
+#[tokio::test(flavor = "multi_thread", worker_threads = 4)]
+async fn switching_models_while_a_request_is_in_flight() {
+    let t = tempfile::tempdir().expect("tmp");
+    let state = AppState::open(config(t.path())).expect("opens");
+    let _runner = state.start_jobs();
+    let app = service::router(state.clone());
+    let job = json!({ "kind": "train", "name": "alt", "dataset": "preshape-fast-2000", "max_epochs": 3, "hidden": [8] }).to_string();
+    let (s, _, v) = call(&app, "POST", "/v1/jobs", Some(&job), None).await;
+    assert_eq!(s, StatusCode::ACCEPTED, "{v}");
+    let id = v["id"].as_i64().expect("id");
+    let v = wait_for_job(&app, id, &|v| v["state"] != "queued" && v["state"] != "running", Duration::from_secs(120)).await;
+    assert_eq!(v["state"], "succeeded", "{v}");
+    let body = preshape_request("fast").to_string();
+    let in_flight = {
+        let (app, body) = (app.clone(), body.clone());
+        tokio::spawn(async move { call(&app, "POST", "/v1/preshape", Some(&body), None).await })
+    };
+    let t0 = Instant::now();
+    while state.pool.running() == 0 {
+        assert!(t0.elapsed() < Duration::from_secs(30), "the request never started simulating");
+        tokio::time::sleep(Duration::from_millis(5)).await;
+    }
+    let (s, _, v) = call(&app, "POST", "/v1/models/alt/activate", None, None).await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    let (s, _, first) = in_flight.await.expect("joins");
+    assert_eq!(s, StatusCode::OK, "{first}");
+    assert_eq!(first["model"]["name"], "preshape-default");
+    let (_, _, second) = call(&app, "POST", "/v1/preshape", Some(&body), None).await;
+    assert_eq!(second["model"]["name"], "alt", "{second}");
+    let (_, _, models) = call(&app, "GET", "/v1/models", None, None).await;
+    let active: Vec<&str> = models["models"].as_array().expect("models").iter()
+        .filter(|m| m["active"] == true).filter_map(|m| m["name"].as_str()).collect();
+    assert!(active.contains(&"alt") && active.contains(&"approach-default"), "{models}");
+    let (s, _, _) = call(&app, "POST", "/v1/models/nothing/activate", None, None).await;
+    assert_eq!(s, StatusCode::NOT_FOUND);
+    // The choice survives a restart.
+    drop(app);
+    let again = service::router(AppState::open(config(t.path())).expect("reopens"));
+    let (_, _, after) = call(&again, "POST", "/v1/preshape", Some(&body), None).await;
+    assert_eq!(after["model"]["name"], "alt", "{after}");
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn readiness_metrics_openapi_and_binding() {
+    let t = tempfile::tempdir().expect("tmp");
+    let mut bare = config(&t.path().join("bare"));
+    bare.default_models = None;
+    let app = service::router(AppState::open(bare).expect("opens"));
+    assert_eq!(call(&app, "GET", "/readyz", None, None).await.0, StatusCode::SERVICE_UNAVAILABLE);
+    let (s, _, v) = call(&app, "POST", "/v1/preshape", Some(&preshape_request("fast").to_string()), None).await;
+    assert_eq!(s, StatusCode::SERVICE_UNAVAILABLE, "{v}");
+    let app = service::router(AppState::open(config(&t.path().join("full"))).expect("opens"));
+    assert_eq!(call(&app, "GET", "/healthz", None, None).await.0, StatusCode::OK);
+    let (s, _, v) = call(&app, "GET", "/readyz", None, None).await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    let mut scene: Value = serde_json::from_str(sim::scene::EXAMPLE_SCENE_JSON).expect("example");
+    scene["duration_s"] = json!(0.05);
+    call(&app, "POST", "/v1/simulate", Some(&scene.to_string()), None).await;
+    let (s, _, text) = call(&app, "GET", "/metrics", None, None).await;
+    assert_eq!(s, StatusCode::OK);
+    let text = text.as_str().unwrap_or_default().to_string();
+    for m in ["preshape_requests_total", "preshape_request_duration_seconds", "preshape_simulations_total 1", "preshape_pool_queue_depth"] {
+        assert!(text.contains(m), "{m} missing from\n{text}");
+    }
+    // The OpenAPI document and the router serve the same paths.
+    let (_, _, doc) = call(&app, "GET", "/openapi.json", None, None).await;
+    let paths = doc["paths"].as_object().expect("paths");
+    for (path, methods) in paths {
+        for method in methods.as_object().expect("methods").keys() {
+            let concrete = path.replace("{id}", "1").replace("{name}", "preshape-default");
+            let (s, _, v) = call(&app, &method.to_uppercase(), &concrete, None, None).await;
+            assert!(s != StatusCode::NOT_FOUND || v["detail"].as_str().is_some_and(|d| !d.contains("no such endpoint")),
+                "{method} {path} documented but not served");
+            assert_ne!(s, StatusCode::METHOD_NOT_ALLOWED, "{method} {path}");
+        }
+    }
+    assert_eq!(paths.len(), 12, "{:?}", paths.keys().collect::<Vec<_>>());
+    // Another address than loopback needs a token.
+    let mut open = config(&t.path().join("open"));
+    open.addr = "0.0.0.0:0".parse().expect("addr");
+    assert!(AppState::open(open.clone()).is_err());
+    open.token = Some("t".into());
+    assert!(AppState::open(open).is_ok());
+}
+
+/// Over a real socket on 127.0.0.1: health and a recommendation, then a bounded burst of
+/// concurrent queries against a small pool where every request gets a 200 or a 503.
+#[tokio::test(flavor = "multi_thread", worker_threads = 4)]
+async fn over_a_real_socket_every_request_gets_an_answer() {
+    let t = tempfile::tempdir().expect("tmp");
+    let mut c = config(t.path());
+    c.workers = 1;
+    c.queue = 2;
+    let app = service::router(AppState::open(c).expect("opens"));
+    let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await.expect("binds");
+    let addr = listener.local_addr().expect("addr");
+    tokio::spawn(async move { axum::serve(listener, app).await });
+    let body = preshape_request("fast").to_string();
+    let answers = tokio::task::spawn_blocking(move || {
+        let health = loopback::request(addr, "GET", "/healthz", None, &[], Duration::from_secs(10)).expect("health");
+        assert_eq!(health.status, 200);
+        let threads: Vec<_> = (0..8)
+            .map(|_| {
+                let body = body.clone();
+                std::thread::spawn(move || loopback::request(addr, "POST", "/v1/preshape", Some(&body), &[], Duration::from_secs(120)))
+            })
+            .collect();
+        threads.into_iter().map(|t| t.join().expect("thread")).collect::<Vec<_>>()
+    })
+    .await
+    .expect("joins");
+    let statuses: Vec<u16> = answers.iter().map(|a| a.as_ref().map(|a| a.status).unwrap_or(0)).collect();
+    assert_eq!(statuses.len(), 8);
+    assert!(statuses.iter().all(|s| *s == 200 || *s == 503), "{statuses:?}");
+    assert!(statuses.contains(&200), "{statuses:?}");
+    for a in answers.iter().flatten().filter(|a| a.status == 200) {
+        assert!(a.json()["validation"]["moment_z"].is_number(), "{}", a.body);
+    }
+}
