@@ -225,6 +225,9 @@ fn corrupt_or_mismatched_checkpoints_are_refused() {
             out: None,
             limit: Some(1),
             preset: None,
+            modes: vec![],
+            surrogate: None,
+            k: 1,
         },
         &|_, _| {},
     )
@@ -248,10 +251,14 @@ fn evaluation_re_simulates_answers_through_the_simulator() {
             out: Some(out.clone()),
             limit: Some(2),
             preset: Some(Preset::Fast),
+            modes: vec![],
+            surrogate: None,
+            k: 1,
         },
         &|_, _| {},
     )
     .expect("evaluates");
+    let e = &e.modes[0];
     assert_eq!(e.rows.len(), 2);
     assert!(out.join("evaluation.json").exists() && out.join("desired_vs_actual.png").exists());
     let ck = Checkpoint::load(&dir).expect("loads");

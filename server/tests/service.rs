@@ -51,7 +51,7 @@ fn object() -> Value {
 
 fn preshape_request(preset: &str) -> Value {
     json!({ "desired": { "moment_z": -0.1 }, "object": object(),
-            "palm": { "position": [0.5, 0.7], "approach_deg": -90.0 }, "preset": preset })
+            "palm": { "position": [0.5, 0.7], "approach_deg": -90.0 }, "preset": preset, "mode": "mlp" })
 }
 
 fn mean_moment(scene: &sim::scene::SceneSpec) -> f64 {
@@ -92,7 +92,7 @@ async fn an_approach_answer_is_the_re_simulation_of_the_models_answer() {
     let t = tempfile::tempdir().expect("tmp");
     let app = service::router(AppState::open(config(t.path())).expect("opens"));
     let body = json!({ "desired": { "moment_z": 0.05 }, "object": object(),
-                       "preshape": { "joints_deg": [50.0, -55.0, -50.0, 55.0] } });
+                       "preshape": { "joints_deg": [50.0, -55.0, -50.0, 55.0] }, "mode": "mlp" });
     let (s, _, v) = call(&app, "POST", "/v1/approach", Some(&body.to_string()), None).await;
     assert_eq!(s, StatusCode::OK, "{v}");
     let ck = Checkpoint::load(&repo().join("models/approach-default")).expect("model");
@@ -110,6 +110,48 @@ async fn an_approach_answer_is_the_re_simulation_of_the_models_answer() {
     assert!((aperture - v["aperture"].as_f64().expect("aperture")).abs() < 1e-6, "{aperture} {v}");
     let actual = mean_moment(&ck.scene_for(&q, &p.answer, Preset::Fast));
     assert_eq!(v["validation"]["moment_z"].as_f64(), Some(actual));
+}
+
+/// Search mode (the default with a surrogate loaded): the plain MLP's answer and the search's
+/// candidates are all simulated, their reported moments are the simulator's, and the chosen one
+/// has the lowest simulated error, so it is never worse than the MLP's.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn search_mode_lists_simulated_candidates_and_chooses_the_best() {
+    let t = tempfile::tempdir().expect("tmp");
+    let app = service::router(AppState::open(config(t.path())).expect("opens"));
+    let mut body = preshape_request("fast");
+    body.as_object_mut().map(|o| o.remove("mode"));
+    body["k"] = json!(3);
+    let (s, _, v) = call(&app, "POST", "/v1/preshape", Some(&body.to_string()), None).await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    let search = &v["search"];
+    assert_eq!(search["mode"], "search", "{v}");
+    let candidates = search["candidates"].as_array().expect("candidates");
+    assert!(!candidates.is_empty() && candidates.len() <= 3, "{search}");
+    assert_eq!(search["simulator_calls"].as_u64(), Some(candidates.len() as u64));
+    assert_eq!(candidates[0]["source"], "mlp");
+    let chosen = search["chosen"].as_u64().expect("chosen") as usize;
+    let errors: Vec<f64> = candidates.iter().map(|c| c["abs_error"].as_f64().unwrap_or(f64::INFINITY)).collect();
+    assert!(errors.iter().all(|e| errors[chosen] <= *e), "{errors:?} chose {chosen}");
+    assert_eq!(v["validation"]["moment_z"], candidates[chosen]["simulated_moment_z"]);
+    assert_eq!(v["joints_deg"], candidates[chosen]["joints_deg"]);
+    // Each simulated moment is the simulator's for that candidate's hand.
+    let ck = Checkpoint::load(&repo().join("models/preshape-default")).expect("model");
+    let q: Query = serde_json::from_value(json!({ "map": "preshape", "desired": -0.1, "object": object(),
+        "palm": { "position": [0.5, 0.7], "approach_deg": -90.0 } })).expect("query");
+    for c in candidates {
+        let mut hand = ck.meta.hand.clone();
+        hand.palm.position = [0.5, 0.7];
+        hand.palm.approach_deg = -90.0;
+        hand.joints_deg = serde_json::from_value(c["joints_deg"].clone()).expect("joints");
+        let answer = controller::model::Answer { outputs: Default::default(), hand };
+        let scene = ck.scene_for(&q, &answer, Preset::Fast);
+        if c["simulated_moment_z"].is_null() {
+            assert!(sim::Scene::check(&scene).is_err(), "{c}: not simulated, yet a valid scene");
+            continue;
+        }
+        assert_eq!(c["simulated_moment_z"].as_f64(), Some(mean_moment(&scene)), "{}", c["source"]);
+    }
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
@@ -150,6 +192,9 @@ async fn bad_requests_get_problems_naming_the_field() {
         ("/v1/preshape", "unknown field", with(&|v| v["palm"]["colour"] = json!("red")), 422, "palm"),
         ("/v1/preshape", "out of range moment", with(&|v| v["desired"]["moment_z"] = json!(1e6)), 422, "desired.moment_z"),
         ("/v1/preshape", "unknown preset", with(&|v| v["preset"] = json!("exact")), 422, "preset"),
+        ("/v1/preshape", "unknown mode", with(&|v| v["mode"] = json!("guess")), 422, "mode"),
+        ("/v1/preshape", "no candidates", with(&|v| { v["mode"] = json!("search"); v["k"] = json!(0); }), 422, "k"),
+        ("/v1/preshape", "negative k", with(&|v| v["k"] = json!(-1)), 422, "k"),
         ("/v1/preshape", "negative width", with(&|v| v["object"]["width"] = json!(-0.2)), 422, "object.width"),
         ("/v1/preshape", "object outside the tank", with(&|v| v["object"]["center"] = json!([5.0, 0.4])), 422, "object"),
         ("/v1/preshape", "another hand", with(&|v| v["hand"] = json!({ "links": [0.2, 0.12], "thickness": 0.03 })), 422, "hand"),

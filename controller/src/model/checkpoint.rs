@@ -157,7 +157,8 @@ impl Meta {
                 ),
             ));
         }
-        let expected = FeatureSchema::for_map(meta.schema.map, meta.schema.target);
+        let expected =
+            FeatureSchema::for_role(meta.schema.role, meta.schema.map, meta.schema.target);
         if meta.schema != expected {
             return Err(ModelError::mismatch(
                 "schema",

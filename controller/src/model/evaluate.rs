@@ -6,8 +6,11 @@
 
 use super::checkpoint::Checkpoint;
 use super::error::ModelError;
+use super::recommend::{recommend, simulate_like_samples, Mode, Recommendation};
 use super::schema::{Encoding, Query};
-use crate::dataset::{read_dataset, simulate_spec, Sample};
+use super::search::SearchConfig;
+use super::surrogate::Ensemble;
+use crate::dataset::{read_dataset, Sample};
 use plotters::prelude::*;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -25,6 +28,12 @@ pub struct EvalOptions {
     pub limit: Option<usize>,
     /// Re-simulate at this preset instead of the dataset's.
     pub preset: Option<Preset>,
+    /// The modes to compare on the same targets (default: the plain MLP alone).
+    pub modes: Vec<Mode>,
+    /// The forward surrogate ensemble that `search` needs.
+    pub surrogate: Option<PathBuf>,
+    /// Candidates simulated per query in `search` mode.
+    pub k: usize,
 }
 
 /// One held-out target, as in the thesis's tables 5.1 and 5.3.
@@ -44,11 +53,18 @@ pub struct EvalRow {
     /// The dataset's parameters for this target and the model's.
     pub params_dataset: BTreeMap<String, Real>,
     pub params_model: BTreeMap<String, Real>,
+    /// Simulator wall time of the chosen answer.
     pub sim_wall_time_s: f64,
+    /// Where the chosen answer came from (`mlp`, `search`, ...), simulations run for this
+    /// query, and its whole time (search and simulations).
+    pub source: String,
+    pub simulator_calls: usize,
+    pub time_s: f64,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct EvalSummary {
+    pub mode: Mode,
     pub model: String,
     pub dataset: String,
     pub target: String,
@@ -73,6 +89,9 @@ pub struct EvalSummary {
     /// Mean simulator wall time per answer (s), and the whole evaluation's wall time.
     pub sim_wall_time_s: f64,
     pub wall_time_s: f64,
+    /// Mean simulations and mean time (search and simulations) per query.
+    pub simulator_calls_per_query: f64,
+    pub time_per_query_s: f64,
     /// Root mean square parameter error per output (diagnostic).
     pub parameter_rmse: BTreeMap<String, Real>,
 }
@@ -81,6 +100,12 @@ pub struct EvalSummary {
 pub struct Evaluation {
     pub summary: EvalSummary,
     pub rows: Vec<EvalRow>,
+}
+
+/// Several modes on the same held-out targets.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Comparison {
+    pub modes: Vec<Evaluation>,
 }
 
 /// The held-out samples: the model's own test split when `data` is its training dataset,
@@ -118,13 +143,20 @@ fn quantile(sorted: &[Real], q: Real) -> Real {
     sorted[lo] + (sorted[hi] - sorted[lo]) * (pos - lo as Real)
 }
 
-/// Evaluates a checkpoint against held-out targets; `progress(done, total)` after each answer.
+/// Evaluates a checkpoint against held-out targets in each of `opts.modes` (the plain MLP when
+/// none is given), all on the same targets; `progress(done, total)` after each answer. The
+/// first mode's evaluation goes to `evaluation.json`, all of them to `comparison.json` and
+/// `comparison.png` when there are several.
 pub fn evaluate(
     opts: &EvalOptions,
     progress: &(dyn Fn(usize, usize) + Sync),
-) -> Result<Evaluation, ModelError> {
-    let started = Instant::now();
+) -> Result<Comparison, ModelError> {
     let ck = Checkpoint::load(&opts.model)?;
+    let surrogate = opts.surrogate.as_deref().map(Ensemble::load).transpose()?;
+    let modes = if opts.modes.is_empty() { vec![Mode::Mlp] } else { opts.modes.clone() };
+    if modes.contains(&Mode::Search) && surrogate.is_none() {
+        return Err(ModelError::invalid("surrogate", "search mode needs --surrogate DIR"));
+    }
     let mut samples = held_out(&ck, &opts.data)?;
     if let Some(n) = opts.limit {
         samples.truncate(n);
@@ -140,43 +172,60 @@ pub fn evaluate(
     if queries.is_empty() {
         return Err(ModelError::invalid("data", "no held-out target to evaluate"));
     }
-    // Single-query latency, as the service sees it.
+    // Single-query latency of the plain MLP, as the service sees it.
     let t0 = Instant::now();
-    let predictions: Vec<_> = queries.iter().map(|(_, q)| ck.predict(q)).collect();
+    for (_, q) in &queries {
+        std::hint::black_box(ck.predict(q)).ok();
+    }
     let query_time_us = t0.elapsed().as_secs_f64() * 1e6 / queries.len() as f64;
     let preset = opts.preset.unwrap_or(ck.meta.dataset.preset);
+    let simulate = simulate_like_samples(schema.target, ck.meta.min_contact_time_s);
     let done = std::sync::atomic::AtomicUsize::new(0);
-    let total = queries.len();
-    let rows: Vec<EvalRow> = queries
-        .par_iter()
-        .zip(predictions.par_iter())
-        .map(|((sample, q), prediction)| {
-            let row = eval_row(&ck, sample, q, prediction, preset);
-            progress(done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1, total);
-            row
-        })
-        .collect();
-    let summary = summarise(&ck, opts, preset, &rows, query_time_us, started);
-    let evaluation = Evaluation { summary, rows };
+    let total = queries.len() * modes.len();
+    let search_config = SearchConfig::default();
+    let mut evaluations = Vec::new();
+    for mode in &modes {
+        let started = Instant::now();
+        let rows: Vec<EvalRow> = queries
+            .par_iter()
+            .map(|(sample, q)| {
+                let r = recommend(&ck, surrogate.as_ref(), q, *mode, opts.k.max(1), preset, &search_config, &simulate);
+                let row = eval_row(&ck, sample, q, r);
+                progress(done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1, total);
+                row
+            })
+            .collect();
+        let summary = summarise(&ck, opts, *mode, preset, &rows, query_time_us, started);
+        evaluations.push(Evaluation { summary, rows });
+    }
+    let comparison = Comparison { modes: evaluations };
     if let Some(out) = &opts.out {
         std::fs::create_dir_all(out).map_err(|e| ModelError::io(out, e))?;
-        let path = out.join("evaluation.json");
-        let json = serde_json::to_vec_pretty(&evaluation)
-            .map_err(|e| ModelError::invalid("evaluation", e.to_string()))?;
-        std::fs::write(&path, json).map_err(|e| ModelError::io(&path, e))?;
+        write_json(&out.join("evaluation.json"), &comparison.modes[0])?;
         let png = out.join("desired_vs_actual.png");
-        draw(&png, &evaluation)
+        draw(&png, &comparison.modes[0])
             .map_err(|e| ModelError::invalid("desired_vs_actual.png", e.to_string()))?;
+        if comparison.modes.len() > 1 {
+            write_json(&out.join("comparison.json"), &comparison)?;
+            let png = out.join("comparison.png");
+            draw_comparison(&png, &comparison)
+                .map_err(|e| ModelError::invalid("comparison.png", e.to_string()))?;
+        }
     }
-    Ok(evaluation)
+    Ok(comparison)
+}
+
+fn write_json<T: Serialize>(path: &Path, v: &T) -> Result<(), ModelError> {
+    let json =
+        serde_json::to_vec_pretty(v).map_err(|e| ModelError::invalid("evaluation", e.to_string()))?;
+    std::fs::write(path, json).map_err(|e| ModelError::io(path, e))
 }
 
 fn eval_row(
     ck: &Checkpoint,
     sample: &Sample,
     q: &Query,
-    prediction: &Result<super::predict::Prediction, ModelError>,
-    preset: Preset,
+    recommendation: Result<Recommendation, ModelError>,
 ) -> EvalRow {
     let schema = &ck.meta.schema;
     let desired = q.desired();
@@ -198,28 +247,31 @@ fn eval_row(
         params_dataset,
         params_model: BTreeMap::new(),
         sim_wall_time_s: 0.0,
+        source: String::new(),
+        simulator_calls: 0,
+        time_s: 0.0,
     };
-    let p = match prediction {
-        Ok(p) => p,
+    let r = match recommendation {
+        Ok(r) => r,
         Err(e) => {
             row.note = Some(format!("no answer: {e}"));
             return row;
         }
     };
-    row.params_model = p.answer.outputs.clone();
-    row.extrapolation = p.extrapolation();
-    let spec = ck.scene_for(q, &p.answer, preset);
-    let t0 = Instant::now();
-    let simulated = simulate_spec(sample.index, spec, ck.meta.min_contact_time_s);
-    row.sim_wall_time_s = t0.elapsed().as_secs_f64();
-    row.note = simulated.reason.clone();
-    if let Some(r) = &simulated.result {
-        let actual = schema.target.of(r);
+    row.extrapolation = ck.predict(q).map(|p| p.extrapolation()).unwrap_or(false);
+    row.simulator_calls = r.simulator_calls;
+    row.time_s = r.search_time_s + r.simulation_time_s;
+    let best = r.best();
+    row.source = best.candidate.source.clone();
+    row.params_model = best.candidate.outputs.clone();
+    row.sim_wall_time_s = best.simulated.wall_time_s;
+    row.note = best.simulated.note.clone();
+    row.contact_time_s = best.simulated.contact_time_s;
+    if let Some(actual) = best.simulated.moment_z {
         row.actual = Some(actual);
         row.abs_error = Some((actual - desired).abs());
         row.rel_error = Some((actual - desired).abs() / desired.abs().max(Real::MIN_POSITIVE));
         row.direction_agrees = Some(actual.signum() == desired.signum());
-        row.contact_time_s = r.contact_time_s;
     }
     row
 }
@@ -227,6 +279,7 @@ fn eval_row(
 fn summarise(
     ck: &Checkpoint,
     opts: &EvalOptions,
+    mode: Mode,
     preset: Preset,
     rows: &[EvalRow],
     query_time_us: f64,
@@ -266,6 +319,7 @@ fn summarise(
         }
     }
     EvalSummary {
+        mode,
         model: ck.meta.name.clone(),
         dataset: opts.data.display().to_string(),
         target: ck.meta.schema.target.name().into(),
@@ -287,6 +341,8 @@ fn summarise(
         query_time_us,
         sim_wall_time_s: rows.iter().map(|r| r.sim_wall_time_s).sum::<f64>() / n,
         wall_time_s: started.elapsed().as_secs_f64(),
+        simulator_calls_per_query: rows.iter().map(|r| r.simulator_calls as f64).sum::<f64>() / n,
+        time_per_query_s: rows.iter().map(|r| r.time_s).sum::<f64>() / n,
         parameter_rmse,
     }
 }
@@ -312,8 +368,9 @@ fn draw(path: &Path, e: &Evaluation) -> Result<(), Box<dyn std::error::Error>> {
     let mut chart = ChartBuilder::on(&root)
         .caption(
             format!(
-                "{}: {} desired vs re-simulated (median rel. error {:.0}%)",
+                "{} ({}): {} desired vs re-simulated (median rel. error {:.0}%)",
                 s.model,
+                s.mode.name(),
                 s.target,
                 100.0 * s.median_rel_error
             ),
@@ -339,3 +396,43 @@ fn draw(path: &Path, e: &Evaluation) -> Result<(), Box<dyn std::error::Error>> {
     root.present()?;
     Ok(())
 }
+
+/// Median relative error against mean time per query, one point per mode.
+fn draw_comparison(path: &Path, c: &Comparison) -> Result<(), Box<dyn std::error::Error>> {
+    sim::output::register_font();
+    let pts: Vec<(f64, f64, &str)> = c
+        .modes
+        .iter()
+        .map(|e| (e.summary.time_per_query_s.max(1e-3), 100.0 * e.summary.median_rel_error, e.summary.mode.name()))
+        .collect();
+    let root = BitMapBackend::new(path, (800, 600)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let x1 = pts.iter().map(|p| p.0).fold(0.0, f64::max) * 1.3;
+    let y1 = pts.iter().map(|p| p.1).fold(0.0, f64::max) * 1.2;
+    if pts.is_empty() || !(x1 > 0.0 && y1 > 0.0) {
+        root.present()?;
+        return Ok(());
+    }
+    let mut chart = ChartBuilder::on(&root)
+        .caption("median relative moment error vs time per query", ("sans-serif", 18))
+        .margin(12)
+        .x_label_area_size(40)
+        .y_label_area_size(60)
+        .build_cartesian_2d(0.0..x1, 0.0..y1)?;
+    chart
+        .configure_mesh()
+        .x_desc("time per query, search and re-simulation (s)")
+        .y_desc("median relative error (%)")
+        .draw()?;
+    for (x, y, name) in &pts {
+        chart.draw_series(std::iter::once(Circle::new((*x, *y), 6, RED.filled())))?;
+        chart.draw_series(std::iter::once(Text::new(
+            name.to_string(),
+            (*x, *y + 0.03 * y1),
+            ("sans-serif", 16),
+        )))?;
+    }
+    root.present()?;
+    Ok(())
+}
+

@@ -82,10 +82,23 @@ fn col(name: &str, encoding: Encoding) -> Column {
     }
 }
 
+/// What a network computes: an inverse map (desired moment -> hand parameters), or the forward
+/// surrogate of the simulator (hand parameters -> moment and force) that candidate search
+/// descends.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum Role {
+    #[default]
+    Inverse,
+    Forward,
+}
+
 /// The feature schema of a model: recorded in its checkpoint and checked on every load.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct FeatureSchema {
     pub version: u32,
+    #[serde(default)]
+    pub role: Role,
     pub map: MapKind,
     pub target: Target,
     pub inputs: Vec<Column>,
@@ -104,7 +117,70 @@ const OBJECT_COLUMNS: [&str; 6] = [
     "object_angle_deg",
 ];
 
+/// The forward surrogate's inputs: everything a simulated sample varies.
+pub const FORWARD_INPUTS: [&str; 13] = [
+    "object_circle",
+    "object_width",
+    "object_height",
+    "object_x",
+    "object_y",
+    "object_angle_deg",
+    "palm_x",
+    "palm_y",
+    "approach_deg",
+    "t1_deg",
+    "t2_deg",
+    "t3_deg",
+    "t4_deg",
+];
+
 impl FeatureSchema {
+    pub fn for_role(role: Role, map: MapKind, target: Target) -> Self {
+        match role {
+            Role::Inverse => Self::for_map(map, target),
+            Role::Forward => {
+                let inputs: Vec<Column> = FORWARD_INPUTS
+                    .iter()
+                    .map(|c| {
+                        let e = if *c == "approach_deg" { Encoding::Angle } else { Encoding::Linear };
+                        col(c, e)
+                    })
+                    .collect();
+                FeatureSchema {
+                    version: SCHEMA_VERSION,
+                    role,
+                    map,
+                    target,
+                    inputs,
+                    outputs: vec![
+                        col("moment", Encoding::Linear),
+                        col("force_x", Encoding::Linear),
+                        col("force_y", Encoding::Linear),
+                    ],
+                }
+            }
+        }
+    }
+
+    /// The physical inputs and outputs of a sample for this schema's network.
+    pub fn row_of(&self, s: &Sample) -> Option<(Vec<Real>, Vec<Real>)> {
+        match self.role {
+            Role::Inverse => {
+                let q = self.query_of(s)?;
+                Some((self.input_values(&q).ok()?, self.output_values(s)?))
+            }
+            Role::Forward => {
+                let r = s.result.as_ref()?;
+                let inputs = self
+                    .inputs
+                    .iter()
+                    .map(|c| s.features.get(&c.name).copied())
+                    .collect::<Option<Vec<Real>>>()?;
+                Some((inputs, vec![self.target.of(r), r.force[0], r.force[1]]))
+            }
+        }
+    }
+
     pub fn for_map(map: MapKind, target: Target) -> Self {
         let mut inputs = vec![col("desired", Encoding::Linear)];
         inputs.extend(OBJECT_COLUMNS.iter().map(|c| col(c, Encoding::Linear)));
@@ -131,6 +207,7 @@ impl FeatureSchema {
         };
         FeatureSchema {
             version: SCHEMA_VERSION,
+            role: Role::Inverse,
             map,
             target,
             inputs,

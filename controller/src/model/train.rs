@@ -14,7 +14,7 @@ use super::checkpoint::{
 use super::error::ModelError;
 use super::mlp::{Activation, Mlp, MlpConfig};
 use super::normalise::Standardiser;
-use super::schema::{Encoding, FeatureSchema, Target};
+use super::schema::{Encoding, FeatureSchema, Role, Target};
 use crate::dataset::{read_dataset, Manifest, Sample};
 use burn::module::Module;
 use burn::optim::{AdamConfig, GradientsParams, ModuleOptimizer};
@@ -48,6 +48,14 @@ pub struct TrainConfig {
     pub test_share: f64,
     pub seed: u64,
     pub target: Target,
+    /// An inverse map, or a forward surrogate of the simulator.
+    #[serde(default)]
+    pub role: Role,
+    /// Seed of the train/validation/test split when it differs from `seed`: the members of a
+    /// surrogate ensemble share the inverse model's split, so that its test targets stay
+    /// unseen by every network that answers them.
+    #[serde(default)]
+    pub split_seed: Option<u64>,
 }
 
 impl Default for TrainConfig {
@@ -66,6 +74,8 @@ impl Default for TrainConfig {
             test_share: 0.15,
             seed: 2026,
             target: Target::MeanMomentZ,
+            role: Role::Inverse,
+            split_seed: None,
         }
     }
 }
@@ -154,9 +164,7 @@ impl Rows {
             outputs: Vec::new(),
         };
         for s in samples.iter().filter(|s| s.usable) {
-            let Some(q) = schema.query_of(s) else { continue };
-            let (Ok(inputs), Some(outputs)) = (schema.input_values(&q), schema.output_values(s))
-            else {
+            let Some((inputs, outputs)) = schema.row_of(s) else {
                 continue;
             };
             rows.index.push(s.index);
@@ -208,7 +216,8 @@ fn dataset_hand(samples: &[Sample]) -> Result<HandSpec, ModelError> {
 /// Seeded split of row positions into (train, validation, test).
 fn split(n: usize, cfg: &TrainConfig) -> (Vec<usize>, Vec<usize>, Vec<usize>) {
     let mut order: Vec<usize> = (0..n).collect();
-    order.shuffle(&mut ChaCha8Rng::seed_from_u64(cfg.seed ^ 0x5EED_5EED));
+    let seed = cfg.split_seed.unwrap_or(cfg.seed);
+    order.shuffle(&mut ChaCha8Rng::seed_from_u64(seed ^ 0x5EED_5EED));
     let n_test = (n as f64 * cfg.test_share).round() as usize;
     let n_val = ((n as f64 * cfg.validation_share).round() as usize).max(1);
     let test = order[..n_test].to_vec();
@@ -267,7 +276,7 @@ pub fn train(opts: &TrainOptions, progress: EpochProgress) -> Result<TrainOutcom
         ));
     }
     let (manifest, samples) = read_dataset(&opts.data)?;
-    let schema = FeatureSchema::for_map(manifest.map, cfg.target);
+    let schema = FeatureSchema::for_role(cfg.role, manifest.map, cfg.target);
     let rows = Rows::of(&schema, &samples);
     if rows.x.len() < 20 {
         return Err(ModelError::invalid(

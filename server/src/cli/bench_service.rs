@@ -26,6 +26,9 @@ pub struct Args {
     workers: usize,
     #[arg(long, default_value_t = 8)]
     queue: usize,
+    /// Recommendation mode of the queries: mlp or search.
+    #[arg(long, default_value = "mlp")]
+    mode: String,
 }
 
 /// Resident memory of this process (kB), from /proc where there is one.
@@ -69,6 +72,7 @@ pub fn run(a: Args) -> Result<()> {
             "object": { "shape": "rectangle", "width": 0.2, "height": 0.2, "center": [0.5, 0.4] },
             "palm": { "position": [0.5, 0.7], "approach_deg": -90.0 },
             "preset": preset.name(),
+            "mode": a.mode,
         })
         .to_string();
         let next = Arc::new(AtomicUsize::new(0));

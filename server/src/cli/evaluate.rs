@@ -2,7 +2,7 @@
 //! answers for held-out targets and compare desired with actual moments.
 
 use anyhow::Result;
-use controller::model::{self, EvalOptions};
+use controller::model::{self, EvalOptions, Mode};
 use indicatif::{ProgressBar, ProgressStyle};
 use sim::scene::Preset;
 use std::path::PathBuf;
@@ -25,6 +25,19 @@ pub struct Args {
     /// Re-simulate at this preset instead of the dataset's.
     #[arg(long, value_parser = super::simulate::parse_preset)]
     preset: Option<Preset>,
+    /// Modes to compare on the same targets: mlp, search (comma separated).
+    #[arg(long, value_delimiter = ',', default_value = "mlp", value_parser = parse_mode)]
+    modes: Vec<Mode>,
+    /// Forward surrogate ensemble directory (needed by search).
+    #[arg(long)]
+    surrogate: Option<PathBuf>,
+    /// Candidates simulated per query in search mode.
+    #[arg(long, default_value_t = 4)]
+    k: usize,
+}
+
+fn parse_mode(s: &str) -> Result<Mode, String> {
+    Mode::parse(s).ok_or_else(|| format!("unknown mode '{s}'; expected mlp or search"))
 }
 
 pub fn run(a: Args) -> Result<()> {
@@ -34,6 +47,9 @@ pub fn run(a: Args) -> Result<()> {
         out: a.out,
         limit: a.limit,
         preset: a.preset,
+        modes: a.modes,
+        surrogate: a.surrogate,
+        k: a.k,
     };
     let bar = ProgressBar::new(0);
     bar.set_style(
@@ -45,6 +61,11 @@ pub fn run(a: Args) -> Result<()> {
         bar.set_position(done as u64);
     })?;
     bar.finish_and_clear();
-    println!("{}", serde_json::to_string_pretty(&e.summary)?);
+    if e.modes.len() == 1 {
+        println!("{}", serde_json::to_string_pretty(&e.modes[0].summary)?);
+    } else {
+        let summaries: Vec<_> = e.modes.iter().map(|m| &m.summary).collect();
+        println!("{}", serde_json::to_string_pretty(&summaries)?);
+    }
     Ok(())
 }

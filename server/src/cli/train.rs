@@ -36,6 +36,13 @@ pub struct Args {
     weight_decay: f64,
     #[arg(long, default_value_t = TrainConfig::default().seed)]
     seed: u64,
+    /// Train the forward surrogate ensemble (moment and force from the hand and object)
+    /// instead of the inverse map; --out then holds one checkpoint per member.
+    #[arg(long)]
+    surrogate: bool,
+    /// Ensemble members of the surrogate (seeds seed, seed + 1, ...).
+    #[arg(long, default_value_t = 5)]
+    members: usize,
 }
 
 fn parse_activation(s: &str) -> Result<Activation, String> {
@@ -62,6 +69,24 @@ pub fn run(a: Args) -> Result<()> {
         target: a.target,
         ..TrainConfig::default()
     };
+    if a.surrogate {
+        let command = std::env::args().collect::<Vec<_>>().join(" ");
+        let e = model::train_ensemble(&a.data, &a.out, a.members, &config, &command, &|r, max| {
+            eprint!("\repoch {}/{max} train {:.4} validation {:.4}   ", r.epoch, r.train_loss, r.validation_loss);
+        })?;
+        eprintln!();
+        for (name, m) in e.meta.members.iter().zip(&e.members) {
+            eprintln!(
+                "{}/{name}: {} epochs, best {}, test loss {:.4}, moment RMSE {:.4} N m/m",
+                a.out.display(),
+                m.meta.curve.len(),
+                m.meta.best_epoch,
+                m.meta.test_metrics.loss,
+                m.meta.test_metrics.rmse.get("moment").copied().unwrap_or(f64::NAN)
+            );
+        }
+        return Ok(());
+    }
     let opts = TrainOptions {
         data: a.data,
         out: a.out.clone(),

@@ -85,14 +85,24 @@ pub fn spec() -> Value {
                     "links": { "type": "array", "items": { "type": "number" }, "minItems": 2, "maxItems": 2 },
                     "thickness": { "type": "number" }, "joint_speeds_rad_s": { "type": "array", "items": { "type": "number" }, "minItems": 4, "maxItems": 4 } } },
                 "Preset": { "type": "string", "enum": ["fast", "standard", "accurate"], "default": "fast" },
+                "Mode": { "type": "string", "enum": ["mlp", "search"], "description": "plain MLP answer, or surrogate search with the best of k simulated candidates (default when a surrogate is loaded)" },
+                "SearchReport": { "type": "object", "properties": {
+                    "mode": { "type": "string" }, "chosen": { "type": "integer" }, "reason": { "type": "string" },
+                    "simulator_calls": { "type": "integer" }, "search_time_s": { "type": "number" }, "simulation_time_s": { "type": "number" },
+                    "candidates": { "type": "array", "items": { "type": "object", "properties": {
+                        "source": { "type": "string" }, "joints_deg": { "type": "array", "items": { "type": "number" } },
+                        "palm": { "type": "object" }, "predicted_moment_z": { "type": ["number", "null"] }, "predicted_std": { "type": ["number", "null"] },
+                        "simulated_moment_z": { "type": ["number", "null"] }, "abs_error": { "type": ["number", "null"] }, "note": { "type": ["string", "null"] } } } } } },
                 "PreshapeRequest": { "type": "object", "additionalProperties": false, "required": ["desired", "object", "palm"], "properties": {
                     "desired": { "$ref": "#/components/schemas/Desired" }, "object": { "$ref": "#/components/schemas/Object" },
                     "palm": { "$ref": "#/components/schemas/Palm" }, "preset": { "$ref": "#/components/schemas/Preset" },
-                    "hand": { "$ref": "#/components/schemas/Hand" } } },
+                    "hand": { "$ref": "#/components/schemas/Hand" }, "mode": { "$ref": "#/components/schemas/Mode" },
+                    "k": { "type": "integer", "minimum": 1, "maximum": 8, "default": 2 } } },
                 "ApproachRequest": { "type": "object", "additionalProperties": false, "required": ["desired", "object", "preshape"], "properties": {
                     "desired": { "$ref": "#/components/schemas/Desired" }, "object": { "$ref": "#/components/schemas/Object" },
                     "preshape": { "type": "object", "required": ["joints_deg"], "properties": { "joints_deg": { "type": "array", "items": { "type": "number" }, "minItems": 4, "maxItems": 4 } } },
-                    "preset": { "$ref": "#/components/schemas/Preset" }, "hand": { "$ref": "#/components/schemas/Hand" } } },
+                    "preset": { "$ref": "#/components/schemas/Preset" }, "hand": { "$ref": "#/components/schemas/Hand" },
+                    "mode": { "$ref": "#/components/schemas/Mode" }, "k": { "type": "integer", "minimum": 1, "maximum": 8, "default": 2 } } },
                 "Validation": { "type": "object", "properties": {
                     "moment_z": { "type": ["number", "null"] }, "quantity": { "type": "string" }, "end_window_moment_z": { "type": ["number", "null"] },
                     "abs_error": { "type": ["number", "null"] }, "rel_error": { "type": ["number", "null"] },
@@ -103,12 +113,14 @@ pub fn spec() -> Value {
                 "PreshapeAnswer": { "type": "object", "properties": {
                     "joints_deg": { "type": "array", "items": { "type": "number" } }, "validation": { "$ref": "#/components/schemas/Validation" },
                     "model": { "$ref": "#/components/schemas/Model" }, "extrapolation": { "type": "boolean" },
-                    "extrapolated": { "type": "array", "items": { "type": "string" } } } },
+                    "extrapolated": { "type": "array", "items": { "type": "string" } },
+                    "search": { "$ref": "#/components/schemas/SearchReport" } } },
                 "ApproachAnswer": { "type": "object", "properties": {
                     "palm": { "type": "object", "properties": { "position": { "type": "array", "items": { "type": "number" } }, "approach_deg": { "type": "number" } } },
                     "aperture": { "type": "number" }, "joints_deg": { "type": "array", "items": { "type": "number" } },
                     "validation": { "$ref": "#/components/schemas/Validation" }, "model": { "$ref": "#/components/schemas/Model" },
-                    "extrapolation": { "type": "boolean" }, "extrapolated": { "type": "array", "items": { "type": "string" } } } },
+                    "extrapolation": { "type": "boolean" }, "extrapolated": { "type": "array", "items": { "type": "string" } },
+                    "search": { "$ref": "#/components/schemas/SearchReport" } } },
                 "Scene": { "type": "object", "description": "a scene (SPEC section 2)" },
                 "Result": { "type": "object", "description": "a result (SPEC section 3)" },
                 "JobRequest": { "type": "object", "additionalProperties": false, "required": ["kind", "name"], "properties": {

@@ -2,12 +2,11 @@
 //! re-simulating it with the real simulator; the answer reports the moment it really produces.
 
 use super::problem::{ApiJson, Problem};
-use super::simulate::run_scene;
 use super::AppState;
 use axum::extract::State;
 use axum::Json;
 use controller::dataset::{MapKind, SampleResult};
-use controller::model::{ModelError, Query};
+use controller::model::{Mode, ModelError, Query, SearchConfig, Simulated};
 use serde::{Deserialize, Serialize};
 use sim::scene::spec::{HandSpec, ObjectSpec, PalmSpec};
 use sim::scene::{Preset, SceneSpec};
@@ -16,6 +15,10 @@ use sim::SimError;
 
 /// Largest desired moment accepted (N m per metre); the datasets' moments are below 2.
 const MAX_DESIRED: Real = 100.0;
+/// Candidates simulated per search-mode request: the MLP's answer and the best search
+/// candidate by default (two simulations, in parallel on two workers' cores), at most 8.
+const DEFAULT_K: usize = 2;
+const MAX_K: usize = 8;
 
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -43,6 +46,12 @@ pub struct PreshapeRequest {
     pub preset: Option<String>,
     #[serde(default)]
     pub hand: Option<HandGeometry>,
+    /// `mlp` or `search` (default: search when a surrogate is loaded).
+    #[serde(default)]
+    pub mode: Option<String>,
+    /// Candidates simulated in search mode (default 2).
+    #[serde(default)]
+    pub k: Option<usize>,
 }
 
 #[derive(Debug, Clone, Deserialize)]
@@ -61,6 +70,10 @@ pub struct ApproachRequest {
     pub preset: Option<String>,
     #[serde(default)]
     pub hand: Option<HandGeometry>,
+    #[serde(default)]
+    pub mode: Option<String>,
+    #[serde(default)]
+    pub k: Option<usize>,
 }
 
 /// The re-simulation of an answer.
@@ -97,6 +110,7 @@ pub struct PreshapeAnswer {
     pub extrapolation: bool,
     /// The inputs outside the model's training ranges.
     pub extrapolated: Vec<String>,
+    pub search: SearchReport,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -114,6 +128,7 @@ pub struct ApproachAnswer {
     pub model: ModelInfo,
     pub extrapolation: bool,
     pub extrapolated: Vec<String>,
+    pub search: SearchReport,
 }
 
 fn preset_of(p: &Option<String>) -> Result<Preset, Problem> {
@@ -171,9 +186,96 @@ fn hand_for(template: &HandSpec, palm_width: Option<Real>, hand: &Option<HandGeo
 }
 
 struct Proven {
-    prediction: controller::model::Prediction,
+    answer: controller::model::Answer,
+    extrapolated: Vec<String>,
     validation: Validation,
     model: ModelInfo,
+    search: SearchReport,
+}
+
+/// How an answer was found: the candidates, each with its simulated moment, and the choice.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SearchReport {
+    pub mode: String,
+    pub chosen: usize,
+    pub reason: String,
+    pub candidates: Vec<CandidateReport>,
+    pub simulator_calls: usize,
+    pub search_time_s: f64,
+    pub simulation_time_s: f64,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct CandidateReport {
+    pub source: String,
+    pub joints_deg: [Real; 4],
+    pub palm: PalmAnswer,
+    /// What the forward surrogate predicted (not simulated); null for the plain MLP mode.
+    pub predicted_moment_z: Option<Real>,
+    pub predicted_std: Option<Real>,
+    /// What the simulator gave.
+    pub simulated_moment_z: Option<Real>,
+    pub abs_error: Option<Real>,
+    pub note: Option<String>,
+}
+
+fn mode_of(m: &Option<String>, has_surrogate: bool) -> Result<Mode, Problem> {
+    match m {
+        None => Ok(if has_surrogate { Mode::Search } else { Mode::Mlp }),
+        Some(s) => Mode::parse(s).ok_or_else(|| {
+            Problem::unprocessable("mode", format!("unknown mode '{s}'; expected mlp or search"))
+        }),
+    }
+}
+
+fn finite(v: Real) -> Option<Real> {
+    v.is_finite().then_some(v)
+}
+
+/// The simulator for the service: the target quantity of the answer's scene, stopped at the
+/// request's deadline.
+fn simulate_until(
+    target: controller::model::Target,
+    deadline: std::time::Instant,
+    limit_s: f64,
+) -> impl Fn(SceneSpec) -> Simulated + Sync {
+    move |spec| {
+        let t0 = std::time::Instant::now();
+        let stop = || {
+            (std::time::Instant::now() > deadline)
+                .then(|| format!("the request's time limit of {limit_s} s passed"))
+        };
+        let run = sim::Scene::check(&spec)
+            .map_err(SimError::from)
+            .and_then(|scene| sim::Simulation::new(scene)?.run_or_stop(&stop));
+        let mut out = Simulated {
+            moment_z: None,
+            end_window_moment_z: None,
+            end_reason: None,
+            contact_time_s: None,
+            note: None,
+            wall_time_s: 0.0,
+            stopped: false,
+        };
+        match run {
+            Ok(r) => {
+                out.moment_z = Some(target.of(&SampleResult::from_result(&r)));
+                out.end_window_moment_z = Some(r.moment_z);
+                out.end_reason = Some(format!("{:?}", r.end_reason).to_lowercase());
+                out.contact_time_s = r.contact_time_s;
+                if r.contact_time_s.is_none() {
+                    out.note = Some("the fingers did not touch the object within the simulated time".into());
+                }
+            }
+            Err(SimError::Stopped { time_s, reason }) => {
+                out.stopped = true;
+                out.note = Some(format!("stopped at t = {time_s:.3} s: {reason}"));
+            }
+            Err(e) => out.note = Some(format!("this hand could not be simulated: {e}")),
+        }
+        out.wall_time_s = t0.elapsed().as_secs_f64();
+        out
+    }
 }
 
 async fn recommend(
@@ -181,70 +283,115 @@ async fn recommend(
     query: Query,
     hand: HandSpec,
     preset: Preset,
+    mode: Option<String>,
+    k: Option<usize>,
 ) -> Result<Proven, Problem> {
     let map = query.map();
     let model = state.registry.active(map).ok_or_else(|| {
         Problem::unavailable(format!("no model is loaded for the {} map", map.name()))
     })?;
+    let surrogate = state.registry.surrogate(map);
+    let mode = mode_of(&mode, surrogate.is_some())?;
+    if mode == Mode::Search && surrogate.is_none() {
+        return Err(Problem::unprocessable("mode", format!("search needs a forward surrogate for the {} map; none is loaded", map.name())));
+    }
+    let k = k.unwrap_or(DEFAULT_K);
+    if k == 0 || k > MAX_K {
+        return Err(Problem::unprocessable("k", format!("must lie in 1..={MAX_K}")));
+    }
     let ck = &model.checkpoint;
     ck.check_hand(&hand).map_err(model_problem)?;
     let prediction = ck.predict(&query).map_err(model_problem)?;
-    let spec = ck.scene_for(&query, &prediction.answer, preset);
-    let t0 = std::time::Instant::now();
-    let simulated = run_scene(state, spec).await?;
-    let wall_time_s = t0.elapsed().as_secs_f64();
-    let target = ck.meta.schema.target;
-    let desired = query.desired();
-    let mut v = Validation {
-        moment_z: None,
-        quantity: target.name().into(),
-        end_window_moment_z: None,
-        abs_error: None,
-        rel_error: None,
-        direction_agrees: None,
-        contact_time_s: None,
-        end_reason: None,
-        preset: preset.name().into(),
-        wall_time_s,
-        note: None,
-    };
-    match simulated {
-        Ok(r) => {
-            let actual = target.of(&SampleResult::from_result(&r));
-            v.moment_z = Some(actual);
-            v.end_window_moment_z = Some(r.moment_z);
-            v.abs_error = Some((actual - desired).abs());
-            v.rel_error = Some((actual - desired).abs() / desired.abs().max(Real::MIN_POSITIVE));
-            v.direction_agrees = Some(actual.signum() == desired.signum());
-            v.contact_time_s = r.contact_time_s;
-            v.end_reason = Some(format!("{:?}", r.end_reason).to_lowercase());
-            if r.contact_time_s.is_none() {
-                v.note = Some("the fingers did not touch the object within the simulated time".into());
-            }
-            if let Some(rel) = v.rel_error {
-                state
-                    .metrics
-                    .resim_rel_error
-                    .get_or_create(&super::metrics::PresetLabels {
-                        map: map.name().into(),
-                        preset: preset.name().into(),
-                    })
-                    .observe(rel);
-            }
-        }
-        Err(SimError::Stopped { time_s, reason }) => {
-            return Err(Problem::timeout(format!(
-                "the re-simulation stopped at t = {time_s:.3} s: {reason}"
-            )))
-        }
-        Err(e) => v.note = Some(format!("the recommended hand could not be simulated: {e}")),
+    let timeout = state.config.request_timeout;
+    let (m, q) = (model.clone(), query.clone());
+    let recommendation = state
+        .pool
+        .run(timeout, move |deadline| {
+            let simulate = simulate_until(m.checkpoint.meta.schema.target, deadline, timeout.as_secs_f64());
+            controller::model::recommend(
+                &m.checkpoint,
+                surrogate.as_deref(),
+                &q,
+                mode,
+                k,
+                preset,
+                &SearchConfig::default(),
+                &simulate,
+            )
+        })
+        .await?
+        .map_err(model_problem)?;
+    state.metrics.simulations.inc_by(recommendation.simulator_calls as u64);
+    if let Some(c) = recommendation.candidates.iter().find(|c| c.simulated.stopped) {
+        return Err(Problem::timeout(format!(
+            "the re-simulation did not finish: {}",
+            c.simulated.note.clone().unwrap_or_default()
+        )));
     }
+    let desired = query.desired();
+    let best = recommendation.best();
+    let s = &best.simulated;
+    let validation = Validation {
+        moment_z: s.moment_z,
+        quantity: ck.meta.schema.target.name().into(),
+        end_window_moment_z: s.end_window_moment_z,
+        abs_error: best.abs_error,
+        rel_error: best.abs_error.map(|e| e / desired.abs().max(Real::MIN_POSITIVE)),
+        direction_agrees: s.moment_z.map(|a| a.signum() == desired.signum()),
+        contact_time_s: s.contact_time_s,
+        end_reason: s.end_reason.clone(),
+        preset: preset.name().into(),
+        wall_time_s: recommendation.simulation_time_s,
+        note: s.note.clone(),
+    };
+    if let Some(rel) = validation.rel_error {
+        state
+            .metrics
+            .resim_rel_error
+            .get_or_create(&super::metrics::PresetLabels {
+                map: map.name().into(),
+                preset: preset.name().into(),
+            })
+            .observe(rel);
+    }
+    let candidates = recommendation
+        .candidates
+        .iter()
+        .map(|c| CandidateReport {
+            source: c.candidate.source.clone(),
+            joints_deg: c.candidate.hand.joints_deg,
+            palm: PalmAnswer {
+                position: c.candidate.hand.palm.position,
+                approach_deg: c.candidate.hand.palm.approach_deg,
+            },
+            predicted_moment_z: finite(c.candidate.predicted),
+            predicted_std: finite(c.candidate.predicted_std),
+            simulated_moment_z: c.simulated.moment_z,
+            abs_error: c.abs_error,
+            note: c.simulated.note.clone(),
+        })
+        .collect();
+    let answer = controller::model::Answer {
+        outputs: best.candidate.outputs.clone(),
+        hand: best.candidate.hand.clone(),
+    };
+    let extrapolated = if best.candidate.source == "mlp" { prediction.extrapolated } else { Vec::new() };
     Ok(Proven {
-        prediction,
-        validation: v,
+        answer,
+        extrapolated,
+        validation,
         model: ModelInfo {
             name: model.name.clone(),
             version: model.version.clone(),
+        },
+        search: SearchReport {
+            mode: mode.name().into(),
+            chosen: recommendation.chosen,
+            reason: recommendation.reason.clone(),
+            candidates,
+            simulator_calls: recommendation.simulator_calls,
+            search_time_s: recommendation.search_time_s,
+            simulation_time_s: recommendation.simulation_time_s,
         },
     })
 }
@@ -267,13 +414,14 @@ pub async fn preshape(
         object: req.object,
         palm: req.palm,
     };
-    let p = recommend(&state, query, hand, preset).await?;
+    let p = recommend(&state, query, hand, preset, req.mode, req.k).await?;
     Ok(Json(PreshapeAnswer {
-        joints_deg: p.prediction.answer.hand.joints_deg,
-        extrapolation: p.prediction.extrapolation(),
-        extrapolated: p.prediction.extrapolated,
+        joints_deg: p.answer.hand.joints_deg,
+        extrapolation: !p.extrapolated.is_empty(),
+        extrapolated: p.extrapolated,
         validation: p.validation,
         model: p.model,
+        search: p.search,
     }))
 }
 
@@ -301,18 +449,19 @@ pub async fn approach(
         object: req.object,
         joints_deg: req.preshape.joints_deg,
     };
-    let p = recommend(&state, query, hand, preset).await?;
-    let h = &p.prediction.answer.hand;
+    let p = recommend(&state, query, hand, preset, req.mode, req.k).await?;
+    let h = &p.answer.hand;
     Ok(Json(ApproachAnswer {
         palm: PalmAnswer {
             position: h.palm.position,
             approach_deg: h.palm.approach_deg,
         },
-        aperture: p.prediction.answer.outputs.get("aperture").copied().unwrap_or(0.0),
+        aperture: p.answer.outputs.get("aperture").copied().unwrap_or(0.0),
         joints_deg: h.joints_deg,
-        extrapolation: p.prediction.extrapolation(),
-        extrapolated: p.prediction.extrapolated,
+        extrapolation: !p.extrapolated.is_empty(),
+        extrapolated: p.extrapolated,
         validation: p.validation,
         model: p.model,
+        search: p.search,
     }))
 }

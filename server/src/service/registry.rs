@@ -5,7 +5,7 @@
 use super::db::Db;
 use super::problem::Problem;
 use controller::dataset::MapKind;
-use controller::model::{Checkpoint, Meta};
+use controller::model::{Checkpoint, Ensemble, Meta, ENSEMBLE_FILE};
 use serde_json::json;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -22,6 +22,8 @@ pub struct Registry {
     db: Arc<Db>,
     dir: PathBuf,
     active: RwLock<BTreeMap<&'static str, Arc<LoadedModel>>>,
+    /// The forward surrogate ensemble of each map, for candidate search.
+    surrogates: RwLock<BTreeMap<&'static str, Arc<Ensemble>>>,
 }
 
 /// A dataset or model name: letters, digits, `.`, `_`, `-`, starting with a letter or digit,
@@ -48,8 +50,11 @@ fn copy_dir(from: &Path, to: &Path) -> std::io::Result<()> {
     std::fs::create_dir_all(to)?;
     for e in std::fs::read_dir(from)? {
         let e = e?;
-        if e.file_type()?.is_file() {
+        let kind = e.file_type()?;
+        if kind.is_file() {
             std::fs::copy(e.path(), to.join(e.file_name()))?;
+        } else if kind.is_dir() {
+            copy_dir(&e.path(), &to.join(e.file_name()))?;
         }
     }
     Ok(())
@@ -61,6 +66,7 @@ impl Registry {
             db,
             dir,
             active: RwLock::new(BTreeMap::new()),
+            surrogates: RwLock::new(BTreeMap::new()),
         }
     }
 
@@ -76,17 +82,36 @@ impl Registry {
         if let Some(defaults) = defaults.filter(|d| d.is_dir()) {
             let entries = std::fs::read_dir(defaults).map_err(|e| format!("{}: {e}", defaults.display()))?;
             for e in entries.flatten() {
-                let Ok(meta) = Meta::read(&e.path()) else { continue };
+                let meta = Meta::read(&e.path()).ok();
+                let ensemble = e.path().join(ENSEMBLE_FILE).exists();
+                if meta.is_none() && !ensemble {
+                    continue;
+                }
                 let name = e.file_name().to_string_lossy().into_owned();
                 let target = self.dir.join(&name);
                 if !target.exists() {
                     copy_dir(&e.path(), &target).map_err(|err| format!("{}: {err}", target.display()))?;
                 }
-                default_names.insert(meta.schema.map.name().into(), name);
+                if let Some(meta) = meta {
+                    default_names.insert(meta.schema.map.name().into(), name);
+                }
             }
         }
         let entries = std::fs::read_dir(&self.dir).map_err(|e| format!("{}: {e}", self.dir.display()))?;
         for e in entries.flatten() {
+            if e.path().join(ENSEMBLE_FILE).exists() {
+                match Ensemble::load(&e.path()) {
+                    Ok(ens) => {
+                        let map = ens.meta.map.name();
+                        self.surrogates
+                            .write()
+                            .unwrap_or_else(|p| p.into_inner())
+                            .insert(map, Arc::new(ens));
+                    }
+                    Err(err) => tracing::warn!("surrogate {} not loaded: {err}", e.path().display()),
+                }
+                continue;
+            }
             if let Ok(meta) = Meta::read(&e.path()) {
                 let name = e.file_name().to_string_lossy().into_owned();
                 self.db
@@ -140,6 +165,14 @@ impl Registry {
             .unwrap_or_else(|p| p.into_inner())
             .insert(map, model.clone());
         Ok(model)
+    }
+
+    pub fn surrogate(&self, map: MapKind) -> Option<Arc<Ensemble>> {
+        self.surrogates
+            .read()
+            .unwrap_or_else(|p| p.into_inner())
+            .get(map.name())
+            .cloned()
     }
 
     pub fn active(&self, map: MapKind) -> Option<Arc<LoadedModel>> {

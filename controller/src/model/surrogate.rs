@@ -1,0 +1,157 @@
+//! The forward surrogate: an ensemble of MLPs that predict the simulated moment (and force)
+//! from the object, palm pose and joint angles, each member trained on its own seeded split.
+//! Their mean is the prediction and their disagreement an uncertainty estimate (Lakshminarayanan
+//! et al. 2017, deep ensembles). An ensemble is a directory with `ensemble.json` and one
+//! checkpoint per member in `member-K/`.
+
+use super::checkpoint::Checkpoint;
+use super::error::ModelError;
+use super::schema::{FeatureSchema, Role, Target};
+use super::train::{train, EpochProgress, TrainConfig, TrainOptions, TrainOutcome};
+use crate::dataset::MapKind;
+use burn::tensor::{Device, Tensor, TensorData};
+use serde::{Deserialize, Serialize};
+use sim::units::Real;
+use std::path::{Path, PathBuf};
+
+pub const ENSEMBLE_FILE: &str = "ensemble.json";
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct EnsembleMeta {
+    pub map: MapKind,
+    pub target: Target,
+    pub members: Vec<String>,
+    pub command: String,
+}
+
+#[derive(Debug)]
+pub struct Ensemble {
+    pub meta: EnsembleMeta,
+    pub members: Vec<Checkpoint>,
+}
+
+/// Trains `members` forward surrogates (seeds `config.seed + k`) into `out/member-K`, all on
+/// the split of `config.seed` (the inverse model's, by default, so its held-out targets stay
+/// unseen); a member already finished is kept, so an interrupted run resumes.
+pub fn train_ensemble(
+    data: &Path,
+    out: &Path,
+    members: usize,
+    config: &TrainConfig,
+    command: &str,
+    progress: EpochProgress,
+) -> Result<Ensemble, ModelError> {
+    if members == 0 || members > 32 {
+        return Err(ModelError::invalid("members", "must lie in 1..=32"));
+    }
+    std::fs::create_dir_all(out).map_err(|e| ModelError::io(out, e))?;
+    let mut names = Vec::new();
+    let mut map_target = None;
+    for k in 0..members {
+        let name = format!("member-{k}");
+        let dir = out.join(&name);
+        if !dir.join(super::checkpoint::META_FILE).exists() {
+            let opts = TrainOptions {
+                data: data.to_path_buf(),
+                out: dir.clone(),
+                config: TrainConfig {
+                    role: Role::Forward,
+                    seed: config.seed.wrapping_add(k as u64),
+                    split_seed: Some(config.split_seed.unwrap_or(config.seed)),
+                    ..config.clone()
+                },
+                command: command.to_string(),
+                stop_after_epochs: None,
+                cancel: None,
+            };
+            if let TrainOutcome::Interrupted { .. } = train(&opts, progress)? {
+                return Err(ModelError::invalid("members", "training was interrupted"));
+            }
+        }
+        let ck = Checkpoint::load(&dir)?;
+        map_target = Some((ck.meta.schema.map, ck.meta.schema.target));
+        names.push(name);
+    }
+    let (map, target) = map_target.ok_or_else(|| ModelError::invalid("members", "none"))?;
+    let meta = EnsembleMeta {
+        map,
+        target,
+        members: names,
+        command: command.to_string(),
+    };
+    let path = out.join(ENSEMBLE_FILE);
+    let json = serde_json::to_vec_pretty(&meta).map_err(|e| ModelError::invalid("ensemble", e.to_string()))?;
+    std::fs::write(&path, json).map_err(|e| ModelError::io(&path, e))?;
+    Ensemble::load(out)
+}
+
+impl Ensemble {
+    /// Loads every member, checking each whole, and that all are forward surrogates of one map
+    /// and target.
+    pub fn load(dir: &Path) -> Result<Ensemble, ModelError> {
+        let path = dir.join(ENSEMBLE_FILE);
+        let text = std::fs::read_to_string(&path).map_err(|e| ModelError::io(&path, e))?;
+        let meta: EnsembleMeta = serde_json::from_str(&text)
+            .map_err(|e| ModelError::corrupt(&path, format!("unreadable ensemble.json: {e}")))?;
+        let mut members = Vec::new();
+        for name in &meta.members {
+            let member_dir: PathBuf = dir.join(name);
+            let ck = Checkpoint::load(&member_dir)?;
+            let s = &ck.meta.schema;
+            if s.role != Role::Forward || s.map != meta.map || s.target != meta.target {
+                return Err(ModelError::mismatch(
+                    "ensemble",
+                    format!("{} is not a forward surrogate of the {} map", member_dir.display(), meta.map.name()),
+                ));
+            }
+            members.push(ck);
+        }
+        if members.is_empty() {
+            return Err(ModelError::corrupt(&path, "the ensemble has no member"));
+        }
+        Ok(Ensemble { meta, members })
+    }
+
+    pub fn schema(&self) -> &FeatureSchema {
+        &self.members[0].meta.schema
+    }
+
+    /// The standard deviation of the target over the training data (the moment scale).
+    pub fn moment_scale(&self) -> Real {
+        self.members[0].meta.output_norm.std[0] as Real
+    }
+
+    /// Predicted moment per physical input row: the members' mean and standard deviation.
+    pub fn predict(&self, rows: &[Vec<Real>]) -> Vec<(Real, Real)> {
+        if rows.is_empty() {
+            return Vec::new();
+        }
+        let device = Device::flex();
+        let per_member: Vec<Vec<Real>> = self
+            .members
+            .iter()
+            .map(|m| {
+                let meta = &m.meta;
+                let w = meta.schema.input_width();
+                let flat: Vec<f32> = rows
+                    .iter()
+                    .flat_map(|r| meta.input_norm.apply(&FeatureSchema::encode(&meta.schema.inputs, r)))
+                    .collect();
+                let x = Tensor::<2>::from_data(TensorData::new(flat, [rows.len(), w]), &device);
+                let out: Vec<f32> = m.model.forward(x).into_data().iter::<f32>().collect();
+                let wo = meta.schema.output_width();
+                (0..rows.len())
+                    .map(|i| (out[i * wo] * meta.output_norm.std[0] + meta.output_norm.mean[0]) as Real)
+                    .collect()
+            })
+            .collect();
+        let k = per_member.len() as Real;
+        (0..rows.len())
+            .map(|i| {
+                let mean = per_member.iter().map(|m| m[i]).sum::<Real>() / k;
+                let var = per_member.iter().map(|m| (m[i] - mean).powi(2)).sum::<Real>() / k;
+                (mean, var.sqrt())
+            })
+            .collect()
+    }
+}
