@@ -45,7 +45,10 @@ fn train_to(out: &Path, data: &Path, config: TrainConfig, stop: Option<usize>) -
 }
 
 fn weights(dir: &Path) -> Vec<f32> {
-    Checkpoint::load(dir).expect("loads").model.flat_parameters()
+    Checkpoint::load(dir)
+        .expect("loads")
+        .model
+        .flat_parameters()
 }
 
 #[test]
@@ -69,7 +72,10 @@ fn training_lowers_the_loss_and_one_seed_gives_one_set_of_weights() {
     // The split is disjoint and held-out samples are recorded.
     let s = &meta.split;
     assert!(!s.test.is_empty() && !s.validation.is_empty());
-    assert!(s.test.iter().all(|i| !s.train.contains(i) && !s.validation.contains(i)));
+    assert!(s
+        .test
+        .iter()
+        .all(|i| !s.train.contains(i) && !s.validation.contains(i)));
 }
 
 #[test]
@@ -113,7 +119,10 @@ fn an_interrupted_run_resumes_to_the_uninterrupted_weights() {
         },
         &|_, _| {},
     );
-    assert!(matches!(changed, Err(ModelError::Mismatch { .. })), "{changed:?}");
+    assert!(
+        matches!(changed, Err(ModelError::Mismatch { .. })),
+        "{changed:?}"
+    );
 }
 
 /// The reloaded checkpoint reproduces the test RMSE the trained model had in memory.
@@ -176,7 +185,10 @@ fn corrupt_or_mismatched_checkpoints_are_refused() {
     bytes[k] ^= 0x40;
     std::fs::write(flipped.join("model.bpk"), bytes).expect("write");
     let e = Checkpoint::load(&flipped).expect_err("corrupt weights");
-    assert!(matches!(e, ModelError::Corrupt { .. }) && e.to_string().contains("sha256"), "{e}");
+    assert!(
+        matches!(e, ModelError::Corrupt { .. }) && e.to_string().contains("sha256"),
+        "{e}"
+    );
     // Truncated meta.
     let truncated = copy("truncated");
     let meta = std::fs::read_to_string(truncated.join("meta.json")).expect("meta");
@@ -191,7 +203,10 @@ fn corrupt_or_mismatched_checkpoints_are_refused() {
     )
     .expect("write");
     let e = Checkpoint::load(&renamed).expect_err("schema");
-    assert!(matches!(e, ModelError::Mismatch { ref field, .. } if field == "schema"), "{e}");
+    assert!(
+        matches!(e, ModelError::Mismatch { ref field, .. } if field == "schema"),
+        "{e}"
+    );
     // Weights of another shape under a matching checksum.
     let reshaped = copy("reshaped");
     let value: serde_json::Value = serde_json::from_str(&meta).expect("json");
@@ -203,7 +218,10 @@ fn corrupt_or_mismatched_checkpoints_are_refused() {
     // A missing weights file.
     let missing = copy("missing");
     std::fs::remove_file(missing.join("model.bpk")).expect("rm");
-    assert!(matches!(Checkpoint::load(&missing), Err(ModelError::Io { .. })));
+    assert!(matches!(
+        Checkpoint::load(&missing),
+        Err(ModelError::Io { .. })
+    ));
 
     // Sound, but for another question: another map's query, another hand, another dataset.
     let ck = Checkpoint::load(&dir).expect("loads");
@@ -232,7 +250,10 @@ fn corrupt_or_mismatched_checkpoints_are_refused() {
         &|_, _| {},
     )
     .expect_err("approach data for a preshape model");
-    assert!(matches!(e, ModelError::Mismatch { ref field, .. } if field == "data"), "{e}");
+    assert!(
+        matches!(e, ModelError::Mismatch { ref field, .. } if field == "data"),
+        "{e}"
+    );
 }
 
 /// Evaluation simulates each answer with the real simulator: the reported actual moment is
@@ -264,7 +285,10 @@ fn evaluation_re_simulates_answers_through_the_simulator() {
     let ck = Checkpoint::load(&dir).expect("loads");
     let (_, samples) = read_dataset(&preshape_data()).expect("dataset");
     for row in &e.rows {
-        let s = samples.iter().find(|s| s.index == row.index).expect("sample");
+        let s = samples
+            .iter()
+            .find(|s| s.index == row.index)
+            .expect("sample");
         assert!(ck.meta.split.test.contains(&s.index), "not held out");
         let q = ck.meta.schema.query_of(s).expect("query");
         let p = ck.predict(&q).expect("answers");
@@ -274,13 +298,22 @@ fn evaluation_re_simulates_answers_through_the_simulator() {
             .run(|_| {})
             .expect("runs");
         let end = *direct.series.t.last().expect("series");
-        let mean = sim::measure::interval_average(&direct.series.t, &direct.series.moment_z, 0.0, end);
+        let mean =
+            sim::measure::interval_average(&direct.series.t, &direct.series.moment_z, 0.0, end);
         assert_eq!(row.actual, Some(mean), "row {}", row.index);
-        assert_eq!(row.desired, s.result.as_ref().expect("result").mean_moment_z);
+        assert_eq!(
+            row.desired,
+            s.result.as_ref().expect("result").mean_moment_z
+        );
         // With the dataset's own parameters the re-simulation scene is the sample's scene.
         let values: Vec<f64> = ck.meta.schema.output_values(s).expect("outputs");
-        let own = Answer::from_outputs(&ck.meta.schema, &q, &ck.meta.hand, &values)
-            .expect("answer");
-        assert_eq!(Some(ck.scene_for(&q, &own, Preset::Fast)), s.scene, "row {}", row.index);
+        let own =
+            Answer::from_outputs(&ck.meta.schema, &q, &ck.meta.hand, &values).expect("answer");
+        assert_eq!(
+            Some(ck.scene_for(&q, &own, Preset::Fast)),
+            s.scene,
+            "row {}",
+            row.index
+        );
     }
 }

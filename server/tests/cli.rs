@@ -154,7 +154,8 @@ fn generate_flags_are_checked_and_a_small_dataset_round_trips() {
 #[test]
 fn train_and_evaluate_end_to_end() {
     let dir = tempfile::tempdir().expect("tempdir");
-    let data = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../datasets/preshape-fast-2000");
+    let data =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../datasets/preshape-fast-2000");
     let model = dir.path().join("m");
     let out = preshape()
         .args(["train", "--max-epochs", "3", "--hidden", "8,8", "--data"])
@@ -163,7 +164,11 @@ fn train_and_evaluate_end_to_end() {
         .arg(&model)
         .output()
         .expect("runs");
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     for f in ["model.bpk", "meta.json", "curve.csv", "curve.png"] {
         assert!(model.join(f).exists(), "{f}");
     }
@@ -177,10 +182,21 @@ fn train_and_evaluate_end_to_end() {
         .arg(&eval)
         .output()
         .expect("runs");
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let summary: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
     assert_eq!(summary["queries"], 1);
-    for k in ["median_rel_error", "p95_rel_error", "within_5pct", "within_10pct", "direction_agreement", "query_time_us"] {
+    for k in [
+        "median_rel_error",
+        "p95_rel_error",
+        "within_5pct",
+        "within_10pct",
+        "direction_agreement",
+        "query_time_us",
+    ] {
         assert!(summary.get(k).is_some(), "{k}");
     }
     assert!(eval.join("evaluation.json").exists() && eval.join("desired_vs_actual.png").exists());

@@ -28,7 +28,13 @@ fn config(dir: &Path) -> Config {
     c
 }
 
-async fn call(app: &Router, method: &str, path: &str, body: Option<&str>, token: Option<&str>) -> (StatusCode, axum::http::HeaderMap, Value) {
+async fn call(
+    app: &Router,
+    method: &str,
+    path: &str,
+    body: Option<&str>,
+    token: Option<&str>,
+) -> (StatusCode, axum::http::HeaderMap, Value) {
     let mut b = Request::builder().method(method).uri(path);
     if body.is_some() {
         b = b.header(header::CONTENT_TYPE, "application/json");
@@ -36,12 +42,15 @@ async fn call(app: &Router, method: &str, path: &str, body: Option<&str>, token:
     if let Some(t) = token {
         b = b.header(header::AUTHORIZATION, format!("Bearer {t}"));
     }
-    let req = b.body(Body::from(body.unwrap_or("").to_string())).expect("request");
+    let req = b
+        .body(Body::from(body.unwrap_or("").to_string()))
+        .expect("request");
     let r = app.clone().oneshot(req).await.expect("answers");
     let status = r.status();
     let headers = r.headers().clone();
     let bytes = r.into_body().collect().await.expect("body").to_bytes();
-    let value = serde_json::from_slice(&bytes).unwrap_or_else(|_| Value::String(String::from_utf8_lossy(&bytes).into_owned()));
+    let value = serde_json::from_slice(&bytes)
+        .unwrap_or_else(|_| Value::String(String::from_utf8_lossy(&bytes).into_owned()));
     (status, headers, value)
 }
 
@@ -67,17 +76,35 @@ fn mean_moment(scene: &sim::scene::SceneSpec) -> f64 {
 async fn a_preshape_answer_is_the_re_simulation_of_the_models_answer() {
     let t = tempfile::tempdir().expect("tmp");
     let app = service::router(AppState::open(config(t.path())).expect("opens"));
-    let (s, _, v) = call(&app, "POST", "/v1/preshape", Some(&preshape_request("fast").to_string()), None).await;
+    let (s, _, v) = call(
+        &app,
+        "POST",
+        "/v1/preshape",
+        Some(&preshape_request("fast").to_string()),
+        None,
+    )
+    .await;
     assert_eq!(s, StatusCode::OK, "{v}");
     let val = &v["validation"];
-    for k in ["moment_z", "abs_error", "rel_error", "direction_agrees", "contact_time_s", "preset", "wall_time_s"] {
+    for k in [
+        "moment_z",
+        "abs_error",
+        "rel_error",
+        "direction_agrees",
+        "contact_time_s",
+        "preset",
+        "wall_time_s",
+    ] {
         assert!(val.get(k).is_some(), "validation.{k} missing: {v}");
     }
     assert_eq!(v["model"]["name"], "preshape-default");
     // The same answer and the same moment from the library and the simulator directly.
     let ck = Checkpoint::load(&repo().join("models/preshape-default")).expect("model");
-    let q: Query = serde_json::from_value(json!({ "map": "preshape", "desired": -0.1, "object": object(),
-        "palm": { "position": [0.5, 0.7], "approach_deg": -90.0 } })).expect("query");
+    let q: Query = serde_json::from_value(
+        json!({ "map": "preshape", "desired": -0.1, "object": object(),
+        "palm": { "position": [0.5, 0.7], "approach_deg": -90.0 } }),
+    )
+    .expect("query");
     let p = ck.predict(&q).expect("predicts");
     let joints: Vec<f64> = serde_json::from_value(v["joints_deg"].clone()).expect("joints");
     assert_eq!(joints, p.answer.hand.joints_deg.to_vec());
@@ -96,8 +123,11 @@ async fn an_approach_answer_is_the_re_simulation_of_the_models_answer() {
     let (s, _, v) = call(&app, "POST", "/v1/approach", Some(&body.to_string()), None).await;
     assert_eq!(s, StatusCode::OK, "{v}");
     let ck = Checkpoint::load(&repo().join("models/approach-default")).expect("model");
-    let q: Query = serde_json::from_value(json!({ "map": "approach", "desired": 0.05, "object": object(),
-        "joints_deg": [50.0, -55.0, -50.0, 55.0] })).expect("query");
+    let q: Query = serde_json::from_value(
+        json!({ "map": "approach", "desired": 0.05, "object": object(),
+        "joints_deg": [50.0, -55.0, -50.0, 55.0] }),
+    )
+    .expect("query");
     let p = ck.predict(&q).expect("predicts");
     let h = &p.answer.hand;
     assert_eq!(v["palm"]["position"], json!(h.palm.position));
@@ -107,7 +137,10 @@ async fn an_approach_answer_is_the_re_simulation_of_the_models_answer() {
     assert_eq!(h.joints_deg[1], -55.0);
     assert_eq!(h.joints_deg[3], 55.0);
     let aperture = controller::dataset::aperture_of_spec(h);
-    assert!((aperture - v["aperture"].as_f64().expect("aperture")).abs() < 1e-6, "{aperture} {v}");
+    assert!(
+        (aperture - v["aperture"].as_f64().expect("aperture")).abs() < 1e-6,
+        "{aperture} {v}"
+    );
     let actual = mean_moment(&ck.scene_for(&q, &p.answer, Preset::Fast));
     assert_eq!(v["validation"]["moment_z"].as_f64(), Some(actual));
 }
@@ -128,29 +161,55 @@ async fn search_mode_lists_simulated_candidates_and_chooses_the_best() {
     assert_eq!(search["mode"], "search", "{v}");
     let candidates = search["candidates"].as_array().expect("candidates");
     assert!(!candidates.is_empty() && candidates.len() <= 3, "{search}");
-    assert_eq!(search["simulator_calls"].as_u64(), Some(candidates.len() as u64));
+    assert_eq!(
+        search["simulator_calls"].as_u64(),
+        Some(candidates.len() as u64)
+    );
     assert_eq!(candidates[0]["source"], "mlp");
     let chosen = search["chosen"].as_u64().expect("chosen") as usize;
-    let errors: Vec<f64> = candidates.iter().map(|c| c["abs_error"].as_f64().unwrap_or(f64::INFINITY)).collect();
-    assert!(errors.iter().all(|e| errors[chosen] <= *e), "{errors:?} chose {chosen}");
-    assert_eq!(v["validation"]["moment_z"], candidates[chosen]["simulated_moment_z"]);
+    let errors: Vec<f64> = candidates
+        .iter()
+        .map(|c| c["abs_error"].as_f64().unwrap_or(f64::INFINITY))
+        .collect();
+    assert!(
+        errors.iter().all(|e| errors[chosen] <= *e),
+        "{errors:?} chose {chosen}"
+    );
+    assert_eq!(
+        v["validation"]["moment_z"],
+        candidates[chosen]["simulated_moment_z"]
+    );
     assert_eq!(v["joints_deg"], candidates[chosen]["joints_deg"]);
     // Each simulated moment is the simulator's for that candidate's hand.
     let ck = Checkpoint::load(&repo().join("models/preshape-default")).expect("model");
-    let q: Query = serde_json::from_value(json!({ "map": "preshape", "desired": -0.1, "object": object(),
-        "palm": { "position": [0.5, 0.7], "approach_deg": -90.0 } })).expect("query");
+    let q: Query = serde_json::from_value(
+        json!({ "map": "preshape", "desired": -0.1, "object": object(),
+        "palm": { "position": [0.5, 0.7], "approach_deg": -90.0 } }),
+    )
+    .expect("query");
     for c in candidates {
         let mut hand = ck.meta.hand.clone();
         hand.palm.position = [0.5, 0.7];
         hand.palm.approach_deg = -90.0;
         hand.joints_deg = serde_json::from_value(c["joints_deg"].clone()).expect("joints");
-        let answer = controller::model::Answer { outputs: Default::default(), hand };
+        let answer = controller::model::Answer {
+            outputs: Default::default(),
+            hand,
+        };
         let scene = ck.scene_for(&q, &answer, Preset::Fast);
         if c["simulated_moment_z"].is_null() {
-            assert!(sim::Scene::check(&scene).is_err(), "{c}: not simulated, yet a valid scene");
+            assert!(
+                sim::Scene::check(&scene).is_err(),
+                "{c}: not simulated, yet a valid scene"
+            );
             continue;
         }
-        assert_eq!(c["simulated_moment_z"].as_f64(), Some(mean_moment(&scene)), "{}", c["source"]);
+        assert_eq!(
+            c["simulated_moment_z"].as_f64(),
+            Some(mean_moment(&scene)),
+            "{}",
+            c["source"]
+        );
     }
 }
 
@@ -183,45 +242,199 @@ async fn bad_requests_get_problems_naming_the_field() {
     };
     let huge = format!("{{\"pad\": \"{}\"}}", "x".repeat(10_000));
     let cases: Vec<(&str, &str, String, u16, &str)> = vec![
-        ("/v1/preshape", "malformed JSON", "{\"desired\": ".into(), 400, "body"),
-        ("/v1/preshape", "trailing garbage", format!("{} x", good), 400, "body"),
-        ("/v1/preshape", "NaN literal", good.to_string().replace("-0.1", "NaN"), 400, "body"),
-        ("/v1/preshape", "number beyond f64", good.to_string().replace("-0.1", "1e999"), 400, "body"),
-        ("/v1/preshape", "wrong type", with(&|v| v["desired"]["moment_z"] = json!("big")), 422, "desired.moment_z"),
-        ("/v1/preshape", "missing field", with(&|v| { v.as_object_mut().map(|o| o.remove("palm")); }), 422, "body"),
-        ("/v1/preshape", "unknown field", with(&|v| v["palm"]["colour"] = json!("red")), 422, "palm"),
-        ("/v1/preshape", "out of range moment", with(&|v| v["desired"]["moment_z"] = json!(1e6)), 422, "desired.moment_z"),
-        ("/v1/preshape", "unknown preset", with(&|v| v["preset"] = json!("exact")), 422, "preset"),
-        ("/v1/preshape", "unknown mode", with(&|v| v["mode"] = json!("guess")), 422, "mode"),
-        ("/v1/preshape", "no candidates", with(&|v| { v["mode"] = json!("search"); v["k"] = json!(0); }), 422, "k"),
-        ("/v1/preshape", "negative k", with(&|v| v["k"] = json!(-1)), 422, "k"),
-        ("/v1/preshape", "negative width", with(&|v| v["object"]["width"] = json!(-0.2)), 422, "object.width"),
-        ("/v1/preshape", "object outside the tank", with(&|v| v["object"]["center"] = json!([5.0, 0.4])), 422, "object"),
-        ("/v1/preshape", "another hand", with(&|v| v["hand"] = json!({ "links": [0.2, 0.12], "thickness": 0.03 })), 422, "hand"),
-        ("/v1/preshape", "another palm width", with(&|v| v["palm"]["width"] = json!(0.08)), 422, "hand"),
+        (
+            "/v1/preshape",
+            "malformed JSON",
+            "{\"desired\": ".into(),
+            400,
+            "body",
+        ),
+        (
+            "/v1/preshape",
+            "trailing garbage",
+            format!("{} x", good),
+            400,
+            "body",
+        ),
+        (
+            "/v1/preshape",
+            "NaN literal",
+            good.to_string().replace("-0.1", "NaN"),
+            400,
+            "body",
+        ),
+        (
+            "/v1/preshape",
+            "number beyond f64",
+            good.to_string().replace("-0.1", "1e999"),
+            400,
+            "body",
+        ),
+        (
+            "/v1/preshape",
+            "wrong type",
+            with(&|v| v["desired"]["moment_z"] = json!("big")),
+            422,
+            "desired.moment_z",
+        ),
+        (
+            "/v1/preshape",
+            "missing field",
+            with(&|v| {
+                v.as_object_mut().map(|o| o.remove("palm"));
+            }),
+            422,
+            "body",
+        ),
+        (
+            "/v1/preshape",
+            "unknown field",
+            with(&|v| v["palm"]["colour"] = json!("red")),
+            422,
+            "palm",
+        ),
+        (
+            "/v1/preshape",
+            "out of range moment",
+            with(&|v| v["desired"]["moment_z"] = json!(1e6)),
+            422,
+            "desired.moment_z",
+        ),
+        (
+            "/v1/preshape",
+            "unknown preset",
+            with(&|v| v["preset"] = json!("exact")),
+            422,
+            "preset",
+        ),
+        (
+            "/v1/preshape",
+            "unknown mode",
+            with(&|v| v["mode"] = json!("guess")),
+            422,
+            "mode",
+        ),
+        (
+            "/v1/preshape",
+            "no candidates",
+            with(&|v| {
+                v["mode"] = json!("search");
+                v["k"] = json!(0);
+            }),
+            422,
+            "k",
+        ),
+        (
+            "/v1/preshape",
+            "negative k",
+            with(&|v| v["k"] = json!(-1)),
+            422,
+            "k",
+        ),
+        (
+            "/v1/preshape",
+            "negative width",
+            with(&|v| v["object"]["width"] = json!(-0.2)),
+            422,
+            "object.width",
+        ),
+        (
+            "/v1/preshape",
+            "object outside the tank",
+            with(&|v| v["object"]["center"] = json!([5.0, 0.4])),
+            422,
+            "object",
+        ),
+        (
+            "/v1/preshape",
+            "another hand",
+            with(&|v| v["hand"] = json!({ "links": [0.2, 0.12], "thickness": 0.03 })),
+            422,
+            "hand",
+        ),
+        (
+            "/v1/preshape",
+            "another palm width",
+            with(&|v| v["palm"]["width"] = json!(0.08)),
+            422,
+            "hand",
+        ),
         ("/v1/preshape", "oversized body", huge.clone(), 413, "body"),
-        ("/v1/approach", "joint out of range", json!({ "desired": { "moment_z": 0.1 }, "object": object(),
-            "preshape": { "joints_deg": [50.0, -55.0, 500.0, 55.0] } }).to_string(), 422, "preshape.joints_deg[2]"),
-        ("/v1/approach", "three joints", json!({ "desired": { "moment_z": 0.1 }, "object": object(),
-            "preshape": { "joints_deg": [50.0, -55.0, 55.0] } }).to_string(), 422, "preshape.joints_deg"),
-        ("/v1/simulate", "bad scene value", json!({ "fluid": { "spacing": -1.0 } }).to_string(), 422, "fluid.spacing"),
-        ("/v1/simulate", "unknown scene field", json!({ "gravity": 9.81 }).to_string(), 422, "gravity"),
-        ("/v1/jobs/abc", "job id not a number", String::new(), 400, "id"),
+        (
+            "/v1/approach",
+            "joint out of range",
+            json!({ "desired": { "moment_z": 0.1 }, "object": object(),
+            "preshape": { "joints_deg": [50.0, -55.0, 500.0, 55.0] } })
+            .to_string(),
+            422,
+            "preshape.joints_deg[2]",
+        ),
+        (
+            "/v1/approach",
+            "three joints",
+            json!({ "desired": { "moment_z": 0.1 }, "object": object(),
+            "preshape": { "joints_deg": [50.0, -55.0, 55.0] } })
+            .to_string(),
+            422,
+            "preshape.joints_deg",
+        ),
+        (
+            "/v1/simulate",
+            "bad scene value",
+            json!({ "fluid": { "spacing": -1.0 } }).to_string(),
+            422,
+            "fluid.spacing",
+        ),
+        (
+            "/v1/simulate",
+            "unknown scene field",
+            json!({ "gravity": 9.81 }).to_string(),
+            422,
+            "gravity",
+        ),
+        (
+            "/v1/jobs/abc",
+            "job id not a number",
+            String::new(),
+            400,
+            "id",
+        ),
     ];
     for (path, what, body, status, field) in cases {
-        let method = if path.starts_with("/v1/jobs/") { "GET" } else { "POST" };
+        let method = if path.starts_with("/v1/jobs/") {
+            "GET"
+        } else {
+            "POST"
+        };
         let body = (method == "POST").then_some(body.as_str());
         let (s, h, v) = call(&app, method, path, body, None).await;
         assert_eq!(s.as_u16(), status, "{what}: {v}");
-        assert_eq!(h.get(header::CONTENT_TYPE).and_then(|v| v.to_str().ok()), Some("application/problem+json"), "{what}");
+        assert_eq!(
+            h.get(header::CONTENT_TYPE).and_then(|v| v.to_str().ok()),
+            Some("application/problem+json"),
+            "{what}"
+        );
         let got = v["field"].as_str().unwrap_or("");
-        assert!(got.starts_with(field), "{what}: field '{got}', expected '{field}': {v}");
-        assert!(!v["detail"].as_str().unwrap_or("").is_empty(), "{what}: no reason");
+        assert!(
+            got.starts_with(field),
+            "{what}: field '{got}', expected '{field}': {v}"
+        );
+        assert!(
+            !v["detail"].as_str().unwrap_or("").is_empty(),
+            "{what}: no reason"
+        );
     }
     // Not JSON at all.
-    let req = Request::builder().method("POST").uri("/v1/preshape").header(header::CONTENT_TYPE, "text/plain")
-        .body(Body::from(good.to_string())).expect("request");
-    assert_eq!(app.clone().oneshot(req).await.expect("answers").status(), StatusCode::UNSUPPORTED_MEDIA_TYPE);
+    let req = Request::builder()
+        .method("POST")
+        .uri("/v1/preshape")
+        .header(header::CONTENT_TYPE, "text/plain")
+        .body(Body::from(good.to_string()))
+        .expect("request");
+    assert_eq!(
+        app.clone().oneshot(req).await.expect("answers").status(),
+        StatusCode::UNSUPPORTED_MEDIA_TYPE
+    );
     let (s, _, _) = call(&app, "GET", "/v1/nothing", None, None).await;
     assert_eq!(s, StatusCode::NOT_FOUND);
 }
@@ -238,7 +451,11 @@ async fn a_slow_simulation_is_stopped_at_the_request_time_limit() {
     let t0 = Instant::now();
     let (s, _, v) = call(&app, "POST", "/v1/simulate", Some(&scene.to_string()), None).await;
     assert_eq!(s, StatusCode::GATEWAY_TIMEOUT, "{v}");
-    assert!(t0.elapsed() < Duration::from_secs(20), "took {:?}", t0.elapsed());
+    assert!(
+        t0.elapsed() < Duration::from_secs(20),
+        "took {:?}",
+        t0.elapsed()
+    );
 }
 
 /// With one worker and no queue, concurrent simulations beyond the first are refused with 503
@@ -276,7 +493,12 @@ async fn a_full_pool_answers_503_with_retry_after() {
     assert!(ok >= 1 && busy >= 1, "{ok} answered, {busy} refused");
 }
 
-async fn wait_for_job(app: &Router, id: i64, until: &dyn Fn(&Value) -> bool, limit: Duration) -> Value {
+async fn wait_for_job(
+    app: &Router,
+    id: i64,
+    until: &dyn Fn(&Value) -> bool,
+    limit: Duration,
+) -> Value {
     let t0 = Instant::now();
     loop {
         let (_, _, v) = call(app, "GET", &format!("/v1/jobs/{id}"), None, None).await;
@@ -302,33 +524,84 @@ async fn jobs_need_the_token_and_a_cancelled_job_keeps_its_samples() {
     let (s, _, v) = call(&app, "POST", "/v1/jobs", Some(&job), Some("wrong")).await;
     assert_eq!(s, StatusCode::UNAUTHORIZED, "{v}");
     for (bad, field) in [
-        (json!({ "kind": "generate", "name": "../escape", "map": "preshape", "samples": 4 }), "name"),
-        (json!({ "kind": "generate", "name": "a/b", "map": "preshape", "samples": 4 }), "name"),
-        (json!({ "kind": "train", "name": "m", "dataset": "../../etc" }), "dataset"),
-        (json!({ "kind": "train", "name": "m", "dataset": "no-such-dataset" }), "dataset"),
-        (json!({ "kind": "generate", "name": "x", "map": "preshape", "samples": 0 }), "samples"),
+        (
+            json!({ "kind": "generate", "name": "../escape", "map": "preshape", "samples": 4 }),
+            "name",
+        ),
+        (
+            json!({ "kind": "generate", "name": "a/b", "map": "preshape", "samples": 4 }),
+            "name",
+        ),
+        (
+            json!({ "kind": "train", "name": "m", "dataset": "../../etc" }),
+            "dataset",
+        ),
+        (
+            json!({ "kind": "train", "name": "m", "dataset": "no-such-dataset" }),
+            "dataset",
+        ),
+        (
+            json!({ "kind": "generate", "name": "x", "map": "preshape", "samples": 0 }),
+            "samples",
+        ),
         (json!({ "kind": "bake", "name": "x" }), "kind"),
     ] {
-        let (s, _, v) = call(&app, "POST", "/v1/jobs", Some(&bad.to_string()), Some("s3cret")).await;
+        let (s, _, v) = call(
+            &app,
+            "POST",
+            "/v1/jobs",
+            Some(&bad.to_string()),
+            Some("s3cret"),
+        )
+        .await;
         assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY, "{bad}: {v}");
         assert_eq!(v["field"], field, "{bad}: {v}");
     }
     let (s, h, v) = call(&app, "POST", "/v1/jobs", Some(&job), Some("s3cret")).await;
     assert_eq!(s, StatusCode::ACCEPTED, "{v}");
     let id = v["id"].as_i64().expect("id");
-    assert_eq!(h.get(header::LOCATION).and_then(|l| l.to_str().ok()), Some(format!("/v1/jobs/{id}").as_str()));
-    wait_for_job(&app, id, &|v| v["progress"]["done"].as_u64() >= Some(1), Duration::from_secs(60)).await;
+    assert_eq!(
+        h.get(header::LOCATION).and_then(|l| l.to_str().ok()),
+        Some(format!("/v1/jobs/{id}").as_str())
+    );
+    wait_for_job(
+        &app,
+        id,
+        &|v| v["progress"]["done"].as_u64() >= Some(1),
+        Duration::from_secs(60),
+    )
+    .await;
     let (s, _, v) = call(&app, "POST", &format!("/v1/jobs/{id}/cancel"), None, None).await;
     assert_eq!(s, StatusCode::UNAUTHORIZED, "{v}");
-    let (s, _, v) = call(&app, "POST", &format!("/v1/jobs/{id}/cancel"), None, Some("s3cret")).await;
+    let (s, _, v) = call(
+        &app,
+        "POST",
+        &format!("/v1/jobs/{id}/cancel"),
+        None,
+        Some("s3cret"),
+    )
+    .await;
     assert_eq!(s, StatusCode::OK, "{v}");
-    let v = wait_for_job(&app, id, &|v| v["state"] == "cancelled", Duration::from_secs(60)).await;
+    let v = wait_for_job(
+        &app,
+        id,
+        &|v| v["state"] == "cancelled",
+        Duration::from_secs(60),
+    )
+    .await;
     let done = v["progress"]["done"].as_u64().expect("done");
     assert!(done > 0 && done < 400, "{v}");
     // The samples finished before the cancel are kept, in a dataset that can be resumed.
     let m = controller::dataset::Manifest::read(&t.path().join("datasets/big")).expect("manifest");
     assert!(!m.complete && m.sample_count as u64 >= done, "{m:?}");
-    let (s, _, v) = call(&app, "POST", &format!("/v1/jobs/{id}/cancel"), None, Some("s3cret")).await;
+    let (s, _, v) = call(
+        &app,
+        "POST",
+        &format!("/v1/jobs/{id}/cancel"),
+        None,
+        Some("s3cret"),
+    )
+    .await;
     assert_eq!(s, StatusCode::CONFLICT, "{v}");
     let (_, _, list) = call(&app, "GET", "/v1/jobs", None, None).await;
     assert_eq!(list["jobs"].as_array().map(Vec::len), Some(1));
@@ -348,21 +621,41 @@ async fn a_job_in_flight_resumes_after_a_restart() {
         let (s, _, v) = call(&app, "POST", "/v1/jobs", Some(&job), None).await;
         assert_eq!(s, StatusCode::ACCEPTED, "{v}");
         id = v["id"].as_i64().expect("id");
-        wait_for_job(&app, id, &|v| v["progress"]["done"].as_u64() >= Some(1), Duration::from_secs(60)).await;
+        wait_for_job(
+            &app,
+            id,
+            &|v| v["progress"]["done"].as_u64() >= Some(1),
+            Duration::from_secs(60),
+        )
+        .await;
         state.shutdown(Duration::from_secs(60)).await;
         runner.abort();
         let (_, _, v) = call(&app, "GET", &format!("/v1/jobs/{id}"), None, None).await;
         assert_eq!(v["state"], "queued", "{v}");
-        assert!(v["progress"]["done"].as_u64() < Some(12), "finished before the shutdown: {v}");
+        assert!(
+            v["progress"]["done"].as_u64() < Some(12),
+            "finished before the shutdown: {v}"
+        );
     }
     let state = AppState::open(config(t.path())).expect("reopens");
     let _runner = state.start_jobs();
     let app = service::router(state);
-    let v = wait_for_job(&app, id, &|v| v["state"] == "succeeded", Duration::from_secs(120)).await;
+    let v = wait_for_job(
+        &app,
+        id,
+        &|v| v["state"] == "succeeded",
+        Duration::from_secs(120),
+    )
+    .await;
     assert_eq!(v["result"]["samples"], 12, "{v}");
-    let (m, samples) = controller::dataset::read_dataset(&t.path().join("datasets/small")).expect("reads");
+    let (m, samples) =
+        controller::dataset::read_dataset(&t.path().join("datasets/small")).expect("reads");
     assert!(m.complete && samples.len() == 12);
-    assert!(m.timing.simulated < 12, "the restart simulated everything again: {}", m.timing.simulated);
+    assert!(
+        m.timing.simulated < 12,
+        "the restart simulated everything again: {}",
+        m.timing.simulated
+    );
 }
 
 /// A request in flight finishes on the model it started with; the next gets the new one.
@@ -376,7 +669,13 @@ async fn switching_models_while_a_request_is_in_flight() {
     let (s, _, v) = call(&app, "POST", "/v1/jobs", Some(&job), None).await;
     assert_eq!(s, StatusCode::ACCEPTED, "{v}");
     let id = v["id"].as_i64().expect("id");
-    let v = wait_for_job(&app, id, &|v| v["state"] != "queued" && v["state"] != "running", Duration::from_secs(120)).await;
+    let v = wait_for_job(
+        &app,
+        id,
+        &|v| v["state"] != "queued" && v["state"] != "running",
+        Duration::from_secs(120),
+    )
+    .await;
     assert_eq!(v["state"], "succeeded", "{v}");
     let body = preshape_request("fast").to_string();
     let in_flight = {
@@ -385,7 +684,10 @@ async fn switching_models_while_a_request_is_in_flight() {
     };
     let t0 = Instant::now();
     while state.pool.running() == 0 {
-        assert!(t0.elapsed() < Duration::from_secs(30), "the request never started simulating");
+        assert!(
+            t0.elapsed() < Duration::from_secs(30),
+            "the request never started simulating"
+        );
         tokio::time::sleep(Duration::from_millis(5)).await;
     }
     let (s, _, v) = call(&app, "POST", "/v1/models/alt/activate", None, None).await;
@@ -396,9 +698,17 @@ async fn switching_models_while_a_request_is_in_flight() {
     let (_, _, second) = call(&app, "POST", "/v1/preshape", Some(&body), None).await;
     assert_eq!(second["model"]["name"], "alt", "{second}");
     let (_, _, models) = call(&app, "GET", "/v1/models", None, None).await;
-    let active: Vec<&str> = models["models"].as_array().expect("models").iter()
-        .filter(|m| m["active"] == true).filter_map(|m| m["name"].as_str()).collect();
-    assert!(active.contains(&"alt") && active.contains(&"approach-default"), "{models}");
+    let active: Vec<&str> = models["models"]
+        .as_array()
+        .expect("models")
+        .iter()
+        .filter(|m| m["active"] == true)
+        .filter_map(|m| m["name"].as_str())
+        .collect();
+    assert!(
+        active.contains(&"alt") && active.contains(&"approach-default"),
+        "{models}"
+    );
     let (s, _, _) = call(&app, "POST", "/v1/models/nothing/activate", None, None).await;
     assert_eq!(s, StatusCode::NOT_FOUND);
     // The choice survives a restart.
@@ -414,11 +724,24 @@ async fn readiness_metrics_openapi_and_binding() {
     let mut bare = config(&t.path().join("bare"));
     bare.default_models = None;
     let app = service::router(AppState::open(bare).expect("opens"));
-    assert_eq!(call(&app, "GET", "/readyz", None, None).await.0, StatusCode::SERVICE_UNAVAILABLE);
-    let (s, _, v) = call(&app, "POST", "/v1/preshape", Some(&preshape_request("fast").to_string()), None).await;
+    assert_eq!(
+        call(&app, "GET", "/readyz", None, None).await.0,
+        StatusCode::SERVICE_UNAVAILABLE
+    );
+    let (s, _, v) = call(
+        &app,
+        "POST",
+        "/v1/preshape",
+        Some(&preshape_request("fast").to_string()),
+        None,
+    )
+    .await;
     assert_eq!(s, StatusCode::SERVICE_UNAVAILABLE, "{v}");
     let app = service::router(AppState::open(config(&t.path().join("full"))).expect("opens"));
-    assert_eq!(call(&app, "GET", "/healthz", None, None).await.0, StatusCode::OK);
+    assert_eq!(
+        call(&app, "GET", "/healthz", None, None).await.0,
+        StatusCode::OK
+    );
     let (s, _, v) = call(&app, "GET", "/readyz", None, None).await;
     assert_eq!(s, StatusCode::OK, "{v}");
     let mut scene: Value = serde_json::from_str(sim::scene::EXAMPLE_SCENE_JSON).expect("example");
@@ -427,7 +750,12 @@ async fn readiness_metrics_openapi_and_binding() {
     let (s, _, text) = call(&app, "GET", "/metrics", None, None).await;
     assert_eq!(s, StatusCode::OK);
     let text = text.as_str().unwrap_or_default().to_string();
-    for m in ["preshape_requests_total", "preshape_request_duration_seconds", "preshape_simulations_total 1", "preshape_pool_queue_depth"] {
+    for m in [
+        "preshape_requests_total",
+        "preshape_request_duration_seconds",
+        "preshape_simulations_total 1",
+        "preshape_pool_queue_depth",
+    ] {
         assert!(text.contains(m), "{m} missing from\n{text}");
     }
     // The OpenAPI document and the router serve the same paths.
@@ -435,10 +763,17 @@ async fn readiness_metrics_openapi_and_binding() {
     let paths = doc["paths"].as_object().expect("paths");
     for (path, methods) in paths {
         for method in methods.as_object().expect("methods").keys() {
-            let concrete = path.replace("{id}", "1").replace("{name}", "preshape-default");
+            let concrete = path
+                .replace("{id}", "1")
+                .replace("{name}", "preshape-default");
             let (s, _, v) = call(&app, &method.to_uppercase(), &concrete, None, None).await;
-            assert!(s != StatusCode::NOT_FOUND || v["detail"].as_str().is_some_and(|d| !d.contains("no such endpoint")),
-                "{method} {path} documented but not served");
+            assert!(
+                s != StatusCode::NOT_FOUND
+                    || v["detail"]
+                        .as_str()
+                        .is_some_and(|d| !d.contains("no such endpoint")),
+                "{method} {path} documented but not served"
+            );
             assert_ne!(s, StatusCode::METHOD_NOT_ALLOWED, "{method} {path}");
         }
     }
@@ -460,26 +795,47 @@ async fn over_a_real_socket_every_request_gets_an_answer() {
     c.workers = 1;
     c.queue = 2;
     let app = service::router(AppState::open(c).expect("opens"));
-    let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await.expect("binds");
+    let listener = tokio::net::TcpListener::bind("127.0.0.1:0")
+        .await
+        .expect("binds");
     let addr = listener.local_addr().expect("addr");
     tokio::spawn(async move { axum::serve(listener, app).await });
     let body = preshape_request("fast").to_string();
     let answers = tokio::task::spawn_blocking(move || {
-        let health = loopback::request(addr, "GET", "/healthz", None, &[], Duration::from_secs(10)).expect("health");
+        let health = loopback::request(addr, "GET", "/healthz", None, &[], Duration::from_secs(10))
+            .expect("health");
         assert_eq!(health.status, 200);
         let threads: Vec<_> = (0..8)
             .map(|_| {
                 let body = body.clone();
-                std::thread::spawn(move || loopback::request(addr, "POST", "/v1/preshape", Some(&body), &[], Duration::from_secs(120)))
+                std::thread::spawn(move || {
+                    loopback::request(
+                        addr,
+                        "POST",
+                        "/v1/preshape",
+                        Some(&body),
+                        &[],
+                        Duration::from_secs(120),
+                    )
+                })
             })
             .collect();
-        threads.into_iter().map(|t| t.join().expect("thread")).collect::<Vec<_>>()
+        threads
+            .into_iter()
+            .map(|t| t.join().expect("thread"))
+            .collect::<Vec<_>>()
     })
     .await
     .expect("joins");
-    let statuses: Vec<u16> = answers.iter().map(|a| a.as_ref().map(|a| a.status).unwrap_or(0)).collect();
+    let statuses: Vec<u16> = answers
+        .iter()
+        .map(|a| a.as_ref().map(|a| a.status).unwrap_or(0))
+        .collect();
     assert_eq!(statuses.len(), 8);
-    assert!(statuses.iter().all(|s| *s == 200 || *s == 503), "{statuses:?}");
+    assert!(
+        statuses.iter().all(|s| *s == 200 || *s == 503),
+        "{statuses:?}"
+    );
     assert!(statuses.contains(&200), "{statuses:?}");
     for a in answers.iter().flatten().filter(|a| a.status == 200) {
         assert!(a.json()["validation"]["moment_z"].is_number(), "{}", a.body);

@@ -276,7 +276,10 @@ impl Simulation {
 
     /// Like [`Simulation::run`], but asks `stop` before every step and ends with
     /// [`SimError::Stopped`] when it gives a reason (a deadline passed, a job was cancelled).
-    pub fn run_or_stop(&mut self, stop: &dyn Fn() -> Option<String>) -> Result<SimResult, SimError> {
+    pub fn run_or_stop(
+        &mut self,
+        stop: &dyn Fn() -> Option<String>,
+    ) -> Result<SimResult, SimError> {
         let start = Instant::now();
         while self.end_reason().is_none() {
             if let Some(reason) = stop() {

@@ -88,19 +88,14 @@ pub fn simulate_spec(index: usize, spec: SceneSpec, min_contact_time_s: Real) ->
         .map_err(SimError::from)
         .and_then(|scene| Simulation::new(scene)?.run(|_| {}));
     let (usable, reason, result) = match outcome {
-        Ok(r)
-            if r.end_reason == EndReason::Contact
-                && r.sim_time_s < min_contact_time_s =>
-        {
-            (
-                false,
-                Some(format!(
-                    "early contact at {:.3} s, before min_contact_time_s = {} s",
-                    r.sim_time_s, min_contact_time_s
-                )),
-                Some(SampleResult::from_result(&r)),
-            )
-        }
+        Ok(r) if r.end_reason == EndReason::Contact && r.sim_time_s < min_contact_time_s => (
+            false,
+            Some(format!(
+                "early contact at {:.3} s, before min_contact_time_s = {} s",
+                r.sim_time_s, min_contact_time_s
+            )),
+            Some(SampleResult::from_result(&r)),
+        ),
         Ok(r) if r.end_reason == EndReason::Contact => {
             (true, None, Some(SampleResult::from_result(&r)))
         }
@@ -231,7 +226,11 @@ pub fn generate(opts: &GenerateOptions, progress: Progress) -> Result<Manifest, 
     let mut simulated = 0;
     progress(done.len(), indices.len());
     for block in todo[..limit].chunks(chunk) {
-        if opts.cancel.as_ref().is_some_and(|c| c.load(Ordering::Relaxed)) {
+        if opts
+            .cancel
+            .as_ref()
+            .is_some_and(|c| c.load(Ordering::Relaxed))
+        {
             break;
         }
         let new: Vec<Sample> = block

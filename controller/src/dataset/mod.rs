@@ -7,9 +7,9 @@ mod info;
 mod manifest;
 mod sample;
 
+pub use design::{aperture_of_spec, base_angle_for_aperture};
 pub use design::{Design, MapKind, Ranges};
 pub use error::DatasetError;
-pub use design::{aperture_of_spec, base_angle_for_aperture};
 pub use generate::{generate, simulate_spec, GenerateOptions, Progress, Shard};
 pub use info::{export_csv, info, Info};
 pub use manifest::{merge, read_dataset, sha256_hex, Counts, Manifest, SCHEMA_VERSION};

@@ -71,7 +71,11 @@ impl SampleResult {
 
 /// The flat features of a scene: what a model sees of it.
 pub fn features(scene: &SceneSpec) -> BTreeMap<String, Real> {
-    let mut f = scene.object.as_ref().map(object_features).unwrap_or_default();
+    let mut f = scene
+        .object
+        .as_ref()
+        .map(object_features)
+        .unwrap_or_default();
     if let Some(h) = &scene.hand {
         f.insert("palm_x".into(), h.palm.position[0]);
         f.insert("palm_y".into(), h.palm.position[1]);

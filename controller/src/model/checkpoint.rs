@@ -129,10 +129,12 @@ pub fn load_weights(
             ));
         }
     }
-    config
-        .init(0, device)
-        .try_load_file(path)
-        .map_err(|e| ModelError::corrupt(path, format!("the weights do not fit the model config: {e}")))
+    config.init(0, device).try_load_file(path).map_err(|e| {
+        ModelError::corrupt(
+            path,
+            format!("the weights do not fit the model config: {e}"),
+        )
+    })
 }
 
 impl Meta {

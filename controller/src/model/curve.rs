@@ -40,7 +40,10 @@ fn draw(path: &Path, curve: &[EpochRecord], best: usize) -> Result<(), Box<dyn s
         .margin(12)
         .x_label_area_size(40)
         .y_label_area_size(70)
-        .build_cartesian_2d(1usize..curve.len().max(2), (lo * 0.8..hi * 1.25).log_scale())?;
+        .build_cartesian_2d(
+            1usize..curve.len().max(2),
+            (lo * 0.8..hi * 1.25).log_scale(),
+        )?;
     chart
         .configure_mesh()
         .x_desc("epoch")

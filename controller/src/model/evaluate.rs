@@ -153,9 +153,16 @@ pub fn evaluate(
 ) -> Result<Comparison, ModelError> {
     let ck = Checkpoint::load(&opts.model)?;
     let surrogate = opts.surrogate.as_deref().map(Ensemble::load).transpose()?;
-    let modes = if opts.modes.is_empty() { vec![Mode::Mlp] } else { opts.modes.clone() };
+    let modes = if opts.modes.is_empty() {
+        vec![Mode::Mlp]
+    } else {
+        opts.modes.clone()
+    };
     if modes.contains(&Mode::Search) && surrogate.is_none() {
-        return Err(ModelError::invalid("surrogate", "search mode needs --surrogate DIR"));
+        return Err(ModelError::invalid(
+            "surrogate",
+            "search mode needs --surrogate DIR",
+        ));
     }
     let mut samples = held_out(&ck, &opts.data)?;
     if let Some(n) = opts.limit {
@@ -170,7 +177,10 @@ pub fn evaluate(
         })
         .collect();
     if queries.is_empty() {
-        return Err(ModelError::invalid("data", "no held-out target to evaluate"));
+        return Err(ModelError::invalid(
+            "data",
+            "no held-out target to evaluate",
+        ));
     }
     // Single-query latency of the plain MLP, as the service sees it.
     let t0 = Instant::now();
@@ -189,9 +199,21 @@ pub fn evaluate(
         let rows: Vec<EvalRow> = queries
             .par_iter()
             .map(|(sample, q)| {
-                let r = recommend(&ck, surrogate.as_ref(), q, *mode, opts.k.max(1), preset, &search_config, &simulate);
+                let r = recommend(
+                    &ck,
+                    surrogate.as_ref(),
+                    q,
+                    *mode,
+                    opts.k.max(1),
+                    preset,
+                    &search_config,
+                    &simulate,
+                );
                 let row = eval_row(&ck, sample, q, r);
-                progress(done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1, total);
+                progress(
+                    done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1,
+                    total,
+                );
                 row
             })
             .collect();
@@ -216,8 +238,8 @@ pub fn evaluate(
 }
 
 fn write_json<T: Serialize>(path: &Path, v: &T) -> Result<(), ModelError> {
-    let json =
-        serde_json::to_vec_pretty(v).map_err(|e| ModelError::invalid("evaluation", e.to_string()))?;
+    let json = serde_json::to_vec_pretty(v)
+        .map_err(|e| ModelError::invalid("evaluation", e.to_string()))?;
     std::fs::write(path, json).map_err(|e| ModelError::io(path, e))
 }
 
@@ -295,10 +317,17 @@ fn summarise(
     let n = rows.len() as Real;
     let share = |t: Real| rel.iter().filter(|e| **e <= t).count() as Real / n;
     let simulated = rows.iter().filter(|r| r.actual.is_some()).count();
-    let agree = rows.iter().filter(|r| r.direction_agrees == Some(true)).count();
+    let agree = rows
+        .iter()
+        .filter(|r| r.direction_agrees == Some(true))
+        .count();
     let mean_desired = rows.iter().map(|r| r.desired).sum::<Real>() / n;
-    let desired_std =
-        (rows.iter().map(|r| (r.desired - mean_desired).powi(2)).sum::<Real>() / n).sqrt();
+    let desired_std = (rows
+        .iter()
+        .map(|r| (r.desired - mean_desired).powi(2))
+        .sum::<Real>()
+        / n)
+        .sqrt();
     let mut parameter_rmse = BTreeMap::new();
     for c in &ck.meta.schema.outputs {
         let errs: Vec<Real> = rows
@@ -354,9 +383,9 @@ fn draw(path: &Path, e: &Evaluation) -> Result<(), Box<dyn std::error::Error>> {
         .iter()
         .filter_map(|r| Some((r.desired, r.actual?)))
         .collect();
-    let (lo, hi) = pts
-        .iter()
-        .fold((Real::MAX, Real::MIN), |a, p| (a.0.min(p.0.min(p.1)), a.1.max(p.0.max(p.1))));
+    let (lo, hi) = pts.iter().fold((Real::MAX, Real::MIN), |a, p| {
+        (a.0.min(p.0.min(p.1)), a.1.max(p.0.max(p.1)))
+    });
     let root = BitMapBackend::new(path, (800, 800)).into_drawing_area();
     root.fill(&WHITE)?;
     if pts.is_empty() || hi <= lo {
@@ -403,7 +432,13 @@ fn draw_comparison(path: &Path, c: &Comparison) -> Result<(), Box<dyn std::error
     let pts: Vec<(f64, f64, &str)> = c
         .modes
         .iter()
-        .map(|e| (e.summary.time_per_query_s.max(1e-3), 100.0 * e.summary.median_rel_error, e.summary.mode.name()))
+        .map(|e| {
+            (
+                e.summary.time_per_query_s.max(1e-3),
+                100.0 * e.summary.median_rel_error,
+                e.summary.mode.name(),
+            )
+        })
         .collect();
     let root = BitMapBackend::new(path, (800, 600)).into_drawing_area();
     root.fill(&WHITE)?;
@@ -414,7 +449,10 @@ fn draw_comparison(path: &Path, c: &Comparison) -> Result<(), Box<dyn std::error
         return Ok(());
     }
     let mut chart = ChartBuilder::on(&root)
-        .caption("median relative moment error vs time per query", ("sans-serif", 18))
+        .caption(
+            "median relative moment error vs time per query",
+            ("sans-serif", 18),
+        )
         .margin(12)
         .x_label_area_size(40)
         .y_label_area_size(60)
@@ -435,4 +473,3 @@ fn draw_comparison(path: &Path, c: &Comparison) -> Result<(), Box<dyn std::error
     root.present()?;
     Ok(())
 }
-

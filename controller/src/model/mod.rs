@@ -21,7 +21,9 @@ pub use evaluate::{evaluate, Comparison, EvalOptions, EvalRow, EvalSummary, Eval
 pub use mlp::{Activation, Mlp, MlpConfig};
 pub use normalise::Standardiser;
 pub use predict::Prediction;
-pub use recommend::{recommend, simulate_like_samples, Evaluated, Mode, Recommendation, Simulate, Simulated};
+pub use recommend::{
+    recommend, simulate_like_samples, Evaluated, Mode, Recommendation, Simulate, Simulated,
+};
 pub use schema::{Answer, Column, Encoding, FeatureSchema, Query, Role, Target};
 pub use search::{forward_row, search, Candidate, SearchConfig};
 pub use surrogate::{train_ensemble, Ensemble, EnsembleMeta, ENSEMBLE_FILE};

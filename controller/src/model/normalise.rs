@@ -66,7 +66,10 @@ mod tests {
         let mean0: f32 = z.iter().map(|r| r[0]).sum::<f32>() / 3.0;
         let var0: f32 = z.iter().map(|r| r[0] * r[0]).sum::<f32>() / 3.0;
         assert!(mean0.abs() < 1e-6 && (var0 - 1.0).abs() < 1e-5);
-        assert_eq!(z[0][1], 0.0, "a constant column is centred, not divided by zero");
+        assert_eq!(
+            z[0][1], 0.0,
+            "a constant column is centred, not divided by zero"
+        );
         assert_eq!(s.invert(&z[2]), rows[2]);
     }
 }

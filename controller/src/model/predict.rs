@@ -33,14 +33,15 @@ impl Checkpoint {
     /// Answers many queries with one forward pass; each query gets its own result.
     pub fn predict_batch(&self, queries: &[Query]) -> Vec<Result<Prediction, ModelError>> {
         let m = &self.meta;
-        let inputs: Vec<Result<Vec<f64>, ModelError>> = queries
-            .iter()
-            .map(|q| m.schema.input_values(q))
-            .collect();
+        let inputs: Vec<Result<Vec<f64>, ModelError>> =
+            queries.iter().map(|q| m.schema.input_values(q)).collect();
         let rows: Vec<Vec<f32>> = inputs
             .iter()
             .filter_map(|r| r.as_ref().ok())
-            .map(|v| m.input_norm.apply(&FeatureSchema::encode(&m.schema.inputs, v)))
+            .map(|v| {
+                m.input_norm
+                    .apply(&FeatureSchema::encode(&m.schema.inputs, v))
+            })
             .collect();
         let mut predicted = if rows.is_empty() {
             Vec::new()
@@ -49,7 +50,11 @@ impl Checkpoint {
             let w = m.schema.input_width();
             let flat: Vec<f32> = rows.iter().flatten().copied().collect();
             let x = Tensor::<2>::from_data(TensorData::new(flat, [rows.len(), w]), &device);
-            self.model.forward(x).into_data().iter::<f32>().collect::<Vec<f32>>()
+            self.model
+                .forward(x)
+                .into_data()
+                .iter::<f32>()
+                .collect::<Vec<f32>>()
         }
         .into_iter();
         let w_out = m.schema.output_width();

@@ -109,9 +109,18 @@ pub fn recommend(
         let ens = surrogate.ok_or_else(|| {
             ModelError::invalid("mode", "search needs a forward surrogate; none is loaded")
         })?;
-        let found = search(ens, q, &inverse.meta.hand, &[("mlp".into(), mlp.answer.clone())], search_config)?;
+        let found = search(
+            ens,
+            q,
+            &inverse.meta.hand,
+            &[("mlp".into(), mlp.answer.clone())],
+            search_config,
+        )?;
         // The surrogate's view of the MLP's answer, for the report.
-        if let Some(p) = ens.predict(&[super::search::forward_row(q, &candidates[0].hand)]).first() {
+        if let Some(p) = ens
+            .predict(&[super::search::forward_row(q, &candidates[0].hand)])
+            .first()
+        {
             candidates[0].predicted = p.0;
             candidates[0].predicted_std = p.1;
         }
@@ -181,7 +190,10 @@ pub fn simulate_like_samples(
         Simulated {
             moment_z: s.result.as_ref().map(|r| target.of(r)),
             end_window_moment_z: s.result.as_ref().map(|r| r.moment_z),
-            end_reason: s.result.as_ref().map(|r| format!("{:?}", r.end_reason).to_lowercase()),
+            end_reason: s
+                .result
+                .as_ref()
+                .map(|r| format!("{:?}", r.end_reason).to_lowercase()),
             contact_time_s: s.result.as_ref().and_then(|r| r.contact_time_s),
             note: s.reason,
             wall_time_s: t0.elapsed().as_secs_f64(),

@@ -142,7 +142,11 @@ impl FeatureSchema {
                 let inputs: Vec<Column> = FORWARD_INPUTS
                     .iter()
                     .map(|c| {
-                        let e = if *c == "approach_deg" { Encoding::Angle } else { Encoding::Linear };
+                        let e = if *c == "approach_deg" {
+                            Encoding::Angle
+                        } else {
+                            Encoding::Linear
+                        };
                         col(c, e)
                     })
                     .collect();

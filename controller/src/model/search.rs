@@ -78,9 +78,9 @@ fn free_of(ens: &Ensemble, q: &Query) -> Result<Free, ModelError> {
     let mut lo = [0.0; 4];
     let mut hi = [0.0; 4];
     for (k, n) in names.iter().enumerate() {
-        let r = ranges
-            .get(*n)
-            .ok_or_else(|| ModelError::mismatch("surrogate", format!("no training range for {n}")))?;
+        let r = ranges.get(*n).ok_or_else(|| {
+            ModelError::mismatch("surrogate", format!("no training range for {n}"))
+        })?;
         lo[k] = r[0];
         hi[k] = r[1].max(r[0] + 1e-9);
     }
@@ -94,7 +94,11 @@ fn column_of(schema: &FeatureSchema, name: &str) -> usize {
         if c.name == name {
             return k;
         }
-        k += if c.encoding == super::schema::Encoding::Angle { 2 } else { 1 };
+        k += if c.encoding == super::schema::Encoding::Angle {
+            2
+        } else {
+            1
+        };
     }
     k
 }
@@ -122,7 +126,10 @@ fn row_of(q: &Query, x: &[f64; 4]) -> Vec<Real> {
             named.insert("t4_deg".into(), joints_deg[3]);
         }
     }
-    FORWARD_INPUTS.iter().map(|n| named.get(*n).copied().unwrap_or(0.0)).collect()
+    FORWARD_INPUTS
+        .iter()
+        .map(|n| named.get(*n).copied().unwrap_or(0.0))
+        .collect()
 }
 
 /// The forward-input row of a hand for a query (object from the query).
@@ -155,7 +162,12 @@ fn free_values(q: &Query, h: &HandSpec) -> [f64; 4] {
         Query::Preshape { .. } => h.joints_deg,
         Query::Approach { joints_deg, .. } => {
             let asym = 0.5 * (joints_deg[0] + joints_deg[2]);
-            [h.palm.position[0], h.palm.position[1], h.palm.approach_deg, h.joints_deg[0] - asym]
+            [
+                h.palm.position[0],
+                h.palm.position[1],
+                h.palm.approach_deg,
+                h.joints_deg[0] - asym,
+            ]
         }
     }
 }
@@ -197,7 +209,11 @@ pub fn search(
     if q.map() != ens.meta.map {
         return Err(ModelError::invalid(
             "map",
-            format!("the surrogate is for the {} map, the query for the {} map", ens.meta.map.name(), q.map().name()),
+            format!(
+                "the surrogate is for the {} map, the query for the {} map",
+                ens.meta.map.name(),
+                q.map().name()
+            ),
         ));
     }
     let free = free_of(ens, q)?;
@@ -208,7 +224,9 @@ pub fn search(
     for (name, a) in seeds {
         let x = free_values(q, &a.hand);
         sources.push(format!("search from {name}"));
-        u0.push(std::array::from_fn(|k| ((x[k] - free.lo[k]) / (free.hi[k] - free.lo[k])).clamp(0.0, 1.0)));
+        u0.push(std::array::from_fn(|k| {
+            ((x[k] - free.lo[k]) / (free.hi[k] - free.lo[k])).clamp(0.0, 1.0)
+        }));
     }
     let mut rng = ChaCha8Rng::seed_from_u64(cfg.seed);
     for _ in 0..cfg.starts {
@@ -227,15 +245,28 @@ pub fn search(
     let base = FeatureSchema::encode(&schema.inputs, &row_of(q, &[0.0; 4]));
     let mut c_row = base.clone();
     let placed: Vec<(usize, f32)> = if approach {
-        let (px, py, ac) = (column_of(schema, "palm_x"), column_of(schema, "palm_y"), column_of(schema, "approach_deg"));
+        let (px, py, ac) = (
+            column_of(schema, "palm_x"),
+            column_of(schema, "palm_y"),
+            column_of(schema, "approach_deg"),
+        );
         let (t1, t3) = (column_of(schema, "t1_deg"), column_of(schema, "t3_deg"));
         for k in [px, py, ac, ac + 1] {
             c_row[k] = 0.0;
         }
         // P = [px, py, cos, sin, a]: t1 = a + s (s already in C), t3 = -a + s.
-        vec![(px, 1.0), (py, 1.0), (ac, 1.0), (ac + 1, 1.0), (t1, 1.0), (t3, -1.0)]
+        vec![
+            (px, 1.0),
+            (py, 1.0),
+            (ac, 1.0),
+            (ac + 1, 1.0),
+            (t1, 1.0),
+            (t3, -1.0),
+        ]
     } else {
-        let cols: Vec<usize> = (1..=4).map(|k| column_of(schema, &format!("t{k}_deg"))).collect();
+        let cols: Vec<usize> = (1..=4)
+            .map(|k| column_of(schema, &format!("t{k}_deg")))
+            .collect();
         for k in &cols {
             c_row[*k] = 0.0;
         }
@@ -250,7 +281,12 @@ pub fn search(
     let m_t = Tensor::<2>::from_data(TensorData::new(m, [p_width, w]), &device);
     let c_t = full(n, &c_row, &device);
     let lo: Vec<f32> = free.lo.iter().map(|v| *v as f32).collect();
-    let span: Vec<f32> = free.lo.iter().zip(&free.hi).map(|(l, h)| (h - l) as f32).collect();
+    let span: Vec<f32> = free
+        .lo
+        .iter()
+        .zip(&free.hi)
+        .map(|(l, h)| (h - l) as f32)
+        .collect();
     let lo_t = full(n, &lo, &device);
     let span_t = full(n, &span, &device);
     let norms: Vec<(Tensor<2>, Tensor<2>, f32, f32)> = ens
@@ -273,9 +309,17 @@ pub fn search(
     let objective = |u: Tensor<2>| -> (Tensor<2>, Tensor<2>, Tensor<2>) {
         let x = u.clone() * span_t.clone() + lo_t.clone();
         let p = if approach {
-            let angle = x.clone().narrow(1, 2, 1).mul_scalar(std::f32::consts::PI / 180.0);
+            let angle = x
+                .clone()
+                .narrow(1, 2, 1)
+                .mul_scalar(std::f32::consts::PI / 180.0);
             Tensor::cat(
-                vec![x.clone().narrow(1, 0, 2), angle.clone().cos(), angle.sin(), x.narrow(1, 3, 1)],
+                vec![
+                    x.clone().narrow(1, 0, 2),
+                    angle.clone().cos(),
+                    angle.sin(),
+                    x.narrow(1, 3, 1),
+                ],
                 1,
             )
         } else {
@@ -287,10 +331,17 @@ pub fn search(
             .zip(&norms)
             .map(|(mb, (mean, inv, om, os))| {
                 let z = (xp.clone() - mean.clone()) * inv.clone();
-                mb.forward(z).narrow(1, 0, 1).mul_scalar(*os).add_scalar(*om)
+                mb.forward(z)
+                    .narrow(1, 0, 1)
+                    .mul_scalar(*os)
+                    .add_scalar(*om)
             })
             .collect();
-        let mean = moments.iter().skip(1).fold(moments[0].clone(), |a, b| a + b.clone()).div_scalar(k_members);
+        let mean = moments
+            .iter()
+            .skip(1)
+            .fold(moments[0].clone(), |a, b| a + b.clone())
+            .div_scalar(k_members);
         let var = moments
             .iter()
             .map(|mk| {
@@ -305,12 +356,18 @@ pub fn search(
         let above = activation::relu(u.sub_scalar(1.0));
         let out_of_range = (below.clone() * below + above.clone() * above).sum_dim(1);
         let obj = miss.clone() * miss
-            + var.clone().div_scalar(scale * scale).mul_scalar(cfg.disagreement_weight as f32)
+            + var
+                .clone()
+                .div_scalar(scale * scale)
+                .mul_scalar(cfg.disagreement_weight as f32)
             + out_of_range.mul_scalar(cfg.range_weight as f32);
         (obj, mean, var)
     };
     // Adam on u, by hand: the variables are few and the state is plain numbers.
-    let mut u: Vec<f32> = u0.iter().flat_map(|r| r.iter().map(|v| *v as f32)).collect();
+    let mut u: Vec<f32> = u0
+        .iter()
+        .flat_map(|r| r.iter().map(|v| *v as f32))
+        .collect();
     let (mut m1, mut m2) = (vec![0.0f32; u.len()], vec![0.0f32; u.len()]);
     let (b1, b2, lr) = (0.9f32, 0.999f32, cfg.learning_rate as f32);
     for step in 1..=cfg.steps {
@@ -341,9 +398,9 @@ pub fn search(
     order.sort_by(|a, b| obj[*a].total_cmp(&obj[*b]));
     let mut kept: Vec<usize> = Vec::new();
     for i in order {
-        let close = kept.iter().any(|j| {
-            (0..4).all(|k| (u[i * 4 + k] - u[*j * 4 + k]).abs() < 0.03)
-        });
+        let close = kept
+            .iter()
+            .any(|j| (0..4).all(|k| (u[i * 4 + k] - u[*j * 4 + k]).abs() < 0.03));
         if !close {
             kept.push(i);
         }
@@ -351,7 +408,9 @@ pub fn search(
     Ok(kept
         .into_iter()
         .map(|i| {
-            let x: [f64; 4] = std::array::from_fn(|k| free.lo[k] + (free.hi[k] - free.lo[k]) * u[i * 4 + k] as f64);
+            let x: [f64; 4] = std::array::from_fn(|k| {
+                free.lo[k] + (free.hi[k] - free.lo[k]) * u[i * 4 + k] as f64
+            });
             let hand = hand_of(q, template, &x);
             Candidate {
                 source: sources[i].clone(),

@@ -80,7 +80,8 @@ pub fn train_ensemble(
         command: command.to_string(),
     };
     let path = out.join(ENSEMBLE_FILE);
-    let json = serde_json::to_vec_pretty(&meta).map_err(|e| ModelError::invalid("ensemble", e.to_string()))?;
+    let json = serde_json::to_vec_pretty(&meta)
+        .map_err(|e| ModelError::invalid("ensemble", e.to_string()))?;
     std::fs::write(&path, json).map_err(|e| ModelError::io(&path, e))?;
     Ensemble::load(out)
 }
@@ -101,7 +102,11 @@ impl Ensemble {
             if s.role != Role::Forward || s.map != meta.map || s.target != meta.target {
                 return Err(ModelError::mismatch(
                     "ensemble",
-                    format!("{} is not a forward surrogate of the {} map", member_dir.display(), meta.map.name()),
+                    format!(
+                        "{} is not a forward surrogate of the {} map",
+                        member_dir.display(),
+                        meta.map.name()
+                    ),
                 ));
             }
             members.push(ck);
@@ -135,13 +140,18 @@ impl Ensemble {
                 let w = meta.schema.input_width();
                 let flat: Vec<f32> = rows
                     .iter()
-                    .flat_map(|r| meta.input_norm.apply(&FeatureSchema::encode(&meta.schema.inputs, r)))
+                    .flat_map(|r| {
+                        meta.input_norm
+                            .apply(&FeatureSchema::encode(&meta.schema.inputs, r))
+                    })
                     .collect();
                 let x = Tensor::<2>::from_data(TensorData::new(flat, [rows.len(), w]), &device);
                 let out: Vec<f32> = m.model.forward(x).into_data().iter::<f32>().collect();
                 let wo = meta.schema.output_width();
                 (0..rows.len())
-                    .map(|i| (out[i * wo] * meta.output_norm.std[0] + meta.output_norm.mean[0]) as Real)
+                    .map(|i| {
+                        (out[i * wo] * meta.output_norm.std[0] + meta.output_norm.mean[0]) as Real
+                    })
                     .collect()
             })
             .collect();
@@ -149,7 +159,11 @@ impl Ensemble {
         (0..rows.len())
             .map(|i| {
                 let mean = per_member.iter().map(|m| m[i]).sum::<Real>() / k;
-                let var = per_member.iter().map(|m| (m[i] - mean).powi(2)).sum::<Real>() / k;
+                let var = per_member
+                    .iter()
+                    .map(|m| (m[i] - mean).powi(2))
+                    .sum::<Real>()
+                    / k;
                 (mean, var.sqrt())
             })
             .collect()

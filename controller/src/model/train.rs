@@ -17,8 +17,8 @@ use super::normalise::Standardiser;
 use super::schema::{Encoding, FeatureSchema, Role, Target};
 use crate::dataset::{read_dataset, Manifest, Sample};
 use burn::module::Module;
-use burn::optim::{AdamConfig, GradientsParams, ModuleOptimizer};
 use burn::optim::decay::WeightDecayConfig;
+use burn::optim::{AdamConfig, GradientsParams, ModuleOptimizer};
 use burn::tensor::{Device, Tensor, TensorData};
 use rand::seq::SliceRandom;
 use rand::SeedableRng;
@@ -84,7 +84,10 @@ impl TrainConfig {
     pub fn check(&self) -> Result<(), ModelError> {
         let bad = |f: &str, r: &str| Err(ModelError::invalid(f, r));
         if self.hidden.is_empty() || self.hidden.contains(&0) {
-            return bad("hidden", "needs at least one hidden layer, each wider than 0");
+            return bad(
+                "hidden",
+                "needs at least one hidden layer, each wider than 0",
+            );
         }
         if !(self.learning_rate > 0.0 && self.learning_rate < 1.0) {
             return bad("learning_rate", "must lie in (0, 1)");
@@ -138,7 +141,9 @@ pub struct TrainOptions {
 pub enum TrainOutcome {
     Finished(Box<Meta>),
     /// Stopped by `stop_after_epochs`; the same call again resumes.
-    Interrupted { epochs_done: usize },
+    Interrupted {
+        epochs_done: usize,
+    },
 }
 
 /// Per-epoch progress: the epoch just finished and the epoch limit.
@@ -169,7 +174,8 @@ impl Rows {
             };
             rows.index.push(s.index);
             rows.x.push(FeatureSchema::encode(&schema.inputs, &inputs));
-            rows.y.push(FeatureSchema::encode(&schema.outputs, &outputs));
+            rows.y
+                .push(FeatureSchema::encode(&schema.outputs, &outputs));
             rows.inputs.push(inputs);
             rows.outputs.push(outputs);
         }
@@ -281,7 +287,10 @@ pub fn train(opts: &TrainOptions, progress: EpochProgress) -> Result<TrainOutcom
     if rows.x.len() < 20 {
         return Err(ModelError::invalid(
             "data",
-            format!("{} usable samples; training needs at least 20", rows.x.len()),
+            format!(
+                "{} usable samples; training needs at least 20",
+                rows.x.len()
+            ),
         ));
     }
     let hand = dataset_hand(&samples)?;
@@ -358,10 +367,16 @@ pub fn train(opts: &TrainOptions, progress: EpochProgress) -> Result<TrainOutcom
     let mut stop_reason = String::from("max_epochs reached");
     while state.epochs_done < cfg.max_epochs {
         if state.epochs_since_best >= cfg.patience {
-            stop_reason = format!("early stop: no better validation loss for {} epochs", cfg.patience);
+            stop_reason = format!(
+                "early stop: no better validation loss for {} epochs",
+                cfg.patience
+            );
             break;
         }
-        let cancelled = opts.cancel.as_ref().is_some_and(|c| c.load(Ordering::Relaxed));
+        let cancelled = opts
+            .cancel
+            .as_ref()
+            .is_some_and(|c| c.load(Ordering::Relaxed));
         if cancelled || opts.stop_after_epochs == Some(epochs_this_call) {
             return Ok(TrainOutcome::Interrupted {
                 epochs_done: state.epochs_done,
@@ -370,7 +385,9 @@ pub fn train(opts: &TrainOptions, progress: EpochProgress) -> Result<TrainOutcom
         let epoch = state.epochs_done + 1;
         let mut order: Vec<usize> = (0..train_x.len()).collect();
         order.shuffle(&mut ChaCha8Rng::seed_from_u64(
-            cfg.seed.wrapping_mul(0x9E37_79B9).wrapping_add(epoch as u64),
+            cfg.seed
+                .wrapping_mul(0x9E37_79B9)
+                .wrapping_add(epoch as u64),
         ));
         let mut loss_sum = 0.0;
         for batch in order.chunks(cfg.batch_size) {
@@ -430,7 +447,10 @@ pub fn train(opts: &TrainOptions, progress: EpochProgress) -> Result<TrainOutcom
         epochs_this_call += 1;
     }
     if state.epochs_since_best >= cfg.patience {
-        stop_reason = format!("early stop: no better validation loss for {} epochs", cfg.patience);
+        stop_reason = format!(
+            "early stop: no better validation loss for {} epochs",
+            cfg.patience
+        );
     }
 
     let (test_x, test_y) = rows.pick(&test_pos);

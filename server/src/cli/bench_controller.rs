@@ -72,7 +72,9 @@ pub fn run(a: Args) -> Result<()> {
         })
         .collect();
     lat.sort_by(|x, y| x.total_cmp(y));
-    let batch: Vec<Query> = (0..1024).map(|k| queries[k % queries.len()].clone()).collect();
+    let batch: Vec<Query> = (0..1024)
+        .map(|k| queries[k % queries.len()].clone())
+        .collect();
     let t = Instant::now();
     let answers = ck.predict_batch(&batch);
     let batch_us = t.elapsed().as_secs_f64() * 1e6 / batch.len() as f64;

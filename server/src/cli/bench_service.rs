@@ -56,7 +56,9 @@ pub fn run(a: Args) -> Result<()> {
     config.addr = "127.0.0.1:0".parse()?;
     config.workers = a.workers;
     config.queue = a.queue;
-    let rt = tokio::runtime::Builder::new_multi_thread().enable_all().build()?;
+    let rt = tokio::runtime::Builder::new_multi_thread()
+        .enable_all()
+        .build()?;
     let state = service::AppState::open(config)?;
     let listener = rt.block_on(tokio::net::TcpListener::bind("127.0.0.1:0"))?;
     let addr = listener.local_addr()?;
@@ -86,7 +88,14 @@ pub fn run(a: Args) -> Result<()> {
                 std::thread::spawn(move || {
                     while next.fetch_add(1, Ordering::Relaxed) < n {
                         let t = Instant::now();
-                        let r = loopback::request(addr, "POST", "/v1/preshape", Some(&body), &[], Duration::from_secs(300));
+                        let r = loopback::request(
+                            addr,
+                            "POST",
+                            "/v1/preshape",
+                            Some(&body),
+                            &[],
+                            Duration::from_secs(300),
+                        );
                         let status = r.map(|r| r.status).unwrap_or(0);
                         results
                             .lock()
@@ -108,9 +117,13 @@ pub fn run(a: Args) -> Result<()> {
             v
         };
         let busy = r.iter().filter(|x| x.0 == 503).count();
-        let other = r.iter().filter(|x| x.0 != 200 && x.0 != 503 && x.0 != 0).count();
+        let other = r
+            .iter()
+            .filter(|x| x.0 != 200 && x.0 != 503 && x.0 != 0)
+            .count();
         let lost = a.requests - r.len() + r.iter().filter(|x| x.0 == 0).count();
-        let mb = |k: Option<u64>| k.map_or("-".to_string(), |k| format!("{:.0}", k as f64 / 1024.0));
+        let mb =
+            |k: Option<u64>| k.map_or("-".to_string(), |k| format!("{:.0}", k as f64 / 1024.0));
         println!(
             "| {} | {} | {} | {} | {} | {} | {} | {:.2} | {:.2} | {:.2} | {} | {} |",
             preset.name(),

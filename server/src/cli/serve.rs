@@ -34,6 +34,8 @@ pub fn run(a: Args) -> Result<()> {
     config.workers = a.workers;
     config.queue = a.queue;
     config.request_timeout = std::time::Duration::from_secs(a.request_timeout_s.max(1));
-    let rt = tokio::runtime::Builder::new_multi_thread().enable_all().build()?;
+    let rt = tokio::runtime::Builder::new_multi_thread()
+        .enable_all()
+        .build()?;
     rt.block_on(service::serve(config))
 }

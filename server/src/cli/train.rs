@@ -72,7 +72,10 @@ pub fn run(a: Args) -> Result<()> {
     if a.surrogate {
         let command = std::env::args().collect::<Vec<_>>().join(" ");
         let e = model::train_ensemble(&a.data, &a.out, a.members, &config, &command, &|r, max| {
-            eprint!("\repoch {}/{max} train {:.4} validation {:.4}   ", r.epoch, r.train_loss, r.validation_loss);
+            eprint!(
+                "\repoch {}/{max} train {:.4} validation {:.4}   ",
+                r.epoch, r.train_loss, r.validation_loss
+            );
         })?;
         eprintln!();
         for (name, m) in e.meta.members.iter().zip(&e.members) {
@@ -82,7 +85,12 @@ pub fn run(a: Args) -> Result<()> {
                 m.meta.curve.len(),
                 m.meta.best_epoch,
                 m.meta.test_metrics.loss,
-                m.meta.test_metrics.rmse.get("moment").copied().unwrap_or(f64::NAN)
+                m.meta
+                    .test_metrics
+                    .rmse
+                    .get("moment")
+                    .copied()
+                    .unwrap_or(f64::NAN)
             );
         }
         return Ok(());

@@ -109,7 +109,13 @@ impl Db {
         })
     }
 
-    pub fn finish(&self, id: i64, state: &str, message: Option<&str>, result: Option<&serde_json::Value>) -> DbResult<()> {
+    pub fn finish(
+        &self,
+        id: i64,
+        state: &str,
+        message: Option<&str>,
+        result: Option<&serde_json::Value>,
+    ) -> DbResult<()> {
         self.with(|c| {
             c.execute(
                 "UPDATE jobs SET state = ?2, message = ?3, result = ?4, updated = ?5 WHERE id = ?1",
@@ -152,7 +158,10 @@ impl Db {
 
     pub fn jobs(&self) -> DbResult<Vec<JobRow>> {
         self.with(|c| {
-            let mut st = c.prepare(&format!("SELECT {} FROM jobs ORDER BY id", Self::JOB_COLUMNS))?;
+            let mut st = c.prepare(&format!(
+                "SELECT {} FROM jobs ORDER BY id",
+                Self::JOB_COLUMNS
+            ))?;
             let rows = st.query_map([], Self::job_of)?;
             rows.collect()
         })
@@ -205,8 +214,12 @@ impl Db {
 
     pub fn active(&self, map: &str) -> DbResult<Option<String>> {
         self.with(|c| {
-            c.query_row("SELECT name FROM active WHERE map = ?1", params![map], |r| r.get(0))
-                .optional()
+            c.query_row(
+                "SELECT name FROM active WHERE map = ?1",
+                params![map],
+                |r| r.get(0),
+            )
+            .optional()
         })
     }
 }

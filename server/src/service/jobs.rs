@@ -99,47 +99,94 @@ impl Jobs {
         let name = safe_name("name", &r.name)?;
         match r.kind.as_str() {
             "generate" => {
-                let map = r.map.as_deref().ok_or_else(|| Problem::unprocessable("map", "required for a generate job"))?;
-                MapKind::parse(map).ok_or_else(|| Problem::unprocessable("map", format!("unknown map '{map}'; expected preshape or approach")))?;
-                let samples = r.samples.ok_or_else(|| Problem::unprocessable("samples", "required for a generate job"))?;
+                let map = r
+                    .map
+                    .as_deref()
+                    .ok_or_else(|| Problem::unprocessable("map", "required for a generate job"))?;
+                MapKind::parse(map).ok_or_else(|| {
+                    Problem::unprocessable(
+                        "map",
+                        format!("unknown map '{map}'; expected preshape or approach"),
+                    )
+                })?;
+                let samples = r.samples.ok_or_else(|| {
+                    Problem::unprocessable("samples", "required for a generate job")
+                })?;
                 if samples == 0 || samples > MAX_SAMPLES {
-                    return Err(Problem::unprocessable("samples", format!("must lie in 1..={MAX_SAMPLES}")));
+                    return Err(Problem::unprocessable(
+                        "samples",
+                        format!("must lie in 1..={MAX_SAMPLES}"),
+                    ));
                 }
                 let preset = r.preset.as_deref().unwrap_or("fast");
-                Preset::parse(preset).ok_or_else(|| Problem::unprocessable("preset", format!("unknown preset '{preset}'; expected fast, standard or accurate")))?;
-                for (f, set) in [("dataset", r.dataset.is_some()), ("hidden", r.hidden.is_some()), ("max_epochs", r.max_epochs.is_some()), ("activate", r.activate.is_some())] {
+                Preset::parse(preset).ok_or_else(|| {
+                    Problem::unprocessable(
+                        "preset",
+                        format!("unknown preset '{preset}'; expected fast, standard or accurate"),
+                    )
+                })?;
+                for (f, set) in [
+                    ("dataset", r.dataset.is_some()),
+                    ("hidden", r.hidden.is_some()),
+                    ("max_epochs", r.max_epochs.is_some()),
+                    ("activate", r.activate.is_some()),
+                ] {
                     if set {
                         return Err(Problem::unprocessable(f, "not a field of a generate job"));
                     }
                 }
                 if self.datasets_dir.join(name).exists() {
-                    return Err(Problem::conflict(format!("a dataset named '{name}' exists already")).field("name"));
+                    return Err(Problem::conflict(format!(
+                        "a dataset named '{name}' exists already"
+                    ))
+                    .field("name"));
                 }
-                Ok(json!({ "kind": "generate", "name": name, "map": map, "samples": samples, "seed": r.seed.unwrap_or(0), "preset": preset }))
+                Ok(
+                    json!({ "kind": "generate", "name": name, "map": map, "samples": samples, "seed": r.seed.unwrap_or(0), "preset": preset }),
+                )
             }
             "train" => {
-                let ds = r.dataset.as_deref().ok_or_else(|| Problem::unprocessable("dataset", "required for a train job"))?;
+                let ds = r
+                    .dataset
+                    .as_deref()
+                    .ok_or_else(|| Problem::unprocessable("dataset", "required for a train job"))?;
                 safe_name("dataset", ds)?;
                 if self.dataset_dir(ds).is_none() {
-                    return Err(Problem::unprocessable("dataset", format!("no dataset named '{ds}'")));
+                    return Err(Problem::unprocessable(
+                        "dataset",
+                        format!("no dataset named '{ds}'"),
+                    ));
                 }
                 if let Some(h) = &r.hidden {
                     if h.is_empty() || h.len() > 8 || h.iter().any(|w| *w == 0 || *w > 1024) {
-                        return Err(Problem::unprocessable("hidden", "1 to 8 layers, each 1 to 1024 wide"));
+                        return Err(Problem::unprocessable(
+                            "hidden",
+                            "1 to 8 layers, each 1 to 1024 wide",
+                        ));
                     }
                 }
                 if let Some(e) = r.max_epochs {
                     if e == 0 || e > 10_000 {
-                        return Err(Problem::unprocessable("max_epochs", "must lie in 1..=10000"));
+                        return Err(Problem::unprocessable(
+                            "max_epochs",
+                            "must lie in 1..=10000",
+                        ));
                     }
                 }
-                for (f, set) in [("map", r.map.is_some()), ("samples", r.samples.is_some()), ("preset", r.preset.is_some())] {
+                for (f, set) in [
+                    ("map", r.map.is_some()),
+                    ("samples", r.samples.is_some()),
+                    ("preset", r.preset.is_some()),
+                ] {
                     if set {
                         return Err(Problem::unprocessable(f, "not a field of a train job"));
                     }
                 }
                 if self.registry.dir().join(name).exists() {
-                    return Err(Problem::conflict(format!("a model named '{name}' exists already")).field("name"));
+                    return Err(Problem::conflict(format!(
+                        "a model named '{name}' exists already"
+                    ))
+                    .field("name"));
                 }
                 let d = TrainConfig::default();
                 Ok(json!({ "kind": "train", "name": name, "dataset": ds,
@@ -148,14 +195,22 @@ impl Jobs {
                            "seed": r.seed.unwrap_or(d.seed),
                            "activate": r.activate.unwrap_or(false) }))
             }
-            other => Err(Problem::unprocessable("kind", format!("unknown job kind '{other}'; expected generate or train"))),
+            other => Err(Problem::unprocessable(
+                "kind",
+                format!("unknown job kind '{other}'; expected generate or train"),
+            )),
         }
     }
 
     pub fn submit(&self, params: serde_json::Value) -> Result<i64, Problem> {
         let kind = params["kind"].as_str().unwrap_or("").to_string();
-        let id = self.db.insert_job(&kind, &params).map_err(|e| Problem::internal(e.to_string()))?;
-        self.tx.send(id).map_err(|_| Problem::unavailable("the job runner has stopped"))?;
+        let id = self
+            .db
+            .insert_job(&kind, &params)
+            .map_err(|e| Problem::internal(e.to_string()))?;
+        self.tx
+            .send(id)
+            .map_err(|_| Problem::unavailable("the job runner has stopped"))?;
         Ok(id)
     }
 
@@ -179,15 +234,29 @@ impl Jobs {
             .ok_or_else(|| Problem::not_found(format!("no job {id}")))?;
         match job.state.as_str() {
             "queued" => {
-                self.db.set_state(id, "cancelled", Some("cancelled before it started")).map_err(|e| Problem::internal(e.to_string()))?;
+                self.db
+                    .set_state(id, "cancelled", Some("cancelled before it started"))
+                    .map_err(|e| Problem::internal(e.to_string()))?;
             }
             "running" => {
-                if let Some(flag) = self.cancels.lock().unwrap_or_else(|p| p.into_inner()).get(&id) {
+                if let Some(flag) = self
+                    .cancels
+                    .lock()
+                    .unwrap_or_else(|p| p.into_inner())
+                    .get(&id)
+                {
                     flag.store(true, Ordering::Relaxed);
                 }
-                self.db.set_state(id, "cancelling", Some("stops after the work in flight")).map_err(|e| Problem::internal(e.to_string()))?;
+                self.db
+                    .set_state(id, "cancelling", Some("stops after the work in flight"))
+                    .map_err(|e| Problem::internal(e.to_string()))?;
             }
-            _ => return Err(Problem::conflict(format!("job {id} is {} already", job.state))),
+            _ => {
+                return Err(Problem::conflict(format!(
+                    "job {id} is {} already",
+                    job.state
+                )))
+            }
         }
         self.db
             .job(id)
@@ -203,7 +272,12 @@ impl Jobs {
     /// Stops the job in flight so that it resumes at the next start.
     pub fn begin_shutdown(&self) {
         self.shutting_down.store(true, Ordering::Relaxed);
-        for flag in self.cancels.lock().unwrap_or_else(|p| p.into_inner()).values() {
+        for flag in self
+            .cancels
+            .lock()
+            .unwrap_or_else(|p| p.into_inner())
+            .values()
+        {
             flag.store(true, Ordering::Relaxed);
         }
     }
@@ -217,31 +291,55 @@ impl Jobs {
             if self.shutting_down.load(Ordering::Relaxed) {
                 break;
             }
-            let Ok(Some(job)) = self.db.job(id) else { continue };
+            let Ok(Some(job)) = self.db.job(id) else {
+                continue;
+            };
             if job.state != "queued" {
                 continue;
             }
             let flag = Arc::new(AtomicBool::new(false));
-            self.cancels.lock().unwrap_or_else(|p| p.into_inner()).insert(id, flag.clone());
+            self.cancels
+                .lock()
+                .unwrap_or_else(|p| p.into_inner())
+                .insert(id, flag.clone());
             self.busy.fetch_add(1, Ordering::Relaxed);
             let _ = self.db.set_state(id, "running", None);
             let me = self.clone();
             let outcome = tokio::task::spawn_blocking(move || me.execute(&job, flag)).await;
             self.busy.fetch_sub(1, Ordering::Relaxed);
-            self.cancels.lock().unwrap_or_else(|p| p.into_inner()).remove(&id);
+            self.cancels
+                .lock()
+                .unwrap_or_else(|p| p.into_inner())
+                .remove(&id);
             let shutting = self.shutting_down.load(Ordering::Relaxed);
             let _ = match outcome {
                 Ok(Ok(Some(result))) => self.db.finish(id, "succeeded", None, Some(&result)),
-                Ok(Ok(None)) if shutting => self.db.set_state(id, "queued", Some("interrupted by a shutdown; resumes at the next start")),
-                Ok(Ok(None)) => self.db.finish(id, "cancelled", Some("cancelled; its finished work is kept"), None),
+                Ok(Ok(None)) if shutting => self.db.set_state(
+                    id,
+                    "queued",
+                    Some("interrupted by a shutdown; resumes at the next start"),
+                ),
+                Ok(Ok(None)) => self.db.finish(
+                    id,
+                    "cancelled",
+                    Some("cancelled; its finished work is kept"),
+                    None,
+                ),
                 Ok(Err(e)) => self.db.finish(id, "failed", Some(&e), None),
-                Err(e) => self.db.finish(id, "failed", Some(&format!("the job panicked: {e}")), None),
+                Err(e) => {
+                    self.db
+                        .finish(id, "failed", Some(&format!("the job panicked: {e}")), None)
+                }
             };
         }
     }
 
     /// Runs one job; `Ok(None)` when it was stopped before finishing.
-    fn execute(&self, job: &JobRow, cancel: Arc<AtomicBool>) -> Result<Option<serde_json::Value>, String> {
+    fn execute(
+        &self,
+        job: &JobRow,
+        cancel: Arc<AtomicBool>,
+    ) -> Result<Option<serde_json::Value>, String> {
         let p = &job.params;
         let name = p["name"].as_str().unwrap_or_default();
         let db = self.db.clone();
@@ -249,7 +347,8 @@ impl Jobs {
         match job.kind.as_str() {
             "generate" => {
                 let map = MapKind::parse(p["map"].as_str().unwrap_or_default()).ok_or("bad map")?;
-                let preset = Preset::parse(p["preset"].as_str().unwrap_or_default()).ok_or("bad preset")?;
+                let preset =
+                    Preset::parse(p["preset"].as_str().unwrap_or_default()).ok_or("bad preset")?;
                 let out = self.datasets_dir.join(name);
                 let opts = GenerateOptions {
                     design: Design {
@@ -269,14 +368,19 @@ impl Jobs {
                     let _ = db.set_progress(id, done as u64, total as u64);
                 })
                 .map_err(|e| e.to_string())?;
-                Ok(m.complete.then(|| json!({ "dataset": name, "samples": m.sample_count, "counts": m.counts })))
+                Ok(m.complete.then(
+                    || json!({ "dataset": name, "samples": m.sample_count, "counts": m.counts }),
+                ))
             }
             "train" => {
                 let ds = p["dataset"].as_str().unwrap_or_default();
-                let data = self.dataset_dir(ds).ok_or_else(|| format!("no dataset named '{ds}'"))?;
+                let data = self
+                    .dataset_dir(ds)
+                    .ok_or_else(|| format!("no dataset named '{ds}'"))?;
                 let out = self.registry.dir().join(name);
                 let config = TrainConfig {
-                    hidden: serde_json::from_value(p["hidden"].clone()).unwrap_or(TrainConfig::default().hidden),
+                    hidden: serde_json::from_value(p["hidden"].clone())
+                        .unwrap_or(TrainConfig::default().hidden),
                     max_epochs: p["max_epochs"].as_u64().unwrap_or(600) as usize,
                     seed: p["seed"].as_u64().unwrap_or(2026),
                     ..TrainConfig::default()
@@ -299,8 +403,10 @@ impl Jobs {
                         self.registry.register(name, &out).map_err(|e| e.detail)?;
                         let activated = p["activate"].as_bool() == Some(true)
                             && self.registry.activate(name).is_ok();
-                        Ok(Some(json!({ "model": name, "map": meta.schema.map.name(), "activated": activated,
-                                        "test_metrics": meta.test_metrics, "epochs": meta.curve.len() })))
+                        Ok(Some(
+                            json!({ "model": name, "map": meta.schema.map.name(), "activated": activated,
+                                        "test_metrics": meta.test_metrics, "epochs": meta.curve.len() }),
+                        ))
                     }
                 }
             }

@@ -49,13 +49,21 @@ impl Default for Metrics {
         let resim_rel_error = Family::<PresetLabels, Histogram>::new_with_constructor(|| {
             Histogram::new(exponential_buckets(0.01, 2.0, 10))
         });
-        registry.register("requests", "HTTP requests by endpoint and status", requests.clone());
+        registry.register(
+            "requests",
+            "HTTP requests by endpoint and status",
+            requests.clone(),
+        );
         registry.register(
             "request_duration_seconds",
             "HTTP request latency by endpoint",
             latency.clone(),
         );
-        registry.register("simulations", "Simulations run by the service", simulations.clone());
+        registry.register(
+            "simulations",
+            "Simulations run by the service",
+            simulations.clone(),
+        );
         registry.register(
             "pool_queue_depth",
             "Simulation requests waiting for a worker",

@@ -219,12 +219,23 @@ async fn readyz(State(state): State<AppState>) -> Response {
         .map(|m| m.name())
         .collect();
     let ready = !loaded.is_empty();
-    let status = if ready { StatusCode::OK } else { StatusCode::SERVICE_UNAVAILABLE };
-    (status, Json(json!({ "ready": ready, "models_loaded": loaded }))).into_response()
+    let status = if ready {
+        StatusCode::OK
+    } else {
+        StatusCode::SERVICE_UNAVAILABLE
+    };
+    (
+        status,
+        Json(json!({ "ready": ready, "models_loaded": loaded })),
+    )
+        .into_response()
 }
 
 async fn metrics_text(State(state): State<AppState>) -> Response {
-    state.metrics.queue_depth.set(state.pool.queue_depth() as i64);
+    state
+        .metrics
+        .queue_depth
+        .set(state.pool.queue_depth() as i64);
     state.metrics.running.set(state.pool.running() as i64);
     let mut r = state.metrics.render().into_response();
     r.headers_mut().insert(
@@ -296,7 +307,9 @@ async fn list_jobs(State(state): State<AppState>) -> Result<Json<serde_json::Val
         .jobs_db()
         .jobs()
         .map_err(|e| Problem::internal(e.to_string()))?;
-    Ok(Json(json!({ "jobs": jobs.iter().map(job_json).collect::<Vec<_>>() })))
+    Ok(Json(
+        json!({ "jobs": jobs.iter().map(job_json).collect::<Vec<_>>() }),
+    ))
 }
 
 async fn cancel_job(

@@ -31,7 +31,8 @@ fn with_problems(mut responses: Value) -> Value {
 
 pub fn spec() -> Value {
     let secured = json!([{ "bearer": [] }]);
-    let id = json!([{ "name": "id", "in": "path", "required": true, "schema": { "type": "integer" } }]);
+    let id =
+        json!([{ "name": "id", "in": "path", "required": true, "schema": { "type": "integer" } }]);
     json!({
         "openapi": "3.1.0",
         "info": { "title": "preshape", "version": env!("CARGO_PKG_VERSION"),

@@ -135,7 +135,10 @@ fn preset_of(p: &Option<String>) -> Result<Preset, Problem> {
     match p {
         None => Ok(Preset::Fast),
         Some(s) => Preset::parse(s).ok_or_else(|| {
-            Problem::unprocessable("preset", format!("unknown preset '{s}'; expected fast, standard or accurate"))
+            Problem::unprocessable(
+                "preset",
+                format!("unknown preset '{s}'; expected fast, standard or accurate"),
+            )
         }),
     }
 }
@@ -157,7 +160,9 @@ fn check_object(object: &ObjectSpec) -> Result<(), Problem> {
         hand: None,
         ..SceneSpec::default()
     };
-    sim::Scene::check(&spec).map(|_| ()).map_err(|e| Problem::unprocessable(e.field, e.reason))
+    sim::Scene::check(&spec)
+        .map(|_| ())
+        .map_err(|e| Problem::unprocessable(e.field, e.reason))
 }
 
 fn model_problem(e: ModelError) -> Problem {
@@ -170,7 +175,11 @@ fn model_problem(e: ModelError) -> Problem {
 }
 
 /// The request's hand against the model's: links, thickness, palm width and joint speeds.
-fn hand_for(template: &HandSpec, palm_width: Option<Real>, hand: &Option<HandGeometry>) -> HandSpec {
+fn hand_for(
+    template: &HandSpec,
+    palm_width: Option<Real>,
+    hand: &Option<HandGeometry>,
+) -> HandSpec {
     let mut h = template.clone();
     if let Some(w) = palm_width {
         h.palm.width = w;
@@ -221,9 +230,16 @@ pub struct CandidateReport {
 
 fn mode_of(m: &Option<String>, has_surrogate: bool) -> Result<Mode, Problem> {
     match m {
-        None => Ok(if has_surrogate { Mode::Search } else { Mode::Mlp }),
+        None => Ok(if has_surrogate {
+            Mode::Search
+        } else {
+            Mode::Mlp
+        }),
         Some(s) => Mode::parse(s).ok_or_else(|| {
-            Problem::unprocessable("mode", format!("unknown mode '{s}'; expected mlp or search"))
+            Problem::unprocessable(
+                "mode",
+                format!("unknown mode '{s}'; expected mlp or search"),
+            )
         }),
     }
 }
@@ -264,7 +280,9 @@ fn simulate_until(
                 out.end_reason = Some(format!("{:?}", r.end_reason).to_lowercase());
                 out.contact_time_s = r.contact_time_s;
                 if r.contact_time_s.is_none() {
-                    out.note = Some("the fingers did not touch the object within the simulated time".into());
+                    out.note = Some(
+                        "the fingers did not touch the object within the simulated time".into(),
+                    );
                 }
             }
             Err(SimError::Stopped { time_s, reason }) => {
@@ -293,11 +311,20 @@ async fn recommend(
     let surrogate = state.registry.surrogate(map);
     let mode = mode_of(&mode, surrogate.is_some())?;
     if mode == Mode::Search && surrogate.is_none() {
-        return Err(Problem::unprocessable("mode", format!("search needs a forward surrogate for the {} map; none is loaded", map.name())));
+        return Err(Problem::unprocessable(
+            "mode",
+            format!(
+                "search needs a forward surrogate for the {} map; none is loaded",
+                map.name()
+            ),
+        ));
     }
     let k = k.unwrap_or(DEFAULT_K);
     if k == 0 || k > MAX_K {
-        return Err(Problem::unprocessable("k", format!("must lie in 1..={MAX_K}")));
+        return Err(Problem::unprocessable(
+            "k",
+            format!("must lie in 1..={MAX_K}"),
+        ));
     }
     let ck = &model.checkpoint;
     ck.check_hand(&hand).map_err(model_problem)?;
@@ -307,7 +334,11 @@ async fn recommend(
     let recommendation = state
         .pool
         .run(timeout, move |deadline| {
-            let simulate = simulate_until(m.checkpoint.meta.schema.target, deadline, timeout.as_secs_f64());
+            let simulate = simulate_until(
+                m.checkpoint.meta.schema.target,
+                deadline,
+                timeout.as_secs_f64(),
+            );
             controller::model::recommend(
                 &m.checkpoint,
                 surrogate.as_deref(),
@@ -321,8 +352,15 @@ async fn recommend(
         })
         .await?
         .map_err(model_problem)?;
-    state.metrics.simulations.inc_by(recommendation.simulator_calls as u64);
-    if let Some(c) = recommendation.candidates.iter().find(|c| c.simulated.stopped) {
+    state
+        .metrics
+        .simulations
+        .inc_by(recommendation.simulator_calls as u64);
+    if let Some(c) = recommendation
+        .candidates
+        .iter()
+        .find(|c| c.simulated.stopped)
+    {
         return Err(Problem::timeout(format!(
             "the re-simulation did not finish: {}",
             c.simulated.note.clone().unwrap_or_default()
@@ -336,7 +374,9 @@ async fn recommend(
         quantity: ck.meta.schema.target.name().into(),
         end_window_moment_z: s.end_window_moment_z,
         abs_error: best.abs_error,
-        rel_error: best.abs_error.map(|e| e / desired.abs().max(Real::MIN_POSITIVE)),
+        rel_error: best
+            .abs_error
+            .map(|e| e / desired.abs().max(Real::MIN_POSITIVE)),
         direction_agrees: s.moment_z.map(|a| a.signum() == desired.signum()),
         contact_time_s: s.contact_time_s,
         end_reason: s.end_reason.clone(),
@@ -375,7 +415,11 @@ async fn recommend(
         outputs: best.candidate.outputs.clone(),
         hand: best.candidate.hand.clone(),
     };
-    let extrapolated = if best.candidate.source == "mlp" { prediction.extrapolated } else { Vec::new() };
+    let extrapolated = if best.candidate.source == "mlp" {
+        prediction.extrapolated
+    } else {
+        Vec::new()
+    };
     Ok(Proven {
         answer,
         extrapolated,
@@ -432,7 +476,12 @@ pub async fn approach(
     check_desired(&req.desired)?;
     let preset = preset_of(&req.preset)?;
     check_object(&req.object)?;
-    if let Some(k) = req.preshape.joints_deg.iter().position(|j| !j.is_finite() || j.abs() > 180.0) {
+    if let Some(k) = req
+        .preshape
+        .joints_deg
+        .iter()
+        .position(|j| !j.is_finite() || j.abs() > 180.0)
+    {
         return Err(Problem::unprocessable(
             format!("preshape.joints_deg[{k}]"),
             "must be an angle within +-180 degrees",

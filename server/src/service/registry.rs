@@ -31,7 +31,10 @@ pub struct Registry {
 pub fn safe_name<'a>(field: &str, name: &'a str) -> Result<&'a str, Problem> {
     let ok = !name.is_empty()
         && name.len() <= 64
-        && name.chars().next().is_some_and(|c| c.is_ascii_alphanumeric())
+        && name
+            .chars()
+            .next()
+            .is_some_and(|c| c.is_ascii_alphanumeric())
         && name
             .chars()
             .all(|c| c.is_ascii_alphanumeric() || matches!(c, '.' | '_' | '-'))
@@ -80,7 +83,8 @@ impl Registry {
         std::fs::create_dir_all(&self.dir).map_err(|e| format!("{}: {e}", self.dir.display()))?;
         let mut default_names: BTreeMap<String, String> = BTreeMap::new();
         if let Some(defaults) = defaults.filter(|d| d.is_dir()) {
-            let entries = std::fs::read_dir(defaults).map_err(|e| format!("{}: {e}", defaults.display()))?;
+            let entries =
+                std::fs::read_dir(defaults).map_err(|e| format!("{}: {e}", defaults.display()))?;
             for e in entries.flatten() {
                 let meta = Meta::read(&e.path()).ok();
                 let ensemble = e.path().join(ENSEMBLE_FILE).exists();
@@ -90,14 +94,16 @@ impl Registry {
                 let name = e.file_name().to_string_lossy().into_owned();
                 let target = self.dir.join(&name);
                 if !target.exists() {
-                    copy_dir(&e.path(), &target).map_err(|err| format!("{}: {err}", target.display()))?;
+                    copy_dir(&e.path(), &target)
+                        .map_err(|err| format!("{}: {err}", target.display()))?;
                 }
                 if let Some(meta) = meta {
                     default_names.insert(meta.schema.map.name().into(), name);
                 }
             }
         }
-        let entries = std::fs::read_dir(&self.dir).map_err(|e| format!("{}: {e}", self.dir.display()))?;
+        let entries =
+            std::fs::read_dir(&self.dir).map_err(|e| format!("{}: {e}", self.dir.display()))?;
         for e in entries.flatten() {
             if e.path().join(ENSEMBLE_FILE).exists() {
                 match Ensemble::load(&e.path()) {
@@ -108,14 +114,20 @@ impl Registry {
                             .unwrap_or_else(|p| p.into_inner())
                             .insert(map, Arc::new(ens));
                     }
-                    Err(err) => tracing::warn!("surrogate {} not loaded: {err}", e.path().display()),
+                    Err(err) => {
+                        tracing::warn!("surrogate {} not loaded: {err}", e.path().display())
+                    }
                 }
                 continue;
             }
             if let Ok(meta) = Meta::read(&e.path()) {
                 let name = e.file_name().to_string_lossy().into_owned();
                 self.db
-                    .upsert_model(&name, meta.schema.map.name(), &e.path().display().to_string())
+                    .upsert_model(
+                        &name,
+                        meta.schema.map.name(),
+                        &e.path().display().to_string(),
+                    )
                     .map_err(|err| err.to_string())?;
             }
         }
@@ -125,7 +137,11 @@ impl Registry {
                 continue;
             };
             if let Err(p) = self.activate(&name) {
-                tracing::warn!("cannot activate model {name} for the {} map: {}", map.name(), p.detail);
+                tracing::warn!(
+                    "cannot activate model {name} for the {} map: {}",
+                    map.name(),
+                    p.detail
+                );
             }
         }
         Ok(())
@@ -149,8 +165,9 @@ impl Registry {
             .into_iter()
             .find(|m| m.name == name)
             .ok_or_else(|| Problem::not_found(format!("no model named '{name}'")))?;
-        let checkpoint = Checkpoint::load(Path::new(&row.path))
-            .map_err(|e| Problem::unprocessable("name", format!("model '{name}' cannot be loaded: {e}")))?;
+        let checkpoint = Checkpoint::load(Path::new(&row.path)).map_err(|e| {
+            Problem::unprocessable("name", format!("model '{name}' cannot be loaded: {e}"))
+        })?;
         let map = checkpoint.meta.schema.map.name();
         let model = Arc::new(LoadedModel {
             name: name.to_string(),
@@ -186,7 +203,10 @@ impl Registry {
     /// Every registered model with its test metrics, evaluation summary (when its directory
     /// holds one) and whether it is active.
     pub fn list(&self) -> Result<serde_json::Value, Problem> {
-        let rows = self.db.models().map_err(|e| Problem::internal(e.to_string()))?;
+        let rows = self
+            .db
+            .models()
+            .map_err(|e| Problem::internal(e.to_string()))?;
         let active = self.active.read().unwrap_or_else(|p| p.into_inner());
         let models: Vec<serde_json::Value> = rows
             .iter()

@@ -8,7 +8,10 @@ use sim::{SimError, SimResult, Simulation};
 use std::time::Instant;
 
 /// Checks and runs `spec` on the pool; counts it in the metrics.
-pub async fn run_scene(state: &AppState, spec: SceneSpec) -> Result<Result<SimResult, SimError>, Problem> {
+pub async fn run_scene(
+    state: &AppState,
+    spec: SceneSpec,
+) -> Result<Result<SimResult, SimError>, Problem> {
     let timeout = state.config.request_timeout;
     let out = state
         .pool
@@ -16,8 +19,12 @@ pub async fn run_scene(state: &AppState, spec: SceneSpec) -> Result<Result<SimRe
             let scene = sim::Scene::check(&spec)?;
             let mut s = Simulation::new(scene)?;
             s.run_or_stop(&|| {
-                (Instant::now() > deadline)
-                    .then(|| format!("the request's time limit of {} s passed", timeout.as_secs_f64()))
+                (Instant::now() > deadline).then(|| {
+                    format!(
+                        "the request's time limit of {} s passed",
+                        timeout.as_secs_f64()
+                    )
+                })
             })
         })
         .await?;
@@ -29,10 +36,9 @@ pub async fn run_scene(state: &AppState, spec: SceneSpec) -> Result<Result<SimRe
 pub fn problem_of(e: SimError) -> Problem {
     match e {
         SimError::Scene(e) => Problem::unprocessable(e.field, e.reason),
-        SimError::Unstable(i) => Problem::unprocessable(
-            "scene",
-            format!("the simulation became unstable: {i}"),
-        ),
+        SimError::Unstable(i) => {
+            Problem::unprocessable("scene", format!("the simulation became unstable: {i}"))
+        }
         SimError::Stopped { time_s, reason } => {
             Problem::timeout(format!("stopped at simulated t = {time_s:.3} s: {reason}"))
         }
