@@ -440,6 +440,17 @@ async fn recommend(
     })
 }
 
+/// The hand the active model of `map` was trained for.
+fn trained_hand(state: &AppState, map: MapKind) -> Result<HandSpec, Problem> {
+    state
+        .registry
+        .active(map)
+        .map(|m| m.checkpoint.meta.hand.clone())
+        .ok_or_else(|| {
+            Problem::unavailable(format!("no model is loaded for the {} map", map.name()))
+        })
+}
+
 pub async fn preshape(
     State(state): State<AppState>,
     ApiJson(req): ApiJson<PreshapeRequest>,
@@ -447,11 +458,7 @@ pub async fn preshape(
     check_desired(&req.desired)?;
     let preset = preset_of(&req.preset)?;
     check_object(&req.object)?;
-    let template = state
-        .registry
-        .active(MapKind::Preshape)
-        .map(|m| m.checkpoint.meta.hand.clone())
-        .ok_or_else(|| Problem::unavailable("no model is loaded for the preshape map"))?;
+    let template = trained_hand(&state, MapKind::Preshape)?;
     let hand = hand_for(&template, Some(req.palm.width), &req.hand);
     let query = Query::Preshape {
         desired: req.desired.moment_z,
@@ -487,11 +494,7 @@ pub async fn approach(
             "must be an angle within +-180 degrees",
         ));
     }
-    let template = state
-        .registry
-        .active(MapKind::Approach)
-        .map(|m| m.checkpoint.meta.hand.clone())
-        .ok_or_else(|| Problem::unavailable("no model is loaded for the approach map"))?;
+    let template = trained_hand(&state, MapKind::Approach)?;
     let hand = hand_for(&template, None, &req.hand);
     let query = Query::Approach {
         desired: req.desired.moment_z,
