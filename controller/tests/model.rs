@@ -245,7 +245,9 @@ fn corrupt_or_mismatched_checkpoints_are_refused() {
             preset: None,
             modes: vec![],
             surrogate: None,
+            tandem: None,
             k: 1,
+            refine: Default::default(),
         },
         &|_, _| {},
     )
@@ -274,7 +276,9 @@ fn evaluation_re_simulates_answers_through_the_simulator() {
             preset: Some(Preset::Fast),
             modes: vec![],
             surrogate: None,
+            tandem: None,
             k: 1,
+            refine: Default::default(),
         },
         &|_, _| {},
     )

@@ -4,8 +4,8 @@
 
 use controller::dataset::read_dataset;
 use controller::model::{
-    self, recommend, search, simulate_like_samples, Checkpoint, Ensemble, Mode, Query,
-    SearchConfig, TrainConfig,
+    self, recommend, search, simulate_like_samples, Checkpoint, Ensemble, Mode, Models, Query,
+    RefineConfig, SearchConfig, Settings, Simulated, Tandem, TandemConfig, TrainConfig,
 };
 use sim::scene::Preset;
 use std::path::{Path, PathBuf};
@@ -65,7 +65,7 @@ fn search_respects_ranges_and_recommendations_report_simulated_moments() {
         steps: 30,
         ..SearchConfig::default()
     };
-    let found = search(&ens, &q, &inverse.meta.hand, &[], &cfg).expect("searches");
+    let found = search(&ens, &q, &inverse.meta.hand, &[], None, &cfg).expect("searches");
     assert!(!found.is_empty());
     let ranges = &ens.members[0].meta.input_ranges;
     for c in &found {
@@ -83,17 +83,16 @@ fn search_respects_ranges_and_recommendations_report_simulated_moments() {
 
     let simulate =
         simulate_like_samples(inverse.meta.schema.target, inverse.meta.min_contact_time_s);
-    let r = recommend(
-        &inverse,
-        Some(&ens),
-        &q,
-        Mode::Search,
-        3,
-        Preset::Fast,
-        &cfg,
-        &simulate,
-    )
-    .expect("recommends");
+    let models = Models {
+        inverse: &inverse,
+        surrogate: Some(&ens),
+        tandem: None,
+    };
+    let settings = Settings {
+        search: cfg.clone(),
+        ..Settings::new(Mode::Search, 3, Preset::Fast)
+    };
+    let r = recommend(models, &q, &settings, &simulate).expect("recommends");
     assert_eq!(r.simulator_calls, r.candidates.len());
     assert!(r.candidates.len() <= 3 && r.candidates[0].candidate.source == "mlp");
     let mlp_error = r.candidates[0]
@@ -118,16 +117,203 @@ fn search_respects_ranges_and_recommendations_report_simulated_moments() {
         );
     }
     // Without a surrogate, search is refused with a reason.
-    let e = recommend(
+    let bare = Models {
+        surrogate: None,
+        ..models
+    };
+    for mode in [Mode::Tandem, Mode::Search, Mode::SearchRefine] {
+        let e = recommend(bare, &q, &Settings::new(mode, 3, Preset::Fast), &simulate)
+            .expect_err("no surrogate");
+        assert!(e.to_string().contains("surrogate"), "{e}");
+    }
+}
+
+/// A stand-in simulator whose moment is a smooth, known function of the joint angles, so
+/// that the refinement's root finding is checked apart from the physics.
+fn analytic(spec: sim::scene::SceneSpec) -> Simulated {
+    let j = spec.hand.expect("a hand").joints_deg;
+    let m = 0.004 * (j[0] + j[2]) + 0.0005 * (j[1] - j[3]) + 1e-5 * j[0] * j[0];
+    Simulated {
+        moment_z: Some(m),
+        end_window_moment_z: Some(m),
+        end_reason: Some("analytic".into()),
+        contact_time_s: Some(0.1),
+        note: None,
+        wall_time_s: 0.01,
+        stopped: false,
+    }
+}
+
+/// Trains a small tandem through a small ensemble, and checks the tandem and search+refine
+/// modes: ranges, limits, reported moments, never worse than the search alone, and that the
+/// refinement lands within its tolerance on a smooth function in a few simulations.
+#[test]
+fn tandem_and_refinement() {
+    let t = tempfile::tempdir().expect("tmp");
+    let ens = model::train_ensemble(
+        &data(),
+        &t.path().join("sur"),
+        2,
+        &small(),
+        "test",
+        &|_, _| {},
+    )
+    .expect("trains");
+    let inverse =
+        Checkpoint::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("../models/preshape-default"))
+            .expect("inverse model");
+    let cfg = TandemConfig {
+        hidden: vec![16, 16],
+        max_epochs: 4,
+        ..TandemConfig::default()
+    };
+    let dir = t.path().join("tandem");
+    let tandem = model::train_tandem(
+        &data(),
         &inverse,
-        None,
-        &q,
-        Mode::Search,
-        3,
-        Preset::Fast,
+        &ens,
+        "sur",
+        &dir,
         &cfg,
+        "test",
+        &|_, _| {},
+    )
+    .expect("tandem trains");
+    assert_eq!(tandem.meta.curve.len(), 4);
+    assert!(tandem.trained_through(&ens));
+    // Reloaded, it answers the same; with changed weights it is refused.
+    let again = Tandem::load(&dir).expect("loads");
+    let (_, samples) = read_dataset(&data()).expect("dataset");
+    // Held-out scenes, each asking for the stand-in's moment of its own hand: reachable.
+    let queries: Vec<Query> = samples
+        .iter()
+        .filter(|s| inverse.meta.split.test.contains(&s.index))
+        .filter_map(|s| {
+            let mut q = inverse.meta.schema.query_of(s)?;
+            let m = analytic(s.scene.clone()?).moment_z?;
+            match &mut q {
+                Query::Preshape { desired, .. } | Query::Approach { desired, .. } => *desired = m,
+            }
+            Some(q)
+        })
+        .filter(|q| q.desired().abs() > 0.02)
+        .take(3)
+        .collect();
+    assert_eq!(queries.len(), 3);
+    let ranges = &ens.members[0].meta.input_ranges;
+    for q in &queries {
+        let a = tandem.answer(&ens, q, &inverse.meta.hand).expect("answers");
+        assert_eq!(
+            a,
+            again.answer(&ens, q, &inverse.meta.hand).expect("answers")
+        );
+        for (k, j) in a.hand.joints_deg.iter().enumerate() {
+            let r = ranges[&format!("t{}_deg", k + 1)];
+            assert!(
+                *j >= r[0] - 1e-6 && *j <= r[1] + 1e-6,
+                "t{} = {j} outside {r:?}",
+                k + 1
+            );
+        }
+    }
+    let bytes = std::fs::read(dir.join(model::WEIGHTS_FILE)).expect("weights");
+    std::fs::write(dir.join(model::WEIGHTS_FILE), &bytes[..bytes.len() / 2]).expect("truncate");
+    let e = Tandem::load(&dir).expect_err("truncated weights");
+    assert!(e.to_string().contains("sha256"), "{e}");
+
+    let models = Models {
+        inverse: &inverse,
+        surrogate: Some(&ens),
+        tandem: Some(&tandem),
+    };
+    let search_cfg = SearchConfig {
+        starts: 16,
+        steps: 20,
+        ..SearchConfig::default()
+    };
+    // The tandem mode simulates its one answer (unless it overlaps the object).
+    let simulate =
+        simulate_like_samples(inverse.meta.schema.target, inverse.meta.min_contact_time_s);
+    let r = recommend(
+        models,
+        &queries[0],
+        &Settings::new(Mode::Tandem, 1, Preset::Fast),
         &simulate,
     )
-    .expect_err("no surrogate");
-    assert!(e.to_string().contains("surrogate"), "{e}");
+    .expect("tandem recommends");
+    assert_eq!(r.simulator_calls, 1);
+    assert!(["tandem", "mlp"].contains(&r.best().candidate.source.as_str()));
+
+    // search+refine on the analytic stand-in: within tolerance, in the limits.
+    let refine = RefineConfig {
+        max_simulations: 8,
+        ..RefineConfig::default()
+    };
+    for q in &queries {
+        let plain = Settings {
+            search: search_cfg.clone(),
+            ..Settings::new(Mode::Search, 2, Preset::Fast)
+        };
+        let refined = Settings {
+            mode: Mode::SearchRefine,
+            refine: refine.clone(),
+            ..plain.clone()
+        };
+        let s = recommend(models, q, &plain, &analytic).expect("search");
+        let r = recommend(models, q, &refined, &analytic).expect("search+refine");
+        let report = r.refine.as_ref().expect("a refinement report");
+        assert!(r.simulator_calls <= 2 + refine.max_simulations);
+        assert_eq!(r.simulator_calls, r.candidates.len());
+        // The search's candidates come first, the same as without refinement (compared as
+        // printed: the MLP's answer has no search objective, NaN).
+        assert_eq!(
+            format!("{:?}", &r.candidates[..s.candidates.len()]),
+            format!("{:?}", &s.candidates[..])
+        );
+        let err = r.best().abs_error.expect("simulated");
+        assert!(err <= s.best().abs_error.expect("simulated"));
+        let tolerance = (refine.rel_tolerance * q.desired().abs()).max(refine.abs_tolerance);
+        assert!(
+            err <= tolerance,
+            "miss {err} > {tolerance} after {} refinement simulations: {}",
+            report.simulations,
+            report.stop_reason
+        );
+        for c in &r.candidates {
+            for (k, j) in c.candidate.hand.joints_deg.iter().enumerate() {
+                let rg = ranges[&format!("t{}_deg", k + 1)];
+                assert!(
+                    *j >= rg[0] - 1e-6 && *j <= rg[1] + 1e-6,
+                    "{j} outside {rg:?}"
+                );
+            }
+            let direct = analytic(inverse.scene_for(
+                q,
+                &model::Answer {
+                    outputs: c.candidate.outputs.clone(),
+                    hand: c.candidate.hand.clone(),
+                },
+                Preset::Fast,
+            ));
+            assert_eq!(c.simulated.moment_z, direct.moment_z);
+        }
+    }
+    // A budget of zero runs no refinement simulation and says why.
+    let zero = Settings {
+        mode: Mode::SearchRefine,
+        search: search_cfg,
+        refine: RefineConfig {
+            budget_s: 0.0,
+            ..RefineConfig::default()
+        },
+        ..Settings::new(Mode::SearchRefine, 2, Preset::Fast)
+    };
+    let r = recommend(models, &queries[0], &zero, &analytic).expect("recommends");
+    let report = r.refine.expect("report");
+    assert_eq!(report.simulations, 0);
+    assert!(
+        report.stop_reason.contains("budget") || report.stop_reason.contains("within"),
+        "{}",
+        report.stop_reason
+    );
 }

@@ -145,7 +145,7 @@ async fn an_approach_answer_is_the_re_simulation_of_the_models_answer() {
     assert_eq!(v["validation"]["moment_z"].as_f64(), Some(actual));
 }
 
-/// Search mode (the default with a surrogate loaded): the plain MLP's answer and the search's
+/// Search mode: the plain MLP's answer and the search's
 /// candidates are all simulated, their reported moments are the simulator's, and the chosen one
 /// has the lowest simulated error, so it is never worse than the MLP's.
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
@@ -153,7 +153,7 @@ async fn search_mode_lists_simulated_candidates_and_chooses_the_best() {
     let t = tempfile::tempdir().expect("tmp");
     let app = service::router(AppState::open(config(t.path())).expect("opens"));
     let mut body = preshape_request("fast");
-    body.as_object_mut().map(|o| o.remove("mode"));
+    body["mode"] = json!("search");
     body["k"] = json!(3);
     let (s, _, v) = call(&app, "POST", "/v1/preshape", Some(&body.to_string()), None).await;
     assert_eq!(s, StatusCode::OK, "{v}");
@@ -211,6 +211,58 @@ async fn search_mode_lists_simulated_candidates_and_chooses_the_best() {
             c["source"]
         );
     }
+}
+
+/// `tandem` simulates the tandem's one answer; `search+refine` (the default with a surrogate
+/// loaded) adds the refinement's candidates within the request's budget, reports what it did,
+/// and chooses the best of all.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn tandem_and_refinement_modes() {
+    let t = tempfile::tempdir().expect("tmp");
+    let app = service::router(AppState::open(config(t.path())).expect("opens"));
+    let mut body = preshape_request("fast");
+    body["mode"] = json!("tandem");
+    let (s, _, v) = call(&app, "POST", "/v1/preshape", Some(&body.to_string()), None).await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    assert_eq!(v["search"]["mode"], "tandem", "{v}");
+    assert_eq!(v["search"]["simulator_calls"], 1, "{v}");
+
+    body.as_object_mut().map(|o| o.remove("mode"));
+    body["refine_budget_s"] = json!(8.0);
+    let (s, _, v) = call(&app, "POST", "/v1/preshape", Some(&body.to_string()), None).await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    let search = &v["search"];
+    assert_eq!(search["mode"], "search+refine", "{v}");
+    let report = &search["refine"];
+    assert!(report["stop_reason"].is_string(), "{search}");
+    let candidates = search["candidates"].as_array().expect("candidates");
+    let refined = candidates
+        .iter()
+        .filter(|c| {
+            c["source"]
+                .as_str()
+                .is_some_and(|s| s.starts_with("refine"))
+        })
+        .count();
+    assert_eq!(
+        report["simulations"].as_u64(),
+        Some(refined as u64),
+        "{search}"
+    );
+    assert_eq!(
+        search["simulator_calls"].as_u64(),
+        Some(candidates.len() as u64)
+    );
+    let chosen = search["chosen"].as_u64().expect("chosen") as usize;
+    let errors: Vec<f64> = candidates
+        .iter()
+        .map(|c| c["abs_error"].as_f64().unwrap_or(f64::INFINITY))
+        .collect();
+    assert!(errors.iter().all(|e| errors[chosen] <= *e), "{errors:?}");
+    assert_eq!(
+        v["validation"]["moment_z"],
+        candidates[chosen]["simulated_moment_z"]
+    );
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
@@ -313,6 +365,16 @@ async fn bad_requests_get_problems_naming_the_field() {
             with(&|v| v["mode"] = json!("guess")),
             422,
             "mode",
+        ),
+        (
+            "/v1/preshape",
+            "negative refinement budget",
+            with(&|v| {
+                v["mode"] = json!("search+refine");
+                v["refine_budget_s"] = json!(-1.0);
+            }),
+            422,
+            "refine_budget_s",
         ),
         (
             "/v1/preshape",

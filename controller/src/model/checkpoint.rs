@@ -137,18 +137,33 @@ pub fn load_weights(
     })
 }
 
+/// Writes `v` as pretty JSON to `path` through a temporary file.
+pub(super) fn write_json<T: Serialize>(path: &Path, v: &T) -> Result<(), ModelError> {
+    let json = serde_json::to_vec_pretty(v)
+        .map_err(|e| ModelError::invalid("json", format!("{}: {e}", path.display())))?;
+    write_atomic(path, &json)
+}
+
+/// Reads a JSON file of a model directory; unreadable JSON is a corrupt model.
+pub(super) fn read_json<T: serde::de::DeserializeOwned>(path: &Path) -> Result<T, ModelError> {
+    let text = std::fs::read_to_string(path).map_err(|e| ModelError::io(path, e))?;
+    serde_json::from_str(&text).map_err(|e| {
+        let name = path.file_name().map(|n| n.to_string_lossy().into_owned());
+        ModelError::corrupt(
+            path,
+            format!("unreadable {}: {e}", name.unwrap_or_default()),
+        )
+    })
+}
+
 impl Meta {
     pub fn write(&self, dir: &Path) -> Result<(), ModelError> {
-        let json = serde_json::to_vec_pretty(self)
-            .map_err(|e| ModelError::invalid("meta", e.to_string()))?;
-        write_atomic(&dir.join(META_FILE), &json)
+        write_json(&dir.join(META_FILE), self)
     }
 
     pub fn read(dir: &Path) -> Result<Meta, ModelError> {
         let path = dir.join(META_FILE);
-        let text = std::fs::read_to_string(&path).map_err(|e| ModelError::io(&path, e))?;
-        let meta: Meta = serde_json::from_str(&text)
-            .map_err(|e| ModelError::corrupt(&path, format!("unreadable meta.json: {e}")))?;
+        let meta: Meta = read_json(&path)?;
         if meta.checkpoint_version != CHECKPOINT_VERSION {
             return Err(ModelError::mismatch(
                 "checkpoint_version",

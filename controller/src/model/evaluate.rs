@@ -6,13 +6,13 @@
 
 use super::checkpoint::Checkpoint;
 use super::error::ModelError;
-use super::recommend::{recommend, simulate_like_samples, Mode, Recommendation};
+use super::recommend::{recommend, simulate_like_samples, Mode, Models, Recommendation, Settings};
+use super::refine::RefineConfig;
 use super::schema::{Encoding, Query};
-use super::search::SearchConfig;
 use super::surrogate::Ensemble;
+use super::tandem::Tandem;
 use crate::dataset::{read_dataset, Sample};
 use plotters::prelude::*;
-use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use sim::scene::Preset;
 use sim::units::Real;
@@ -30,11 +30,20 @@ pub struct EvalOptions {
     pub preset: Option<Preset>,
     /// The modes to compare on the same targets (default: the plain MLP alone).
     pub modes: Vec<Mode>,
-    /// The forward surrogate ensemble that `search` needs.
+    /// The forward surrogate ensemble that every mode but `mlp` needs.
     pub surrogate: Option<PathBuf>,
+    /// The tandem inverse that `tandem` needs (and `search` seeds from when given).
+    pub tandem: Option<PathBuf>,
     /// Candidates simulated per query in `search` mode.
     pub k: usize,
+    /// Budget and limits of `search+refine`.
+    pub refine: RefineConfig,
 }
+
+/// Moments below this (N m per metre) count as zero: relative error and direction are not
+/// defined for them. It is 0.4% of the datasets' moment spread (0.27) and the refinement's
+/// absolute tolerance.
+pub const MOMENT_FLOOR: Real = 1e-3;
 
 /// One held-out target, as in the thesis's tables 5.1 and 5.3.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -60,6 +69,12 @@ pub struct EvalRow {
     pub source: String,
     pub simulator_calls: usize,
     pub time_s: f64,
+    /// The simulated moment of every candidate tried, in order (search modes).
+    #[serde(default)]
+    pub tried: Vec<Option<Real>>,
+    /// What the refinement did (`search+refine`).
+    #[serde(default)]
+    pub refine: Option<super::refine::RefineReport>,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -76,9 +91,16 @@ pub struct EvalSummary {
     pub not_clean: usize,
     pub median_abs_error: Real,
     pub p95_abs_error: Real,
+    /// Relative errors, shares and direction are over the targets with `|desired|` of at
+    /// least `moment_floor`: below it the sign and the ratio are numerical noise (a circle
+    /// takes no pressure moment, so its samples' moments are ~1e-16 N m/m).
+    pub moment_floor: Real,
+    /// Targets below the floor, and the median absolute error of their answers.
+    pub zero_targets: usize,
+    pub zero_targets_median_abs_error: Real,
     pub median_rel_error: Real,
     pub p95_rel_error: Real,
-    /// Shares of all queries (failures count as misses).
+    /// Shares of the targets above the floor (failures count as misses).
     pub within_5pct: Real,
     pub within_10pct: Real,
     pub direction_agreement: Real,
@@ -158,10 +180,17 @@ pub fn evaluate(
     } else {
         opts.modes.clone()
     };
-    if modes.contains(&Mode::Search) && surrogate.is_none() {
+    let tandem = opts.tandem.as_deref().map(Tandem::load).transpose()?;
+    if modes.iter().any(|m| m.needs_surrogate()) && surrogate.is_none() {
         return Err(ModelError::invalid(
             "surrogate",
-            "search mode needs --surrogate DIR",
+            "every mode but mlp needs --surrogate DIR",
+        ));
+    }
+    if modes.contains(&Mode::Tandem) && tandem.is_none() {
+        return Err(ModelError::invalid(
+            "tandem",
+            "tandem mode needs --tandem DIR",
         ));
     }
     let mut samples = held_out(&ck, &opts.data)?;
@@ -192,23 +221,24 @@ pub fn evaluate(
     let simulate = simulate_like_samples(schema.target, ck.meta.min_contact_time_s);
     let done = std::sync::atomic::AtomicUsize::new(0);
     let total = queries.len() * modes.len();
-    let search_config = SearchConfig::default();
+    let models = Models {
+        inverse: &ck,
+        surrogate: surrogate.as_ref(),
+        tandem: tandem.as_ref(),
+    };
     let mut evaluations = Vec::new();
     for mode in &modes {
         let started = Instant::now();
+        // One query at a time, so that each query's time is the latency a user sees (every
+        // simulation runs on all cores by itself).
         let rows: Vec<EvalRow> = queries
-            .par_iter()
+            .iter()
             .map(|(sample, q)| {
-                let r = recommend(
-                    &ck,
-                    surrogate.as_ref(),
-                    q,
-                    *mode,
-                    opts.k.max(1),
-                    preset,
-                    &search_config,
-                    &simulate,
-                );
+                let settings = Settings {
+                    refine: opts.refine.clone(),
+                    ..Settings::new(*mode, opts.k.max(1), preset)
+                };
+                let r = recommend(models, q, &settings, &simulate);
                 let row = eval_row(&ck, sample, q, r);
                 progress(
                     done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1,
@@ -272,6 +302,8 @@ fn eval_row(
         source: String::new(),
         simulator_calls: 0,
         time_s: 0.0,
+        tried: Vec::new(),
+        refine: None,
     };
     let r = match recommendation {
         Ok(r) => r,
@@ -283,6 +315,8 @@ fn eval_row(
     row.extrapolation = ck.predict(q).map(|p| p.extrapolation()).unwrap_or(false);
     row.simulator_calls = r.simulator_calls;
     row.time_s = r.search_time_s + r.simulation_time_s;
+    row.tried = r.candidates.iter().map(|c| c.simulated.moment_z).collect();
+    row.refine = r.refine.clone();
     let best = r.best();
     row.source = best.candidate.source.clone();
     row.params_model = best.candidate.outputs.clone();
@@ -292,8 +326,10 @@ fn eval_row(
     if let Some(actual) = best.simulated.moment_z {
         row.actual = Some(actual);
         row.abs_error = Some((actual - desired).abs());
-        row.rel_error = Some((actual - desired).abs() / desired.abs().max(Real::MIN_POSITIVE));
-        row.direction_agrees = Some(actual.signum() == desired.signum());
+        if desired.abs() >= MOMENT_FLOOR {
+            row.rel_error = Some((actual - desired).abs() / desired.abs());
+            row.direction_agrees = Some(actual.signum() == desired.signum());
+        }
     }
     row
 }
@@ -315,7 +351,10 @@ fn summarise(
     let abs = sorted(&|r| r.abs_error);
     let rel = sorted(&|r| r.rel_error);
     let n = rows.len() as Real;
-    let share = |t: Real| rel.iter().filter(|e| **e <= t).count() as Real / n;
+    let zero = |r: &EvalRow| r.desired.abs() < MOMENT_FLOOR;
+    let n_rel = rows.iter().filter(|r| !zero(r)).count().max(1) as Real;
+    let zero_abs = sorted(&|r| if zero(r) { r.abs_error } else { None });
+    let share = |t: Real| rel.iter().filter(|e| **e <= t).count() as Real / n_rel;
     let simulated = rows.iter().filter(|r| r.actual.is_some()).count();
     let agree = rows
         .iter()
@@ -361,11 +400,14 @@ fn summarise(
             .count(),
         median_abs_error: quantile(&abs, 0.5),
         p95_abs_error: quantile(&abs, 0.95),
+        moment_floor: MOMENT_FLOOR,
+        zero_targets: rows.iter().filter(|r| zero(r)).count(),
+        zero_targets_median_abs_error: quantile(&zero_abs, 0.5),
         median_rel_error: quantile(&rel, 0.5),
         p95_rel_error: quantile(&rel, 0.95),
         within_5pct: share(0.05),
         within_10pct: share(0.10),
-        direction_agreement: agree as Real / n,
+        direction_agreement: agree as Real / n_rel,
         desired_std,
         query_time_us,
         sim_wall_time_s: rows.iter().map(|r| r.sim_wall_time_s).sum::<f64>() / n,

@@ -1,41 +1,58 @@
-//! Recommendations proven by simulation, in one of several modes: the plain MLP's answer
-//! (`mlp`), or candidate search (`search`): the MLP's answer and the best `k - 1` candidates of
-//! a neural-adjoint search through the forward surrogate are all simulated with the real
-//! simulator, and the one whose simulated moment is closest to the desired one is chosen. Every
-//! moment reported as simulated comes from the simulator; surrogate values are labelled
+//! Recommendations proven by simulation, in one of four modes:
+//!
+//! - `mlp`: the plain inverse MLP's answer.
+//! - `tandem`: the answer of an inverse net trained through the frozen forward surrogate.
+//! - `search`: the MLP's answer (and the tandem's, when one is loaded) and the best
+//!   candidates of a neural-adjoint search through the surrogate, `k` in all, simulated with
+//!   the real simulator; the one whose simulated moment is closest to the desired one wins.
+//! - `search+refine`: `search`, then root finding of the simulated moment from the best
+//!   candidates within a time budget (see `refine`).
+//!
+//! Every moment reported as simulated comes from the simulator; surrogate values are labelled
 //! `predicted`.
 
 use super::checkpoint::Checkpoint;
 use super::error::ModelError;
-use super::schema::Query;
+use super::refine::{refine, RefineConfig, RefineReport};
+use super::schema::{Answer, Query};
 use super::search::{search, Candidate, SearchConfig};
 use super::surrogate::Ensemble;
+use super::tandem::Tandem;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
+use sim::scene::spec::HandSpec;
 use sim::scene::{Preset, SceneSpec};
 use sim::units::Real;
 use std::time::Instant;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
 pub enum Mode {
+    #[serde(rename = "mlp")]
     Mlp,
+    #[serde(rename = "tandem")]
+    Tandem,
+    #[serde(rename = "search")]
     Search,
+    #[serde(rename = "search+refine")]
+    SearchRefine,
 }
 
 impl Mode {
+    pub const ALL: [Mode; 4] = [Mode::Mlp, Mode::Tandem, Mode::Search, Mode::SearchRefine];
     pub fn parse(s: &str) -> Option<Mode> {
-        match s {
-            "mlp" => Some(Mode::Mlp),
-            "search" => Some(Mode::Search),
-            _ => None,
-        }
+        Mode::ALL.into_iter().find(|m| m.name() == s)
     }
     pub fn name(self) -> &'static str {
         match self {
             Mode::Mlp => "mlp",
+            Mode::Tandem => "tandem",
             Mode::Search => "search",
+            Mode::SearchRefine => "search+refine",
         }
+    }
+    /// Whether the mode needs the forward surrogate (and, for `tandem`, a tandem net).
+    pub fn needs_surrogate(self) -> bool {
+        self != Mode::Mlp
     }
 }
 
@@ -71,6 +88,8 @@ pub struct Recommendation {
     pub simulator_calls: usize,
     pub search_time_s: f64,
     pub simulation_time_s: f64,
+    /// What the simulator-in-the-loop refinement did (`search+refine` only).
+    pub refine: Option<RefineReport>,
 }
 
 impl Recommendation {
@@ -82,40 +101,96 @@ impl Recommendation {
 /// Simulates a scene the way the samples were simulated and returns the target quantity.
 pub type Simulate<'a> = &'a (dyn Fn(SceneSpec) -> Simulated + Sync);
 
-/// Answers `q` in `mode` and proves the candidates by `simulate`; `k` candidates at most are
-/// simulated in search mode (the MLP's answer among them).
-pub fn recommend(
+/// The networks a recommendation may use: the inverse MLP always, the surrogate for every mode
+/// but `mlp`, the tandem for `tandem` (and as a further seed of `search`).
+#[derive(Clone, Copy)]
+pub struct Models<'a> {
+    pub inverse: &'a Checkpoint,
+    pub surrogate: Option<&'a Ensemble>,
+    pub tandem: Option<&'a Tandem>,
+}
+
+/// How a query is answered.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Settings {
+    pub mode: Mode,
+    /// Candidates simulated at most in `search` (the MLP's answer among them).
+    pub k: usize,
+    pub preset: Preset,
+    pub search: SearchConfig,
+    pub refine: RefineConfig,
+}
+
+impl Settings {
+    pub fn new(mode: Mode, k: usize, preset: Preset) -> Settings {
+        Settings {
+            mode,
+            k,
+            preset,
+            search: SearchConfig::default(),
+            refine: RefineConfig::default(),
+        }
+    }
+}
+
+fn answer_of(c: &Candidate) -> Answer {
+    Answer {
+        outputs: c.outputs.clone(),
+        hand: c.hand.clone(),
+    }
+}
+
+fn prove(
     inverse: &Checkpoint,
-    surrogate: Option<&Ensemble>,
     q: &Query,
-    mode: Mode,
-    k: usize,
     preset: Preset,
-    search_config: &SearchConfig,
+    simulate: Simulate,
+    c: Candidate,
+) -> Evaluated {
+    let simulated = simulate(inverse.scene_for(q, &answer_of(&c), preset));
+    let abs_error = simulated.moment_z.map(|m| (m - q.desired()).abs());
+    Evaluated {
+        candidate: c,
+        simulated,
+        abs_error,
+    }
+}
+
+/// Answers `q` as `settings` say and proves the candidates by `simulate`.
+pub fn recommend(
+    models: Models,
+    q: &Query,
+    settings: &Settings,
     simulate: Simulate,
 ) -> Result<Recommendation, ModelError> {
     let t0 = Instant::now();
+    let inverse = models.inverse;
+    let mode = settings.mode;
+    settings.refine.check()?;
     let mlp = inverse.predict(q)?;
-    let first = Candidate {
+    let mut candidates = vec![Candidate {
         source: "mlp".into(),
         hand: mlp.answer.hand.clone(),
         outputs: mlp.answer.outputs.clone(),
         predicted: Real::NAN,
         predicted_std: Real::NAN,
         objective: Real::NAN,
+    }];
+    let feasible = |h: &HandSpec| -> bool {
+        let a = Answer {
+            outputs: Default::default(),
+            hand: h.clone(),
+        };
+        sim::Scene::check(&inverse.scene_for(q, &a, settings.preset)).is_ok()
     };
-    let mut candidates = vec![first];
-    if mode == Mode::Search {
-        let ens = surrogate.ok_or_else(|| {
-            ModelError::invalid("mode", "search needs a forward surrogate; none is loaded")
+    let mut reason = String::from("the plain MLP's answer");
+    if mode.needs_surrogate() {
+        let ens = models.surrogate.ok_or_else(|| {
+            ModelError::invalid(
+                "mode",
+                format!("{} needs a forward surrogate; none is loaded", mode.name()),
+            )
         })?;
-        let found = search(
-            ens,
-            q,
-            &inverse.meta.hand,
-            &[("mlp".into(), mlp.answer.clone())],
-            search_config,
-        )?;
         // The surrogate's view of the MLP's answer, for the report.
         if let Some(p) = ens
             .predict(&[super::search::forward_row(q, &candidates[0].hand)])
@@ -124,50 +199,95 @@ pub fn recommend(
             candidates[0].predicted = p.0;
             candidates[0].predicted_std = p.1;
         }
-        // Only candidates the simulator accepts (no hand overlapping the object at the start):
-        // the surrogate knows nothing of geometry, the scene check does, at no cost.
-        let valid = found.into_iter().filter(|c| {
-            let answer = super::schema::Answer {
-                outputs: c.outputs.clone(),
-                hand: c.hand.clone(),
-            };
-            sim::Scene::check(&inverse.scene_for(q, &answer, preset)).is_ok()
-        });
-        candidates.extend(valid.take(k.saturating_sub(1)));
+        let tandem = match (mode, models.tandem) {
+            (Mode::Tandem, None) => {
+                return Err(ModelError::invalid(
+                    "mode",
+                    "tandem needs a tandem inverse; none is loaded for this map",
+                ))
+            }
+            (_, Some(t)) if t.trained_through(ens) => Some(t.answer(ens, q, &inverse.meta.hand)?),
+            (Mode::Tandem, Some(_)) => {
+                return Err(ModelError::mismatch(
+                    "tandem",
+                    "the loaded tandem was trained through another surrogate than the loaded one",
+                ))
+            }
+            _ => None,
+        };
+        if mode == Mode::Tandem {
+            let t = tandem.ok_or_else(|| ModelError::invalid("mode", "no tandem answer"))?;
+            if feasible(&t.hand) {
+                candidates = vec![t];
+                reason = "the tandem inverse's answer".into();
+            } else {
+                reason = "the tandem's answer overlaps the object or leaves the tank; the plain MLP's answer instead".into();
+            }
+        } else {
+            let mut seeds = vec![("mlp".to_string(), mlp.answer.clone())];
+            if let Some(t) = &tandem {
+                seeds.push(("tandem".into(), answer_of(t)));
+            }
+            let found = search(
+                ens,
+                q,
+                &inverse.meta.hand,
+                &seeds,
+                Some(&feasible),
+                &settings.search,
+            )?;
+            let room = settings.k.max(1).saturating_sub(candidates.len());
+            candidates.extend(found.into_iter().take(room));
+            candidates.truncate(settings.k.max(1));
+        }
     }
     let search_time_s = t0.elapsed().as_secs_f64();
     let t1 = Instant::now();
-    let desired = q.desired();
-    let evaluated: Vec<Evaluated> = candidates
+    let mut evaluated: Vec<Evaluated> = candidates
         .into_par_iter()
-        .map(|c| {
-            let answer = super::schema::Answer {
-                outputs: c.outputs.clone(),
-                hand: c.hand.clone(),
-            };
-            let simulated = simulate(inverse.scene_for(q, &answer, preset));
-            let abs_error = simulated.moment_z.map(|m| (m - desired).abs());
-            Evaluated {
-                candidate: c,
-                simulated,
-                abs_error,
-            }
-        })
+        .map(|c| prove(inverse, q, settings.preset, simulate, c))
         .collect();
+    let searched = evaluated.len();
+    let mut refine_report = None;
+    if mode == Mode::SearchRefine {
+        let ens = models
+            .surrogate
+            .ok_or_else(|| ModelError::invalid("mode", "no surrogate"))?;
+        let proof = |c: Candidate| prove(inverse, q, settings.preset, simulate, c);
+        let (more, report) = refine(
+            ens,
+            q,
+            &inverse.meta.hand,
+            &feasible,
+            &evaluated,
+            &settings.refine,
+            &proof,
+        )?;
+        evaluated.extend(more);
+        refine_report = Some(report);
+    }
     let chosen = evaluated
         .iter()
         .enumerate()
         .filter_map(|(i, e)| Some((i, e.abs_error?)))
         .min_by(|a, b| a.1.total_cmp(&b.1))
         .map_or(0, |(i, _)| i);
-    let reason = match mode {
-        Mode::Mlp => "the plain MLP's answer".to_string(),
-        Mode::Search => format!(
-            "the lowest simulated error of {} candidates (the MLP's answer and {} from the surrogate search)",
-            evaluated.len(),
-            evaluated.len() - 1
-        ),
-    };
+    match mode {
+        Mode::Mlp | Mode::Tandem => {}
+        Mode::Search | Mode::SearchRefine => {
+            reason = format!(
+                "the lowest simulated error of {} candidates ({searched} from the MLP, tandem and surrogate search{})",
+                evaluated.len(),
+                match &refine_report {
+                    Some(r) => format!(
+                        ", {} from refinement with the simulator, which stopped because {}",
+                        r.simulations, r.stop_reason
+                    ),
+                    None => String::new(),
+                }
+            );
+        }
+    }
     Ok(Recommendation {
         mode,
         chosen,
@@ -176,6 +296,7 @@ pub fn recommend(
         candidates: evaluated,
         search_time_s,
         simulation_time_s: t1.elapsed().as_secs_f64(),
+        refine: refine_report,
     })
 }
 

@@ -63,28 +63,42 @@ pub struct Candidate {
     pub objective: Real,
 }
 
-/// Which physical quantities are free for a map, with their ranges.
-struct Free {
-    lo: [f64; 4],
-    hi: [f64; 4],
+/// Which physical quantities are free for a map, with their training ranges; the search
+/// works in the unit cube `u = (x - lo) / (hi - lo)` of these.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) struct Free {
+    pub lo: [f64; 4],
+    pub hi: [f64; 4],
 }
 
-fn free_of(ens: &Ensemble, q: &Query) -> Result<Free, ModelError> {
-    let names = match q {
-        Query::Preshape { .. } => ["t1_deg", "t2_deg", "t3_deg", "t4_deg"],
-        Query::Approach { .. } => ["palm_x", "palm_y", "approach_deg", "t1_deg"],
-    };
-    let ranges = &ens.members[0].meta.input_ranges;
-    let mut lo = [0.0; 4];
-    let mut hi = [0.0; 4];
-    for (k, n) in names.iter().enumerate() {
-        let r = ranges.get(*n).ok_or_else(|| {
-            ModelError::mismatch("surrogate", format!("no training range for {n}"))
-        })?;
-        lo[k] = r[0];
-        hi[k] = r[1].max(r[0] + 1e-9);
+impl Free {
+    pub fn of(ens: &Ensemble, q: &Query) -> Result<Free, ModelError> {
+        let names = match q {
+            Query::Preshape { .. } => ["t1_deg", "t2_deg", "t3_deg", "t4_deg"],
+            Query::Approach { .. } => ["palm_x", "palm_y", "approach_deg", "t1_deg"],
+        };
+        let ranges = &ens.members[0].meta.input_ranges;
+        let mut lo = [0.0; 4];
+        let mut hi = [0.0; 4];
+        for (k, n) in names.iter().enumerate() {
+            let r = ranges.get(*n).ok_or_else(|| {
+                ModelError::mismatch("surrogate", format!("no training range for {n}"))
+            })?;
+            lo[k] = r[0];
+            hi[k] = r[1].max(r[0] + 1e-9);
+        }
+        Ok(Free { lo, hi })
     }
-    Ok(Free { lo, hi })
+    /// The unit-cube point of the hand's free values, clamped into the ranges.
+    pub fn unit_of(&self, q: &Query, h: &HandSpec) -> [f64; 4] {
+        let x = free_values(q, h);
+        std::array::from_fn(|k| ((x[k] - self.lo[k]) / (self.hi[k] - self.lo[k])).clamp(0.0, 1.0))
+    }
+    /// The hand at unit-cube point `u`.
+    pub fn hand_at(&self, q: &Query, template: &HandSpec, u: &[f64; 4]) -> HandSpec {
+        let x: [f64; 4] = std::array::from_fn(|k| self.lo[k] + (self.hi[k] - self.lo[k]) * u[k]);
+        hand_of(q, template, &x)
+    }
 }
 
 /// Index of each forward input's first encoded column.
@@ -196,119 +210,149 @@ fn full(rows: usize, row: &[f32], device: &Device) -> Tensor<2> {
     Tensor::from_data(TensorData::new(flat, [rows, row.len()]), device)
 }
 
-/// Searches candidate answers for `q`; `seeds` (e.g. the plain MLP's answer) start the descent
-/// too and keep their source name. Returns candidates best first, near-duplicates removed.
-pub fn search(
-    ens: &Ensemble,
-    q: &Query,
-    template: &HandSpec,
-    seeds: &[(String, Answer)],
-    cfg: &SearchConfig,
-) -> Result<Vec<Candidate>, ModelError> {
-    let schema = ens.schema();
-    if q.map() != ens.meta.map {
-        return Err(ModelError::invalid(
-            "map",
-            format!(
-                "the surrogate is for the {} map, the query for the {} map",
-                ens.meta.map.name(),
-                q.map().name()
-            ),
-        ));
-    }
-    let free = free_of(ens, q)?;
-    let approach = matches!(q, Query::Approach { .. });
-    // Starting points in the unit cube: seeds first, then seeded random points.
-    let mut sources: Vec<String> = Vec::new();
-    let mut u0: Vec<[f64; 4]> = Vec::new();
-    for (name, a) in seeds {
-        let x = free_values(q, &a.hand);
-        sources.push(format!("search from {name}"));
-        u0.push(std::array::from_fn(|k| {
-            ((x[k] - free.lo[k]) / (free.hi[k] - free.lo[k])).clamp(0.0, 1.0)
-        }));
-    }
-    let mut rng = ChaCha8Rng::seed_from_u64(cfg.seed);
-    for _ in 0..cfg.starts {
-        sources.push("search".into());
-        u0.push(std::array::from_fn(|_| rng.random::<f64>()));
-    }
-    let n = u0.len();
-    let device = Device::flex().autodiff();
-    let members: Vec<_> = ens
-        .members
-        .iter()
-        .map(|m| m.model.clone().to_device(&device).no_grad())
-        .collect();
-    let w = schema.input_width();
-    // X = C + P M: the fixed columns C, and the free quantities P placed by M.
-    let base = FeatureSchema::encode(&schema.inputs, &row_of(q, &[0.0; 4]));
-    let mut c_row = base.clone();
-    let placed: Vec<(usize, f32)> = if approach {
-        let (px, py, ac) = (
-            column_of(schema, "palm_x"),
-            column_of(schema, "palm_y"),
-            column_of(schema, "approach_deg"),
-        );
-        let (t1, t3) = (column_of(schema, "t1_deg"), column_of(schema, "t3_deg"));
-        for k in [px, py, ac, ac + 1] {
-            c_row[k] = 0.0;
+fn column(values: &[f32], device: &Device) -> Tensor<2> {
+    Tensor::from_data(TensorData::new(values.to_vec(), [values.len(), 1]), device)
+}
+
+/// The surrogate's objective for a batch of queries of one map, differentiable in the free
+/// variables `u` (one row per query): the squared miss of the ensemble's mean to each desired
+/// moment in units of the moment scale, the members' variance in the same units, and the
+/// squared distance outside the unit cube.
+///
+/// The network input is `X = C + P(x) M`: the fixed columns `C` of each query, and the free
+/// quantities `P` (joint angles; or palm x, y, cos and sin of the approach angle and the base
+/// angle) placed into their columns by `M`.
+pub(super) struct Objective {
+    members: Vec<super::mlp::Mlp>,
+    norms: Vec<(Tensor<2>, Tensor<2>, f32, f32)>,
+    m_t: Tensor<2>,
+    c_t: Tensor<2>,
+    desired_t: Tensor<2>,
+    lo_t: Tensor<2>,
+    span_t: Tensor<2>,
+    scale: f32,
+    approach: bool,
+    disagreement_weight: f32,
+    range_weight: f32,
+}
+
+/// The objective per row, with the ensemble's mean and variance of the moment.
+pub(super) struct Scored {
+    pub objective: Tensor<2>,
+    pub mean: Tensor<2>,
+    pub var: Tensor<2>,
+}
+
+impl Objective {
+    /// `queries` must all be of the ensemble's map; the ensemble's members are frozen.
+    pub fn new(
+        ens: &Ensemble,
+        queries: &[Query],
+        free: &Free,
+        disagreement_weight: f64,
+        range_weight: f64,
+        device: &Device,
+    ) -> Result<Objective, ModelError> {
+        let schema = ens.schema();
+        if let Some(q) = queries.iter().find(|q| q.map() != ens.meta.map) {
+            return Err(ModelError::invalid(
+                "map",
+                format!(
+                    "the surrogate is for the {} map, the query for the {} map",
+                    ens.meta.map.name(),
+                    q.map().name()
+                ),
+            ));
         }
-        // P = [px, py, cos, sin, a]: t1 = a + s (s already in C), t3 = -a + s.
-        vec![
-            (px, 1.0),
-            (py, 1.0),
-            (ac, 1.0),
-            (ac + 1, 1.0),
-            (t1, 1.0),
-            (t3, -1.0),
-        ]
-    } else {
-        let cols: Vec<usize> = (1..=4)
-            .map(|k| column_of(schema, &format!("t{k}_deg")))
+        let n = queries.len();
+        let approach = ens.meta.map == crate::dataset::MapKind::Approach;
+        let w = schema.input_width();
+        let placed: Vec<(usize, f32)> = if approach {
+            let (px, py, ac) = (
+                column_of(schema, "palm_x"),
+                column_of(schema, "palm_y"),
+                column_of(schema, "approach_deg"),
+            );
+            let (t1, t3) = (column_of(schema, "t1_deg"), column_of(schema, "t3_deg"));
+            // P = [px, py, cos, sin, a]: t1 = a + s (s already in C), t3 = -a + s.
+            vec![
+                (px, 1.0),
+                (py, 1.0),
+                (ac, 1.0),
+                (ac + 1, 1.0),
+                (t1, 1.0),
+                (t3, -1.0),
+            ]
+        } else {
+            (1..=4)
+                .map(|k| (column_of(schema, &format!("t{k}_deg")), 1.0))
+                .collect()
+        };
+        let cleared: Vec<usize> = if approach {
+            placed[..4].iter().map(|p| p.0).collect()
+        } else {
+            placed.iter().map(|p| p.0).collect()
+        };
+        let mut c = Vec::with_capacity(n * w);
+        for q in queries {
+            let mut row = FeatureSchema::encode(&schema.inputs, &row_of(q, &[0.0; 4]));
+            for k in &cleared {
+                row[*k] = 0.0;
+            }
+            c.extend(row);
+        }
+        let c_t = Tensor::<2>::from_data(TensorData::new(c, [n, w]), device);
+        let p_width = if approach { 5 } else { 4 };
+        let mut m = vec![0.0f32; p_width * w];
+        for (j, (col, sign)) in placed.iter().enumerate() {
+            let row = if approach && j >= 4 { 4 } else { j };
+            m[row * w + col] = *sign;
+        }
+        let m_t = Tensor::<2>::from_data(TensorData::new(m, [p_width, w]), device);
+        let lo: Vec<f32> = free.lo.iter().map(|v| *v as f32).collect();
+        let span: Vec<f32> = free
+            .lo
+            .iter()
+            .zip(&free.hi)
+            .map(|(l, h)| (h - l) as f32)
             .collect();
-        for k in &cols {
-            c_row[*k] = 0.0;
-        }
-        cols.into_iter().map(|k| (k, 1.0)).collect()
-    };
-    let p_width = if approach { 5 } else { 4 };
-    let mut m = vec![0.0f32; p_width * w];
-    for (j, (col, sign)) in placed.iter().enumerate() {
-        let row = if approach && j >= 4 { 4 } else { j };
-        m[row * w + col] = *sign;
-    }
-    let m_t = Tensor::<2>::from_data(TensorData::new(m, [p_width, w]), &device);
-    let c_t = full(n, &c_row, &device);
-    let lo: Vec<f32> = free.lo.iter().map(|v| *v as f32).collect();
-    let span: Vec<f32> = free
-        .lo
-        .iter()
-        .zip(&free.hi)
-        .map(|(l, h)| (h - l) as f32)
-        .collect();
-    let lo_t = full(n, &lo, &device);
-    let span_t = full(n, &span, &device);
-    let norms: Vec<(Tensor<2>, Tensor<2>, f32, f32)> = ens
-        .members
-        .iter()
-        .map(|mb| {
-            let inv: Vec<f32> = mb.meta.input_norm.std.iter().map(|s| 1.0 / s).collect();
-            (
-                full(n, &mb.meta.input_norm.mean, &device),
-                full(n, &inv, &device),
-                mb.meta.output_norm.mean[0],
-                mb.meta.output_norm.std[0],
-            )
+        let norms = ens
+            .members
+            .iter()
+            .map(|mb| {
+                let inv: Vec<f32> = mb.meta.input_norm.std.iter().map(|s| 1.0 / s).collect();
+                (
+                    full(1, &mb.meta.input_norm.mean, device),
+                    full(1, &inv, device),
+                    mb.meta.output_norm.mean[0],
+                    mb.meta.output_norm.std[0],
+                )
+            })
+            .collect();
+        let desired: Vec<f32> = queries.iter().map(|q| q.desired() as f32).collect();
+        Ok(Objective {
+            members: ens
+                .members
+                .iter()
+                .map(|m| m.model.clone().to_device(device).no_grad())
+                .collect(),
+            norms,
+            m_t,
+            c_t,
+            desired_t: column(&desired, device),
+            lo_t: full(1, &lo, device),
+            span_t: full(1, &span, device),
+            scale: ens.moment_scale().max(1e-9) as f32,
+            approach,
+            disagreement_weight: disagreement_weight as f32,
+            range_weight: range_weight as f32,
         })
-        .collect();
-    let scale = ens.moment_scale().max(1e-9) as f32;
-    let desired = q.desired() as f32;
-    let k_members = members.len() as f32;
-    // The objective per candidate, and the members' mean and spread.
-    let objective = |u: Tensor<2>| -> (Tensor<2>, Tensor<2>, Tensor<2>) {
-        let x = u.clone() * span_t.clone() + lo_t.clone();
-        let p = if approach {
+    }
+
+    /// Scores `u` (`[queries, 4]`, unit cube).
+    pub fn score(&self, u: Tensor<2>) -> Scored {
+        let x = u.clone() * self.span_t.clone() + self.lo_t.clone();
+        let p = if self.approach {
             let angle = x
                 .clone()
                 .narrow(1, 2, 1)
@@ -325,10 +369,11 @@ pub fn search(
         } else {
             x
         };
-        let xp = c_t.clone() + p.matmul(m_t.clone());
-        let moments: Vec<Tensor<2>> = members
+        let xp = self.c_t.clone() + p.matmul(self.m_t.clone());
+        let moments: Vec<Tensor<2>> = self
+            .members
             .iter()
-            .zip(&norms)
+            .zip(&self.norms)
             .map(|(mb, (mean, inv, om, os))| {
                 let z = (xp.clone() - mean.clone()) * inv.clone();
                 mb.forward(z)
@@ -337,11 +382,12 @@ pub fn search(
                     .add_scalar(*om)
             })
             .collect();
+        let k = moments.len() as f32;
         let mean = moments
             .iter()
             .skip(1)
             .fold(moments[0].clone(), |a, b| a + b.clone())
-            .div_scalar(k_members);
+            .div_scalar(k);
         let var = moments
             .iter()
             .map(|mk| {
@@ -349,20 +395,136 @@ pub fn search(
                 d.clone() * d
             })
             .reduce(|a, b| a + b)
-            .map(|v| v.div_scalar(k_members))
+            .map(|v| v.div_scalar(k))
             .unwrap_or_else(|| mean.clone().mul_scalar(0.0));
-        let miss = (mean.clone().sub_scalar(desired)).div_scalar(scale);
+        let miss = (mean.clone() - self.desired_t.clone()).div_scalar(self.scale);
         let below = activation::relu(u.clone().neg());
         let above = activation::relu(u.sub_scalar(1.0));
         let out_of_range = (below.clone() * below + above.clone() * above).sum_dim(1);
-        let obj = miss.clone() * miss
+        let objective = miss.clone() * miss
             + var
                 .clone()
-                .div_scalar(scale * scale)
-                .mul_scalar(cfg.disagreement_weight as f32)
-            + out_of_range.mul_scalar(cfg.range_weight as f32);
-        (obj, mean, var)
-    };
+                .div_scalar(self.scale * self.scale)
+                .mul_scalar(self.disagreement_weight)
+            + out_of_range.mul_scalar(self.range_weight);
+        Scored {
+            objective,
+            mean,
+            var,
+        }
+    }
+}
+
+fn unit_tensor(u: &[[f64; 4]], device: &Device) -> Tensor<2> {
+    let flat: Vec<f32> = u.iter().flat_map(|r| r.iter().map(|v| *v as f32)).collect();
+    Tensor::from_data(TensorData::new(flat, [u.len(), 4]), device)
+}
+
+fn values(t: Tensor<2>) -> Vec<f32> {
+    t.into_data().iter::<f32>().collect()
+}
+
+/// The surrogate's mean moment at `u` and its gradient in the unit cube: the direction the
+/// simulator-in-the-loop refinement first steps along.
+pub(super) fn slope(
+    ens: &Ensemble,
+    q: &Query,
+    free: &Free,
+    u: &[f64; 4],
+) -> Result<(Real, [f64; 4]), ModelError> {
+    let device = Device::flex().autodiff();
+    let objective = Objective::new(ens, std::slice::from_ref(q), free, 0.0, 0.0, &device)?;
+    let ut = unit_tensor(&[*u], &device).require_grad();
+    let mean = objective.score(ut.clone()).mean;
+    let m = values(mean.clone().detach())[0] as Real;
+    let grads = mean.sum().backward();
+    let g = ut
+        .grad(&grads)
+        .map(|g| g.into_data().iter::<f32>().collect::<Vec<f32>>())
+        .unwrap_or_else(|| vec![0.0; 4]);
+    Ok((m, std::array::from_fn(|k| g[k] as f64)))
+}
+
+/// Whether a candidate hand can be simulated (no overlap with the object at the start, inside
+/// the tank): the surrogate knows nothing of geometry; the caller's scene check does.
+pub type Feasible<'a> = &'a (dyn Fn(&HandSpec) -> bool + Sync);
+
+/// Pulls an infeasible end point back along the straight line towards its feasible start,
+/// by bisection, to the last feasible point found (`None` when the start is infeasible too).
+fn pull_back(
+    free: &Free,
+    q: &Query,
+    template: &HandSpec,
+    feasible: Feasible,
+    start: &[f64; 4],
+    end: &[f64; 4],
+) -> Option<[f64; 4]> {
+    let at = |t: f64| -> [f64; 4] { std::array::from_fn(|k| start[k] + t * (end[k] - start[k])) };
+    if feasible(&free.hand_at(q, template, end)) {
+        return Some(*end);
+    }
+    if !feasible(&free.hand_at(q, template, start)) {
+        return None;
+    }
+    let (mut ok, mut bad) = (0.0, 1.0);
+    for _ in 0..12 {
+        let mid = 0.5 * (ok + bad);
+        if feasible(&free.hand_at(q, template, &at(mid))) {
+            ok = mid;
+        } else {
+            bad = mid;
+        }
+    }
+    Some(at(ok))
+}
+
+/// Searches candidate answers for `q`; `seeds` (e.g. the plain MLP's answer) start the descent
+/// too and keep their source name. With `feasible`, random starts are drawn among feasible
+/// hands and an end point that is not feasible is pulled back towards its start (then
+/// re-scored), so that every candidate returned can be simulated. Returns candidates best
+/// first, near-duplicates removed.
+pub fn search(
+    ens: &Ensemble,
+    q: &Query,
+    template: &HandSpec,
+    seeds: &[(String, Answer)],
+    feasible: Option<Feasible>,
+    cfg: &SearchConfig,
+) -> Result<Vec<Candidate>, ModelError> {
+    let free = Free::of(ens, q)?;
+    // Starting points in the unit cube: seeds first, then seeded random points.
+    let mut sources: Vec<String> = Vec::new();
+    let mut u0: Vec<[f64; 4]> = Vec::new();
+    for (name, a) in seeds {
+        sources.push(format!("search from {name}"));
+        u0.push(free.unit_of(q, &a.hand));
+    }
+    let mut rng = ChaCha8Rng::seed_from_u64(cfg.seed);
+    for _ in 0..cfg.starts {
+        // Up to 20 draws for a feasible start; the last draw is kept either way.
+        let mut u: [f64; 4] = std::array::from_fn(|_| rng.random::<f64>());
+        if let Some(ok) = feasible {
+            for _ in 0..20 {
+                if ok(&free.hand_at(q, template, &u)) {
+                    break;
+                }
+                u = std::array::from_fn(|_| rng.random::<f64>());
+            }
+        }
+        sources.push("search".into());
+        u0.push(u);
+    }
+    let n = u0.len();
+    let device = Device::flex().autodiff();
+    let queries = vec![q.clone(); n];
+    let objective = Objective::new(
+        ens,
+        &queries,
+        &free,
+        cfg.disagreement_weight,
+        cfg.range_weight,
+        &device,
+    )?;
     // Adam on u, by hand: the variables are few and the state is plain numbers.
     let mut u: Vec<f32> = u0
         .iter()
@@ -372,8 +534,7 @@ pub fn search(
     let (b1, b2, lr) = (0.9f32, 0.999f32, cfg.learning_rate as f32);
     for step in 1..=cfg.steps {
         let ut = Tensor::<2>::from_data(TensorData::new(u.clone(), [n, 4]), &device).require_grad();
-        let (obj, _, _) = objective(ut.clone());
-        let grads = obj.sum().backward();
+        let grads = objective.score(ut.clone()).objective.sum().backward();
         let Some(g) = ut.grad(&grads) else { break };
         let g: Vec<f32> = g.into_data().iter::<f32>().collect();
         for i in 0..u.len() {
@@ -389,18 +550,31 @@ pub fn search(
             u[i] = u[i].clamp(0.0, 1.0);
         }
     }
-    let ut = Tensor::<2>::from_data(TensorData::new(u.clone(), [n, 4]), &device);
-    let (obj, mean, var) = objective(ut);
-    let obj: Vec<f32> = obj.into_data().iter::<f32>().collect();
-    let mean: Vec<f32> = mean.into_data().iter::<f32>().collect();
-    let var: Vec<f32> = var.into_data().iter::<f32>().collect();
-    let mut order: Vec<usize> = (0..n).filter(|i| obj[*i].is_finite()).collect();
-    order.sort_by(|a, b| obj[*a].total_cmp(&obj[*b]));
+    let mut ends: Vec<Option<[f64; 4]>> = (0..n)
+        .map(|i| Some(std::array::from_fn(|k| u[i * 4 + k] as f64)))
+        .collect();
+    if let Some(ok) = feasible {
+        ends = ends
+            .iter()
+            .zip(&u0)
+            .map(|(end, start)| pull_back(&free, q, template, ok, start, &(*end)?))
+            .collect();
+    }
+    let live: Vec<usize> = (0..n).filter(|i| ends[*i].is_some()).collect();
+    if live.is_empty() {
+        return Ok(Vec::new());
+    }
+    let points: Vec<[f64; 4]> = live.iter().filter_map(|i| ends[*i]).collect();
+    let scored = objective_for(ens, q, &free, cfg, &points)?;
+    let mut order: Vec<usize> = (0..points.len())
+        .filter(|i| scored.0[*i].is_finite())
+        .collect();
+    order.sort_by(|a, b| scored.0[*a].total_cmp(&scored.0[*b]));
     let mut kept: Vec<usize> = Vec::new();
     for i in order {
         let close = kept
             .iter()
-            .any(|j| (0..4).all(|k| (u[i * 4 + k] - u[*j * 4 + k]).abs() < 0.03));
+            .any(|j| (0..4).all(|k| (points[i][k] - points[*j][k]).abs() < 0.03));
         if !close {
             kept.push(i);
         }
@@ -408,18 +582,58 @@ pub fn search(
     Ok(kept
         .into_iter()
         .map(|i| {
-            let x: [f64; 4] = std::array::from_fn(|k| {
-                free.lo[k] + (free.hi[k] - free.lo[k]) * u[i * 4 + k] as f64
-            });
-            let hand = hand_of(q, template, &x);
+            let hand = free.hand_at(q, template, &points[i]);
             Candidate {
-                source: sources[i].clone(),
+                source: sources[live[i]].clone(),
                 outputs: outputs_of(q, &hand),
                 hand,
-                predicted: mean[i] as Real,
-                predicted_std: (var[i].max(0.0) as Real).sqrt(),
-                objective: obj[i] as Real,
+                predicted: scored.1[i] as Real,
+                predicted_std: (scored.2[i].max(0.0) as Real).sqrt(),
+                objective: scored.0[i] as Real,
             }
         })
         .collect())
+}
+
+/// Objective, mean and variance of the surrogate at unit-cube points, without gradients.
+fn objective_for(
+    ens: &Ensemble,
+    q: &Query,
+    free: &Free,
+    cfg: &SearchConfig,
+    points: &[[f64; 4]],
+) -> Result<(Vec<f32>, Vec<f32>, Vec<f32>), ModelError> {
+    let device = Device::flex();
+    let queries = vec![q.clone(); points.len()];
+    let objective = Objective::new(
+        ens,
+        &queries,
+        free,
+        cfg.disagreement_weight,
+        cfg.range_weight,
+        &device,
+    )?;
+    let s = objective.score(unit_tensor(points, &device));
+    Ok((values(s.objective), values(s.mean), values(s.var)))
+}
+
+/// The candidate at unit-cube point `u`, scored by the surrogate.
+pub(super) fn candidate_at(
+    ens: &Ensemble,
+    q: &Query,
+    template: &HandSpec,
+    free: &Free,
+    u: &[f64; 4],
+    source: &str,
+) -> Result<Candidate, ModelError> {
+    let (obj, mean, var) = objective_for(ens, q, free, &SearchConfig::default(), &[*u])?;
+    let hand = free.hand_at(q, template, u);
+    Ok(Candidate {
+        source: source.to_string(),
+        outputs: outputs_of(q, &hand),
+        hand,
+        predicted: mean[0] as Real,
+        predicted_std: (var[0].max(0.0) as Real).sqrt(),
+        objective: obj[0] as Real,
+    })
 }

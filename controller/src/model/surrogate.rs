@@ -4,7 +4,7 @@
 //! et al. 2017, deep ensembles). An ensemble is a directory with `ensemble.json` and one
 //! checkpoint per member in `member-K/`.
 
-use super::checkpoint::Checkpoint;
+use super::checkpoint::{read_json, write_json, Checkpoint};
 use super::error::ModelError;
 use super::schema::{FeatureSchema, Role, Target};
 use super::train::{train, EpochProgress, TrainConfig, TrainOptions, TrainOutcome};
@@ -79,10 +79,7 @@ pub fn train_ensemble(
         members: names,
         command: command.to_string(),
     };
-    let path = out.join(ENSEMBLE_FILE);
-    let json = serde_json::to_vec_pretty(&meta)
-        .map_err(|e| ModelError::invalid("ensemble", e.to_string()))?;
-    std::fs::write(&path, json).map_err(|e| ModelError::io(&path, e))?;
+    write_json(&out.join(ENSEMBLE_FILE), &meta)?;
     Ensemble::load(out)
 }
 
@@ -91,9 +88,7 @@ impl Ensemble {
     /// and target.
     pub fn load(dir: &Path) -> Result<Ensemble, ModelError> {
         let path = dir.join(ENSEMBLE_FILE);
-        let text = std::fs::read_to_string(&path).map_err(|e| ModelError::io(&path, e))?;
-        let meta: EnsembleMeta = serde_json::from_str(&text)
-            .map_err(|e| ModelError::corrupt(&path, format!("unreadable ensemble.json: {e}")))?;
+        let meta: EnsembleMeta = read_json(&path)?;
         let mut members = Vec::new();
         for name in &meta.members {
             let member_dir: PathBuf = dir.join(name);

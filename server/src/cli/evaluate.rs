@@ -2,7 +2,7 @@
 //! answers for held-out targets and compare desired with actual moments.
 
 use anyhow::Result;
-use controller::model::{self, EvalOptions, Mode};
+use controller::model::{self, EvalOptions, Mode, RefineConfig};
 use indicatif::{ProgressBar, ProgressStyle};
 use sim::scene::Preset;
 use std::path::PathBuf;
@@ -25,19 +25,30 @@ pub struct Args {
     /// Re-simulate at this preset instead of the dataset's.
     #[arg(long, value_parser = super::simulate::parse_preset)]
     preset: Option<Preset>,
-    /// Modes to compare on the same targets: mlp, search (comma separated).
+    /// Modes to compare on the same targets: mlp, tandem, search, search+refine (comma
+    /// separated).
     #[arg(long, value_delimiter = ',', default_value = "mlp", value_parser = parse_mode)]
     modes: Vec<Mode>,
-    /// Forward surrogate ensemble directory (needed by search).
+    /// Forward surrogate ensemble directory (needed by every mode but mlp).
     #[arg(long)]
     surrogate: Option<PathBuf>,
-    /// Candidates simulated per query in search mode.
-    #[arg(long, default_value_t = 4)]
+    /// Tandem inverse directory (needed by tandem; search seeds from it when given).
+    #[arg(long)]
+    tandem: Option<PathBuf>,
+    /// Candidates simulated per query in the search modes.
+    #[arg(long, default_value_t = 2)]
     k: usize,
+    /// Wall-time budget of the refinement in search+refine (s).
+    #[arg(long, default_value_t = RefineConfig::default().budget_s)]
+    refine_budget_s: f64,
+    /// Most simulations of the refinement in search+refine.
+    #[arg(long, default_value_t = RefineConfig::default().max_simulations)]
+    refine_simulations: usize,
 }
 
 fn parse_mode(s: &str) -> Result<Mode, String> {
-    Mode::parse(s).ok_or_else(|| format!("unknown mode '{s}'; expected mlp or search"))
+    Mode::parse(s)
+        .ok_or_else(|| format!("unknown mode '{s}'; expected mlp, tandem, search or search+refine"))
 }
 
 pub fn run(a: Args) -> Result<()> {
@@ -49,7 +60,13 @@ pub fn run(a: Args) -> Result<()> {
         preset: a.preset,
         modes: a.modes,
         surrogate: a.surrogate,
+        tandem: a.tandem,
         k: a.k,
+        refine: RefineConfig {
+            budget_s: a.refine_budget_s,
+            max_simulations: a.refine_simulations,
+            ..RefineConfig::default()
+        },
     };
     let bar = ProgressBar::new(0);
     bar.set_style(

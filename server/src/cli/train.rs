@@ -43,6 +43,16 @@ pub struct Args {
     /// Ensemble members of the surrogate (seeds seed, seed + 1, ...).
     #[arg(long, default_value_t = 5)]
     members: usize,
+    /// Train a tandem inverse through the frozen surrogate given by --through, on the split
+    /// of the inverse model given by --inverse.
+    #[arg(long, requires_all = ["through", "inverse"], conflicts_with = "surrogate")]
+    tandem: bool,
+    /// The forward surrogate ensemble a tandem is trained through.
+    #[arg(long)]
+    through: Option<PathBuf>,
+    /// The inverse checkpoint whose dataset split a tandem shares.
+    #[arg(long)]
+    inverse: Option<PathBuf>,
 }
 
 fn parse_activation(s: &str) -> Result<Activation, String> {
@@ -69,6 +79,49 @@ pub fn run(a: Args) -> Result<()> {
         target: a.target,
         ..TrainConfig::default()
     };
+    if let (true, Some(through), Some(inverse)) = (a.tandem, &a.through, &a.inverse) {
+        let ens = model::Ensemble::load(through)?;
+        let inverse = model::Checkpoint::load(inverse)?;
+        let cfg = model::TandemConfig {
+            hidden: config.hidden.clone(),
+            activation: config.activation,
+            learning_rate: config.learning_rate,
+            batch_size: config.batch_size,
+            seed: config.seed,
+            ..model::TandemConfig::default()
+        };
+        let name = through
+            .file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_default();
+        let command = std::env::args().collect::<Vec<_>>().join(" ");
+        let t = model::train_tandem(
+            &a.data,
+            &inverse,
+            &ens,
+            &name,
+            &a.out,
+            &cfg,
+            &command,
+            &|r, max| {
+                eprint!(
+                    "\repoch {}/{max} train {:.4} validation {:.4}   ",
+                    r.epoch, r.train_loss, r.validation_loss
+                );
+            },
+        )?;
+        eprintln!();
+        eprintln!(
+            "{}: {} epochs, best {}, held-out surrogate miss median {:.4} / p95 {:.4} N m/m, {:.1} s",
+            a.out.display(),
+            t.meta.curve.len(),
+            t.meta.best_epoch,
+            t.meta.test_median_surrogate_miss,
+            t.meta.test_p95_surrogate_miss,
+            t.meta.training_wall_time_s
+        );
+        return Ok(());
+    }
     if a.surrogate {
         let command = std::env::args().collect::<Vec<_>>().join(" ");
         let e = model::train_ensemble(&a.data, &a.out, a.members, &config, &command, &|r, max| {

@@ -86,10 +86,12 @@ pub fn spec() -> Value {
                     "links": { "type": "array", "items": { "type": "number" }, "minItems": 2, "maxItems": 2 },
                     "thickness": { "type": "number" }, "joint_speeds_rad_s": { "type": "array", "items": { "type": "number" }, "minItems": 4, "maxItems": 4 } } },
                 "Preset": { "type": "string", "enum": ["fast", "standard", "accurate"], "default": "fast" },
-                "Mode": { "type": "string", "enum": ["mlp", "search"], "description": "plain MLP answer, or surrogate search with the best of k simulated candidates (default when a surrogate is loaded)" },
+                "Mode": { "type": "string", "enum": ["mlp", "tandem", "search", "search+refine"], "description": "plain MLP answer; the tandem inverse's answer; surrogate search with the best of k simulated candidates (default when a surrogate is loaded); search, then root finding with the simulator within refine_budget_s" },
                 "SearchReport": { "type": "object", "properties": {
                     "mode": { "type": "string" }, "chosen": { "type": "integer" }, "reason": { "type": "string" },
                     "simulator_calls": { "type": "integer" }, "search_time_s": { "type": "number" }, "simulation_time_s": { "type": "number" },
+                    "refine": { "type": ["object", "null"], "properties": { "line": { "type": "string" }, "simulations": { "type": "integer" },
+                        "stop_reason": { "type": "string" }, "wall_time_s": { "type": "number" } } },
                     "candidates": { "type": "array", "items": { "type": "object", "properties": {
                         "source": { "type": "string" }, "joints_deg": { "type": "array", "items": { "type": "number" } },
                         "palm": { "type": "object" }, "predicted_moment_z": { "type": ["number", "null"] }, "predicted_std": { "type": ["number", "null"] },
@@ -98,12 +100,14 @@ pub fn spec() -> Value {
                     "desired": { "$ref": "#/components/schemas/Desired" }, "object": { "$ref": "#/components/schemas/Object" },
                     "palm": { "$ref": "#/components/schemas/Palm" }, "preset": { "$ref": "#/components/schemas/Preset" },
                     "hand": { "$ref": "#/components/schemas/Hand" }, "mode": { "$ref": "#/components/schemas/Mode" },
-                    "k": { "type": "integer", "minimum": 1, "maximum": 8, "default": 2 } } },
+                    "k": { "type": "integer", "minimum": 1, "maximum": 8, "default": 2 },
+                    "refine_budget_s": { "type": "number", "minimum": 0, "maximum": 600, "default": 10 } } },
                 "ApproachRequest": { "type": "object", "additionalProperties": false, "required": ["desired", "object", "preshape"], "properties": {
                     "desired": { "$ref": "#/components/schemas/Desired" }, "object": { "$ref": "#/components/schemas/Object" },
                     "preshape": { "type": "object", "required": ["joints_deg"], "properties": { "joints_deg": { "type": "array", "items": { "type": "number" }, "minItems": 4, "maxItems": 4 } } },
                     "preset": { "$ref": "#/components/schemas/Preset" }, "hand": { "$ref": "#/components/schemas/Hand" },
-                    "mode": { "$ref": "#/components/schemas/Mode" }, "k": { "type": "integer", "minimum": 1, "maximum": 8, "default": 2 } } },
+                    "mode": { "$ref": "#/components/schemas/Mode" }, "k": { "type": "integer", "minimum": 1, "maximum": 8, "default": 2 },
+                    "refine_budget_s": { "type": "number", "minimum": 0, "maximum": 600, "default": 10 } } },
                 "Validation": { "type": "object", "properties": {
                     "moment_z": { "type": ["number", "null"] }, "quantity": { "type": "string" }, "end_window_moment_z": { "type": ["number", "null"] },
                     "abs_error": { "type": ["number", "null"] }, "rel_error": { "type": ["number", "null"] },

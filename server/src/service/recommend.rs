@@ -6,7 +6,9 @@ use super::AppState;
 use axum::extract::State;
 use axum::Json;
 use controller::dataset::{MapKind, SampleResult};
-use controller::model::{Mode, ModelError, Query, SearchConfig, Simulated};
+use controller::model::{
+    Mode, ModelError, Models, Query, RefineConfig, RefineReport, Settings, Simulated,
+};
 use serde::{Deserialize, Serialize};
 use sim::scene::spec::{HandSpec, ObjectSpec, PalmSpec};
 use sim::scene::{Preset, SceneSpec};
@@ -46,12 +48,16 @@ pub struct PreshapeRequest {
     pub preset: Option<String>,
     #[serde(default)]
     pub hand: Option<HandGeometry>,
-    /// `mlp` or `search` (default: search when a surrogate is loaded).
+    /// `mlp`, `tandem`, `search` or `search+refine` (the default when a surrogate is
+    /// loaded: the only mode several times more accurate than the plain MLP).
     #[serde(default)]
     pub mode: Option<String>,
-    /// Candidates simulated in search mode (default 2).
+    /// Candidates simulated in the search modes (default 2).
     #[serde(default)]
     pub k: Option<usize>,
+    /// Wall time (s) the refinement of `search+refine` may spend (default 10).
+    #[serde(default)]
+    pub refine_budget_s: Option<f64>,
 }
 
 #[derive(Debug, Clone, Deserialize)]
@@ -74,6 +80,8 @@ pub struct ApproachRequest {
     pub mode: Option<String>,
     #[serde(default)]
     pub k: Option<usize>,
+    #[serde(default)]
+    pub refine_budget_s: Option<f64>,
 }
 
 /// The re-simulation of an answer.
@@ -212,6 +220,8 @@ pub struct SearchReport {
     pub simulator_calls: usize,
     pub search_time_s: f64,
     pub simulation_time_s: f64,
+    /// What the refinement with the simulator did (`search+refine`).
+    pub refine: Option<RefineReport>,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -231,14 +241,14 @@ pub struct CandidateReport {
 fn mode_of(m: &Option<String>, has_surrogate: bool) -> Result<Mode, Problem> {
     match m {
         None => Ok(if has_surrogate {
-            Mode::Search
+            Mode::SearchRefine
         } else {
             Mode::Mlp
         }),
         Some(s) => Mode::parse(s).ok_or_else(|| {
             Problem::unprocessable(
                 "mode",
-                format!("unknown mode '{s}'; expected mlp or search"),
+                format!("unknown mode '{s}'; expected mlp, tandem, search or search+refine"),
             )
         }),
     }
@@ -296,40 +306,65 @@ fn simulate_until(
     }
 }
 
+/// How a request wants to be answered.
+struct Asked {
+    mode: Option<String>,
+    k: Option<usize>,
+    refine_budget_s: Option<f64>,
+}
+
 async fn recommend(
     state: &AppState,
     query: Query,
     hand: HandSpec,
     preset: Preset,
-    mode: Option<String>,
-    k: Option<usize>,
+    asked: Asked,
 ) -> Result<Proven, Problem> {
     let map = query.map();
     let model = state.registry.active(map).ok_or_else(|| {
         Problem::unavailable(format!("no model is loaded for the {} map", map.name()))
     })?;
     let surrogate = state.registry.surrogate(map);
-    let mode = mode_of(&mode, surrogate.is_some())?;
-    if mode == Mode::Search && surrogate.is_none() {
+    let tandem = state.registry.tandem(map);
+    let mode = mode_of(&asked.mode, surrogate.is_some())?;
+    if mode.needs_surrogate() && surrogate.is_none() {
         return Err(Problem::unprocessable(
             "mode",
             format!(
-                "search needs a forward surrogate for the {} map; none is loaded",
+                "{} needs a forward surrogate for the {} map; none is loaded",
+                mode.name(),
                 map.name()
             ),
         ));
     }
-    let k = k.unwrap_or(DEFAULT_K);
+    if mode == Mode::Tandem && tandem.is_none() {
+        return Err(Problem::unprocessable(
+            "mode",
+            format!(
+                "tandem needs a tandem inverse for the {} map; none is loaded",
+                map.name()
+            ),
+        ));
+    }
+    let k = asked.k.unwrap_or(DEFAULT_K);
     if k == 0 || k > MAX_K {
         return Err(Problem::unprocessable(
             "k",
             format!("must lie in 1..={MAX_K}"),
         ));
     }
+    let timeout = state.config.request_timeout;
+    let budget = asked
+        .refine_budget_s
+        .unwrap_or(RefineConfig::default().budget_s);
+    let refine = RefineConfig {
+        budget_s: budget,
+        ..RefineConfig::default()
+    };
+    refine.check().map_err(model_problem)?;
     let ck = &model.checkpoint;
     ck.check_hand(&hand).map_err(model_problem)?;
     let prediction = ck.predict(&query).map_err(model_problem)?;
-    let timeout = state.config.request_timeout;
     let (m, q) = (model.clone(), query.clone());
     let recommendation = state
         .pool
@@ -339,16 +374,23 @@ async fn recommend(
                 deadline,
                 timeout.as_secs_f64(),
             );
-            controller::model::recommend(
-                &m.checkpoint,
-                surrogate.as_deref(),
-                &q,
-                mode,
-                k,
-                preset,
-                &SearchConfig::default(),
-                &simulate,
-            )
+            // The refinement never plans past the request's deadline.
+            let left = deadline
+                .saturating_duration_since(std::time::Instant::now())
+                .as_secs_f64();
+            let settings = Settings {
+                refine: RefineConfig {
+                    budget_s: refine.budget_s.min(0.8 * left),
+                    ..refine
+                },
+                ..Settings::new(mode, k, preset)
+            };
+            let models = Models {
+                inverse: &m.checkpoint,
+                surrogate: surrogate.as_deref(),
+                tandem: tandem.as_deref(),
+            };
+            controller::model::recommend(models, &q, &settings, &simulate)
         })
         .await?
         .map_err(model_problem)?;
@@ -356,11 +398,9 @@ async fn recommend(
         .metrics
         .simulations
         .inc_by(recommendation.simulator_calls as u64);
-    if let Some(c) = recommendation
-        .candidates
-        .iter()
-        .find(|c| c.simulated.stopped)
-    {
+    // A refined candidate cut short by the deadline is only reported; the request times out
+    // when the chosen answer itself could not be proven in time.
+    if let Some(c) = Some(recommendation.best()).filter(|c| c.simulated.stopped) {
         return Err(Problem::timeout(format!(
             "the re-simulation did not finish: {}",
             c.simulated.note.clone().unwrap_or_default()
@@ -436,6 +476,7 @@ async fn recommend(
             simulator_calls: recommendation.simulator_calls,
             search_time_s: recommendation.search_time_s,
             simulation_time_s: recommendation.simulation_time_s,
+            refine: recommendation.refine.clone(),
         },
     })
 }
@@ -465,7 +506,12 @@ pub async fn preshape(
         object: req.object,
         palm: req.palm,
     };
-    let p = recommend(&state, query, hand, preset, req.mode, req.k).await?;
+    let asked = Asked {
+        mode: req.mode,
+        k: req.k,
+        refine_budget_s: req.refine_budget_s,
+    };
+    let p = recommend(&state, query, hand, preset, asked).await?;
     Ok(Json(PreshapeAnswer {
         joints_deg: p.answer.hand.joints_deg,
         extrapolation: !p.extrapolated.is_empty(),
@@ -501,7 +547,12 @@ pub async fn approach(
         object: req.object,
         joints_deg: req.preshape.joints_deg,
     };
-    let p = recommend(&state, query, hand, preset, req.mode, req.k).await?;
+    let asked = Asked {
+        mode: req.mode,
+        k: req.k,
+        refine_budget_s: req.refine_budget_s,
+    };
+    let p = recommend(&state, query, hand, preset, asked).await?;
     let h = &p.answer.hand;
     Ok(Json(ApproachAnswer {
         palm: PalmAnswer {

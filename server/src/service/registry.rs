@@ -5,7 +5,7 @@
 use super::db::Db;
 use super::problem::Problem;
 use controller::dataset::MapKind;
-use controller::model::{Checkpoint, Ensemble, Meta, ENSEMBLE_FILE};
+use controller::model::{Checkpoint, Ensemble, Meta, Tandem, ENSEMBLE_FILE, TANDEM_FILE};
 use serde_json::json;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -24,6 +24,8 @@ pub struct Registry {
     active: RwLock<BTreeMap<&'static str, Arc<LoadedModel>>>,
     /// The forward surrogate ensemble of each map, for candidate search.
     surrogates: RwLock<BTreeMap<&'static str, Arc<Ensemble>>>,
+    /// The tandem inverse of each map, for the `tandem` mode.
+    tandems: RwLock<BTreeMap<&'static str, Arc<Tandem>>>,
 }
 
 /// A dataset or model name: letters, digits, `.`, `_`, `-`, starting with a letter or digit,
@@ -70,6 +72,7 @@ impl Registry {
             dir,
             active: RwLock::new(BTreeMap::new()),
             surrogates: RwLock::new(BTreeMap::new()),
+            tandems: RwLock::new(BTreeMap::new()),
         }
     }
 
@@ -87,7 +90,8 @@ impl Registry {
                 std::fs::read_dir(defaults).map_err(|e| format!("{}: {e}", defaults.display()))?;
             for e in entries.flatten() {
                 let meta = Meta::read(&e.path()).ok();
-                let ensemble = e.path().join(ENSEMBLE_FILE).exists();
+                let ensemble =
+                    e.path().join(ENSEMBLE_FILE).exists() || e.path().join(TANDEM_FILE).exists();
                 if meta.is_none() && !ensemble {
                     continue;
                 }
@@ -117,6 +121,19 @@ impl Registry {
                     Err(err) => {
                         tracing::warn!("surrogate {} not loaded: {err}", e.path().display())
                     }
+                }
+                continue;
+            }
+            if e.path().join(TANDEM_FILE).exists() {
+                match Tandem::load(&e.path()) {
+                    Ok(t) => {
+                        let map = t.meta.map.name();
+                        self.tandems
+                            .write()
+                            .unwrap_or_else(|p| p.into_inner())
+                            .insert(map, Arc::new(t));
+                    }
+                    Err(err) => tracing::warn!("tandem {} not loaded: {err}", e.path().display()),
                 }
                 continue;
             }
@@ -186,6 +203,14 @@ impl Registry {
 
     pub fn surrogate(&self, map: MapKind) -> Option<Arc<Ensemble>> {
         self.surrogates
+            .read()
+            .unwrap_or_else(|p| p.into_inner())
+            .get(map.name())
+            .cloned()
+    }
+
+    pub fn tandem(&self, map: MapKind) -> Option<Arc<Tandem>> {
+        self.tandems
             .read()
             .unwrap_or_else(|p| p.into_inner())
             .get(map.name())

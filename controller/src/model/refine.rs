@@ -1,0 +1,426 @@
+//! Refinement with the real simulator (mode `search+refine`). The desired moment is one number,
+//! so the answers that produce it form a surface in the four free variables, and a few
+//! simulations suffice to land on it: root finding of the simulated miss `f = m - m*` along
+//! one line of the unit cube, within a time budget and a count of simulations.
+//!
+//! - When two simulated points miss on opposite sides, the line joins the best one to the
+//!   nearest point on the other side, which brackets a root already.
+//! - Otherwise the line leaves the best candidate along the forward surrogate's gradient, the
+//!   first step sized by the surrogate's slope (a Newton step), the next ones by the secant of
+//!   the simulated misses, until the miss changes sign.
+//! - A bracket then shrinks by regula falsi with the Illinois modification (Dowell and Jarratt
+//!   1971), superlinear on smooth functions and never leaving the bracket.
+//! - A line that stalls (the moment jumps across the target, which contact makes possible, or
+//!   the secant finds no way down) gives way to a new one from the points simulated so far,
+//!   three lines at most.
+//!
+//! A generic optimiser (Nelder-Mead, CMA-ES) would spend its simulations on a four-dimensional
+//! simplex or population, where a scalar target needs a one-dimensional search; the stopping
+//! rule (the simulated miss within tolerance, or the budget spent) is the caller's, so the loop
+//! is written out here.
+
+use super::error::ModelError;
+use super::recommend::Evaluated;
+use super::schema::Query;
+use super::search::{candidate_at, slope, Candidate, Feasible, Free};
+use super::surrogate::Ensemble;
+use serde::{Deserialize, Serialize};
+use sim::scene::spec::HandSpec;
+use sim::units::Real;
+use std::time::Instant;
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RefineConfig {
+    /// Wall time (s) the refinement may spend, counted from its start; a simulation is begun
+    /// only when the mean time of those so far still fits.
+    pub budget_s: f64,
+    pub max_simulations: usize,
+    /// Stop once the simulated miss is within `max(rel_tolerance * |m*|, abs_tolerance)`.
+    pub rel_tolerance: Real,
+    pub abs_tolerance: Real,
+}
+
+impl Default for RefineConfig {
+    fn default() -> Self {
+        RefineConfig {
+            budget_s: 10.0,
+            max_simulations: 8,
+            rel_tolerance: 0.02,
+            abs_tolerance: super::evaluate::MOMENT_FLOOR,
+        }
+    }
+}
+
+impl RefineConfig {
+    pub fn check(&self) -> Result<(), ModelError> {
+        if !(self.budget_s.is_finite() && self.budget_s >= 0.0 && self.budget_s <= 600.0) {
+            return Err(ModelError::invalid(
+                "refine_budget_s",
+                "must be a number of seconds in 0..=600",
+            ));
+        }
+        if self.max_simulations > 64 {
+            return Err(ModelError::invalid(
+                "refine_simulations",
+                "at most 64 simulations per refinement",
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// What the refinement did, for the answer's report.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RefineReport {
+    /// Which lines were searched, in order.
+    pub line: String,
+    pub simulations: usize,
+    pub stop_reason: String,
+    pub wall_time_s: f64,
+}
+
+/// One simulated point on a line.
+#[derive(Debug, Clone, Copy)]
+struct Point {
+    t: f64,
+    miss: Real,
+}
+
+/// At most this many lines per refinement: a line that stalls (the miss stops changing, or
+/// the moment jumps where it should cross the target) gives way to the next.
+const MAX_LINES: usize = 3;
+
+/// How one line search ended.
+enum Ended {
+    /// Within tolerance, out of budget or simulations, or a simulation failed: stop.
+    Done(String),
+    /// This line can do no better: try another.
+    Stalled(String),
+}
+
+/// What a refinement works with, and what it has simulated so far.
+struct Refinement<'a> {
+    ens: &'a Ensemble,
+    q: &'a Query,
+    template: &'a HandSpec,
+    free: Free,
+    feasible: Feasible<'a>,
+    cfg: &'a RefineConfig,
+    simulate: &'a dyn Fn(Candidate) -> Evaluated,
+    started: Instant,
+    tolerance: Real,
+    /// Every simulated point (unit cube) and its miss: the candidates, then the refinement's.
+    known: Vec<([f64; 4], Real)>,
+    mean_sim_s: f64,
+    sims_before: usize,
+    out: Vec<Evaluated>,
+}
+
+impl Refinement<'_> {
+    fn best(&self) -> Option<usize> {
+        (0..self.known.len())
+            .min_by(|a, b| self.known[*a].1.abs().total_cmp(&self.known[*b].1.abs()))
+    }
+
+    /// Simulates the line's point `t`, or says why not.
+    fn probe(&mut self, origin: &[f64; 4], direction: &[f64; 4], t: f64) -> Result<Real, Ended> {
+        if self.out.len() >= self.cfg.max_simulations {
+            return Err(Ended::Done(format!(
+                "{} simulations done",
+                self.cfg.max_simulations
+            )));
+        }
+        if self.started.elapsed().as_secs_f64() + self.mean_sim_s > self.cfg.budget_s {
+            return Err(Ended::Done(format!(
+                "the next simulation (~{:.1} s) would exceed the {:.1} s budget",
+                self.mean_sim_s, self.cfg.budget_s
+            )));
+        }
+        let u: [f64; 4] = std::array::from_fn(|k| (origin[k] + t * direction[k]).clamp(0.0, 1.0));
+        let source = format!("refine {}", self.out.len() + 1);
+        let c = candidate_at(self.ens, self.q, self.template, &self.free, &u, &source)
+            .map_err(|e| Ended::Done(e.to_string()))?;
+        let e = (self.simulate)(c);
+        let n = (self.sims_before + self.out.len()) as f64;
+        self.mean_sim_s = (self.mean_sim_s * n + e.simulated.wall_time_s) / (n + 1.0);
+        let moment = e.simulated.moment_z;
+        self.out.push(e);
+        let Some(m) = moment else {
+            return Err(Ended::Done(format!(
+                "a refined candidate could not be simulated (t = {t:.3})"
+            )));
+        };
+        let miss = m - self.q.desired();
+        self.known.push((u, miss));
+        if miss.abs() <= self.tolerance {
+            return Err(Ended::Done(format!(
+                "simulated miss {:.4} within {:.4}",
+                miss.abs(),
+                self.tolerance
+            )));
+        }
+        Ok(miss)
+    }
+
+    /// Whether the hand at `t` on the line passes the scene check.
+    fn feasible_at(&self, origin: &[f64; 4], direction: &[f64; 4], t: f64) -> bool {
+        let u: [f64; 4] = std::array::from_fn(|k| (origin[k] + t * direction[k]).clamp(0.0, 1.0));
+        (self.feasible)(&self.free.hand_at(self.q, self.template, &u))
+    }
+
+    /// Root finding of the miss along `origin + t direction` from the simulated `points`
+    /// (and a first point `next` to simulate, if given): secant steps until the miss changes
+    /// sign, then regula falsi (Illinois).
+    fn line(
+        &mut self,
+        origin: [f64; 4],
+        direction: [f64; 4],
+        mut points: Vec<Point>,
+        mut next: Option<f64>,
+    ) -> Ended {
+        let mut bracket: Option<(Point, Point, i8)> = None;
+        loop {
+            if bracket.is_none() {
+                bracket = bracket_of(&points);
+            }
+            let t = match (next.take(), &bracket) {
+                (Some(t), _) => t,
+                (None, Some((a, c, _))) => {
+                    if (c.t - a.t).abs() < 2e-3 {
+                        return Ended::Stalled(format!(
+                            "the miss jumps from {:.4} to {:.4} within {:.4} of the cube: the moment is discontinuous there",
+                            a.miss,
+                            c.miss,
+                            (c.t - a.t).abs()
+                        ));
+                    }
+                    (a.t * c.miss - c.t * a.miss) / (c.miss - a.miss)
+                }
+                (None, None) => {
+                    // Secant through the two best points, the step from the best at most 0.3
+                    // of the cube.
+                    let mut by_miss = points.clone();
+                    by_miss.sort_by(|a, b| a.miss.abs().total_cmp(&b.miss.abs()));
+                    let (r, p) = (by_miss[0], by_miss[1]);
+                    let step = (-r.miss * (r.t - p.t) / (r.miss - p.miss)).clamp(-0.3, 0.3);
+                    let t = r.t + step;
+                    if !step.is_finite()
+                        || step.abs() < 1e-3
+                        || points.iter().any(|p| (p.t - t).abs() < 1e-3)
+                    {
+                        return Ended::Stalled(format!(
+                            "the secant returns to simulated points (best miss {:.4} here)",
+                            r.miss
+                        ));
+                    }
+                    t
+                }
+            };
+            // A hand the scene check refuses (overlapping the object): halve the step from
+            // the nearest simulated point, three times at most.
+            let nearest = points
+                .iter()
+                .map(|p| p.t)
+                .min_by(|a, b| (a - t).abs().total_cmp(&(b - t).abs()))
+                .unwrap_or(0.0);
+            let mut t = t;
+            let mut tries = 0;
+            while !self.feasible_at(&origin, &direction, t) && tries < 3 {
+                t = nearest + 0.5 * (t - nearest);
+                tries += 1;
+            }
+            if !self.feasible_at(&origin, &direction, t) {
+                return Ended::Stalled(format!(
+                    "the line reaches hands the scene check refuses (t = {t:.3})"
+                ));
+            }
+            let miss = match self.probe(&origin, &direction, t) {
+                Ok(m) => m,
+                Err(ended) => return ended,
+            };
+            let p = Point { t, miss };
+            points.push(p);
+            if let Some((a, c, side)) = bracket.as_mut() {
+                if p.miss.signum() == c.miss.signum() {
+                    *c = p;
+                    if *side == -1 {
+                        a.miss *= 0.5;
+                    }
+                    *side = -1;
+                } else {
+                    *a = p;
+                    if *side == 1 {
+                        c.miss *= 0.5;
+                    }
+                    *side = 1;
+                }
+            }
+        }
+    }
+}
+
+/// Refines from the simulated candidates `done`; `simulate` proves a new candidate. Returns
+/// the new candidates, all simulated, and the report.
+pub(super) fn refine(
+    ens: &Ensemble,
+    q: &Query,
+    template: &HandSpec,
+    feasible: Feasible,
+    done: &[Evaluated],
+    cfg: &RefineConfig,
+    simulate: &dyn Fn(Candidate) -> Evaluated,
+) -> Result<(Vec<Evaluated>, RefineReport), ModelError> {
+    let free = Free::of(ens, q)?;
+    let desired = q.desired();
+    let sims: Vec<f64> = done
+        .iter()
+        .filter(|e| e.simulated.moment_z.is_some())
+        .map(|e| e.simulated.wall_time_s)
+        .collect();
+    let mut r = Refinement {
+        ens,
+        q,
+        template,
+        free,
+        feasible,
+        cfg,
+        simulate,
+        started: Instant::now(),
+        tolerance: (cfg.rel_tolerance * desired.abs()).max(cfg.abs_tolerance),
+        known: done
+            .iter()
+            .filter_map(|e| {
+                Some((
+                    free.unit_of(q, &e.candidate.hand),
+                    e.simulated.moment_z? - desired,
+                ))
+            })
+            .collect(),
+        mean_sim_s: sims.iter().sum::<f64>() / sims.len().max(1) as f64,
+        sims_before: sims.len(),
+        out: Vec::new(),
+    };
+    let mut lines: Vec<String> = Vec::new();
+    let mut used_pairs: Vec<([f64; 4], [f64; 4])> = Vec::new();
+    let mut used_origins: Vec<[f64; 4]> = Vec::new();
+    let same = |a: &[f64; 4], b: &[f64; 4]| distance(a, b) < 1e-6;
+    let mut stop = String::new();
+    for _ in 0..MAX_LINES {
+        let Some(b) = r.best() else {
+            stop = "no candidate could be simulated".into();
+            break;
+        };
+        let (u_b, miss_b) = r.known[b];
+        if miss_b.abs() <= r.tolerance {
+            stop = format!("the best candidate is already within {:.4}", r.tolerance);
+            break;
+        }
+        // The nearest point on the other side of the target not yet paired with this one.
+        let partner = r
+            .known
+            .iter()
+            .filter(|(u, m)| {
+                m.signum() != miss_b.signum()
+                    && !same(u, &u_b)
+                    && !used_pairs.iter().any(|(x, y)| same(x, &u_b) && same(y, u))
+            })
+            .min_by(|a, c| distance(&a.0, &u_b).total_cmp(&distance(&c.0, &u_b)))
+            .copied();
+        let ended = if let Some((u_j, miss_j)) = partner {
+            used_pairs.push((u_b, u_j));
+            lines.push(format!(
+                "between simulated points missing by {miss_b:.4} and {miss_j:.4}"
+            ));
+            let d = std::array::from_fn(|k| u_j[k] - u_b[k]);
+            let points = vec![
+                Point {
+                    t: 0.0,
+                    miss: miss_b,
+                },
+                Point {
+                    t: 1.0,
+                    miss: miss_j,
+                },
+            ];
+            r.line(u_b, d, points, None)
+        } else {
+            // Along the surrogate's gradient from the best point not yet an origin.
+            let mut order: Vec<usize> = (0..r.known.len()).collect();
+            order.sort_by(|a, c| r.known[*a].1.abs().total_cmp(&r.known[*c].1.abs()));
+            let Some(o) = order
+                .into_iter()
+                .find(|i| !used_origins.iter().any(|u| same(u, &r.known[*i].0)))
+            else {
+                stop = "every simulated point has been a line's origin".into();
+                break;
+            };
+            let (u_o, miss_o) = r.known[o];
+            used_origins.push(u_o);
+            let (_, g) = slope(ens, q, &free, &u_o)?;
+            let norm = distance(&g, &[0.0; 4]);
+            if !(norm.is_finite() && norm > 1e-9) {
+                stop = "the surrogate is flat at the best candidate".into();
+                break;
+            }
+            // The unit direction in which the surrogate's moment moves towards the target;
+            // the first step is the Newton step of its slope, at most 0.3 of the cube.
+            let sign = -miss_o.signum();
+            let d = std::array::from_fn(|k| sign * g[k] / norm);
+            let first = (miss_o.abs() / norm).min(0.3);
+            lines.push(format!(
+                "along the surrogate's gradient from a point missing by {miss_o:.4} (first step {first:.3})"
+            ));
+            let points = vec![Point {
+                t: 0.0,
+                miss: miss_o,
+            }];
+            r.line(u_o, d, points, Some(first))
+        };
+        match ended {
+            Ended::Done(reason) => {
+                stop = reason;
+                break;
+            }
+            Ended::Stalled(reason) => stop = reason,
+        }
+    }
+    let report = RefineReport {
+        line: lines.join("; then "),
+        simulations: r.out.len(),
+        stop_reason: stop,
+        wall_time_s: r.started.elapsed().as_secs_f64(),
+    };
+    Ok((r.out, report))
+}
+
+fn distance(a: &[f64; 4], b: &[f64; 4]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).powi(2))
+        .sum::<f64>()
+        .sqrt()
+}
+
+/// The two nearest points (in t) with misses of opposite signs, if any.
+fn bracket_of(points: &[Point]) -> Option<(Point, Point, i8)> {
+    let mut sorted = points.to_vec();
+    sorted.sort_by(|a, b| a.t.total_cmp(&b.t));
+    sorted
+        .windows(2)
+        .filter(|w| w[0].miss.signum() != w[1].miss.signum())
+        .min_by(|a, b| (a[1].t - a[0].t).total_cmp(&(b[1].t - b[0].t)))
+        .map(|w| (w[0], w[1], 0))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_bracket_is_the_nearest_sign_change() {
+        let p = |t, miss| Point { t, miss };
+        let b = bracket_of(&[p(0.0, 1.0), p(1.0, -1.0), p(0.4, 0.5), p(0.6, -0.2)]).expect("one");
+        assert_eq!((b.0.t, b.1.t), (0.4, 0.6));
+        assert!(bracket_of(&[p(0.0, 1.0), p(0.3, 0.5)]).is_none());
+    }
+}
