@@ -1,6 +1,8 @@
 //! `preshape bench controller`: training throughput (samples per second through forward,
-//! backward and Adam) and inference latency (one query, and per query in a batch) on this
-//! machine. Nothing is asserted; the numbers go to the README with the machine.
+//! backward and Adam), inference latency (one query, and per query in a batch), and the cost
+//! of the surrogate-side work of the other modes (a tandem answer, one candidate search,
+//! simulations excluded) on this machine. Nothing is asserted; the numbers go to the README
+//! with the machine.
 
 use anyhow::{Context, Result};
 use controller::dataset::read_dataset;
@@ -19,9 +21,63 @@ pub struct Args {
     /// Single queries timed.
     #[arg(long, default_value_t = 2000)]
     queries: usize,
+    /// Committed surrogate and tandem of the dataset's map (`MAP-surrogate`, `MAP-tandem`),
+    /// whose answer and search times are measured when present.
+    #[arg(long, default_value = "models")]
+    models: PathBuf,
+    /// Candidate searches timed.
+    #[arg(long, default_value_t = 10)]
+    searches: usize,
     /// Print JSON instead of text.
     #[arg(long)]
     json: bool,
+}
+
+/// p50 of a tandem answer and of one candidate search (microseconds and seconds), when the
+/// map's surrogate and tandem are in `dir`.
+fn surrogate_side(
+    dir: &std::path::Path,
+    ck: &Checkpoint,
+    queries: &[Query],
+    searches: usize,
+) -> Result<Option<(f64, f64)>> {
+    let map = ck.meta.schema.map.name();
+    let (sur, tan) = (
+        dir.join(format!("{map}-surrogate")),
+        dir.join(format!("{map}-tandem")),
+    );
+    if !sur.is_dir() || !tan.is_dir() {
+        return Ok(None);
+    }
+    let ens = model::Ensemble::load(&sur)?;
+    let tandem = model::Tandem::load(&tan)?;
+    let hand = &ck.meta.hand;
+    let mut tandem_us: Vec<f64> = (0..200)
+        .map(|k| {
+            let t = Instant::now();
+            std::hint::black_box(tandem.answer(&ens, &queries[k % queries.len()], hand)).ok();
+            t.elapsed().as_secs_f64() * 1e6
+        })
+        .collect();
+    tandem_us.sort_by(|x, y| x.total_cmp(y));
+    let mut search_s: Vec<f64> = (0..searches.max(1))
+        .map(|k| {
+            let t = Instant::now();
+            let cfg = model::SearchConfig::default();
+            std::hint::black_box(model::search(
+                &ens,
+                &queries[k % queries.len()],
+                hand,
+                &[],
+                None,
+                &cfg,
+            ))
+            .ok();
+            t.elapsed().as_secs_f64()
+        })
+        .collect();
+    search_s.sort_by(|x, y| x.total_cmp(y));
+    Ok(Some((quantile(&tandem_us, 0.5), quantile(&search_s, 0.5))))
 }
 
 fn quantile(sorted: &[f64], q: f64) -> f64 {
@@ -80,12 +136,15 @@ pub fn run(a: Args) -> Result<()> {
     let batch_us = t.elapsed().as_secs_f64() * 1e6 / batch.len() as f64;
     std::hint::black_box(answers);
     let _ = std::fs::remove_dir_all(&out);
+    let side = surrogate_side(&a.models, &ck, &queries, a.searches)?;
 
     let report = serde_json::json!({
         "threads": rayon::current_num_threads(),
         "model": { "hidden": config.hidden, "activation": config.activation, "parameters": ck.model.flat_parameters().len() },
         "training": { "rows": rows, "epochs": a.epochs, "batch_size": config.batch_size, "wall_time_s": train_s, "samples_per_s": samples_per_s },
         "inference": { "single_p50_us": quantile(&lat, 0.5), "single_p99_us": quantile(&lat, 0.99), "single_mean_us": lat.iter().sum::<f64>() / lat.len() as f64, "batch_1024_per_query_us": batch_us },
+        "tandem_answer_p50_us": side.map(|s| s.0),
+        "search_p50_s": side.map(|s| s.1),
     });
     if a.json {
         println!("{}", serde_json::to_string_pretty(&report)?);
@@ -100,6 +159,11 @@ pub fn run(a: Args) -> Result<()> {
             quantile(&lat, 0.99),
             batch_us
         );
+        if let Some((tandem_us, search_s)) = side {
+            println!(
+                "surrogate side: tandem answer p50 {tandem_us:.0} us; candidate search (96 starts x 120 steps, 5 members) p50 {search_s:.2} s"
+            );
+        }
     }
     Ok(())
 }
