@@ -368,6 +368,15 @@ async fn bad_requests_get_problems_naming_the_field() {
         ),
         (
             "/v1/preshape",
+            "a moment for a circle",
+            with(&|v| {
+                v["object"] = json!({ "shape": "circle", "radius": 0.1, "center": [0.5, 0.4] });
+            }),
+            422,
+            "desired.moment_z",
+        ),
+        (
+            "/v1/preshape",
             "negative refinement budget",
             with(&|v| {
                 v["mode"] = json!("search+refine");

@@ -7,10 +7,10 @@ use axum::extract::State;
 use axum::Json;
 use controller::dataset::{MapKind, SampleResult};
 use controller::model::{
-    Mode, ModelError, Models, Query, RefineConfig, RefineReport, Settings, Simulated,
+    Mode, ModelError, Models, Query, RefineConfig, RefineReport, Settings, Simulated, MOMENT_FLOOR,
 };
 use serde::{Deserialize, Serialize};
-use sim::scene::spec::{HandSpec, ObjectSpec, PalmSpec};
+use sim::scene::spec::{HandSpec, ObjectSpec, PalmSpec, ShapeKind};
 use sim::scene::{Preset, SceneSpec};
 use sim::units::Real;
 use sim::SimError;
@@ -156,6 +156,21 @@ fn check_desired(d: &Desired) -> Result<(), Problem> {
         return Err(Problem::unprocessable(
             "desired.moment_z",
             format!("must be a finite moment within +-{MAX_DESIRED} N m per metre"),
+        ));
+    }
+    Ok(())
+}
+
+/// A circle cannot be given a moment: the moment is integrated from the surface pressure
+/// (thesis eqs. 4.7-4.11), which on a circle acts through its centre (every circle sample of
+/// the datasets has |moment| below 1e-15 N m/m). Refused at once rather than searched for.
+fn check_reachable(object: &ObjectSpec, d: &Desired) -> Result<(), Problem> {
+    if object.shape == ShapeKind::Circle && d.moment_z.abs() >= MOMENT_FLOOR {
+        return Err(Problem::unprocessable(
+            "desired.moment_z",
+            format!(
+                "a circle receives no moment from the fluid's pressure, which acts through its centre; only |moment_z| < {MOMENT_FLOOR} N m per metre is reachable"
+            ),
         ));
     }
     Ok(())
@@ -499,6 +514,7 @@ pub async fn preshape(
     check_desired(&req.desired)?;
     let preset = preset_of(&req.preset)?;
     check_object(&req.object)?;
+    check_reachable(&req.object, &req.desired)?;
     let template = trained_hand(&state, MapKind::Preshape)?;
     let hand = hand_for(&template, Some(req.palm.width), &req.hand);
     let query = Query::Preshape {
@@ -529,6 +545,7 @@ pub async fn approach(
     check_desired(&req.desired)?;
     let preset = preset_of(&req.preset)?;
     check_object(&req.object)?;
+    check_reachable(&req.object, &req.desired)?;
     if let Some(k) = req
         .preshape
         .joints_deg
