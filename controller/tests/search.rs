@@ -23,18 +23,16 @@ fn small() -> TrainConfig {
     }
 }
 
+/// A two-member ensemble of small surrogates in `dir/sur`.
+fn small_ensemble(dir: &Path) -> Ensemble {
+    model::train_ensemble(&data(), &dir.join("sur"), 2, &small(), "test", &|_, _| {})
+        .expect("trains")
+}
+
 #[test]
 fn search_respects_ranges_and_recommendations_report_simulated_moments() {
     let t = tempfile::tempdir().expect("tmp");
-    let ens = model::train_ensemble(
-        &data(),
-        &t.path().join("sur"),
-        2,
-        &small(),
-        "test",
-        &|_, _| {},
-    )
-    .expect("trains");
+    let ens = small_ensemble(t.path());
     assert_eq!(ens.members.len(), 2);
     // Reloaded, it predicts what it predicted.
     let again = Ensemble::load(&t.path().join("sur")).expect("loads");
@@ -150,15 +148,7 @@ fn analytic(spec: sim::scene::SceneSpec) -> Simulated {
 #[test]
 fn tandem_and_refinement() {
     let t = tempfile::tempdir().expect("tmp");
-    let ens = model::train_ensemble(
-        &data(),
-        &t.path().join("sur"),
-        2,
-        &small(),
-        "test",
-        &|_, _| {},
-    )
-    .expect("trains");
+    let ens = small_ensemble(t.path());
     let inverse =
         Checkpoint::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("../models/preshape-default"))
             .expect("inverse model");

@@ -18,12 +18,11 @@ use super::normalise::Standardiser;
 use super::schema::{FeatureSchema, Query, Role, Target};
 use super::search::{candidate_at, Candidate, Free, Objective};
 use super::surrogate::Ensemble;
-use super::train::EpochRecord;
+use super::train::{epoch_order, EpochRecord};
 use crate::dataset::{read_dataset, MapKind};
 use burn::module::Module;
 use burn::optim::{AdamConfig, GradientsParams, ModuleOptimizer};
 use burn::tensor::{activation, Device, Tensor, TensorData};
-use rand::seq::SliceRandom;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
@@ -255,12 +254,7 @@ pub fn train_tandem(
         if since >= cfg.patience {
             break;
         }
-        let mut order: Vec<usize> = (0..train.len()).collect();
-        order.shuffle(&mut ChaCha8Rng::seed_from_u64(
-            cfg.seed
-                .wrapping_mul(0x9E37_79B9)
-                .wrapping_add(epoch as u64),
-        ));
+        let order = epoch_order(train.len(), cfg.seed, epoch);
         let mut loss_sum = 0.0;
         for batch in order.chunks(cfg.batch_size) {
             let qs: Vec<Query> = batch.iter().map(|&k| train[k].clone()).collect();

@@ -219,6 +219,16 @@ fn dataset_hand(samples: &[Sample]) -> Result<HandSpec, ModelError> {
     Ok(hand)
 }
 
+/// The batch order of one epoch: a shuffle of `0..n` seeded by `(seed, epoch)`, so that a
+/// resumed run sees the batches an uninterrupted one would.
+pub(super) fn epoch_order(n: usize, seed: u64, epoch: usize) -> Vec<usize> {
+    let mut order: Vec<usize> = (0..n).collect();
+    order.shuffle(&mut ChaCha8Rng::seed_from_u64(
+        seed.wrapping_mul(0x9E37_79B9).wrapping_add(epoch as u64),
+    ));
+    order
+}
+
 /// Seeded split of row positions into (train, validation, test).
 fn split(n: usize, cfg: &TrainConfig) -> (Vec<usize>, Vec<usize>, Vec<usize>) {
     let mut order: Vec<usize> = (0..n).collect();
@@ -383,12 +393,7 @@ pub fn train(opts: &TrainOptions, progress: EpochProgress) -> Result<TrainOutcom
             });
         }
         let epoch = state.epochs_done + 1;
-        let mut order: Vec<usize> = (0..train_x.len()).collect();
-        order.shuffle(&mut ChaCha8Rng::seed_from_u64(
-            cfg.seed
-                .wrapping_mul(0x9E37_79B9)
-                .wrapping_add(epoch as u64),
-        ));
+        let order = epoch_order(train_x.len(), cfg.seed, epoch);
         let mut loss_sum = 0.0;
         for batch in order.chunks(cfg.batch_size) {
             let bx: Vec<Vec<f32>> = batch.iter().map(|&k| train_x[k].clone()).collect();
