@@ -17,6 +17,9 @@ pub struct Fluid {
     pub drho: Vec<Real>,
     /// Concentration gradient for particle shifting, from the last density evaluation (1/m).
     pub shift_dir: Vec<Vec2>,
+    /// Kernel sum `sum_j V_j W_ij` over fluid and solids, self included, from the last density
+    /// evaluation: 1 inside the water, about 0.5 at a free surface.
+    pub kernel_sum: Vec<Real>,
     /// Mass of every particle (kg per metre of depth): rho0 times its lattice cell's area.
     pub mass: Real,
     scratch_vec: Vec<Vec2>,
@@ -51,6 +54,7 @@ impl Fluid {
             acc: vec![Vec2::ZERO; n],
             drho: vec![0.0; n],
             shift_dir: vec![Vec2::ZERO; n],
+            kernel_sum: vec![1.0; n],
             mass: rho0 * lattice.x * lattice.y,
             scratch_vec: Vec::new(),
             scratch_real: Vec::new(),
@@ -79,6 +83,7 @@ impl Fluid {
         apply(&mut self.rho, &mut self.scratch_real, order);
         apply(&mut self.pressure, &mut self.scratch_real, order);
         apply(&mut self.drho, &mut self.scratch_real, order);
+        apply(&mut self.kernel_sum, &mut self.scratch_real, order);
     }
 
     /// Total kinetic energy (J per metre).

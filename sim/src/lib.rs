@@ -13,6 +13,7 @@
 //! [`output`] writes pictures and ParaView files.
 
 pub mod bodies;
+pub mod effects;
 pub mod error;
 pub mod fluid;
 pub mod geometry;

@@ -76,10 +76,12 @@ impl Loads {
             .map(|pt| {
                 let x = object.to_world(pt.local);
                 let (mut sw, mut sp) = (0.0, 0.0);
-                grid.for_each_fluid(x, &fluid.pos, support, |f, _, r| {
+                grid.for_each_fluid(x, &fluid.pos, support, |f, xf, r| {
                     let wv = k.w(r) * fluid.mass / fluid.rho[f];
                     sw += wv;
-                    sp += wv * fluid.pressure[f];
+                    // Carried from the particle to the point along the hydrostatic gradient
+                    // (zero without gravity), as the solid boundary does (Adami et al. 2012).
+                    sp += wv * (fluid.pressure[f] + fluid.rho[f] * prm.gravity.dot(xf));
                 });
                 // A point the fluid has left (squeezed out of a closing gap) carries no load.
                 if sw > 1e-3 {

@@ -49,6 +49,48 @@ pub struct Series {
     pub moment_z: Vec<Real>,
     pub force_x: Vec<Real>,
     pub force_y: Vec<Real>,
+    /// A free object's pose over time: its own times (one per step, thinned the same way), the
+    /// object frame's origin (the scene's `center`, m) and angle (deg). Empty otherwise.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub pose_t: Vec<Real>,
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub center_x: Vec<Real>,
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub center_y: Vec<Real>,
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub angle_deg: Vec<Real>,
+}
+
+/// A free object's pose at the end of the run.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Pose {
+    /// The object frame's origin, as the scene's `object.center` (m).
+    pub center: [Real; 2],
+    /// The area centroid (m).
+    pub center_of_gravity: [Real; 2],
+    /// As the scene's `object.angle_deg`, counter-clockwise.
+    pub angle_deg: Real,
+}
+
+/// A free object's velocities at the end of the run.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct BodyVelocity {
+    /// Velocity of the centre of gravity (m/s).
+    pub linear: [Real; 2],
+    /// Counter-clockwise (rad/s).
+    pub angular_rad_s: Real,
+}
+
+/// The largest deformation over the run of whatever is compliant.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+pub struct Deformation {
+    /// The largest of the ones below (m).
+    pub max_m: Real,
+    /// Largest displacement of an object surface particle from rest (m).
+    pub object_max_m: Option<Real>,
+    /// Largest fingertip deflection, `|phi| L` (m), and its angle (deg).
+    pub fingertip_max_m: Option<Real>,
+    pub fingertip_max_deg: Option<Real>,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -143,6 +185,15 @@ pub struct SimResult {
     /// Wall time spent in each stage of the step (s).
     pub timings: BTreeMap<String, Real>,
     pub hand: Option<HandSummary>,
+    /// A free object's final pose (only with `object.motion: "free"`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub pose: Option<Pose>,
+    /// A free object's final velocities.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub velocity: Option<BodyVelocity>,
+    /// The largest deformation (only with a `compliance`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub deformation: Option<Deformation>,
 }
 
 impl SimResult {
@@ -172,8 +223,17 @@ impl SimResult {
         scalars.iter().all(|x| x.is_finite())
             && self.cell_moments.iter().all(|x| x.is_finite())
             && self.cell_forces.iter().flatten().all(|x| x.is_finite())
-            && [&s.t, &s.moment_z, &s.force_x, &s.force_y]
-                .iter()
+            && [
+                &s.t,
+                &s.moment_z,
+                &s.force_x,
+                &s.force_y,
+                &s.pose_t,
+                &s.center_x,
+                &s.center_y,
+                &s.angle_deg,
+            ]
+            .iter()
                 .all(|v| v.iter().all(|x| x.is_finite()))
             && self.hand.as_ref().is_none_or(|h| {
                 [h.aperture_start, h.aperture_end, h.force[0], h.force[1]]
@@ -181,5 +241,19 @@ impl SimResult {
                     .chain(h.joints_end_deg.iter())
                     .all(|x| x.is_finite())
             })
+            && self.pose.as_ref().is_none_or(|p| {
+                p.center
+                    .iter()
+                    .chain(&p.center_of_gravity)
+                    .chain([&p.angle_deg])
+                    .all(|x| x.is_finite())
+            })
+            && self.velocity.as_ref().is_none_or(|v| {
+                v.linear
+                    .iter()
+                    .chain([&v.angular_rad_s])
+                    .all(|x| x.is_finite())
+            })
+            && self.deformation.as_ref().is_none_or(|d| d.max_m.is_finite())
     }
 }

@@ -5,7 +5,9 @@
 //! Adami, Hu & Adams 2013) and reads top to bottom as its stages.
 
 use crate::bodies::{hand_outline, hand_sdf, Solids};
+use crate::effects::{self, Effect, Gravity, World};
 use crate::error::{Instability, SceneError, SimError};
+use crate::hand::{LinkState, LINK_COUNT};
 use crate::fluid::Fluid;
 use crate::geometry::SurfacePoint;
 use crate::kernel::Kernel;
@@ -16,7 +18,7 @@ use crate::result::{
     Diagnostics, EndReason, HandSummary, ParticleCounts, PresetError, Resolution, Rotation, Series,
     SimResult, Tendency,
 };
-use crate::scene::Scene;
+use crate::scene::{Motion, Scene};
 use crate::units::{Real, Vec2};
 use std::collections::BTreeMap;
 use std::time::{Duration, Instant};
@@ -35,6 +37,9 @@ const FILL_CLEARANCE: Real = 0.45;
 const BACKGROUND_SPEED_FACTOR: Real = 5.0;
 /// Slowest sound speed chosen automatically (m/s), for scenes whose bodies barely move.
 const MIN_SOUND_SPEED: Real = 1.0;
+/// With a free surface c0 is at least this many times the free-fall speed `sqrt(2 g H)` from
+/// the highest water, so that the hydrostatic compression `g H / c0^2` stays under 0.5%.
+const FALL_SPEED_FACTOR: Real = 10.0;
 
 /// The stages of a step, timed separately.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
@@ -46,6 +51,8 @@ pub enum Stage {
     Continuity,
     Momentum,
     Measure,
+    /// An optional effect, by its name (all its hooks together).
+    Effect(&'static str),
 }
 
 impl Stage {
@@ -58,6 +65,7 @@ impl Stage {
             Stage::Continuity => "continuity",
             Stage::Momentum => "momentum",
             Stage::Measure => "measure",
+            Stage::Effect(name) => name,
         }
     }
 }
@@ -85,7 +93,10 @@ pub struct Simulation {
     max_speed_now: Real,
     min_dt: Real,
     max_dt: Real,
-    effects: Vec<&'static str>,
+    /// Names of the physics that runs: the core's and the optional effects'.
+    effect_names: Vec<&'static str>,
+    /// The optional effects this scene asked for (see [`crate::effects`]).
+    effects: Vec<Box<dyn Effect>>,
 }
 
 impl Simulation {
@@ -121,7 +132,7 @@ impl Simulation {
                 (Some(h), Some(l)) => hand_sdf(h, l, p) >= FILL_CLEARANCE * dx,
                 _ => true,
             };
-            clear_of_object && clear_of_hand
+            clear_of_object && clear_of_hand && scene.water.contains(p)
         });
         let total = fluid.len() + solids.len();
         if total > crate::scene::MAX_PARTICLES {
@@ -138,22 +149,37 @@ impl Simulation {
             .hand
             .as_ref()
             .map_or(0.0, |h| h.max_point_speed(scene.duration));
-        let c0 = scene
-            .numerics
-            .sound_speed
-            .unwrap_or((scene.numerics.sound_speed_factor * body_speed).max(MIN_SOUND_SPEED));
-        let background = scene
-            .numerics
-            .background_pressure
-            .unwrap_or(rho0 * (BACKGROUND_SPEED_FACTOR * body_speed).powi(2));
+        let free_surface = scene.water.has_free_surface();
+        let fall_speed = (2.0 * effects::G * scene.water.top()).sqrt();
+        let c0 = scene.numerics.sound_speed.unwrap_or(
+            (scene.numerics.sound_speed_factor * body_speed)
+                .max(FALL_SPEED_FACTOR * fall_speed)
+                .max(MIN_SOUND_SPEED),
+        );
+        // A free surface is at the atmosphere's gauge pressure, zero: no background there.
+        let background = scene.numerics.background_pressure.unwrap_or(if free_surface {
+            0.0
+        } else {
+            rho0 * (BACKGROUND_SPEED_FACTOR * body_speed).powi(2)
+        });
         let prm = Params {
             kernel,
             eos: Tait::new(rho0, c0, scene.numerics.eos_exponent, background),
             fluid_mass: fluid.mass,
             alpha: scene.numerics.artificial_viscosity,
             delta: scene.numerics.density_diffusion,
-            gravity: Vec2::ZERO,
+            gravity: if free_surface {
+                Gravity::acceleration()
+            } else {
+                Vec2::ZERO
+            },
             spacing: dx,
+            wall_pressure_floor: if free_surface {
+                0.0
+            } else {
+                Real::NEG_INFINITY
+            },
+            wall_mass_at_rest: free_surface,
         };
         let pad = (layers as Real + 2.0) * lattice.max_element() + support;
         let grid = Grid::new(
@@ -161,17 +187,24 @@ impl Simulation {
             Vec2::new(scene.tank.width + pad, scene.tank.height + pad),
             support,
         );
-        let dt0 = physics::stable_time_step(scene.numerics.cfl, kernel.h(), c0, body_speed, 0.0);
-        let mut effects = vec!["pressure", "artificial_viscosity", "wall_boundary"];
+        let effects = effects::for_scene(&scene);
+        let effect_limit = effects
+            .iter()
+            .map(|e| e.time_step_limit(&prm))
+            .fold(Real::INFINITY, Real::min);
+        let dt0 = physics::stable_time_step(scene.numerics.cfl, kernel.h(), c0, body_speed, 0.0)
+            .min(effect_limit);
+        let mut effect_names = vec!["pressure", "artificial_viscosity", "wall_boundary"];
         if prm.delta > 0.0 {
-            effects.push("density_diffusion");
+            effect_names.push("density_diffusion");
         }
         if scene.numerics.particle_shifting {
-            effects.push("particle_shifting");
+            effect_names.push("particle_shifting");
         }
         if scene.hand.is_some() {
-            effects.push("hand_kinematics");
+            effect_names.push("hand_kinematics");
         }
+        effect_names.extend(effects.iter().map(|e| e.name()));
         let outline = scene
             .hand
             .as_ref()
@@ -202,11 +235,14 @@ impl Simulation {
             max_speed_now: 0.0,
             min_dt: Real::INFINITY,
             max_dt: 0.0,
+            effect_names,
             effects,
         };
+        sim.with_effects(|e, w| e.start(w));
         sim.rebuild_neighbours()?;
         sim.update_pressure();
         sim.compute_forces();
+        sim.with_effects(|e, w| e.take_loads(w, 0.0));
         sim.measure()?;
         Ok(sim)
     }
@@ -218,13 +254,16 @@ impl Simulation {
         self.timed(Stage::Shifting, |s| s.shift_particles(dt));
         self.time += dt;
         self.steps += 1;
+        self.with_effects(|e, w| e.move_solids(w, dt));
         self.timed(Stage::Bodies, |s| s.move_bodies());
         self.timed(Stage::Neighbours, |s| s.rebuild_neighbours())?;
         self.timed(Stage::Continuity, |s| {
             s.integrate_density(dt);
             s.update_pressure();
         });
-        self.timed(Stage::Momentum, |s| s.compute_forces());
+        self.with_effects(|e, w| e.after_density(w));
+        self.compute_forces();
+        self.with_effects(|e, w| e.take_loads(w, dt));
         self.timed(Stage::Integrate, |s| s.kick(dt));
         self.min_dt = self.min_dt.min(dt);
         self.max_dt = self.max_dt.max(dt);
@@ -295,6 +334,37 @@ impl Simulation {
 
     // ----- the stages -----
 
+    /// Runs one hook of every active effect, each timed under its own name.
+    fn with_effects(&mut self, mut hook: impl FnMut(&mut dyn Effect, &mut World)) {
+        let mut effects = std::mem::take(&mut self.effects);
+        for e in effects.iter_mut() {
+            let t0 = Instant::now();
+            let mut world = World {
+                fluid: &mut self.fluid,
+                solids: &mut self.solids,
+                grid: &self.grid,
+                prm: &self.prm,
+                object: self.scene.object.as_mut(),
+                hand: self.scene.hand.as_ref(),
+                time: self.time,
+            };
+            hook(e.as_mut(), &mut world);
+            *self.timings.entry(Stage::Effect(e.name())).or_default() += t0.elapsed();
+        }
+        self.effects = effects;
+    }
+
+    /// The hand's link states now: its prescribed kinematics, as the effects change them.
+    fn current_links(&self) -> Option<[LinkState; LINK_COUNT]> {
+        self.scene.hand.as_ref().map(|h| {
+            let mut links = h.links_at(self.time);
+            for e in &self.effects {
+                e.adjust_links(&mut links);
+            }
+            links
+        })
+    }
+
     fn timed<T>(&mut self, stage: Stage, f: impl FnOnce(&mut Self) -> T) -> T {
         let t0 = Instant::now();
         let r = f(self);
@@ -333,10 +403,11 @@ impl Simulation {
         }
     }
 
-    /// Places the hand's particles by its exact kinematics at the current time.
+    /// Places the hand's particles by its exact kinematics at the current time (as flexible
+    /// fingers deflect them).
     fn move_bodies(&mut self) {
-        if let Some(h) = &self.scene.hand {
-            self.solids.move_hand(&h.links_at(self.time));
+        if let Some(links) = self.current_links() {
+            self.solids.move_hand(&links);
         }
     }
 
@@ -362,17 +433,21 @@ impl Simulation {
         }
     }
 
+    /// The pressure and artificial-viscosity forces (momentum stage), then the effects' forces.
     fn compute_forces(&mut self) {
-        physics::fluid_accelerations(&mut self.fluid, &self.solids, &self.grid, &self.prm);
-        let measured = self.solids.object.start..self.solids.hand.end;
-        physics::solid_forces(
-            &mut self.solids,
-            measured,
-            &self.fluid,
-            &self.grid,
-            &self.prm,
-            Gauge::Relative,
-        );
+        self.timed(Stage::Momentum, |s| {
+            physics::fluid_accelerations(&mut s.fluid, &s.solids, &s.grid, &s.prm);
+            let measured = s.solids.object.start..s.solids.hand.end;
+            physics::solid_forces(
+                &mut s.solids,
+                measured,
+                &s.fluid,
+                &s.grid,
+                &s.prm,
+                Gauge::Relative,
+            );
+        });
+        self.with_effects(|e, w| e.accelerate_fluid(w));
     }
 
     /// Records the loads, checks that the state is still physical and picks the next step.
@@ -411,13 +486,19 @@ impl Simulation {
         let body_speed = self.solids.vel[self.solids.hand.clone()]
             .iter()
             .fold(0.0 as Real, |m, v| m.max(v.length()));
+        let effect_limit = self
+            .effects
+            .iter()
+            .map(|e| e.time_step_limit(&self.prm))
+            .fold(Real::INFINITY, Real::min);
         self.dt = physics::stable_time_step(
             self.scene.numerics.cfl,
             self.prm.kernel.h(),
             self.prm.eos.c0,
             vmax.max(body_speed),
             amax,
-        );
+        )
+        .min(effect_limit);
         if self.dt < self.dt_floor {
             return Err(self.instability(
                 self.fluid.pos[worst],
@@ -436,8 +517,10 @@ impl Simulation {
                 obj.center_of_gravity(),
             );
             self.history.push(self.time, loads, reaction.moment);
-            if let Some(h) = &self.scene.hand {
-                let links = h.links_at(self.time);
+            if obj.motion == Motion::Free {
+                self.check_free_object_clear_of_walls()?;
+            }
+            if let Some(links) = self.current_links() {
                 self.gap = Some(
                     self.outline
                         .iter()
@@ -447,6 +530,23 @@ impl Simulation {
             }
         } else {
             self.history.push(self.time, Loads::default(), 0.0);
+        }
+        Ok(())
+    }
+
+    /// Contact between a free object and the tank is not modelled: the run stops when the
+    /// object comes within one spacing of a wall.
+    fn check_free_object_clear_of_walls(&self) -> Result<(), Instability> {
+        let (w, h, dx) = (self.scene.tank.width, self.scene.tank.height, self.scene.spacing);
+        for k in self.solids.object.clone() {
+            let p = self.solids.pos[k];
+            if p.x < dx || p.y < dx || p.x > w - dx || p.y > h - dx {
+                return Err(self.instability(
+                    p,
+                    "the free object reached the tank wall (contact with the tank is not \
+                     modelled); use a larger tank or a shorter duration_s",
+                ));
+            }
         }
         Ok(())
     }
@@ -495,6 +595,7 @@ impl Simulation {
             moment_z: pick(&|k| h.loads[k].moment),
             force_x: pick(&|k| h.loads[k].force.x),
             force_y: pick(&|k| h.loads[k].force.y),
+            ..Series::default()
         };
         let gross_force: Real = cell_forces.iter().map(|f| Vec2::from(*f).length()).sum();
         // The rotation tendency is the sign of the angular impulse: the spin the object would
@@ -533,7 +634,7 @@ impl Simulation {
                 force: hand_force.to_array(),
             }
         });
-        SimResult {
+        let mut result = SimResult {
             end_reason,
             contact_time_s: (end_reason == EndReason::Contact).then_some(self.time),
             steps: self.steps,
@@ -545,7 +646,7 @@ impl Simulation {
                 object: self.solids.object.len(),
                 fingers: self.solids.hand.len(),
             },
-            effects: self.effects.iter().map(|s| s.to_string()).collect(),
+            effects: self.effect_names.iter().map(|s| s.to_string()).collect(),
             moment_z,
             angular_impulse_z: impulse,
             force: force.to_array(),
@@ -595,7 +696,14 @@ impl Simulation {
                 .map(|(k, v)| (k.name().to_string(), v.as_secs_f64()))
                 .collect(),
             hand,
+            pose: None,
+            velocity: None,
+            deformation: None,
+        };
+        for e in &self.effects {
+            e.report(&mut result);
         }
+        result
     }
 
     // ----- read access for outputs and tests -----

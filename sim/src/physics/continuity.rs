@@ -5,7 +5,9 @@
 //! `psi_ji = 2 (rho_j - rho_i) (x_j - x_i) / (r^2 + eta^2)` over fluid neighbours only
 //! (Molteni & Colagrossi 2009), which damps the high-frequency density noise of plain WCSPH.
 //! Solid neighbours enter the first sum with their prescribed velocity and their volume
-//! (Adami et al. 2012).
+//! (Adami et al. 2012). Under gravity the diffusion acts on the density minus its hydrostatic
+//! part, `rho_j - rho_i - rho0 g . x_ji / c0^2` (Antuono et al. 2012), so that it does not
+//! slowly flatten the hydrostatic density profile; without gravity the correction is zero.
 
 use super::{Params, CHUNK};
 use crate::bodies::Solids;
@@ -16,25 +18,30 @@ use rayon::prelude::*;
 
 /// Writes `fluid.drho` from the current positions and velocities, and `fluid.shift_dir`, the
 /// concentration gradient the particle shifting needs (see [`super::shifting`]), which runs
-/// over the same neighbours.
+/// over the same neighbours, and `fluid.kernel_sum`, which tells the surface layer apart.
 pub fn density_rate(fluid: &mut Fluid, solids: &Solids, grid: &Grid, prm: &Params) {
     let k = prm.kernel;
     let support = k.support();
     let eta2 = prm.eta2();
     let diffusion = prm.delta * k.h() * prm.eos.c0;
     let w_dx = k.w(prm.spacing);
+    let hydrostatic = prm.eos.rho0 / (prm.eos.c0 * prm.eos.c0);
+    let g = prm.gravity;
+    let w0 = k.w(0.0);
     let (pos, vel, rho, m) = (&fluid.pos, &fluid.vel, &fluid.rho, fluid.mass);
     fluid
         .drho
         .par_iter_mut()
         .zip(fluid.shift_dir.par_iter_mut())
+        .zip(fluid.kernel_sum.par_iter_mut())
         .enumerate()
         .with_min_len(CHUNK)
-        .for_each(|(i, (out, grad_c))| {
+        .for_each(|(i, ((out, grad_c), sum))| {
             let (xi, vi, rhoi) = (pos[i], vel[i], rho[i]);
             let mut div = 0.0;
             let mut diff = 0.0;
             let mut gc = Vec2::ZERO;
+            let mut ws = w0 * m / rhoi;
             grid.for_each_fluid(xi, pos, support, |j, xij, r| {
                 if j == i {
                     return;
@@ -42,20 +49,26 @@ pub fn density_rate(fluid: &mut Fluid, solids: &Solids, grid: &Grid, prm: &Param
                 let dw = k.dw_dr(r);
                 let grad = xij * (dw / r);
                 let vj = m / rho[j];
+                let wij = k.w(r);
                 div += vj * (vi - vel[j]).dot(grad);
-                // x_ji . grad_i W = -dW/dr r
-                diff += 2.0 * (rho[j] - rhoi) * (-dw * r) / (r * r + eta2) * vj;
-                gc += grad * (vj * super::shifting::weight(k.w(r), w_dx));
+                // x_ji . grad_i W = -dW/dr r; the hydrostatic difference rho0 g . x_ji / c0^2.
+                let drho = rho[j] - rhoi + hydrostatic * g.dot(xij);
+                diff += 2.0 * drho * (-dw * r) / (r * r + eta2) * vj;
+                gc += grad * (vj * super::shifting::weight(wij, w_dx));
+                ws += vj * wij;
             });
             grid.for_each_solid(xi, &solids.pos, support, |w, xiw, r| {
                 if r <= 0.0 {
                     return;
                 }
                 let grad = k.grad(xiw, r);
+                let wiw = k.w(r);
                 div += solids.volume[w] * (vi - solids.vel[w]).dot(grad);
-                gc += grad * (solids.volume[w] * super::shifting::weight(k.w(r), w_dx));
+                gc += grad * (solids.volume[w] * super::shifting::weight(wiw, w_dx));
+                ws += solids.volume[w] * wiw;
             });
             *out = rhoi * div + diffusion * diff;
             *grad_c = gc;
+            *sum = ws;
         });
 }

@@ -33,6 +33,15 @@ pub struct Params {
     pub gravity: Vec2,
     /// Initial particle spacing (m).
     pub spacing: Real,
+    /// Lowest pressure a solid particle's mirrored state may take (Pa): 0 with a free
+    /// surface, where walls above the water would otherwise extrapolate the hydrostatic
+    /// pressure into suction and pull the water up along them; `-inf` (no floor) otherwise.
+    pub wall_pressure_floor: Real,
+    /// Whether a solid particle's mirrored mass is `rho0 V_w` (under gravity) instead of
+    /// `rho_i V_w`. The fluid's particles all have mass `rho0 V`, so water compressed by its own
+    /// weight has volumes `m / rho < V`; walls of volume `V` would then outweigh the missing
+    /// fluid in the pair sums and push the water off them in proportion to the depth.
+    pub wall_mass_at_rest: bool,
 }
 
 impl Params {

@@ -1,7 +1,8 @@
 //! The momentum equation (thesis eq. 6.2, 6.10) in its symmetric, momentum-conserving form
 //! with Monaghan's (1992) artificial viscosity:
 //!
-//! `dv_i/dt = - sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2 + Pi_ij) grad_i W_ij + g`,
+//! `dv_i/dt = - sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2 + Pi_ij) grad_i W_ij`
+//! (gravity and laminar viscosity are added by their effects, `crate::effects`),
 //! `Pi_ij = -alpha c0 h (v_ij . x_ij) / (rho_ij (r^2 + eta^2))` when `v_ij . x_ij < 0`, else 0.
 //!
 //! Solid particles enter with mass `rho_w V_w` and the pressure of [`mirrored_state`]. The force the
@@ -60,7 +61,7 @@ pub fn fluid_accelerations(fluid: &mut Fluid, solids: &Solids, grid: &Grid, prm:
             grid.for_each_solid(pos[i], &solids.pos, support, |w, xiw, r| {
                 a -= solid_pair(prm, me, solids, w, xiw, r, 0.0);
             });
-            *out = a + prm.gravity;
+            *out = a;
         });
 }
 
@@ -80,7 +81,11 @@ fn solid_pair(
         return Vec2::ZERO;
     }
     let (p_w, rho_w) = mirrored_state(prm, me.0, me.1, solids.acc[w], -xiw);
-    let m_w = rho_w * solids.volume[w];
+    let m_w = if prm.wall_mass_at_rest {
+        prm.eos.rho0
+    } else {
+        rho_w
+    } * solids.volume[w];
     let c = pair_term(
         prm,
         (me.0 - offset, me.1, me.2),

@@ -2,7 +2,9 @@
 //! body representable at the chosen resolution, the hand clear of the object and inside the
 //! tank for its whole prescribed motion, and the particle count under [`MAX_PARTICLES`].
 
-use super::spec::{FluidSpec, HandSpec, Motion, NumericsSpec, ObjectSpec, SceneSpec, ShapeKind};
+use super::spec::{
+    ComplianceSpec, FluidSpec, HandSpec, Motion, NumericsSpec, ObjectSpec, SceneSpec, ShapeKind,
+};
 use crate::error::SceneError;
 use crate::geometry::{self_intersects, signed_area, Shape};
 use crate::hand::Hand;
@@ -19,10 +21,14 @@ pub struct Scene {
     pub density: Real,
     /// Particle spacing (m).
     pub spacing: Real,
-    /// Kinematic viscosity (m^2/s).
+    /// Kinematic viscosity (m^2/s); above zero the laminar-viscosity effect runs.
     pub viscosity: Real,
+    /// Where the water is at the start.
+    pub water: Water,
     pub object: Option<Object>,
     pub hand: Option<Hand>,
+    /// Flexible distal links (`hand.compliance`), or `None` for rigid fingers.
+    pub hand_compliance: Option<Compliance>,
     pub duration: Real,
     /// The preset that set the resolution, if any.
     pub preset: Option<super::Preset>,
@@ -36,7 +42,63 @@ pub struct Tank {
     pub height: Real,
 }
 
-/// A fixed rigid object.
+/// Where the water is at the start. Anything but `Full` has a free surface, and gravity acts.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Water {
+    /// The tank is full: everything is immersed, no free surface, no gravity (buoyancy of a
+    /// suspended object cancels its weight).
+    Full,
+    /// Water up to this height (m) over the whole tank (`fluid.fill_height`).
+    UpTo(Real),
+    /// Water only in the box `lo..hi` (`fluid.region`), e.g. a dam-break column.
+    Region { lo: Vec2, hi: Vec2 },
+}
+
+impl Water {
+    /// Whether the water has a free surface (and so gravity acts).
+    pub fn has_free_surface(&self) -> bool {
+        !matches!(self, Water::Full)
+    }
+
+    /// Whether the point starts in water.
+    pub fn contains(&self, p: Vec2) -> bool {
+        match *self {
+            Water::Full => true,
+            Water::UpTo(h) => p.y < h,
+            Water::Region { lo, hi } => p.x > lo.x && p.y > lo.y && p.x < hi.x && p.y < hi.y,
+        }
+    }
+
+    /// Height of the water surface above the point at the start (m), for the hydrostatic
+    /// initial pressure; 0 for a full tank.
+    pub fn depth(&self, p: Vec2) -> Real {
+        match *self {
+            Water::Full => 0.0,
+            Water::UpTo(h) => (h - p.y).max(0.0),
+            Water::Region { hi, .. } => (hi.y - p.y).max(0.0),
+        }
+    }
+
+    /// Height of the highest water above the tank's floor at the start (m): the largest
+    /// fall, which sets the fastest flow gravity can make. 0 for a full tank.
+    pub fn top(&self) -> Real {
+        match *self {
+            Water::Full => 0.0,
+            Water::UpTo(h) => h,
+            Water::Region { hi, .. } => hi.y,
+        }
+    }
+}
+
+/// A damped spring network (SPEC `compliance`): stiffness in N/m and damping in N s/m, both
+/// per metre of depth.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Compliance {
+    pub stiffness: Real,
+    pub damping: Real,
+}
+
+/// The object: its outline, its pose at the start and how it may move.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Object {
     /// Outline in the object frame.
@@ -45,6 +107,12 @@ pub struct Object {
     pub position: Vec2,
     /// Rotation of the object frame (rad).
     pub angle: Real,
+    /// Held in place, or moved by the fluid (rigid-body effect).
+    pub motion: Motion,
+    /// Density (kg/m^3): its mass per metre is `density * area`.
+    pub density: Real,
+    /// A deformable surface (spring effect), or `None` for a rigid one.
+    pub compliance: Option<Compliance>,
 }
 
 impl Object {
@@ -120,25 +188,39 @@ impl Scene {
             cfl,
             ..spec.numerics.clone()
         })?;
-        let (density, spacing, viscosity) = check_fluid(&fluid, &tank)?;
+        let (density, spacing, viscosity, water) = check_fluid(&fluid, &tank)?;
+        if water.has_free_surface() && numerics.background_pressure.is_some_and(|p| p != 0.0) {
+            return Err(err(
+                "numerics.background_pressure",
+                "must be 0 or null with a free surface (the surface is at zero gauge pressure)",
+            ));
+        }
         let duration = positive("duration_s", spec.duration_s, 1000.0, "s")?;
         let object = spec
             .object
             .as_ref()
-            .map(|o| check_object(o, &tank, spacing))
+            .map(|o| check_object(o, &tank, spacing, density))
             .transpose()?;
         let hand = spec
             .hand
             .as_ref()
             .map(|h| check_hand(h, &tank, spacing, duration))
             .transpose()?;
+        let hand_compliance = spec
+            .hand
+            .as_ref()
+            .and_then(|h| h.compliance.as_ref())
+            .map(|c| check_compliance("hand.compliance", c))
+            .transpose()?;
         let scene = Scene {
             tank,
             density,
             spacing,
             viscosity,
+            water,
             object,
             hand,
+            hand_compliance,
             duration,
             preset: spec.preset,
             numerics,
@@ -269,7 +351,7 @@ fn check_numerics(n: &NumericsSpec) -> Result<NumericsSpec, SceneError> {
     Ok(n.clone())
 }
 
-fn check_fluid(f: &FluidSpec, tank: &Tank) -> Result<(Real, Real, Real), SceneError> {
+fn check_fluid(f: &FluidSpec, tank: &Tank) -> Result<(Real, Real, Real, Water), SceneError> {
     let density = in_range("fluid.density", f.density, 1.0, 1.0e5, "kg/m^3")?;
     let spacing = positive("fluid.spacing", f.spacing, 1.0, "m")?;
     let min_side = tank.width.min(tank.height);
@@ -280,29 +362,60 @@ fn check_fluid(f: &FluidSpec, tank: &Tank) -> Result<(Real, Real, Real), SceneEr
         ));
     }
     let viscosity = in_range("fluid.viscosity", f.viscosity, 0.0, 1.0, "m^2/s")?;
-    if viscosity > 0.0 {
-        return Err(err(
-            "fluid.viscosity",
-            "laminar viscosity is not available yet; use 0 (artificial viscosity only)",
-        ));
-    }
-    if let Some(h) = f.fill_height {
-        in_range("fluid.fill_height", h, 0.0, tank.height, "m")?;
-        return Err(err(
-            "fluid.fill_height",
-            "free surfaces (dipping) are not available yet; use null for a full tank",
-        ));
-    }
-    if let Some(r) = f.region {
-        for v in r {
-            in_range("fluid.region", v, 0.0, tank.width.max(tank.height), "m")?;
+    let water = match (f.fill_height, f.region) {
+        (Some(_), Some(_)) => {
+            return Err(err(
+                "fluid.region",
+                "give either fill_height or region, not both",
+            ))
         }
-        return Err(err(
-            "fluid.region",
-            "partly filled tanks are not available yet; use null for a full tank",
-        ));
-    }
-    Ok((density, spacing, viscosity))
+        (None, None) => Water::Full,
+        (Some(h), None) => {
+            in_range("fluid.fill_height", h, 0.0, tank.height, "m")?;
+            if h < 4.0 * spacing {
+                return Err(err(
+                    "fluid.fill_height",
+                    format!("{h} m of water is under four particle spacings ({spacing} m)"),
+                ));
+            }
+            Water::UpTo(h)
+        }
+        (None, Some(r)) => {
+            let limits = [tank.width, tank.height, tank.width, tank.height];
+            for (k, (v, hi)) in r.iter().zip(limits).enumerate() {
+                in_range(&format!("fluid.region[{k}]"), *v, 0.0, hi, "m")?;
+            }
+            let (lo, hi) = (Vec2::new(r[0], r[1]), Vec2::new(r[2], r[3]));
+            if (hi - lo).min_element() < 4.0 * spacing {
+                return Err(err(
+                    "fluid.region",
+                    format!(
+                        "the box must be [x_min, y_min, x_max, y_max] with each side at least \
+                         four particle spacings ({spacing} m) long"
+                    ),
+                ));
+            }
+            Water::Region { lo, hi }
+        }
+    };
+    Ok((density, spacing, viscosity, water))
+}
+
+/// The stiffest spring accepted (N/m per metre): springs are integrated implicitly, so this is
+/// a limit of meaning (a surface this stiff is rigid at any resolution), not of stability;
+/// `hard_cases` runs it.
+pub const MAX_STIFFNESS: Real = 1.0e9;
+
+fn check_compliance(field: &str, c: &ComplianceSpec) -> Result<Compliance, SceneError> {
+    Ok(Compliance {
+        stiffness: positive(
+            &format!("{field}.stiffness"),
+            c.stiffness,
+            MAX_STIFFNESS,
+            "N/m",
+        )?,
+        damping: in_range(&format!("{field}.damping"), c.damping, 0.0, 1.0e6, "N s/m")?,
+    })
 }
 
 fn reject_field<T>(field: &str, value: &Option<T>, shape: &str) -> Result<(), SceneError> {
@@ -323,7 +436,12 @@ fn cells(field: &str, value: Option<u32>, default: u32) -> Result<usize, SceneEr
     Ok(n as usize)
 }
 
-fn check_object(o: &ObjectSpec, tank: &Tank, spacing: Real) -> Result<Object, SceneError> {
+fn check_object(
+    o: &ObjectSpec,
+    tank: &Tank,
+    spacing: Real,
+    fluid_density: Real,
+) -> Result<Object, SceneError> {
     let shape = match o.shape {
         ShapeKind::Rectangle => {
             reject_field("object.radius", &o.radius, "rectangle")?;
@@ -411,19 +529,19 @@ fn check_object(o: &ObjectSpec, tank: &Tank, spacing: Real) -> Result<Object, Sc
             ),
         ));
     }
-    if o.motion == Motion::Free {
-        return Err(err(
-            "object.motion",
-            "\"free\" objects are not available yet; use \"fixed\"",
-        ));
-    }
-    if let Some(d) = o.density {
-        in_range("object.density", d, 1.0, 1.0e5, "kg/m^3")?;
-    }
-    if o.compliance.is_some() {
+    let density = match o.density {
+        Some(d) => in_range("object.density", d, 1.0, 1.0e5, "kg/m^3")?,
+        None => fluid_density,
+    };
+    let compliance = o
+        .compliance
+        .as_ref()
+        .map(|c| check_compliance("object.compliance", c))
+        .transpose()?;
+    if compliance.is_some() && o.motion == Motion::Free {
         return Err(err(
             "object.compliance",
-            "compliant objects are not available yet; use null",
+            "a deformable object must be \"fixed\" (free deformable bodies are not modelled)",
         ));
     }
     let position = Vec2::new(
@@ -435,6 +553,9 @@ fn check_object(o: &ObjectSpec, tank: &Tank, spacing: Real) -> Result<Object, Sc
         shape,
         position,
         angle,
+        motion: o.motion,
+        density,
+        compliance,
     };
     // The whole outline must be inside the tank with a spacing to spare.
     let probe = object.shape.sample(spacing, spacing);
@@ -531,12 +652,6 @@ fn check_hand(
         )?;
     }
     let start_ramp = in_range("hand.start_ramp_s", h.start_ramp_s, 0.0, 10.0, "s")?;
-    if h.compliance.is_some() {
-        return Err(err(
-            "hand.compliance",
-            "flexible fingers are not available yet; use null",
-        ));
-    }
     Ok(Hand {
         wrist,
         approach: approach.to_radians(),

@@ -4,7 +4,8 @@
 mod checked;
 pub mod spec;
 
-pub use checked::{Object, Scene, Tank, MAX_PARTICLES};
+pub use checked::{Compliance, Object, Scene, Tank, Water, MAX_PARTICLES, MAX_STIFFNESS};
+pub use spec::Motion;
 pub use spec::{Preset, SceneSpec};
 
 use crate::error::SceneError;

@@ -1,0 +1,80 @@
+//! Free-surface handling (thesis chapter 6, dipping): water that fills only part of the tank.
+//!
+//! - The start is hydrostatic: `p = rho0 g d / kappa` at depth `d` below the surface, the
+//!   density from the equation of state, so the water does not fall and ring at the start.
+//!   `kappa = sum_j V (y_j - y_i)^2 / r (-dW/dr)` is what the SPH pressure gradient of a linear
+//!   field gives on the initial lattice instead of 1 (0.974 for the Wendland C2 kernel at
+//!   `h = 1.3 dx`): the pressure the discrete equations hold in balance with gravity. It is
+//!   the method's zeroth-order (lattice) error, independent of resolution at a fixed `h / dx`.
+//! - Particle shifting is switched off in the surface layer, where the particle concentration
+//!   drops (kernel sum `sum_j V_j W_ij` under [`SURFACE_KERNEL_SUM`]): shifting down the
+//!   concentration gradient would push surface particles out into the air (Lind et al. 2012
+//!   restrict it to the tangent plane there; dropping it is the simple, conservative choice).
+//! - The delta-SPH diffusion acts on the density minus its hydrostatic part (Antuono et al.
+//!   2012), which `continuity` does whenever `Params::gravity` is non-zero.
+//!
+//! The free surface itself needs no condition: with no particles beyond it the pressure there
+//! is zero, which is the atmosphere's gauge pressure.
+
+use super::{Effect, World};
+use crate::scene::Water;
+use crate::units::{Real, Vec2};
+
+/// Kernel sum below which a particle is in the surface layer (1 inside the water, about 0.5 on
+/// a flat surface).
+pub const SURFACE_KERNEL_SUM: Real = 0.9;
+
+pub struct FreeSurface {
+    water: Water,
+}
+
+impl FreeSurface {
+    pub fn new(water: Water) -> Self {
+        Self { water }
+    }
+}
+
+/// `kappa`: the SPH gradient of `p = y` on a square lattice of the initial spacing.
+pub fn lattice_gradient_factor(prm: &crate::physics::Params) -> Real {
+    let (k, dx) = (prm.kernel, prm.spacing);
+    let n = (k.support() / dx).ceil() as i64;
+    let mut sum = 0.0;
+    for i in -n..=n {
+        for j in -n..=n {
+            let r = dx * ((i * i + j * j) as Real).sqrt();
+            if r > 0.0 {
+                let dy = dx * j as Real;
+                sum += dx * dx * dy * dy / r * (-k.dw_dr(r));
+            }
+        }
+    }
+    sum
+}
+
+impl Effect for FreeSurface {
+    fn name(&self) -> &'static str {
+        "free_surface"
+    }
+
+    fn start(&mut self, w: &mut World) {
+        let g = w.prm.gravity.length() / lattice_gradient_factor(w.prm);
+        let eos = w.prm.eos;
+        let f = &mut *w.fluid;
+        for (rho, x) in f.rho.iter_mut().zip(&f.pos) {
+            let p = eos.rho0 * g * self.water.depth(*x);
+            *rho = eos.density(p + eos.background);
+        }
+        for (p, r) in f.pressure.iter_mut().zip(&f.rho) {
+            *p = eos.pressure(*r);
+        }
+    }
+
+    fn after_density(&mut self, w: &mut World) {
+        let f = &mut *w.fluid;
+        for (dir, sum) in f.shift_dir.iter_mut().zip(&f.kernel_sum) {
+            if *sum < SURFACE_KERNEL_SUM {
+                *dir = Vec2::ZERO;
+            }
+        }
+    }
+}
