@@ -234,7 +234,7 @@ impl SimResult {
                 &s.angle_deg,
             ]
             .iter()
-                .all(|v| v.iter().all(|x| x.is_finite()))
+            .all(|v| v.iter().all(|x| x.is_finite()))
             && self.hand.as_ref().is_none_or(|h| {
                 [h.aperture_start, h.aperture_end, h.force[0], h.force[1]]
                     .iter()
@@ -254,6 +254,9 @@ impl SimResult {
                     .chain([&v.angular_rad_s])
                     .all(|x| x.is_finite())
             })
-            && self.deformation.as_ref().is_none_or(|d| d.max_m.is_finite())
+            && self
+                .deformation
+                .as_ref()
+                .is_none_or(|d| d.max_m.is_finite())
     }
 }

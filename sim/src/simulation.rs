@@ -7,9 +7,9 @@
 use crate::bodies::{hand_outline, hand_sdf, Solids};
 use crate::effects::{self, Effect, Gravity, World};
 use crate::error::{Instability, SceneError, SimError};
-use crate::hand::{LinkState, LINK_COUNT};
 use crate::fluid::Fluid;
 use crate::geometry::SurfacePoint;
+use crate::hand::{LinkState, LINK_COUNT};
 use crate::kernel::Kernel;
 use crate::measure::{window_average, History, Loads};
 use crate::neighbors::Grid;
@@ -157,12 +157,15 @@ impl Simulation {
                 .max(MIN_SOUND_SPEED),
         );
         // A free surface is at the atmosphere's gauge pressure, zero: no background there.
-        let background = scene.numerics.background_pressure.unwrap_or(if free_surface {
-            0.0
-        } else {
-            rho0 * (BACKGROUND_SPEED_FACTOR * body_speed).powi(2)
-        });
-        let prm = Params {
+        let background = scene
+            .numerics
+            .background_pressure
+            .unwrap_or(if free_surface {
+                0.0
+            } else {
+                rho0 * (BACKGROUND_SPEED_FACTOR * body_speed).powi(2)
+            });
+        let mut prm = Params {
             kernel,
             eos: Tait::new(rho0, c0, scene.numerics.eos_exponent, background),
             fluid_mass: fluid.mass,
@@ -174,13 +177,14 @@ impl Simulation {
                 Vec2::ZERO
             },
             spacing: dx,
-            wall_pressure_floor: if free_surface {
-                0.0
-            } else {
-                Real::NEG_INFINITY
-            },
-            wall_mass_at_rest: free_surface,
+            mirror_walls: free_surface,
+            balanced_gravity: Vec2::ZERO,
+            hydrostatic_density_gradient: 0.0,
         };
+        if free_surface {
+            prm.balanced_gravity = prm.gravity * effects::lattice_gradient_factor(&prm);
+            prm.hydrostatic_density_gradient = rho0 / (c0 * c0);
+        }
         let pad = (layers as Real + 2.0) * lattice.max_element() + support;
         let grid = Grid::new(
             Vec2::splat(-pad),
@@ -535,11 +539,18 @@ impl Simulation {
     }
 
     /// Contact between a free object and the tank is not modelled: the run stops when the
-    /// object comes within one spacing of a wall.
+    /// object's outline comes within one spacing of a wall.
     fn check_free_object_clear_of_walls(&self) -> Result<(), Instability> {
-        let (w, h, dx) = (self.scene.tank.width, self.scene.tank.height, self.scene.spacing);
-        for k in self.solids.object.clone() {
-            let p = self.solids.pos[k];
+        let (w, h, dx) = (
+            self.scene.tank.width,
+            self.scene.tank.height,
+            self.scene.spacing,
+        );
+        let Some(obj) = &self.scene.object else {
+            return Ok(());
+        };
+        for pt in &self.surface {
+            let p = obj.to_world(pt.local);
             if p.x < dx || p.y < dx || p.x > w - dx || p.y > h - dx {
                 return Err(self.instability(
                     p,

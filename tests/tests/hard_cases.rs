@@ -157,22 +157,52 @@ fn thin_fingers_keep_the_fluid_out() {
     );
 }
 
-/// Effects that are not available yet (a free object set spinning, the stiffest compliance)
-/// are refused naming their field, never run as something else.
+/// The stiffest springs accepted (`MAX_STIFFNESS`, undamped) on the object's surface and on
+/// both fingertips, over a long run (2 s of fingers opening, no contact): the implicit spring
+/// update keeps every number finite and the density within bound; the deformation is what
+/// such stiff springs allow, under a micrometre.
 #[test]
-fn unavailable_effects_are_refused() {
-    for (json, field) in [
-        (r#"{"object": {"motion": "free"}}"#, "object.motion"),
-        (
-            r#"{"object": {"compliance": {"stiffness": 1e9, "damping": 1.0}}}"#,
-            "object.compliance",
-        ),
-        (
-            r#"{"hand": {"compliance": {"stiffness": 1e9, "damping": 1.0}}}"#,
-            "hand.compliance",
-        ),
-    ] {
-        assert_eq!(sim::scene::parse(json).expect_err(json).field, field);
+fn stiffest_springs_stay_stable_over_a_long_run() {
+    let stiff = sim::scene::spec::ComplianceSpec {
+        stiffness: sim::scene::MAX_STIFFNESS,
+        damping: 0.0,
+    };
+    let r = check_outcome(
+        "stiffest springs",
+        scene(|s| {
+            s.duration_s = 2.0;
+            let h = s.hand.as_mut().expect("hand");
+            h.joint_speeds_rad_s = [0.2, 0.0, -0.2, 0.0];
+            h.compliance = Some(stiff.clone());
+            s.object.as_mut().expect("object").compliance = Some(stiff.clone());
+        }),
+    )
+    .expect("runs");
+    assert_eq!(r.end_reason, sim::result::EndReason::MaxTime);
+    let d = r.deformation.expect("deformation reported");
+    assert!(d.max_m.is_finite() && d.max_m < 1e-6, "{d:?}");
+    assert!(r.diagnostics.stable);
+}
+
+/// A free object pushed against the tank wall is stopped with an error naming the wall, not
+/// run into it (contact with the tank is not modelled).
+#[test]
+fn a_free_object_reaching_the_wall_is_stopped() {
+    let r = check_outcome(
+        "heavy free object",
+        scene(|s| {
+            s.fluid.fill_height = Some(0.9);
+            s.hand = None;
+            s.duration_s = 2.0;
+            let o = s.object.as_mut().expect("object");
+            o.motion = sim::scene::Motion::Free;
+            o.density = Some(5000.0);
+            o.center = [0.5, 0.15];
+        }),
+    );
+    match r {
+        Err(SimError::Unstable(i)) => assert!(i.what.contains("tank wall"), "{i}"),
+        other => panic!("expected a stop at the wall, got {other:?}"),
     }
 }
 

@@ -1,11 +1,11 @@
 //! Free-surface handling (thesis chapter 6, dipping): water that fills only part of the tank.
 //!
-//! - The start is hydrostatic: `p = rho0 g d / kappa` at depth `d` below the surface, the
-//!   density from the equation of state, so the water does not fall and ring at the start.
-//!   `kappa = sum_j V (y_j - y_i)^2 / r (-dW/dr)` is what the SPH pressure gradient of a linear
-//!   field gives on the initial lattice instead of 1 (0.974 for the Wendland C2 kernel at
-//!   `h = 1.3 dx`): the pressure the discrete equations hold in balance with gravity. It is
-//!   the method's zeroth-order (lattice) error, independent of resolution at a fixed `h / dx`.
+//! - The start is hydrostatic, in the form the discrete equations hold in balance: the
+//!   symmetric pressure term with equal particle masses is the gradient of `p / rho^2`, so each
+//!   particle at depth `d` starts at the density where `p(rho) / rho^2 = g d / rho0` (the
+//!   pressure `rho0 g d` to within `3 g d / c0^2`, under 1.5% at the automatic sound speed).
+//!   With the well-balanced gravity of [`super::Gravity`] and the walls' matching mirror this is
+//!   an equilibrium of the discrete equations: the water does not fall and ring at the start.
 //! - Particle shifting is switched off in the surface layer, where the particle concentration
 //!   drops (kernel sum `sum_j V_j W_ij` under [`SURFACE_KERNEL_SUM`]): shifting down the
 //!   concentration gradient would push surface particles out into the air (Lind et al. 2012
@@ -34,7 +34,28 @@ impl FreeSurface {
     }
 }
 
-/// `kappa`: the SPH gradient of `p = y` on a square lattice of the initial spacing.
+/// The density `rho` with `(p(rho) - p_b) / rho^2 = q` (Newton's method from `rho0`).
+fn balanced_density(eos: &crate::physics::Tait, q: Real) -> Real {
+    let mut rho = eos.rho0;
+    for _ in 0..20 {
+        let p = eos.pressure(rho) - eos.background;
+        let f = p / (rho * rho) - q;
+        // dp/drho = c0^2 (rho / rho0)^(gamma - 1)
+        let dp = eos.c0 * eos.c0 * (rho / eos.rho0).powf(eos.gamma - 1.0);
+        let df = dp / (rho * rho) - 2.0 * p / (rho * rho * rho);
+        let step = f / df;
+        rho -= step;
+        if step.abs() < 1e-12 * eos.rho0 {
+            break;
+        }
+    }
+    rho
+}
+
+/// `kappa = sum_j V (y_j - y_i)^2 / r (-dW/dr)`: what the SPH gradient of the field `p = y`
+/// gives on a square lattice of the initial spacing instead of 1 (0.974 for the Wendland C2
+/// kernel at `h = 1.3 dx`). It is the method's zeroth-order (lattice) error, independent of
+/// the resolution at a fixed `h / dx`.
 pub fn lattice_gradient_factor(prm: &crate::physics::Params) -> Real {
     let (k, dx) = (prm.kernel, prm.spacing);
     let n = (k.support() / dx).ceil() as i64;
@@ -57,12 +78,11 @@ impl Effect for FreeSurface {
     }
 
     fn start(&mut self, w: &mut World) {
-        let g = w.prm.gravity.length() / lattice_gradient_factor(w.prm);
+        let g = w.prm.gravity.length();
         let eos = w.prm.eos;
         let f = &mut *w.fluid;
         for (rho, x) in f.rho.iter_mut().zip(&f.pos) {
-            let p = eos.rho0 * g * self.water.depth(*x);
-            *rho = eos.density(p + eos.background);
+            *rho = balanced_density(&eos, g * self.water.depth(*x) / eos.rho0);
         }
         for (p, r) in f.pressure.iter_mut().zip(&f.rho) {
             *p = eos.pressure(*r);

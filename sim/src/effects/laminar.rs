@@ -3,9 +3,11 @@
 //!
 //! `dv_i/dt += sum_j m_j nu (rho_i + rho_j) / (rho_i rho_j) (x_ij . grad_i W_ij) / (r^2 + eta^2) v_ij`.
 //!
-//! Solid particles enter with their own velocity (no slip) and the mass `rho_i V_w` of the
-//! mirrored state; the object and the hand receive the exact reaction, so the viscous drag is
-//! part of their loads. Explicit viscous diffusion needs `dt <= 0.125 h^2 / nu` (Morris et al.
+//! Solid particles enter with the mass `rho_i V_w` of the mirrored state and the mirrored
+//! velocity `2 v_w - v_i` (no slip at the surface: the flow continued antisymmetrically into
+//! the solid, Adami, Hu & Adams 2012 eq. 23, taken pair by pair like the pressure), so a pair
+//! with a solid carries `2 (v_i - v_w)`. The object and the hand receive the exact reaction,
+//! so the viscous drag is part of their loads. Explicit viscous diffusion needs `dt <= 0.125 h^2 / nu` (Morris et al.
 //! 1997, eq. 11), which [`LaminarViscosity::time_step_limit`] adds to the CFL limits.
 
 use super::{Effect, World};
@@ -58,7 +60,8 @@ impl Effect for LaminarViscosity {
                 grid.for_each_solid(pos[i], &solids.pos, support, |s, _, r| {
                     if r > 0.0 {
                         let m_s = rho[i] * solids.volume[s];
-                        dv += (vel[i] - solids.vel[s]) * (m_s * pair(prm, nu, rho[i], rho[i], r));
+                        let mirrored = 2.0 * (vel[i] - solids.vel[s]);
+                        dv += mirrored * (m_s * pair(prm, nu, rho[i], rho[i], r));
                     }
                 });
                 *a += dv;
@@ -73,7 +76,8 @@ impl Effect for LaminarViscosity {
                 grid.for_each_fluid(solids.pos[s], pos, support, |i, _, r| {
                     if r > 0.0 {
                         let m_s = rho[i] * solids.volume[s];
-                        force -= (vel[i] - solids.vel[s]) * (m * m_s * pair(prm, nu, rho[i], rho[i], r));
+                        let mirrored = 2.0 * (vel[i] - solids.vel[s]);
+                        force -= mirrored * (m * m_s * pair(prm, nu, rho[i], rho[i], r));
                     }
                 });
                 force

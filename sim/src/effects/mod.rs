@@ -19,7 +19,7 @@ mod laminar;
 mod rigid_body;
 mod springs;
 
-pub use free_surface::FreeSurface;
+pub use free_surface::{lattice_gradient_factor, FreeSurface};
 pub use gravity::{Gravity, G};
 pub use laminar::LaminarViscosity;
 pub use rigid_body::RigidBody;

@@ -6,7 +6,8 @@
 //!
 //! with `F` and `M_z` the sums of the pair reactions on its particles (the exact opposite of
 //! what they exert on the fluid, so momentum is exchanged, never made) and `g` only when
-//! gravity is an effect (buoyancy then comes from the hydrostatic pressure, as it should).
+//! gravity is an effect, the same well-balanced `kappa g` the fluid feels (its buoyancy comes
+//! from the discrete pressure forces, which carry the same factor).
 //! It is integrated with the fluid's kick-drift-kick, and its particles carry the rigid
 //! velocity `V + omega z x r` and acceleration `A + alpha z x r - omega^2 r`, which the solid
 //! boundary uses.
@@ -89,7 +90,7 @@ impl Effect for RigidBody {
             force += s.force[k];
             moment += cross(s.pos[k] - self.center, s.force[k]);
         }
-        self.acceleration = force / self.mass + w.prm.gravity;
+        self.acceleration = force / self.mass + w.prm.balanced_gravity;
         self.alpha = moment / self.inertia;
         self.velocity += self.acceleration * (0.5 * dt);
         self.omega += self.alpha * (0.5 * dt);
@@ -120,8 +121,14 @@ impl Effect for RigidBody {
             .map(|(_, h)| h)
             .collect();
         r.series.pose_t = kept.iter().map(|h| h.0).collect();
-        r.series.center_x = kept.iter().map(|h| (h.1 - rotate(self.centroid, h.2)).x).collect();
-        r.series.center_y = kept.iter().map(|h| (h.1 - rotate(self.centroid, h.2)).y).collect();
+        r.series.center_x = kept
+            .iter()
+            .map(|h| (h.1 - rotate(self.centroid, h.2)).x)
+            .collect();
+        r.series.center_y = kept
+            .iter()
+            .map(|h| (h.1 - rotate(self.centroid, h.2)).y)
+            .collect();
         r.series.angle_deg = kept.iter().map(|h| h.2.to_degrees()).collect();
     }
 }

@@ -157,13 +157,13 @@ impl Effect for SurfaceSprings {
         let mut v = self.velocity.clone();
         self.solve(dt * c + dt * dt * k, &rhs, &mut v);
         let s = &mut *w.solids;
-        for i in 0..n {
-            let a = (v[i] - self.velocity[i]) / dt;
-            self.velocity[i] = v[i];
-            self.displacement[i] += v[i] * dt;
+        for (i, v) in v.into_iter().enumerate() {
+            let a = (v - self.velocity[i]) / dt;
+            self.velocity[i] = v;
+            self.displacement[i] += v * dt;
             let p = self.particles[i];
             s.pos[p] = self.rest[i] + self.displacement[i];
-            s.vel[p] = v[i];
+            s.vel[p] = v;
             s.acc[p] = a;
             self.max_displacement = self.max_displacement.max(self.displacement[i].length());
         }

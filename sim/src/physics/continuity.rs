@@ -25,9 +25,12 @@ pub fn density_rate(fluid: &mut Fluid, solids: &Solids, grid: &Grid, prm: &Param
     let eta2 = prm.eta2();
     let diffusion = prm.delta * k.h() * prm.eos.c0;
     let w_dx = k.w(prm.spacing);
-    let hydrostatic = prm.eos.rho0 / (prm.eos.c0 * prm.eos.c0);
+    let hydrostatic = prm.hydrostatic_density_gradient;
     let g = prm.gravity;
     let w0 = k.w(0.0);
+    // With mirrored walls the image, of volume rho0 V_w / rho_i, approaches at 2 (v_i - v_w);
+    // see `boundary`.
+    let mirror = prm.mirror_walls;
     let (pos, vel, rho, m) = (&fluid.pos, &fluid.vel, &fluid.rho, fluid.mass);
     fluid
         .drho
@@ -63,7 +66,12 @@ pub fn density_rate(fluid: &mut Fluid, solids: &Solids, grid: &Grid, prm: &Param
                 }
                 let grad = k.grad(xiw, r);
                 let wiw = k.w(r);
-                div += solids.volume[w] * (vi - solids.vel[w]).dot(grad);
+                let rate = if mirror {
+                    2.0 * prm.eos.rho0 / rhoi
+                } else {
+                    1.0
+                };
+                div += rate * solids.volume[w] * (vi - solids.vel[w]).dot(grad);
                 gc += grad * (solids.volume[w] * super::shifting::weight(wiw, w_dx));
                 ws += solids.volume[w] * wiw;
             });

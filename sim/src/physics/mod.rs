@@ -29,19 +29,24 @@ pub struct Params {
     pub alpha: Real,
     /// delta-SPH coefficient.
     pub delta: Real,
-    /// Body acceleration on the fluid (m/s^2); zero unless gravity is an active effect.
+    /// Gravity (m/s^2) in the hydrostatic pressure: the solid boundary's mirrored pressure,
+    /// the hydrostatic start and the surface-pressure sampling; zero unless gravity is an
+    /// active effect.
     pub gravity: Vec2,
+    /// The body force the gravity effect applies, `kappa g` (well-balanced: see
+    /// `effects::gravity`); zero without gravity.
+    pub balanced_gravity: Vec2,
     /// Initial particle spacing (m).
     pub spacing: Real,
-    /// Lowest pressure a solid particle's mirrored state may take (Pa): 0 with a free
-    /// surface, where walls above the water would otherwise extrapolate the hydrostatic
-    /// pressure into suction and pull the water up along them; `-inf` (no floor) otherwise.
-    pub wall_pressure_floor: Real,
-    /// Whether a solid particle's mirrored mass is `rho0 V_w` (under gravity) instead of
-    /// `rho_i V_w`. The fluid's particles all have mass `rho0 V`, so water compressed by its own
-    /// weight has volumes `m / rho < V`; walls of volume `V` would then outweigh the missing
-    /// fluid in the pair sums and push the water off them in proportion to the depth.
-    pub wall_mass_at_rest: bool,
+    /// The solid boundary in its well-balanced mirror form (with a free surface, under gravity;
+    /// see `boundary`): a solid particle is the mirror image of the fluid particle that looks
+    /// at it in mass, pressure and velocity, so that still water under gravity is an exact
+    /// discrete equilibrium and the wall terms conserve energy. `false` keeps the form the
+    /// immersed scenes, their datasets and accuracy studies were made with.
+    pub mirror_walls: bool,
+    /// `d rho / d (g . x)` of the water at rest under gravity, `rho0 / c0^2` (kg s^2/m^5): what
+    /// the density diffusion leaves alone (0 without gravity).
+    pub hydrostatic_density_gradient: Real,
 }
 
 impl Params {

@@ -81,7 +81,7 @@ fn solid_pair(
         return Vec2::ZERO;
     }
     let (p_w, rho_w) = mirrored_state(prm, me.0, me.1, solids.acc[w], -xiw);
-    let m_w = if prm.wall_mass_at_rest {
+    let m_w = if prm.mirror_walls {
         prm.eos.rho0
     } else {
         rho_w
