@@ -101,7 +101,7 @@ fn still_tank(depth: Real, numerics: &str, duration: Real) -> Simulation {
 /// depth `d`. The start is an exact equilibrium of the discrete equations below the surface
 /// layer (every acceleration under 1e-9 g: the well-balanced gravity, `effects::gravity`), and
 /// after 0.2 s (14 acoustic crossings of the depth) every particle's pressure below the surface
-/// layer is within 1.5% of `rho g H` of the hydrostatic value (measured 1.4%; the equation of
+/// layer is within 1.5% of `rho g H` of the hydrostatic value (measured 1.2%; the equation of
 /// state's compressibility `3 g d / c0^2` is most of it) with no particle faster than 1% of
 /// `sqrt(g H)` (the check of Adami, Hu & Adams 2012, section 4.1).
 #[test]
@@ -129,6 +129,7 @@ fn still_water_with_a_free_surface_is_hydrostatic() {
             worst = worst.max((p - RHO * G * (depth - x.y)).abs() / scale);
         }
     }
+    eprintln!("hydrostatic: worst pressure error {worst:.4} of rho g H");
     assert!(
         worst < 0.015,
         "pressure off hydrostatic by {worst:.4} of rho g H"
@@ -162,7 +163,7 @@ fn still_water_stays_bounded_over_a_long_run() {
 }
 
 /// Archimedes: a fixed square under the surface takes an upward force equal to the weight of
-/// the water it displaces, `rho g A`, within 2% (measured +0.8%), and no moment (within 1e-3 of
+/// the water it displaces, `rho g A`, within 2% (measured +1.2%), and no moment (within 1e-3 of
 /// the force times its size), and no side force.
 #[test]
 fn buoyancy_equals_the_displaced_weight_with_no_moment() {
@@ -175,6 +176,10 @@ fn buoyancy_equals_the_displaced_weight_with_no_moment() {
     let (area, size) = (0.01, 0.1);
     let weight = RHO * G * area;
     let lift = r.force[1] / weight - 1.0;
+    eprintln!(
+        "buoyancy: {:.3} N/m vs {weight:.3} ({lift:+.4}), moment {:.2e}",
+        r.force[1], r.moment_z
+    );
     assert!(lift.abs() < 0.02, "buoyancy off by {lift:.4}");
     assert!(
         r.force[0].abs() < 0.02 * weight,
@@ -192,9 +197,9 @@ fn buoyancy_equals_the_displaced_weight_with_no_moment() {
 /// Trans. R. Soc. A 244, 312-324, table 2, n^2 = 2): the surge front `Z = x / a` against
 /// `T = n t sqrt(g / a) = t sqrt(2 g / a)`. Inviscid SPH runs ahead of the measured front in
 /// the first phase (the experiment's diaphragm takes time to clear; every published SPH and MPS
-/// comparison shows the same lead), so positions are checked within 15% (measured here: 7 to
-/// 16% ahead); the front speed once the surge is established, from T = 1.83 to 3.33, within 5%
-/// (measured: 1%).
+/// comparison shows the same lead), so positions are checked from 5% behind to 15% ahead
+/// (measured: 3 to 15% ahead, most early); the front speed once the surge is established, from
+/// T = 1.83 to 3.33, within 5% (measured: 0.3%).
 #[test]
 fn dam_break_surge_front_follows_martin_and_moyce() {
     let a = 0.1;
@@ -242,6 +247,7 @@ fn dam_break_surge_front_follows_martin_and_moyce() {
     ];
     for (t, z) in measured {
         let err = at(t) / z - 1.0;
+        eprintln!("dam break: T {t} Z {:.3} measured {z} ({err:+.3})", at(t));
         assert!(
             (-0.05..0.15).contains(&err),
             "T = {t}: Z = {:.3} vs {z} ({err:+.3})",
@@ -251,6 +257,7 @@ fn dam_break_surge_front_follows_martin_and_moyce() {
     let speed = (at(3.33) - at(1.83)) / 1.5;
     let measured_speed = (4.11 - 2.11) / 1.5;
     let err = speed / measured_speed - 1.0;
+    eprintln!("dam break: front speed {speed:.3} vs {measured_speed:.3} ({err:+.3})");
     assert!(
         err.abs() < 0.05,
         "front speed {speed:.3} vs {measured_speed:.3} ({err:+.3})"
@@ -263,7 +270,7 @@ fn dam_break_surge_front_follows_martin_and_moyce() {
 /// Poiseuille flow). Its zero net flux lets it run in a closed tank: away from the end walls
 /// the flow is the plane one, until sound from the ends arrives, so the tank is long enough
 /// that it does not reach the middle within the run. With artificial viscosity off, the
-/// effective viscosity (the decay exponent over `k^2 t`) is within 6% of `nu` (measured 4% low:
+/// effective viscosity (the decay exponent over `k^2 t`) is within 6% of `nu` (measured 3.7% low:
 /// the lattice factor 0.96 of the SPH Laplacian at `h = 1.3 dx`, independent of resolution), and
 /// without laminar viscosity the mode barely decays.
 #[test]
@@ -297,6 +304,10 @@ fn a_shear_mode_decays_at_the_viscous_rate() {
         decay.push(amplitude(&sim) / a0);
     }
     let nu_ratio = -decay[0].ln();
+    eprintln!(
+        "shear mode: effective nu {nu_ratio:.4} nu, inviscid decay {:.4}",
+        decay[1]
+    );
     assert!(
         (nu_ratio - 1.0).abs() < 0.06,
         "effective viscosity {nu_ratio:.4} nu (decay {:.4})",
@@ -323,6 +334,10 @@ fn a_neutrally_buoyant_free_object_stays_at_rest() {
     let r = run_with(RHO);
     let pose = r.pose.as_ref().expect("a free object reports its pose");
     let moved = (Vec2::from(pose.center) - Vec2::new(0.2, 0.2)).length();
+    eprintln!(
+        "neutral free object: moved {moved:.2e} m, turned {:.2e} deg",
+        pose.angle_deg
+    );
     assert!(moved < 0.1 * 0.01, "moved {moved:.2e} m");
     assert!(pose.angle_deg.abs() < 0.1, "turned {} deg", pose.angle_deg);
     assert!(!r.series.angle_deg.is_empty() && r.series.angle_deg.len() == r.series.pose_t.len());
@@ -359,6 +374,10 @@ fn a_free_object_turns_the_way_the_fixed_moment_says() {
     let free = run(tilted(true));
     let pose = free.pose.as_ref().expect("pose");
     let spin = free.velocity.as_ref().expect("velocity").angular_rad_s;
+    eprintln!(
+        "free tilted pinch: turned {:.4} deg, spin {spin:.4} rad/s, fixed impulse {:.4}",
+        pose.angle_deg, fixed.angular_impulse_z
+    );
     assert!(
         pose.angle_deg < 0.0,
         "free object turned {} deg",
@@ -403,6 +422,7 @@ fn deformation_grows_with_finger_speed_and_shrinks_with_stiffness() {
         let base = d(f(0.4, 2e3));
         let faster = d(f(0.8, 2e3));
         let stiffer = d(f(0.4, 2e4));
+        eprintln!("{what}: deformation {base:.3e} m, twice as fast {faster:.3e}, ten times stiffer {stiffer:.3e}");
         assert!(base > 0.0, "{what}: no deformation");
         assert!(
             faster > 1.2 * base,

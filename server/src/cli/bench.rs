@@ -29,12 +29,15 @@ enum What {
     Controller(super::bench_controller::Args),
     /// The HTTP service under a bounded loopback load: throughput and p50/p99 per preset.
     Service(super::bench_service::Args),
+    /// What each optional physical effect costs on the example scene.
+    Effects(super::bench_effects::Args),
 }
 
 pub fn run(a: Args) -> Result<()> {
     match a.what {
         Some(What::Controller(c)) => return super::bench_controller::run(c),
         Some(What::Service(s)) => return super::bench_service::run(s),
+        Some(What::Effects(e)) => return super::bench_effects::run(e),
         None => {}
     }
     let threads = rayon::current_num_threads();

@@ -2,6 +2,7 @@
 
 mod bench;
 mod bench_controller;
+mod bench_effects;
 mod bench_service;
 mod dataset;
 mod evaluate;

@@ -84,9 +84,11 @@ pub struct FluidSpec {
     pub spacing: Real,
     /// Kinematic viscosity (m^2/s), default 0 (inviscid; artificial viscosity only).
     pub viscosity: Real,
-    /// Water depth (m) with air above; `null` (default) fills the tank.
+    /// Water depth (m) with air above, a free surface and gravity; `null` (default) fills the
+    /// tank (no free surface, no gravity).
     pub fill_height: Option<Real>,
-    /// `[x_min, y_min, x_max, y_max]`: fill only this box with water; default `null`.
+    /// `[x_min, y_min, x_max, y_max]`: fill only this box with water, with a free surface and
+    /// gravity (a dam break); default `null`; not together with `fill_height`.
     pub region: Option<[Real; 4]>,
 }
 
@@ -123,13 +125,15 @@ pub enum Motion {
     Free,
 }
 
-/// A damped spring network (section 4.3.8).
+/// A damped spring network (section 4.3.8). On the object every spring of its surface
+/// network has this stiffness and damping; on the hand they are the fingertip's lateral
+/// stiffness and damping, a torsion spring `k L^2` at each distal joint.
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct ComplianceSpec {
-    /// Spring stiffness (N/m per metre of depth).
+    /// Spring stiffness (N/m per metre of depth), positive, at most `MAX_STIFFNESS`.
     pub stiffness: Real,
-    /// Spring damping (N*s/m per metre of depth).
+    /// Spring damping (N*s/m per metre of depth), at least 0.
     pub damping: Real,
 }
 
@@ -173,7 +177,7 @@ pub struct ObjectSpec {
     /// Object density (kg/m^3); default the fluid's.
     #[serde(default)]
     pub density: Option<Real>,
-    /// Deformable surface; default none (rigid).
+    /// Deformable surface (only for a `fixed` object); default none (rigid).
     #[serde(default)]
     pub compliance: Option<ComplianceSpec>,
 }
