@@ -64,8 +64,10 @@ impl Solids {
         let nx = (tank.width / lattice.x).round() as i64;
         let ny = (tank.height / lattice.y).round() as i64;
         let l = layers as i64;
+        // A periodic tank has only its floor and lid, spanning exactly one period.
+        let side = if tank.periodic_x { 0 } else { l };
         for j in -l..ny + l {
-            for i in -l..nx + l {
+            for i in -side..nx + side {
                 if (0..nx).contains(&i) && (0..ny).contains(&j) {
                     continue;
                 }

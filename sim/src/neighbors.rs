@@ -5,6 +5,9 @@
 //! contiguous slice; solids, fewer and partly static, are binned through an index array.
 //! Iteration order is fixed (cells row by row, then index order), so a particle's sums do not
 //! depend on how many threads run: serial and parallel runs agree bit for bit.
+//!
+//! A grid may be periodic in x (validation channels): its columns then tile `[0, W)` exactly,
+//! the neighbour block wraps around, and every pair vector is the nearest image.
 
 use crate::bodies::Solids;
 use crate::fluid::Fluid;
@@ -14,6 +17,10 @@ use crate::units::{Real, Vec2};
 pub struct Grid {
     origin: Vec2,
     cell: Real,
+    /// Column width: `cell`, or `W / nx` when periodic.
+    cell_x: Real,
+    /// The period `W` in x, if periodic.
+    period: Option<Real>,
     nx: usize,
     ny: usize,
     fluid_start: Vec<u32>,
@@ -37,6 +44,8 @@ impl Grid {
         Grid {
             origin: lo,
             cell,
+            cell_x: cell,
+            period: None,
             nx,
             ny,
             fluid_start: vec![0; nx * ny + 1],
@@ -47,9 +56,33 @@ impl Grid {
         }
     }
 
+    /// A grid periodic in x with period `width`, covering `y` in `[lo_y, hi_y]`, cells at least
+    /// `cell` wide (at least three columns).
+    pub fn periodic_x(width: Real, lo_y: Real, hi_y: Real, cell: Real) -> Grid {
+        let nx = ((width / cell).floor() as usize).max(3);
+        let mut g = Grid::new(Vec2::new(0.0, lo_y), Vec2::new(width, hi_y), cell);
+        g.nx = nx;
+        g.cell_x = width / nx as Real;
+        g.period = Some(width);
+        g.fluid_start = vec![0; nx * g.ny + 1];
+        g.solid_start = vec![0; nx * g.ny + 1];
+        g
+    }
+
+    /// The period in x, if the grid is periodic.
+    pub fn period(&self) -> Option<Real> {
+        self.period
+    }
+
+    #[inline]
+    fn scaled(&self, p: Vec2) -> Vec2 {
+        let d = p - self.origin;
+        Vec2::new(d.x / self.cell_x, d.y / self.cell)
+    }
+
     #[inline]
     fn coords(&self, p: Vec2) -> Option<(usize, usize)> {
-        let q = (p - self.origin) / self.cell;
+        let q = self.scaled(p);
         if !(q.x >= 0.0 && q.y >= 0.0) {
             return None; // also catches NaN
         }
@@ -101,7 +134,7 @@ impl Grid {
     /// The 3x3 block of cells around `p`, clamped to the grid.
     #[inline]
     fn block(&self, p: Vec2) -> (usize, usize, usize, usize) {
-        let q = (p - self.origin) / self.cell;
+        let q = self.scaled(p);
         let i = (q.x.max(0.0) as usize).min(self.nx - 1);
         let j = (q.y.max(0.0) as usize).min(self.ny - 1);
         (
@@ -122,6 +155,9 @@ impl Grid {
         mut f: impl FnMut(usize, Vec2, Real),
     ) {
         let r2max = radius * radius;
+        if let Some(w) = self.period {
+            return self.for_each_periodic(p, w, r2max, &self.fluid_start, |k| (k, pos[k]), f);
+        }
         let (i0, i1, j0, j1) = self.block(p);
         for cj in j0..=j1 {
             // A row's cells are adjacent, so the fluid of cells i0..=i1 is one slice.
@@ -147,6 +183,17 @@ impl Grid {
         mut f: impl FnMut(usize, Vec2, Real),
     ) {
         let r2max = radius * radius;
+        if let Some(w) = self.period {
+            let index = &self.solid_index;
+            return self.for_each_periodic(
+                p,
+                w,
+                r2max,
+                &self.solid_start,
+                |k| (index[k] as usize, pos[index[k] as usize]),
+                f,
+            );
+        }
         let (i0, i1, j0, j1) = self.block(p);
         for cj in j0..=j1 {
             let a = self.solid_start[cj * self.nx + i0] as usize;
@@ -156,6 +203,42 @@ impl Grid {
                 let r2 = d.length_squared();
                 if r2 < r2max {
                     f(w as usize, d, r2.sqrt());
+                }
+            }
+        }
+    }
+}
+
+impl Grid {
+    /// The periodic neighbour loop: the three wrapped columns of each of the three rows, each
+    /// pair vector the nearest image. `at(k)` gives the particle index and position of binned
+    /// slot `k`.
+    #[inline]
+    fn for_each_periodic(
+        &self,
+        p: Vec2,
+        width: Real,
+        r2max: Real,
+        start: &[u32],
+        at: impl Fn(usize) -> (usize, Vec2),
+        mut f: impl FnMut(usize, Vec2, Real),
+    ) {
+        let q = self.scaled(p);
+        let i = (q.x.max(0.0) as usize).min(self.nx - 1);
+        let j = (q.y.max(0.0) as usize).min(self.ny - 1);
+        let (j0, j1) = (j.saturating_sub(1), (j + 1).min(self.ny - 1));
+        let columns = [(i + self.nx - 1) % self.nx, i, (i + 1) % self.nx];
+        for cj in j0..=j1 {
+            for ci in columns {
+                let c = cj * self.nx + ci;
+                for k in start[c] as usize..start[c + 1] as usize {
+                    let (idx, x) = at(k);
+                    let mut d = p - x;
+                    d.x -= width * (d.x / width).round();
+                    let r2 = d.length_squared();
+                    if r2 < r2max {
+                        f(idx, d, r2.sqrt());
+                    }
                 }
             }
         }
@@ -193,6 +276,33 @@ mod tests {
             found.sort_unstable();
             let brute: Vec<usize> = (0..fluid.len())
                 .filter(|&j| (fluid.pos[i] - fluid.pos[j]).length() < radius)
+                .collect();
+            assert_eq!(found, brute, "particle {i}");
+        }
+    }
+
+    /// A periodic grid finds exactly the pairs a brute-force nearest-image search finds, across
+    /// the seam too.
+    #[test]
+    fn periodic_grid_finds_the_nearest_images() {
+        let lattice = Vec2::splat(0.01);
+        let width = 0.1;
+        let mut fluid = Fluid::fill(10, 12, lattice, 1000.0, |_| true);
+        for (k, p) in fluid.pos.iter_mut().enumerate() {
+            *p += Vec2::new(((k * 37) % 11) as Real, ((k * 53) % 7) as Real) * 3e-4;
+            p.x = p.x.rem_euclid(width);
+        }
+        let radius = 0.026;
+        let mut grid = Grid::periodic_x(width, -0.05, 0.17, radius);
+        grid.rebuild(&mut fluid, &Solids::default())
+            .expect("inside grid");
+        let image = |d: Vec2| Vec2::new(d.x - width * (d.x / width).round(), d.y);
+        for i in 0..fluid.len() {
+            let mut found = Vec::new();
+            grid.for_each_fluid(fluid.pos[i], &fluid.pos, radius, |j, _, _| found.push(j));
+            found.sort_unstable();
+            let brute: Vec<usize> = (0..fluid.len())
+                .filter(|&j| image(fluid.pos[i] - fluid.pos[j]).length() < radius)
                 .collect();
             assert_eq!(found, brute, "particle {i}");
         }

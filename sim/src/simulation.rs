@@ -2,7 +2,8 @@
 //! contact or at `duration_s`, and summarising the result.
 //!
 //! The step is kick-drift-kick velocity Verlet (symplectic, one force evaluation per step;
-//! Adami, Hu & Adams 2013) and reads top to bottom as its stages.
+//! Adami, Hu & Adams 2013) and reads top to bottom as its stages; the optional effects a scene
+//! asks for ([`crate::effects`]) run their hooks between them.
 
 use crate::bodies::{hand_outline, hand_sdf, Solids};
 use crate::effects::{self, Effect, Gravity, World};
@@ -186,11 +187,15 @@ impl Simulation {
             prm.hydrostatic_density_gradient = rho0 / (c0 * c0);
         }
         let pad = (layers as Real + 2.0) * lattice.max_element() + support;
-        let grid = Grid::new(
-            Vec2::splat(-pad),
-            Vec2::new(scene.tank.width + pad, scene.tank.height + pad),
-            support,
-        );
+        let grid = if scene.tank.periodic_x {
+            Grid::periodic_x(scene.tank.width, -pad, scene.tank.height + pad, support)
+        } else {
+            Grid::new(
+                Vec2::splat(-pad),
+                Vec2::new(scene.tank.width + pad, scene.tank.height + pad),
+                support,
+            )
+        };
         let effects = effects::for_scene(&scene);
         let effect_limit = effects
             .iter()
@@ -255,7 +260,10 @@ impl Simulation {
     pub fn step(&mut self) -> Result<(), Instability> {
         let dt = self.dt.min(self.scene.duration - self.time).max(1e-12);
         self.timed(Stage::Integrate, |s| s.kick_and_drift(dt));
-        self.timed(Stage::Shifting, |s| s.shift_particles(dt));
+        self.timed(Stage::Shifting, |s| {
+            s.shift_particles(dt);
+            s.wrap_periodic();
+        });
         self.time += dt;
         self.steps += 1;
         self.with_effects(|e, w| e.move_solids(w, dt));
@@ -396,6 +404,15 @@ impl Simulation {
                 u,
                 dt,
             );
+        }
+    }
+
+    /// In a periodic tank, brings every fluid particle back into `[0, W)`.
+    fn wrap_periodic(&mut self) {
+        if let Some(w) = self.grid.period() {
+            for x in self.fluid.pos.iter_mut() {
+                x.x = x.x.rem_euclid(w);
+            }
         }
     }
 
@@ -748,8 +765,9 @@ impl Simulation {
         })
     }
 
-    /// The momentum exchange of the current state: `(sum of m a over the fluid, sum of the
-    /// fluid's forces on every solid particle, walls included)` (N/m), both evaluated afresh
+    /// The momentum exchange of the current state through the pressure and artificial
+    /// viscosity (the optional effects' forces left out): `(sum of m a over the fluid, sum of
+    /// the fluid's forces on every solid particle, walls included)` (N/m), both evaluated afresh
     /// (the stored accelerations belong to the half-step velocities). By Newton's third law
     /// they cancel. Computed on demand: a run needs only the object's and the hand's loads.
     pub fn momentum_exchange(&self) -> (Vec2, Vec2) {

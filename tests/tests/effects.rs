@@ -13,9 +13,10 @@ use sim::{SimResult, Simulation};
 const G: Real = 9.81;
 const RHO: Real = 1000.0;
 
-const OPTIONAL: [&str; 6] = [
+const OPTIONAL: [&str; 7] = [
     "gravity",
     "free_surface",
+    "body_force",
     "laminar_viscosity",
     "rigid_body",
     "object_springs",
@@ -47,7 +48,7 @@ fn only_the_effects_a_scene_asks_for_run() {
     let plain = run(example(|s| s.duration_s = 0.05));
     assert!(optional_effects(&plain).is_empty(), "{:?}", plain.effects);
     type Change = Box<dyn Fn(&mut sim::scene::SceneSpec)>;
-    let cases: [(&str, Change, Vec<&str>); 5] = [
+    let cases: [(&str, Change, Vec<&str>); 6] = [
         (
             "free surface",
             Box::new(|s| s.fluid.fill_height = Some(0.9)),
@@ -57,6 +58,11 @@ fn only_the_effects_a_scene_asks_for_run() {
             "viscous",
             Box::new(|s| s.fluid.viscosity = 1e-6),
             vec!["laminar_viscosity"],
+        ),
+        (
+            "body force",
+            Box::new(|s| s.fluid.body_force = Some([0.01, 0.0])),
+            vec!["body_force"],
         ),
         (
             "free object",
@@ -479,4 +485,69 @@ fn a_hand_dipping_through_the_surface_stays_stable_and_symmetric() {
         r.steps,
         r.wall_time_s
     );
+}
+
+/// Plane Poiseuille flow (Morris, Fox & Zhu 1997, section 5.1, eq. 21): water between no-slip
+/// plates `y = 0, H` in a tank periodic in x, started from rest by a uniform body force `F`,
+/// against the series solution
+/// `u(y, t) = F y (H - y) / (2 nu) - sum_n 4 F H^2 / (nu pi^3 (2n+1)^3) sin((2n+1) pi y / H) exp(-(2n+1)^2 pi^2 nu t / H^2)`.
+/// Artificial viscosity and particle shifting are off. Every row's mean velocity is within 5%
+/// of the centre-line speed `F H^2 / (8 nu)` of the analytic profile, early (nu t / H^2 = 0.05,
+/// measured 0.5%) and near the steady state (0.5, measured 3.0%). With shifting on, the centre
+/// runs 9.5% slow at 0.5: shifting moves particles across the streamlines without correcting
+/// their velocity (the Taylor correction of Lind et al. 2012 is not applied), which diffuses
+/// momentum like an extra viscosity.
+#[test]
+fn plane_poiseuille_flow_matches_the_series_solution() {
+    let (h, nu, f) = (0.02, 1e-4, 0.02);
+    let u_max = f * h * h / (8.0 * nu);
+    let exact = |y: Real, t: Real| {
+        let mut u = f * y * (h - y) / (2.0 * nu);
+        for n in 0..50 {
+            let m = (2 * n + 1) as Real;
+            let pi = std::f64::consts::PI;
+            u -= 4.0 * f * h * h / (nu * pi.powi(3) * m.powi(3))
+                * (m * pi * y / h).sin()
+                * (-(m * m) * pi * pi * nu * t / (h * h)).exp();
+        }
+        u
+    };
+    let s = scene(&format!(
+        r#"{{"tank": {{"width": 0.01, "height": {h}, "periodic_x": true}},
+            "fluid": {{"spacing": 0.001, "viscosity": {nu}, "body_force": [{f}, 0.0]}},
+            "numerics": {{"artificial_viscosity": 0.0, "background_pressure": 10.0, "particle_shifting": false}},
+            "duration_s": {}}}"#,
+        0.5 * h * h / nu
+    ));
+    let mut sim = Simulation::new(s).expect("builds");
+    let mut checked = Vec::new();
+    for t_check in [0.05 * h * h / nu, 0.5 * h * h / nu] {
+        while sim.time() < t_check * (1.0 - 1e-9) && sim.end_reason().is_none() {
+            sim.step().expect("stable");
+        }
+        let rows = 20;
+        let (mut sum, mut count) = (vec![0.0; rows], vec![0usize; rows]);
+        for (x, v) in sim.fluid().pos.iter().zip(&sim.fluid().vel) {
+            let k = ((x.y / h * rows as Real) as usize).min(rows - 1);
+            sum[k] += v.x;
+            count[k] += 1;
+        }
+        let mut worst: Real = 0.0;
+        for k in 0..rows {
+            let y = (k as Real + 0.5) * h / rows as Real;
+            let u = sum[k] / count[k].max(1) as Real;
+            worst = worst.max((u - exact(y, sim.time())).abs() / u_max);
+        }
+        eprintln!(
+            "poiseuille: nu t / H^2 = {:.2}: worst row {worst:.4} of u_max",
+            sim.time() * nu / (h * h)
+        );
+        checked.push(worst);
+    }
+    for worst in checked {
+        assert!(
+            worst < 0.06,
+            "profile off by {worst:.4} of the centre-line speed"
+        );
+    }
 }

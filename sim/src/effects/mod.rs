@@ -8,17 +8,20 @@
 //! |---|---|---|
 //! | [`Gravity`] `gravity` | free surface | body force `g` on the fluid (and on a free object) |
 //! | [`FreeSurface`] `free_surface` | free surface | hydrostatic start, no shifting at the surface |
+//! | [`BodyForce`] `body_force` | `fluid.body_force` | a uniform acceleration on the fluid (channel flows) |
 //! | [`LaminarViscosity`] `laminar_viscosity` | `fluid.viscosity > 0` | Morris et al. (1997) viscous term |
 //! | [`RigidBody`] `rigid_body` | `object.motion = "free"` | eqs. 4.9-4.11 for the object |
 //! | [`SurfaceSprings`] `object_springs` | `object.compliance` | damped spring network on the surface |
 //! | [`FlexibleFingers`] `finger_springs` | `hand.compliance` | torsion springs at the distal joints |
 
+mod body_force;
 mod free_surface;
 mod gravity;
 mod laminar;
 mod rigid_body;
 mod springs;
 
+pub use body_force::BodyForce;
 pub use free_surface::{lattice_gradient_factor, FreeSurface};
 pub use gravity::{Gravity, G};
 pub use laminar::LaminarViscosity;
@@ -87,6 +90,9 @@ pub fn for_scene(scene: &Scene) -> Vec<Box<dyn Effect>> {
     if scene.water.has_free_surface() {
         out.push(Box::new(Gravity));
         out.push(Box::new(FreeSurface::new(scene.water)));
+    }
+    if let Some(a) = scene.body_force {
+        out.push(Box::new(BodyForce::new(a)));
     }
     if scene.viscosity > 0.0 {
         out.push(Box::new(LaminarViscosity::new(scene.viscosity)));

@@ -23,6 +23,8 @@ pub struct Scene {
     pub spacing: Real,
     /// Kinematic viscosity (m^2/s); above zero the laminar-viscosity effect runs.
     pub viscosity: Real,
+    /// A uniform body acceleration on the water (m/s^2), or `None`.
+    pub body_force: Option<Vec2>,
     /// Where the water is at the start.
     pub water: Water,
     pub object: Option<Object>,
@@ -40,6 +42,8 @@ pub struct Scene {
 pub struct Tank {
     pub width: Real,
     pub height: Real,
+    /// Periodic in x (no side walls).
+    pub periodic_x: bool,
 }
 
 /// Where the water is at the start. Anything but `Full` has a free surface, and gravity acts.
@@ -175,6 +179,7 @@ impl Scene {
         let tank = Tank {
             width: positive("tank.width", spec.tank.width, 100.0, "m")?,
             height: positive("tank.height", spec.tank.height, 100.0, "m")?,
+            periodic_x: spec.tank.periodic_x,
         };
         let (mut spacing, mut cfl) = (spec.fluid.spacing, spec.numerics.cfl);
         if let Some(p) = spec.preset {
@@ -196,6 +201,40 @@ impl Scene {
             ));
         }
         let duration = positive("duration_s", spec.duration_s, 1000.0, "s")?;
+        let body_force = spec
+            .fluid
+            .body_force
+            .map(|a| -> Result<Vec2, SceneError> {
+                Ok(Vec2::new(
+                    in_range("fluid.body_force[0]", a[0], -100.0, 100.0, "m/s^2")?,
+                    in_range("fluid.body_force[1]", a[1], -100.0, 100.0, "m/s^2")?,
+                ))
+            })
+            .transpose()?;
+        if tank.periodic_x {
+            if spec.hand.is_some() {
+                return Err(err(
+                    "hand",
+                    "a periodic tank (tank.periodic_x) takes no hand",
+                ));
+            }
+            if water.has_free_surface() {
+                return Err(err(
+                    "tank.periodic_x",
+                    "a periodic tank must be full (no fill_height or region)",
+                ));
+            }
+            let support = 2.0 * numerics.smoothing_ratio * spacing;
+            if tank.width < 3.0 * support {
+                return Err(err(
+                    "tank.width",
+                    format!(
+                        "a periodic tank must be at least three kernel supports ({:.4} m) wide",
+                        3.0 * support
+                    ),
+                ));
+            }
+        }
         let object = spec
             .object
             .as_ref()
@@ -217,6 +256,7 @@ impl Scene {
             density,
             spacing,
             viscosity,
+            body_force,
             water,
             object,
             hand,

@@ -63,6 +63,11 @@ impl Default for SceneSpec {
 pub struct TankSpec {
     pub width: Real,
     pub height: Real,
+    /// (ours) Periodic in x instead of closed by side walls: the water leaving at `x = width`
+    /// comes back at `x = 0`, for validation channels (plane Poiseuille and Couette flows).
+    /// Default false; no hand and no free surface in a periodic tank.
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub periodic_x: bool,
 }
 
 impl Default for TankSpec {
@@ -70,6 +75,7 @@ impl Default for TankSpec {
         Self {
             width: 1.0,
             height: 1.0,
+            periodic_x: false,
         }
     }
 }
@@ -90,6 +96,10 @@ pub struct FluidSpec {
     /// `[x_min, y_min, x_max, y_max]`: fill only this box with water, with a free surface and
     /// gravity (a dam break); default `null`; not together with `fill_height`.
     pub region: Option<[Real; 4]>,
+    /// (ours) A uniform body acceleration on the water (m/s^2), e.g. the pressure gradient
+    /// that drives a channel flow; default `null` (none).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub body_force: Option<[Real; 2]>,
 }
 
 impl Default for FluidSpec {
@@ -100,6 +110,7 @@ impl Default for FluidSpec {
             viscosity: 0.0,
             fill_height: None,
             region: None,
+            body_force: None,
         }
     }
 }
