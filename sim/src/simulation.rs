@@ -197,12 +197,8 @@ impl Simulation {
             )
         };
         let effects = effects::for_scene(&scene);
-        let effect_limit = effects
-            .iter()
-            .map(|e| e.time_step_limit(&prm))
-            .fold(Real::INFINITY, Real::min);
         let dt0 = physics::stable_time_step(scene.numerics.cfl, kernel.h(), c0, body_speed, 0.0)
-            .min(effect_limit);
+            .min(effects::time_step_limit(&effects, &prm));
         let mut effect_names = vec!["pressure", "artificial_viscosity", "wall_boundary"];
         if prm.delta > 0.0 {
             effect_names.push("density_diffusion");
@@ -507,11 +503,6 @@ impl Simulation {
         let body_speed = self.solids.vel[self.solids.hand.clone()]
             .iter()
             .fold(0.0 as Real, |m, v| m.max(v.length()));
-        let effect_limit = self
-            .effects
-            .iter()
-            .map(|e| e.time_step_limit(&self.prm))
-            .fold(Real::INFINITY, Real::min);
         self.dt = physics::stable_time_step(
             self.scene.numerics.cfl,
             self.prm.kernel.h(),
@@ -519,7 +510,7 @@ impl Simulation {
             vmax.max(body_speed),
             amax,
         )
-        .min(effect_limit);
+        .min(effects::time_step_limit(&self.effects, &self.prm));
         if self.dt < self.dt_floor {
             return Err(self.instability(
                 self.fluid.pos[worst],

@@ -13,15 +13,7 @@ use sim::{SimResult, Simulation};
 const G: Real = 9.81;
 const RHO: Real = 1000.0;
 
-const OPTIONAL: [&str; 7] = [
-    "gravity",
-    "free_surface",
-    "body_force",
-    "laminar_viscosity",
-    "rigid_body",
-    "object_springs",
-    "finger_springs",
-];
+const OPTIONAL: [&str; 7] = sim::effects::NAMES;
 
 fn scene(json: &str) -> Scene {
     parse(json).unwrap_or_else(|e| panic!("{json}: {e}"))

@@ -58,16 +58,6 @@ const VARIANTS: [Variant; 6] = [
     }),
 ];
 
-/// The stages that belong to the optional effects.
-const EFFECT_STAGES: [&str; 6] = [
-    "gravity",
-    "free_surface",
-    "laminar_viscosity",
-    "rigid_body",
-    "object_springs",
-    "finger_springs",
-];
-
 pub fn run(a: Args) -> Result<()> {
     let base = scene::parse_spec(scene::EXAMPLE_SCENE_JSON)?;
     let mut rows = Vec::new();
@@ -81,7 +71,7 @@ pub fn run(a: Args) -> Result<()> {
         let effect_s: f64 = r
             .timings
             .iter()
-            .filter(|(k, _)| EFFECT_STAGES.contains(&k.as_str()))
+            .filter(|(k, _)| sim::effects::NAMES.contains(&k.as_str()))
             .fold(0.0, |sum, (_, v)| sum + v);
         rows.push(serde_json::json!({
             "effect": name,

@@ -37,6 +37,25 @@ use crate::result::SimResult;
 use crate::scene::{Motion, Object, Scene};
 use crate::units::Real;
 
+/// The names of every optional effect, as results list them.
+pub const NAMES: [&str; 7] = [
+    "gravity",
+    "free_surface",
+    "body_force",
+    "laminar_viscosity",
+    "rigid_body",
+    "object_springs",
+    "finger_springs",
+];
+
+/// The tightest time-step limit of `effects` (s), infinite when none has one.
+pub fn time_step_limit(effects: &[Box<dyn Effect>], prm: &Params) -> Real {
+    effects
+        .iter()
+        .map(|e| e.time_step_limit(prm))
+        .fold(Real::INFINITY, Real::min)
+}
+
 /// What an effect may read and change during a step.
 pub struct World<'a> {
     pub fluid: &'a mut Fluid,
