@@ -180,11 +180,9 @@ impl Simulation {
             spacing: dx,
             mirror_walls: free_surface,
             balanced_gravity: Vec2::ZERO,
-            hydrostatic_density_gradient: 0.0,
         };
         if free_surface {
             prm.balanced_gravity = prm.gravity * effects::lattice_gradient_factor(&prm);
-            prm.hydrostatic_density_gradient = rho0 / (c0 * c0);
         }
         let pad = (layers as Real + 2.0) * lattice.max_element() + support;
         let grid = if scene.tank.periodic_x {

@@ -39,8 +39,6 @@ pub struct SurfaceSprings {
     displacement: Vec<Vec2>,
     velocity: Vec<Vec2>,
     max_displacement: Real,
-    /// Shape of the structure operator: `L u = u + sum_springs ((u_a - u_b) . e) e`.
-    built: bool,
 }
 
 impl SurfaceSprings {
@@ -54,11 +52,11 @@ impl SurfaceSprings {
             displacement: Vec::new(),
             velocity: Vec::new(),
             max_displacement: 0.0,
-            built: false,
         }
     }
 
-    /// `y = L x`: the anchor springs and the network's axial springs per unit stiffness.
+    /// `y = L x`, `L u = u + sum_springs ((u_a - u_b) . e) e`: the anchor springs and the
+    /// network's axial springs per unit stiffness.
     fn structure(&self, x: &[Vec2], y: &mut [Vec2]) {
         y.copy_from_slice(x);
         for &(a, b, e) in &self.links {
@@ -127,7 +125,6 @@ impl SurfaceSprings {
         }
         self.displacement = vec![Vec2::ZERO; n];
         self.velocity = vec![Vec2::ZERO; n];
-        self.built = true;
     }
 }
 
@@ -141,7 +138,7 @@ impl Effect for SurfaceSprings {
     }
 
     fn move_solids(&mut self, w: &mut World, dt: Real) {
-        if !self.built || self.particles.is_empty() {
+        if self.particles.is_empty() {
             return;
         }
         let (k, c) = (self.spring.stiffness, self.spring.damping);

@@ -25,7 +25,8 @@ pub fn density_rate(fluid: &mut Fluid, solids: &Solids, grid: &Grid, prm: &Param
     let eta2 = prm.eta2();
     let diffusion = prm.delta * k.h() * prm.eos.c0;
     let w_dx = k.w(prm.spacing);
-    let hydrostatic = prm.hydrostatic_density_gradient;
+    // d rho / d (g . x) of water at rest, rho0 / c0^2; the term vanishes without gravity.
+    let hydrostatic = prm.eos.rho0 / (prm.eos.c0 * prm.eos.c0);
     let g = prm.gravity;
     let w0 = k.w(0.0);
     // With mirrored walls the image, of volume rho0 V_w / rho_i, approaches at 2 (v_i - v_w);
@@ -45,6 +46,11 @@ pub fn density_rate(fluid: &mut Fluid, solids: &Solids, grid: &Grid, prm: &Param
             let mut diff = 0.0;
             let mut gc = Vec2::ZERO;
             let mut ws = w0 * m / rhoi;
+            let wall_rate = if mirror {
+                2.0 * prm.eos.rho0 / rhoi
+            } else {
+                1.0
+            };
             grid.for_each_fluid(xi, pos, support, |j, xij, r| {
                 if j == i {
                     return;
@@ -66,12 +72,7 @@ pub fn density_rate(fluid: &mut Fluid, solids: &Solids, grid: &Grid, prm: &Param
                 }
                 let grad = k.grad(xiw, r);
                 let wiw = k.w(r);
-                let rate = if mirror {
-                    2.0 * prm.eos.rho0 / rhoi
-                } else {
-                    1.0
-                };
-                div += rate * solids.volume[w] * (vi - solids.vel[w]).dot(grad);
+                div += wall_rate * solids.volume[w] * (vi - solids.vel[w]).dot(grad);
                 gc += grad * (solids.volume[w] * super::shifting::weight(wiw, w_dx));
                 ws += solids.volume[w] * wiw;
             });

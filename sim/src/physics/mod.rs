@@ -44,9 +44,6 @@ pub struct Params {
     /// discrete equilibrium and the wall terms conserve energy. `false` keeps the form the
     /// immersed scenes, their datasets and accuracy studies were made with.
     pub mirror_walls: bool,
-    /// `d rho / d (g . x)` of the water at rest under gravity, `rho0 / c0^2` (kg s^2/m^5): what
-    /// the density diffusion leaves alone (0 without gravity).
-    pub hydrostatic_density_gradient: Real,
 }
 
 impl Params {
