@@ -112,22 +112,33 @@ impl Solids {
 }
 
 /// Signed distance to an axis-aligned box `c +- h` (m).
-fn box_sdf(p: Vec2, c: Vec2, h: Vec2) -> Real {
+pub(crate) fn box_sdf(p: Vec2, c: Vec2, h: Vec2) -> Real {
     let d = (p - c).abs() - h;
     d.max(Vec2::ZERO).length() + d.x.max(d.y).min(0.0)
 }
 
 /// Signed distance from a world point to the hand whose links are at `links` (m).
 pub fn hand_sdf(hand: &Hand, links: &[LinkState; LINK_COUNT], p: Vec2) -> Real {
-    let mut d = Real::INFINITY;
+    hand_sdf_link(hand, links, p).0
+}
+
+/// The signed distance to the hand and the link whose part (bar or fillet) is nearest.
+pub fn hand_sdf_link(hand: &Hand, links: &[LinkState; LINK_COUNT], p: Vec2) -> (Real, usize) {
+    let mut best = (Real::INFINITY, 0);
     for (link, c, h) in hand.bars() {
         let l = &links[link];
-        d = d.min(box_sdf(rotate(p - l.origin, -l.angle), c, h));
+        let d = box_sdf(rotate(p - l.origin, -l.angle), c, h);
+        if d < best.0 {
+            best = (d, link);
+        }
     }
     for (link, other) in Hand::fillets() {
-        d = d.min(hand.fillet_sdf(links, link, other, p));
+        let d = hand.fillet_sdf(links, link, other, p);
+        if d < best.0 {
+            best = (d, link);
+        }
     }
-    d
+    best
 }
 
 /// The hand's particles as `(link, sample)`: each bar on its own lattice with layers across

@@ -13,10 +13,12 @@
 //! [`output`] writes pictures and ParaView files.
 
 pub mod bodies;
+pub mod contact;
 pub mod effects;
 pub mod error;
 pub mod fluid;
 pub mod geometry;
+pub mod grid;
 pub mod hand;
 pub mod kernel;
 pub mod measure;
@@ -26,16 +28,20 @@ pub mod physics;
 pub mod result;
 pub mod scene;
 pub mod simulation;
+pub mod solver;
 pub mod study;
+pub mod summary;
 pub mod units;
 
 pub use error::{Instability, SceneError, SimError};
 pub use result::SimResult;
 pub use scene::Scene;
+pub use grid::GridSimulation;
 pub use simulation::Simulation;
+pub use solver::{start, Snapshot, Solver};
 
-/// Parses, checks and runs a scene: the one call most users need.
+/// Parses, checks and runs a scene with the method it names: the one call most users need.
 pub fn simulate_json(json: &str) -> Result<SimResult, SimError> {
     let scene = scene::parse(json)?;
-    Simulation::new(scene)?.run(|_| {})
+    start(scene)?.run(|_| {})
 }

@@ -28,7 +28,7 @@ pub struct Loads {
 }
 
 impl Loads {
-    fn empty(cells: usize) -> Loads {
+    pub fn empty(cells: usize) -> Loads {
         Loads {
             cell_forces: vec![Vec2::ZERO; cells],
             cell_moments: vec![0.0; cells],
@@ -36,12 +36,12 @@ impl Loads {
         }
     }
 
-    fn add(&mut self, cell: usize, arm: Vec2, f: Vec2) {
+    pub fn add(&mut self, cell: usize, arm: Vec2, f: Vec2) {
         self.cell_forces[cell] += f;
         self.cell_moments[cell] += cross(arm, f);
     }
 
-    fn close(mut self) -> Loads {
+    pub fn close(mut self) -> Loads {
         self.force = self.cell_forces.iter().fold(Vec2::ZERO, |a, b| a + *b);
         self.moment = self.cell_moments.iter().sum();
         self

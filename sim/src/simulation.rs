@@ -12,14 +12,12 @@ use crate::fluid::Fluid;
 use crate::geometry::SurfacePoint;
 use crate::hand::{LinkState, LINK_COUNT};
 use crate::kernel::Kernel;
-use crate::measure::{window_average, History, Loads};
+use crate::measure::{History, Loads};
 use crate::neighbors::Grid;
 use crate::physics::{self, Gauge, Params, Tait};
-use crate::result::{
-    Diagnostics, EndReason, HandSummary, ParticleCounts, PresetError, Resolution, Rotation, Series,
-    SimResult, Tendency,
-};
-use crate::scene::{Motion, Scene};
+use crate::result::{Diagnostics, EndReason, ParticleCounts, Resolution, SimResult};
+use crate::scene::{Method, Motion, Scene};
+use crate::summary::{summarise, RunRecord};
 use crate::units::{Real, Vec2};
 use std::collections::BTreeMap;
 use std::time::{Duration, Instant};
@@ -27,10 +25,6 @@ use std::time::{Duration, Instant};
 /// A fluid particle whose density strays this far from rest means the run has broken down
 /// (it is stopped); the trusted regime is under 3%.
 const DENSITY_DEVIATION_LIMIT: Real = 0.2;
-/// Net angular impulse, as a share of the cells' gross impulse, under which the rotation
-/// tendency is "none". The symmetric pinch gives 1e-16; the tilted and unequal-speed pinches
-/// 1.8% and 1.4% at the `fast` preset; rounding-level chaos at fine resolution stays under 0.5%.
-const ROTATION_THRESHOLD: Real = 0.005;
 /// Fluid is kept this many spacings clear of solid outlines when the tank is filled.
 const FILL_CLEARANCE: Real = 0.45;
 /// Automatic background pressure: `rho0 (k v_body)^2`, several times the deepest suction
@@ -276,31 +270,15 @@ impl Simulation {
         self.timed(Stage::Measure, |s| s.measure())
     }
 
-    /// When the run will end: the first time the hand's exact kinematics bring it within one
-    /// spacing of the (fixed) object, or `duration_s`.
+    /// When the run will end: the first time the hand's exact kinematics bring it within the
+    /// contact gap of the (fixed) object, or `duration_s`.
     pub fn predicted_end_time(&self) -> Real {
-        let (Some(h), Some(obj)) = (&self.scene.hand, &self.scene.object) else {
-            return self.scene.duration;
-        };
-        let n = 400;
-        for k in 0..=n {
-            let t = self.scene.duration * k as Real / n as Real;
-            let links = h.links_at(t);
-            let gap = self
-                .outline
-                .iter()
-                .map(|(l, p)| obj.sdf(links[*l].position(*p)))
-                .fold(Real::INFINITY, Real::min);
-            if gap <= self.scene.spacing {
-                return t;
-            }
-        }
-        self.scene.duration
+        crate::contact::predicted_end_time(&self.scene, &self.outline)
     }
 
     /// Why the run is over, or `None` while it goes on.
     pub fn end_reason(&self) -> Option<EndReason> {
-        if self.gap.is_some_and(|g| g <= self.scene.spacing) {
+        if self.gap.is_some_and(|g| g <= self.scene.numerics.contact_gap_m) {
             Some(EndReason::Contact)
         } else if self.time >= self.scene.duration * (1.0 - 1e-12) {
             Some(EndReason::MaxTime)
@@ -580,82 +558,16 @@ impl Simulation {
     // ----- the summary -----
 
     fn result(&self, wall: Duration) -> SimResult {
-        let window = self.scene.numerics.moment_window_s;
-        let h = &self.history;
-        let (moment_z, used) = h.window_average(window, |l| l.moment);
-        let fx = h.window_average(window, |l| l.force.x).0;
-        let fy = h.window_average(window, |l| l.force.y).0;
-        let cells = self
-            .scene
-            .object
-            .as_ref()
-            .map_or(0, |o| o.shape.cell_count());
-        let cell_moments: Vec<Real> = (0..cells)
-            .map(|c| h.window_average(window, |l| l.cell_moments[c]).0)
-            .collect();
-        let cell_forces: Vec<[Real; 2]> = (0..cells)
-            .map(|c| {
-                [
-                    h.window_average(window, |l| l.cell_forces[c].x).0,
-                    h.window_average(window, |l| l.cell_forces[c].y).0,
-                ]
-            })
-            .collect();
-        let end_reason = self.end_reason().unwrap_or(EndReason::MaxTime);
-        let stride = h.t.len().div_ceil(4000).max(1);
-        let keep = |k: usize| k.is_multiple_of(stride) || k + 1 == h.t.len();
-        let pick = |f: &dyn Fn(usize) -> Real| -> Vec<Real> {
-            (0..h.t.len()).filter(|k| keep(*k)).map(f).collect()
-        };
-        let series = Series {
-            t: pick(&|k| h.t[k]),
-            moment_z: pick(&|k| h.loads[k].moment),
-            force_x: pick(&|k| h.loads[k].force.x),
-            force_y: pick(&|k| h.loads[k].force.y),
-            ..Series::default()
-        };
-        let gross_force: Real = cell_forces.iter().map(|f| Vec2::from(*f).length()).sum();
-        // The rotation tendency is the sign of the angular impulse: the spin the object would
-        // have gained if it were free (eqs. 4.9-4.10), which integrates away the acoustic
-        // ringing that the end-window moment keeps. It is "none" when the impulse is under
-        // ROTATION_THRESHOLD of the cells' gross impulse (they cancel) or at rounding level.
-        let impulse = h.angular_impulse();
-        let gross_impulse = h.integral(|l| l.cell_moments.iter().map(|m| m.abs()).sum());
-        let size = self
-            .scene
-            .object
-            .as_ref()
-            .map_or(0.0, |o| o.shape.area().sqrt());
-        let gross_force_impulse = h.integral(|l| l.cell_forces.iter().map(|f| f.length()).sum());
-        let negligible = 1e-9 * gross_force_impulse * size;
-        let rotation =
-            if impulse.abs() <= ROTATION_THRESHOLD * gross_impulse || impulse.abs() <= negligible {
-                Rotation::None
-            } else if impulse > 0.0 {
-                Rotation::Counterclockwise
-            } else {
-                Rotation::Clockwise
-            };
-        let force = Vec2::new(fx, fy);
-        let translation = (force.length() > 0.05 * gross_force && gross_force > 0.0)
-            .then(|| force.normalize().to_array());
         let c0 = self.prm.eos.c0;
-        let hand = self.scene.hand.as_ref().map(|hd| {
-            let hand_force = self.solids.force[self.solids.hand.clone()]
-                .iter()
-                .fold(Vec2::ZERO, |a, b| a + *b);
-            HandSummary {
-                aperture_start: hd.aperture_at(0.0),
-                aperture_end: hd.aperture_at(self.time),
-                joints_end_deg: hd.joints_at(self.time).map(|a| a.to_degrees()),
-                force: hand_force.to_array(),
-            }
-        });
-        let mut result = SimResult {
-            end_reason,
-            contact_time_s: (end_reason == EndReason::Contact).then_some(self.time),
+        let hand_force = self.solids.force[self.solids.hand.clone()]
+            .iter()
+            .fold(Vec2::ZERO, |a, b| a + *b);
+        let mut result = summarise(RunRecord {
+            scene: &self.scene,
+            history: &self.history,
+            end_reason: self.end_reason().unwrap_or(EndReason::MaxTime),
             steps: self.steps,
-            sim_time_s: self.time,
+            time: self.time,
             wall_time_s: wall.as_secs_f64(),
             particles: ParticleCounts {
                 fluid: self.fluid.len(),
@@ -664,16 +576,6 @@ impl Simulation {
                 fingers: self.solids.hand.len(),
             },
             effects: self.effect_names.iter().map(|s| s.to_string()).collect(),
-            moment_z,
-            angular_impulse_z: impulse,
-            force: force.to_array(),
-            cell_moments,
-            cell_forces,
-            tendency: Tendency {
-                rotation,
-                translation,
-            },
-            series,
             diagnostics: Diagnostics {
                 max_density_deviation: self.max_density_deviation,
                 min_dt: if self.min_dt.is_finite() {
@@ -687,36 +589,26 @@ impl Simulation {
                 max_mach: self.max_speed / c0,
                 stable: self.max_density_deviation <= 0.03 && self.max_speed / c0 <= 0.2,
                 final_gap: self.gap,
-                reaction_moment_z: window_average(&h.t, &h.reaction_moment, window).0,
-                moment_window_std: h.moment_window_std(window),
+                reaction_moment_z: 0.0,
+                moment_window_std: 0.0,
             },
             resolution: Resolution {
-                method: "wcsph".into(),
+                method: Method::Sph.result_name().into(),
                 preset: self.scene.preset.map(|p| p.name().to_string()),
                 spacing: self.scene.spacing,
                 smoothing_length: self.prm.kernel.h(),
                 kernel: format!("{:?}", self.prm.kernel.kind()),
                 cfl: self.scene.numerics.cfl,
-                moment_window_s: used,
-                preset_error: self.scene.preset.map(|p| {
-                    let (mean, end) = p.measured_error();
-                    PresetError {
-                        mean_moment_rel_error: mean,
-                        moment_z_rel_error: end,
-                        source: "docs/accuracy/accuracy.md".into(),
-                    }
-                }),
+                moment_window_s: 0.0,
+                preset_error: self.scene.preset.map(|p| p.error(Method::Sph)),
             },
             timings: self
                 .timings
                 .iter()
                 .map(|(k, v)| (k.name().to_string(), v.as_secs_f64()))
                 .collect(),
-            hand,
-            pose: None,
-            velocity: None,
-            deformation: None,
-        };
+            hand_force,
+        });
         for e in &self.effects {
             e.report(&mut result);
         }
@@ -791,5 +683,62 @@ impl Simulation {
         }
         self.update_pressure();
         self.compute_forces();
+    }
+}
+
+impl crate::solver::Solver for Simulation {
+    fn step(&mut self) -> Result<(), Instability> {
+        Simulation::step(self)
+    }
+    fn time(&self) -> Real {
+        self.time
+    }
+    fn end_reason(&self) -> Option<EndReason> {
+        Simulation::end_reason(self)
+    }
+    fn scene(&self) -> &Scene {
+        &self.scene
+    }
+    fn predicted_end_time(&self) -> Real {
+        Simulation::predicted_end_time(self)
+    }
+    fn result(&self, wall: Duration) -> SimResult {
+        Simulation::result(self, wall)
+    }
+    fn snapshot(&self) -> crate::solver::Snapshot {
+        use crate::solver::PointKind;
+        let (f, s) = (&self.fluid, &self.solids);
+        let background = self.prm.eos.background;
+        let kind = (0..s.len()).map(|i| {
+            if s.walls.contains(&i) {
+                PointKind::Wall
+            } else if s.object.contains(&i) {
+                PointKind::Object
+            } else {
+                PointKind::Hand
+            }
+        });
+        crate::solver::Snapshot {
+            time: self.time,
+            spacing: self.scene.spacing,
+            cells: false,
+            position: f.pos.iter().chain(&s.pos).copied().collect(),
+            velocity: f.vel.iter().chain(&s.vel).copied().collect(),
+            pressure: f
+                .pressure
+                .iter()
+                .map(|p| p - background)
+                .chain(std::iter::repeat_n(0.0, s.len()))
+                .collect(),
+            kind: std::iter::repeat_n(PointKind::Fluid, f.len())
+                .chain(kind)
+                .collect(),
+        }
+    }
+    fn write_vtk(&self, w: &mut dyn std::io::Write) -> std::io::Result<()> {
+        crate::output::write_vtk(w, self)
+    }
+    fn size(&self) -> usize {
+        self.fluid.len() + self.solids.len()
     }
 }

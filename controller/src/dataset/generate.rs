@@ -11,7 +11,7 @@ use serde::{Deserialize, Serialize};
 use sim::result::EndReason;
 use sim::scene::SceneSpec;
 use sim::units::Real;
-use sim::{SimError, Simulation};
+use sim::SimError;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -86,7 +86,7 @@ pub fn simulate_spec(index: usize, spec: SceneSpec, min_contact_time_s: Real) ->
     let features = features(&spec);
     let outcome = sim::Scene::check(&spec)
         .map_err(SimError::from)
-        .and_then(|scene| Simulation::new(scene)?.run(|_| {}));
+        .and_then(|scene| sim::start(scene)?.run(|_| {}));
     let (usable, reason, result) = match outcome {
         Ok(r) if r.end_reason == EndReason::Contact && r.sim_time_s < min_contact_time_s => (
             false,

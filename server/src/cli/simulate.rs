@@ -3,7 +3,6 @@
 use anyhow::{Context, Result};
 use indicatif::{ProgressBar, ProgressStyle};
 use sim::scene::{self, Preset};
-use sim::Simulation;
 use std::path::PathBuf;
 
 #[derive(clap::Args)]
@@ -42,13 +41,13 @@ pub fn run(a: Args) -> Result<()> {
     }
     let checked = sim::Scene::check(&spec)?;
     let duration = checked.duration;
-    let mut sim = Simulation::new(checked)?;
+    let mut sim = sim::start(checked)?;
     let mut frames = match &a.out {
         Some(dir) => {
             std::fs::create_dir_all(dir)
                 .with_context(|| format!("--out: cannot create {}", dir.display()))?;
-            let mut w = sim::output::FrameWriter::new(dir.join("frames"), a.frames, &sim)?;
-            w.observe(&sim)?;
+            let mut w = sim::output::FrameWriter::new(dir.join("frames"), a.frames, sim.as_ref())?;
+            w.observe(sim.as_ref())?;
             Some(w)
         }
         None => None,
@@ -78,10 +77,10 @@ pub fn run(a: Args) -> Result<()> {
     let text = serde_json::to_string_pretty(&result)?;
     if let Some(dir) = &a.out {
         if let Some(f) = frames.as_mut() {
-            f.finish(&sim)?;
+            f.finish(sim.as_ref())?;
         }
         std::fs::write(dir.join("result.json"), &text)?;
-        sim::output::write_pictures(dir, &sim, &result)?;
+        sim::output::write_pictures(dir, sim.as_ref(), &result)?;
     }
     println!("{text}");
     Ok(())

@@ -288,7 +288,7 @@ fn simulate_until(
         };
         let run = sim::Scene::check(&spec)
             .map_err(SimError::from)
-            .and_then(|scene| sim::Simulation::new(scene)?.run_or_stop(&stop));
+            .and_then(|scene| sim::start(scene)?.run_or_stop(&stop));
         let mut out = Simulated {
             moment_z: None,
             end_window_moment_z: None,

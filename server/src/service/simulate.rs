@@ -4,7 +4,7 @@
 use super::problem::Problem;
 use super::AppState;
 use sim::scene::SceneSpec;
-use sim::{SimError, SimResult, Simulation};
+use sim::{SimError, SimResult};
 use std::time::Instant;
 
 /// Checks and runs `spec` on the pool; counts it in the metrics.
@@ -17,7 +17,7 @@ pub async fn run_scene(
         .pool
         .run(timeout, move |deadline| {
             let scene = sim::Scene::check(&spec)?;
-            let mut s = Simulation::new(scene)?;
+            let mut s = sim::start(scene)?;
             s.run_or_stop(&|| {
                 (Instant::now() > deadline).then(|| {
                     format!(

@@ -1,12 +1,13 @@
-//! ParaView-readable particle frames: one legacy-VTK polydata file per frame (`frame_NNNN.vtk`:
-//! points with velocity, gauge pressure, density and a `kind` tag 0 fluid, 1 wall, 2 object,
-//! 3 hand) and a `frames.pvd` collection that gives ParaView the time of each.
+//! ParaView-readable frames: one legacy-VTK file per frame (`frame_NNNN.vtk`; SPH writes
+//! polydata points with velocity, gauge pressure, density and a `kind` tag 0 fluid, 1 wall, 2
+//! object, 3 hand; the grid writes structured points with the same fields per cell) and a
+//! `frames.pvd` collection that gives ParaView the time of each.
 //!
 //! The legacy format is a few lines of ASCII; writing it directly avoids a dependency for
 //! something this small.
 
 use crate::units::Real;
-use crate::Simulation;
+use crate::{Simulation, Solver};
 use std::fmt::Write as _;
 use std::io::Write as _;
 use std::path::PathBuf;
@@ -23,7 +24,7 @@ pub struct FrameWriter {
 impl FrameWriter {
     /// Frames go to `dir`. The run's end is predicted from the hand's exact kinematics (the
     /// object is fixed), so frames cover the run even when contact ends it early.
-    pub fn new(dir: PathBuf, count: usize, sim: &Simulation) -> std::io::Result<Self> {
+    pub fn new(dir: PathBuf, count: usize, sim: &dyn Solver) -> std::io::Result<Self> {
         if count > 0 {
             std::fs::create_dir_all(&dir)?;
         }
@@ -43,7 +44,7 @@ impl FrameWriter {
     }
 
     /// Writes a frame if one is due at the simulation's current time.
-    pub fn observe(&mut self, sim: &Simulation) -> std::io::Result<()> {
+    pub fn observe(&mut self, sim: &dyn Solver) -> std::io::Result<()> {
         if self.written.len() + 1 < self.count && sim.time() >= self.next_time {
             self.write(sim)?;
             self.next_time += self.interval;
@@ -52,7 +53,7 @@ impl FrameWriter {
     }
 
     /// Writes the final frame and the `.pvd` collection.
-    pub fn finish(&mut self, sim: &Simulation) -> std::io::Result<()> {
+    pub fn finish(&mut self, sim: &dyn Solver) -> std::io::Result<()> {
         if self.count == 0 {
             return Ok(());
         }
@@ -67,11 +68,11 @@ impl FrameWriter {
         std::fs::write(self.dir.join("frames.pvd"), pvd)
     }
 
-    fn write(&mut self, sim: &Simulation) -> std::io::Result<()> {
+    fn write(&mut self, sim: &dyn Solver) -> std::io::Result<()> {
         let name = format!("frame_{:04}.vtk", self.written.len());
         let file = std::fs::File::create(self.dir.join(&name))?;
         let mut w = std::io::BufWriter::new(file);
-        write_vtk(&mut w, sim)?;
+        sim.write_vtk(&mut w)?;
         w.flush()?;
         self.written.push((sim.time(), name));
         Ok(())
@@ -79,7 +80,7 @@ impl FrameWriter {
 }
 
 /// Writes every particle of the simulation's current state as legacy VTK polydata.
-pub fn write_vtk(w: &mut impl std::io::Write, sim: &Simulation) -> std::io::Result<()> {
+pub fn write_vtk(w: &mut dyn std::io::Write, sim: &Simulation) -> std::io::Result<()> {
     let f = sim.fluid();
     let s = sim.solids();
     let n = f.len() + s.len();

@@ -3,7 +3,8 @@
 
 use crate::result::SimResult;
 use crate::units::Real;
-use crate::Simulation;
+use crate::solver::{PointKind, Snapshot};
+use crate::Solver;
 use plotters::prelude::*;
 use std::path::Path;
 use std::sync::Once;
@@ -27,10 +28,14 @@ fn io_err(e: impl std::fmt::Display) -> std::io::Error {
 }
 
 /// Writes `particles.png`, `pressure.png`, `moment.png` and (with an object) `cell_moments.png`.
-pub fn write_pictures(dir: &Path, sim: &Simulation, result: &SimResult) -> std::io::Result<()> {
+pub fn write_pictures(dir: &Path, sim: &dyn Solver, result: &SimResult) -> std::io::Result<()> {
     register_font();
-    draw_particles(&dir.join("particles.png"), sim, Field::Speed).map_err(io_err)?;
-    draw_particles(&dir.join("pressure.png"), sim, Field::Pressure).map_err(io_err)?;
+    let snap = sim.snapshot();
+    let tank = sim.scene().tank;
+    let pad = 3.0 * sim.scene().spacing;
+    let (lo, hi) = ((-pad, -pad), (tank.width + pad, tank.height + pad));
+    draw_particles_in(&dir.join("particles.png"), &snap, Field::Speed, lo, hi).map_err(io_err)?;
+    draw_particles_in(&dir.join("pressure.png"), &snap, Field::Pressure, lo, hi).map_err(io_err)?;
     draw_moment(&dir.join("moment.png"), result).map_err(io_err)?;
     if !result.cell_moments.is_empty() {
         draw_cell_moments(&dir.join("cell_moments.png"), result).map_err(io_err)?;
@@ -54,22 +59,11 @@ fn jet(x: Real) -> RGBColor {
 
 type DrawResult = Result<(), Box<dyn std::error::Error>>;
 
-pub fn draw_particles(path: &Path, sim: &Simulation, field: Field) -> DrawResult {
-    let tank = sim.scene().tank;
-    let pad = 3.0 * sim.scene().spacing;
-    draw_particles_in(
-        path,
-        sim,
-        field,
-        (-pad, -pad),
-        (tank.width + pad, tank.height + pad),
-    )
-}
-
-/// Draws the particles inside the box `lo..hi` (m).
+/// Draws the particles (or grid cells) of a snapshot inside the box `lo..hi` (m): the fluid
+/// coloured by `field`, walls grey, the object black and the hand red.
 pub fn draw_particles_in(
     path: &Path,
-    sim: &Simulation,
+    snap: &Snapshot,
     field: Field,
     lo_corner: (Real, Real),
     hi_corner: (Real, Real),
@@ -81,15 +75,16 @@ pub fn draw_particles_in(
     let root = BitMapBackend::new(path, (w, h)).into_drawing_area();
     root.fill(&WHITE)?;
     let (plot, bar) = root.split_horizontally(w - 140);
-    let f = sim.fluid();
-    let values: Vec<Real> = match field {
-        Field::Speed => f.vel.iter().map(|v| v.length()).collect(),
-        Field::Pressure => f
-            .pressure
-            .iter()
-            .map(|p| p - sim.params().eos.background)
-            .collect(),
-    };
+    let fluid: Vec<usize> = (0..snap.kind.len())
+        .filter(|k| snap.kind[*k] == PointKind::Fluid)
+        .collect();
+    let values: Vec<Real> = fluid
+        .iter()
+        .map(|k| match field {
+            Field::Speed => snap.velocity[*k].length(),
+            Field::Pressure => snap.pressure[*k],
+        })
+        .collect();
     let (lo, hi) = match field {
         Field::Speed => (0.0, values.iter().cloned().fold(1e-9, Real::max)),
         Field::Pressure => {
@@ -98,8 +93,8 @@ pub fn draw_particles_in(
         }
     };
     let title = match field {
-        Field::Speed => format!("speed, t = {:.3} s", sim.time()),
-        Field::Pressure => format!("gauge pressure, t = {:.3} s", sim.time()),
+        Field::Speed => format!("speed, t = {:.3} s", snap.time),
+        Field::Pressure => format!("gauge pressure, t = {:.3} s", snap.time),
     };
     let mut chart = ChartBuilder::on(&plot)
         .caption(title, ("sans-serif", 22))
@@ -114,35 +109,41 @@ pub fn draw_particles_in(
         .y_desc("y (m)")
         .label_style(("sans-serif", 14))
         .draw()?;
-    let radius = ((0.5 * sim.scene().spacing * px_per_m).round() as i32).max(1);
+    let radius = ((0.5 * snap.spacing * px_per_m).round() as i32).max(1);
+    let half = 0.5 * snap.spacing;
     let scale = |v: Real| (v - lo) / (hi - lo);
     let inside = |p: &crate::units::Vec2| {
         p.x > lo_corner.0 && p.y > lo_corner.1 && p.x < hi_corner.0 && p.y < hi_corner.1
     };
-    chart.draw_series(
-        f.pos
-            .iter()
-            .zip(&values)
-            .filter(|(p, _)| inside(p))
-            .map(|(p, v)| Circle::new((p.x, p.y), radius, jet(scale(*v)).filled())),
-    )?;
-    let s = sim.solids();
-    let solid_colour = |i: usize| {
-        if s.walls.contains(&i) {
-            RGBColor(150, 150, 150)
-        } else if s.object.contains(&i) {
-            BLACK
-        } else {
-            RGBColor(200, 0, 0)
-        }
+    let colour = |k: usize, value: Real| match snap.kind[k] {
+        PointKind::Fluid => jet(scale(value)),
+        PointKind::Wall => RGBColor(150, 150, 150),
+        PointKind::Object => BLACK,
+        PointKind::Hand => RGBColor(200, 0, 0),
     };
-    chart.draw_series(
-        s.pos
-            .iter()
-            .enumerate()
-            .filter(|(_, p)| inside(p))
-            .map(|(i, p)| Circle::new((p.x, p.y), radius, solid_colour(i).filled())),
-    )?;
+    let solid: Vec<usize> = (0..snap.kind.len())
+        .filter(|k| snap.kind[*k] != PointKind::Fluid)
+        .collect();
+    let points = fluid
+        .iter()
+        .zip(&values)
+        .map(|(k, v)| (*k, *v))
+        .chain(solid.iter().map(|k| (*k, 0.0)))
+        .filter(|(k, _)| inside(&snap.position[*k]));
+    if snap.cells {
+        chart.draw_series(points.map(|(k, v)| {
+            let p = snap.position[k];
+            Rectangle::new(
+                [(p.x - half, p.y - half), (p.x + half, p.y + half)],
+                colour(k, v).filled(),
+            )
+        }))?;
+    } else {
+        chart.draw_series(points.map(|(k, v)| {
+            let p = snap.position[k];
+            Circle::new((p.x, p.y), radius, colour(k, v).filled())
+        }))?;
+    }
     // Colour bar.
     let unit = if field == Field::Speed { "m/s" } else { "Pa" };
     let mut cb = ChartBuilder::on(&bar)

@@ -3,7 +3,8 @@
 //! tank for its whole prescribed motion, and the particle count under [`MAX_PARTICLES`].
 
 use super::spec::{
-    ComplianceSpec, FluidSpec, HandSpec, Motion, NumericsSpec, ObjectSpec, SceneSpec, ShapeKind,
+    ComplianceSpec, FluidSpec, HandSpec, Method, Motion, NumericsSpec, ObjectSpec, SceneSpec,
+    ShapeKind,
 };
 use crate::error::SceneError;
 use crate::geometry::{self_intersects, signed_area, Shape};
@@ -13,6 +14,8 @@ use crate::units::{rotate, Real, Vec2};
 /// The most particles (fluid and solid together) one run may have. At about 250 bytes each
 /// this is 0.5 GB, and at the measured rate on 2 cores such a run takes hours.
 pub const MAX_PARTICLES: usize = 2_000_000;
+/// The most grid cells one run of the grid method may have (about 0.4 GB of fields).
+pub const MAX_CELLS: usize = 4_000_000;
 
 /// A validated scene, in SI units and radians.
 #[derive(Debug, Clone, PartialEq)]
@@ -183,7 +186,7 @@ impl Scene {
         };
         let (mut spacing, mut cfl) = (spec.fluid.spacing, spec.numerics.cfl);
         if let Some(p) = spec.preset {
-            (spacing, cfl) = p.settings();
+            (spacing, cfl) = p.settings_for(spec.numerics.method);
         }
         let fluid = FluidSpec {
             spacing,
@@ -194,6 +197,9 @@ impl Scene {
             ..spec.numerics.clone()
         })?;
         let (density, spacing, viscosity, water) = check_fluid(&fluid, &tank)?;
+        if numerics.method == Method::Grid {
+            check_grid_can_carry(spec, &water, spacing)?;
+        }
         if water.has_free_surface() && numerics.background_pressure.is_some_and(|p| p != 0.0) {
             return Err(err(
                 "numerics.background_pressure",
@@ -266,6 +272,19 @@ impl Scene {
             numerics,
         };
         scene.check_clearance()?;
+        if scene.numerics.method == Method::Grid {
+            let cells = ((tank.width / spacing).round() * (tank.height / spacing).round()) as usize;
+            if cells > MAX_CELLS {
+                return Err(err(
+                    "fluid.spacing",
+                    format!(
+                        "cell size {spacing} m needs {cells} grid cells, over the limit of \
+                         {MAX_CELLS}; use a coarser spacing or a smaller tank"
+                    ),
+                ));
+            }
+            return Ok(scene);
+        }
         let n = scene.estimated_particles();
         if n > MAX_PARTICLES {
             return Err(err(
@@ -311,13 +330,13 @@ impl Scene {
                     "the hand overlaps the object at the start; move the palm or open the joints",
                 ));
             }
-            if gap <= self.spacing {
+            let contact = self.numerics.contact_gap_m;
+            if gap <= contact {
                 return Err(err(
                     "hand",
                     format!(
-                        "a finger starts {gap:.4} m from the object, within one particle spacing \
-                         ({} m): that is contact at the start",
-                        self.spacing
+                        "a finger starts {gap:.4} m from the object, within the contact gap \
+                         numerics.contact_gap_m ({contact} m): that is contact at the start"
                     ),
                 ));
             }
@@ -388,7 +407,45 @@ fn check_numerics(n: &NumericsSpec) -> Result<NumericsSpec, SceneError> {
         10.0,
         "s",
     )?;
+    positive("numerics.contact_gap_m", n.contact_gap_m, 1.0, "m")?;
     Ok(n.clone())
+}
+
+/// What the grid method cannot simulate is refused naming `numerics.method`, and its bodies
+/// must be two cells thick (the immersed boundary smears a surface over two cells).
+fn check_grid_can_carry(spec: &SceneSpec, water: &Water, spacing: Real) -> Result<(), SceneError> {
+    let refuse = |what: &str| {
+        Err(err(
+            "numerics.method",
+            format!("the grid method cannot simulate {what}; use \"sph\" for this scene"),
+        ))
+    };
+    if water.has_free_surface() {
+        return refuse("a free surface (fluid.fill_height, fluid.region: dipping, dam break)");
+    }
+    if let Some(o) = &spec.object {
+        if o.compliance.is_some() {
+            return refuse("a compliant object (object.compliance)");
+        }
+    }
+    if let Some(h) = &spec.hand {
+        if h.compliance.is_some() {
+            return refuse("flexible fingers (hand.compliance)");
+        }
+        if h.thickness.is_finite() && h.thickness < 2.0 * spacing {
+            return Err(err(
+                "hand.thickness",
+                format!(
+                    "fingers {} m thick are thinner than two grid cells ({spacing} m each): the \
+                     immersed boundary cannot keep the water out; refine fluid.spacing to at most \
+                     {}",
+                    h.thickness,
+                    0.5 * h.thickness
+                ),
+            ));
+        }
+    }
+    Ok(())
 }
 
 fn check_fluid(f: &FluidSpec, tank: &Tank) -> Result<(Real, Real, Real, Water), SceneError> {

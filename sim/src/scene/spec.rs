@@ -277,14 +277,53 @@ impl Default for HandSpec {
     }
 }
 
-/// Relative errors measured for each preset by `preshape study accuracy`: the larger of the two
-/// committed studies (`docs/accuracy/`, the unequal-speed pinch against spacing 0.005, and
-/// `docs/accuracy/tilted/`, the tilted pinch against 0.007), as (mean moment, end-window moment).
-const FAST_ERR: (Real, Real) = (0.349, 3.378);
-const STANDARD_ERR: (Real, Real) = (0.046, 9.098);
-const ACCURATE_ERR: (Real, Real) = (0.107, 1.148);
+/// The fluid method of a run (`numerics.method`).
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, Default, PartialOrd, Ord)]
+#[serde(rename_all = "snake_case")]
+pub enum Method {
+    /// Weakly compressible SPH, fingers and object as "solidified fluid" particles (default).
+    #[default]
+    Sph,
+    /// Incompressible Navier-Stokes on a staggered grid with the solids immersed (BDIM).
+    Grid,
+}
 
-/// Resolution presets: accuracy traded for time (SPEC section 4).
+impl Method {
+    pub const ALL: [Method; 2] = [Method::Sph, Method::Grid];
+
+    /// The name in scenes and results (`resolution.method`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Method::Sph => "sph",
+            Method::Grid => "grid",
+        }
+    }
+
+    /// What `resolution.method` says.
+    pub fn result_name(self) -> &'static str {
+        self.name()
+    }
+
+    pub fn parse(s: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|m| m.name() == s)
+    }
+}
+
+fn is_sph(m: &Method) -> bool {
+    *m == Method::Sph
+}
+
+fn is_default_gap(g: &Real) -> bool {
+    *g == DEFAULT_CONTACT_GAP_M
+}
+
+/// The default `numerics.contact_gap_m`: the run ends when a finger's surface is this close to
+/// the object (m), whatever the method and resolution. 2 cm is the gap at which the SPH `fast`
+/// datasets (spacing 0.02 m, contact "within one spacing") ended, so their samples keep their
+/// meaning.
+pub const DEFAULT_CONTACT_GAP_M: Real = 0.02;
+
+/// Resolution presets: accuracy traded for time (SPEC section 4), one ladder per method.
 #[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq)]
 #[serde(rename_all = "snake_case")]
 pub enum Preset {
@@ -296,22 +335,51 @@ pub enum Preset {
 impl Preset {
     pub const ALL: [Preset; 3] = [Preset::Fast, Preset::Standard, Preset::Accurate];
 
-    /// `(spacing m, CFL safety factor)` of the preset.
-    pub fn settings(self) -> (Real, Real) {
-        match self {
-            Preset::Fast => (0.02, 0.3),
-            Preset::Standard => (0.01, 0.25),
-            Preset::Accurate => (0.007, 0.2),
+    /// `(spacing m, CFL safety factor)` of the preset for `method`.
+    pub fn settings_for(self, method: Method) -> (Real, Real) {
+        match (method, self) {
+            (Method::Sph, Preset::Fast) => (0.02, 0.3),
+            (Method::Sph, Preset::Standard) => (0.01, 0.25),
+            (Method::Sph, Preset::Accurate) => (0.007, 0.2),
+            (Method::Grid, Preset::Fast) => GRID_FAST,
+            (Method::Grid, Preset::Standard) => GRID_STANDARD,
+            (Method::Grid, Preset::Accurate) => GRID_ACCURATE,
         }
     }
 
-    /// The relative errors of the preset's moments measured by the accuracy studies committed
-    /// in `docs/accuracy/`: `(mean moment over the common interval, end-window moment_z)`.
+    /// The SPH settings (the datasets' method).
+    pub fn settings(self) -> (Real, Real) {
+        self.settings_for(Method::Sph)
+    }
+
+    /// The relative errors of the preset's moments measured by the committed accuracy studies:
+    /// `(mean moment over the common interval, end-window moment_z)`.
+    pub fn measured_error_for(self, method: Method) -> (Real, Real) {
+        match (method, self) {
+            (Method::Sph, Preset::Fast) => SPH_FAST_ERR,
+            (Method::Sph, Preset::Standard) => SPH_STANDARD_ERR,
+            (Method::Sph, Preset::Accurate) => SPH_ACCURATE_ERR,
+            (Method::Grid, Preset::Fast) => GRID_FAST_ERR,
+            (Method::Grid, Preset::Standard) => GRID_STANDARD_ERR,
+            (Method::Grid, Preset::Accurate) => GRID_ACCURATE_ERR,
+        }
+    }
+
+    /// The SPH errors.
     pub fn measured_error(self) -> (Real, Real) {
-        match self {
-            Preset::Fast => (FAST_ERR.0, FAST_ERR.1),
-            Preset::Standard => (STANDARD_ERR.0, STANDARD_ERR.1),
-            Preset::Accurate => (ACCURATE_ERR.0, ACCURATE_ERR.1),
+        self.measured_error_for(Method::Sph)
+    }
+
+    /// The error this preset carried in its method's accuracy study, for a result.
+    pub fn error(self, method: Method) -> crate::result::PresetError {
+        let (mean, end) = self.measured_error_for(method);
+        crate::result::PresetError {
+            mean_moment_rel_error: mean,
+            moment_z_rel_error: end,
+            source: match method {
+                Method::Sph => "docs/accuracy/accuracy.md".into(),
+                Method::Grid => "docs/accuracy/grid/accuracy.md".into(),
+            },
         }
     }
 
@@ -327,6 +395,22 @@ impl Preset {
         Self::ALL.into_iter().find(|p| p.name() == s)
     }
 }
+
+/// SPH: the larger of the two committed studies (`docs/accuracy/`, the unequal-speed pinch
+/// against spacing 0.005, and `docs/accuracy/tilted/`, the tilted pinch against 0.007), as
+/// (mean moment, end-window moment).
+const SPH_FAST_ERR: (Real, Real) = (0.349, 3.378);
+const SPH_STANDARD_ERR: (Real, Real) = (0.046, 9.098);
+const SPH_ACCURATE_ERR: (Real, Real) = (0.107, 1.148);
+/// Grid presets `(cell size m, CFL)`.
+const GRID_FAST: (Real, Real) = (0.01, 0.5);
+const GRID_STANDARD: (Real, Real) = (0.005, 0.5);
+const GRID_ACCURATE: (Real, Real) = (0.0033, 0.4);
+/// Grid: measured by `preshape study accuracy --method grid` (`docs/accuracy/grid/`), the
+/// larger of the unequal-speed and tilted pinches, against the finest grid.
+const GRID_FAST_ERR: (Real, Real) = (Real::NAN, Real::NAN);
+const GRID_STANDARD_ERR: (Real, Real) = (Real::NAN, Real::NAN);
+const GRID_ACCURATE_ERR: (Real, Real) = (Real::NAN, Real::NAN);
 
 /// Numerical settings; every one has a physically chosen default.
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
@@ -359,6 +443,14 @@ pub struct NumericsSpec {
     /// Window at the end of the run over which `moment_z`, `force` and `cell_moments` are
     /// averaged (s), default 0.05.
     pub moment_window_s: Real,
+    /// `sph` (default) or `grid`: the fluid method (see the README).
+    #[serde(skip_serializing_if = "is_sph")]
+    pub method: Method,
+    /// The run ends at contact: when a finger's surface comes within this gap of the object
+    /// (m), default [`DEFAULT_CONTACT_GAP_M`] for every method and resolution. A scene whose
+    /// fingers start this close is refused.
+    #[serde(skip_serializing_if = "is_default_gap")]
+    pub contact_gap_m: Real,
 }
 
 impl Default for NumericsSpec {
@@ -375,6 +467,8 @@ impl Default for NumericsSpec {
             density_diffusion: 0.1,
             particle_shifting: true,
             moment_window_s: 0.05,
+            method: Method::Sph,
+            contact_gap_m: DEFAULT_CONTACT_GAP_M,
         }
     }
 }

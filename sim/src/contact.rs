@@ -1,0 +1,36 @@
+//! Contact between the hand and the object, defined physically for every method: the run ends
+//! when a finger's surface comes within `numerics.contact_gap_m` of the object, so runs at
+//! different resolutions end at the same instant.
+
+use crate::hand::{LinkState, LINK_COUNT};
+use crate::scene::Scene;
+use crate::units::{Real, Vec2};
+
+/// The smallest distance from the hand's outline points `(link, local)` at link states `links`
+/// to the object (m); `None` without both.
+pub fn gap(scene: &Scene, outline: &[(usize, Vec2)], links: &[LinkState; LINK_COUNT]) -> Option<Real> {
+    let obj = scene.object.as_ref()?;
+    scene.hand.as_ref()?;
+    Some(
+        outline
+            .iter()
+            .map(|(l, p)| obj.sdf(links[*l].position(*p)))
+            .fold(Real::INFINITY, Real::min),
+    )
+}
+
+/// When the hand's exact kinematics bring it within the contact gap of the object as placed at
+/// the start, or `duration_s`: the predicted end of the run (a free object may end it sooner).
+pub fn predicted_end_time(scene: &Scene, outline: &[(usize, Vec2)]) -> Real {
+    let Some(h) = &scene.hand else {
+        return scene.duration;
+    };
+    let n = 400;
+    for k in 0..=n {
+        let t = scene.duration * k as Real / n as Real;
+        if gap(scene, outline, &h.links_at(t)).is_some_and(|g| g <= scene.numerics.contact_gap_m) {
+            return t;
+        }
+    }
+    scene.duration
+}

@@ -1,0 +1,351 @@
+//! The incompressible flow on the grid and its time step: Heun's predictor-corrector (second
+//! order in time, two projections per step), each stage blended with the solids (BDIM) and
+//! projected onto divergence-free fields.
+//!
+//! With `R(u)` the convection and viscosity ([`super::advection`]), `mu` the faces' fluid
+//! fraction, `V` the solids' velocity and `P(.)` the projection `u - mu grad phi`,
+//! `div(mu grad phi) = div u`:
+//! ```text
+//! u1    = P( mu (u0 + dt (R(u0) + g)) + (1 - mu) V )                     phi1
+//! u_new = P( mu (u0 + u1 + dt (R(u1) + g)) / 2 + (1 - mu) V )            phi2
+//! ```
+//! The pressure over the step is `p = rho (phi1 / 2 + phi2) / dt`. The solids' forcing on the
+//! fluid is what the blend adds to the pure-fluid update with the same pressures,
+//! `u_new - [u0 + dt/2 (R(u0) + R(u1) + 2 g) - grad phi1 / 2 - grad phi2]`, non-zero only
+//! where `mu < 1`; its sum over the faces a solid owns is that solid's load with the sign
+//! reversed (the immersed-boundary cross-check of the surface integral).
+
+use super::advection::{self, Unknowns};
+use super::field::{Array, Boundaries, Layout, Velocity};
+use super::immersed::FaceSolids;
+use super::poisson::{Poisson, SolveReport};
+use crate::units::{Real, Vec2};
+use std::time::{Duration, Instant};
+
+/// Relative residual of each pressure solve.
+pub const POISSON_TOLERANCE: Real = 1e-8;
+/// Smallest Poisson coefficient of a face (its fluid fraction otherwise). Deep inside a solid
+/// the coefficient would be 0 and its cells cut off; but where two solids or two links meet,
+/// the sampled rigid velocities jump, the cut-off cells hold a net source, and the open
+/// region's problem would be incompatible (the excess spread over the whole tank as a spurious
+/// divergence). With a floor the interior takes part and absorbs the jump itself: the whole box
+/// is one closed Neumann problem, compatible by construction.
+pub const MIN_COEFFICIENT: Real = 1e-3;
+/// Most preconditioned CG iterations of one solve.
+pub const POISSON_MAX_ITERATIONS: usize = 200;
+
+/// What one step did.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct StepReport {
+    pub poisson: [SolveReport; 2],
+    /// Largest `|div u| dt` after the step: the volume a cell gains or loses per step, as a
+    /// share of its own.
+    pub volume_error: Real,
+}
+
+/// Time spent in each part of the step.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct FlowTimings {
+    pub convection: Duration,
+    pub poisson: Duration,
+    pub blend: Duration,
+}
+
+/// The state of the flow.
+#[derive(Debug, Clone)]
+pub struct Flow {
+    pub layout: Layout,
+    pub bc: Boundaries,
+    /// Kinematic viscosity (m^2/s).
+    pub nu: Real,
+    pub rho: Real,
+    /// A uniform acceleration of the fluid (m/s^2).
+    pub body_force: Vec2,
+    pub vel: Velocity,
+    /// The solids on the faces at the end of the step being taken.
+    pub solids: FaceSolids,
+    /// Gauge pressure at the cell centres over the last step (Pa), row-major.
+    pub pressure: Vec<Real>,
+    /// The solids' forcing of the last step (velocity change on each face, m/s).
+    pub forcing: Velocity,
+    phi: [Vec<Real>; 2],
+    pub timings: FlowTimings,
+}
+
+impl Flow {
+    /// A fluid at rest with no solids.
+    pub fn new(layout: Layout, bc: Boundaries, nu: Real, rho: Real) -> Flow {
+        let n = layout.cells();
+        Flow {
+            layout,
+            bc,
+            nu,
+            rho,
+            body_force: Vec2::ZERO,
+            vel: Velocity::zeros(&layout),
+            solids: FaceSolids::none(&layout),
+            pressure: vec![0.0; n],
+            forcing: Velocity::zeros(&layout),
+            phi: [vec![0.0; n], vec![0.0; n]],
+            timings: FlowTimings::default(),
+        }
+    }
+
+    fn unknowns(&self) -> (Unknowns, Unknowns) {
+        let (nx, ny) = (self.layout.nx, self.layout.ny);
+        let ui = if self.bc.periodic_x { (0, nx) } else { (1, nx) };
+        let vj = if self.bc.periodic_y { (0, ny) } else { (1, ny) };
+        (
+            Unknowns { i: ui, j: (0, ny) },
+            Unknowns { i: (0, nx), j: vj },
+        )
+    }
+
+    /// The convective outflow at the right side of a channel, `du/dt + U du/dx = 0` with `U`
+    /// the mean inflow, scaled to carry exactly the inflow's volume.
+    fn outflow(&self, u0: &Array, dt: Real) -> Option<Vec<Real>> {
+        let inflow = self.bc.inflow.as_ref()?;
+        let (nx, ny) = (self.layout.nx as isize, self.layout.ny);
+        let mean_in = inflow.iter().sum::<Real>() / ny as Real;
+        let c = (mean_in * dt / self.layout.dx).clamp(0.0, 1.0);
+        let mut out: Vec<Real> = (0..ny as isize)
+            .map(|j| u0.at(nx, j) - c * (u0.at(nx, j) - u0.at(nx - 1, j)))
+            .collect();
+        let total: Real = out.iter().sum();
+        if total.abs() > 1e-300 {
+            let scale = inflow.iter().sum::<Real>() / total;
+            out.iter_mut().for_each(|u| *u *= scale);
+        }
+        Some(out)
+    }
+
+    /// `mu (fluid) + (1 - mu) V` on the unknown faces, the outflow set, ghosts filled.
+    fn blend(&self, fluid: &mut Velocity, outflow: &Option<Vec<Real>>) {
+        let s = &self.solids;
+        for (a, (m, v)) in [
+            (&mut fluid.u, (&s.mu.u, &s.velocity.u)),
+            (&mut fluid.v, (&s.mu.v, &s.velocity.v)),
+        ] {
+            a.data
+                .iter_mut()
+                .zip(m.data.iter().zip(&v.data))
+                .for_each(|(x, (m, v))| *x = m * *x + (1.0 - m) * v);
+        }
+        if let Some(out) = outflow {
+            let nx = self.layout.nx as isize;
+            for (j, u) in out.iter().enumerate() {
+                fluid.u.set(nx, j as isize, *u);
+            }
+        }
+        fluid.apply_boundaries(&self.layout, &self.bc);
+    }
+
+    /// Projects `vel` onto a divergence-free field: solves `div(mu grad phi) = div u` (warm
+    /// started from `phi`), then `u -= mu grad phi`.
+    fn project(&mut self, vel: &mut Velocity, which: usize) -> SolveReport {
+        let l = self.layout;
+        let (nx, ny) = (l.nx, l.ny);
+        let mu = &self.solids.mu;
+        // Face coefficients mu * face length / distance, and b = -div u * cell area.
+        let coefficient = |m: Real| m.max(MIN_COEFFICIENT);
+        let cx: Vec<Real> = (0..(nx + 1) * ny)
+            .map(|k| {
+                coefficient(mu.u.at((k % (nx + 1)) as isize, (k / (nx + 1)) as isize)) * l.dy
+                    / l.dx
+            })
+            .collect();
+        let cy: Vec<Real> = (0..nx * (ny + 1))
+            .map(|k| coefficient(mu.v.at((k % nx) as isize, (k / nx) as isize)) * l.dx / l.dy)
+            .collect();
+        let poisson = Poisson::new(nx, ny, (self.bc.periodic_x, self.bc.periodic_y), cx, cy);
+        let mut b: Vec<Real> = (0..nx * ny)
+            .map(|k| {
+                let (i, j) = ((k % nx) as isize, (k / nx) as isize);
+                -((vel.u.at(i + 1, j) - vel.u.at(i, j)) * l.dy
+                    + (vel.v.at(i, j + 1) - vel.v.at(i, j)) * l.dx)
+            })
+            .collect();
+        let (uk, vk) = self.unknowns();
+        let phi = &mut self.phi[which];
+        let report = poisson.solve(&mut b, phi, POISSON_TOLERANCE, POISSON_MAX_ITERATIONS);
+        // A solves -div(mu grad phi) = -div u, i.e. div(mu grad phi) = div u.
+        let phi = &self.phi[which];
+        let mu = &self.solids.mu;
+        let at = |i: isize, j: isize| -> Real {
+            let ii = i.rem_euclid(nx as isize) as usize;
+            let jj = j.rem_euclid(ny as isize) as usize;
+            phi[jj * nx + ii]
+        };
+        for j in uk.j.0..uk.j.1 {
+            for i in uk.i.0..uk.i.1 {
+                let (i, j) = (i as isize, j as isize);
+                let g = (at(i, j) - at(i - 1, j)) / l.dx;
+                let m = coefficient(mu.u.at(i, j));
+                vel.u.set(i, j, vel.u.at(i, j) - m * g);
+            }
+        }
+        for j in vk.j.0..vk.j.1 {
+            for i in vk.i.0..vk.i.1 {
+                let (i, j) = (i as isize, j as isize);
+                let g = (at(i, j) - at(i, j - 1)) / l.dy;
+                let m = coefficient(mu.v.at(i, j));
+                vel.v.set(i, j, vel.v.at(i, j) - m * g);
+            }
+        }
+        vel.apply_boundaries(&l, &self.bc);
+        report
+    }
+
+    /// `grad phi` on the unknown faces of both components (zero elsewhere).
+    fn gradient(&self, phi: &[Real]) -> Velocity {
+        let l = self.layout;
+        let (nx, ny) = (l.nx, l.ny);
+        let at = |i: isize, j: isize| -> Real {
+            phi[(j.rem_euclid(ny as isize) as usize) * nx + i.rem_euclid(nx as isize) as usize]
+        };
+        let mut g = Velocity::zeros(&l);
+        let (uk, vk) = self.unknowns();
+        for j in uk.j.0..uk.j.1 {
+            for i in uk.i.0..uk.i.1 {
+                let (i, j) = (i as isize, j as isize);
+                g.u.set(i, j, (at(i, j) - at(i - 1, j)) / l.dx);
+            }
+        }
+        for j in vk.j.0..vk.j.1 {
+            for i in vk.i.0..vk.i.1 {
+                let (i, j) = (i as isize, j as isize);
+                g.v.set(i, j, (at(i, j) - at(i, j - 1)) / l.dy);
+            }
+        }
+        g
+    }
+
+    /// `base + w dt (R + g)` on the unknown faces; other faces keep `base`'s values.
+    fn explicit(&self, base: &Velocity, r: &Velocity, w: Real, dt: Real) -> Velocity {
+        let mut out = base.clone();
+        let (uk, vk) = self.unknowns();
+        let g = self.body_force;
+        for j in uk.j.0..uk.j.1 {
+            for i in uk.i.0..uk.i.1 {
+                let (i, j) = (i as isize, j as isize);
+                out.u.set(i, j, base.u.at(i, j) + w * dt * (r.u.at(i, j) + g.x));
+            }
+        }
+        for j in vk.j.0..vk.j.1 {
+            for i in vk.i.0..vk.i.1 {
+                let (i, j) = (i as isize, j as isize);
+                out.v.set(i, j, base.v.at(i, j) + w * dt * (r.v.at(i, j) + g.y));
+            }
+        }
+        out
+    }
+
+    /// Advances the flow by `dt`; `self.solids` must already hold the solids at the step's end.
+    pub fn step(&mut self, dt: Real) -> StepReport {
+        let l = self.layout;
+        let (uk, vk) = self.unknowns();
+        self.vel.apply_boundaries(&l, &self.bc);
+        let u0 = self.vel.clone();
+        let outflow = self.outflow(&u0.u, dt);
+        let t = Instant::now();
+        let mut r0 = Velocity::zeros(&l);
+        advection::rhs(&l, &u0, self.nu, uk, vk, &mut r0);
+        self.timings.convection += t.elapsed();
+        // Predictor.
+        let t = Instant::now();
+        let mut u1 = self.explicit(&u0, &r0, 1.0, dt);
+        self.blend(&mut u1, &outflow);
+        self.timings.blend += t.elapsed();
+        let t = Instant::now();
+        let rep1 = self.project(&mut u1, 0);
+        self.timings.poisson += t.elapsed();
+        // Corrector.
+        let t = Instant::now();
+        let mut r1 = Velocity::zeros(&l);
+        advection::rhs(&l, &u1, self.nu, uk, vk, &mut r1);
+        self.timings.convection += t.elapsed();
+        let t = Instant::now();
+        let mut mean = u0.clone();
+        for (m, a) in [(&mut mean.u, &u1.u), (&mut mean.v, &u1.v)] {
+            m.data
+                .iter_mut()
+                .zip(&a.data)
+                .for_each(|(m, a)| *m = 0.5 * (*m + a));
+        }
+        let mut u2 = self.explicit(&mean, &r1, 0.5, dt);
+        self.blend(&mut u2, &outflow);
+        self.timings.blend += t.elapsed();
+        let t = Instant::now();
+        let rep2 = self.project(&mut u2, 1);
+        self.timings.poisson += t.elapsed();
+        // Pressure over the step and the solids' forcing.
+        let t = Instant::now();
+        let scale = self.rho / dt;
+        self.pressure = self.phi[0]
+            .iter()
+            .zip(&self.phi[1])
+            .map(|(a, b)| scale * (0.5 * a + b))
+            .collect();
+        let g1 = self.gradient(&self.phi[0]);
+        let g2 = self.gradient(&self.phi[1]);
+        let g = self.body_force;
+        let mut forcing = Velocity::zeros(&l);
+        for (f, (new, (old, (ra, (rb, (ga, (gb, gc))))))) in [
+            (
+                &mut forcing.u,
+                (&u2.u, (&u0.u, (&r0.u, (&r1.u, (&g1.u, (&g2.u, g.x)))))),
+            ),
+            (
+                &mut forcing.v,
+                (&u2.v, (&u0.v, (&r0.v, (&r1.v, (&g1.v, (&g2.v, g.y)))))),
+            ),
+        ] {
+            for k in 0..f.data.len() {
+                f.data[k] = new.data[k] - old.data[k] - 0.5 * dt * (ra.data[k] + rb.data[k])
+                    - dt * gc
+                    + 0.5 * ga.data[k]
+                    + gb.data[k];
+            }
+        }
+        self.forcing = forcing;
+        self.vel = u2;
+        let volume_error = self.max_divergence() * dt;
+        self.timings.blend += t.elapsed();
+        StepReport {
+            poisson: [rep1, rep2],
+            volume_error,
+        }
+    }
+
+    /// Largest `|div u|` over the cells open to the fluid (1/s).
+    pub fn max_divergence(&self) -> Real {
+        let l = self.layout;
+        let (u, v) = (&self.vel.u, &self.vel.v);
+        let mu = &self.solids.mu;
+        let mut m: Real = 0.0;
+        for j in 0..l.ny as isize {
+            for i in 0..l.nx as isize {
+                let open = mu.u.at(i, j) + mu.u.at(i + 1, j) + mu.v.at(i, j) + mu.v.at(i, j + 1);
+                if open > 0.0 {
+                    let d = (u.at(i + 1, j) - u.at(i, j)) / l.dx + (v.at(i, j + 1) - v.at(i, j)) / l.dy;
+                    m = m.max(d.abs());
+                }
+            }
+        }
+        m
+    }
+
+    /// The pressure at a world point (bilinear between cell centres).
+    pub fn pressure_at(&self, p: Vec2) -> Real {
+        let l = self.layout;
+        let fi = (p.x / l.dx - 0.5).clamp(0.0, (l.nx - 1) as Real);
+        let fj = (p.y / l.dy - 0.5).clamp(0.0, (l.ny - 1) as Real);
+        let (i0, j0) = (fi.floor() as usize, fj.floor() as usize);
+        let (i1, j1) = ((i0 + 1).min(l.nx - 1), (j0 + 1).min(l.ny - 1));
+        let (s, t) = (fi - i0 as Real, fj - j0 as Real);
+        let p = &self.pressure;
+        let n = l.nx;
+        (1.0 - t) * ((1.0 - s) * p[j0 * n + i0] + s * p[j0 * n + i1])
+            + t * ((1.0 - s) * p[j1 * n + i0] + s * p[j1 * n + i1])
+    }
+}

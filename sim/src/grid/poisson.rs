@@ -1,0 +1,456 @@
+//! The pressure Poisson equation `div(mu grad phi) = div u*` on the cell centres, with the
+//! immersed-boundary fluid fraction `mu` as the face coefficients (BDIM's projection), solved by
+//! conjugate gradients preconditioned with one geometric multigrid V-cycle.
+//!
+//! Written by hand: no well-kept Rust crate offers a cell-centred multigrid for variable
+//! coefficients on a staggered grid (the sparse-matrix crates stop at CG/ILU on an assembled
+//! matrix, which is an order of magnitude slower here). The V-cycle coarsens cells 2 x 2 by
+//! aggregation (an odd count keeps one fine cell in the last coarse cell), each coarse face
+//! coefficient the mean of the fine faces it covers, so the coarse operator is the
+//! rediscretised one; it smooths with red-black Gauss-Seidel, red then black on the way down and
+//! black then red on the way up, which keeps the preconditioner symmetric as CG needs.
+//!
+//! Every sweep and reduction is deterministic: a colour's cells are updated from the values
+//! before the sweep (which for red-black is Gauss-Seidel itself), and dot products sum fixed
+//! chunks in a fixed order, so serial and parallel runs agree to the last bit.
+
+use crate::units::Real;
+use rayon::prelude::*;
+
+/// Fixed length of the chunks a dot product sums in parallel.
+const DOT_CHUNK: usize = 4096;
+/// Levels with fewer cells than this are swept on one thread (the scheduling would cost more).
+const PARALLEL_CELLS: usize = 16384;
+/// Smoothing sweeps before and after each coarse correction.
+const SWEEPS: usize = 2;
+/// A level this small is solved by sweeps alone.
+const COARSEST_CELLS: usize = 64;
+/// Sweeps on the coarsest level.
+const COARSEST_SWEEPS: usize = 10;
+
+/// One level of the hierarchy: `nx x ny` cells, face coefficients `c = mu * face / distance`.
+#[derive(Debug, Clone)]
+struct Level {
+    nx: usize,
+    ny: usize,
+    periodic_x: bool,
+    periodic_y: bool,
+    /// x faces, `(nx + 1) x ny`: face `i` joins cells `i - 1` and `i` (face `nx` is face 0 when
+    /// periodic, else a wall with coefficient 0).
+    cx: Vec<Real>,
+    /// y faces, `nx x (ny + 1)`.
+    cy: Vec<Real>,
+    diag: Vec<Real>,
+}
+
+impl Level {
+    #[inline]
+    fn cxf(&self, i: usize, j: usize) -> Real {
+        self.cx[j * (self.nx + 1) + i]
+    }
+    #[inline]
+    fn cyf(&self, i: usize, j: usize) -> Real {
+        self.cy[j * self.nx + i]
+    }
+
+    fn new(nx: usize, ny: usize, px: bool, py: bool, cx: Vec<Real>, cy: Vec<Real>) -> Level {
+        let mut l = Level {
+            nx,
+            ny,
+            periodic_x: px,
+            periodic_y: py,
+            cx,
+            cy,
+            diag: Vec::new(),
+        };
+        if px {
+            for j in 0..ny {
+                l.cx[j * (nx + 1) + nx] = l.cx[j * (nx + 1)];
+            }
+        } else {
+            for j in 0..ny {
+                l.cx[j * (nx + 1)] = 0.0;
+                l.cx[j * (nx + 1) + nx] = 0.0;
+            }
+        }
+        if py {
+            for i in 0..nx {
+                l.cy[ny * nx + i] = l.cy[i];
+            }
+        } else {
+            for i in 0..nx {
+                l.cy[i] = 0.0;
+                l.cy[ny * nx + i] = 0.0;
+            }
+        }
+        l.diag = (0..nx * ny)
+            .map(|k| {
+                let (i, j) = (k % nx, k / nx);
+                l.cxf(i, j) + l.cxf(i + 1, j) + l.cyf(i, j) + l.cyf(i, j + 1)
+            })
+            .collect();
+        l
+    }
+
+    /// `sum_faces c (x_k - x_neighbour)` at cell `k`, and the neighbours' weighted sum.
+    #[inline]
+    fn off_diagonal(&self, x: &[Real], i: usize, j: usize) -> Real {
+        let (nx, ny) = (self.nx, self.ny);
+        let mut s = 0.0;
+        let w = if i > 0 {
+            Some(i - 1)
+        } else if self.periodic_x {
+            Some(nx - 1)
+        } else {
+            None
+        };
+        let e = if i + 1 < nx {
+            Some(i + 1)
+        } else if self.periodic_x {
+            Some(0)
+        } else {
+            None
+        };
+        let s_ = if j > 0 {
+            Some(j - 1)
+        } else if self.periodic_y {
+            Some(ny - 1)
+        } else {
+            None
+        };
+        let n = if j + 1 < ny {
+            Some(j + 1)
+        } else if self.periodic_y {
+            Some(0)
+        } else {
+            None
+        };
+        if let Some(w) = w {
+            s += self.cxf(i, j) * x[j * nx + w];
+        }
+        if let Some(e) = e {
+            s += self.cxf(i + 1, j) * x[j * nx + e];
+        }
+        if let Some(sj) = s_ {
+            s += self.cyf(i, j) * x[sj * nx + i];
+        }
+        if let Some(nj) = n {
+            s += self.cyf(i, j + 1) * x[nj * nx + i];
+        }
+        s
+    }
+
+    /// `y = A x`.
+    fn apply(&self, x: &[Real], y: &mut [Real]) {
+        let nx = self.nx;
+        rows(y, nx, |j, row| {
+            for (i, out) in row.iter_mut().enumerate() {
+                let k = j * nx + i;
+                *out = self.diag[k] * x[k] - self.off_diagonal(x, i, j);
+            }
+        });
+    }
+
+    /// One Gauss-Seidel sweep over the cells of colour `colour` (`(i + j) % 2`).
+    fn sweep(&self, x: &mut Vec<Real>, b: &[Real], colour: usize, scratch: &mut Vec<Real>) {
+        let nx = self.nx;
+        scratch.clone_from(x);
+        let old: &[Real] = scratch;
+        rows(x, nx, |j, row| {
+            let start = (colour + j) % 2;
+            for i in (start..nx).step_by(2) {
+                let k = j * nx + i;
+                let d = self.diag[k];
+                if d > 0.0 {
+                    row[i] = (b[k] + self.off_diagonal(old, i, j)) / d;
+                }
+            }
+        });
+    }
+
+    /// The next coarser level, or `None` when this one is the coarsest.
+    fn coarsen(&self) -> Option<Level> {
+        if self.nx * self.ny <= COARSEST_CELLS || self.nx < 4 || self.ny < 4 {
+            return None;
+        }
+        let (cnx, cny) = (self.nx.div_ceil(2), self.ny.div_ceil(2));
+        let mut cx = vec![0.0; (cnx + 1) * cny];
+        for jc in 0..cny {
+            for ic in 0..=cnx {
+                let i = (2 * ic).min(self.nx);
+                let rows = (2 * jc..(2 * jc + 2).min(self.ny)).map(|j| self.cxf(i, j));
+                cx[jc * (cnx + 1) + ic] = 0.5 * rows.sum::<Real>();
+            }
+        }
+        let mut cy = vec![0.0; cnx * (cny + 1)];
+        for jc in 0..=cny {
+            let j = (2 * jc).min(self.ny);
+            for ic in 0..cnx {
+                let cols = (2 * ic..(2 * ic + 2).min(self.nx)).map(|i| self.cyf(i, j));
+                cy[jc * cnx + ic] = 0.5 * cols.sum::<Real>();
+            }
+        }
+        Some(Level::new(
+            cnx,
+            cny,
+            self.periodic_x,
+            self.periodic_y,
+            cx,
+            cy,
+        ))
+    }
+}
+
+/// `f(j, row)` for every row of `data` (`nx` wide), in parallel on large levels.
+fn rows(data: &mut [Real], nx: usize, f: impl Fn(usize, &mut [Real]) + Sync) {
+    if data.len() < PARALLEL_CELLS {
+        data.chunks_mut(nx).enumerate().for_each(|(j, r)| f(j, r));
+    } else {
+        data.par_chunks_mut(nx).enumerate().for_each(|(j, r)| f(j, r));
+    }
+}
+
+/// The hierarchy for one set of face coefficients.
+#[derive(Debug, Clone)]
+pub struct Poisson {
+    levels: Vec<Level>,
+}
+
+/// How a solve went.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct SolveReport {
+    pub iterations: usize,
+    /// Final `|b - A x| / |b|` (2-norms); 0 for a zero right-hand side.
+    pub relative_residual: Real,
+    pub converged: bool,
+}
+
+/// Dot product summed in fixed chunks in a fixed order.
+pub fn dot(a: &[Real], b: &[Real]) -> Real {
+    if a.len() < PARALLEL_CELLS {
+        return a
+            .chunks(DOT_CHUNK)
+            .zip(b.chunks(DOT_CHUNK))
+            .map(|(x, y)| x.iter().zip(y).map(|(p, q)| p * q).sum::<Real>())
+            .fold(0.0, |s, c| s + c);
+    }
+    let parts: Vec<Real> = a
+        .par_chunks(DOT_CHUNK)
+        .zip(b.par_chunks(DOT_CHUNK))
+        .map(|(x, y)| x.iter().zip(y).map(|(p, q)| p * q).sum::<Real>())
+        .collect();
+    parts.iter().sum()
+}
+
+impl Poisson {
+    /// Builds the hierarchy from the finest face coefficients (`cx`: `(nx+1) x ny`, `cy`:
+    /// `nx x (ny+1)`, row-major), already scaled by face length over distance.
+    pub fn new(
+        nx: usize,
+        ny: usize,
+        periodic: (bool, bool),
+        cx: Vec<Real>,
+        cy: Vec<Real>,
+    ) -> Poisson {
+        let mut levels = vec![Level::new(nx, ny, periodic.0, periodic.1, cx, cy)];
+        while let Some(c) = levels.last().and_then(Level::coarsen) {
+            levels.push(c);
+        }
+        Poisson { levels }
+    }
+
+    /// Whether cell `k` takes part (some face of it is open to the fluid).
+    pub fn active(&self, k: usize) -> bool {
+        self.levels[0].diag[k] > 0.0
+    }
+
+    /// `y = A x` on the finest level.
+    pub fn apply(&self, x: &[Real], y: &mut [Real]) {
+        self.levels[0].apply(x, y);
+    }
+
+    fn v_cycle(&self, level: usize, b: &[Real], x: &mut Vec<Real>) {
+        let l = &self.levels[level];
+        let mut scratch = Vec::with_capacity(x.len());
+        if level + 1 == self.levels.len() {
+            for _ in 0..COARSEST_SWEEPS {
+                l.sweep(x, b, 0, &mut scratch);
+                l.sweep(x, b, 1, &mut scratch);
+            }
+            for _ in 0..COARSEST_SWEEPS {
+                l.sweep(x, b, 1, &mut scratch);
+                l.sweep(x, b, 0, &mut scratch);
+            }
+            return;
+        }
+        for _ in 0..SWEEPS {
+            l.sweep(x, b, 0, &mut scratch);
+            l.sweep(x, b, 1, &mut scratch);
+        }
+        let mut r = vec![0.0; x.len()];
+        l.apply(x, &mut r);
+        r.iter_mut().zip(b).for_each(|(r, b)| *r = b - *r);
+        let c = &self.levels[level + 1];
+        let mut rc = vec![0.0; c.nx * c.ny];
+        for j in 0..l.ny {
+            for i in 0..l.nx {
+                rc[(j / 2) * c.nx + i / 2] += r[j * l.nx + i];
+            }
+        }
+        let mut ec = vec![0.0; rc.len()];
+        self.v_cycle(level + 1, &rc, &mut ec);
+        for j in 0..l.ny {
+            for i in 0..l.nx {
+                x[j * l.nx + i] += ec[(j / 2) * c.nx + i / 2];
+            }
+        }
+        for _ in 0..SWEEPS {
+            l.sweep(x, b, 1, &mut scratch);
+            l.sweep(x, b, 0, &mut scratch);
+        }
+    }
+
+    /// Solves `A x = b` from the start `x` to `|r| <= tol |b|` or `max_iterations`. `b` is made
+    /// compatible with the null space first (its mean over the active cells removed), and `x`
+    /// comes back with zero mean over them (the pressure's gauge).
+    pub fn solve(
+        &self,
+        b: &mut [Real],
+        x: &mut Vec<Real>,
+        tol: Real,
+        max_iterations: usize,
+    ) -> SolveReport {
+        let n = b.len();
+        let active: Vec<bool> = (0..n).map(|k| self.active(k)).collect();
+        let count = active.iter().filter(|a| **a).count().max(1);
+        let remove_mean = |v: &mut [Real]| {
+            let mean = v
+                .iter()
+                .zip(&active)
+                .filter(|(_, a)| **a)
+                .map(|(x, _)| *x)
+                .sum::<Real>()
+                / count as Real;
+            v.iter_mut().zip(&active).for_each(|(x, a)| {
+                *x = if *a { *x - mean } else { 0.0 };
+            });
+        };
+        remove_mean(b);
+        x.iter_mut()
+            .zip(&active)
+            .for_each(|(x, a)| *x = if *a { *x } else { 0.0 });
+        let b_norm = dot(b, b).sqrt();
+        if b_norm == 0.0 {
+            x.iter_mut().for_each(|x| *x = 0.0);
+            return SolveReport {
+                iterations: 0,
+                relative_residual: 0.0,
+                converged: true,
+            };
+        }
+        let mut r = vec![0.0; n];
+        self.apply(x, &mut r);
+        r.iter_mut().zip(b.iter()).for_each(|(r, b)| *r = b - *r);
+        let mut z = vec![0.0; n];
+        self.v_cycle(0, &r, &mut z);
+        let mut p = z.clone();
+        let mut rz = dot(&r, &z);
+        let mut ap = vec![0.0; n];
+        let mut report = SolveReport::default();
+        for it in 1..=max_iterations {
+            let res = dot(&r, &r).sqrt() / b_norm;
+            report.relative_residual = res;
+            if res <= tol {
+                report.converged = true;
+                break;
+            }
+            report.iterations = it;
+            self.apply(&p, &mut ap);
+            let pap = dot(&p, &ap);
+            if pap <= 0.0 || !pap.is_finite() {
+                break;
+            }
+            let alpha = rz / pap;
+            x.iter_mut().zip(&p).for_each(|(x, p)| *x += alpha * p);
+            r.iter_mut().zip(&ap).for_each(|(r, a)| *r -= alpha * a);
+            z.iter_mut().for_each(|z| *z = 0.0);
+            self.v_cycle(0, &r, &mut z);
+            let rz_new = dot(&r, &z);
+            let beta = rz_new / rz;
+            rz = rz_new;
+            p.iter_mut().zip(&z).for_each(|(p, z)| *p = z + beta * *p);
+        }
+        if !report.converged {
+            report.relative_residual = dot(&r, &r).sqrt() / b_norm;
+            report.converged = report.relative_residual <= tol;
+        }
+        remove_mean(x);
+        report
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn uniform(nx: usize, ny: usize, periodic: (bool, bool)) -> Poisson {
+        Poisson::new(
+            nx,
+            ny,
+            periodic,
+            vec![1.0; (nx + 1) * ny],
+            vec![1.0; nx * (ny + 1)],
+        )
+    }
+
+    #[test]
+    fn solves_a_neumann_problem_to_tolerance_in_few_iterations() {
+        for (nx, ny) in [(64, 64), (75, 41)] {
+            let p = uniform(nx, ny, (false, false));
+            // A right-hand side with zero mean: a smooth mode plus a point source and sink.
+            let mut b: Vec<Real> = (0..nx * ny)
+                .map(|k| {
+                    let (i, j) = ((k % nx) as Real, (k / nx) as Real);
+                    (3.0 * i / nx as Real).sin() * (2.0 * j / ny as Real).cos()
+                })
+                .collect();
+            b[5 * nx + 7] += 10.0;
+            b[30 * nx + 40] -= 10.0;
+            let mut x = vec![0.0; nx * ny];
+            let rep = p.solve(&mut b, &mut x, 1e-10, 100);
+            assert!(rep.converged, "{rep:?}");
+            assert!(rep.iterations < 30, "{rep:?}");
+            let mut ax = vec![0.0; nx * ny];
+            p.apply(&x, &mut ax);
+            let err = ax
+                .iter()
+                .zip(&b)
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0, Real::max);
+            assert!(err < 1e-8, "max residual {err}");
+        }
+    }
+
+    #[test]
+    fn periodic_and_serial_parallel_identical() {
+        let p = uniform(48, 33, (true, true));
+        let mk = || -> Vec<Real> {
+            (0..48 * 33)
+                .map(|k| ((k * 7919) % 97) as Real - 48.0)
+                .collect()
+        };
+        let mut x1 = vec![0.0; 48 * 33];
+        let r1 = p.solve(&mut mk(), &mut x1, 1e-10, 200);
+        assert!(r1.converged, "{r1:?}");
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(1)
+            .build()
+            .expect("pool");
+        let x2 = pool.install(|| {
+            let mut x = vec![0.0; 48 * 33];
+            p.solve(&mut mk(), &mut x, 1e-10, 200);
+            x
+        });
+        assert_eq!(x1, x2);
+    }
+}

@@ -1,0 +1,485 @@
+//! One run of a scene with the grid method: the tank as a closed box of no-slip walls (or a
+//! periodic channel), the object and the hand immersed, stepped to contact or `duration_s`.
+
+use super::field::{Boundaries, Layout};
+use super::flow::{Flow, StepReport};
+use super::immersed::{FaceSolids, Owner, SolidSample, Solids};
+use super::loads::ObjectSurface;
+use crate::bodies::{hand_outline, hand_sdf_link};
+use crate::error::{Instability, SceneError, SimError};
+use crate::hand::{Hand, LinkState, LINK_COUNT};
+use crate::measure::{History, Loads};
+use crate::result::{Diagnostics, EndReason, ParticleCounts, Resolution, SimResult};
+use crate::scene::{Method, Object, Scene};
+use crate::solver::{PointKind, Snapshot, Solver};
+use crate::summary::{summarise, RunRecord};
+use crate::units::{perp, Real, Vec2};
+use std::collections::BTreeMap;
+use std::time::{Duration, Instant};
+
+/// Kinematic viscosity of water (m^2/s), used when the scene gives none: the grid method has
+/// no artificial viscosity to stand in for it.
+pub const WATER_VISCOSITY: Real = 1.0e-6;
+/// Half-width of the immersed boundary's smoothing, in cells (Weymouth & Yue 2011 use 2 cells
+/// in all; so do we).
+const SMOOTHING_CELLS: Real = 1.0;
+/// The step may grow by at most this factor from one step to the next.
+const DT_GROWTH: Real = 1.2;
+/// Speeds over this many times the hand's fastest point (plus 10 m/s) mean the run broke down.
+const SPEED_LIMIT_FACTOR: Real = 50.0;
+/// A step longer than this share of `moment_window_s` would leave the window too few samples.
+const WINDOW_SAMPLES: Real = 10.0;
+
+/// The solids of a scene at one instant: the (fixed) object and the hand at `links`.
+struct SceneSolids<'a> {
+    object: Option<&'a Object>,
+    hand: Option<(&'a Hand, [LinkState; LINK_COUNT])>,
+}
+
+impl Solids for SceneSolids<'_> {
+    fn sample(&self, x: Vec2) -> SolidSample {
+        let mut best = SolidSample {
+            distance: Real::INFINITY,
+            velocity: Vec2::ZERO,
+            owner: Owner::Fluid,
+        };
+        if let Some(o) = self.object {
+            best = SolidSample {
+                distance: o.sdf(x),
+                velocity: Vec2::ZERO,
+                owner: Owner::Object,
+            };
+        }
+        if let Some((h, links)) = &self.hand {
+            let (d, link) = hand_sdf_link(h, links, x);
+            if d < best.distance {
+                let l = &links[link];
+                best = SolidSample {
+                    distance: d,
+                    velocity: l.velocity + perp(x - l.origin) * l.omega,
+                    owner: Owner::Hand,
+                };
+            }
+        }
+        best
+    }
+}
+
+/// A running grid simulation.
+pub struct GridSimulation {
+    scene: Scene,
+    flow: Flow,
+    eps: Real,
+    time: Real,
+    steps: u64,
+    dt: Real,
+    dt_max: Real,
+    body_speed: Real,
+    history: History,
+    outline: Vec<(usize, Vec2)>,
+    surface: Option<ObjectSurface>,
+    gap: Option<Real>,
+    hand_force: Vec2,
+    max_speed: Real,
+    max_cfl: Real,
+    max_volume_error: Real,
+    max_poisson_iterations: usize,
+    unconverged_solves: u64,
+    min_dt: Real,
+    max_dt: Real,
+    timings: BTreeMap<&'static str, Duration>,
+    last_report: StepReport,
+}
+
+impl GridSimulation {
+    /// Lays the grid over the tank and places the solids at t = 0.
+    pub fn new(scene: Scene) -> Result<GridSimulation, SimError> {
+        if scene.water.has_free_surface() {
+            return Err(SceneError::new(
+                "numerics.method",
+                "the grid method cannot simulate a free surface; use \"sph\"",
+            )
+            .into());
+        }
+        let layout = Layout::of_box(scene.tank.width, scene.tank.height, scene.spacing);
+        let bc = Boundaries {
+            periodic_x: scene.tank.periodic_x,
+            ..Boundaries::closed()
+        };
+        let nu = if scene.viscosity > 0.0 {
+            scene.viscosity
+        } else {
+            WATER_VISCOSITY
+        };
+        let mut flow = Flow::new(layout, bc, nu, scene.density);
+        flow.body_force = scene.body_force.unwrap_or(Vec2::ZERO);
+        let eps = SMOOTHING_CELLS * layout.dx.max(layout.dy);
+        let body_speed = scene
+            .hand
+            .as_ref()
+            .map_or(0.0, |h| h.max_point_speed(scene.duration));
+        let h = layout.dx.min(layout.dy);
+        let cfl = scene.numerics.cfl;
+        let dt_max = (scene.numerics.moment_window_s / WINDOW_SAMPLES)
+            .max(1e-4)
+            .min(cfl * 0.25 * h * h / nu);
+        let dt = dt_max.min(cfl * h / body_speed.max(1e-9));
+        let outline = scene
+            .hand
+            .as_ref()
+            .map(|hd| hand_outline(hd, scene.spacing))
+            .unwrap_or_default();
+        let surface = scene
+            .object
+            .as_ref()
+            .map(|o| ObjectSurface::new(&layout, o, eps));
+        let mut sim = GridSimulation {
+            scene,
+            flow,
+            eps,
+            time: 0.0,
+            steps: 0,
+            dt,
+            dt_max,
+            body_speed,
+            history: History::default(),
+            outline,
+            surface,
+            gap: None,
+            hand_force: Vec2::ZERO,
+            max_speed: 0.0,
+            max_cfl: 0.0,
+            max_volume_error: 0.0,
+            max_poisson_iterations: 0,
+            unconverged_solves: 0,
+            min_dt: Real::INFINITY,
+            max_dt: 0.0,
+            timings: BTreeMap::new(),
+            last_report: StepReport::default(),
+        };
+        sim.flow.solids = sim.solids_at(0.0);
+        sim.update_gap();
+        let cells = sim.surface.as_ref().map_or(0, |_| {
+            sim.scene.object.as_ref().map_or(0, |o| o.shape.cell_count())
+        });
+        sim.history.push(0.0, Loads::empty(cells).close(), 0.0);
+        Ok(sim)
+    }
+
+    fn solids_at(&self, t: Real) -> FaceSolids {
+        let solids = SceneSolids {
+            object: self.scene.object.as_ref(),
+            hand: self.scene.hand.as_ref().map(|h| (h, h.links_at(t))),
+        };
+        FaceSolids::sample(&self.flow.layout, &solids, self.eps)
+    }
+
+    fn update_gap(&mut self) {
+        if let Some(h) = &self.scene.hand {
+            self.gap = crate::contact::gap(&self.scene, &self.outline, &h.links_at(self.time));
+        }
+    }
+
+    fn timed<T>(&mut self, stage: &'static str, f: impl FnOnce(&mut Self) -> T) -> T {
+        let t0 = Instant::now();
+        let out = f(self);
+        *self.timings.entry(stage).or_default() += t0.elapsed();
+        out
+    }
+
+    fn instability(&self, position: Vec2, what: String) -> Instability {
+        Instability {
+            step: self.steps,
+            time_s: self.time,
+            position,
+            what,
+        }
+    }
+
+    /// The flow (validation and tests read it).
+    pub fn flow(&self) -> &Flow {
+        &self.flow
+    }
+
+    /// What the last step's pressure solves and projection did.
+    pub fn last_report(&self) -> StepReport {
+        self.last_report
+    }
+
+    pub fn history(&self) -> &History {
+        &self.history
+    }
+
+    /// Checks the new state and picks the next time step.
+    fn check_and_pick_dt(&mut self, dt: Real) -> Result<(), Instability> {
+        let l = self.flow.layout;
+        let mut vmax: Real = 0.0;
+        let mut worst = Vec2::ZERO;
+        for j in 0..l.ny {
+            for i in 0..l.nx {
+                let v = self.flow.vel.at_centre(i, j);
+                if !v.is_finite() {
+                    return Err(self.instability(
+                        l.cell_centre(i, j),
+                        "a non-finite velocity".to_string(),
+                    ));
+                }
+                if v.length() > vmax {
+                    vmax = v.length();
+                    worst = l.cell_centre(i, j);
+                }
+            }
+        }
+        if let Some((k, _)) = self
+            .flow
+            .pressure
+            .iter()
+            .enumerate()
+            .find(|(_, p)| !p.is_finite())
+        {
+            return Err(self.instability(
+                l.cell_centre(k % l.nx, k / l.nx),
+                "a non-finite pressure".to_string(),
+            ));
+        }
+        let limit = SPEED_LIMIT_FACTOR * self.body_speed + 10.0;
+        if vmax > limit {
+            return Err(self.instability(
+                worst,
+                format!(
+                    "the flow reached {vmax:.2} m/s, over {limit:.1} m/s: the run broke down; \
+                     refine fluid.spacing or lower numerics.cfl"
+                ),
+            ));
+        }
+        let h = l.dx.min(l.dy);
+        self.max_speed = self.max_speed.max(vmax);
+        self.max_cfl = self.max_cfl.max(vmax.max(self.body_speed) * dt / h);
+        let speed = vmax.max(self.body_speed).max(1e-9);
+        self.dt = (self.scene.numerics.cfl * h / speed)
+            .min(self.dt_max)
+            .min(DT_GROWTH * dt);
+        Ok(())
+    }
+}
+
+impl Solver for GridSimulation {
+    fn step(&mut self) -> Result<(), Instability> {
+        let dt = self.dt.min(self.scene.duration - self.time).max(1e-12);
+        let t_new = self.time + dt;
+        let solids = self.timed("immersed_boundary", |s| s.solids_at(t_new));
+        self.flow.solids = solids;
+        let before = self.flow.timings;
+        let report = self.flow.step(dt);
+        self.last_report = report;
+        let after = self.flow.timings;
+        *self.timings.entry("poisson").or_default() += after.poisson - before.poisson;
+        *self.timings.entry("convection").or_default() += after.convection - before.convection;
+        *self.timings.entry("blend").or_default() += after.blend - before.blend;
+        self.time = t_new;
+        self.steps += 1;
+        self.min_dt = self.min_dt.min(dt);
+        self.max_dt = self.max_dt.max(dt);
+        self.max_volume_error = self.max_volume_error.max(report.volume_error);
+        for r in &report.poisson {
+            self.max_poisson_iterations = self.max_poisson_iterations.max(r.iterations);
+            if !r.converged {
+                self.unconverged_solves += 1;
+            }
+        }
+        self.check_and_pick_dt(dt)?;
+        self.timed("measure", |s| {
+            let cog = s.scene.object.as_ref().map(|o| o.center_of_gravity());
+            let loads = s
+                .surface
+                .as_ref()
+                .map_or_else(Loads::default, |surf| surf.surface_loads(&s.flow));
+            let reaction = cog.map_or(0.0, |c| {
+                ObjectSurface::forcing_load(&s.flow, Owner::Object, c, dt).1
+            });
+            if s.scene.hand.is_some() {
+                s.hand_force =
+                    ObjectSurface::forcing_load(&s.flow, Owner::Hand, Vec2::ZERO, dt).0;
+            }
+            s.history.push(s.time, loads, reaction);
+            s.update_gap();
+        });
+        Ok(())
+    }
+
+    fn time(&self) -> Real {
+        self.time
+    }
+
+    fn end_reason(&self) -> Option<EndReason> {
+        if self
+            .gap
+            .is_some_and(|g| g <= self.scene.numerics.contact_gap_m)
+        {
+            Some(EndReason::Contact)
+        } else if self.time >= self.scene.duration * (1.0 - 1e-12) {
+            Some(EndReason::MaxTime)
+        } else {
+            None
+        }
+    }
+
+    fn scene(&self) -> &Scene {
+        &self.scene
+    }
+
+    fn predicted_end_time(&self) -> Real {
+        crate::contact::predicted_end_time(&self.scene, &self.outline)
+    }
+
+    fn result(&self, wall: Duration) -> SimResult {
+        let counts = self.cell_kinds();
+        let count = |k: PointKind| counts.iter().filter(|c| **c == k).count();
+        let mut effects = vec!["pressure_projection", "convection", "viscosity"];
+        if self.scene.object.is_some() || self.scene.hand.is_some() {
+            effects.push("immersed_boundary");
+        }
+        if self.scene.hand.is_some() {
+            effects.push("hand_kinematics");
+        }
+        if self.scene.body_force.is_some() {
+            effects.push("body_force");
+        }
+        summarise(RunRecord {
+            scene: &self.scene,
+            history: &self.history,
+            end_reason: self.end_reason().unwrap_or(EndReason::MaxTime),
+            steps: self.steps,
+            time: self.time,
+            wall_time_s: wall.as_secs_f64(),
+            particles: ParticleCounts {
+                fluid: count(PointKind::Fluid),
+                wall: 0,
+                object: count(PointKind::Object),
+                fingers: count(PointKind::Hand),
+            },
+            effects: effects.into_iter().map(String::from).collect(),
+            diagnostics: Diagnostics {
+                max_density_deviation: self.max_volume_error,
+                min_dt: if self.min_dt.is_finite() {
+                    self.min_dt
+                } else {
+                    0.0
+                },
+                max_dt: self.max_dt,
+                max_speed: self.max_speed,
+                sound_speed: 0.0,
+                max_mach: 0.0,
+                stable: self.unconverged_solves == 0 && self.max_cfl <= 1.0,
+                final_gap: self.gap,
+                reaction_moment_z: 0.0,
+                moment_window_std: 0.0,
+            },
+            resolution: Resolution {
+                method: Method::Grid.result_name().into(),
+                preset: self.scene.preset.map(|p| p.name().to_string()),
+                spacing: self.scene.spacing,
+                smoothing_length: self.eps,
+                kernel: "bdim".into(),
+                cfl: self.scene.numerics.cfl,
+                moment_window_s: 0.0,
+                preset_error: self.scene.preset.map(|p| p.error(Method::Grid)),
+            },
+            timings: self
+                .timings
+                .iter()
+                .map(|(k, v)| (k.to_string(), v.as_secs_f64()))
+                .collect(),
+            hand_force: self.hand_force,
+        })
+    }
+
+    fn snapshot(&self) -> Snapshot {
+        let l = self.flow.layout;
+        let kinds = self.cell_kinds();
+        let mut s = Snapshot {
+            time: self.time,
+            spacing: l.dx.max(l.dy),
+            cells: true,
+            position: Vec::with_capacity(l.cells()),
+            velocity: Vec::with_capacity(l.cells()),
+            pressure: Vec::with_capacity(l.cells()),
+            kind: kinds.clone(),
+        };
+        for j in 0..l.ny {
+            for i in 0..l.nx {
+                let fluid = kinds[j * l.nx + i] == PointKind::Fluid;
+                s.position.push(l.cell_centre(i, j));
+                s.velocity.push(if fluid {
+                    self.flow.vel.at_centre(i, j)
+                } else {
+                    Vec2::ZERO
+                });
+                s.pressure.push(if fluid {
+                    self.flow.pressure[j * l.nx + i]
+                } else {
+                    0.0
+                });
+            }
+        }
+        s
+    }
+
+    fn write_vtk(&self, w: &mut dyn std::io::Write) -> std::io::Result<()> {
+        let l = self.flow.layout;
+        let kinds = self.cell_kinds();
+        writeln!(w, "# vtk DataFile Version 3.0")?;
+        writeln!(w, "preshape grid t={}", self.time)?;
+        writeln!(w, "ASCII\nDATASET STRUCTURED_POINTS")?;
+        writeln!(w, "DIMENSIONS {} {} 1", l.nx + 1, l.ny + 1)?;
+        writeln!(w, "ORIGIN 0 0 0\nSPACING {} {} 1", l.dx, l.dy)?;
+        writeln!(w, "CELL_DATA {}", l.cells())?;
+        writeln!(w, "VECTORS velocity double")?;
+        for j in 0..l.ny {
+            for i in 0..l.nx {
+                let v = self.flow.vel.at_centre(i, j);
+                writeln!(w, "{} {} 0", v.x, v.y)?;
+            }
+        }
+        writeln!(w, "SCALARS pressure double 1\nLOOKUP_TABLE default")?;
+        for p in &self.flow.pressure {
+            writeln!(w, "{p}")?;
+        }
+        writeln!(w, "SCALARS kind int 1\nLOOKUP_TABLE default")?;
+        for k in kinds {
+            let code = match k {
+                PointKind::Fluid => 0,
+                PointKind::Wall => 1,
+                PointKind::Object => 2,
+                PointKind::Hand => 3,
+            };
+            writeln!(w, "{code}")?;
+        }
+        Ok(())
+    }
+
+    fn size(&self) -> usize {
+        self.flow.layout.cells()
+    }
+}
+
+impl GridSimulation {
+    /// What each cell's centre lies in now.
+    fn cell_kinds(&self) -> Vec<PointKind> {
+        let l = self.flow.layout;
+        let solids = SceneSolids {
+            object: self.scene.object.as_ref(),
+            hand: self.scene.hand.as_ref().map(|h| (h, h.links_at(self.time))),
+        };
+        (0..l.cells())
+            .map(|k| {
+                let s = solids.sample(l.cell_centre(k % l.nx, k / l.nx));
+                match (s.distance < 0.0, s.owner) {
+                    (true, Owner::Object) => PointKind::Object,
+                    (true, Owner::Hand) => PointKind::Hand,
+                    _ => PointKind::Fluid,
+                }
+            })
+            .collect()
+    }
+}
