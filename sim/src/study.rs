@@ -9,14 +9,17 @@
 use crate::measure::interval_average;
 use crate::scene::{Scene, SceneSpec};
 use crate::units::Real;
-use crate::{SimError, Simulation};
+use crate::SimError;
 use serde::Serialize;
 
 /// One run of the study.
 #[derive(Debug, Clone, Serialize)]
 pub struct StudyRow {
+    /// `sph` or `grid`.
+    pub method: String,
     pub spacing: Real,
     pub cfl: Real,
+    /// Degrees of freedom: particles (SPH) or grid cells (grid).
     pub particles: usize,
     pub steps: u64,
     pub wall_time_s: Real,
@@ -44,6 +47,9 @@ pub struct StudyReport {
     pub observed_order: Option<Real>,
     /// Richardson extrapolation of `mean_moment` to zero spacing.
     pub richardson_mean_moment: Option<Real>,
+    /// Each run's time series, in row order (for comparisons; not serialised).
+    #[serde(skip)]
+    pub series: Vec<crate::result::Series>,
 }
 
 /// Runs `spec` at every spacing of `spacings` (with its own CFL) and at every CFL of `cfls`
@@ -65,8 +71,8 @@ pub fn accuracy_study(
         s.fluid.spacing = dx;
         s.numerics.cfl = cfl;
         let scene = Scene::check(&s)?;
-        let mut sim = Simulation::new(scene)?;
-        let particles = sim.fluid().len() + sim.solids().len();
+        let mut sim = crate::start(scene)?;
+        let particles = sim.size();
         let r = sim.run(|_| {})?;
         progress(&format!(
             "spacing {dx} cfl {cfl}: {:.1} s wall",
@@ -102,6 +108,7 @@ pub fn accuracy_study(
         .iter()
         .zip(&summary)
         .map(|((dx, cfl, n, r), (mean, imp))| StudyRow {
+            method: spec.numerics.method.name().to_string(),
             spacing: *dx,
             cfl: *cfl,
             particles: *n,
@@ -123,6 +130,7 @@ pub fn accuracy_study(
         t_common,
         observed_order,
         richardson_mean_moment,
+        series: runs.iter().map(|(_, _, _, r)| r.series.clone()).collect(),
     })
 }
 
@@ -147,15 +155,123 @@ fn richardson(spacings: &[Real], summary: &[(Real, Real)]) -> (Option<Real>, Opt
     (Some(p), Some(m3 + (m3 - m2) / (r.powf(p) - 1.0)))
 }
 
-impl StudyReport {
-    /// CSV with one row per run.
+const CSV_HEADER: &str = "method,spacing,cfl,particles,steps,wall_time_s,sim_time_s,moment_z,angular_impulse_z,mean_moment,impulse_common,rel_error,rel_error_mean,rel_error_impulse\n";
+
+/// Both methods' studies of one scene side by side, every run measured against one reference:
+/// the finest run of the `reference` study (the converged method).
+#[derive(Debug, Clone, Serialize)]
+pub struct Comparison {
+    pub studies: Vec<StudyReport>,
+    /// Index of the study whose finest run is the reference.
+    pub reference: usize,
+    /// Interval every run of every study covers (s).
+    pub t_common: Real,
+    /// `(method, spacing, wall_time_s, mean moment over [0, t_common], its relative error
+    /// against the reference, moment_z, its relative error)`.
+    pub rows: Vec<ComparisonRow>,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct ComparisonRow {
+    pub method: String,
+    pub spacing: Real,
+    pub wall_time_s: Real,
+    pub mean_moment: Real,
+    pub rel_error_mean: Real,
+    pub moment_z: Real,
+    pub rel_error: Real,
+}
+
+impl Comparison {
+    /// Compares `studies` (each with its runs' series) against the finest run of
+    /// `studies[reference]`.
+    pub fn new(studies: Vec<StudyReport>, reference: usize) -> Comparison {
+        let t_common = studies
+            .iter()
+            .map(|s| s.t_common)
+            .fold(Real::INFINITY, Real::min);
+        let finest = |s: &StudyReport| {
+            (0..s.rows.len())
+                .filter(|k| s.rows[*k].cfl == s.rows[0].cfl)
+                .min_by(|a, b| s.rows[*a].spacing.total_cmp(&s.rows[*b].spacing))
+                .unwrap_or(0)
+        };
+        let kref = finest(&studies[reference]);
+        let mean_of = |sr: &crate::result::Series| {
+            interval_average(&sr.t, &sr.moment_z, 0.0, t_common)
+        };
+        let ref_mean = mean_of(&studies[reference].series[kref]);
+        let ref_end = studies[reference].rows[kref].moment_z;
+        let rel = |x: Real, r: Real| (x - r).abs() / r.abs().max(1e-300);
+        let mut rows = Vec::new();
+        for s in &studies {
+            for (r, sr) in s.rows.iter().zip(&s.series) {
+                let mean = mean_of(sr);
+                rows.push(ComparisonRow {
+                    method: r.method.clone(),
+                    spacing: r.spacing,
+                    wall_time_s: r.wall_time_s,
+                    mean_moment: mean,
+                    rel_error_mean: rel(mean, ref_mean),
+                    moment_z: r.moment_z,
+                    rel_error: rel(r.moment_z, ref_end),
+                });
+            }
+        }
+        Comparison {
+            studies,
+            reference,
+            t_common,
+            rows,
+        }
+    }
+
+    /// Every run of every study, one CSV (the columns of [`StudyReport::to_csv`]).
     pub fn to_csv(&self) -> String {
-        let mut s = String::from(
-            "spacing,cfl,particles,steps,wall_time_s,sim_time_s,moment_z,angular_impulse_z,mean_moment,impulse_common,rel_error,rel_error_mean,rel_error_impulse\n",
+        let mut s = String::from(CSV_HEADER);
+        for st in &self.studies {
+            st.csv_rows(&mut s);
+        }
+        s
+    }
+
+    /// A Markdown table against the common reference.
+    pub fn to_markdown(&self) -> String {
+        let reference = &self.studies[self.reference];
+        let mut s = format!(
+            "Reference: the finest `{}` run. Mean moment over [0, {:.4}] s (the interval every run covers).\n\n| method | spacing (m) | wall (s) | mean moment (N m/m) | rel. error | moment_z (N m/m) | rel. error |\n|---|---|---|---|---|---|---|\n",
+            reference.rows.first().map_or("", |r| r.method.as_str()),
+            self.t_common
         );
         for r in &self.rows {
             s.push_str(&format!(
-                "{},{},{},{},{:.4},{:.5},{:.6e},{:.6e},{:.6e},{:.6e},{:.4},{:.4},{:.4}\n",
+                "| {} | {} | {:.2} | {:.5} | {:.1}% | {:.4} | {:.1}% |\n",
+                r.method,
+                r.spacing,
+                r.wall_time_s,
+                r.mean_moment,
+                100.0 * r.rel_error_mean,
+                r.moment_z,
+                100.0 * r.rel_error
+            ));
+        }
+        s
+    }
+}
+
+impl StudyReport {
+    /// CSV with one row per run.
+    pub fn to_csv(&self) -> String {
+        let mut s = String::from(CSV_HEADER);
+        self.csv_rows(&mut s);
+        s
+    }
+
+    fn csv_rows(&self, s: &mut String) {
+        for r in &self.rows {
+            s.push_str(&format!(
+                "{},{},{},{},{},{:.4},{:.5},{:.6e},{:.6e},{:.6e},{:.6e},{:.4},{:.4},{:.4}\n",
+                r.method,
                 r.spacing,
                 r.cfl,
                 r.particles,
@@ -171,7 +287,6 @@ impl StudyReport {
                 r.rel_error_impulse
             ));
         }
-        s
     }
 
     /// A Markdown table with the summary lines.

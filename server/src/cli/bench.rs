@@ -1,10 +1,10 @@
-//! `preshape bench`: simulator speed on this machine. Particle-steps per second over a fixed
-//! number of steps of the example scene, then the example run to contact at each preset.
+//! `preshape bench`: simulator speed on this machine, per method. Particle-steps (SPH) or
+//! cell-steps (grid) per second over a fixed number of steps of the example scene, then the
+//! example run to contact at each preset, with the pressure solver's share of the grid's time.
 //! Numbers are printed as a Markdown table (and JSON with `--json`); nothing is asserted.
 
 use anyhow::Result;
-use sim::scene::{self, Preset};
-use sim::Simulation;
+use sim::scene::{self, Method, Preset};
 use std::time::Instant;
 
 #[derive(clap::Args)]
@@ -18,6 +18,9 @@ pub struct Args {
     /// Presets to run the full example at (comma separated).
     #[arg(long, default_value = "fast,standard,accurate", value_delimiter = ',', value_parser = super::simulate::parse_preset)]
     presets: Vec<Preset>,
+    /// Methods to measure (comma separated).
+    #[arg(long, default_value = "sph,grid", value_delimiter = ',', value_parser = super::simulate::parse_method)]
+    methods: Vec<Method>,
     /// Print JSON instead of a table.
     #[arg(long)]
     json: bool,
@@ -43,64 +46,84 @@ pub fn run(a: Args) -> Result<()> {
     let threads = rayon::current_num_threads();
     let spec = scene::parse_spec(scene::EXAMPLE_SCENE_JSON)?;
     let mut rows = Vec::new();
-    // Throughput: a fixed number of steps at the standard resolution.
-    let mut s = spec.clone();
-    s.preset = Some(Preset::Standard);
-    let mut sim = Simulation::new(sim::Scene::check(&s)?)?;
-    let particles = sim.fluid().len() + sim.solids().len();
-    let t0 = Instant::now();
-    let mut done = 0;
-    while done < a.steps && sim.end_reason().is_none() {
-        sim.step()?;
-        done += 1;
-    }
-    let secs = t0.elapsed().as_secs_f64();
-    let throughput = particles as f64 * done as f64 / secs;
-    for p in &a.presets {
+    let mut throughputs = Vec::new();
+    for method in &a.methods {
+        // Throughput: a fixed number of steps at the standard resolution.
         let mut s = spec.clone();
-        s.preset = Some(*p);
-        let mut sim = Simulation::new(sim::Scene::check(&s)?)?;
-        let r = sim.run(|_| {})?;
-        rows.push(serde_json::json!({
-            "preset": p.name(),
-            "spacing": r.resolution.spacing,
-            "particles": r.particles.fluid + r.particles.wall + r.particles.object + r.particles.fingers,
-            "steps": r.steps,
-            "sim_time_s": r.sim_time_s,
-            "wall_time_s": r.wall_time_s,
-            "particle_steps_per_s": (r.particles.fluid + r.particles.wall + r.particles.object + r.particles.fingers) as f64 * r.steps as f64 / r.wall_time_s,
-            "moment_z": r.moment_z,
-            "timings": r.timings,
+        s.preset = Some(Preset::Standard);
+        s.numerics.method = *method;
+        let mut sim = sim::start(sim::Scene::check(&s)?)?;
+        let size = sim.size();
+        let t0 = Instant::now();
+        let mut done = 0;
+        while done < a.steps && sim.end_reason().is_none() {
+            sim.step()?;
+            done += 1;
+        }
+        let secs = t0.elapsed().as_secs_f64();
+        throughputs.push(serde_json::json!({
+            "method": method.name(), "size": size, "steps": done, "seconds": secs,
+            "steps_per_s": size as f64 * done as f64 / secs,
         }));
+        for p in &a.presets {
+            let mut s = spec.clone();
+            s.preset = Some(*p);
+            s.numerics.method = *method;
+            let r = sim::start(sim::Scene::check(&s)?)?.run(|_| {})?;
+            let size = r.particles.fluid + r.particles.wall + r.particles.object + r.particles.fingers;
+            let total: f64 = r.timings.values().sum();
+            rows.push(serde_json::json!({
+                "method": method.name(),
+                "preset": p.name(),
+                "spacing": r.resolution.spacing,
+                "size": size,
+                "steps": r.steps,
+                "sim_time_s": r.sim_time_s,
+                "wall_time_s": r.wall_time_s,
+                "steps_per_s": size as f64 * r.steps as f64 / r.wall_time_s,
+                "poisson_share": r.timings.get("poisson").map_or(0.0, |t| t / total.max(1e-12)),
+                "moment_z": r.moment_z,
+                "timings": r.timings,
+            }));
+        }
     }
     if a.json {
         println!(
             "{}",
             serde_json::to_string_pretty(&serde_json::json!({
                 "threads": threads,
-                "throughput": { "particles": particles, "steps": done, "seconds": secs, "particle_steps_per_s": throughput },
+                "throughput": throughputs,
                 "example": rows,
             }))?
         );
         return Ok(());
     }
     println!("threads: {threads}");
-    println!(
-        "throughput (standard example, {particles} particles, {done} steps): {:.3e} particle-steps/s\n",
-        throughput
-    );
-    println!("| preset | spacing (m) | particles | steps | simulated (s) | wall (s) | particle-steps/s | moment_z (N m/m) |");
-    println!("|---|---|---|---|---|---|---|---|");
+    for t in &throughputs {
+        println!(
+            "throughput ({} at standard, {} {}, {} steps): {:.3e} {}-steps/s",
+            t["method"].as_str().unwrap_or(""),
+            t["size"],
+            if t["method"] == "grid" { "cells" } else { "particles" },
+            t["steps"],
+            t["steps_per_s"].as_f64().unwrap_or(0.0),
+            if t["method"] == "grid" { "cell" } else { "particle" },
+        );
+    }
+    println!("\n| method | preset | spacing (m) | particles or cells | steps | simulated (s) | wall (s) | particle- or cell-steps/s | Poisson share | moment_z (N m/m) |");
+    println!("|---|---|---|---|---|---|---|---|---|---|");
     for r in rows {
         println!(
-            "| {} | {} | {} | {} | {:.3} | {:.2} | {:.3e} | {:.4} |",
+            "| {} | {} | {} | {} | {} | {:.3} | {:.2} | {:.3e} | {:.0}% | {:.4} |",
+            r["method"].as_str().unwrap_or(""),
             r["preset"].as_str().unwrap_or(""),
             r["spacing"],
-            r["particles"],
+            r["size"],
             r["steps"],
             r["sim_time_s"].as_f64().unwrap_or(0.0),
             r["wall_time_s"].as_f64().unwrap_or(0.0),
-            r["particle_steps_per_s"].as_f64().unwrap_or(0.0),
+            r["steps_per_s"].as_f64().unwrap_or(0.0),
+            100.0 * r["poisson_share"].as_f64().unwrap_or(0.0),
             r["moment_z"].as_f64().unwrap_or(0.0),
         );
     }

@@ -2,7 +2,7 @@
 
 use anyhow::{Context, Result};
 use indicatif::{ProgressBar, ProgressStyle};
-use sim::scene::{self, Preset};
+use sim::scene::{self, Method, Preset};
 use std::path::PathBuf;
 
 #[derive(clap::Args)]
@@ -19,6 +19,13 @@ pub struct Args {
     /// Resolution preset overriding the scene's spacing: fast, standard or accurate.
     #[arg(long, value_parser = parse_preset)]
     preset: Option<Preset>,
+    /// Fluid method overriding the scene's `numerics.method`: sph or grid.
+    #[arg(long, value_parser = parse_method)]
+    method: Option<Method>,
+}
+
+pub fn parse_method(s: &str) -> Result<Method, String> {
+    Method::parse(s).ok_or_else(|| format!("unknown method '{s}'; expected sph or grid"))
 }
 
 pub fn parse_preset(s: &str) -> Result<Preset, String> {
@@ -38,6 +45,9 @@ pub fn run(a: Args) -> Result<()> {
     let mut spec = scene::parse_spec(&json)?;
     if a.preset.is_some() {
         spec.preset = a.preset;
+    }
+    if let Some(m) = a.method {
+        spec.numerics.method = m;
     }
     let checked = sim::Scene::check(&spec)?;
     let duration = checked.duration;

@@ -1,7 +1,7 @@
 //! `preshape study accuracy [--scene FILE] [--out DIR]`: what accuracy costs in time.
 
 use anyhow::{Context, Result};
-use sim::scene;
+use sim::scene::{self, Method, Preset};
 use std::path::PathBuf;
 
 #[derive(clap::Subcommand)]
@@ -20,19 +20,28 @@ pub struct AccuracyArgs {
     /// Directory for accuracy.csv, accuracy.md and accuracy.png; without it the table is printed.
     #[arg(long)]
     out: Option<PathBuf>,
-    /// Spacings of the ladder (m), comma separated; the finest is the reference.
-    #[arg(
-        long,
-        value_delimiter = ',',
-        default_value = "0.02,0.014,0.01,0.007,0.005"
-    )]
-    spacings: Vec<f64>,
-    /// Time-step safety factors to try at `--cfl-spacing`.
-    #[arg(long, value_delimiter = ',', default_value = "0.35,0.15")]
-    cfls: Vec<f64>,
-    /// Spacing of the CFL runs (m).
-    #[arg(long, default_value_t = 0.01)]
-    cfl_spacing: f64,
+    /// The method studied: `sph`, `grid`, or `both` side by side (each on its own ladder,
+    /// every run measured against the finest grid run).
+    #[arg(long, default_value = "sph", value_parser = ["sph", "grid", "both"])]
+    method: String,
+    /// Spacings of the ladder (m), comma separated; the finest is the reference. Default: SPH
+    /// 0.02,0.014,0.01,0.007,0.005; grid 0.014,0.01,0.007,0.005,0.0035.
+    #[arg(long, value_delimiter = ',')]
+    spacings: Option<Vec<f64>>,
+    /// Time-step safety factors to try at `--cfl-spacing`. Default: SPH 0.35,0.15; grid 0.25.
+    #[arg(long, value_delimiter = ',')]
+    cfls: Option<Vec<f64>>,
+    /// Spacing of the CFL runs (m). Default: SPH 0.01; grid 0.007.
+    #[arg(long)]
+    cfl_spacing: Option<f64>,
+}
+
+/// The ladder a method is studied on by default: `(spacings, cfls, cfl spacing)`.
+fn default_ladder(method: Method) -> (Vec<f64>, Vec<f64>, f64) {
+    match method {
+        Method::Sph => (vec![0.02, 0.014, 0.01, 0.007, 0.005], vec![0.35, 0.15], 0.01),
+        Method::Grid => (vec![0.014, 0.01, 0.007, 0.005, 0.0035], vec![0.25], 0.007),
+    }
 }
 
 /// The study's default scene.
@@ -40,37 +49,85 @@ const DEFAULT_SCENE: &str = include_str!("../../../examples/scenes/unequal_finge
 
 pub fn run(s: Study) -> Result<()> {
     let Study::Accuracy(a) = s;
-    if a.spacings.len() < 2 {
-        anyhow::bail!("--spacings: needs at least two spacings");
-    }
-    if let Some(bad) = a
-        .spacings
-        .iter()
-        .chain(&a.cfls)
-        .find(|x| !(x.is_finite() && **x > 0.0))
-    {
-        anyhow::bail!("--spacings/--cfls: {bad} is not a positive number");
-    }
     let json = match &a.scene {
         Some(p) => std::fs::read_to_string(p)
             .with_context(|| format!("--scene: cannot read {}", p.display()))?,
         None => DEFAULT_SCENE.to_string(),
     };
-    let spec = scene::parse_spec(&json)?;
-    let report = sim::study::accuracy_study(&spec, &a.spacings, &a.cfls, a.cfl_spacing, |m| {
-        eprintln!("{m}")
-    })?;
-    let md = report.to_markdown();
+    let base = scene::parse_spec(&json)?;
+    let methods = match a.method.as_str() {
+        "both" => vec![Method::Sph, Method::Grid],
+        m => vec![Method::parse(m).context("--method: expected sph, grid or both")?],
+    };
+    let mut reports = Vec::new();
+    for m in &methods {
+        let (spacings, cfls, cfl_spacing) = default_ladder(*m);
+        let spacings = a.spacings.clone().unwrap_or(spacings);
+        let cfls = a.cfls.clone().unwrap_or(cfls);
+        let cfl_spacing = a.cfl_spacing.unwrap_or(cfl_spacing);
+        if spacings.len() < 2 {
+            anyhow::bail!("--spacings: needs at least two spacings");
+        }
+        if let Some(bad) = spacings
+            .iter()
+            .chain(&cfls)
+            .find(|x| !(x.is_finite() && **x > 0.0))
+        {
+            anyhow::bail!("--spacings/--cfls: {bad} is not a positive number");
+        }
+        let mut spec = base.clone();
+        spec.numerics.method = *m;
+        if *m == Method::Grid {
+            // The grid ladder at the grid presets' CFL.
+            spec.numerics.cfl = Preset::Fast.settings_for(Method::Grid).1;
+        }
+        reports.push(sim::study::accuracy_study(
+            &spec,
+            &spacings,
+            &cfls,
+            cfl_spacing,
+            |msg| eprintln!("{}: {msg}", m.name()),
+        )?);
+    }
+    if methods.len() == 1 {
+        let report = &reports[0];
+        let md = report.to_markdown();
+        if let Some(dir) = &a.out {
+            std::fs::create_dir_all(dir)
+                .with_context(|| format!("--out: cannot create {}", dir.display()))?;
+            std::fs::write(dir.join("accuracy.csv"), report.to_csv())?;
+            std::fs::write(dir.join("accuracy.md"), &md)?;
+            std::fs::write(
+                dir.join("accuracy.json"),
+                serde_json::to_string_pretty(report)?,
+            )?;
+            sim::output::draw_study(&dir.join("accuracy.png"), report)
+                .map_err(|e| anyhow::anyhow!("drawing accuracy.png: {e}"))?;
+        }
+        println!("{md}");
+        return Ok(());
+    }
+    let per_method: Vec<String> = reports
+        .iter()
+        .zip(&methods)
+        .map(|(r, m)| format!("## {}\n\n{}", m.name(), r.to_markdown()))
+        .collect();
+    let comparison = sim::study::Comparison::new(reports, 1);
+    let md = format!(
+        "## Both methods against the finest grid run\n\n{}\n{}",
+        comparison.to_markdown(),
+        per_method.join("\n")
+    );
     if let Some(dir) = &a.out {
         std::fs::create_dir_all(dir)
             .with_context(|| format!("--out: cannot create {}", dir.display()))?;
-        std::fs::write(dir.join("accuracy.csv"), report.to_csv())?;
+        std::fs::write(dir.join("accuracy.csv"), comparison.to_csv())?;
         std::fs::write(dir.join("accuracy.md"), &md)?;
         std::fs::write(
             dir.join("accuracy.json"),
-            serde_json::to_string_pretty(&report)?,
+            serde_json::to_string_pretty(&comparison)?,
         )?;
-        sim::output::draw_study(&dir.join("accuracy.png"), &report)
+        sim::output::draw_comparison(&dir.join("accuracy.png"), &comparison)
             .map_err(|e| anyhow::anyhow!("drawing accuracy.png: {e}"))?;
     }
     println!("{md}");

@@ -29,6 +29,7 @@ pub mod flow;
 pub mod immersed;
 pub mod loads;
 pub mod poisson;
+pub mod rigid;
 mod run;
 
 pub use field::{Boundaries, Layout, Velocity};

@@ -96,6 +96,14 @@ impl Level {
     #[inline]
     fn off_diagonal(&self, x: &[Real], i: usize, j: usize) -> Real {
         let (nx, ny) = (self.nx, self.ny);
+        if i > 0 && i + 1 < nx && j > 0 && j + 1 < ny {
+            let k = j * nx + i;
+            let f = j * (nx + 1) + i;
+            return self.cx[f] * x[k - 1]
+                + self.cx[f + 1] * x[k + 1]
+                + self.cy[k] * x[k - nx]
+                + self.cy[k + nx] * x[k + nx];
+        }
         let mut s = 0.0;
         let w = if i > 0 {
             Some(i - 1)

@@ -5,12 +5,13 @@ use super::field::{Boundaries, Layout};
 use super::flow::{Flow, StepReport};
 use super::immersed::{FaceSolids, Owner, SolidSample, Solids};
 use super::loads::ObjectSurface;
+use super::rigid::FreeBody;
 use crate::bodies::{hand_outline, hand_sdf_link};
 use crate::error::{Instability, SceneError, SimError};
 use crate::hand::{Hand, LinkState, LINK_COUNT};
 use crate::measure::{History, Loads};
 use crate::result::{Diagnostics, EndReason, ParticleCounts, Resolution, SimResult};
-use crate::scene::{Method, Object, Scene};
+use crate::scene::{Method, Motion, Object, Scene};
 use crate::solver::{PointKind, Snapshot, Solver};
 use crate::summary::{summarise, RunRecord};
 use crate::units::{perp, Real, Vec2};
@@ -30,9 +31,11 @@ const SPEED_LIMIT_FACTOR: Real = 50.0;
 /// A step longer than this share of `moment_window_s` would leave the window too few samples.
 const WINDOW_SAMPLES: Real = 10.0;
 
-/// The solids of a scene at one instant: the (fixed) object and the hand at `links`.
+/// The solids of a scene at one instant: the object (moving as `free` says, if free) and the
+/// hand at `links`.
 struct SceneSolids<'a> {
     object: Option<&'a Object>,
+    free: Option<&'a FreeBody>,
     hand: Option<(&'a Hand, [LinkState; LINK_COUNT])>,
 }
 
@@ -46,7 +49,7 @@ impl Solids for SceneSolids<'_> {
         if let Some(o) = self.object {
             best = SolidSample {
                 distance: o.sdf(x),
-                velocity: Vec2::ZERO,
+                velocity: self.free.map_or(Vec2::ZERO, |b| b.velocity_at(o, x)),
                 owner: Owner::Object,
             };
         }
@@ -89,6 +92,8 @@ pub struct GridSimulation {
     max_dt: Real,
     timings: BTreeMap<&'static str, Duration>,
     last_report: StepReport,
+    /// The object's rigid-body state when it is free.
+    free: Option<FreeBody>,
 }
 
 impl GridSimulation {
@@ -156,7 +161,14 @@ impl GridSimulation {
             max_dt: 0.0,
             timings: BTreeMap::new(),
             last_report: StepReport::default(),
+            free: None,
         };
+        sim.free = sim
+            .scene
+            .object
+            .as_ref()
+            .filter(|o| o.motion == Motion::Free)
+            .map(|o| FreeBody::new(o, sim.scene.density));
         sim.flow.solids = sim.solids_at(0.0);
         sim.update_gap();
         let cells = sim.surface.as_ref().map_or(0, |_| {
@@ -169,6 +181,7 @@ impl GridSimulation {
     fn solids_at(&self, t: Real) -> FaceSolids {
         let solids = SceneSolids {
             object: self.scene.object.as_ref(),
+            free: self.free.as_ref(),
             hand: self.scene.hand.as_ref().map(|h| (h, h.links_at(t))),
         };
         FaceSolids::sample(&self.flow.layout, &solids, self.eps)
@@ -267,6 +280,9 @@ impl Solver for GridSimulation {
     fn step(&mut self) -> Result<(), Instability> {
         let dt = self.dt.min(self.scene.duration - self.time).max(1e-12);
         let t_new = self.time + dt;
+        if let (Some(b), Some(o)) = (&self.free, self.scene.object.as_mut()) {
+            b.drift(o, dt);
+        }
         let solids = self.timed("immersed_boundary", |s| s.solids_at(t_new));
         self.flow.solids = solids;
         let before = self.flow.timings;
@@ -288,15 +304,26 @@ impl Solver for GridSimulation {
             }
         }
         self.check_and_pick_dt(dt)?;
+        self.check_free_object_clear_of_walls()?;
         self.timed("measure", |s| {
+            if s.free.is_some() {
+                if let Some(o) = &s.scene.object {
+                    s.surface = Some(ObjectSurface::new(&s.flow.layout, o, s.eps));
+                }
+            }
             let cog = s.scene.object.as_ref().map(|o| o.center_of_gravity());
             let loads = s
                 .surface
                 .as_ref()
                 .map_or_else(Loads::default, |surf| surf.surface_loads(&s.flow));
-            let reaction = cog.map_or(0.0, |c| {
+            let mut reaction = cog.map_or(0.0, |c| {
                 ObjectSurface::forcing_load(&s.flow, Owner::Object, c, dt).1
             });
+            if let (Some(b), Some(o)) = (s.free.as_mut(), s.scene.object.as_ref()) {
+                reaction += b.interior_inertia().1;
+                b.kick(loads.force, loads.moment, dt);
+                b.record(s.time, o);
+            }
             if s.scene.hand.is_some() {
                 s.hand_force =
                     ObjectSurface::forcing_load(&s.flow, Owner::Hand, Vec2::ZERO, dt).0;
@@ -345,7 +372,7 @@ impl Solver for GridSimulation {
         if self.scene.body_force.is_some() {
             effects.push("body_force");
         }
-        summarise(RunRecord {
+        let mut result = summarise(RunRecord {
             scene: &self.scene,
             history: &self.history,
             end_reason: self.end_reason().unwrap_or(EndReason::MaxTime),
@@ -391,7 +418,22 @@ impl Solver for GridSimulation {
                 .map(|(k, v)| (k.to_string(), v.as_secs_f64()))
                 .collect(),
             hand_force: self.hand_force,
-        })
+        });
+        if let (Some(b), Some(o)) = (&self.free, &self.scene.object) {
+            result.effects.push("rigid_body".into());
+            result.pose = Some(b.pose(o));
+            result.velocity = Some(b.body_velocity());
+            let stride = b.track.len().div_ceil(4000).max(1);
+            for (k, (t, c, a)) in b.track.iter().enumerate() {
+                if k % stride == 0 || k + 1 == b.track.len() {
+                    result.series.pose_t.push(*t);
+                    result.series.center_x.push(c.x);
+                    result.series.center_y.push(c.y);
+                    result.series.angle_deg.push(a.to_degrees());
+                }
+            }
+        }
+        result
     }
 
     fn snapshot(&self) -> Snapshot {
@@ -464,11 +506,33 @@ impl Solver for GridSimulation {
 }
 
 impl GridSimulation {
+    /// Contact between a free object and the tank is not modelled: the run stops when the
+    /// object's outline comes within one cell of a wall.
+    fn check_free_object_clear_of_walls(&self) -> Result<(), Instability> {
+        let (Some(_), Some(o)) = (&self.free, &self.scene.object) else {
+            return Ok(());
+        };
+        let (w, h, dx) = (self.scene.tank.width, self.scene.tank.height, self.scene.spacing);
+        for pt in o.shape.surface_points(0.5 * dx) {
+            let p = o.to_world(pt.local);
+            if p.x < dx || p.y < dx || p.x > w - dx || p.y > h - dx {
+                return Err(self.instability(
+                    p,
+                    "the free object reached the tank wall (contact with the tank is not \
+                     modelled); use a larger tank or a shorter duration_s"
+                        .to_string(),
+                ));
+            }
+        }
+        Ok(())
+    }
+
     /// What each cell's centre lies in now.
     fn cell_kinds(&self) -> Vec<PointKind> {
         let l = self.flow.layout;
         let solids = SceneSolids {
             object: self.scene.object.as_ref(),
+            free: self.free.as_ref(),
             hand: self.scene.hand.as_ref().map(|h| (h, h.links_at(self.time))),
         };
         (0..l.cells())

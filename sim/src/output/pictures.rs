@@ -370,3 +370,79 @@ pub fn draw_study(path: &Path, report: &crate::study::StudyReport) -> DrawResult
     root.present()?;
     Ok(())
 }
+
+/// Both methods' accuracy against wall time in one plot: the relative error of the mean moment
+/// (against the comparison's common reference) of every run, one line per method.
+pub fn draw_comparison(path: &Path, c: &crate::study::Comparison) -> DrawResult {
+    register_font();
+    let root = BitMapBackend::new(path, (900, 600)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let floor = 1e-4;
+    let tmin = c.rows.iter().map(|r| r.wall_time_s).fold(Real::INFINITY, Real::min).max(1e-3) / 2.0;
+    let tmax = c.rows.iter().map(|r| r.wall_time_s).fold(1.0, Real::max) * 2.0;
+    let emax = c
+        .rows
+        .iter()
+        .map(|r| r.rel_error_mean.max(r.rel_error))
+        .fold(0.1, Real::max)
+        * 2.0;
+    let mut chart = ChartBuilder::on(&root)
+        .caption(
+            "what accuracy costs, per method: error against the converged grid",
+            ("sans-serif", 22),
+        )
+        .margin(15)
+        .x_label_area_size(45)
+        .y_label_area_size(70)
+        .build_cartesian_2d((tmin..tmax).log_scale(), (floor..emax).log_scale())?;
+    chart
+        .configure_mesh()
+        .x_desc("wall time (s)")
+        .y_desc("relative error vs finest grid run")
+        .label_style(("sans-serif", 14))
+        .draw()?;
+    let methods: Vec<String> = {
+        let mut m: Vec<String> = c.rows.iter().map(|r| r.method.clone()).collect();
+        m.dedup();
+        m
+    };
+    let palette = [BLUE, RED, GREEN, MAGENTA];
+    for (k, m) in methods.iter().enumerate() {
+        let colour = palette[k % palette.len()];
+        let ladder: Vec<&crate::study::ComparisonRow> = c
+            .rows
+            .iter()
+            .filter(|r| &r.method == m)
+            .collect();
+        for (style, label, f) in [
+            (0, "mean moment", (|r: &crate::study::ComparisonRow| r.rel_error_mean) as fn(&crate::study::ComparisonRow) -> Real),
+            (1, "moment_z", |r: &crate::study::ComparisonRow| r.rel_error),
+        ] {
+            let pts: Vec<(Real, Real)> = ladder
+                .iter()
+                .map(|r| (r.wall_time_s.max(1e-3), f(r).max(floor)))
+                .collect();
+            let stroke = if style == 0 { colour.stroke_width(2) } else { colour.stroke_width(1) };
+            chart
+                .draw_series(LineSeries::new(pts.clone(), stroke))?
+                .label(format!("{m}: {label}"))
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour));
+            chart.draw_series(pts.iter().map(|p| Circle::new(*p, 4, colour.filled())))?;
+        }
+        chart.draw_series(ladder.iter().map(|r| {
+            Text::new(
+                format!("{}", r.spacing),
+                (r.wall_time_s.max(1e-3), r.rel_error_mean.max(floor)),
+                ("sans-serif", 12),
+            )
+        }))?;
+    }
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .label_font(("sans-serif", 14))
+        .draw()?;
+    root.present()?;
+    Ok(())
+}

@@ -1,0 +1,274 @@
+//! Scenes run with the grid method (`numerics.method: "grid"`): the same contract as SPH
+//! (symmetry, mirror, every result field), serial and parallel identical, what it cannot carry
+//! refused naming `numerics.method`, and hard cases that end finite and stable or are refused.
+
+mod common;
+
+use common::example;
+use sim::result::{EndReason, Rotation};
+use sim::scene::{Method, SceneSpec};
+use sim::{SimError, SimResult};
+
+/// The SPEC example with the grid method at its `fast` preset (1 cm cells), modified by `f`.
+fn grid(f: impl FnOnce(&mut SceneSpec)) -> sim::Scene {
+    example(|s| {
+        s.numerics.method = Method::Grid;
+        f(s);
+    })
+}
+
+fn run(scene: sim::Scene) -> SimResult {
+    sim::start(scene).expect("builds").run(|_| {}).expect("runs")
+}
+
+fn mirror_cell(c: usize) -> usize {
+    match c {
+        0..=11 => 11 - c,
+        _ => 27 - c,
+    }
+}
+
+/// The symmetric pinch over the square gives no moment: the grid and the scene are mirror
+/// images of themselves about x = 0.5, so only the pressure solver's tolerance (1e-8) and
+/// rounding separate the halves. Measured: |M| / gross ~ 1e-9.
+#[test]
+fn symmetric_pinch_gives_no_moment_on_the_grid() {
+    let r = run(grid(|_| {}));
+    assert_eq!(r.resolution.method, "grid");
+    assert_eq!(r.end_reason, EndReason::Contact);
+    let gross: f64 = r.cell_moments.iter().map(|m| m.abs()).sum();
+    println!("symmetric pinch: M = {:.3e}, gross {gross:.4}", r.moment_z);
+    assert!(gross > 0.0);
+    assert!(r.moment_z.abs() <= 1e-6 * gross, "{} vs {gross}", r.moment_z);
+    assert_eq!(r.tendency.rotation, Rotation::None);
+    for c in 0..16 {
+        let (a, b) = (r.cell_moments[c], r.cell_moments[mirror_cell(c)]);
+        assert!((a + b).abs() <= 1e-6 * gross, "cells {c}: {a} vs {b}");
+    }
+}
+
+fn tilted(s: &mut SceneSpec) {
+    let h = s.hand.as_mut().expect("hand");
+    h.palm.position = [0.53, 0.72];
+    h.palm.approach_deg = -95.0;
+    h.joint_speeds_rad_s = [-0.4, 0.0, 0.25, 0.0];
+}
+
+fn mirrored(s: &mut SceneSpec) {
+    let h = s.hand.as_mut().expect("hand");
+    h.palm.position[0] = 1.0 - h.palm.position[0];
+    h.palm.approach_deg = -180.0 - h.palm.approach_deg;
+    let (j, w) = (h.joints_deg, h.joint_speeds_rad_s);
+    h.joints_deg = [-j[2], -j[3], -j[0], -j[1]];
+    h.joint_speeds_rad_s = [-w[2], -w[3], -w[0], -w[1]];
+}
+
+/// Mirroring the scene about the object's axis mirrors the result: moment and horizontal force
+/// change sign, the cells trade places, contact comes at the same instant.
+#[test]
+fn mirrored_scene_gives_the_opposite_moment_on_the_grid() {
+    let a = run(grid(tilted));
+    let b = run(grid(|s| {
+        tilted(s);
+        mirrored(s);
+    }));
+    let gross: f64 = a.cell_moments.iter().map(|m| m.abs()).sum();
+    println!(
+        "tilted: M = {:.6}, mirrored {:.6}, gross {gross:.4}",
+        a.moment_z, b.moment_z
+    );
+    assert!(a.moment_z.abs() > 1e-2 * gross, "the tilted scene should turn the object");
+    assert!((a.moment_z + b.moment_z).abs() <= 1e-6 * gross);
+    assert!((a.force[0] + b.force[0]).abs() <= 1e-6 * gross / 0.1);
+    for c in 0..16 {
+        let (x, y) = (a.cell_moments[c], b.cell_moments[mirror_cell(c)]);
+        assert!((x + y).abs() <= 1e-6 * gross, "cell {c}: {x} vs {y}");
+    }
+    assert_eq!(a.contact_time_s, b.contact_time_s);
+}
+
+/// The surface-integral moment (eqs. 4.7-4.8) and the immersed-boundary forcing's moment are
+/// two independent estimates; at the standard grid they agree within 5% on the tilted pinch
+/// (measured 1.6% on the offset tilted example at 5 mm, 0.6% at 3.5 mm).
+#[test]
+fn surface_and_forcing_moments_agree() {
+    let r = run(grid(|s| {
+        tilted(s);
+        s.preset = Some(sim::scene::Preset::Standard);
+    }));
+    let (m, x) = (r.moment_z, r.diagnostics.reaction_moment_z);
+    println!("surface moment {m:.5}, forcing moment {x:.5}");
+    assert!((m - x).abs() <= 0.05 * m.abs(), "{m} vs {x}");
+}
+
+/// Serial and parallel runs give the same numbers bit for bit. At 5 mm cells the pressure
+/// solver's sweeps and sums take their parallel paths.
+#[test]
+fn serial_and_parallel_grid_runs_agree_bit_for_bit() {
+    let go = |threads: usize| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .expect("pool")
+            .install(|| {
+                run(grid(|s| {
+                    s.preset = Some(sim::scene::Preset::Standard);
+                    s.duration_s = 0.03;
+                }))
+            })
+    };
+    let (a, b) = (go(1), go(2));
+    assert_eq!(a.series, b.series);
+    assert_eq!(a.cell_moments, b.cell_moments);
+    assert_eq!(a.diagnostics.reaction_moment_z, b.diagnostics.reaction_moment_z);
+}
+
+/// Every field of the result is there and finite; the effects name the grid's physics and
+/// only that; the run ends at the physical contact gap, the same instant at every resolution.
+#[test]
+fn grid_result_keeps_the_contract_and_contact_is_physical() {
+    let coarse = run(grid(|_| {}));
+    let fine = run(grid(|s| s.preset = Some(sim::scene::Preset::Standard)));
+    for r in [&coarse, &fine] {
+        assert!(r.all_finite());
+        assert_eq!(r.cell_moments.len(), 16);
+        assert_eq!(r.series.t.len(), r.series.moment_z.len());
+        assert!(r.diagnostics.stable);
+        assert!(r.diagnostics.max_density_deviation < 1e-6, "volume error");
+        let gap = r.diagnostics.final_gap.expect("gap");
+        assert!(gap <= sim::scene::DEFAULT_CONTACT_GAP_M);
+        for e in ["gravity", "free_surface", "rigid_body", "laminar_viscosity"] {
+            assert!(!r.effects.iter().any(|x| x == e), "{e} ran");
+        }
+        assert!(r.effects.iter().any(|x| x == "pressure_projection"));
+    }
+    let (a, b) = (
+        coarse.contact_time_s.expect("contact"),
+        fine.contact_time_s.expect("contact"),
+    );
+    // Contact is checked each step: the two runs agree to within a step (5 ms).
+    assert!((a - b).abs() <= 0.006, "{a} vs {b}");
+}
+
+/// What the grid cannot carry is refused naming `numerics.method`; fingers under two cells
+/// are refused naming `hand.thickness`.
+#[test]
+fn grid_refuses_what_it_cannot_carry() {
+    let refused = |f: &dyn Fn(&mut SceneSpec), field: &str| {
+        let mut spec = sim::scene::parse_spec(sim::scene::EXAMPLE_SCENE_JSON).expect("parses");
+        spec.numerics.method = Method::Grid;
+        f(&mut spec);
+        match sim::Scene::check(&spec) {
+            Err(e) => assert_eq!(e.field, field, "{e}"),
+            Ok(_) => panic!("accepted; expected a refusal naming {field}"),
+        }
+    };
+    refused(&|s| s.fluid.fill_height = Some(0.8), "numerics.method");
+    refused(&|s| s.fluid.region = Some([0.0, 0.0, 0.3, 0.6]), "numerics.method");
+    let springs = sim::scene::spec::ComplianceSpec {
+        stiffness: 1000.0,
+        damping: 1.0,
+    };
+    refused(
+        &|s| s.object.as_mut().expect("object").compliance = Some(springs.clone()),
+        "numerics.method",
+    );
+    refused(
+        &|s| s.hand.as_mut().expect("hand").compliance = Some(springs.clone()),
+        "numerics.method",
+    );
+    refused(&|s| s.fluid.spacing = 0.02, "hand.thickness");
+}
+
+fn check_outcome(name: &str, scene: sim::Scene) -> Result<SimResult, SimError> {
+    let r = sim::start(scene).and_then(|mut s| s.run(|_| {}));
+    match &r {
+        Ok(res) => {
+            assert!(res.all_finite(), "{name}: non-finite numbers");
+            assert!(res.diagnostics.stable, "{name}: not stable");
+            assert!(res.diagnostics.max_density_deviation < 1e-6, "{name}");
+            println!(
+                "{name}: {:?} at {:.3} s, {} steps, M = {:.4}, max speed {:.3} m/s",
+                res.end_reason, res.sim_time_s, res.steps, res.moment_z, res.diagnostics.max_speed
+            );
+        }
+        Err(SimError::Unstable(i)) => {
+            assert!(i.time_s.is_finite() && i.position.is_finite(), "{name}: {i}");
+            println!("{name}: stopped: {i}");
+        }
+        Err(SimError::Scene(e)) => {
+            assert!(!e.field.is_empty(), "{name}: {e}");
+            println!("{name}: refused: {e}");
+        }
+        Err(e @ SimError::Stopped { .. }) => panic!("{name}: nothing stops this run: {e}"),
+    }
+    r
+}
+
+/// The gap between the hand and the object at the start of a scene (m).
+fn start_gap(scene: &sim::Scene) -> f64 {
+    let hand = scene.hand.as_ref().expect("hand");
+    let outline = sim::bodies::hand_outline(hand, scene.spacing);
+    sim::contact::gap(scene, &outline, &hand.links_at(0.0)).expect("gap")
+}
+
+/// A fingertip 1.5 cells (1.5 cm) from the object at the start, the contact gap set below it:
+/// the squeeze flow in a gap of 1.5 cells runs to contact finite and stable.
+#[test]
+fn grid_fingertip_one_and_a_half_cells_from_the_object() {
+    let near = |a: f64| {
+        grid(move |s| {
+            s.numerics.contact_gap_m = 0.003;
+            s.hand.as_mut().expect("hand").joints_deg = [a, -55.0, -a, 55.0];
+        })
+    };
+    // Close the base joints until the start gap is 1.5 cells.
+    let mut a = 55.0;
+    while start_gap(&near(a)) > 0.015 {
+        a -= 0.1;
+    }
+    let scene = near(a);
+    println!("base joints at {a:.1} deg: start gap {:.4} m", start_gap(&scene));
+    let r = check_outcome("near contact", scene).expect("runs");
+    assert_eq!(r.end_reason, EndReason::Contact);
+}
+
+/// Fingers ten times faster (4 rad/s): the time step follows the flow and the run stays
+/// finite and stable.
+#[test]
+fn grid_fingers_ten_times_faster() {
+    let r = check_outcome(
+        "10x faster",
+        grid(|s| {
+            s.hand.as_mut().expect("hand").joint_speeds_rad_s = [-4.0, 0.0, 4.0, 0.0];
+        }),
+    )
+    .expect("runs");
+    assert_eq!(r.end_reason, EndReason::Contact);
+}
+
+/// Fingers exactly two cells thick (2 cm at 1 cm cells).
+#[test]
+fn grid_fingers_two_cells_thick() {
+    check_outcome(
+        "two cells thick",
+        grid(|s| s.hand.as_mut().expect("hand").thickness = 0.02),
+    )
+    .expect("runs");
+}
+
+/// A 20 s run: the fingers open slowly and never touch; the water keeps moving finite.
+#[test]
+fn grid_twenty_second_run() {
+    let r = check_outcome(
+        "20 s",
+        grid(|s| {
+            s.duration_s = 20.0;
+            s.numerics.moment_window_s = 0.5;
+            s.hand.as_mut().expect("hand").joint_speeds_rad_s = [0.01, 0.0, -0.01, 0.0];
+        }),
+    )
+    .expect("runs");
+    assert_eq!(r.end_reason, EndReason::MaxTime);
+    assert!((r.sim_time_s - 20.0).abs() < 1e-9);
+}
