@@ -62,6 +62,8 @@ fn finger_starting_next_to_the_object() {
         scene(|s| {
             s.preset = None;
             s.fluid.spacing = 0.01;
+            // 1.5 cm: inside the default contact gap (2 cm), so the gap is set below it.
+            s.numerics.contact_gap_m = 0.005;
             s.object.as_mut().expect("object").center = [0.52, 0.4];
         }),
     )
