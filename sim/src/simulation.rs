@@ -297,25 +297,6 @@ impl Simulation {
         Ok(self.result(start.elapsed()))
     }
 
-    /// Like [`Simulation::run`], but asks `stop` before every step and ends with
-    /// [`SimError::Stopped`] when it gives a reason (a deadline passed, a job was cancelled).
-    pub fn run_or_stop(
-        &mut self,
-        stop: &dyn Fn() -> Option<String>,
-    ) -> Result<SimResult, SimError> {
-        let start = Instant::now();
-        while self.end_reason().is_none() {
-            if let Some(reason) = stop() {
-                return Err(SimError::Stopped {
-                    time_s: self.time,
-                    reason,
-                });
-            }
-            self.step()?;
-        }
-        Ok(self.result(start.elapsed()))
-    }
-
     // ----- the stages -----
 
     /// Runs one hook of every active effect, each timed under its own name.
@@ -578,11 +559,7 @@ impl Simulation {
             effects: self.effect_names.iter().map(|s| s.to_string()).collect(),
             diagnostics: Diagnostics {
                 max_density_deviation: self.max_density_deviation,
-                min_dt: if self.min_dt.is_finite() {
-                    self.min_dt
-                } else {
-                    0.0
-                },
+                min_dt: self.min_dt,
                 max_dt: self.max_dt,
                 max_speed: self.max_speed,
                 sound_speed: c0,

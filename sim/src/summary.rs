@@ -29,7 +29,8 @@ pub struct RunRecord<'a> {
     pub wall_time_s: Real,
     pub particles: ParticleCounts,
     pub effects: Vec<String>,
-    /// The method's diagnostics; `reaction_moment_z` and `moment_window_std` are filled here.
+    /// The method's diagnostics; `reaction_moment_z` and `moment_window_std` are filled here,
+    /// and an infinite `min_dt` (no step taken) becomes 0.
     pub diagnostics: Diagnostics,
     /// The method's resolution; `moment_window_s` is filled here.
     pub resolution: Resolution,
@@ -98,6 +99,10 @@ pub fn summarise(r: RunRecord) -> SimResult {
         force: r.hand_force.to_array(),
     });
     let mut diagnostics = r.diagnostics;
+    if !diagnostics.min_dt.is_finite() {
+        // No step was taken.
+        diagnostics.min_dt = 0.0;
+    }
     diagnostics.reaction_moment_z = window_average(&h.t, &h.reaction_moment, window).0;
     diagnostics.moment_window_std = h.moment_window_std(window);
     let mut resolution = r.resolution;

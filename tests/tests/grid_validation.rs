@@ -129,3 +129,88 @@ fn lid_driven_cavity_matches_ghia_ghia_shin_at_re_100() {
     println!("largest difference from Ghia et al.: {worst:.4} of the lid speed");
     assert!(worst < 0.02, "{worst}");
 }
+
+/// A fixed cylinder for the channel benchmark.
+struct Cylinder(sim::scene::Object);
+
+impl sim::grid::Solids for Cylinder {
+    fn sample(&self, x: sim::units::Vec2) -> sim::grid::SolidSample {
+        sim::grid::SolidSample {
+            distance: self.0.sdf(x),
+            velocity: sim::units::Vec2::ZERO,
+            owner: sim::grid::Owner::Object,
+        }
+    }
+}
+
+/// Schafer & Turek (1996), benchmark 2D-1: a cylinder (D = 0.1 m, centre (0.2, 0.2) m) in a
+/// 2.2 x 0.41 m channel, parabolic inflow with U_max = 0.3 m/s, nu = 1e-3 m^2/s, rho = 1:
+/// Re = 20, steady. Published: C_D in 5.57-5.59, C_L in 0.0104-0.0110 (C = 2 F / (rho U^2 D),
+/// U = 0.2 m/s the mean inflow). At D / dx = 16 the load of record (the immersed-boundary
+/// forcing) must give C_D within 2% (measured 5.581; 5.567 at D / dx = 24). The lift, 500 times
+/// smaller than the drag, is below what the first-order immersed boundary resolves here
+/// (measured -0.033 at 16 and +0.028 at 24 cells per diameter): only its size is bounded, under
+/// 1% of the drag. The surface integral, the cross-check, is printed: it is low where viscous
+/// traction matters (4.44 here, see `sim::grid::loads`).
+#[test]
+fn cylinder_in_a_channel_matches_schafer_turek_2d1() {
+    use sim::geometry::Shape;
+    let (length, height, d) = (2.2, 0.41, 0.1);
+    let l = Layout::of_box(length, height, d / 16.0);
+    let u_max = 0.3;
+    let inflow: Vec<Real> = (0..l.ny)
+        .map(|j| {
+            let y = (j as Real + 0.5) * l.dy;
+            4.0 * u_max * y * (height - y) / (height * height)
+        })
+        .collect();
+    let bc = Boundaries {
+        inflow: Some(inflow.clone()),
+        ..Boundaries::closed()
+    };
+    let mut f = Flow::new(l, bc, 1e-3, 1.0);
+    // Start from the inflow profile everywhere (the cylinder's blend takes it out there).
+    for j in 0..l.ny {
+        for i in 0..=l.nx {
+            f.vel.u.set(i as isize, j as isize, inflow[j]);
+        }
+    }
+    let cylinder = sim::scene::Object {
+        shape: Shape::Circle {
+            radius: 0.5 * d,
+            cells: 16,
+        },
+        position: sim::units::Vec2::new(0.2, 0.2),
+        angle: 0.0,
+        motion: sim::scene::Motion::Fixed,
+        density: 1.0,
+        compliance: None,
+    };
+    let eps = l.dx.max(l.dy);
+    f.solids = sim::grid::FaceSolids::sample(&l, &Cylinder(cylinder.clone()), eps);
+    let surface = sim::grid::loads::ObjectSurface::new(&l, &cylinder, eps);
+    // The grid method's own step rule at CFL 0.5: advective and viscous limits.
+    let dt = (0.5 * l.dx / (1.5 * u_max)).min(0.5 * 0.25 * l.dx * l.dx / 1e-3);
+    let mut t = 0.0;
+    let mut last = (0.0, 0.0);
+    let mut change = Real::INFINITY;
+    while t < 8.0 && !(change < 1e-5) {
+        let r = f.step(dt);
+        assert!(r.poisson.iter().all(|p| p.converged), "{r:?}");
+        t += dt;
+        let force = surface.surface_loads(&f).force;
+        change = (force.x - last.0).abs().max((force.y - last.1).abs()) / dt / force.x.abs();
+        last = (force.x, force.y);
+    }
+    let coefficient = |force: Real| 2.0 * force / (0.2 * 0.2 * d);
+    let (cd_surface, cl_surface) = (coefficient(last.0), coefficient(last.1));
+    let record = sim::grid::loads::forcing_loads(&f, &cylinder, dt, None);
+    let (cd, cl) = (coefficient(record.force.x), coefficient(record.force.y));
+    println!(
+        "Schafer-Turek 2D-1 at D/dx = 16, t = {t:.2} s (rate {change:.1e}/s): C_D = {cd:.4}, \
+         C_L = {cl:.4} (surface integral {cd_surface:.3}, {cl_surface:.4}); published 5.57-5.59, \
+         0.0104-0.0110"
+    );
+    assert!((cd - 5.58).abs() <= 0.02 * 5.58, "C_D {cd}");
+    assert!(cl.abs() < 0.01 * cd, "C_L {cl}");
+}

@@ -102,7 +102,7 @@ impl Flow {
     }
 
     /// The convective outflow at the right side of a channel, `du/dt + U du/dx = 0` with `U`
-    /// the mean inflow, scaled to carry exactly the inflow's volume.
+    /// the mean inflow, corrected to carry exactly the inflow's volume.
     fn outflow(&self, u0: &Array, dt: Real) -> Option<Vec<Real>> {
         let inflow = self.bc.inflow.as_ref()?;
         let (nx, ny) = (self.layout.nx as isize, self.layout.ny);
@@ -111,11 +111,9 @@ impl Flow {
         let mut out: Vec<Real> = (0..ny as isize)
             .map(|j| u0.at(nx, j) - c * (u0.at(nx, j) - u0.at(nx - 1, j)))
             .collect();
-        let total: Real = out.iter().sum();
-        if total.abs() > 1e-300 {
-            let scale = inflow.iter().sum::<Real>() / total;
-            out.iter_mut().for_each(|u| *u *= scale);
-        }
+        // The same volume out as in: a uniform correction of the outflow profile.
+        let excess = (inflow.iter().sum::<Real>() - out.iter().sum::<Real>()) / ny as Real;
+        out.iter_mut().for_each(|u| *u += excess);
         Some(out)
     }
 

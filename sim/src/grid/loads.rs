@@ -1,16 +1,22 @@
 //! The loads on the object from the grid's flow, two ways.
 //!
-//! **Surface integral (the load of record, thesis eqs. 4.7-4.8).** Each surface cell carries
+//! **Immersed-boundary forcing (the load of record).** The blend's velocity change on the faces
+//! the object owns, times `rho dA / dt`, is the force the object exerts on the water (BDIM's
+//! momentum exchange, as the pair reactions are SPH's); its negative is the fluid's load on the
+//! object, pressure and viscous traction together, each face's share going to the surface cell
+//! of its closest outline point. It needs no surface, no normal and no pressure interpolation,
+//! and it reproduces Schafer & Turek's drag (tested).
+//!
+//! **Surface integral (the cross-check, thesis eqs. 4.7-4.8).** Each surface cell carries
 //! `F_c = int_c (-p n + tau n) ds` with `tau = rho nu (grad u + grad u^T)`, and
 //! `M = sum_c r x F_c`. The outline integral is taken as a volume integral over the cells near
 //! the surface against BDIM's smoothed surface delta, `ds -> delta(d) dA`, which is the
 //! same smoothing the immersed boundary applies to the flow; each grid cell's share goes to the
-//! surface cell of its closest outline point, with its moment arm from that point.
-//!
-//! **Immersed-boundary forcing (the cross-check).** The blend's velocity change on the faces the
-//! object owns, times `rho dA / dt`, is the force the object exerts on the water; its negative
-//! is an independent estimate of the load that needs no surface, no normal and no pressure
-//! interpolation.
+//! surface cell of its closest outline point, with its moment arm from that point. Inside the
+//! smoothed band the pressure and the velocity gradient are those of the blended field, so this
+//! estimate is first order in the cell size and low where viscous traction matters (Re 20: 20%
+//! low at 16 cells per diameter); at the scenes' Reynolds numbers, where pressure dominates, it
+//! agrees with the forcing within a few per cent.
 
 use super::field::Layout;
 use super::flow::Flow;
@@ -91,32 +97,90 @@ impl ObjectSurface {
         loads.close()
     }
 
-    /// The total moment of the immersed-boundary forcing on the faces `owner` owns, about
-    /// `cog`, and the force: `(force, moment)` of the fluid on that solid over the last step.
+    /// The total force and moment (about `cog`) of the fluid on the solid `owner` over the
+    /// last step, from the immersed-boundary forcing on the faces it owns.
     pub fn forcing_load(flow: &Flow, owner: Owner, cog: Vec2, dt: Real) -> (Vec2, Real) {
-        let l = flow.layout;
-        let scale = -flow.rho * l.cell_area() / dt;
-        let (mut force, mut moment) = (Vec2::ZERO, 0.0);
+        let mut total = (Vec2::ZERO, 0.0);
+        for_each_forcing(flow, owner, dt, |x, f| {
+            total.0 += f;
+            total.1 += cross(x - cog, f);
+        });
+        total
+    }
+}
+
+/// The load of record on the object: the immersed-boundary forcing on every face the object
+/// owns, each face's share given to the surface cell of its closest outline point. With a free
+/// object, `rigid` is its rigid motion `(acceleration of the centre of gravity, angular
+/// acceleration, angular velocity)` over the step: the grid moves the water inside the body
+/// with the body, and the forcing that does so (`rho (1 - mu) a` on each face) is inertia of
+/// that water, not load, so it is added back.
+pub fn forcing_loads(
+    flow: &Flow,
+    object: &Object,
+    dt: Real,
+    rigid: Option<(Vec2, Real, Real)>,
+) -> Loads {
+    let cog = object.center_of_gravity();
+    let mut loads = Loads::empty(object.shape.cell_count());
+    let l = flow.layout;
+    for_each_forcing(flow, Owner::Object, dt, |x, f| {
+        let cell = object.shape.surface_cell(object.to_local(x));
+        loads.add(cell, x - cog, f);
+    });
+    if let Some((a, alpha, omega)) = rigid {
+        let mu = &flow.solids.mu;
         let s = &flow.solids;
+        let area = l.cell_area();
+        let accel = |x: Vec2| {
+            let r = x - cog;
+            a + crate::units::perp(r) * alpha - r * (omega * omega)
+        };
         for j in 0..l.ny {
             for i in 0..=l.nx {
-                if s.owner_u[j * (l.nx + 1) + i] == owner {
-                    let f = Vec2::new(scale * flow.forcing.u.at(i as isize, j as isize), 0.0);
-                    force += f;
-                    moment += cross(l.u_face(i, j) - cog, f);
+                let m = mu.u.at(i as isize, j as isize);
+                if s.owner_u[j * (l.nx + 1) + i] == Owner::Object && m < 1.0 {
+                    let x = l.u_face(i, j);
+                    let f = Vec2::new(flow.rho * (1.0 - m) * accel(x).x * area, 0.0);
+                    loads.add(object.shape.surface_cell(object.to_local(x)), x - cog, f);
                 }
             }
         }
         for j in 0..=l.ny {
             for i in 0..l.nx {
-                if s.owner_v[j * l.nx + i] == owner {
-                    let f = Vec2::new(0.0, scale * flow.forcing.v.at(i as isize, j as isize));
-                    force += f;
-                    moment += cross(l.v_face(i, j) - cog, f);
+                let m = mu.v.at(i as isize, j as isize);
+                if s.owner_v[j * l.nx + i] == Owner::Object && m < 1.0 {
+                    let x = l.v_face(i, j);
+                    let f = Vec2::new(0.0, flow.rho * (1.0 - m) * accel(x).y * area);
+                    loads.add(object.shape.surface_cell(object.to_local(x)), x - cog, f);
                 }
             }
         }
-        (force, moment)
+    }
+    loads.close()
+}
+
+/// Calls `f(face position, force on the solid)` for every face `owner` owns where the blend
+/// acts (`mu < 1`): the fluid's force on the solid is `-rho dA forcing / dt`.
+fn for_each_forcing(flow: &Flow, owner: Owner, dt: Real, mut f: impl FnMut(Vec2, Vec2)) {
+    let l = flow.layout;
+    let scale = -flow.rho * l.cell_area() / dt;
+    let s = &flow.solids;
+    for j in 0..l.ny {
+        for i in 0..=l.nx {
+            if s.owner_u[j * (l.nx + 1) + i] == owner && s.mu.u.at(i as isize, j as isize) < 1.0 {
+                let x = flow.forcing.u.at(i as isize, j as isize);
+                f(l.u_face(i, j), Vec2::new(scale * x, 0.0));
+            }
+        }
+    }
+    for j in 0..=l.ny {
+        for i in 0..l.nx {
+            if s.owner_v[j * l.nx + i] == owner && s.mu.v.at(i as isize, j as isize) < 1.0 {
+                let y = flow.forcing.v.at(i as isize, j as isize);
+                f(l.v_face(i, j), Vec2::new(0.0, scale * y));
+            }
+        }
     }
 }
 

@@ -72,14 +72,11 @@ impl FreeBody {
         self.alpha = alpha;
     }
 
-    /// The rate of change of the momentum of the fluid the body displaces, `(rho_f A a, rho_f J
-    /// alpha)`: inside the body the grid's velocity is the body's own, so the immersed-boundary
-    /// forcing carries that inertia too and the cross-check adds it back.
-    pub fn interior_inertia(&self) -> (Vec2, Real) {
-        (
-            self.acceleration * self.added_mass,
-            self.alpha * self.added_inertia,
-        )
+    /// The rigid motion of the last step, `(acceleration of the centre of gravity, angular
+    /// acceleration, angular velocity)`: inside the body the grid's water moves with it, and
+    /// the loads add back the forcing that takes.
+    pub fn rigid_motion(&self) -> (Vec2, Real, Real) {
+        (self.acceleration, self.alpha, self.omega)
     }
 
     pub fn record(&mut self, t: Real, object: &Object) {

@@ -311,16 +311,17 @@ impl Solver for GridSimulation {
                     s.surface = Some(ObjectSurface::new(&s.flow.layout, o, s.eps));
                 }
             }
-            let cog = s.scene.object.as_ref().map(|o| o.center_of_gravity());
-            let loads = s
-                .surface
-                .as_ref()
-                .map_or_else(Loads::default, |surf| surf.surface_loads(&s.flow));
-            let mut reaction = cog.map_or(0.0, |c| {
-                ObjectSurface::forcing_load(&s.flow, Owner::Object, c, dt).1
-            });
+            let rigid = s.free.as_ref().map(|b| b.rigid_motion());
+            let (loads, cross_check) = match &s.scene.object {
+                Some(o) => (
+                    super::loads::forcing_loads(&s.flow, o, dt, rigid),
+                    s.surface
+                        .as_ref()
+                        .map_or(0.0, |surf| surf.surface_loads(&s.flow).moment),
+                ),
+                None => (Loads::default(), 0.0),
+            };
             if let (Some(b), Some(o)) = (s.free.as_mut(), s.scene.object.as_ref()) {
-                reaction += b.interior_inertia().1;
                 b.kick(loads.force, loads.moment, dt);
                 b.record(s.time, o);
             }
@@ -328,7 +329,7 @@ impl Solver for GridSimulation {
                 s.hand_force =
                     ObjectSurface::forcing_load(&s.flow, Owner::Hand, Vec2::ZERO, dt).0;
             }
-            s.history.push(s.time, loads, reaction);
+            s.history.push(s.time, loads, cross_check);
             s.update_gap();
         });
         Ok(())
@@ -388,11 +389,7 @@ impl Solver for GridSimulation {
             effects: effects.into_iter().map(String::from).collect(),
             diagnostics: Diagnostics {
                 max_density_deviation: self.max_volume_error,
-                min_dt: if self.min_dt.is_finite() {
-                    self.min_dt
-                } else {
-                    0.0
-                },
+                min_dt: self.min_dt,
                 max_dt: self.max_dt,
                 max_speed: self.max_speed,
                 sound_speed: 0.0,
