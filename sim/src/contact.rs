@@ -8,7 +8,11 @@ use crate::units::{Real, Vec2};
 
 /// The smallest distance from the hand's outline points `(link, local)` at link states `links`
 /// to the object (m); `None` without both.
-pub fn gap(scene: &Scene, outline: &[(usize, Vec2)], links: &[LinkState; LINK_COUNT]) -> Option<Real> {
+pub fn gap(
+    scene: &Scene,
+    outline: &[(usize, Vec2)],
+    links: &[LinkState; LINK_COUNT],
+) -> Option<Real> {
     let obj = scene.object.as_ref()?;
     scene.hand.as_ref()?;
     Some(

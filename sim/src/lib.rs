@@ -34,9 +34,9 @@ pub mod summary;
 pub mod units;
 
 pub use error::{Instability, SceneError, SimError};
+pub use grid::GridSimulation;
 pub use result::SimResult;
 pub use scene::Scene;
-pub use grid::GridSimulation;
 pub use simulation::Simulation;
 pub use solver::{start, Snapshot, Solver};
 

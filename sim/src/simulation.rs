@@ -278,7 +278,10 @@ impl Simulation {
 
     /// Why the run is over, or `None` while it goes on.
     pub fn end_reason(&self) -> Option<EndReason> {
-        if self.gap.is_some_and(|g| g <= self.scene.numerics.contact_gap_m) {
+        if self
+            .gap
+            .is_some_and(|g| g <= self.scene.numerics.contact_gap_m)
+        {
             Some(EndReason::Contact)
         } else if self.time >= self.scene.duration * (1.0 - 1e-12) {
             Some(EndReason::MaxTime)

@@ -175,6 +175,9 @@ pub struct Comparison {
 pub struct ComparisonRow {
     pub method: String,
     pub spacing: Real,
+    pub cfl: Real,
+    /// Whether the run is on its study's spacing ladder (else it varies the CFL).
+    pub ladder: bool,
     pub wall_time_s: Real,
     pub mean_moment: Real,
     pub rel_error_mean: Real,
@@ -197,9 +200,8 @@ impl Comparison {
                 .unwrap_or(0)
         };
         let kref = finest(&studies[reference]);
-        let mean_of = |sr: &crate::result::Series| {
-            interval_average(&sr.t, &sr.moment_z, 0.0, t_common)
-        };
+        let mean_of =
+            |sr: &crate::result::Series| interval_average(&sr.t, &sr.moment_z, 0.0, t_common);
         let ref_mean = mean_of(&studies[reference].series[kref]);
         let ref_end = studies[reference].rows[kref].moment_z;
         let rel = |x: Real, r: Real| (x - r).abs() / r.abs().max(1e-300);
@@ -210,6 +212,8 @@ impl Comparison {
                 rows.push(ComparisonRow {
                     method: r.method.clone(),
                     spacing: r.spacing,
+                    cfl: r.cfl,
+                    ladder: r.cfl == s.rows[0].cfl,
                     wall_time_s: r.wall_time_s,
                     mean_moment: mean,
                     rel_error_mean: rel(mean, ref_mean),
@@ -239,15 +243,16 @@ impl Comparison {
     pub fn to_markdown(&self) -> String {
         let reference = &self.studies[self.reference];
         let mut s = format!(
-            "Reference: the finest `{}` run. Mean moment over [0, {:.4}] s (the interval every run covers).\n\n| method | spacing (m) | wall (s) | mean moment (N m/m) | rel. error | moment_z (N m/m) | rel. error |\n|---|---|---|---|---|---|---|\n",
+            "Reference: the finest `{}` run. Mean moment over [0, {:.4}] s (the interval every run covers).\n\n| method | spacing (m) | CFL | wall (s) | mean moment (N m/m) | rel. error | moment_z (N m/m) | rel. error |\n|---|---|---|---|---|---|---|---|\n",
             reference.rows.first().map_or("", |r| r.method.as_str()),
             self.t_common
         );
         for r in &self.rows {
             s.push_str(&format!(
-                "| {} | {} | {:.2} | {:.5} | {:.1}% | {:.4} | {:.1}% |\n",
+                "| {} | {} | {} | {:.2} | {:.5} | {:.1}% | {:.4} | {:.1}% |\n",
                 r.method,
                 r.spacing,
+                r.cfl,
                 r.wall_time_s,
                 r.mean_moment,
                 100.0 * r.rel_error_mean,

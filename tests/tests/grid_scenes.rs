@@ -18,7 +18,10 @@ fn grid(f: impl FnOnce(&mut SceneSpec)) -> sim::Scene {
 }
 
 fn run(scene: sim::Scene) -> SimResult {
-    sim::start(scene).expect("builds").run(|_| {}).expect("runs")
+    sim::start(scene)
+        .expect("builds")
+        .run(|_| {})
+        .expect("runs")
 }
 
 fn mirror_cell(c: usize) -> usize {
@@ -39,7 +42,11 @@ fn symmetric_pinch_gives_no_moment_on_the_grid() {
     let gross: f64 = r.cell_moments.iter().map(|m| m.abs()).sum();
     println!("symmetric pinch: M = {:.3e}, gross {gross:.4}", r.moment_z);
     assert!(gross > 0.0);
-    assert!(r.moment_z.abs() <= 1e-6 * gross, "{} vs {gross}", r.moment_z);
+    assert!(
+        r.moment_z.abs() <= 1e-6 * gross,
+        "{} vs {gross}",
+        r.moment_z
+    );
     assert_eq!(r.tendency.rotation, Rotation::None);
     for c in 0..16 {
         let (a, b) = (r.cell_moments[c], r.cell_moments[mirror_cell(c)]);
@@ -77,7 +84,10 @@ fn mirrored_scene_gives_the_opposite_moment_on_the_grid() {
         "tilted: M = {:.6}, mirrored {:.6}, gross {gross:.4}",
         a.moment_z, b.moment_z
     );
-    assert!(a.moment_z.abs() > 1e-2 * gross, "the tilted scene should turn the object");
+    assert!(
+        a.moment_z.abs() > 1e-2 * gross,
+        "the tilted scene should turn the object"
+    );
     assert!((a.moment_z + b.moment_z).abs() <= 1e-6 * gross);
     assert!((a.force[0] + b.force[0]).abs() <= 1e-6 * gross / 0.1);
     for c in 0..16 {
@@ -120,7 +130,10 @@ fn serial_and_parallel_grid_runs_agree_bit_for_bit() {
     let (a, b) = (go(1), go(2));
     assert_eq!(a.series, b.series);
     assert_eq!(a.cell_moments, b.cell_moments);
-    assert_eq!(a.diagnostics.reaction_moment_z, b.diagnostics.reaction_moment_z);
+    assert_eq!(
+        a.diagnostics.reaction_moment_z,
+        b.diagnostics.reaction_moment_z
+    );
 }
 
 /// Every field of the result is there and finite; the effects name the grid's physics and
@@ -164,7 +177,10 @@ fn grid_refuses_what_it_cannot_carry() {
         }
     };
     refused(&|s| s.fluid.fill_height = Some(0.8), "numerics.method");
-    refused(&|s| s.fluid.region = Some([0.0, 0.0, 0.3, 0.6]), "numerics.method");
+    refused(
+        &|s| s.fluid.region = Some([0.0, 0.0, 0.3, 0.6]),
+        "numerics.method",
+    );
     let springs = sim::scene::spec::ComplianceSpec {
         stiffness: 1000.0,
         damping: 1.0,
@@ -193,7 +209,10 @@ fn check_outcome(name: &str, scene: sim::Scene) -> Result<SimResult, SimError> {
             );
         }
         Err(SimError::Unstable(i)) => {
-            assert!(i.time_s.is_finite() && i.position.is_finite(), "{name}: {i}");
+            assert!(
+                i.time_s.is_finite() && i.position.is_finite(),
+                "{name}: {i}"
+            );
             println!("{name}: stopped: {i}");
         }
         Err(SimError::Scene(e)) => {
@@ -228,7 +247,10 @@ fn grid_fingertip_one_and_a_half_cells_from_the_object() {
         a -= 0.1;
     }
     let scene = near(a);
-    println!("base joints at {a:.1} deg: start gap {:.4} m", start_gap(&scene));
+    println!(
+        "base joints at {a:.1} deg: start gap {:.4} m",
+        start_gap(&scene)
+    );
     let r = check_outcome("near contact", scene).expect("runs");
     assert_eq!(r.end_reason, EndReason::Contact);
 }
@@ -308,8 +330,13 @@ fn light_free_circle_accelerates_with_its_added_mass() {
     let bound = |ca: f64| g / (0.1 + ca) * 0.1;
     let (lo, hi) = (bound(1.083), bound(1.041));
     let (coarse, fine) = (speed(0.01), speed(0.005));
-    println!("light circle: |v| = {coarse:.5} (1 cm), {fine:.5} (5 mm); confined ideal {lo:.4}-{hi:.4}");
-    assert!(coarse < fine && fine < hi, "not converging from below: {coarse}, {fine}");
+    println!(
+        "light circle: |v| = {coarse:.5} (1 cm), {fine:.5} (5 mm); confined ideal {lo:.4}-{hi:.4}"
+    );
+    assert!(
+        coarse < fine && fine < hi,
+        "not converging from below: {coarse}, {fine}"
+    );
     assert!(fine >= 0.95 * lo, "{fine} vs {lo}");
 }
 
@@ -327,7 +354,10 @@ fn free_square_turns_under_the_tilted_pinch_on_the_grid() {
     )
     .expect("runs");
     let turn = free.pose.as_ref().expect("pose").angle_deg;
-    println!("fixed M = {:.4}, free square turned {turn:.3} deg", fixed.moment_z);
+    println!(
+        "fixed M = {:.4}, free square turned {turn:.3} deg",
+        fixed.moment_z
+    );
     assert!(fixed.angular_impulse_z < 0.0);
     assert!(turn < 0.0, "{turn}");
     assert!(free.effects.iter().any(|e| e == "rigid_body"));
@@ -350,5 +380,23 @@ fn very_light_free_square_stays_stable_on_the_grid() {
     );
     if let Ok(res) = r {
         assert!(res.pose.is_some());
+    }
+}
+
+/// Every preset of both methods reports the finite error its committed study measured, and
+/// names where.
+#[test]
+fn every_preset_reports_its_measured_error() {
+    for m in Method::ALL {
+        for p in sim::scene::Preset::ALL {
+            let e = p.error(m);
+            assert!(
+                e.mean_moment_rel_error.is_finite() && e.moment_z_rel_error.is_finite(),
+                "{} {}",
+                m.name(),
+                p.name()
+            );
+            assert!(e.source.contains("docs/accuracy/both"));
+        }
     }
 }

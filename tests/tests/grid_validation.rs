@@ -20,7 +20,10 @@ fn taylor_green_error(n: usize) -> Real {
     let k = 2.0 * PI;
     let exact = |x: Real, y: Real, t: Real| {
         let d = (-2.0 * nu * k * k * t).exp();
-        (-(k * x).cos() * (k * y).sin() * d, (k * x).sin() * (k * y).cos() * d)
+        (
+            -(k * x).cos() * (k * y).sin() * d,
+            (k * x).sin() * (k * y).cos() * d,
+        )
     };
     for j in 0..l.ny {
         for i in 0..=l.nx {
@@ -56,7 +59,10 @@ fn taylor_green_error(n: usize) -> Real {
 
 #[test]
 fn taylor_green_vortex_converges_at_second_order() {
-    let e: Vec<Real> = [16, 32, 64].iter().map(|n| taylor_green_error(*n)).collect();
+    let e: Vec<Real> = [16, 32, 64]
+        .iter()
+        .map(|n| taylor_green_error(*n))
+        .collect();
     let orders: Vec<Real> = e.windows(2).map(|w| (w[0] / w[1]).log2()).collect();
     println!("Taylor-Green max |u| error at 16, 32, 64 cells: {e:?}; observed orders {orders:?}");
     // Second order at least (the limiter only clips at the vortex extrema): measured 3.3, 4.0.
@@ -147,11 +153,11 @@ impl sim::grid::Solids for Cylinder {
 /// 2.2 x 0.41 m channel, parabolic inflow with U_max = 0.3 m/s, nu = 1e-3 m^2/s, rho = 1:
 /// Re = 20, steady. Published: C_D in 5.57-5.59, C_L in 0.0104-0.0110 (C = 2 F / (rho U^2 D),
 /// U = 0.2 m/s the mean inflow). At D / dx = 16 the load of record (the immersed-boundary
-/// forcing) must give C_D within 2% (measured 5.581; 5.567 at D / dx = 24). The lift, 500 times
-/// smaller than the drag, is below what the first-order immersed boundary resolves here
-/// (measured -0.033 at 16 and +0.028 at 24 cells per diameter): only its size is bounded, under
-/// 1% of the drag. The surface integral, the cross-check, is printed: it is low where viscous
-/// traction matters (4.44 here, see `sim::grid::loads`).
+/// forcing) must give C_D within 2% (measured 5.581; 5.567 at D / dx = 24 and 32). The lift,
+/// 500 times smaller than the drag, converges slowly with the first-order immersed boundary
+/// (measured -0.033, +0.028, +0.018 at 16, 24, 32 cells per diameter): here only its size is
+/// bounded, under 1% of the drag. The surface integral, the cross-check, is printed: it is low where viscous
+/// traction matters (5.32 here, 4.7% low, see `sim::grid::loads`).
 #[test]
 fn cylinder_in_a_channel_matches_schafer_turek_2d1() {
     use sim::geometry::Shape;

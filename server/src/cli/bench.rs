@@ -70,7 +70,8 @@ pub fn run(a: Args) -> Result<()> {
             s.preset = Some(*p);
             s.numerics.method = *method;
             let r = sim::start(sim::Scene::check(&s)?)?.run(|_| {})?;
-            let size = r.particles.fluid + r.particles.wall + r.particles.object + r.particles.fingers;
+            let size =
+                r.particles.fluid + r.particles.wall + r.particles.object + r.particles.fingers;
             let total: f64 = r.timings.values().sum();
             rows.push(serde_json::json!({
                 "method": method.name(),
@@ -104,10 +105,18 @@ pub fn run(a: Args) -> Result<()> {
             "throughput ({} at standard, {} {}, {} steps): {:.3e} {}-steps/s",
             t["method"].as_str().unwrap_or(""),
             t["size"],
-            if t["method"] == "grid" { "cells" } else { "particles" },
+            if t["method"] == "grid" {
+                "cells"
+            } else {
+                "particles"
+            },
             t["steps"],
             t["steps_per_s"].as_f64().unwrap_or(0.0),
-            if t["method"] == "grid" { "cell" } else { "particle" },
+            if t["method"] == "grid" {
+                "cell"
+            } else {
+                "particle"
+            },
         );
     }
     println!("\n| method | preset | spacing (m) | particles or cells | steps | simulated (s) | wall (s) | particle- or cell-steps/s | Poisson share | moment_z (N m/m) |");

@@ -25,7 +25,7 @@ pub struct AccuracyArgs {
     #[arg(long, default_value = "sph", value_parser = ["sph", "grid", "both"])]
     method: String,
     /// Spacings of the ladder (m), comma separated; the finest is the reference. Default: SPH
-    /// 0.02,0.014,0.01,0.007,0.005; grid 0.014,0.01,0.007,0.005,0.0035.
+    /// 0.02,0.014,0.01,0.007,0.005; grid 0.014,0.01,0.007,0.005,0.0035,0.0025.
     #[arg(long, value_delimiter = ',')]
     spacings: Option<Vec<f64>>,
     /// Time-step safety factors to try at `--cfl-spacing`. Default: SPH 0.35,0.15; grid 0.25.
@@ -39,8 +39,16 @@ pub struct AccuracyArgs {
 /// The ladder a method is studied on by default: `(spacings, cfls, cfl spacing)`.
 fn default_ladder(method: Method) -> (Vec<f64>, Vec<f64>, f64) {
     match method {
-        Method::Sph => (vec![0.02, 0.014, 0.01, 0.007, 0.005], vec![0.35, 0.15], 0.01),
-        Method::Grid => (vec![0.014, 0.01, 0.007, 0.005, 0.0035], vec![0.25], 0.007),
+        Method::Sph => (
+            vec![0.02, 0.014, 0.01, 0.007, 0.005],
+            vec![0.35, 0.15],
+            0.01,
+        ),
+        Method::Grid => (
+            vec![0.014, 0.01, 0.007, 0.005, 0.0035, 0.0025],
+            vec![0.25],
+            0.007,
+        ),
     }
 }
 

@@ -22,8 +22,11 @@ use super::poisson::{Poisson, SolveReport};
 use crate::units::{Real, Vec2};
 use std::time::{Duration, Instant};
 
-/// Relative residual of each pressure solve.
+/// Relative residual of the corrector's pressure solve, whose field is the step's result.
 pub const POISSON_TOLERANCE: Real = 1e-8;
+/// Relative residual of the predictor's solve: its field only feeds the corrector, which
+/// projects again, so its error does not reach the result's divergence.
+pub const PREDICTOR_TOLERANCE: Real = 1e-5;
 /// Smallest Poisson coefficient of a face (its fluid fraction otherwise). Deep inside a solid
 /// the coefficient would be 0 and its cells cut off; but where two solids or two links meet,
 /// the sampled rigid velocities jump, the cut-off cells hold a net source, and the open
@@ -140,7 +143,7 @@ impl Flow {
 
     /// Projects `vel` onto a divergence-free field: solves `div(mu grad phi) = div u` (warm
     /// started from `phi`), then `u -= mu grad phi`.
-    fn project(&mut self, vel: &mut Velocity, which: usize) -> SolveReport {
+    fn project(&mut self, vel: &mut Velocity, which: usize, tol: Real) -> SolveReport {
         let l = self.layout;
         let (nx, ny) = (l.nx, l.ny);
         let mu = &self.solids.mu;
@@ -148,8 +151,7 @@ impl Flow {
         let coefficient = |m: Real| m.max(MIN_COEFFICIENT);
         let cx: Vec<Real> = (0..(nx + 1) * ny)
             .map(|k| {
-                coefficient(mu.u.at((k % (nx + 1)) as isize, (k / (nx + 1)) as isize)) * l.dy
-                    / l.dx
+                coefficient(mu.u.at((k % (nx + 1)) as isize, (k / (nx + 1)) as isize)) * l.dy / l.dx
             })
             .collect();
         let cy: Vec<Real> = (0..nx * (ny + 1))
@@ -165,7 +167,7 @@ impl Flow {
             .collect();
         let (uk, vk) = self.unknowns();
         let phi = &mut self.phi[which];
-        let report = poisson.solve(&mut b, phi, POISSON_TOLERANCE, POISSON_MAX_ITERATIONS);
+        let report = poisson.solve(&mut b, phi, tol, POISSON_MAX_ITERATIONS);
         // A solves -div(mu grad phi) = -div u, i.e. div(mu grad phi) = div u.
         let phi = &self.phi[which];
         let mu = &self.solids.mu;
@@ -226,13 +228,15 @@ impl Flow {
         for j in uk.j.0..uk.j.1 {
             for i in uk.i.0..uk.i.1 {
                 let (i, j) = (i as isize, j as isize);
-                out.u.set(i, j, base.u.at(i, j) + w * dt * (r.u.at(i, j) + g.x));
+                out.u
+                    .set(i, j, base.u.at(i, j) + w * dt * (r.u.at(i, j) + g.x));
             }
         }
         for j in vk.j.0..vk.j.1 {
             for i in vk.i.0..vk.i.1 {
                 let (i, j) = (i as isize, j as isize);
-                out.v.set(i, j, base.v.at(i, j) + w * dt * (r.v.at(i, j) + g.y));
+                out.v
+                    .set(i, j, base.v.at(i, j) + w * dt * (r.v.at(i, j) + g.y));
             }
         }
         out
@@ -255,7 +259,7 @@ impl Flow {
         self.blend(&mut u1, &outflow);
         self.timings.blend += t.elapsed();
         let t = Instant::now();
-        let rep1 = self.project(&mut u1, 0);
+        let rep1 = self.project(&mut u1, 0, PREDICTOR_TOLERANCE);
         self.timings.poisson += t.elapsed();
         // Corrector.
         let t = Instant::now();
@@ -274,7 +278,7 @@ impl Flow {
         self.blend(&mut u2, &outflow);
         self.timings.blend += t.elapsed();
         let t = Instant::now();
-        let rep2 = self.project(&mut u2, 1);
+        let rep2 = self.project(&mut u2, 1, POISSON_TOLERANCE);
         self.timings.poisson += t.elapsed();
         // Pressure over the step and the solids' forcing.
         let t = Instant::now();
@@ -299,10 +303,10 @@ impl Flow {
             ),
         ] {
             for k in 0..f.data.len() {
-                f.data[k] = new.data[k] - old.data[k] - 0.5 * dt * (ra.data[k] + rb.data[k])
-                    - dt * gc
-                    + 0.5 * ga.data[k]
-                    + gb.data[k];
+                f.data[k] =
+                    new.data[k] - old.data[k] - 0.5 * dt * (ra.data[k] + rb.data[k]) - dt * gc
+                        + 0.5 * ga.data[k]
+                        + gb.data[k];
             }
         }
         self.forcing = forcing;
@@ -325,7 +329,8 @@ impl Flow {
             for i in 0..l.nx as isize {
                 let open = mu.u.at(i, j) + mu.u.at(i + 1, j) + mu.v.at(i, j) + mu.v.at(i, j + 1);
                 if open > 0.0 {
-                    let d = (u.at(i + 1, j) - u.at(i, j)) / l.dx + (v.at(i, j + 1) - v.at(i, j)) / l.dy;
+                    let d =
+                        (u.at(i + 1, j) - u.at(i, j)) / l.dx + (v.at(i, j + 1) - v.at(i, j)) / l.dy;
                     m = m.max(d.abs());
                 }
             }

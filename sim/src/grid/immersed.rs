@@ -137,6 +137,8 @@ mod tests {
             .sum();
         assert!((integral - 1.0).abs() < 1e-6, "{integral}");
         assert_eq!(fluid_fraction(0.0, eps), 0.5);
-        assert!((fluid_fraction(0.5 * eps, eps) + fluid_fraction(-0.5 * eps, eps) - 1.0).abs() < 1e-15);
+        assert!(
+            (fluid_fraction(0.5 * eps, eps) + fluid_fraction(-0.5 * eps, eps) - 1.0).abs() < 1e-15
+        );
     }
 }

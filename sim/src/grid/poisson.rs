@@ -214,7 +214,9 @@ fn rows(data: &mut [Real], nx: usize, f: impl Fn(usize, &mut [Real]) + Sync) {
     if data.len() < PARALLEL_CELLS {
         data.chunks_mut(nx).enumerate().for_each(|(j, r)| f(j, r));
     } else {
-        data.par_chunks_mut(nx).enumerate().for_each(|(j, r)| f(j, r));
+        data.par_chunks_mut(nx)
+            .enumerate()
+            .for_each(|(j, r)| f(j, r));
     }
 }
 

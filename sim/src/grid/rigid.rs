@@ -65,7 +65,8 @@ impl FreeBody {
     /// about the centre of gravity N m/m), with the added-mass correction.
     pub fn kick(&mut self, force: Vec2, moment: Real, dt: Real) {
         let a = (force + self.acceleration * self.added_mass) / (self.mass + self.added_mass);
-        let alpha = (moment + self.alpha * self.added_inertia) / (self.inertia + self.added_inertia);
+        let alpha =
+            (moment + self.alpha * self.added_inertia) / (self.inertia + self.added_inertia);
         self.velocity += a * dt;
         self.omega += alpha * dt;
         self.acceleration = a;

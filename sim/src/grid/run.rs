@@ -171,9 +171,12 @@ impl GridSimulation {
             .map(|o| FreeBody::new(o, sim.scene.density));
         sim.flow.solids = sim.solids_at(0.0);
         sim.update_gap();
-        let cells = sim.surface.as_ref().map_or(0, |_| {
-            sim.scene.object.as_ref().map_or(0, |o| o.shape.cell_count())
-        });
+        // The water starts at rest: no load at t = 0.
+        let cells = sim
+            .scene
+            .object
+            .as_ref()
+            .map_or(0, |o| o.shape.cell_count());
         sim.history.push(0.0, Loads::empty(cells).close(), 0.0);
         Ok(sim)
     }
@@ -232,10 +235,9 @@ impl GridSimulation {
             for i in 0..l.nx {
                 let v = self.flow.vel.at_centre(i, j);
                 if !v.is_finite() {
-                    return Err(self.instability(
-                        l.cell_centre(i, j),
-                        "a non-finite velocity".to_string(),
-                    ));
+                    return Err(
+                        self.instability(l.cell_centre(i, j), "a non-finite velocity".to_string())
+                    );
                 }
                 if v.length() > vmax {
                     vmax = v.length();
@@ -326,8 +328,7 @@ impl Solver for GridSimulation {
                 b.record(s.time, o);
             }
             if s.scene.hand.is_some() {
-                s.hand_force =
-                    ObjectSurface::forcing_load(&s.flow, Owner::Hand, Vec2::ZERO, dt).0;
+                s.hand_force = ObjectSurface::forcing_load(&s.flow, Owner::Hand, Vec2::ZERO, dt).0;
             }
             s.history.push(s.time, loads, cross_check);
             s.update_gap();
@@ -509,7 +510,11 @@ impl GridSimulation {
         let (Some(_), Some(o)) = (&self.free, &self.scene.object) else {
             return Ok(());
         };
-        let (w, h, dx) = (self.scene.tank.width, self.scene.tank.height, self.scene.spacing);
+        let (w, h, dx) = (
+            self.scene.tank.width,
+            self.scene.tank.height,
+            self.scene.spacing,
+        );
         for pt in o.shape.surface_points(0.5 * dx) {
             let p = o.to_world(pt.local);
             if p.x < dx || p.y < dx || p.x > w - dx || p.y > h - dx {

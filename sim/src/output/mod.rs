@@ -5,4 +5,6 @@ mod frames;
 mod pictures;
 
 pub use frames::{write_vtk, FrameWriter};
-pub use pictures::{draw_comparison, draw_particles_in, draw_study, register_font, write_pictures, Field};
+pub use pictures::{
+    draw_comparison, draw_particles_in, draw_study, register_font, write_pictures, Field,
+};

@@ -2,8 +2,8 @@
 //! moment on the object over time (figure 4.6) and the per-cell moments (figure 4.5).
 
 use crate::result::SimResult;
-use crate::units::Real;
 use crate::solver::{PointKind, Snapshot};
+use crate::units::Real;
 use crate::Solver;
 use plotters::prelude::*;
 use std::path::Path;
@@ -378,7 +378,13 @@ pub fn draw_comparison(path: &Path, c: &crate::study::Comparison) -> DrawResult 
     let root = BitMapBackend::new(path, (900, 600)).into_drawing_area();
     root.fill(&WHITE)?;
     let floor = 1e-4;
-    let tmin = c.rows.iter().map(|r| r.wall_time_s).fold(Real::INFINITY, Real::min).max(1e-3) / 2.0;
+    let tmin = c
+        .rows
+        .iter()
+        .map(|r| r.wall_time_s)
+        .fold(Real::INFINITY, Real::min)
+        .max(1e-3)
+        / 2.0;
     let tmax = c.rows.iter().map(|r| r.wall_time_s).fold(1.0, Real::max) * 2.0;
     let emax = c
         .rows
@@ -409,20 +415,43 @@ pub fn draw_comparison(path: &Path, c: &crate::study::Comparison) -> DrawResult 
     let palette = [BLUE, RED, GREEN, MAGENTA];
     for (k, m) in methods.iter().enumerate() {
         let colour = palette[k % palette.len()];
+        // The spacing ladder as lines (the reference itself, at zero error, left out); runs that
+        // vary the CFL as open circles.
         let ladder: Vec<&crate::study::ComparisonRow> = c
             .rows
             .iter()
-            .filter(|r| &r.method == m)
+            .filter(|r| &r.method == m && r.ladder && (r.rel_error_mean > 0.0 || r.rel_error > 0.0))
             .collect();
+        let cfl_runs: Vec<&crate::study::ComparisonRow> = c
+            .rows
+            .iter()
+            .filter(|r| &r.method == m && !r.ladder)
+            .collect();
+        chart.draw_series(cfl_runs.iter().map(|r| {
+            Circle::new(
+                (r.wall_time_s.max(1e-3), r.rel_error_mean.max(floor)),
+                6,
+                colour.stroke_width(1),
+            )
+        }))?;
         for (style, label, f) in [
-            (0, "mean moment", (|r: &crate::study::ComparisonRow| r.rel_error_mean) as fn(&crate::study::ComparisonRow) -> Real),
+            (
+                0,
+                "mean moment",
+                (|r: &crate::study::ComparisonRow| r.rel_error_mean)
+                    as fn(&crate::study::ComparisonRow) -> Real,
+            ),
             (1, "moment_z", |r: &crate::study::ComparisonRow| r.rel_error),
         ] {
             let pts: Vec<(Real, Real)> = ladder
                 .iter()
                 .map(|r| (r.wall_time_s.max(1e-3), f(r).max(floor)))
                 .collect();
-            let stroke = if style == 0 { colour.stroke_width(2) } else { colour.stroke_width(1) };
+            let stroke = if style == 0 {
+                colour.stroke_width(2)
+            } else {
+                colour.stroke_width(1)
+            };
             chart
                 .draw_series(LineSeries::new(pts.clone(), stroke))?
                 .label(format!("{m}: {label}"))

@@ -4,7 +4,9 @@
 mod checked;
 pub mod spec;
 
-pub use checked::{Compliance, Object, Scene, Tank, Water, MAX_CELLS, MAX_PARTICLES, MAX_STIFFNESS};
+pub use checked::{
+    Compliance, Object, Scene, Tank, Water, MAX_CELLS, MAX_PARTICLES, MAX_STIFFNESS,
+};
 pub use spec::Motion;
 pub use spec::{Method, Preset, SceneSpec, DEFAULT_CONTACT_GAP_M};
 

@@ -376,10 +376,7 @@ impl Preset {
         crate::result::PresetError {
             mean_moment_rel_error: mean,
             moment_z_rel_error: end,
-            source: match method {
-                Method::Sph => "docs/accuracy/accuracy.md".into(),
-                Method::Grid => "docs/accuracy/grid/accuracy.md".into(),
-            },
+            source: "docs/accuracy/both/accuracy.md, docs/accuracy/both-tilted/accuracy.md".into(),
         }
     }
 
@@ -396,21 +393,25 @@ impl Preset {
     }
 }
 
-/// SPH: the larger of the two committed studies (`docs/accuracy/`, the unequal-speed pinch
-/// against spacing 0.005, and `docs/accuracy/tilted/`, the tilted pinch against 0.007), as
-/// (mean moment, end-window moment).
-const SPH_FAST_ERR: (Real, Real) = (0.349, 3.378);
-const SPH_STANDARD_ERR: (Real, Real) = (0.046, 9.098);
-const SPH_ACCURATE_ERR: (Real, Real) = (0.107, 1.148);
+/// SPH: the larger of the two committed comparisons (`docs/accuracy/both/`, the unequal-speed
+/// pinch, and `docs/accuracy/both-tilted/`, the tilted pinch) against the converged grid (its
+/// finest run, 2.5 mm cells, whose own two finest runs agree within 0.5% and 1.7% on the mean
+/// moment), as (mean moment, end-window moment). Before the grid existed they were measured
+/// against SPH's own finest run (`docs/accuracy/`, `docs/accuracy/tilted/`), which is not
+/// converged.
+const SPH_FAST_ERR: (Real, Real) = (0.313, 0.334);
+const SPH_STANDARD_ERR: (Real, Real) = (0.128, 0.418);
+const SPH_ACCURATE_ERR: (Real, Real) = (0.199, 0.887);
 /// Grid presets `(cell size m, CFL)`.
 const GRID_FAST: (Real, Real) = (0.01, 0.5);
 const GRID_STANDARD: (Real, Real) = (0.005, 0.5);
-const GRID_ACCURATE: (Real, Real) = (0.0033, 0.4);
-/// Grid: measured by `preshape study accuracy --method grid` (`docs/accuracy/grid/`), the
-/// larger of the unequal-speed and tilted pinches, against the finest grid.
-const GRID_FAST_ERR: (Real, Real) = (Real::NAN, Real::NAN);
-const GRID_STANDARD_ERR: (Real, Real) = (Real::NAN, Real::NAN);
-const GRID_ACCURATE_ERR: (Real, Real) = (Real::NAN, Real::NAN);
+const GRID_ACCURATE: (Real, Real) = (0.0035, 0.5);
+/// Grid: measured by `preshape study accuracy --method both` (`docs/accuracy/both/`, the
+/// unequal-speed pinch, and `docs/accuracy/both-tilted/`, the tilted pinch), the larger of the
+/// two against the finest grid run (2.5 mm cells).
+const GRID_FAST_ERR: (Real, Real) = (0.365, 0.243);
+const GRID_STANDARD_ERR: (Real, Real) = (0.072, 0.026);
+const GRID_ACCURATE_ERR: (Real, Real) = (0.017, 0.036);
 
 /// Numerical settings; every one has a physically chosen default.
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
