@@ -152,12 +152,16 @@ impl sim::grid::Solids for Cylinder {
 /// Schafer & Turek (1996), benchmark 2D-1: a cylinder (D = 0.1 m, centre (0.2, 0.2) m) in a
 /// 2.2 x 0.41 m channel, parabolic inflow with U_max = 0.3 m/s, nu = 1e-3 m^2/s, rho = 1:
 /// Re = 20, steady. Published: C_D in 5.57-5.59, C_L in 0.0104-0.0110 (C = 2 F / (rho U^2 D),
-/// U = 0.2 m/s the mean inflow). At D / dx = 16 the load of record (the immersed-boundary
-/// forcing) must give C_D within 2% (measured 5.581; 5.567 at D / dx = 24 and 32). The lift,
-/// 500 times smaller than the drag, converges slowly with the first-order immersed boundary
-/// (measured -0.033, +0.028, +0.018 at 16, 24, 32 cells per diameter): here only its size is
-/// bounded, under 1% of the drag. The surface integral, the cross-check, is printed: it is low where viscous
-/// traction matters (5.32 here, 4.7% low, see `sim::grid::loads`).
+/// U = 0.2 m/s the mean inflow). At D / dx = 16:
+/// - the flow's momentum exchange with the cylinder (the immersed-boundary forcing, the
+///   cross-check) gives C_D within 2% (measured 5.581; 5.567 at D / dx = 24 and 32): the
+///   solver's forces are right;
+/// - the load of record, the surface integral of pressure and wall shear (eqs. 4.7-4.8), is
+///   first order in the cell size where viscous traction is a third of the drag: measured 5.32,
+///   4.7% low; bounded here at 6%. (At the scenes' Reynolds numbers pressure dominates and the two
+///   agree within a few per cent, `surface_and_forcing_moments_agree`.)
+/// - the lift, 500 times smaller than the drag, converges slowly (forcing: -0.033, +0.028,
+///   +0.018 at 16, 24, 32 cells per diameter); only its size is bounded, under 1% of the drag.
 #[test]
 fn cylinder_in_a_channel_matches_schafer_turek_2d1() {
     use sim::geometry::Shape;
@@ -210,13 +214,20 @@ fn cylinder_in_a_channel_matches_schafer_turek_2d1() {
     }
     let coefficient = |force: Real| 2.0 * force / (0.2 * 0.2 * d);
     let (cd_surface, cl_surface) = (coefficient(last.0), coefficient(last.1));
-    let record = sim::grid::loads::forcing_loads(&f, &cylinder, dt, None);
-    let (cd, cl) = (coefficient(record.force.x), coefficient(record.force.y));
+    let forcing = sim::grid::loads::forcing_loads(&f, &cylinder, dt, None);
+    let (cd, cl) = (coefficient(forcing.force.x), coefficient(forcing.force.y));
     println!(
-        "Schafer-Turek 2D-1 at D/dx = 16, t = {t:.2} s (rate {change:.1e}/s): C_D = {cd:.4}, \
-         C_L = {cl:.4} (surface integral {cd_surface:.3}, {cl_surface:.4}); published 5.57-5.59, \
-         0.0104-0.0110"
+        "Schafer-Turek 2D-1 at D/dx = 16, t = {t:.2} s (rate {change:.1e}/s): forcing C_D = \
+         {cd:.4}, C_L = {cl:.4}; surface integral C_D = {cd_surface:.3}, C_L = {cl_surface:.4}; \
+         published 5.57-5.59, 0.0104-0.0110"
     );
     assert!((cd - 5.58).abs() <= 0.02 * 5.58, "C_D {cd}");
-    assert!(cl.abs() < 0.01 * cd, "C_L {cl}");
+    assert!(
+        (cd_surface - 5.58).abs() <= 0.06 * 5.58,
+        "surface C_D {cd_surface}"
+    );
+    assert!(
+        cl.abs() < 0.01 * cd && cl_surface.abs() < 0.01 * cd,
+        "C_L {cl}, {cl_surface}"
+    );
 }

@@ -1,13 +1,6 @@
 //! The loads on the object from the grid's flow, two ways.
 //!
-//! **Immersed-boundary forcing (the load of record).** The blend's velocity change on the faces
-//! the object owns, times `rho dA / dt`, is the force the object exerts on the water (BDIM's
-//! momentum exchange, as the pair reactions are SPH's); its negative is the fluid's load on the
-//! object, pressure and viscous traction together, each face's share going to the surface cell
-//! of its closest outline point. It needs no surface, no normal and no pressure interpolation,
-//! and it reproduces Schafer & Turek's drag (tested).
-//!
-//! **Surface integral (the cross-check, thesis eqs. 4.7-4.8).** Each surface cell carries
+//! **Surface integral (the load of record, thesis eqs. 4.7-4.8).** Each surface cell carries
 //! `F_c = int_c (-p n + tau n) ds` with `tau = rho nu (grad u + grad u^T)`, and
 //! `M = sum_c r x F_c`. The outline integral is taken as a volume integral over the cells near
 //! the surface against BDIM's smoothed surface delta, `ds -> delta(d) dA`, which is the
@@ -17,7 +10,16 @@
 //! `u_t = a s + b s^2` with no slip at the surface: inside the band the velocity is the blended
 //! one and its gradient there would be half the wall's (measured: Schafer & Turek's drag 20% low
 //! that way, 4.7% low with the probes, at 16 cells per diameter). At the scenes' Reynolds
-//! numbers, where pressure dominates, it agrees with the forcing within a few per cent.
+//! numbers, where pressure dominates, it agrees with the forcing within a few per cent and
+//! converges fastest with the cell size.
+//!
+//! **Immersed-boundary forcing (the cross-check).** The blend's velocity change on the faces the
+//! object owns, times `rho dA / dt`, is the force the object exerts on the water (BDIM's
+//! momentum exchange, as the pair reactions are SPH's); its negative is the fluid's load on the
+//! object, pressure and viscous traction together. It needs no surface, no normal and no
+//! pressure interpolation, and it reproduces Schafer & Turek's drag to 0.05% (tested). It is not
+//! the record because it cannot be split by surface cell: inside the body the forcing carries
+//! the pressure's gradient, whose share near each cell is not that cell's `-p n`.
 
 use super::field::Layout;
 use super::flow::Flow;
@@ -128,12 +130,12 @@ impl ObjectSurface {
     }
 }
 
-/// The load of record on the object: the immersed-boundary forcing on every face the object
-/// owns, each face's share given to the surface cell of its closest outline point. With a free
-/// object, `rigid` is its rigid motion `(acceleration of the centre of gravity, angular
-/// acceleration, angular velocity)` over the step: the grid moves the water inside the body
-/// with the body, and the forcing that does so (`rho (1 - mu) a` on each face) is inertia of
-/// that water, not load, so it is added back.
+/// The cross-check of the load on the object: the immersed-boundary forcing on every face the
+/// object owns (each face's share given, for a rough picture only, to the surface cell of its
+/// closest outline point). The grid keeps water inside the body, moving with it: the forcing
+/// that accelerates that water (`rho (1 - mu) a` on each face, with `rigid` the free object's
+/// `(acceleration of the centre of gravity, angular acceleration, angular velocity)`) and that
+/// holds it against the fluid's body force (`-rho (1 - mu) g`) is not load, and is added back.
 pub fn forcing_loads(
     flow: &Flow,
     object: &Object,
@@ -147,13 +149,15 @@ pub fn forcing_loads(
         let cell = object.shape.surface_cell(object.to_local(x));
         loads.add(cell, x - cog, f);
     });
-    if let Some((a, alpha, omega)) = rigid {
+    {
+        let (a, alpha, omega) = rigid.unwrap_or((Vec2::ZERO, 0.0, 0.0));
+        let g = flow.body_force;
         let mu = &flow.solids.mu;
         let s = &flow.solids;
         let area = l.cell_area();
         let accel = |x: Vec2| {
             let r = x - cog;
-            a + crate::units::perp(r) * alpha - r * (omega * omega)
+            a + crate::units::perp(r) * alpha - r * (omega * omega) - g
         };
         for j in 0..l.ny {
             for i in 0..=l.nx {

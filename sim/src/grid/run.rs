@@ -314,14 +314,12 @@ impl Solver for GridSimulation {
                 }
             }
             let rigid = s.free.as_ref().map(|b| b.rigid_motion());
-            let (loads, cross_check) = match &s.scene.object {
-                Some(o) => (
-                    super::loads::forcing_loads(&s.flow, o, dt, rigid),
-                    s.surface
-                        .as_ref()
-                        .map_or(0.0, |surf| surf.surface_loads(&s.flow).moment),
+            let (loads, cross_check) = match (&s.scene.object, &s.surface) {
+                (Some(o), Some(surf)) => (
+                    surf.surface_loads(&s.flow),
+                    super::loads::forcing_loads(&s.flow, o, dt, rigid).moment,
                 ),
-                None => (Loads::default(), 0.0),
+                _ => (Loads::default(), 0.0),
             };
             if let (Some(b), Some(o)) = (s.free.as_mut(), s.scene.object.as_ref()) {
                 b.kick(loads.force, loads.moment, dt);
