@@ -99,7 +99,7 @@ fn mirrored_scene_gives_the_opposite_moment_on_the_grid() {
 
 /// The surface-integral moment (eqs. 4.7-4.8) and the immersed-boundary forcing's moment are
 /// two independent estimates; at the standard grid they agree within 5% on the tilted pinch
-/// (measured 1.6% on the offset tilted example at 5 mm, 0.6% at 3.5 mm).
+/// (measured 2.9% here; 4.2% and 0.6% on the offset tilted example at 5 and 3.5 mm).
 #[test]
 fn surface_and_forcing_moments_agree() {
     let r = run(grid(|s| {

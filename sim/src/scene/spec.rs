@@ -395,13 +395,13 @@ impl Preset {
 
 /// SPH: the larger of the two committed comparisons (`docs/accuracy/both/`, the unequal-speed
 /// pinch, and `docs/accuracy/both-tilted/`, the tilted pinch) against the converged grid (its
-/// finest run, 2.5 mm cells, whose own two finest runs agree within 0.5% and 1.7% on the mean
+/// finest run, 2.5 mm cells, whose own two finest runs agree within 1.9% and 3.4% on the mean
 /// moment), as (mean moment, end-window moment). Before the grid existed they were measured
 /// against SPH's own finest run (`docs/accuracy/`, `docs/accuracy/tilted/`), which is not
 /// converged.
-const SPH_FAST_ERR: (Real, Real) = (0.313, 0.334);
-const SPH_STANDARD_ERR: (Real, Real) = (0.128, 0.418);
-const SPH_ACCURATE_ERR: (Real, Real) = (0.199, 0.887);
+const SPH_FAST_ERR: (Real, Real) = (0.296, 0.319);
+const SPH_STANDARD_ERR: (Real, Real) = (0.146, 0.410);
+const SPH_ACCURATE_ERR: (Real, Real) = (0.218, 0.886);
 /// Grid presets `(cell size m, CFL)`.
 const GRID_FAST: (Real, Real) = (0.01, 0.5);
 const GRID_STANDARD: (Real, Real) = (0.005, 0.5);
@@ -409,9 +409,9 @@ const GRID_ACCURATE: (Real, Real) = (0.0035, 0.5);
 /// Grid: measured by `preshape study accuracy --method both` (`docs/accuracy/both/`, the
 /// unequal-speed pinch, and `docs/accuracy/both-tilted/`, the tilted pinch), the larger of the
 /// two against the finest grid run (2.5 mm cells).
-const GRID_FAST_ERR: (Real, Real) = (0.365, 0.243);
-const GRID_STANDARD_ERR: (Real, Real) = (0.072, 0.026);
-const GRID_ACCURATE_ERR: (Real, Real) = (0.017, 0.036);
+const GRID_FAST_ERR: (Real, Real) = (0.233, 0.117);
+const GRID_STANDARD_ERR: (Real, Real) = (0.045, 0.009);
+const GRID_ACCURATE_ERR: (Real, Real) = (0.034, 0.053);
 
 /// Numerical settings; every one has a physically chosen default.
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
