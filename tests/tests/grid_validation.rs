@@ -101,7 +101,8 @@ fn lid_driven_cavity_matches_ghia_ghia_shin_at_re_100() {
     let dt = 0.2 / n as Real;
     let mut t = 0.0;
     let mut change = Real::INFINITY;
-    while t < 30.0 && !(change < 1e-5) {
+    // `change` starts infinite and turns NaN if the run blows up: both keep the loop going.
+    while t < 30.0 && (change.is_nan() || change >= 1e-5) {
         let before = f.vel.clone();
         f.step(dt);
         t += dt;
@@ -180,9 +181,9 @@ fn cylinder_in_a_channel_matches_schafer_turek_2d1() {
     };
     let mut f = Flow::new(l, bc, 1e-3, 1.0);
     // Start from the inflow profile everywhere (the cylinder's blend takes it out there).
-    for j in 0..l.ny {
+    for (j, u) in inflow.iter().enumerate() {
         for i in 0..=l.nx {
-            f.vel.u.set(i as isize, j as isize, inflow[j]);
+            f.vel.u.set(i as isize, j as isize, *u);
         }
     }
     let cylinder = sim::scene::Object {
@@ -204,7 +205,7 @@ fn cylinder_in_a_channel_matches_schafer_turek_2d1() {
     let mut t = 0.0;
     let mut last = (0.0, 0.0);
     let mut change = Real::INFINITY;
-    while t < 8.0 && !(change < 1e-5) {
+    while t < 8.0 && (change.is_nan() || change >= 1e-5) {
         let r = f.step(dt);
         assert!(r.poisson.iter().all(|p| p.converged), "{r:?}");
         t += dt;

@@ -326,7 +326,7 @@ impl Poisson {
     pub fn solve(
         &self,
         b: &mut [Real],
-        x: &mut Vec<Real>,
+        x: &mut [Real],
         tol: Real,
         max_iterations: usize,
     ) -> SolveReport {
