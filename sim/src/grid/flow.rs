@@ -34,6 +34,11 @@ pub const PREDICTOR_TOLERANCE: Real = 1e-5;
 /// divergence). With a floor the interior takes part and absorbs the jump itself: the whole box
 /// is one closed Neumann problem, compatible by construction.
 pub const MIN_COEFFICIENT: Real = 1e-3;
+
+/// A face's Poisson coefficient: its fluid fraction, at least [`MIN_COEFFICIENT`].
+fn coefficient(mu: Real) -> Real {
+    mu.max(MIN_COEFFICIENT)
+}
 /// Most preconditioned CG iterations of one solve.
 pub const POISSON_MAX_ITERATIONS: usize = 200;
 
@@ -141,14 +146,11 @@ impl Flow {
         fluid.apply_boundaries(&self.layout, &self.bc);
     }
 
-    /// Projects `vel` onto a divergence-free field: solves `div(mu grad phi) = div u` (warm
-    /// started from `phi`), then `u -= mu grad phi`.
-    fn project(&mut self, vel: &mut Velocity, which: usize, tol: Real) -> SolveReport {
+    /// The pressure operator `div(mu grad .)` of the solids now, with the coefficient floor.
+    fn pressure_operator(&self) -> Poisson {
         let l = self.layout;
         let (nx, ny) = (l.nx, l.ny);
         let mu = &self.solids.mu;
-        // Face coefficients mu * face length / distance, and b = -div u * cell area.
-        let coefficient = |m: Real| m.max(MIN_COEFFICIENT);
         let cx: Vec<Real> = (0..(nx + 1) * ny)
             .map(|k| {
                 coefficient(mu.u.at((k % (nx + 1)) as isize, (k / (nx + 1)) as isize)) * l.dy / l.dx
@@ -157,7 +159,20 @@ impl Flow {
         let cy: Vec<Real> = (0..nx * (ny + 1))
             .map(|k| coefficient(mu.v.at((k % nx) as isize, (k / nx) as isize)) * l.dx / l.dy)
             .collect();
-        let poisson = Poisson::new(nx, ny, (self.bc.periodic_x, self.bc.periodic_y), cx, cy);
+        Poisson::new(nx, ny, (self.bc.periodic_x, self.bc.periodic_y), cx, cy)
+    }
+
+    /// Projects `vel` onto a divergence-free field: solves `div(mu grad phi) = div u` (warm
+    /// started from `phi`), then `u -= mu grad phi`.
+    fn project(
+        &mut self,
+        poisson: &Poisson,
+        vel: &mut Velocity,
+        which: usize,
+        tol: Real,
+    ) -> SolveReport {
+        let l = self.layout;
+        let (nx, ny) = (l.nx, l.ny);
         let mut b: Vec<Real> = (0..nx * ny)
             .map(|k| {
                 let (i, j) = ((k % nx) as isize, (k / nx) as isize);
@@ -259,7 +274,8 @@ impl Flow {
         self.blend(&mut u1, &outflow);
         self.timings.blend += t.elapsed();
         let t = Instant::now();
-        let rep1 = self.project(&mut u1, 0, PREDICTOR_TOLERANCE);
+        let poisson = self.pressure_operator();
+        let rep1 = self.project(&poisson, &mut u1, 0, PREDICTOR_TOLERANCE);
         self.timings.poisson += t.elapsed();
         // Corrector.
         let t = Instant::now();
@@ -278,7 +294,7 @@ impl Flow {
         self.blend(&mut u2, &outflow);
         self.timings.blend += t.elapsed();
         let t = Instant::now();
-        let rep2 = self.project(&mut u2, 1, POISSON_TOLERANCE);
+        let rep2 = self.project(&poisson, &mut u2, 1, POISSON_TOLERANCE);
         self.timings.poisson += t.elapsed();
         // Pressure over the step and the solids' forcing.
         let t = Instant::now();

@@ -162,6 +162,21 @@ impl Level {
     /// One Gauss-Seidel sweep over the cells of colour `colour` (`(i + j) % 2`).
     fn sweep(&self, x: &mut Vec<Real>, b: &[Real], colour: usize, scratch: &mut Vec<Real>) {
         let nx = self.nx;
+        if x.len() < PARALLEL_CELLS {
+            // One thread: in place (for red-black colouring this is the same update; the choice
+            // depends on the level's size only, so results do not depend on the thread count).
+            for j in 0..self.ny {
+                for i in ((colour + j) % 2..nx).step_by(2) {
+                    let k = j * nx + i;
+                    let d = self.diag[k];
+                    if d > 0.0 {
+                        let v = (b[k] + self.off_diagonal(x, i, j)) / d;
+                        x[k] = v;
+                    }
+                }
+            }
+            return;
+        }
         scratch.clone_from(x);
         let old: &[Real] = scratch;
         rows(x, nx, |j, row| {
@@ -443,13 +458,16 @@ mod tests {
 
     #[test]
     fn periodic_and_serial_parallel_identical() {
-        let p = uniform(48, 33, (true, true));
+        // Over PARALLEL_CELLS, so the finest level takes the parallel paths; odd in y, so the
+        // periodic wrap joins cells of one colour.
+        let (nx, ny) = (160, 121);
+        let p = uniform(nx, ny, (true, true));
         let mk = || -> Vec<Real> {
-            (0..48 * 33)
+            (0..nx * ny)
                 .map(|k| ((k * 7919) % 97) as Real - 48.0)
                 .collect()
         };
-        let mut x1 = vec![0.0; 48 * 33];
+        let mut x1 = vec![0.0; nx * ny];
         let r1 = p.solve(&mut mk(), &mut x1, 1e-10, 200);
         assert!(r1.converged, "{r1:?}");
         let pool = rayon::ThreadPoolBuilder::new()
@@ -457,7 +475,7 @@ mod tests {
             .build()
             .expect("pool");
         let x2 = pool.install(|| {
-            let mut x = vec![0.0; 48 * 33];
+            let mut x = vec![0.0; nx * ny];
             p.solve(&mut mk(), &mut x, 1e-10, 200);
             x
         });
