@@ -126,7 +126,7 @@ pub fn spec() -> Value {
                     "validation": { "$ref": "#/components/schemas/Validation" }, "model": { "$ref": "#/components/schemas/Model" },
                     "extrapolation": { "type": "boolean" }, "extrapolated": { "type": "array", "items": { "type": "string" } },
                     "search": { "$ref": "#/components/schemas/SearchReport" } } },
-                "Scene": { "type": "object", "description": "a scene (SPEC section 2)" },
+                "Scene": { "type": "object", "description": "a scene (SPEC section 2); numerics.method is sph (default) or grid" },
                 "Result": { "type": "object", "description": "a result (SPEC section 3); a free object adds pose and velocity, a compliant object or hand adds deformation, and effects/timings name every optional effect that ran" },
                 "JobRequest": { "type": "object", "additionalProperties": false, "required": ["kind", "name"], "properties": {
                     "kind": { "type": "string", "enum": ["generate", "train"] }, "name": { "type": "string", "pattern": "^[A-Za-z0-9][A-Za-z0-9._-]{0,63}$" },

@@ -10,19 +10,21 @@
 //! rediscretised one; it smooths with red-black Gauss-Seidel, red then black on the way down and
 //! black then red on the way up, which keeps the preconditioner symmetric as CG needs.
 //!
-//! Every sweep and reduction is deterministic: a colour's cells are updated from the values
-//! before the sweep (which for red-black is Gauss-Seidel itself), and dot products sum fixed
-//! chunks in a fixed order, so serial and parallel runs agree to the last bit.
+//! Every sweep and reduction is deterministic: sweeps run in place on one thread, the operator
+//! and the dot products run in parallel on large levels but each value or fixed chunk is summed
+//! in a fixed order, so serial and parallel runs agree to the last bit.
 
 use crate::units::Real;
 use rayon::prelude::*;
 
 /// Fixed length of the chunks a dot product sums in parallel.
 const DOT_CHUNK: usize = 4096;
-/// Levels with fewer cells than this are swept on one thread (the scheduling would cost more).
-const PARALLEL_CELLS: usize = 16384;
-/// Smoothing sweeps before and after each coarse correction.
-const SWEEPS: usize = 2;
+/// Levels with fewer cells than this apply the operator and sum on one thread (on 2 cores the
+/// threads only pay from about this size: 2.0 s against 2.3 s at 5 mm, equal at 2.5 mm).
+const PARALLEL_CELLS: usize = 1 << 17;
+/// Smoothing sweeps before and after each coarse correction (1 measured fastest: 5.1 s against
+/// 5.9 s with 2 and 6.8 s with 3 on the tilted pinch at 5 mm).
+const SWEEPS: usize = 1;
 /// A level this small is solved by sweeps alone.
 const COARSEST_CELLS: usize = 64;
 /// Sweeps on the coarsest level.
@@ -159,36 +161,21 @@ impl Level {
         });
     }
 
-    /// One Gauss-Seidel sweep over the cells of colour `colour` (`(i + j) % 2`).
-    fn sweep(&self, x: &mut Vec<Real>, b: &[Real], colour: usize, scratch: &mut Vec<Real>) {
+    /// One Gauss-Seidel sweep over the cells of colour `colour` (`(i + j) % 2`), in place, on
+    /// one thread: measured faster on 2 cores than a parallel sweep, which needs a copy of the
+    /// field to read from (5.1 s against 5.6 s for the tilted pinch at 5 mm), and deterministic.
+    fn sweep(&self, x: &mut [Real], b: &[Real], colour: usize) {
         let nx = self.nx;
-        if x.len() < PARALLEL_CELLS {
-            // One thread: in place (for red-black colouring this is the same update; the choice
-            // depends on the level's size only, so results do not depend on the thread count).
-            for j in 0..self.ny {
-                for i in ((colour + j) % 2..nx).step_by(2) {
-                    let k = j * nx + i;
-                    let d = self.diag[k];
-                    if d > 0.0 {
-                        let v = (b[k] + self.off_diagonal(x, i, j)) / d;
-                        x[k] = v;
-                    }
-                }
-            }
-            return;
-        }
-        scratch.clone_from(x);
-        let old: &[Real] = scratch;
-        rows(x, nx, |j, row| {
-            let start = (colour + j) % 2;
-            for i in (start..nx).step_by(2) {
+        for j in 0..self.ny {
+            for i in ((colour + j) % 2..nx).step_by(2) {
                 let k = j * nx + i;
                 let d = self.diag[k];
                 if d > 0.0 {
-                    row[i] = (b[k] + self.off_diagonal(old, i, j)) / d;
+                    let v = (b[k] + self.off_diagonal(x, i, j)) / d;
+                    x[k] = v;
                 }
             }
-        });
+        }
     }
 
     /// The next coarser level, or `None` when this one is the coarsest.
@@ -296,21 +283,20 @@ impl Poisson {
 
     fn v_cycle(&self, level: usize, b: &[Real], x: &mut Vec<Real>) {
         let l = &self.levels[level];
-        let mut scratch = Vec::with_capacity(x.len());
         if level + 1 == self.levels.len() {
             for _ in 0..COARSEST_SWEEPS {
-                l.sweep(x, b, 0, &mut scratch);
-                l.sweep(x, b, 1, &mut scratch);
+                l.sweep(x, b, 0);
+                l.sweep(x, b, 1);
             }
             for _ in 0..COARSEST_SWEEPS {
-                l.sweep(x, b, 1, &mut scratch);
-                l.sweep(x, b, 0, &mut scratch);
+                l.sweep(x, b, 1);
+                l.sweep(x, b, 0);
             }
             return;
         }
         for _ in 0..SWEEPS {
-            l.sweep(x, b, 0, &mut scratch);
-            l.sweep(x, b, 1, &mut scratch);
+            l.sweep(x, b, 0);
+            l.sweep(x, b, 1);
         }
         let mut r = vec![0.0; x.len()];
         l.apply(x, &mut r);
@@ -330,8 +316,8 @@ impl Poisson {
             }
         }
         for _ in 0..SWEEPS {
-            l.sweep(x, b, 1, &mut scratch);
-            l.sweep(x, b, 0, &mut scratch);
+            l.sweep(x, b, 1);
+            l.sweep(x, b, 0);
         }
     }
 
@@ -460,7 +446,7 @@ mod tests {
     fn periodic_and_serial_parallel_identical() {
         // Over PARALLEL_CELLS, so the finest level takes the parallel paths; odd in y, so the
         // periodic wrap joins cells of one colour.
-        let (nx, ny) = (160, 121);
+        let (nx, ny) = (400, 331);
         let p = uniform(nx, ny, (true, true));
         let mk = || -> Vec<Real> {
             (0..nx * ny)
