@@ -62,6 +62,47 @@ fn simulate_writes_result_pictures_and_frames() {
     assert!(vtk.contains(&format!("POINT_DATA {n}")));
 }
 
+/// The grid method through the same command: the same files, and frames ParaView opens as a
+/// grid (structured points with one value per cell).
+#[test]
+fn simulate_with_the_grid_method_writes_grid_frames() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let out = preshape()
+        .args([
+            "simulate", "--method", "grid", "--preset", "fast", "--frames", "2", "--out",
+        ])
+        .arg(dir.path())
+        .output()
+        .expect("runs");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let printed: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON on stdout");
+    assert_eq!(printed["resolution"]["method"], "grid");
+    for png in [
+        "particles.png",
+        "pressure.png",
+        "moment.png",
+        "cell_moments.png",
+    ] {
+        let bytes = std::fs::read(dir.path().join(png)).expect(png);
+        assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n", "{png} is not a PNG");
+    }
+    let vtk = std::fs::read_to_string(dir.path().join("frames").join("frame_0001.vtk"))
+        .expect("last frame");
+    assert!(vtk.contains("DATASET STRUCTURED_POINTS"));
+    assert!(vtk.contains("DIMENSIONS 101 101 1"));
+    assert!(vtk.contains("CELL_DATA 10000"));
+    let bad = preshape()
+        .args(["simulate", "--method", "lbm"])
+        .output()
+        .expect("runs");
+    assert!(!bad.status.success());
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("--method"));
+}
+
 #[test]
 fn bad_scene_fails_naming_the_field() {
     let dir = tempfile::tempdir().expect("tempdir");
