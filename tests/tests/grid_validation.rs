@@ -232,3 +232,89 @@ fn cylinder_in_a_channel_matches_schafer_turek_2d1() {
         "C_L {cl}, {cl_surface}"
     );
 }
+
+/// A body turning about its centre, prescribed: `omega = alpha t`.
+struct Turning {
+    body: sim::scene::Object,
+    omega: Real,
+}
+
+impl sim::grid::Solids for Turning {
+    fn sample(&self, x: sim::units::Vec2) -> sim::grid::SolidSample {
+        sim::grid::SolidSample {
+            distance: self.body.sdf(x),
+            velocity: sim::units::perp(x - self.body.position) * self.omega,
+            owner: sim::grid::Owner::Object,
+        }
+    }
+}
+
+/// The moment on an elliptic plate (semi-axes a = 0.1 m, b = 0.02 m) turned from rest about its
+/// centre at a constant angular acceleration alpha, in still water: in ideal flow the water's
+/// reaction is its added moment of inertia, `M = -rho pi (a^2 - b^2)^2 / 8 alpha` (Lamb,
+/// Hydrodynamics, art. 72; `rho pi a^4 / 8` for a flat plate), which holds at early times while
+/// the plate has turned too little to shed vorticity. The load of record (the surface integral)
+/// converges at first order, as BDIM's smoothed boundary does: measured 43% too large at 1 cm
+/// cells and 22% at 5 mm (the smoothed plate is effectively thicker and longer), and the
+/// first-order Richardson extrapolation `2 M(5 mm) - M(1 cm)` within 0.03% of the ideal value;
+/// it must be within 5%, and 5 mm closer than 1 cm.
+#[test]
+fn turning_plate_feels_its_added_moment_of_inertia() {
+    use sim::geometry::Shape;
+    let (a, b, alpha, rho): (Real, Real, Real, Real) = (0.1, 0.02, 1.0, 1000.0);
+    let ideal = -rho * PI * (a * a - b * b).powi(2) / 8.0 * alpha;
+    let vertices: Vec<sim::units::Vec2> = (0..96)
+        .map(|k| {
+            let t = 2.0 * PI * k as Real / 96.0;
+            sim::units::Vec2::new(a * t.cos(), b * t.sin())
+        })
+        .collect();
+    let moment_at = |spacing: Real| {
+        let l = Layout::of_box(1.0, 1.0, spacing);
+        let mut f = Flow::new(l, Boundaries::closed(), 1e-6, rho);
+        let mut body = sim::scene::Object {
+            shape: Shape::Polygon {
+                vertices: vertices.clone(),
+                cells_per_edge: 1,
+                rectangle: None,
+            },
+            position: sim::units::Vec2::new(0.5, 0.5),
+            angle: 0.0,
+            motion: sim::scene::Motion::Fixed,
+            density: rho,
+            compliance: None,
+        };
+        let eps = l.dx.max(l.dy);
+        let dt = 0.002;
+        let mut moments = Vec::new();
+        for k in 1..=50 {
+            let t = k as Real * dt;
+            body.angle = 0.5 * alpha * t * t;
+            let turning = Turning {
+                body: body.clone(),
+                omega: alpha * t,
+            };
+            f.solids = sim::grid::FaceSolids::sample(&l, &turning, eps);
+            let r = f.step(dt);
+            assert!(r.poisson.iter().all(|p| p.converged), "{r:?}");
+            let surface = sim::grid::loads::ObjectSurface::new(&l, &body, eps);
+            moments.push(surface.surface_loads(&f).moment);
+        }
+        // The second half of the 0.1 s (the first steps start the motion impulsively).
+        moments[25..].iter().sum::<Real>() / 25.0
+    };
+    let (coarse, fine) = (moment_at(0.01), moment_at(0.005));
+    let extrapolated = 2.0 * fine - coarse;
+    println!(
+        "turning plate: M = {coarse:.5} (1 cm), {fine:.5} (5 mm), extrapolated {extrapolated:.5} \
+         N m/m; ideal added inertia {ideal:.5}"
+    );
+    assert!(
+        (fine - ideal).abs() < (coarse - ideal).abs(),
+        "not converging: {coarse}, {fine}"
+    );
+    assert!(
+        ((extrapolated - ideal) / ideal).abs() <= 0.05,
+        "{extrapolated} vs {ideal}"
+    );
+}
