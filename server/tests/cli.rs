@@ -7,6 +7,19 @@ fn preshape() -> Command {
     Command::new(env!("CARGO_BIN_EXE_preshape"))
 }
 
+/// The pictures `simulate --out DIR` writes are there and are PNGs.
+fn assert_pictures(dir: &std::path::Path) {
+    for png in [
+        "particles.png",
+        "pressure.png",
+        "moment.png",
+        "cell_moments.png",
+    ] {
+        let bytes = std::fs::read(dir.join(png)).expect(png);
+        assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n", "{png} is not a PNG");
+    }
+}
+
 #[test]
 fn simulate_writes_result_pictures_and_frames() {
     let dir = tempfile::tempdir().expect("tempdir");
@@ -40,15 +53,7 @@ fn simulate_writes_result_pictures_and_frames() {
     ] {
         assert!(printed.get(key).is_some(), "missing {key}");
     }
-    for png in [
-        "particles.png",
-        "pressure.png",
-        "moment.png",
-        "cell_moments.png",
-    ] {
-        let bytes = std::fs::read(dir.path().join(png)).expect(png);
-        assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n", "{png} is not a PNG");
-    }
+    assert_pictures(dir.path());
     let frames = dir.path().join("frames");
     let pvd = std::fs::read_to_string(frames.join("frames.pvd")).expect("pvd");
     assert_eq!(pvd.matches("<DataSet").count(), 3);
@@ -81,15 +86,7 @@ fn simulate_with_the_grid_method_writes_grid_frames() {
     );
     let printed: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON on stdout");
     assert_eq!(printed["resolution"]["method"], "grid");
-    for png in [
-        "particles.png",
-        "pressure.png",
-        "moment.png",
-        "cell_moments.png",
-    ] {
-        let bytes = std::fs::read(dir.path().join(png)).expect(png);
-        assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n", "{png} is not a PNG");
-    }
+    assert_pictures(dir.path());
     let vtk = std::fs::read_to_string(dir.path().join("frames").join("frame_0001.vtk"))
         .expect("last frame");
     assert!(vtk.contains("DATASET STRUCTURED_POINTS"));

@@ -365,8 +365,8 @@ fn free_square_turns_under_the_tilted_pinch_on_the_grid() {
 }
 
 /// A very light free square (a hundredth of the water's density) under the pinch: the
-/// added-mass correction keeps the coupling stable; the run ends finite (at contact, at a
-/// wall with a clear stop, or at the duration).
+/// added-mass correction keeps the coupling stable, and the run ends in a finite, stable
+/// result (measured: it is pushed away and drifts to `max_time`).
 #[test]
 fn very_light_free_square_stays_stable_on_the_grid() {
     let r = check_outcome(
@@ -377,10 +377,9 @@ fn very_light_free_square_stays_stable_on_the_grid() {
             o.motion = sim::scene::Motion::Free;
             o.density = Some(10.0);
         }),
-    );
-    if let Ok(res) = r {
-        assert!(res.pose.is_some());
-    }
+    )
+    .expect("runs to a result");
+    assert!(r.pose.is_some());
 }
 
 /// Every preset of both methods reports the finite error its committed study measured, and

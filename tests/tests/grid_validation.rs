@@ -215,8 +215,8 @@ fn cylinder_in_a_channel_matches_schafer_turek_2d1() {
     }
     let coefficient = |force: Real| 2.0 * force / (0.2 * 0.2 * d);
     let (cd_surface, cl_surface) = (coefficient(last.0), coefficient(last.1));
-    let forcing = sim::grid::loads::forcing_loads(&f, &cylinder, dt, None);
-    let (cd, cl) = (coefficient(forcing.force.x), coefficient(forcing.force.y));
+    let (forcing, _) = sim::grid::loads::object_forcing_load(&f, &cylinder, dt, None);
+    let (cd, cl) = (coefficient(forcing.x), coefficient(forcing.y));
     println!(
         "Schafer-Turek 2D-1 at D/dx = 16, t = {t:.2} s (rate {change:.1e}/s): forcing C_D = \
          {cd:.4}, C_L = {cl:.4}; surface integral C_D = {cd_surface:.3}, C_L = {cl_surface:.4}; \

@@ -163,14 +163,14 @@ impl Flow {
     }
 
     /// Projects `vel` onto a divergence-free field: solves `div(mu grad phi) = div u` (warm
-    /// started from `phi`), then `u -= mu grad phi`.
+    /// started from `phi`), then `u -= mu grad phi`; returns how the solve went and `grad phi`.
     fn project(
         &mut self,
         poisson: &Poisson,
         vel: &mut Velocity,
         which: usize,
         tol: Real,
-    ) -> SolveReport {
+    ) -> (SolveReport, Velocity) {
         let l = self.layout;
         let (nx, ny) = (l.nx, l.ny);
         let mut b: Vec<Real> = (0..nx * ny)
@@ -180,35 +180,20 @@ impl Flow {
                     + (vel.v.at(i, j + 1) - vel.v.at(i, j)) * l.dx)
             })
             .collect();
-        let (uk, vk) = self.unknowns();
         let phi = &mut self.phi[which];
         let report = poisson.solve(&mut b, phi, tol, POISSON_MAX_ITERATIONS);
         // A solves -div(mu grad phi) = -div u, i.e. div(mu grad phi) = div u.
-        let phi = &self.phi[which];
+        let g = self.gradient(&self.phi[which]);
         let mu = &self.solids.mu;
-        let at = |i: isize, j: isize| -> Real {
-            let ii = i.rem_euclid(nx as isize) as usize;
-            let jj = j.rem_euclid(ny as isize) as usize;
-            phi[jj * nx + ii]
-        };
-        for j in uk.j.0..uk.j.1 {
-            for i in uk.i.0..uk.i.1 {
-                let (i, j) = (i as isize, j as isize);
-                let g = (at(i, j) - at(i - 1, j)) / l.dx;
-                let m = coefficient(mu.u.at(i, j));
-                vel.u.set(i, j, vel.u.at(i, j) - m * g);
-            }
-        }
-        for j in vk.j.0..vk.j.1 {
-            for i in vk.i.0..vk.i.1 {
-                let (i, j) = (i as isize, j as isize);
-                let g = (at(i, j) - at(i, j - 1)) / l.dy;
-                let m = coefficient(mu.v.at(i, j));
-                vel.v.set(i, j, vel.v.at(i, j) - m * g);
-            }
+        for (u, (g, m)) in [(&mut vel.u, (&g.u, &mu.u)), (&mut vel.v, (&g.v, &mu.v))] {
+            // The gradient is zero off the unknown faces, so they alone change.
+            u.data
+                .iter_mut()
+                .zip(g.data.iter().zip(&m.data))
+                .for_each(|(u, (g, m))| *u -= coefficient(*m) * g);
         }
         vel.apply_boundaries(&l, &self.bc);
-        report
+        (report, g)
     }
 
     /// `grad phi` on the unknown faces of both components (zero elsewhere).
@@ -275,7 +260,7 @@ impl Flow {
         self.timings.blend += t.elapsed();
         let t = Instant::now();
         let poisson = self.pressure_operator();
-        let rep1 = self.project(&poisson, &mut u1, 0, PREDICTOR_TOLERANCE);
+        let (rep1, g1) = self.project(&poisson, &mut u1, 0, PREDICTOR_TOLERANCE);
         self.timings.poisson += t.elapsed();
         // Corrector.
         let t = Instant::now();
@@ -294,7 +279,7 @@ impl Flow {
         self.blend(&mut u2, &outflow);
         self.timings.blend += t.elapsed();
         let t = Instant::now();
-        let rep2 = self.project(&poisson, &mut u2, 1, POISSON_TOLERANCE);
+        let (rep2, g2) = self.project(&poisson, &mut u2, 1, POISSON_TOLERANCE);
         self.timings.poisson += t.elapsed();
         // Pressure over the step and the solids' forcing.
         let t = Instant::now();
@@ -304,8 +289,6 @@ impl Flow {
             .zip(&self.phi[1])
             .map(|(a, b)| scale * (0.5 * a + b))
             .collect();
-        let g1 = self.gradient(&self.phi[0]);
-        let g2 = self.gradient(&self.phi[1]);
         let g = self.body_force;
         let mut forcing = Velocity::zeros(&l);
         for (f, (new, (old, (ra, (rb, (ga, (gb, gc))))))) in [
@@ -352,19 +335,5 @@ impl Flow {
             }
         }
         m
-    }
-
-    /// The pressure at a world point (bilinear between cell centres).
-    pub fn pressure_at(&self, p: Vec2) -> Real {
-        let l = self.layout;
-        let fi = (p.x / l.dx - 0.5).clamp(0.0, (l.nx - 1) as Real);
-        let fj = (p.y / l.dy - 0.5).clamp(0.0, (l.ny - 1) as Real);
-        let (i0, j0) = (fi.floor() as usize, fj.floor() as usize);
-        let (i1, j1) = ((i0 + 1).min(l.nx - 1), (j0 + 1).min(l.ny - 1));
-        let (s, t) = (fi - i0 as Real, fj - j0 as Real);
-        let p = &self.pressure;
-        let n = l.nx;
-        (1.0 - t) * ((1.0 - s) * p[j0 * n + i0] + s * p[j0 * n + i1])
-            + t * ((1.0 - s) * p[j1 * n + i0] + s * p[j1 * n + i1])
     }
 }

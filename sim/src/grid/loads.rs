@@ -117,92 +117,79 @@ impl ObjectSurface {
         }
         loads.close()
     }
-
-    /// The total force and moment (about `cog`) of the fluid on the solid `owner` over the
-    /// last step, from the immersed-boundary forcing on the faces it owns.
-    pub fn forcing_load(flow: &Flow, owner: Owner, cog: Vec2, dt: Real) -> (Vec2, Real) {
-        let mut total = (Vec2::ZERO, 0.0);
-        for_each_forcing(flow, owner, dt, |x, f| {
-            total.0 += f;
-            total.1 += cross(x - cog, f);
-        });
-        total
-    }
 }
 
-/// The cross-check of the load on the object: the immersed-boundary forcing on every face the
-/// object owns (each face's share given, for a rough picture only, to the surface cell of its
-/// closest outline point). The grid keeps water inside the body, moving with it: the forcing
-/// that accelerates that water (`rho (1 - mu) a` on each face, with `rigid` the free object's
-/// `(acceleration of the centre of gravity, angular acceleration, angular velocity)`) and that
-/// holds it against the fluid's body force (`-rho (1 - mu) g`) is not load, and is added back.
-pub fn forcing_loads(
+/// The fluid's force and moment (about `cog`) on the solid `owner` over the last step, from the
+/// immersed-boundary forcing on the faces it owns where the blend acts (`mu < 1`): the force on
+/// the solid is `-rho dA forcing / dt`. The grid keeps water inside a solid, moving with it; the
+/// forcing that gives that water the acceleration `interior(x)` is not load, and
+/// `rho (1 - mu) interior(x) dA` is added back on each face.
+pub fn forcing_load(
     flow: &Flow,
-    object: &Object,
+    owner: Owner,
+    cog: Vec2,
     dt: Real,
-    rigid: Option<(Vec2, Real, Real)>,
-) -> Loads {
-    let cog = object.center_of_gravity();
-    let mut loads = Loads::empty(object.shape.cell_count());
+    interior: impl Fn(Vec2) -> Vec2,
+) -> (Vec2, Real) {
     let l = flow.layout;
-    for_each_forcing(flow, Owner::Object, dt, |x, f| {
-        let cell = object.shape.surface_cell(object.to_local(x));
-        loads.add(cell, x - cog, f);
-    });
-    {
-        let (a, alpha, omega) = rigid.unwrap_or((Vec2::ZERO, 0.0, 0.0));
-        let g = flow.body_force;
-        let mu = &flow.solids.mu;
-        let s = &flow.solids;
-        let area = l.cell_area();
-        let accel = |x: Vec2| {
-            let r = x - cog;
-            a + crate::units::perp(r) * alpha - r * (omega * omega) - g
-        };
-        for j in 0..l.ny {
-            for i in 0..=l.nx {
-                let m = mu.u.at(i as isize, j as isize);
-                if s.owner_u[j * (l.nx + 1) + i] == Owner::Object && m < 1.0 {
-                    let x = l.u_face(i, j);
-                    let f = Vec2::new(flow.rho * (1.0 - m) * accel(x).x * area, 0.0);
-                    loads.add(object.shape.surface_cell(object.to_local(x)), x - cog, f);
-                }
-            }
-        }
-        for j in 0..=l.ny {
-            for i in 0..l.nx {
-                let m = mu.v.at(i as isize, j as isize);
-                if s.owner_v[j * l.nx + i] == Owner::Object && m < 1.0 {
-                    let x = l.v_face(i, j);
-                    let f = Vec2::new(0.0, flow.rho * (1.0 - m) * accel(x).y * area);
-                    loads.add(object.shape.surface_cell(object.to_local(x)), x - cog, f);
-                }
-            }
-        }
-    }
-    loads.close()
-}
-
-/// Calls `f(face position, force on the solid)` for every face `owner` owns where the blend
-/// acts (`mu < 1`): the fluid's force on the solid is `-rho dA forcing / dt`.
-fn for_each_forcing(flow: &Flow, owner: Owner, dt: Real, mut f: impl FnMut(Vec2, Vec2)) {
-    let l = flow.layout;
-    let scale = -flow.rho * l.cell_area() / dt;
+    let area = l.cell_area();
+    let scale = -flow.rho * area / dt;
     let s = &flow.solids;
+    let mut total = (Vec2::ZERO, 0.0);
+    let mut add = |x: Vec2, f: Vec2| {
+        total.0 += f;
+        total.1 += cross(x - cog, f);
+    };
     for j in 0..l.ny {
         for i in 0..=l.nx {
-            if s.owner_u[j * (l.nx + 1) + i] == owner && s.mu.u.at(i as isize, j as isize) < 1.0 {
-                let x = flow.forcing.u.at(i as isize, j as isize);
-                f(l.u_face(i, j), Vec2::new(scale * x, 0.0));
+            let m = s.mu.u.at(i as isize, j as isize);
+            if s.owner_u[j * (l.nx + 1) + i] == owner && m < 1.0 {
+                let x = l.u_face(i, j);
+                let held = flow.rho * (1.0 - m) * interior(x).x * area;
+                add(
+                    x,
+                    Vec2::new(
+                        scale * flow.forcing.u.at(i as isize, j as isize) + held,
+                        0.0,
+                    ),
+                );
             }
         }
     }
     for j in 0..=l.ny {
         for i in 0..l.nx {
-            if s.owner_v[j * l.nx + i] == owner && s.mu.v.at(i as isize, j as isize) < 1.0 {
-                let y = flow.forcing.v.at(i as isize, j as isize);
-                f(l.v_face(i, j), Vec2::new(0.0, scale * y));
+            let m = s.mu.v.at(i as isize, j as isize);
+            if s.owner_v[j * l.nx + i] == owner && m < 1.0 {
+                let x = l.v_face(i, j);
+                let held = flow.rho * (1.0 - m) * interior(x).y * area;
+                add(
+                    x,
+                    Vec2::new(
+                        0.0,
+                        scale * flow.forcing.v.at(i as isize, j as isize) + held,
+                    ),
+                );
             }
         }
     }
+    total
+}
+
+/// The cross-check of the load on the object, `(force, moment about the centre of gravity)`:
+/// the forcing on its faces, with the water inside it accelerating as the body does (`rigid`,
+/// a free object's `(acceleration of the centre of gravity, angular acceleration, angular
+/// velocity)`) and held against the fluid's body force `g`.
+pub fn object_forcing_load(
+    flow: &Flow,
+    object: &Object,
+    dt: Real,
+    rigid: Option<(Vec2, Real, Real)>,
+) -> (Vec2, Real) {
+    let cog = object.center_of_gravity();
+    let (a, alpha, omega) = rigid.unwrap_or((Vec2::ZERO, 0.0, 0.0));
+    let g = flow.body_force;
+    forcing_load(flow, Owner::Object, cog, dt, |x| {
+        let r = x - cog;
+        a + crate::units::perp(r) * alpha - r * (omega * omega) - g
+    })
 }

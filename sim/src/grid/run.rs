@@ -2,12 +2,12 @@
 //! periodic channel), the object and the hand immersed, stepped to contact or `duration_s`.
 
 use super::field::{Boundaries, Layout};
-use super::flow::{Flow, StepReport};
+use super::flow::Flow;
 use super::immersed::{FaceSolids, Owner, SolidSample, Solids};
 use super::loads::ObjectSurface;
 use super::rigid::FreeBody;
 use crate::bodies::{hand_outline, hand_sdf_link};
-use crate::error::{Instability, SceneError, SimError};
+use crate::error::{Instability, SimError};
 use crate::hand::{Hand, LinkState, LINK_COUNT};
 use crate::measure::{History, Loads};
 use crate::result::{Diagnostics, EndReason, ParticleCounts, Resolution, SimResult};
@@ -91,7 +91,6 @@ pub struct GridSimulation {
     min_dt: Real,
     max_dt: Real,
     timings: BTreeMap<&'static str, Duration>,
-    last_report: StepReport,
     /// The object's rigid-body state when it is free.
     free: Option<FreeBody>,
 }
@@ -99,13 +98,6 @@ pub struct GridSimulation {
 impl GridSimulation {
     /// Lays the grid over the tank and places the solids at t = 0.
     pub fn new(scene: Scene) -> Result<GridSimulation, SimError> {
-        if scene.water.has_free_surface() {
-            return Err(SceneError::new(
-                "numerics.method",
-                "the grid method cannot simulate a free surface; use \"sph\"",
-            )
-            .into());
-        }
         let layout = Layout::of_box(scene.tank.width, scene.tank.height, scene.spacing);
         let bc = Boundaries {
             periodic_x: scene.tank.periodic_x,
@@ -160,7 +152,6 @@ impl GridSimulation {
             min_dt: Real::INFINITY,
             max_dt: 0.0,
             timings: BTreeMap::new(),
-            last_report: StepReport::default(),
             free: None,
         };
         sim.free = sim
@@ -215,15 +206,6 @@ impl GridSimulation {
     /// The flow (validation and tests read it).
     pub fn flow(&self) -> &Flow {
         &self.flow
-    }
-
-    /// What the last step's pressure solves and projection did.
-    pub fn last_report(&self) -> StepReport {
-        self.last_report
-    }
-
-    pub fn history(&self) -> &History {
-        &self.history
     }
 
     /// Checks the new state and picks the next time step.
@@ -289,7 +271,6 @@ impl Solver for GridSimulation {
         self.flow.solids = solids;
         let before = self.flow.timings;
         let report = self.flow.step(dt);
-        self.last_report = report;
         let after = self.flow.timings;
         *self.timings.entry("poisson").or_default() += after.poisson - before.poisson;
         *self.timings.entry("convection").or_default() += after.convection - before.convection;
@@ -317,7 +298,7 @@ impl Solver for GridSimulation {
             let (loads, cross_check) = match (&s.scene.object, &s.surface) {
                 (Some(o), Some(surf)) => (
                     surf.surface_loads(&s.flow),
-                    super::loads::forcing_loads(&s.flow, o, dt, rigid).moment,
+                    super::loads::object_forcing_load(&s.flow, o, dt, rigid).1,
                 ),
                 _ => (Loads::default(), 0.0),
             };
@@ -326,7 +307,11 @@ impl Solver for GridSimulation {
                 b.record(s.time, o);
             }
             if s.scene.hand.is_some() {
-                s.hand_force = ObjectSurface::forcing_load(&s.flow, Owner::Hand, Vec2::ZERO, dt).0;
+                s.hand_force =
+                    super::loads::forcing_load(&s.flow, Owner::Hand, Vec2::ZERO, dt, |_| {
+                        Vec2::ZERO
+                    })
+                    .0;
             }
             s.history.push(s.time, loads, cross_check);
             s.update_gap();

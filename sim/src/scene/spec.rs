@@ -365,11 +365,6 @@ impl Preset {
         }
     }
 
-    /// The SPH errors.
-    pub fn measured_error(self) -> (Real, Real) {
-        self.measured_error_for(Method::Sph)
-    }
-
     /// The error this preset carried in its method's accuracy study, for a result.
     pub fn error(self, method: Method) -> crate::result::PresetError {
         let (mean, end) = self.measured_error_for(method);
