@@ -281,7 +281,7 @@ impl Poisson {
         self.levels[0].apply(x, y);
     }
 
-    fn v_cycle(&self, level: usize, b: &[Real], x: &mut Vec<Real>) {
+    fn v_cycle(&self, level: usize, b: &[Real], x: &mut [Real]) {
         let l = &self.levels[level];
         if level + 1 == self.levels.len() {
             for _ in 0..COARSEST_SWEEPS {
