@@ -3,6 +3,7 @@
 //! corrupted or truncated file is detected, bad arguments name their flag.
 
 use controller::dataset::{self, Design, GenerateOptions, MapKind, Ranges, Shard};
+use sim::scene::spec::Method;
 use sim::scene::Preset;
 use std::path::Path;
 
@@ -12,6 +13,7 @@ fn design(map: MapKind, seed: u64, samples: usize) -> Design {
         map,
         samples,
         seed,
+        method: Method::Sph,
         preset: Preset::Fast,
         ranges: Ranges {
             duration_s: 0.12,

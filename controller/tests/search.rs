@@ -221,18 +221,41 @@ fn tandem_and_refinement() {
         steps: 20,
         ..SearchConfig::default()
     };
-    // The tandem mode simulates its one answer (unless it overlaps the object).
+    // The tandem mode simulates its one answer: the tandem's own whenever it can be simulated;
+    // only an answer that overlaps the object or leaves the tank falls back to the MLP's,
+    // saying so. At least one of the queries takes the tandem's path, so the mode is exercised.
     let simulate =
         simulate_like_samples(inverse.meta.schema.target, inverse.meta.min_contact_time_s);
-    let r = recommend(
-        models,
-        &queries[0],
-        &Settings::new(Mode::Tandem, 1, Preset::Fast),
-        &simulate,
-    )
-    .expect("tandem recommends");
-    assert_eq!(r.simulator_calls, 1);
-    assert!(["tandem", "mlp"].contains(&r.best().candidate.source.as_str()));
+    let mut tandem_chosen = 0;
+    for q in &queries {
+        let r = recommend(
+            models,
+            q,
+            &Settings::new(Mode::Tandem, 1, Preset::Fast),
+            &simulate,
+        )
+        .expect("tandem recommends");
+        assert_eq!(r.simulator_calls, 1);
+        let t = tandem.answer(&ens, q, &inverse.meta.hand).expect("answers");
+        let t_answer = model::Answer {
+            outputs: t.outputs.clone(),
+            hand: t.hand.clone(),
+        };
+        let feasible = sim::Scene::check(&inverse.scene_for(q, &t_answer, Preset::Fast)).is_ok();
+        println!(
+            "tandem answer feasible: {feasible}; chosen {}",
+            r.best().candidate.source
+        );
+        if feasible {
+            assert_eq!(r.best().candidate.source, "tandem");
+            assert_eq!(r.best().candidate.hand, t.hand);
+            tandem_chosen += 1;
+        } else {
+            assert_eq!(r.best().candidate.source, "mlp");
+            assert!(r.reason.contains("tandem"), "{}", r.reason);
+        }
+    }
+    assert!(tandem_chosen > 0, "no query took the tandem's own answer");
 
     // search+refine on the analytic stand-in: within tolerance, in the limits.
     let refine = RefineConfig {

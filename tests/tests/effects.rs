@@ -195,9 +195,10 @@ fn buoyancy_equals_the_displaced_weight_with_no_moment() {
 /// Trans. R. Soc. A 244, 312-324, table 2, n^2 = 2): the surge front `Z = x / a` against
 /// `T = n t sqrt(g / a) = t sqrt(2 g / a)`. Inviscid SPH runs ahead of the measured front in
 /// the first phase (the experiment's diaphragm takes time to clear; every published SPH and MPS
-/// comparison shows the same lead), so positions are checked from 5% behind to 15% ahead
-/// (measured: 3 to 15% ahead, most early); the front speed once the surge is established, from
-/// T = 1.83 to 3.33, within 5% (measured: 0.3%).
+/// comparison shows the same lead). So the early front (T < 1.9) must be ahead by 0 to 20%
+/// (measured 10.0-14.6%: 5 points of margin), the established one (T >= 1.9) within 10% either
+/// way (measured 2.7-7.7% ahead: 2 points of margin); the front speed once the surge is
+/// established, from T = 1.83 to 3.33, within 5% (measured 0.3%).
 #[test]
 fn dam_break_surge_front_follows_martin_and_moyce() {
     let a = 0.1;
@@ -246,8 +247,9 @@ fn dam_break_surge_front_follows_martin_and_moyce() {
     for (t, z) in measured {
         let err = at(t) / z - 1.0;
         eprintln!("dam break: T {t} Z {:.3} measured {z} ({err:+.3})", at(t));
+        let bound = if t < 1.9 { 0.0..0.20 } else { -0.10..0.10 };
         assert!(
-            (-0.05..0.15).contains(&err),
+            bound.contains(&err),
             "T = {t}: Z = {:.3} vs {z} ({err:+.3})",
             at(t)
         );
@@ -485,7 +487,7 @@ fn a_hand_dipping_through_the_surface_stays_stable_and_symmetric() {
 /// `u(y, t) = F y (H - y) / (2 nu) - sum_n 4 F H^2 / (nu pi^3 (2n+1)^3) sin((2n+1) pi y / H) exp(-(2n+1)^2 pi^2 nu t / H^2)`.
 /// Artificial viscosity and particle shifting are off. Every row's mean velocity is within 5%
 /// of the centre-line speed `F H^2 / (8 nu)` of the analytic profile, early (nu t / H^2 = 0.05,
-/// measured 0.5%) and near the steady state (0.5, measured 3.0%). With shifting on, the centre
+/// measured 0.5%) and near the steady state (0.5, measured 3.0%: 2 points of margin). With shifting on, the centre
 /// runs 9.5% slow at 0.5: shifting moves particles across the streamlines without correcting
 /// their velocity (the Taylor correction of Lind et al. 2012 is not applied), which diffuses
 /// momentum like an extra viscosity.
@@ -538,7 +540,7 @@ fn plane_poiseuille_flow_matches_the_series_solution() {
     }
     for worst in checked {
         assert!(
-            worst < 0.06,
+            worst < 0.05,
             "profile off by {worst:.4} of the centre-line speed"
         );
     }

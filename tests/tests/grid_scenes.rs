@@ -71,7 +71,7 @@ fn mirrored(s: &mut SceneSpec) {
 }
 
 /// Mirroring the scene about the object's axis mirrors the result: moment and horizontal force
-/// change sign, the cells trade places, contact comes at the same instant.
+/// change sign, the cells trade places, contact comes at the same instant (within 1 us).
 #[test]
 fn mirrored_scene_gives_the_opposite_moment_on_the_grid() {
     let a = run(grid(tilted));
@@ -94,7 +94,13 @@ fn mirrored_scene_gives_the_opposite_moment_on_the_grid() {
         let (x, y) = (a.cell_moments[c], b.cell_moments[mirror_cell(c)]);
         assert!((x + y).abs() <= 1e-6 * gross, "cell {c}: {x} vs {y}");
     }
-    assert_eq!(a.contact_time_s, b.contact_time_s);
+    // The step follows the flow's largest speed, which the mirror reproduces up to rounding,
+    // so the two runs' steps (and contact instants) agree to about 1e-9 s, not bit for bit.
+    let (ta, tb) = (
+        a.contact_time_s.expect("contact"),
+        b.contact_time_s.expect("contact"),
+    );
+    assert!((ta - tb).abs() <= 1e-6, "{ta} vs {tb}");
 }
 
 /// The surface-integral moment (eqs. 4.7-4.8) and the immersed-boundary forcing's moment are
@@ -159,7 +165,9 @@ fn grid_result_keeps_the_contract_and_contact_is_physical() {
         coarse.contact_time_s.expect("contact"),
         fine.contact_time_s.expect("contact"),
     );
-    // Contact is checked each step: the two runs agree to within a step (5 ms).
+    // Contact is checked each step, and steps shorten near contact so that none carries the
+    // fingers past it by more than a quarter of a step (about 6 ms at 1 cm): the two runs
+    // agree within that.
     assert!((a - b).abs() <= 0.006, "{a} vs {b}");
 }
 
@@ -302,9 +310,9 @@ fn grid_twenty_second_run() {
 /// radius `R`, `C_a = (R^2 + r^2) / (R^2 - r^2)` (the square tank lies between its inscribed and
 /// circumscribed circles, so `C_a` is between 1.041 and 1.083 here), giving `|v(0.1 s)|` between
 /// 0.0845 and 0.0876 m/s. A coupling that missed the water's reaction would give ten times that
-/// (or blow up: the added mass is ten times the body's). Measured 0.0778 at 1 cm, 0.0813 at
-/// 5 mm, 0.0833 at 2.5 mm cells: first order from below (the smeared boundary), as BDIM's zeroth
-/// order form is.
+/// (or blow up: the added mass is ten times the body's). Measured 0.0799 at 1 cm and 0.0826 at
+/// 5 mm (0.0778 and 0.0813 when the step was capped at 5 ms): first order from below (the
+/// smeared boundary), as BDIM's zeroth order form is.
 #[test]
 fn light_free_circle_accelerates_with_its_added_mass() {
     let g = 1.0;
@@ -384,18 +392,82 @@ fn very_light_free_square_stays_stable_on_the_grid() {
 
 /// Every preset of both methods reports the finite error its committed study measured, and
 /// names where.
+/// The errors every result reports in `resolution.preset_error` are the committed studies'
+/// numbers, not copies that drift from them: for each method and preset, the larger over the two
+/// comparisons (`docs/accuracy/both*/accuracy.json`, every run against the finest grid run) of
+/// the ladder's run at the preset's spacing, to the three decimals the constants keep.
+/// Rerunning a study and forgetting the constants fails here.
 #[test]
-fn every_preset_reports_its_measured_error() {
+fn every_preset_reports_the_error_its_study_measured() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let studies: Vec<serde_json::Value> = ["docs/accuracy/both", "docs/accuracy/both-tilted"]
+        .iter()
+        .map(|d| {
+            let text = std::fs::read_to_string(root.join(d).join("accuracy.json"))
+                .expect("study committed");
+            serde_json::from_str(&text).expect("study JSON")
+        })
+        .collect();
     for m in Method::ALL {
         for p in sim::scene::Preset::ALL {
             let e = p.error(m);
-            assert!(
-                e.mean_moment_rel_error.is_finite() && e.moment_z_rel_error.is_finite(),
-                "{} {}",
+            let spacing = p.settings_for(m).0;
+            let (mut mean, mut end) = (0.0_f64, 0.0_f64);
+            for study in &studies {
+                let row = study["rows"]
+                    .as_array()
+                    .expect("rows")
+                    .iter()
+                    .find(|r| {
+                        r["method"] == m.name()
+                            && r["ladder"] == true
+                            && (r["spacing"].as_f64().expect("spacing") - spacing).abs() < 1e-9
+                    })
+                    .unwrap_or_else(|| panic!("{} {} not in the study", m.name(), p.name()));
+                mean = mean.max(row["rel_error_mean"].as_f64().expect("number"));
+                end = end.max(row["rel_error"].as_f64().expect("number"));
+            }
+            println!(
+                "{} {}: studies {mean:.4} / {end:.4}, reported {} / {}",
                 m.name(),
-                p.name()
+                p.name(),
+                e.mean_moment_rel_error,
+                e.moment_z_rel_error
+            );
+            assert!(
+                (e.mean_moment_rel_error - mean).abs() <= 5e-4
+                    && (e.moment_z_rel_error - end).abs() <= 5e-4,
+                "{} {}: reported ({}, {}), the studies say ({mean:.4}, {end:.4})",
+                m.name(),
+                p.name(),
+                e.mean_moment_rel_error,
+                e.moment_z_rel_error
             );
             assert!(e.source.contains("docs/accuracy/both"));
         }
     }
+}
+
+/// `moment_window_s` is a measurement (the window `moment_z` averages over), not a setting of
+/// the physics: a quarter of the window leaves the steps and the mean moment of the tilted
+/// pinch unchanged. (When the step was capped at a tenth of the window, a quarter of the window
+/// moved the unequal-speed pinch's mean moment at 5 mm cells by 26%.)
+#[test]
+fn moment_window_does_not_change_the_flow() {
+    let mean = |r: &SimResult| {
+        let end = *r.series.t.last().expect("series");
+        sim::measure::interval_average(&r.series.t, &r.series.moment_z, 0.0, end)
+    };
+    let a = run(grid(tilted));
+    let b = run(grid(|s| {
+        tilted(s);
+        s.numerics.moment_window_s = 0.0125;
+    }));
+    println!(
+        "window 0.05 s: {} steps, mean {:.6}, moment_z {:.6}; window 0.0125 s: {} steps, mean {:.6}, moment_z {:.6}",
+        a.steps, mean(&a), a.moment_z, b.steps, mean(&b), b.moment_z
+    );
+    assert_eq!(a.steps, b.steps);
+    assert_eq!(mean(&a), mean(&b));
+    assert_eq!(a.series.moment_z, b.series.moment_z);
 }

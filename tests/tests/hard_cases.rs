@@ -1,6 +1,7 @@
-//! Hard cases (issue 4): each scene either runs to a result whose every number is finite and
-//! whose density stayed within the stated bound, or is refused / stopped with an error that
-//! names the field, or the step, time and place. Never silent garbage.
+//! Hard cases (issue 4): each scene either runs to a result whose every number is finite, whose
+//! `stable` flag tells the truth and whose density stays within the case's own bound, or is
+//! refused / stopped with an error that names the field, or the step, time and place. Never
+//! silent garbage.
 
 mod common;
 
@@ -8,18 +9,25 @@ use common::example;
 use sim::scene::SceneSpec;
 use sim::{SimError, Simulation};
 
-/// Density may deviate at most this much from rest in a run that returns a result; beyond
-/// 20% the simulator stops the run itself.
-const DENSITY_BOUND: f64 = 0.2;
-
+/// A hard case that returns a result must be finite, with a positive time step, and its
+/// `stable` flag must say what its diagnostics say (density within 3% of rest and Mach number
+/// under 0.2; README, the result's fields), so an unstable result is never reported as a good
+/// one. Each case then asserts its own bound on the density (README, "Hard cases"), all far
+/// inside the 20% at which the simulator stops a run itself.
 fn check_outcome(name: &str, scene: sim::Scene) -> Result<sim::SimResult, SimError> {
     let r = Simulation::new(scene).and_then(|mut s| s.run(|_| {}));
     match &r {
         Ok(res) => {
             assert!(res.all_finite(), "{name}: non-finite numbers");
-            assert!(
-                res.diagnostics.max_density_deviation <= DENSITY_BOUND,
-                "{name}"
+            let d = &res.diagnostics;
+            println!(
+                "{name}: density deviation {:.4}, Mach {:.3}, stable {}",
+                d.max_density_deviation, d.max_mach, d.stable
+            );
+            assert_eq!(
+                d.stable,
+                d.max_density_deviation <= 0.03 && d.max_mach <= 0.2,
+                "{name}: the stable flag disagrees with the diagnostics"
             );
             assert!(res.diagnostics.min_dt > 0.0, "{name}: time step collapsed");
         }
@@ -70,6 +78,9 @@ fn finger_starting_next_to_the_object() {
     .expect("runs");
     assert_eq!(r.end_reason, sim::result::EndReason::Contact);
     assert!(r.contact_time_s.expect("contact") < 0.2);
+    // The water squeezed out of a 1.5-spacing gap reaches Mach 0.13; the density strays 3.4%
+    // from rest, just past the 3% of `stable`, and the result says so: bounded, and marked.
+    assert!(r.diagnostics.max_density_deviation < 0.05);
 }
 
 /// A very stiff equation of state (c0 = 1000 x the hand's speed): many more, smaller steps,
@@ -121,7 +132,9 @@ fn small_object_at_coarse_resolution() {
             s
         })
     };
-    check_outcome("small object", small(0.04).expect("two spacings is enough")).expect("runs");
+    let r =
+        check_outcome("small object", small(0.04).expect("two spacings is enough")).expect("runs");
+    assert!(r.diagnostics.stable, "measured 1.1% density deviation");
     let e = small(0.03).expect_err("1.5 spacings is refused");
     assert_eq!(e.field, "object");
 }
@@ -139,6 +152,7 @@ fn thin_fingers_keep_the_fluid_out() {
     let mut sim = Simulation::new(sc).expect("builds");
     let r = sim.run(|_| {}).expect("runs");
     assert!(r.all_finite());
+    assert!(r.diagnostics.stable, "{:?}", r.diagnostics);
     let links = hand.links_at(sim.time());
     let inside = sim
         .fluid()

@@ -188,20 +188,16 @@ fn serial_and_parallel_runs_agree_bit_for_bit() {
 }
 
 /// Every number of a result is finite and the effects list names what ran, and only that: a
-/// full tank with a fixed object runs no gravity, free surface, rigid body, springs or laminar
-/// viscosity.
+/// full tank with a fixed object and inviscid water runs none of the optional effects the crate
+/// names (`sim::effects::NAMES`: gravity, free surface, body force, laminar viscosity, rigid
+/// body, object and finger springs).
 #[test]
 fn result_is_finite_and_lists_its_effects() {
     let r = run(example(|_| {}));
     assert!(r.all_finite());
     assert_eq!(r.end_reason, sim::result::EndReason::Contact);
-    for absent in [
-        "gravity",
-        "free_surface",
-        "rigid_body",
-        "springs",
-        "laminar_viscosity",
-    ] {
+    assert_eq!(sim::effects::NAMES.len(), 7);
+    for absent in sim::effects::NAMES {
         assert!(!r.effects.iter().any(|e| e == absent), "{absent} ran");
     }
     for present in ["pressure", "artificial_viscosity", "hand_kinematics"] {

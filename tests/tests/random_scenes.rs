@@ -120,7 +120,13 @@ proptest! {
         match sim::simulate_json(&s.to_string()) {
             Ok(r) => {
                 prop_assert!(r.all_finite(), "non-finite result for {s}");
-                prop_assert!(r.diagnostics.max_density_deviation <= 0.2);
+                // A returned result is a stable one (density within 3%, Mach under 0.2), not
+                // merely one the simulator's 20% stop did not catch.
+                prop_assert!(
+                    r.diagnostics.stable && r.diagnostics.max_density_deviation <= 0.03,
+                    "unstable result ({:?}) for {s}",
+                    r.diagnostics
+                );
             }
             Err(SimError::Scene(e)) => prop_assert!(!e.field.is_empty() && !e.reason.is_empty(), "{e}"),
             Err(SimError::Unstable(i)) => prop_assert!(i.time_s.is_finite(), "{i}"),
@@ -151,7 +157,10 @@ fn random_scenes_cover_both_runs_and_refusals() {
     for _ in 0..64 {
         let s = scene().new_tree(&mut runner).expect("tree").current();
         match sim::simulate_json(&s.to_string()) {
-            Ok(_) | Err(SimError::Unstable(_)) => ran += 1,
+            // Only a finite, stable result counts as a run; a run stopped as unstable is
+            // neither.
+            Ok(r) if r.all_finite() && r.diagnostics.stable => ran += 1,
+            Ok(_) | Err(SimError::Unstable(_)) => {}
             Err(SimError::Scene(_)) => refused += 1,
             Err(e @ SimError::Stopped { .. }) => panic!("nothing stops this run: {e}"),
         }

@@ -6,9 +6,13 @@ use rand::seq::SliceRandom;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
-use sim::scene::spec::{HandSpec, ObjectSpec, ShapeKind};
+use sim::scene::spec::{HandSpec, Method, ObjectSpec, ShapeKind};
 use sim::scene::{Preset, SceneSpec};
 use sim::units::Real;
+
+/// The method new datasets are simulated with unless told otherwise: the incompressible grid,
+/// whose moments converge with resolution (README, "Accuracy and what it costs").
+pub const DATASET_METHOD: Method = Method::Grid;
 
 /// Which inverse map a dataset serves (thesis section 5.1).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -71,6 +75,13 @@ pub struct Ranges {
     /// A sample whose fingers touch the object sooner than this is not usable: too little
     /// approach to carry a moment beyond the start transient (s).
     pub min_contact_time_s: Real,
+    /// When set, the palm is moved back along the approach, in steps of this size (m), until
+    /// the fingers start this far beyond `numerics.contact_gap_m` from the object and reach the
+    /// contact gap no sooner than 1.2 `min_contact_time_s` by their kinematics; so few design
+    /// points are refused or touch too early. Absent in datasets made before it (the palm
+    /// was then placed as the ranges say, and 12-26% of the samples were refused).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub start_clearance_m: Option<Real>,
 }
 
 impl Default for Ranges {
@@ -92,16 +103,19 @@ impl Default for Ranges {
             distal_bends_deg: vec![30.0, 40.0, 50.0, 55.0, 60.0, 70.0],
             duration_s: 1.0,
             min_contact_time_s: 0.1,
+            start_clearance_m: Some(0.005),
         }
     }
 }
 
-/// A design: which map, how many samples, from which seed, at which preset.
+/// A design: which map, how many samples, from which seed, simulated by which method at which
+/// preset.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Design {
     pub map: MapKind,
     pub samples: usize,
     pub seed: u64,
+    pub method: Method,
     pub preset: Preset,
     pub ranges: Ranges,
 }
@@ -204,14 +218,69 @@ impl Design {
         let palm =
             c - d * (support + reach - lerp(r.tip_depth, u[8])) + n * lerp(r.lateral_offset, u[7]);
         hand.palm.position = palm.to_array();
-        Ok(SceneSpec {
+        let mut spec = SceneSpec {
             object: Some(object),
             hand: Some(hand),
             duration_s: r.duration_s,
             preset: Some(self.preset),
             ..SceneSpec::default()
-        })
+        };
+        spec.numerics.method = self.method;
+        if let Some(step) = r.start_clearance_m {
+            place_clear_of_contact(&mut spec, d, step, 1.2 * r.min_contact_time_s);
+        }
+        Ok(spec)
     }
+}
+
+/// Most steps back [`place_clear_of_contact`] takes before leaving the scene to be refused.
+const MAX_RETREATS: usize = 40;
+
+/// Moves the palm back along the approach `d`, `step` at a time, until the fingers start
+/// `step` beyond the contact gap from the object and, by their kinematics, reach the contact
+/// gap no sooner than `earliest_contact_s`. A scene still refused after [`MAX_RETREATS`]
+/// steps (out of the tank) is left for the simulator to refuse.
+fn place_clear_of_contact(
+    spec: &mut SceneSpec,
+    d: sim::units::Vec2,
+    step: Real,
+    earliest_contact_s: Real,
+) {
+    for _ in 0..MAX_RETREATS {
+        if clear_of_contact(spec, step, earliest_contact_s) {
+            return;
+        }
+        let Some(hand) = spec.hand.as_mut() else {
+            return;
+        };
+        let p = sim::units::Vec2::from(hand.palm.position) - d * step;
+        hand.palm.position = p.to_array();
+    }
+}
+
+/// Whether the scene's hand starts `clearance` beyond the contact gap and reaches it no
+/// sooner than `earliest_contact_s`.
+fn clear_of_contact(spec: &SceneSpec, clearance: Real, earliest_contact_s: Real) -> bool {
+    let contact = spec.numerics.contact_gap_m;
+    // Checked with a vanishing contact gap, so that a start inside the gap is measured, not
+    // refused.
+    let mut probe = spec.clone();
+    probe.numerics.contact_gap_m = 1e-9;
+    let Ok(scene) = sim::Scene::check(&probe) else {
+        return false;
+    };
+    let Some(hand) = scene.hand.as_ref() else {
+        return true;
+    };
+    let outline = sim::bodies::hand_outline(hand, scene.spacing);
+    let gap_at = |t: Real| sim::contact::gap(&scene, &outline, &hand.links_at(t));
+    if gap_at(0.0).is_none_or(|g| g < contact + clearance) {
+        return false;
+    }
+    let n = 50;
+    (0..=n)
+        .map(|k| earliest_contact_s * k as Real / n as Real)
+        .all(|t| gap_at(t).is_some_and(|g| g > contact))
 }
 
 /// Points on an object's outline in the world (the polygon vertices, or the circle sampled).
@@ -297,6 +366,7 @@ mod tests {
             map: MapKind::Preshape,
             samples: n,
             seed,
+            method: Method::Sph,
             preset: Preset::Fast,
             ranges: Ranges::default(),
         }

@@ -7,6 +7,7 @@ use super::generate::Shard;
 use super::sample::Sample;
 use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
+use sim::scene::spec::Method;
 use sim::scene::Preset;
 use sim::units::Real;
 use std::path::Path;
@@ -63,8 +64,12 @@ pub struct Manifest {
     /// Version of the generator and simulator that made the samples.
     pub generator_version: String,
     pub seed: u64,
+    /// The fluid method that simulated the samples (datasets made before the grid method
+    /// existed were SPH and do not name it).
+    #[serde(default)]
+    pub method: Method,
     pub preset: Preset,
-    /// Particle spacing of the preset (m).
+    /// Particle spacing (SPH) or cell size (grid) of the preset (m).
     pub spacing: Real,
     /// Size of the design; a shard holds a share of it.
     pub design_samples: usize,
@@ -87,6 +92,7 @@ impl Manifest {
             map: self.map,
             samples: self.design_samples,
             seed: self.seed,
+            method: self.method,
             preset: self.preset,
             ranges: self.ranges.clone(),
         }

@@ -8,7 +8,7 @@ mod manifest;
 mod sample;
 
 pub use design::{aperture_of_spec, base_angle_for_aperture};
-pub use design::{Design, MapKind, Ranges};
+pub use design::{Design, MapKind, Ranges, DATASET_METHOD};
 pub use error::DatasetError;
 pub use generate::{generate, simulate_spec, GenerateOptions, Progress, Shard};
 pub use info::{export_csv, info, Info};

@@ -14,6 +14,7 @@ use burn::module::Module;
 use burn::tensor::Device;
 use serde::{Deserialize, Serialize};
 use sim::scene::spec::HandSpec;
+use sim::scene::spec::Method;
 use sim::scene::Preset;
 use sim::units::Real;
 use std::collections::BTreeMap;
@@ -31,6 +32,9 @@ pub struct DatasetRef {
     /// The manifest's `samples_sha256`: the identity of the samples.
     pub samples_sha256: String,
     pub generator_version: String,
+    /// The fluid method of the samples (checkpoints made before the grid existed were SPH).
+    #[serde(default)]
+    pub method: Method,
     pub preset: Preset,
     pub usable: usize,
 }

@@ -108,14 +108,16 @@ impl Checkpoint {
     }
 
     /// The scene that re-simulates an answer: the query's object and the answer's hand in the
-    /// default tank, simulated the way the training samples were.
+    /// default tank, simulated the way the training samples were (their method, at `preset`).
     pub fn scene_for(&self, q: &Query, answer: &Answer, preset: Preset) -> SceneSpec {
-        SceneSpec {
+        let mut spec = SceneSpec {
             object: Some(q.object().clone()),
             hand: Some(answer.hand.clone()),
             duration_s: self.meta.duration_s,
             preset: Some(preset),
             ..SceneSpec::default()
-        }
+        };
+        spec.numerics.method = self.meta.dataset.method;
+        spec
     }
 }

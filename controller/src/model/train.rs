@@ -523,6 +523,7 @@ fn dataset_ref(dir: &Path, m: &Manifest, usable: usize) -> DatasetRef {
         path: dir.display().to_string(),
         samples_sha256: m.samples_sha256.clone(),
         generator_version: m.generator_version.clone(),
+        method: m.method,
         preset: m.preset,
         usable,
     }

@@ -1,9 +1,10 @@
-//! `preshape generate --map preshape|approach --samples N --seed S --preset P --out DIR
+//! `preshape generate --map preshape|approach --samples N --seed S [--method grid|sph] --preset P --out DIR
 //! [--shard I/N]`.
 
 use anyhow::Result;
 use controller::dataset::{self, Design, GenerateOptions, MapKind, Ranges, Shard};
 use indicatif::{ProgressBar, ProgressStyle};
+use sim::scene::spec::Method;
 use sim::scene::Preset;
 use std::path::PathBuf;
 
@@ -18,6 +19,9 @@ pub struct Args {
     /// Seed of the sampling design.
     #[arg(long)]
     seed: u64,
+    /// Fluid method: grid (the default, incompressible) or sph.
+    #[arg(long, value_parser = super::simulate::parse_method, default_value = "grid")]
+    method: Method,
     /// Resolution preset: fast, standard or accurate.
     #[arg(long, value_parser = super::simulate::parse_preset)]
     preset: Preset,
@@ -44,6 +48,7 @@ pub fn run(a: Args) -> Result<()> {
             map: a.map,
             samples: a.samples,
             seed: a.seed,
+            method: a.method,
             preset: a.preset,
             ranges: Ranges::default(),
         },

@@ -25,13 +25,13 @@ pub struct AccuracyArgs {
     #[arg(long, default_value = "sph", value_parser = ["sph", "grid", "both"])]
     method: String,
     /// Spacings of the ladder (m), comma separated; the finest is the reference. Default: SPH
-    /// 0.02,0.014,0.01,0.007,0.005; grid 0.014,0.01,0.007,0.005,0.0035,0.0025.
+    /// 0.02,0.014,0.01,0.007,0.005; grid 0.014,0.01,0.007,0.005,0.0035,0.0025,0.0018.
     #[arg(long, value_delimiter = ',')]
     spacings: Option<Vec<f64>>,
     /// Time-step safety factors to try at `--cfl-spacing`. Default: SPH 0.35,0.15; grid 0.25.
     #[arg(long, value_delimiter = ',')]
     cfls: Option<Vec<f64>>,
-    /// Spacing of the CFL runs (m). Default: SPH 0.01; grid 0.007.
+    /// Spacing of the CFL runs (m). Default: SPH 0.01; grid 0.0035.
     #[arg(long)]
     cfl_spacing: Option<f64>,
 }
@@ -45,9 +45,9 @@ fn default_ladder(method: Method) -> (Vec<f64>, Vec<f64>, f64) {
             0.01,
         ),
         Method::Grid => (
-            vec![0.014, 0.01, 0.007, 0.005, 0.0035, 0.0025],
+            vec![0.014, 0.01, 0.007, 0.005, 0.0035, 0.0025, 0.0018],
             vec![0.25],
-            0.007,
+            0.0035,
         ),
     }
 }

@@ -7,10 +7,11 @@
 use super::db::{Db, JobRow};
 use super::problem::Problem;
 use super::registry::{safe_name, Registry};
-use controller::dataset::{self, Design, GenerateOptions, MapKind, Ranges};
+use controller::dataset::{self, Design, GenerateOptions, MapKind, Ranges, DATASET_METHOD};
 use controller::model::{self, TrainConfig, TrainOptions, TrainOutcome};
 use serde::Deserialize;
 use serde_json::json;
+use sim::scene::spec::Method;
 use sim::scene::Preset;
 use std::collections::HashMap;
 use std::path::PathBuf;
@@ -33,6 +34,8 @@ pub struct JobRequest {
     pub seed: Option<u64>,
     #[serde(default)]
     pub preset: Option<String>,
+    #[serde(default)]
+    pub method: Option<String>,
     #[serde(default)]
     pub dataset: Option<String>,
     #[serde(default)]
@@ -125,6 +128,13 @@ impl Jobs {
                         format!("unknown preset '{preset}'; expected fast, standard or accurate"),
                     )
                 })?;
+                let method = r.method.as_deref().unwrap_or(DATASET_METHOD.name());
+                Method::parse(method).ok_or_else(|| {
+                    Problem::unprocessable(
+                        "method",
+                        format!("unknown method '{method}'; expected grid or sph"),
+                    )
+                })?;
                 for (f, set) in [
                     ("dataset", r.dataset.is_some()),
                     ("hidden", r.hidden.is_some()),
@@ -142,7 +152,7 @@ impl Jobs {
                     .field("name"));
                 }
                 Ok(
-                    json!({ "kind": "generate", "name": name, "map": map, "samples": samples, "seed": r.seed.unwrap_or(0), "preset": preset }),
+                    json!({ "kind": "generate", "name": name, "map": map, "samples": samples, "seed": r.seed.unwrap_or(0), "method": method, "preset": preset }),
                 )
             }
             "train" => {
@@ -177,6 +187,7 @@ impl Jobs {
                     ("map", r.map.is_some()),
                     ("samples", r.samples.is_some()),
                     ("preset", r.preset.is_some()),
+                    ("method", r.method.is_some()),
                 ] {
                     if set {
                         return Err(Problem::unprocessable(f, "not a field of a train job"));
@@ -349,12 +360,17 @@ impl Jobs {
                 let map = MapKind::parse(p["map"].as_str().unwrap_or_default()).ok_or("bad map")?;
                 let preset =
                     Preset::parse(p["preset"].as_str().unwrap_or_default()).ok_or("bad preset")?;
+                let method = match p["method"].as_str() {
+                    Some(m) => Method::parse(m).ok_or("bad method")?,
+                    None => DATASET_METHOD,
+                };
                 let out = self.datasets_dir.join(name);
                 let opts = GenerateOptions {
                     design: Design {
                         map,
                         samples: p["samples"].as_u64().unwrap_or(1) as usize,
                         seed: p["seed"].as_u64().unwrap_or(0),
+                        method,
                         preset,
                         ranges: Ranges::default(),
                     },

@@ -112,7 +112,11 @@ pub fn spec() -> Value {
                     "moment_z": { "type": ["number", "null"] }, "quantity": { "type": "string" }, "end_window_moment_z": { "type": ["number", "null"] },
                     "abs_error": { "type": ["number", "null"] }, "rel_error": { "type": ["number", "null"] },
                     "direction_agrees": { "type": ["boolean", "null"] }, "contact_time_s": { "type": ["number", "null"] },
-                    "end_reason": { "type": ["string", "null"] }, "preset": { "type": "string" }, "wall_time_s": { "type": "number" },
+                    "end_reason": { "type": ["string", "null"] }, "preset": { "type": "string" },
+                    "method": { "type": "string", "enum": ["sph", "grid"], "description": "the fluid method of the proof: the model's training samples' method" },
+                    "preset_error": { "type": "object", "description": "how far this method at this preset was from the converged value in the committed accuracy studies",
+                        "properties": { "mean_moment_rel_error": { "type": "number" }, "moment_z_rel_error": { "type": "number" }, "source": { "type": "string" } } },
+                    "wall_time_s": { "type": "number" },
                     "note": { "type": ["string", "null"] } } },
                 "Model": { "type": "object", "properties": { "name": { "type": "string" }, "version": { "type": "string" } } },
                 "PreshapeAnswer": { "type": "object", "properties": {
@@ -132,6 +136,7 @@ pub fn spec() -> Value {
                     "kind": { "type": "string", "enum": ["generate", "train"] }, "name": { "type": "string", "pattern": "^[A-Za-z0-9][A-Za-z0-9._-]{0,63}$" },
                     "map": { "type": "string", "enum": ["preshape", "approach"] }, "samples": { "type": "integer", "minimum": 1 },
                     "seed": { "type": "integer" }, "preset": { "$ref": "#/components/schemas/Preset" },
+                    "method": { "type": "string", "enum": ["grid", "sph"], "default": "grid", "description": "fluid method of a generate job's samples" },
                     "dataset": { "type": "string" }, "hidden": { "type": "array", "items": { "type": "integer" } },
                     "max_epochs": { "type": "integer" }, "activate": { "type": "boolean" } } },
                 "Job": { "type": "object", "properties": {

@@ -100,6 +100,11 @@ pub struct Validation {
     pub contact_time_s: Option<Real>,
     pub end_reason: Option<String>,
     pub preset: String,
+    /// The fluid method of the proof (the model's training samples' method).
+    pub method: String,
+    /// How far this method at this preset was from the converged value in the committed
+    /// accuracy studies: what a proof at a coarse preset is worth.
+    pub preset_error: sim::result::PresetError,
     pub wall_time_s: f64,
     pub note: Option<String>,
 }
@@ -436,6 +441,8 @@ async fn recommend(
         contact_time_s: s.contact_time_s,
         end_reason: s.end_reason.clone(),
         preset: preset.name().into(),
+        method: ck.meta.dataset.method.name().into(),
+        preset_error: preset.error(ck.meta.dataset.method),
         wall_time_s: recommendation.simulation_time_s,
         note: s.note.clone(),
     };

@@ -167,6 +167,21 @@ impl Velocity {
         }
     }
 
+    /// The largest speed at a cell centre (NaN if any velocity is not finite).
+    pub fn max_centre_speed(&self, l: &Layout) -> Real {
+        let mut m: Real = 0.0;
+        for j in 0..l.ny {
+            for i in 0..l.nx {
+                let s = self.at_centre(i, j).length();
+                if !s.is_finite() {
+                    return Real::NAN;
+                }
+                m = m.max(s);
+            }
+        }
+        m
+    }
+
     /// The velocity at the centre of cell `(i, j)` (average of its faces).
     pub fn at_centre(&self, i: usize, j: usize) -> Vec2 {
         let (i, j) = (i as isize, j as isize);

@@ -24,12 +24,14 @@ pub const WATER_VISCOSITY: Real = 1.0e-6;
 /// Half-width of the immersed boundary's smoothing, in cells (Weymouth & Yue 2011 use 2 cells
 /// in all; so do we).
 const SMOOTHING_CELLS: Real = 1.0;
+/// The shortest step, as a share of the CFL step, that approaching contact may ask for.
+const CONTACT_STEP_FLOOR: Real = 0.25;
+/// How many times one step may be taken again, shorter, when its Courant number passed 1.
+const MAX_STEP_RETRIES: usize = 4;
 /// The step may grow by at most this factor from one step to the next.
 const DT_GROWTH: Real = 1.2;
 /// Speeds over this many times the hand's fastest point (plus 10 m/s) mean the run broke down.
 const SPEED_LIMIT_FACTOR: Real = 50.0;
-/// A step longer than this share of `moment_window_s` would leave the window too few samples.
-const WINDOW_SAMPLES: Real = 10.0;
 
 /// The solids of a scene at one instant: the object (moving as `free` says, if free) and the
 /// hand at `links`.
@@ -88,6 +90,8 @@ pub struct GridSimulation {
     max_volume_error: Real,
     max_poisson_iterations: usize,
     unconverged_solves: u64,
+    /// Steps taken again, shorter, because their Courant number passed 1.
+    rejected_steps: u64,
     min_dt: Real,
     max_dt: Real,
     timings: BTreeMap<&'static str, Duration>,
@@ -117,9 +121,19 @@ impl GridSimulation {
             .map_or(0.0, |h| h.max_point_speed(scene.duration));
         let h = layout.dx.min(layout.dy);
         let cfl = scene.numerics.cfl;
-        let dt_max = (scene.numerics.moment_window_s / WINDOW_SAMPLES)
-            .max(1e-4)
-            .min(cfl * 0.25 * h * h / nu);
+        // The step follows the CFL number only (and the viscous limit): never the moment window,
+        // which is a measurement. At a fixed cell size BDIM's answer depends on the step (the
+        // blend pulls the band towards the solid's velocity once per step, so a shorter step
+        // makes the band stiffer and the solid effectively thicker, with force spikes as its
+        // edge crosses the cells: Lee, Kim, Choi & Yang 2011), so space and time are refined
+        // together at a fixed CFL number, as in WaterLily.jl. A cap at a tenth of the window
+        // (5 ms) made the moment at 5 mm depend on `moment_window_s` by up to 35%.
+        // With gravity on, a fluid or body starting from rest moves a cell in sqrt(2 h / g);
+        // and any run takes at least ten steps.
+        let g = scene.body_force.map_or(0.0, |g| g.length());
+        let dt_max = (cfl * 0.25 * h * h / nu)
+            .min(if g > 0.0 { cfl * (h / g).sqrt() } else { Real::INFINITY })
+            .min(scene.duration / 10.0);
         let dt = dt_max.min(cfl * h / body_speed.max(1e-9));
         let outline = scene
             .hand
@@ -149,6 +163,7 @@ impl GridSimulation {
             max_volume_error: 0.0,
             max_poisson_iterations: 0,
             unconverged_solves: 0,
+            rejected_steps: 0,
             min_dt: Real::INFINITY,
             max_dt: 0.0,
             timings: BTreeMap::new(),
@@ -201,6 +216,23 @@ impl GridSimulation {
             position,
             what,
         }
+    }
+
+    /// Moves the solids to the step's end and advances the flow by `dt`.
+    fn advance(&mut self, dt: Real) -> super::flow::StepReport {
+        let t_new = self.time + dt;
+        if let (Some(b), Some(o)) = (&self.free, self.scene.object.as_mut()) {
+            b.drift(o, dt);
+        }
+        let solids = self.timed("immersed_boundary", |s| s.solids_at(t_new));
+        self.flow.solids = solids;
+        let before = self.flow.timings;
+        let report = self.flow.step(dt);
+        let after = self.flow.timings;
+        *self.timings.entry("poisson").or_default() += after.poisson - before.poisson;
+        *self.timings.entry("convection").or_default() += after.convection - before.convection;
+        *self.timings.entry("blend").or_default() += after.blend - before.blend;
+        report
     }
 
     /// The flow (validation and tests read it).
@@ -262,19 +294,36 @@ impl GridSimulation {
 
 impl Solver for GridSimulation {
     fn step(&mut self) -> Result<(), Instability> {
-        let dt = self.dt.min(self.scene.duration - self.time).max(1e-12);
-        let t_new = self.time + dt;
-        if let (Some(b), Some(o)) = (&self.free, self.scene.object.as_mut()) {
-            b.drift(o, dt);
+        let mut dt = self.dt;
+        // Land on contact: no step carries the fingers (at most the hand's fastest point speed)
+        // past the contact gap by more than a quarter of a step.
+        if let Some(g) = self.gap {
+            let room = g - self.scene.numerics.contact_gap_m;
+            dt = dt.min((room / self.body_speed.max(1e-9)).max(CONTACT_STEP_FLOOR * dt));
         }
-        let solids = self.timed("immersed_boundary", |s| s.solids_at(t_new));
-        self.flow.solids = solids;
-        let before = self.flow.timings;
-        let report = self.flow.step(dt);
-        let after = self.flow.timings;
-        *self.timings.entry("poisson").or_default() += after.poisson - before.poisson;
-        *self.timings.entry("convection").or_default() += after.convection - before.convection;
-        *self.timings.entry("blend").or_default() += after.blend - before.blend;
+        let mut dt = dt.min(self.scene.duration - self.time).max(1e-12);
+        let h = self.flow.layout.dx.min(self.flow.layout.dy);
+        // The step is picked from the last step's speeds; when the flow speeds up within a step
+        // (a jet squeezed out as fingers meet) so much that the Courant number passes 1, the
+        // step is taken again, shorter, from the saved state.
+        let saved = (self.flow.clone(), self.free.clone(), self.scene.object.clone());
+        let mut report;
+        let mut retries = 0;
+        loop {
+            report = self.advance(dt);
+            let vmax = self.flow.vel.max_centre_speed(&self.flow.layout);
+            let courant = vmax.max(self.body_speed) * dt / h;
+            if !(courant > 1.0) || retries == MAX_STEP_RETRIES {
+                break;
+            }
+            retries += 1;
+            self.rejected_steps += 1;
+            let timings = self.flow.timings;
+            (self.flow, self.free, self.scene.object) = saved.clone();
+            self.flow.timings = timings;
+            dt = self.scene.numerics.cfl * h / vmax;
+        }
+        let t_new = self.time + dt;
         self.time = t_new;
         self.steps += 1;
         self.min_dt = self.min_dt.min(dt);
