@@ -185,3 +185,23 @@ fn info_and_export_describe_the_samples() {
     assert_eq!(csv.lines().count(), 6);
     assert!(csv.lines().next().expect("header").contains("aperture"));
 }
+
+/// A sample whose run finished but is marked unstable is stored with its result and is not
+/// usable: the near-contact hard case (a fingertip 1.5 spacings from the square, SPH at 1 cm),
+/// whose squeezed water ends 3.4% off rest density.
+#[test]
+fn an_unstable_run_is_an_unusable_sample() {
+    let mut spec = sim::scene::parse_spec(sim::scene::EXAMPLE_SCENE_JSON).expect("example");
+    spec.numerics.contact_gap_m = 0.005;
+    spec.object.as_mut().expect("object").center = [0.52, 0.4];
+    let s = dataset::simulate_spec(0, spec, 0.0);
+    let r = s.result.as_ref().expect("the result is kept");
+    assert!(!r.diagnostics.stable);
+    assert!(!s.usable);
+    assert!(
+        s.reason.as_deref().is_some_and(|r| r.starts_with("unstable")),
+        "{:?}",
+        s.reason
+    );
+    assert_eq!(dataset::Counts::of(&[s]).unstable, 1);
+}

@@ -139,6 +139,7 @@ fn analytic(spec: sim::scene::SceneSpec) -> Simulated {
         note: None,
         wall_time_s: 0.01,
         stopped: false,
+        stable: Some(true),
     }
 }
 

@@ -100,6 +100,31 @@ fn simulate_with_the_grid_method_writes_grid_frames() {
     assert!(String::from_utf8_lossy(&bad.stderr).contains("--method"));
 }
 
+/// A run that finishes unstable still prints and writes its result, but says so: a warning
+/// line on stderr and exit status 3. The scene is the near-contact hard case (a fingertip 1.5
+/// spacings from the square, SPH at 1 cm), whose squeezed water ends 3.4% off rest density.
+#[test]
+fn an_unstable_result_exits_3_with_a_warning() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let mut spec: serde_json::Value =
+        serde_json::from_str(sim::scene::EXAMPLE_SCENE_JSON).expect("example");
+    spec["numerics"] = serde_json::json!({ "contact_gap_m": 0.005 });
+    spec["object"]["center"] = serde_json::json!([0.52, 0.4]);
+    let path = dir.path().join("near_contact.json");
+    std::fs::write(&path, spec.to_string()).expect("write");
+    let out = preshape()
+        .args(["simulate", "--scene"])
+        .arg(&path)
+        .output()
+        .expect("runs");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(3), "{stderr}");
+    assert!(stderr.contains("warning: the run ended unstable"), "{stderr}");
+    let printed: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON on stdout");
+    assert_eq!(printed["diagnostics"]["stable"], false);
+    assert_eq!(printed["end_reason"], "contact");
+}
+
 #[test]
 fn bad_scene_fails_naming_the_field() {
     let dir = tempfile::tempdir().expect("tempdir");

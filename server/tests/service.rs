@@ -112,6 +112,23 @@ async fn a_preshape_answer_is_the_re_simulation_of_the_models_answer() {
     assert_eq!(val["moment_z"].as_f64(), Some(actual));
     assert_eq!(val["abs_error"].as_f64(), Some((actual + 0.1).abs()));
     assert_eq!(val["direction_agrees"].as_bool(), Some(actual < 0.0));
+    assert_eq!(val["quantity"], "mean_moment_z");
+    assert_eq!(val["method"], "sph");
+    assert_eq!(
+        val["preset_error"]["mean_moment_rel_error"].as_f64(),
+        Some(Preset::Fast.error(sim::scene::Method::Sph).mean_moment_rel_error)
+    );
+    // The scene of record, posted to /v1/simulate, reproduces the reported moment exactly.
+    let (s, _, r) = call(
+        &app,
+        "POST",
+        "/v1/simulate",
+        Some(&val["scene"].to_string()),
+        None,
+    )
+    .await;
+    assert_eq!(s, StatusCode::OK, "{r}");
+    assert_eq!(r["mean_moment_z"].as_f64(), val["moment_z"].as_f64());
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
@@ -425,6 +442,13 @@ async fn bad_requests_get_problems_naming_the_field() {
         ),
         (
             "/v1/preshape",
+            "palm outside the tank",
+            with(&|v| v["palm"]["position"] = json!([7.0, 0.7])),
+            422,
+            "palm.position[0]",
+        ),
+        (
+            "/v1/preshape",
             "another palm width",
             with(&|v| v["palm"]["width"] = json!(0.08)),
             422,
@@ -508,6 +532,26 @@ async fn bad_requests_get_problems_naming_the_field() {
     );
     let (s, _, _) = call(&app, "GET", "/v1/nothing", None, None).await;
     assert_eq!(s, StatusCode::NOT_FOUND);
+    // A palm inside the tank whose fingers would reach out of it: the model answers, but its
+    // answer cannot be simulated, so there is no proof and no 200.
+    let (s, h, v) = call(
+        &app,
+        "POST",
+        "/v1/preshape",
+        Some(&with(&|v| v["palm"]["position"] = json!([0.04, 0.7]))),
+        None,
+    )
+    .await;
+    assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY, "{v}");
+    assert_eq!(
+        h.get(header::CONTENT_TYPE).and_then(|v| v.to_str().ok()),
+        Some("application/problem+json")
+    );
+    assert_eq!(v["type"], "https://preshape.dev/problems/unproven", "{v}");
+    assert!(
+        v["detail"].as_str().unwrap_or("").contains("could not be simulated"),
+        "{v}"
+    );
 }
 
 /// A request that outlives its time limit is stopped between two steps and answered 504.

@@ -173,6 +173,10 @@ pub struct SimResult {
     pub moment_z: Real,
     /// `int M dt` over the whole run (N*m*s/m).
     pub angular_impulse_z: Real,
+    /// The time average of `series.moment_z` over the whole run (N*m/m): the quantity the datasets, models and service's proofs mean by "the moment",
+    /// because it converges with resolution where the end-window `moment_z` does not.
+    #[serde(default)]
+    pub mean_moment_z: Real,
     /// Net force on the object, same window average (N/m).
     pub force: [Real; 2],
     /// Per surface cell, same window average, in cell order (thesis table 4.1 for a rectangle).

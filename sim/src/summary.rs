@@ -107,6 +107,12 @@ pub fn summarise(r: RunRecord) -> SimResult {
     diagnostics.moment_window_std = h.moment_window_std(window);
     let mut resolution = r.resolution;
     resolution.moment_window_s = used;
+    let end = series.t.last().copied().unwrap_or(0.0);
+    let mean_moment_z = if end > 0.0 {
+        crate::measure::interval_average(&series.t, &series.moment_z, 0.0, end)
+    } else {
+        0.0
+    };
     SimResult {
         end_reason: r.end_reason,
         contact_time_s: (r.end_reason == EndReason::Contact).then_some(r.time),
@@ -117,6 +123,7 @@ pub fn summarise(r: RunRecord) -> SimResult {
         effects: r.effects,
         moment_z,
         angular_impulse_z: impulse,
+        mean_moment_z,
         force: force.to_array(),
         cell_moments,
         cell_forces,

@@ -88,6 +88,16 @@ pub fn simulate_spec(index: usize, spec: SceneSpec, min_contact_time_s: Real) ->
         .map_err(SimError::from)
         .and_then(|scene| sim::start(scene)?.run(|_| {}));
     let (usable, reason, result) = match outcome {
+        // A run that finished but is marked unstable is kept, and never learned from.
+        Ok(r) if !r.diagnostics.stable => (
+            false,
+            Some(format!(
+                "unstable: the run ended with diagnostics.stable false (density {:.1}% off rest, Mach {:.2})",
+                100.0 * r.diagnostics.max_density_deviation,
+                r.diagnostics.max_mach
+            )),
+            Some(SampleResult::from_result(&r)),
+        ),
         Ok(r) if r.end_reason == EndReason::Contact && r.sim_time_s < min_contact_time_s => (
             false,
             Some(format!(

@@ -45,20 +45,13 @@ pub struct SampleResult {
 
 impl SampleResult {
     pub fn from_result(r: &SimResult) -> Self {
-        let s = &r.series;
-        let end = s.t.last().copied().unwrap_or(0.0);
-        let mean = if end > 0.0 {
-            sim::measure::interval_average(&s.t, &s.moment_z, 0.0, end)
-        } else {
-            0.0
-        };
         SampleResult {
             end_reason: r.end_reason,
             contact_time_s: r.contact_time_s,
             steps: r.steps,
             sim_time_s: r.sim_time_s,
             moment_z: r.moment_z,
-            mean_moment_z: mean,
+            mean_moment_z: r.mean_moment_z,
             angular_impulse_z: r.angular_impulse_z,
             force: r.force,
             cell_moments: r.cell_moments.clone(),

@@ -69,6 +69,10 @@ pub struct Simulated {
     pub wall_time_s: f64,
     /// The run was stopped by its caller (a deadline), not finished.
     pub stopped: bool,
+    /// The run's `diagnostics.stable`; `None` when there was no run. An unstable run is no
+    /// proof: its candidate gets no error and is never chosen.
+    #[serde(default)]
+    pub stable: Option<bool>,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -148,7 +152,10 @@ fn prove(
     c: Candidate,
 ) -> Evaluated {
     let simulated = simulate(inverse.scene_for(q, &answer_of(&c), preset));
-    let abs_error = simulated.moment_z.map(|m| (m - q.desired()).abs());
+    let abs_error = simulated
+        .moment_z
+        .filter(|_| simulated.stable == Some(true))
+        .map(|m| (m - q.desired()).abs());
     Evaluated {
         candidate: c,
         simulated,
@@ -319,6 +326,7 @@ pub fn simulate_like_samples(
             note: s.reason,
             wall_time_s: t0.elapsed().as_secs_f64(),
             stopped: false,
+            stable: s.result.as_ref().map(|r| r.diagnostics.stable),
         }
     }
 }

@@ -69,6 +69,10 @@ pub fn main() -> ExitCode {
     };
     match r {
         Ok(()) => ExitCode::SUCCESS,
+        Err(e) if e.downcast_ref::<simulate::UnstableResult>().is_some() => {
+            eprintln!("warning: {e}");
+            ExitCode::from(simulate::UNSTABLE_EXIT_CODE)
+        }
         Err(e) => {
             eprintln!("error: {e:#}");
             ExitCode::FAILURE

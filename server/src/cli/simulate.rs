@@ -93,5 +93,32 @@ pub fn run(a: Args) -> Result<()> {
         sim::output::write_pictures(dir, sim.as_ref(), &result)?;
     }
     println!("{text}");
+    let d = &result.diagnostics;
+    if !d.stable {
+        return Err(UnstableResult(format!(
+            "the run ended unstable (density {:.1}% off rest, Mach {:.2}, Courant or pressure \
+             solve out of bounds on the grid): the result above is written but is not one to \
+             trust; refine fluid.spacing or lower numerics.cfl",
+            100.0 * d.max_density_deviation,
+            d.max_mach
+        ))
+        .into());
+    }
     Ok(())
 }
+
+/// A run that finished but ended with `diagnostics.stable: false`: its result is printed and
+/// written, and the command exits with [`UNSTABLE_EXIT_CODE`] and a warning line.
+#[derive(Debug)]
+pub struct UnstableResult(pub String);
+
+impl std::fmt::Display for UnstableResult {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for UnstableResult {}
+
+/// The exit status of a simulation whose result is marked unstable.
+pub const UNSTABLE_EXIT_CODE: u8 = 3;

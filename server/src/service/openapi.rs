@@ -14,6 +14,14 @@ fn problem_responses() -> Value {
             "504": p })
 }
 
+/// 422 on the recommendation endpoints: a field out of range (`type` .../invalid-value, with
+/// `field`), or no candidate answer could be proven (`type` .../unproven: every candidate's
+/// re-simulation was refused or ended unstable; `detail` lists why).
+fn unproven() -> Value {
+    json!({ "description": "problem details: type https://preshape.dev/problems/invalid-value naming the field, or https://preshape.dev/problems/unproven when no candidate answer re-simulated to a stable result (detail says why for each)",
+            "content": { "application/problem+json": { "schema": { "$ref": "#/components/schemas/Problem" } } } })
+}
+
 fn body(schema: &str) -> Value {
     json!({ "required": true, "content": { "application/json": { "schema": { "$ref": format!("#/components/schemas/{schema}") } } } })
 }
@@ -40,10 +48,10 @@ pub fn spec() -> Value {
         "paths": {
             "/v1/preshape": { "post": { "summary": "Joint angles that give the desired moment from a palm pose, re-simulated",
                 "requestBody": body("PreshapeRequest"),
-                "responses": with_problems(json!({ "200": ok("PreshapeAnswer", "the recommendation and its re-simulation") })) } },
+                "responses": with_problems(json!({ "200": ok("PreshapeAnswer", "a proven recommendation: its re-simulation ran to a stable result"), "422": unproven() })) } },
             "/v1/approach": { "post": { "summary": "Palm position, approach angle and aperture for a preshape, re-simulated",
                 "requestBody": body("ApproachRequest"),
-                "responses": with_problems(json!({ "200": ok("ApproachAnswer", "the recommendation and its re-simulation") })) } },
+                "responses": with_problems(json!({ "200": ok("ApproachAnswer", "a proven recommendation: its re-simulation ran to a stable result"), "422": unproven() })) } },
             "/v1/simulate": { "post": { "summary": "Simulate a scene (SPEC section 2) and return its result (section 3)",
                 "requestBody": body("Scene"),
                 "responses": with_problems(json!({ "200": ok("Result", "the simulation result") })) } },

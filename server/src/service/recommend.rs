@@ -105,6 +105,9 @@ pub struct Validation {
     /// How far this method at this preset was from the converged value in the committed
     /// accuracy studies: what a proof at a coarse preset is worth.
     pub preset_error: sim::result::PresetError,
+    /// The exact scene the proof simulated: posted to `/v1/simulate`, it reproduces `moment_z`
+    /// (as that result's `quantity` field) to the last digit.
+    pub scene: SceneSpec,
     pub wall_time_s: f64,
     pub note: Option<String>,
 }
@@ -191,6 +194,36 @@ fn check_object(object: &ObjectSpec) -> Result<(), Problem> {
     sim::Scene::check(&spec)
         .map(|_| ())
         .map_err(|e| Problem::unprocessable(e.field, e.reason))
+}
+
+/// The palm pose of a query, checked before any model runs: each field in range and the wrist
+/// inside the tank, by the simulator's own checks of the trained hand at that pose (422 naming
+/// `palm.*`). Whether the answer's fingers fit is the proof's business, not the query's.
+fn check_palm(template: &HandSpec, palm: &sim::scene::spec::PalmSpec) -> Result<(), Problem> {
+    let mut hand = template.clone();
+    hand.palm = palm.clone();
+    let spec = SceneSpec {
+        object: None,
+        hand: Some(hand),
+        ..SceneSpec::default()
+    };
+    let [x, y] = palm.position;
+    let tank = &spec.tank;
+    for (k, (v, size)) in [(x, tank.width), (y, tank.height)].into_iter().enumerate() {
+        if !(v.is_finite() && v > 0.0 && v < size) {
+            return Err(Problem::unprocessable(
+                format!("palm.position[{k}]"),
+                format!("{v} m is outside the tank (0 to {size} m)"),
+            ));
+        }
+    }
+    match sim::Scene::check(&spec) {
+        Err(e) if e.field.starts_with("hand.palm") => Err(Problem::unprocessable(
+            e.field.trim_start_matches("hand."),
+            e.reason,
+        )),
+        _ => Ok(()),
+    }
 }
 
 fn model_problem(e: ModelError) -> Problem {
@@ -302,6 +335,7 @@ fn simulate_until(
             note: None,
             wall_time_s: 0.0,
             stopped: false,
+            stable: None,
         };
         match run {
             Ok(r) => {
@@ -309,6 +343,14 @@ fn simulate_until(
                 out.end_window_moment_z = Some(r.moment_z);
                 out.end_reason = Some(format!("{:?}", r.end_reason).to_lowercase());
                 out.contact_time_s = r.contact_time_s;
+                out.stable = Some(r.diagnostics.stable);
+                if !r.diagnostics.stable {
+                    out.note = Some(format!(
+                        "the re-simulation ended unstable (density {:.1}% off rest, Mach {:.2}): no proof",
+                        100.0 * r.diagnostics.max_density_deviation,
+                        r.diagnostics.max_mach
+                    ));
+                }
                 if r.contact_time_s.is_none() {
                     out.note = Some(
                         "the fingers did not touch the object within the simulated time".into(),
@@ -428,7 +470,35 @@ async fn recommend(
     }
     let desired = query.desired();
     let best = recommendation.best();
+    // A 200 is a proven answer: the chosen candidate is the best one whose re-simulation ran to
+    // a stable result. When none did, the answer is a problem saying why, never numbers of nulls.
+    if best.abs_error.is_none() {
+        let why: Vec<String> = recommendation
+            .candidates
+            .iter()
+            .map(|c| {
+                c.simulated
+                    .note
+                    .clone()
+                    .unwrap_or_else(|| "no stable result".into())
+            })
+            .collect();
+        return Err(Problem::new(
+            axum::http::StatusCode::UNPROCESSABLE_ENTITY,
+            "unproven",
+            format!(
+                "no answer could be proven: {} candidate(s) tried, none re-simulated to a stable result ({})",
+                why.len(),
+                why.join("; ")
+            ),
+        ));
+    }
     let s = &best.simulated;
+    let proven_answer = controller::model::Answer {
+        outputs: best.candidate.outputs.clone(),
+        hand: best.candidate.hand.clone(),
+    };
+    let scene = ck.scene_for(&query, &proven_answer, preset);
     let validation = Validation {
         moment_z: s.moment_z,
         quantity: ck.meta.schema.target.name().into(),
@@ -443,6 +513,7 @@ async fn recommend(
         preset: preset.name().into(),
         method: ck.meta.dataset.method.name().into(),
         preset_error: preset.error(ck.meta.dataset.method),
+        scene,
         wall_time_s: recommendation.simulation_time_s,
         note: s.note.clone(),
     };
@@ -523,6 +594,7 @@ pub async fn preshape(
     check_object(&req.object)?;
     check_reachable(&req.object, &req.desired)?;
     let template = trained_hand(&state, MapKind::Preshape)?;
+    check_palm(&template, &req.palm)?;
     let hand = hand_for(&template, Some(req.palm.width), &req.hand);
     let query = Query::Preshape {
         desired: req.desired.moment_z,
