@@ -317,7 +317,7 @@ fn tandem_and_refinement() {
         mode: Mode::SearchRefine,
         search: search_cfg,
         refine: RefineConfig {
-            budget_s: 0.0,
+            budget_s: Some(0.0),
             ..RefineConfig::default()
         },
         ..Settings::new(Mode::SearchRefine, 2, Preset::Fast)

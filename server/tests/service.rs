@@ -956,3 +956,46 @@ async fn over_a_real_socket_every_request_gets_an_answer() {
         assert!(a.json()["validation"]["moment_z"].is_number(), "{}", a.body);
     }
 }
+
+/// The same query gives the same answer: the README's `/v1/preshape` query in its default
+/// mode (`search+refine`), asked alone and then again while three `/v1/simulate` requests keep
+/// both workers busy, returns the same joints and the same proven moment to the last digit (the
+/// search and refinement stop on numbers of simulations, not on wall time).
+#[tokio::test(flavor = "multi_thread", worker_threads = 4)]
+async fn the_same_query_alone_and_under_load_gets_the_same_answer() {
+    let t = tempfile::tempdir().expect("tmp");
+    let app = service::router(AppState::open(config(t.path())).expect("opens"));
+    let query = json!({ "desired": { "moment_z": -0.1 }, "object": object(),
+        "palm": { "position": [0.5, 0.7], "approach_deg": -90 }, "preset": "fast" })
+    .to_string();
+    let (s, _, alone) = call(&app, "POST", "/v1/preshape", Some(&query), None).await;
+    assert_eq!(s, StatusCode::OK, "{alone}");
+    assert_eq!(alone["search"]["mode"], "search+refine");
+    let scene = std::fs::read_to_string(repo().join("examples/scenes/pinch_centered.json"))
+        .expect("example");
+    let load: Vec<_> = (0..3)
+        .map(|_| {
+            let (app, scene) = (app.clone(), scene.clone());
+            tokio::spawn(async move { call(&app, "POST", "/v1/simulate", Some(&scene), None).await })
+        })
+        .collect();
+    let (s, _, busy) = call(&app, "POST", "/v1/preshape", Some(&query), None).await;
+    for l in load {
+        let (s, _, v) = l.await.expect("joins");
+        assert!(
+            s == StatusCode::OK || s == StatusCode::SERVICE_UNAVAILABLE,
+            "{s}: {v}"
+        );
+    }
+    assert_eq!(s, StatusCode::OK, "{busy}");
+    println!(
+        "alone {} {}, busy {} {}",
+        alone["joints_deg"], alone["validation"]["moment_z"], busy["joints_deg"], busy["validation"]["moment_z"]
+    );
+    assert_eq!(alone["joints_deg"], busy["joints_deg"]);
+    assert_eq!(alone["validation"]["moment_z"], busy["validation"]["moment_z"]);
+    assert_eq!(
+        alone["search"]["simulator_calls"],
+        busy["search"]["simulator_calls"]
+    );
+}

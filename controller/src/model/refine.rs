@@ -32,8 +32,11 @@ use std::time::Instant;
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct RefineConfig {
     /// Wall time (s) the refinement may spend, counted from its start; a simulation is begun
-    /// only when the mean time of those so far still fits.
-    pub budget_s: f64,
+    /// only when the mean time of those so far still fits. `None` (the default): no wall-time
+    /// stop, so the refinement ends after `max_simulations` or within tolerance and the same
+    /// query gives the same answer however busy the machine is. A budget makes the answer
+    /// depend on the machine's speed.
+    pub budget_s: Option<f64>,
     pub max_simulations: usize,
     /// Stop once the simulated miss is within `max(rel_tolerance * |m*|, abs_tolerance)`.
     pub rel_tolerance: Real,
@@ -43,7 +46,7 @@ pub struct RefineConfig {
 impl Default for RefineConfig {
     fn default() -> Self {
         RefineConfig {
-            budget_s: 10.0,
+            budget_s: None,
             max_simulations: 8,
             rel_tolerance: 0.02,
             abs_tolerance: super::evaluate::MOMENT_FLOOR,
@@ -53,7 +56,10 @@ impl Default for RefineConfig {
 
 impl RefineConfig {
     pub fn check(&self) -> Result<(), ModelError> {
-        if !(self.budget_s.is_finite() && self.budget_s >= 0.0 && self.budget_s <= 600.0) {
+        if self
+            .budget_s
+            .is_some_and(|b| !(b.is_finite() && (0.0..=600.0).contains(&b)))
+        {
             return Err(ModelError::invalid(
                 "refine_budget_s",
                 "must be a number of seconds in 0..=600",
@@ -130,11 +136,13 @@ impl Refinement<'_> {
                 self.cfg.max_simulations
             )));
         }
-        if self.started.elapsed().as_secs_f64() + self.mean_sim_s > self.cfg.budget_s {
-            return Err(Ended::Done(format!(
-                "the next simulation (~{:.1} s) would exceed the {:.1} s budget",
-                self.mean_sim_s, self.cfg.budget_s
-            )));
+        if let Some(budget) = self.cfg.budget_s {
+            if self.started.elapsed().as_secs_f64() + self.mean_sim_s > budget {
+                return Err(Ended::Done(format!(
+                    "the next simulation (~{:.1} s) would exceed the {budget:.1} s budget",
+                    self.mean_sim_s
+                )));
+            }
         }
         let u: [f64; 4] = std::array::from_fn(|k| (origin[k] + t * direction[k]).clamp(0.0, 1.0));
         let source = format!("refine {}", self.out.len() + 1);

@@ -38,9 +38,10 @@ pub struct Args {
     /// Candidates simulated per query in the search modes.
     #[arg(long, default_value_t = 2)]
     k: usize,
-    /// Wall-time budget of the refinement in search+refine (s).
-    #[arg(long, default_value_t = RefineConfig::default().budget_s)]
-    refine_budget_s: f64,
+    /// Wall-time budget of the refinement in search+refine (s); without it the refinement stops
+    /// on `--refine-simulations` alone, so answers do not depend on the machine's speed.
+    #[arg(long)]
+    refine_budget_s: Option<f64>,
     /// Most simulations of the refinement in search+refine.
     #[arg(long, default_value_t = RefineConfig::default().max_simulations)]
     refine_simulations: usize,

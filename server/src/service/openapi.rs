@@ -94,7 +94,7 @@ pub fn spec() -> Value {
                     "links": { "type": "array", "items": { "type": "number" }, "minItems": 2, "maxItems": 2 },
                     "thickness": { "type": "number" }, "joint_speeds_rad_s": { "type": "array", "items": { "type": "number" }, "minItems": 4, "maxItems": 4 } } },
                 "Preset": { "type": "string", "enum": ["fast", "standard", "accurate"], "default": "fast" },
-                "Mode": { "type": "string", "enum": ["mlp", "tandem", "search", "search+refine"], "description": "plain MLP answer; the tandem inverse's answer; surrogate search with the best of k simulated candidates (default when a surrogate is loaded); search, then root finding with the simulator within refine_budget_s" },
+                "Mode": { "type": "string", "enum": ["mlp", "tandem", "search", "search+refine"], "description": "plain MLP answer; the tandem inverse's answer; surrogate search with the best of k simulated candidates (default when a surrogate is loaded); search, then root finding with the simulator (at most 8 simulations)" },
                 "SearchReport": { "type": "object", "properties": {
                     "mode": { "type": "string" }, "chosen": { "type": "integer" }, "reason": { "type": "string" },
                     "simulator_calls": { "type": "integer" }, "search_time_s": { "type": "number" }, "simulation_time_s": { "type": "number" },
@@ -109,7 +109,7 @@ pub fn spec() -> Value {
                     "palm": { "$ref": "#/components/schemas/Palm" }, "preset": { "$ref": "#/components/schemas/Preset" },
                     "hand": { "$ref": "#/components/schemas/Hand" }, "mode": { "$ref": "#/components/schemas/Mode" },
                     "k": { "type": "integer", "minimum": 1, "maximum": 8, "default": 2 },
-                    "refine_budget_s": { "type": "number", "minimum": 0, "maximum": 600, "default": 10 } } },
+                    "refine_budget_s": { "type": "number", "minimum": 0, "maximum": 600, "description": "optional wall-time budget of the refinement; without it (the default) the refinement stops after a fixed number of simulations, so the same query gets the same answer however busy the service is" } } },
                 "ApproachRequest": { "type": "object", "additionalProperties": false, "required": ["desired", "object", "preshape"], "properties": {
                     "desired": { "$ref": "#/components/schemas/Desired" }, "object": { "$ref": "#/components/schemas/Object" },
                     "preshape": { "type": "object", "required": ["joints_deg"], "properties": { "joints_deg": { "type": "array", "items": { "type": "number" }, "minItems": 4, "maxItems": 4 } } },

@@ -416,11 +416,8 @@ async fn recommend(
         ));
     }
     let timeout = state.config.request_timeout;
-    let budget = asked
-        .refine_budget_s
-        .unwrap_or(RefineConfig::default().budget_s);
     let refine = RefineConfig {
-        budget_s: budget,
+        budget_s: asked.refine_budget_s,
         ..RefineConfig::default()
     };
     refine.check().map_err(model_problem)?;
@@ -436,15 +433,11 @@ async fn recommend(
                 deadline,
                 timeout.as_secs_f64(),
             );
-            // The refinement never plans past the request's deadline.
-            let left = deadline
-                .saturating_duration_since(std::time::Instant::now())
-                .as_secs_f64();
+            // The search and refinement are bounded by numbers of simulations, so the answer does
+            // not depend on how busy the machine is; the request's deadline only stops runs (a
+            // 504 below), it never shortens the search into a worse answer.
             let settings = Settings {
-                refine: RefineConfig {
-                    budget_s: refine.budget_s.min(0.8 * left),
-                    ..refine
-                },
+                refine,
                 ..Settings::new(mode, k, preset)
             };
             let models = Models {
@@ -460,11 +453,21 @@ async fn recommend(
         .metrics
         .simulations
         .inc_by(recommendation.simulator_calls as u64);
-    // A refined candidate cut short by the deadline is only reported; the request times out
-    // when the chosen answer itself could not be proven in time.
-    if let Some(c) = Some(recommendation.best()).filter(|c| c.simulated.stopped) {
+    // Any simulation cut short by the deadline makes the whole answer a 504: the search did not
+    // finish, and the best of what it had may be worse than what it would have found.
+    if let Some(c) = recommendation
+        .candidates
+        .iter()
+        .find(|c| c.simulated.stopped)
+    {
+        let done = recommendation
+            .candidates
+            .iter()
+            .filter(|c| !c.simulated.stopped)
+            .count();
         return Err(Problem::timeout(format!(
-            "the re-simulation did not finish: {}",
+            "the request's time limit passed before the answer was proven ({done} of {} simulations finished): {}",
+            recommendation.candidates.len(),
             c.simulated.note.clone().unwrap_or_default()
         )));
     }
