@@ -38,3 +38,14 @@ pub fn predicted_end_time(scene: &Scene, outline: &[(usize, Vec2)]) -> Real {
     }
     scene.duration
 }
+
+/// The first of `points` (a free object's outline, in the world) within one `spacing` of a
+/// wall of `tank`, where the run must end: contact with the tank is not modelled.
+pub fn point_at_wall(
+    tank: &crate::scene::Tank,
+    spacing: Real,
+    mut points: impl Iterator<Item = Vec2>,
+) -> Option<Vec2> {
+    let (w, h, dx) = (tank.width, tank.height, spacing);
+    points.find(|p| p.x < dx || p.y < dx || p.x > w - dx || p.y > h - dx)
+}

@@ -12,6 +12,20 @@ pub enum EndReason {
     Contact,
     /// `duration_s` elapsed without contact.
     MaxTime,
+    /// A free object's outline came within one spacing of a tank wall: contact with the tank is
+    /// not modelled, so the run ends there with what it computed so far.
+    ObjectAtWall,
+}
+
+impl EndReason {
+    /// The name results spell it with (`contact`, `max_time`, `object_at_wall`).
+    pub fn name(self) -> &'static str {
+        match self {
+            EndReason::Contact => "contact",
+            EndReason::MaxTime => "max_time",
+            EndReason::ObjectAtWall => "object_at_wall",
+        }
+    }
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

@@ -82,6 +82,9 @@ pub struct Simulation {
     /// Where the object's surface pressure is sampled.
     surface: Vec<SurfacePoint>,
     gap: Option<Real>,
+    /// A free object came within a spacing of a wall: the run ends (contact with the tank is
+    /// not modelled).
+    object_at_wall: bool,
     max_density_deviation: Real,
     max_speed: Real,
     /// Largest fluid speed at the last step (m/s).
@@ -227,6 +230,7 @@ impl Simulation {
             outline,
             surface,
             gap: None,
+            object_at_wall: false,
             max_density_deviation: 0.0,
             max_speed: 0.0,
             max_speed_now: 0.0,
@@ -278,7 +282,9 @@ impl Simulation {
 
     /// Why the run is over, or `None` while it goes on.
     pub fn end_reason(&self) -> Option<EndReason> {
-        if self
+        if self.object_at_wall {
+            Some(EndReason::ObjectAtWall)
+        } else if self
             .gap
             .is_some_and(|g| g <= self.scene.numerics.contact_gap_m)
         {
@@ -490,7 +496,12 @@ impl Simulation {
             );
             self.history.push(self.time, loads, reaction.moment);
             if obj.motion == Motion::Free {
-                self.check_free_object_clear_of_walls()?;
+                let at_wall = crate::contact::point_at_wall(
+                    &self.scene.tank,
+                    self.scene.spacing,
+                    self.surface.iter().map(|pt| obj.to_world(pt.local)),
+                );
+                self.object_at_wall |= at_wall.is_some();
             }
             if let Some(links) = self.current_links() {
                 self.gap = Some(
@@ -502,30 +513,6 @@ impl Simulation {
             }
         } else {
             self.history.push(self.time, Loads::default(), 0.0);
-        }
-        Ok(())
-    }
-
-    /// Contact between a free object and the tank is not modelled: the run stops when the
-    /// object's outline comes within one spacing of a wall.
-    fn check_free_object_clear_of_walls(&self) -> Result<(), Instability> {
-        let (w, h, dx) = (
-            self.scene.tank.width,
-            self.scene.tank.height,
-            self.scene.spacing,
-        );
-        let Some(obj) = &self.scene.object else {
-            return Ok(());
-        };
-        for pt in &self.surface {
-            let p = obj.to_world(pt.local);
-            if p.x < dx || p.y < dx || p.x > w - dx || p.y > h - dx {
-                return Err(self.instability(
-                    p,
-                    "the free object reached the tank wall (contact with the tank is not \
-                     modelled); use a larger tank or a shorter duration_s",
-                ));
-            }
         }
         Ok(())
     }

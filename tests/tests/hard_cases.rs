@@ -200,10 +200,11 @@ fn stiffest_springs_stay_stable_over_a_long_run() {
     assert!(r.diagnostics.stable);
 }
 
-/// A free object pushed against the tank wall is stopped with an error naming the wall, not
-/// run into it (contact with the tank is not modelled).
+/// A heavy free object sinking onto the tank floor ends the run there with its own end reason,
+/// `object_at_wall`, and the result so far (contact with the tank is not modelled): the
+/// seconds already simulated are not lost to an error.
 #[test]
-fn a_free_object_reaching_the_wall_is_stopped() {
+fn a_free_object_reaching_the_wall_ends_the_run_with_its_result() {
     let r = check_outcome(
         "heavy free object",
         scene(|s| {
@@ -215,11 +216,15 @@ fn a_free_object_reaching_the_wall_is_stopped() {
             o.density = Some(5000.0);
             o.center = [0.5, 0.15];
         }),
-    );
-    match r {
-        Err(SimError::Unstable(i)) => assert!(i.what.contains("tank wall"), "{i}"),
-        other => panic!("expected a stop at the wall, got {other:?}"),
-    }
+    )
+    .expect("a result");
+    assert_eq!(r.end_reason, sim::result::EndReason::ObjectAtWall);
+    assert!(r.sim_time_s > 0.0 && r.sim_time_s < 2.0, "{}", r.sim_time_s);
+    assert!(r.contact_time_s.is_none());
+    let pose = r.pose.as_ref().expect("a free object's pose");
+    // It sank: its centre is lower than at the start.
+    println!("object at the wall at t = {:.3} s, pose {pose:?}", r.sim_time_s);
+    assert!(pose.center[1] < 0.15);
 }
 
 /// A run that does go unstable (a sound speed far too low for fingers this fast) is stopped

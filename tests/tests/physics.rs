@@ -303,3 +303,20 @@ fn tilted_pinch_turns_the_object_clockwise_at_every_spacing() {
     let m = run(tilted(0.02, true));
     assert_eq!(m.tendency.rotation, Rotation::Counterclockwise);
 }
+
+/// Every end reason is spelt one way: the name the service and datasets print is the one the
+/// result's JSON carries.
+#[test]
+fn end_reasons_are_spelt_as_results_spell_them() {
+    use sim::result::EndReason;
+    for e in [
+        EndReason::Contact,
+        EndReason::MaxTime,
+        EndReason::ObjectAtWall,
+    ] {
+        assert_eq!(
+            serde_json::to_value(e).expect("serialises"),
+            serde_json::Value::String(e.name().into())
+        );
+    }
+}

@@ -321,7 +321,7 @@ pub fn simulate_like_samples(
             end_reason: s
                 .result
                 .as_ref()
-                .map(|r| format!("{:?}", r.end_reason).to_lowercase()),
+                .map(|r| r.end_reason.name().to_string()),
             contact_time_s: s.result.as_ref().and_then(|r| r.contact_time_s),
             note: s.reason,
             wall_time_s: t0.elapsed().as_secs_f64(),

@@ -341,7 +341,7 @@ fn simulate_until(
             Ok(r) => {
                 out.moment_z = Some(target.of(&SampleResult::from_result(&r)));
                 out.end_window_moment_z = Some(r.moment_z);
-                out.end_reason = Some(format!("{:?}", r.end_reason).to_lowercase());
+                out.end_reason = Some(r.end_reason.name().to_string());
                 out.contact_time_s = r.contact_time_s;
                 out.stable = Some(r.diagnostics.stable);
                 if !r.diagnostics.stable {

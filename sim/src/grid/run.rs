@@ -84,6 +84,9 @@ pub struct GridSimulation {
     outline: Vec<(usize, Vec2)>,
     surface: Option<ObjectSurface>,
     gap: Option<Real>,
+    /// A free object came within a cell of a wall: the run ends (contact with the tank is not
+    /// modelled).
+    object_at_wall: bool,
     hand_force: Vec2,
     max_speed: Real,
     max_cfl: Real,
@@ -157,6 +160,7 @@ impl GridSimulation {
             outline,
             surface,
             gap: None,
+            object_at_wall: false,
             hand_force: Vec2::ZERO,
             max_speed: 0.0,
             max_cfl: 0.0,
@@ -336,7 +340,18 @@ impl Solver for GridSimulation {
             }
         }
         self.check_and_pick_dt(dt)?;
-        self.check_free_object_clear_of_walls()?;
+        if let (Some(_), Some(o)) = (&self.free, &self.scene.object) {
+            let dx = self.scene.spacing;
+            let at_wall = crate::contact::point_at_wall(
+                &self.scene.tank,
+                dx,
+                o.shape
+                    .surface_points(0.5 * dx)
+                    .into_iter()
+                    .map(|pt| o.to_world(pt.local)),
+            );
+            self.object_at_wall |= at_wall.is_some();
+        }
         self.timed("measure", |s| {
             if s.free.is_some() {
                 if let Some(o) = &s.scene.object {
@@ -373,7 +388,9 @@ impl Solver for GridSimulation {
     }
 
     fn end_reason(&self) -> Option<EndReason> {
-        if self
+        if self.object_at_wall {
+            Some(EndReason::ObjectAtWall)
+        } else if self
             .gap
             .is_some_and(|g| g <= self.scene.numerics.contact_gap_m)
         {
@@ -536,31 +553,6 @@ impl Solver for GridSimulation {
 }
 
 impl GridSimulation {
-    /// Contact between a free object and the tank is not modelled: the run stops when the
-    /// object's outline comes within one cell of a wall.
-    fn check_free_object_clear_of_walls(&self) -> Result<(), Instability> {
-        let (Some(_), Some(o)) = (&self.free, &self.scene.object) else {
-            return Ok(());
-        };
-        let (w, h, dx) = (
-            self.scene.tank.width,
-            self.scene.tank.height,
-            self.scene.spacing,
-        );
-        for pt in o.shape.surface_points(0.5 * dx) {
-            let p = o.to_world(pt.local);
-            if p.x < dx || p.y < dx || p.x > w - dx || p.y > h - dx {
-                return Err(self.instability(
-                    p,
-                    "the free object reached the tank wall (contact with the tank is not \
-                     modelled); use a larger tank or a shorter duration_s"
-                        .to_string(),
-                ));
-            }
-        }
-        Ok(())
-    }
-
     /// What each cell's centre lies in now.
     fn cell_kinds(&self) -> Vec<PointKind> {
         let l = self.flow.layout;
