@@ -1,0 +1,158 @@
+//! Faults, tested on the real binary: `preshape serve` killed with SIGKILL in the middle of a
+//! training job and started again on the same data directory resumes the job from its last
+//! saved epoch and ends with exactly the weights (and loss curve) of an uninterrupted training.
+
+use server::loopback;
+use std::io::{BufRead, BufReader};
+use std::net::SocketAddr;
+use std::path::Path;
+use std::process::{Child, Command, Stdio};
+use std::time::{Duration, Instant};
+
+/// Starts `preshape serve` on a free loopback port over `data_dir`; returns the process and its
+/// address (read from the line it prints when it listens).
+fn serve(data_dir: &Path) -> (Child, SocketAddr) {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_preshape"))
+        .args(["serve", "--addr", "127.0.0.1:0", "--data-dir"])
+        .arg(data_dir)
+        .stderr(Stdio::piped())
+        .stdout(Stdio::null())
+        .spawn()
+        .expect("starts");
+    let stderr = child.stderr.take().expect("stderr");
+    let mut lines = BufReader::new(stderr).lines();
+    let addr = loop {
+        let line = lines
+            .next()
+            .expect("the service printed its address")
+            .expect("a line");
+        if let Some(a) = line.strip_prefix("preshape serving on http://") {
+            break a.trim().parse().expect("an address");
+        }
+    };
+    // Keep draining stderr so the service never blocks on a full pipe.
+    std::thread::spawn(move || for _ in lines {});
+    (child, addr)
+}
+
+fn job(addr: SocketAddr, id: i64) -> serde_json::Value {
+    loopback::request(
+        addr,
+        "GET",
+        &format!("/v1/jobs/{id}"),
+        None,
+        &[],
+        Duration::from_secs(10),
+    )
+    .expect("answers")
+    .json()
+}
+
+#[test]
+fn a_training_job_killed_with_sigkill_resumes_and_ends_with_the_uninterrupted_weights() {
+    let data = tempfile::tempdir().expect("tmp");
+    let (mut first, addr) = serve(data.path());
+    let request = serde_json::json!({ "kind": "train", "name": "killed", "dataset": "approach-fast-1500",
+        "max_epochs": 120, "seed": 11 })
+    .to_string();
+    let a = loopback::request(
+        addr,
+        "POST",
+        "/v1/jobs",
+        Some(&request),
+        &[],
+        Duration::from_secs(10),
+    )
+    .expect("answers");
+    assert_eq!(a.status, 202, "{}", a.body);
+    let id = a.json()["id"].as_i64().expect("id");
+    // Kill it once a few epochs are saved, well before the end.
+    let t0 = Instant::now();
+    let killed_at = loop {
+        let v = job(addr, id);
+        let done = v["progress"]["done"].as_u64().unwrap_or(0);
+        if done >= 5 {
+            break done;
+        }
+        assert!(v["state"] != "succeeded", "finished before it could be killed: {v}");
+        assert!(t0.elapsed() < Duration::from_secs(300), "no progress: {v}");
+        std::thread::sleep(Duration::from_millis(20));
+    };
+    first.kill().expect("SIGKILL");
+    first.wait().expect("reaped");
+    assert!(
+        data.path().join("models/killed/resume").is_dir(),
+        "no saved training state to resume from"
+    );
+    let (mut second, addr) = serve(data.path());
+    let t0 = Instant::now();
+    let mut first_seen = None;
+    let v = loop {
+        let v = job(addr, id);
+        first_seen.get_or_insert(v["progress"]["done"].as_u64().unwrap_or(0));
+        if v["state"] == "succeeded" || v["state"] == "failed" {
+            break v;
+        }
+        assert!(t0.elapsed() < Duration::from_secs(600), "never finished: {v}");
+        std::thread::sleep(Duration::from_millis(200));
+    };
+    let _ = second.kill();
+    let _ = second.wait();
+    assert_eq!(v["state"], "succeeded", "{v}");
+    let epochs = v["result"]["epochs"].as_u64().expect("epochs");
+    println!(
+        "killed after {killed_at} epochs; after the restart the job was first seen at epoch {:?} and ended after {epochs}",
+        first_seen
+    );
+    assert!(epochs > killed_at, "{v}");
+    // It went on from its saved state rather than starting again (an epoch takes tens of ms,
+    // so a fresh start would first be seen near epoch 0).
+    assert!(
+        first_seen.is_some_and(|d| d + 1 >= killed_at),
+        "first seen at {first_seen:?} after being killed at {killed_at}"
+    );
+    let resumed = controller::model::Checkpoint::load(&data.path().join("models/killed"))
+        .expect("the resumed model loads");
+
+    // The same training, never interrupted.
+    let reference = tempfile::tempdir().expect("tmp");
+    let repo = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let opts = controller::model::TrainOptions {
+        data: repo.join("datasets/approach-fast-1500"),
+        out: reference.path().join("m"),
+        config: controller::model::TrainConfig {
+            max_epochs: 120,
+            seed: 11,
+            ..controller::model::TrainConfig::default()
+        },
+        command: "reference".into(),
+        stop_after_epochs: None,
+        cancel: None,
+    };
+    controller::model::train(&opts, &|_, _| {}).expect("trains");
+    let uninterrupted =
+        controller::model::Checkpoint::load(&reference.path().join("m")).expect("loads");
+
+    // The same losses epoch by epoch (wall times aside).
+    let losses = |c: &controller::model::Checkpoint| -> Vec<(usize, f64, f64)> {
+        c.meta
+            .curve
+            .iter()
+            .map(|e| (e.epoch, e.train_loss, e.validation_loss))
+            .collect()
+    };
+    let (r, u) = (losses(&resumed), losses(&uninterrupted));
+    if let Some(k) = (0..r.len().min(u.len())).find(|k| r[*k] != u[*k]) {
+        panic!(
+            "the curves part at epoch {}: resumed {:?}, uninterrupted {:?} (killed after {killed_at})",
+            r[k].0, r[k], u[k]
+        );
+    }
+    assert_eq!(r.len(), u.len());
+    // The weights themselves, bit for bit (the burnpack file's own bytes are not a function of
+    // the weights alone, so its checksum is not compared).
+    assert_eq!(
+        resumed.model.flat_parameters(),
+        uninterrupted.model.flat_parameters()
+    );
+}
