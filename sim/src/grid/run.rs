@@ -317,7 +317,7 @@ impl Solver for GridSimulation {
             report = self.advance(dt);
             let vmax = self.flow.vel.max_centre_speed(&self.flow.layout);
             let courant = vmax.max(self.body_speed) * dt / h;
-            if !(courant > 1.0) || retries == MAX_STEP_RETRIES {
+            if courant.is_nan() || courant <= 1.0 || retries == MAX_STEP_RETRIES {
                 break;
             }
             retries += 1;

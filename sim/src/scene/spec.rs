@@ -395,7 +395,7 @@ impl Preset {
 /// Before the grid existed they were measured against SPH's own finest run (`docs/accuracy/`,
 /// `docs/accuracy/tilted/`), which is not converged. The test
 /// `every_preset_reports_the_error_its_study_measured` reads them back from the studies.
-const SPH_FAST_ERR: (Real, Real) = (0.318, 0.360);
+const SPH_FAST_ERR: (Real, Real) = (0.3178, 0.360);
 const SPH_STANDARD_ERR: (Real, Real) = (0.198, 0.366);
 const SPH_ACCURATE_ERR: (Real, Real) = (0.273, 0.877);
 /// Grid presets `(cell size m, CFL)`.
