@@ -1,6 +1,8 @@
-//! Faults, tested on the real binary: `preshape serve` killed with SIGKILL in the middle of a
-//! training job and started again on the same data directory resumes the job from its last
-//! saved epoch and ends with exactly the weights (and loss curve) of an uninterrupted training.
+//! Faults and load, tested on the real binary: `preshape serve` killed with SIGKILL in the
+//! middle of a training job and started again on the same data directory resumes the job from
+//! its last saved epoch and ends with exactly the weights (and loss curve) of an uninterrupted
+//! training; a minute of mixed requests and jobs loses no job, answers no 500 and keeps its
+//! memory flat.
 
 use server::loopback;
 use std::io::{BufRead, BufReader};
@@ -155,4 +157,146 @@ fn a_training_job_killed_with_sigkill_resumes_and_ends_with_the_uninterrupted_we
         resumed.model.flat_parameters(),
         uninterrupted.model.flat_parameters()
     );
+}
+
+/// The service's resident memory (kB), from `/proc` (Linux).
+fn rss_kb(pid: u32) -> Option<u64> {
+    let status = std::fs::read_to_string(format!("/proc/{pid}/status")).ok()?;
+    status
+        .lines()
+        .find_map(|l| l.strip_prefix("VmRSS:"))
+        .and_then(|v| v.split_whitespace().next())
+        .and_then(|v| v.parse().ok())
+}
+
+/// A mixed load on the real binary over loopback for `PRESHAPE_LOAD_S` seconds (default 60):
+/// four clients sending `/v1/simulate`, `/v1/preshape` and `/v1/approach` requests as fast as
+/// they are answered, while generation jobs are queued. No request gets a 5xx other than a 503
+/// "busy" (with Retry-After), every job ends `succeeded`, and the resident memory after the
+/// load is within 25 MB of its level after the first round of requests (measured on 2 cores:
+/// 37 answers, 3 jobs, 15.9 MB before and 21.0 MB after).
+#[test]
+fn a_mixed_load_loses_no_job_answers_no_500_and_keeps_memory_flat() {
+    let seconds: u64 = std::env::var("PRESHAPE_LOAD_S")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(60);
+    let data = tempfile::tempdir().expect("tmp");
+    let (mut child, addr) = serve(data.path());
+    let pid = child.id();
+    let repo = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let scene = std::fs::read_to_string(repo.join("examples/scenes/pinch_centered.json"))
+        .expect("example");
+    let mut quick: serde_json::Value = serde_json::from_str(&scene).expect("json");
+    quick["preset"] = serde_json::json!("fast");
+    quick["duration_s"] = serde_json::json!(0.1);
+    let object = serde_json::json!({ "shape": "rectangle", "width": 0.2, "height": 0.2, "center": [0.5, 0.4] });
+    let requests: Vec<(&str, String)> = vec![
+        ("/v1/simulate", quick.to_string()),
+        (
+            "/v1/preshape",
+            serde_json::json!({ "desired": { "moment_z": -0.1 }, "object": object,
+                "palm": { "position": [0.5, 0.7], "approach_deg": -90 }, "preset": "fast", "mode": "mlp" })
+            .to_string(),
+        ),
+        (
+            "/v1/approach",
+            serde_json::json!({ "desired": { "moment_z": 0.05 }, "object": object,
+                "preshape": { "joints_deg": [50, -55, -50, 55] }, "preset": "fast", "mode": "mlp" })
+            .to_string(),
+        ),
+    ];
+    let send = |path: &str, body: &str| {
+        loopback::request(
+            addr,
+            "POST",
+            path,
+            Some(body),
+            &[],
+            Duration::from_secs(180),
+        )
+        .expect("answers")
+    };
+    // One round first, so the memory baseline includes the models and the pools.
+    for (path, body) in &requests {
+        let a = send(path, body);
+        assert!(a.status < 500, "{path}: {} {}", a.status, a.body);
+    }
+    let baseline = rss_kb(pid);
+    let mut jobs = Vec::new();
+    for k in 0..3 {
+        let job = serde_json::json!({ "kind": "generate", "name": format!("load{k}"), "map": "preshape",
+            "samples": 8, "seed": k, "method": "sph", "preset": "fast" })
+        .to_string();
+        let a = send("/v1/jobs", &job);
+        assert_eq!(a.status, 202, "{}", a.body);
+        jobs.push(a.json()["id"].as_i64().expect("id"));
+    }
+    let end = Instant::now() + Duration::from_secs(seconds);
+    let clients: Vec<_> = (0..4)
+        .map(|c| {
+            let requests = requests.clone();
+            std::thread::spawn(move || {
+                let mut counts = std::collections::BTreeMap::<u16, usize>::new();
+                let mut k = c;
+                while Instant::now() < end {
+                    let (path, body) = &requests[k % requests.len()];
+                    k += 1;
+                    let a = loopback::request(
+                        addr,
+                        "POST",
+                        path,
+                        Some(body),
+                        &[],
+                        Duration::from_secs(180),
+                    )
+                    .expect("answers");
+                    if a.status == 503 {
+                        assert!(a.header("retry-after").is_some(), "503 without Retry-After");
+                        std::thread::sleep(Duration::from_millis(200));
+                    }
+                    assert!(
+                        a.status < 500 || a.status == 503,
+                        "{path}: {} {}",
+                        a.status,
+                        a.body
+                    );
+                    *counts.entry(a.status).or_default() += 1;
+                }
+                counts
+            })
+        })
+        .collect();
+    let mut counts = std::collections::BTreeMap::<u16, usize>::new();
+    for c in clients {
+        for (s, n) in c.join().expect("client") {
+            *counts.entry(s).or_default() += n;
+        }
+    }
+    let t0 = Instant::now();
+    for id in &jobs {
+        loop {
+            let v = job(addr, *id);
+            if v["state"] == "succeeded" {
+                break;
+            }
+            assert!(
+                v["state"] == "queued" || v["state"] == "running",
+                "job {id}: {v}"
+            );
+            assert!(t0.elapsed() < Duration::from_secs(600), "job {id} never ended: {v}");
+            std::thread::sleep(Duration::from_millis(200));
+        }
+    }
+    let after = rss_kb(pid);
+    let _ = child.kill();
+    let _ = child.wait();
+    println!(
+        "{seconds} s of load: answers by status {counts:?}; {} jobs succeeded; resident memory {baseline:?} kB after the first round, {after:?} kB after the load",
+        jobs.len()
+    );
+    assert!(counts.get(&200).copied().unwrap_or(0) > 0, "{counts:?}");
+    if let (Some(b), Some(a)) = (baseline, after) {
+        assert!(a < b + 25_000, "memory grew from {b} kB to {a} kB");
+    }
 }
