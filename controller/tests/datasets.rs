@@ -199,7 +199,9 @@ fn an_unstable_run_is_an_unusable_sample() {
     assert!(!r.diagnostics.stable);
     assert!(!s.usable);
     assert!(
-        s.reason.as_deref().is_some_and(|r| r.starts_with("unstable")),
+        s.reason
+            .as_deref()
+            .is_some_and(|r| r.starts_with("unstable")),
         "{:?}",
         s.reason
     );

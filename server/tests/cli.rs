@@ -119,7 +119,10 @@ fn an_unstable_result_exits_3_with_a_warning() {
         .expect("runs");
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(3), "{stderr}");
-    assert!(stderr.contains("warning: the run ended unstable"), "{stderr}");
+    assert!(
+        stderr.contains("warning: the run ended unstable"),
+        "{stderr}"
+    );
     let printed: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON on stdout");
     assert_eq!(printed["diagnostics"]["stable"], false);
     assert_eq!(printed["end_reason"], "contact");

@@ -54,9 +54,10 @@ fn job(addr: SocketAddr, id: i64) -> serde_json::Value {
 fn a_training_job_killed_with_sigkill_resumes_and_ends_with_the_uninterrupted_weights() {
     let data = tempfile::tempdir().expect("tmp");
     let (mut first, addr) = serve(data.path());
-    let request = serde_json::json!({ "kind": "train", "name": "killed", "dataset": "approach-fast-1500",
+    let request =
+        serde_json::json!({ "kind": "train", "name": "killed", "dataset": "approach-fast-1500",
         "max_epochs": 120, "seed": 11 })
-    .to_string();
+        .to_string();
     let a = loopback::request(
         addr,
         "POST",
@@ -76,7 +77,10 @@ fn a_training_job_killed_with_sigkill_resumes_and_ends_with_the_uninterrupted_we
         if done >= 5 {
             break done;
         }
-        assert!(v["state"] != "succeeded", "finished before it could be killed: {v}");
+        assert!(
+            v["state"] != "succeeded",
+            "finished before it could be killed: {v}"
+        );
         assert!(t0.elapsed() < Duration::from_secs(300), "no progress: {v}");
         std::thread::sleep(Duration::from_millis(20));
     };
@@ -95,7 +99,10 @@ fn a_training_job_killed_with_sigkill_resumes_and_ends_with_the_uninterrupted_we
         if v["state"] == "succeeded" || v["state"] == "failed" {
             break v;
         }
-        assert!(t0.elapsed() < Duration::from_secs(600), "never finished: {v}");
+        assert!(
+            t0.elapsed() < Duration::from_secs(600),
+            "never finished: {v}"
+        );
         std::thread::sleep(Duration::from_millis(200));
     };
     let _ = second.kill();
@@ -185,8 +192,8 @@ fn a_mixed_load_loses_no_job_answers_no_500_and_keeps_memory_flat() {
     let (mut child, addr) = serve(data.path());
     let pid = child.id();
     let repo = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
-    let scene = std::fs::read_to_string(repo.join("examples/scenes/pinch_centered.json"))
-        .expect("example");
+    let scene =
+        std::fs::read_to_string(repo.join("examples/scenes/pinch_centered.json")).expect("example");
     let mut quick: serde_json::Value = serde_json::from_str(&scene).expect("json");
     quick["preset"] = serde_json::json!("fast");
     quick["duration_s"] = serde_json::json!(0.1);
@@ -225,9 +232,10 @@ fn a_mixed_load_loses_no_job_answers_no_500_and_keeps_memory_flat() {
     let baseline = rss_kb(pid);
     let mut jobs = Vec::new();
     for k in 0..3 {
-        let job = serde_json::json!({ "kind": "generate", "name": format!("load{k}"), "map": "preshape",
+        let job =
+            serde_json::json!({ "kind": "generate", "name": format!("load{k}"), "map": "preshape",
             "samples": 8, "seed": k, "method": "sph", "preset": "fast" })
-        .to_string();
+            .to_string();
         let a = send("/v1/jobs", &job);
         assert_eq!(a.status, 202, "{}", a.body);
         jobs.push(a.json()["id"].as_i64().expect("id"));
@@ -284,7 +292,10 @@ fn a_mixed_load_loses_no_job_answers_no_500_and_keeps_memory_flat() {
                 v["state"] == "queued" || v["state"] == "running",
                 "job {id}: {v}"
             );
-            assert!(t0.elapsed() < Duration::from_secs(600), "job {id} never ended: {v}");
+            assert!(
+                t0.elapsed() < Duration::from_secs(600),
+                "job {id} never ended: {v}"
+            );
             std::thread::sleep(Duration::from_millis(200));
         }
     }

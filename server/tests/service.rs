@@ -116,7 +116,11 @@ async fn a_preshape_answer_is_the_re_simulation_of_the_models_answer() {
     assert_eq!(val["method"], "sph");
     assert_eq!(
         val["preset_error"]["mean_moment_rel_error"].as_f64(),
-        Some(Preset::Fast.error(sim::scene::Method::Sph).mean_moment_rel_error)
+        Some(
+            Preset::Fast
+                .error(sim::scene::Method::Sph)
+                .mean_moment_rel_error
+        )
     );
     // The scene of record, posted to /v1/simulate, reproduces the reported moment exactly.
     let (s, _, r) = call(
@@ -549,7 +553,10 @@ async fn bad_requests_get_problems_naming_the_field() {
     );
     assert_eq!(v["type"], "https://preshape.dev/problems/unproven", "{v}");
     assert!(
-        v["detail"].as_str().unwrap_or("").contains("could not be simulated"),
+        v["detail"]
+            .as_str()
+            .unwrap_or("")
+            .contains("could not be simulated"),
         "{v}"
     );
 }
@@ -976,7 +983,9 @@ async fn the_same_query_alone_and_under_load_gets_the_same_answer() {
     let load: Vec<_> = (0..3)
         .map(|_| {
             let (app, scene) = (app.clone(), scene.clone());
-            tokio::spawn(async move { call(&app, "POST", "/v1/simulate", Some(&scene), None).await })
+            tokio::spawn(
+                async move { call(&app, "POST", "/v1/simulate", Some(&scene), None).await },
+            )
         })
         .collect();
     let (s, _, busy) = call(&app, "POST", "/v1/preshape", Some(&query), None).await;
@@ -990,10 +999,16 @@ async fn the_same_query_alone_and_under_load_gets_the_same_answer() {
     assert_eq!(s, StatusCode::OK, "{busy}");
     println!(
         "alone {} {}, busy {} {}",
-        alone["joints_deg"], alone["validation"]["moment_z"], busy["joints_deg"], busy["validation"]["moment_z"]
+        alone["joints_deg"],
+        alone["validation"]["moment_z"],
+        busy["joints_deg"],
+        busy["validation"]["moment_z"]
     );
     assert_eq!(alone["joints_deg"], busy["joints_deg"]);
-    assert_eq!(alone["validation"]["moment_z"], busy["validation"]["moment_z"]);
+    assert_eq!(
+        alone["validation"]["moment_z"],
+        busy["validation"]["moment_z"]
+    );
     assert_eq!(
         alone["search"]["simulator_calls"],
         busy["search"]["simulator_calls"]

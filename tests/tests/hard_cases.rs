@@ -223,7 +223,10 @@ fn a_free_object_reaching_the_wall_ends_the_run_with_its_result() {
     assert!(r.contact_time_s.is_none());
     let pose = r.pose.as_ref().expect("a free object's pose");
     // It sank: its centre is lower than at the start.
-    println!("object at the wall at t = {:.3} s, pose {pose:?}", r.sim_time_s);
+    println!(
+        "object at the wall at t = {:.3} s, pose {pose:?}",
+        r.sim_time_s
+    );
     assert!(pose.center[1] < 0.15);
 }
 

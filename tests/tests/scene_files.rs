@@ -75,7 +75,10 @@ fn embedded_example_is_the_spec_example() {
     tips.sort_by(|a, b| a.x.total_cmp(&b.x));
     println!("fingertips at {tips:?}");
     for (tip, face, outward) in [(tips[0], 0.4, -1.0), (tips[1], 0.6, 1.0)] {
-        assert!((tip.y - 0.5).abs() < 1e-3, "{tip:?} not level with the top face");
+        assert!(
+            (tip.y - 0.5).abs() < 1e-3,
+            "{tip:?} not level with the top face"
+        );
         assert!(
             (outward * (tip.x - face) - 0.035).abs() < 1e-3,
             "{tip:?} not 3.5 cm beside the face at x = {face}"

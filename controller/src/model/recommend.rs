@@ -318,10 +318,7 @@ pub fn simulate_like_samples(
         Simulated {
             moment_z: s.result.as_ref().map(|r| target.of(r)),
             end_window_moment_z: s.result.as_ref().map(|r| r.moment_z),
-            end_reason: s
-                .result
-                .as_ref()
-                .map(|r| r.end_reason.name().to_string()),
+            end_reason: s.result.as_ref().map(|r| r.end_reason.name().to_string()),
             contact_time_s: s.result.as_ref().and_then(|r| r.contact_time_s),
             note: s.reason,
             wall_time_s: t0.elapsed().as_secs_f64(),

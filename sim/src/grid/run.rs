@@ -135,7 +135,11 @@ impl GridSimulation {
         // and any run takes at least ten steps.
         let g = scene.body_force.map_or(0.0, |g| g.length());
         let dt_max = (cfl * 0.25 * h * h / nu)
-            .min(if g > 0.0 { cfl * (h / g).sqrt() } else { Real::INFINITY })
+            .min(if g > 0.0 {
+                cfl * (h / g).sqrt()
+            } else {
+                Real::INFINITY
+            })
             .min(scene.duration / 10.0);
         let dt = dt_max.min(cfl * h / body_speed.max(1e-9));
         let outline = scene
@@ -310,7 +314,11 @@ impl Solver for GridSimulation {
         // The step is picked from the last step's speeds; when the flow speeds up within a step
         // (a jet squeezed out as fingers meet) so much that the Courant number passes 1, the
         // step is taken again, shorter, from the saved state.
-        let saved = (self.flow.clone(), self.free.clone(), self.scene.object.clone());
+        let saved = (
+            self.flow.clone(),
+            self.free.clone(),
+            self.scene.object.clone(),
+        );
         let mut report;
         let mut retries = 0;
         loop {
