@@ -166,6 +166,19 @@ fn a_training_job_killed_with_sigkill_resumes_and_ends_with_the_uninterrupted_we
     );
 }
 
+/// POSTs `body` to `path` and reads the whole answer (three minutes at most).
+fn post(addr: SocketAddr, path: &str, body: &str) -> loopback::Answer {
+    loopback::request(
+        addr,
+        "POST",
+        path,
+        Some(body),
+        &[],
+        Duration::from_secs(180),
+    )
+    .expect("answers")
+}
+
 /// The service's resident memory (kB), from `/proc` (Linux).
 fn rss_kb(pid: u32) -> Option<u64> {
     let status = std::fs::read_to_string(format!("/proc/{pid}/status")).ok()?;
@@ -213,20 +226,9 @@ fn a_mixed_load_loses_no_job_answers_no_500_and_keeps_memory_flat() {
             .to_string(),
         ),
     ];
-    let send = |path: &str, body: &str| {
-        loopback::request(
-            addr,
-            "POST",
-            path,
-            Some(body),
-            &[],
-            Duration::from_secs(180),
-        )
-        .expect("answers")
-    };
     // One round first, so the memory baseline includes the models and the pools.
     for (path, body) in &requests {
-        let a = send(path, body);
+        let a = post(addr, path, body);
         assert!(a.status < 500, "{path}: {} {}", a.status, a.body);
     }
     let baseline = rss_kb(pid);
@@ -236,7 +238,7 @@ fn a_mixed_load_loses_no_job_answers_no_500_and_keeps_memory_flat() {
             serde_json::json!({ "kind": "generate", "name": format!("load{k}"), "map": "preshape",
             "samples": 8, "seed": k, "method": "sph", "preset": "fast" })
             .to_string();
-        let a = send("/v1/jobs", &job);
+        let a = post(addr, "/v1/jobs", &job);
         assert_eq!(a.status, 202, "{}", a.body);
         jobs.push(a.json()["id"].as_i64().expect("id"));
     }
@@ -250,15 +252,7 @@ fn a_mixed_load_loses_no_job_answers_no_500_and_keeps_memory_flat() {
                 while Instant::now() < end {
                     let (path, body) = &requests[k % requests.len()];
                     k += 1;
-                    let a = loopback::request(
-                        addr,
-                        "POST",
-                        path,
-                        Some(body),
-                        &[],
-                        Duration::from_secs(180),
-                    )
-                    .expect("answers");
+                    let a = post(addr, path, body);
                     if a.status == 503 {
                         assert!(a.header("retry-after").is_some(), "503 without Retry-After");
                         std::thread::sleep(Duration::from_millis(200));
