@@ -5,7 +5,7 @@
 use controller::dataset::read_dataset;
 use controller::model::{
     self, recommend, search, simulate_like_samples, Checkpoint, Ensemble, Mode, Models, Query,
-    RefineConfig, SearchConfig, Settings, Simulated, Tandem, TandemConfig, TrainConfig,
+    RefineConfig, SearchConfig, Settings, Simulated, Source, Tandem, TandemConfig, TrainConfig,
 };
 use sim::scene::Preset;
 use std::path::{Path, PathBuf};
@@ -92,7 +92,7 @@ fn search_respects_ranges_and_recommendations_report_simulated_moments() {
     };
     let r = recommend(models, &q, &settings, &simulate).expect("recommends");
     assert_eq!(r.simulator_calls, r.candidates.len());
-    assert!(r.candidates.len() <= 3 && r.candidates[0].candidate.source == "mlp");
+    assert!(r.candidates.len() <= 3 && r.candidates[0].candidate.source == Source::Mlp);
     let mlp_error = r.candidates[0]
         .abs_error
         .expect("the MLP's answer simulates");
@@ -248,11 +248,11 @@ fn tandem_and_refinement() {
             r.best().candidate.source
         );
         if feasible {
-            assert_eq!(r.best().candidate.source, "tandem");
+            assert_eq!(r.best().candidate.source, Source::Tandem);
             assert_eq!(r.best().candidate.hand, t.hand);
             tandem_chosen += 1;
         } else {
-            assert_eq!(r.best().candidate.source, "mlp");
+            assert_eq!(r.best().candidate.source, Source::Mlp);
             assert!(r.reason.contains("tandem"), "{}", r.reason);
         }
     }

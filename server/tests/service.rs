@@ -357,7 +357,7 @@ async fn bad_requests_get_problems_naming_the_field() {
                 v.as_object_mut().map(|o| o.remove("palm"));
             }),
             422,
-            "body",
+            "palm",
         ),
         (
             "/v1/preshape",
@@ -556,7 +556,7 @@ async fn bad_requests_get_problems_naming_the_field() {
         v["detail"]
             .as_str()
             .unwrap_or("")
-            .contains("could not be simulated"),
+            .contains("mlp: refused: "),
         "{v}"
     );
 }

@@ -22,6 +22,17 @@ pub enum KernelKind {
     Gaussian,
 }
 
+impl KernelKind {
+    /// The name scenes and results spell it with (`wendland_c2`, `cubic_spline`, `gaussian`).
+    pub fn name(self) -> &'static str {
+        match self {
+            KernelKind::WendlandC2 => "wendland_c2",
+            KernelKind::CubicSpline => "cubic_spline",
+            KernelKind::Gaussian => "gaussian",
+        }
+    }
+}
+
 /// A kernel of a given kind and smoothing length `h`.
 #[derive(Debug, Clone, Copy)]
 pub struct Kernel {
@@ -124,6 +135,15 @@ mod tests {
         KernelKind::CubicSpline,
         KernelKind::Gaussian,
     ];
+
+    /// Results spell a kernel as scenes do.
+    #[test]
+    fn names_are_the_scene_names() {
+        for kind in KINDS {
+            let json = serde_json::to_value(kind).expect("serialises");
+            assert_eq!(json, kind.name());
+        }
+    }
 
     /// The integral of W over the plane is one (eq. 6.4), by radial quadrature.
     #[test]

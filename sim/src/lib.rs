@@ -26,6 +26,7 @@ pub mod neighbors;
 pub mod output;
 pub mod physics;
 pub mod result;
+pub mod run;
 pub mod scene;
 pub mod simulation;
 pub mod solver;
@@ -36,12 +37,12 @@ pub mod units;
 pub use error::{Instability, SceneError, SimError};
 pub use grid::GridSimulation;
 pub use result::SimResult;
+pub use run::{run_spec, start};
 pub use scene::Scene;
 pub use simulation::Simulation;
-pub use solver::{start, Snapshot, Solver};
+pub use solver::{Snapshot, Solver};
 
 /// Parses, checks and runs a scene with the method it names: the one call most users need.
 pub fn simulate_json(json: &str) -> Result<SimResult, SimError> {
-    let scene = scene::parse(json)?;
-    start(scene)?.run(|_| {})
+    run_spec(&scene::parse_spec(json)?, None)
 }

@@ -143,6 +143,8 @@ pub struct Resolution {
     pub spacing: Real,
     /// Smoothing length h (m).
     pub smoothing_length: Real,
+    /// The SPH kernel as scenes name it (`wendland_c2`), or `bdim` for the grid's immersed
+    /// boundary.
     pub kernel: String,
     pub cfl: Real,
     /// Length of the end-of-run averaging window actually used (s).

@@ -564,7 +564,7 @@ impl Simulation {
                 preset: self.scene.preset.map(|p| p.name().to_string()),
                 spacing: self.scene.spacing,
                 smoothing_length: self.prm.kernel.h(),
-                kernel: format!("{:?}", self.prm.kernel.kind()),
+                kernel: self.prm.kernel.kind().name().into(),
                 cfl: self.scene.numerics.cfl,
                 moment_window_s: 0.0,
                 preset_error: self.scene.preset.map(|p| p.error(Method::Sph)),

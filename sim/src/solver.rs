@@ -1,12 +1,11 @@
 //! The one interface every fluid method sits behind: datasets, controller, service and command
-//! line start a run with [`start`], step or run it, and read its result, pictures and frames
-//! through [`Solver`], never asking which method it is (`numerics.method` decides in `start`).
+//! line start a run with [`crate::start`], step or run it, and read its result, pictures and
+//! frames through [`Solver`], never asking which method it is (`numerics.method` decides in
+//! `start`). This module knows no method; the methods implement it.
 
 use crate::error::{Instability, SimError};
-use crate::grid::GridSimulation;
 use crate::result::{EndReason, SimResult};
-use crate::scene::{Method, Scene};
-use crate::simulation::Simulation;
+use crate::scene::Scene;
 use crate::units::{Real, Vec2};
 use std::time::{Duration, Instant};
 
@@ -53,14 +52,6 @@ pub trait Solver {
     fn write_vtk(&self, w: &mut dyn std::io::Write) -> std::io::Result<()>;
     /// Degrees of freedom: particles (SPH) or grid cells (grid).
     fn size(&self) -> usize;
-}
-
-/// Builds the run of a checked scene with the method it names.
-pub fn start(scene: Scene) -> Result<Box<dyn Solver>, SimError> {
-    Ok(match scene.numerics.method {
-        Method::Sph => Box::new(Simulation::new(scene)?),
-        Method::Grid => Box::new(GridSimulation::new(scene)?),
-    })
 }
 
 impl dyn Solver + '_ {

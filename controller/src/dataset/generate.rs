@@ -6,44 +6,17 @@ use super::design::Design;
 use super::error::DatasetError;
 use super::manifest::{sha256_hex, Counts, Manifest, Timing, SCHEMA_VERSION};
 use super::sample::{features, Sample, SampleResult};
+use super::shard::Shard;
 use rayon::prelude::*;
-use serde::{Deserialize, Serialize};
 use sim::result::EndReason;
 use sim::scene::SceneSpec;
 use sim::units::Real;
-use sim::SimError;
+use sim::{SimError, SimResult};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
 use std::time::Instant;
-
-/// Share `index` of `count` (0-based): samples `k` with `k % count == index`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-pub struct Shard {
-    pub index: usize,
-    pub count: usize,
-}
-
-impl Shard {
-    /// Parses `I/N` with `0 <= I < N`.
-    pub fn parse(s: &str) -> Result<Shard, DatasetError> {
-        let bad = || DatasetError::invalid("--shard", format!("'{s}' is not I/N with 0 <= I < N"));
-        let (i, n) = s.split_once('/').ok_or_else(bad)?;
-        let (index, count) = (
-            i.trim().parse().map_err(|_| bad())?,
-            n.trim().parse().map_err(|_| bad())?,
-        );
-        if count == 0 || index >= count {
-            return Err(bad());
-        }
-        Ok(Shard { index, count })
-    }
-
-    fn contains(&self, k: usize) -> bool {
-        k % self.count == self.index
-    }
-}
 
 pub struct GenerateOptions {
     pub design: Design,
@@ -83,10 +56,19 @@ fn simulate(design: &Design, index: usize, u: &[f64; 13]) -> Sample {
 /// fingers touch the object, but not sooner than `min_contact_time_s`. Evaluation re-simulates
 /// a model's answers through this same call.
 pub fn simulate_spec(index: usize, spec: SceneSpec, min_contact_time_s: Real) -> Sample {
+    let outcome = sim::run_spec(&spec, None);
+    label(index, spec, outcome, min_contact_time_s)
+}
+
+/// Labels the outcome of simulating `spec` as a sample: usable when the fingers touched the
+/// object, but not sooner than `min_contact_time_s`; otherwise the reason why not.
+pub fn label(
+    index: usize,
+    spec: SceneSpec,
+    outcome: Result<SimResult, SimError>,
+    min_contact_time_s: Real,
+) -> Sample {
     let features = features(&spec);
-    let outcome = sim::Scene::check(&spec)
-        .map_err(SimError::from)
-        .and_then(|scene| sim::start(scene)?.run(|_| {}));
     let (usable, reason, result) = match outcome {
         // A run that finished but is marked unstable is kept, and never learned from.
         Ok(r) if !r.diagnostics.stable => (

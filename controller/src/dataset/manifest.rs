@@ -3,8 +3,8 @@
 
 use super::design::{Design, MapKind, Ranges};
 use super::error::DatasetError;
-use super::generate::Shard;
 use super::sample::Sample;
+use super::shard::Shard;
 use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
 use sim::scene::spec::Method;

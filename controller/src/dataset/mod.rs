@@ -6,11 +6,13 @@ mod generate;
 mod info;
 mod manifest;
 mod sample;
+mod shard;
 
 pub use design::{aperture_of_spec, base_angle_for_aperture};
 pub use design::{Design, MapKind, Ranges, DATASET_METHOD};
 pub use error::DatasetError;
-pub use generate::{generate, simulate_spec, GenerateOptions, Progress, Shard};
+pub use generate::{generate, label, simulate_spec, GenerateOptions, Progress};
 pub use info::{export_csv, info, Info};
 pub use manifest::{merge, read_dataset, sha256_hex, Counts, Manifest, SCHEMA_VERSION};
 pub use sample::{features, object_features, Sample, SampleResult};
+pub use shard::Shard;

@@ -1,38 +1,33 @@
-//! The neuro-controller (thesis section 5.1, SPEC section 6): one burn MLP per inverse map,
-//! trained with Adam on a dataset, saved as a checkpoint directory, answering queries and
-//! evaluated by re-simulating its answers; forward surrogates, a tandem inverse, candidate
-//! search and simulator-in-the-loop refinement on top (issue 8).
+//! The neuro-controller (thesis section 5.1): one burn MLP per inverse map, trained with Adam on
+//! a dataset, saved as a checkpoint directory, answering queries and evaluated by re-simulating
+//! its answers; forward surrogates, a tandem inverse, candidate search and simulator-in-the-loop
+//! refinement on top.
+//!
+//! Two layers, importing one way: [`learn`] (what a map's networks are and how they are
+//! trained and stored) and [`answer`] (how a query is answered with them and proven).
 
-mod checkpoint;
-mod curve;
+mod answer;
 mod error;
-mod evaluate;
-mod mlp;
-mod normalise;
-mod predict;
-mod recommend;
-mod refine;
-mod schema;
-mod search;
-mod surrogate;
-mod tandem;
-mod train;
+mod learn;
 
-pub use checkpoint::{Checkpoint, DatasetRef, Meta, Split, TestMetrics, META_FILE, WEIGHTS_FILE};
+pub use answer::evaluate::{evaluate, Comparison, EvalOptions, EvalRow, EvalSummary, Evaluation};
+pub use answer::predict::Prediction;
+pub use answer::proof::{
+    prove_scene, simulate_like_samples, Evaluated, Simulate, Simulated, Stop, MOMENT_FLOOR,
+};
+pub use answer::recommend::{recommend, Mode, Models, Recommendation, Settings};
+pub use answer::refine::{RefineConfig, RefineReport};
+pub use answer::search::{search, Feasible, SearchConfig};
 pub use error::ModelError;
-pub use evaluate::{
-    evaluate, Comparison, EvalOptions, EvalRow, EvalSummary, Evaluation, MOMENT_FLOOR,
+pub use learn::checkpoint::{
+    Checkpoint, DatasetRef, Meta, Split, TestMetrics, META_FILE, WEIGHTS_FILE,
 };
-pub use mlp::{Activation, Mlp, MlpConfig};
-pub use normalise::Standardiser;
-pub use predict::Prediction;
-pub use recommend::{
-    recommend, simulate_like_samples, Evaluated, Mode, Models, Recommendation, Settings, Simulate,
-    Simulated,
-};
-pub use refine::{RefineConfig, RefineReport};
-pub use schema::{Answer, Column, Encoding, FeatureSchema, Query, Role, Target};
-pub use search::{forward_row, search, Candidate, Feasible, SearchConfig};
-pub use surrogate::{train_ensemble, Ensemble, EnsembleMeta, ENSEMBLE_FILE};
-pub use tandem::{train_tandem, Tandem, TandemConfig, TandemMeta, TANDEM_FILE};
-pub use train::{train, EpochProgress, EpochRecord, TrainConfig, TrainOptions, TrainOutcome};
+pub use learn::config::{EpochRecord, TrainConfig};
+pub use learn::free::forward_row;
+pub use learn::mlp::{Activation, Mlp, MlpConfig};
+pub use learn::normalise::Standardiser;
+pub use learn::objective::{Candidate, Source};
+pub use learn::schema::{Answer, Column, Encoding, FeatureSchema, Query, Role, Target};
+pub use learn::surrogate::{train_ensemble, Ensemble, EnsembleMeta, ENSEMBLE_FILE};
+pub use learn::tandem::{train_tandem, Tandem, TandemConfig, TandemMeta, TANDEM_FILE};
+pub use learn::train::{train, EpochProgress, TrainOptions, TrainOutcome};

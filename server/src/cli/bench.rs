@@ -69,7 +69,7 @@ pub fn run(a: Args) -> Result<()> {
             let mut s = spec.clone();
             s.preset = Some(*p);
             s.numerics.method = *method;
-            let r = sim::start(sim::Scene::check(&s)?)?.run(|_| {})?;
+            let r = sim::run_spec(&s, None)?;
             let size =
                 r.particles.fluid + r.particles.wall + r.particles.object + r.particles.fingers;
             let total: f64 = r.timings.values().sum();

@@ -2,6 +2,7 @@
 //! (`DATA_DIR/preshape.sqlite`): jobs with their progress, the model registry, and which model
 //! answers each map.
 
+use super::job_types::JobState;
 use rusqlite::{params, Connection, OptionalExtension};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
@@ -16,7 +17,7 @@ pub struct JobRow {
     pub id: i64,
     pub kind: String,
     pub params: serde_json::Value,
-    pub state: String,
+    pub state: JobState,
     pub done: u64,
     pub total: u64,
     pub message: Option<String>,
@@ -89,11 +90,11 @@ impl Db {
         })
     }
 
-    pub fn set_state(&self, id: i64, state: &str, message: Option<&str>) -> DbResult<()> {
+    pub fn set_state(&self, id: i64, state: JobState, message: Option<&str>) -> DbResult<()> {
         self.with(|c| {
             c.execute(
                 "UPDATE jobs SET state = ?2, message = ?3, updated = ?4 WHERE id = ?1",
-                params![id, state, message, now()],
+                params![id, state.name(), message, now()],
             )
             .map(|_| ())
         })
@@ -112,14 +113,14 @@ impl Db {
     pub fn finish(
         &self,
         id: i64,
-        state: &str,
+        state: JobState,
         message: Option<&str>,
         result: Option<&serde_json::Value>,
     ) -> DbResult<()> {
         self.with(|c| {
             c.execute(
                 "UPDATE jobs SET state = ?2, message = ?3, result = ?4, updated = ?5 WHERE id = ?1",
-                params![id, state, message, result.map(|r| r.to_string()), now()],
+                params![id, state.name(), message, result.map(|r| r.to_string()), now()],
             )
             .map(|_| ())
         })
@@ -132,7 +133,16 @@ impl Db {
             id: row.get(0)?,
             kind: row.get(1)?,
             params: serde_json::from_str(&params).unwrap_or(serde_json::Value::Null),
-            state: row.get(3)?,
+            state: {
+                let s: String = row.get(3)?;
+                JobState::parse(&s).ok_or_else(|| {
+                    rusqlite::Error::FromSqlConversionFailure(
+                        3,
+                        rusqlite::types::Type::Text,
+                        format!("unknown job state '{s}'").into(),
+                    )
+                })?
+            },
             done: row.get::<_, i64>(4)? as u64,
             total: row.get::<_, i64>(5)? as u64,
             message: row.get(6)?,
@@ -172,7 +182,7 @@ impl Db {
         Ok(self
             .jobs()?
             .into_iter()
-            .filter(|j| j.state == "queued" || j.state == "running")
+            .filter(|j| j.state.unfinished())
             .collect())
     }
 

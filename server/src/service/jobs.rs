@@ -7,44 +7,15 @@
 use super::db::{Db, JobRow};
 use super::problem::Problem;
 use super::registry::{safe_name, Registry};
-use controller::dataset::{self, Design, GenerateOptions, MapKind, Ranges, DATASET_METHOD};
+use super::job_types::{JobRequest, JobState};
+use controller::dataset::{self, Design, GenerateOptions, Ranges};
 use controller::model::{self, TrainConfig, TrainOptions, TrainOutcome};
-use serde::Deserialize;
 use serde_json::json;
-use sim::scene::spec::Method;
-use sim::scene::Preset;
 use std::collections::HashMap;
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex};
 use tokio::sync::mpsc;
-
-/// `POST /v1/jobs` body. `kind` is `generate` (with map, samples, seed, preset, name) or
-/// `train` (with dataset, name and optional hidden, max_epochs, seed, activate).
-#[derive(Debug, Clone, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct JobRequest {
-    pub kind: String,
-    pub name: String,
-    #[serde(default)]
-    pub map: Option<String>,
-    #[serde(default)]
-    pub samples: Option<usize>,
-    #[serde(default)]
-    pub seed: Option<u64>,
-    #[serde(default)]
-    pub preset: Option<String>,
-    #[serde(default)]
-    pub method: Option<String>,
-    #[serde(default)]
-    pub dataset: Option<String>,
-    #[serde(default)]
-    pub hidden: Option<Vec<usize>>,
-    #[serde(default)]
-    pub max_epochs: Option<usize>,
-    #[serde(default)]
-    pub activate: Option<bool>,
-}
 
 const MAX_SAMPLES: usize = 100_000;
 
@@ -97,127 +68,65 @@ impl Jobs {
             .filter(|d| d.join("manifest.json").exists())
     }
 
-    /// Checks a request into the parameters stored with the job.
-    pub fn validate(&self, r: &JobRequest) -> Result<serde_json::Value, Problem> {
-        let name = safe_name("name", &r.name)?;
-        match r.kind.as_str() {
-            "generate" => {
-                let map = r
-                    .map
-                    .as_deref()
-                    .ok_or_else(|| Problem::unprocessable("map", "required for a generate job"))?;
-                MapKind::parse(map).ok_or_else(|| {
-                    Problem::unprocessable(
-                        "map",
-                        format!("unknown map '{map}'; expected preshape or approach"),
-                    )
-                })?;
-                let samples = r.samples.ok_or_else(|| {
-                    Problem::unprocessable("samples", "required for a generate job")
-                })?;
-                if samples == 0 || samples > MAX_SAMPLES {
+    /// Checks an accepted request against what exists: names, sizes, the dataset to train on.
+    pub fn validate(&self, r: &JobRequest) -> Result<(), Problem> {
+        safe_name("name", r.name())?;
+        match r {
+            JobRequest::Generate(g) => {
+                if g.samples == 0 || g.samples > MAX_SAMPLES {
                     return Err(Problem::unprocessable(
                         "samples",
                         format!("must lie in 1..={MAX_SAMPLES}"),
                     ));
                 }
-                let preset = r.preset.as_deref().unwrap_or("fast");
-                Preset::parse(preset).ok_or_else(|| {
-                    Problem::unprocessable(
-                        "preset",
-                        format!("unknown preset '{preset}'; expected fast, standard or accurate"),
-                    )
-                })?;
-                let method = r.method.as_deref().unwrap_or(DATASET_METHOD.name());
-                Method::parse(method).ok_or_else(|| {
-                    Problem::unprocessable(
-                        "method",
-                        format!("unknown method '{method}'; expected grid or sph"),
-                    )
-                })?;
-                for (f, set) in [
-                    ("dataset", r.dataset.is_some()),
-                    ("hidden", r.hidden.is_some()),
-                    ("max_epochs", r.max_epochs.is_some()),
-                    ("activate", r.activate.is_some()),
-                ] {
-                    if set {
-                        return Err(Problem::unprocessable(f, "not a field of a generate job"));
-                    }
-                }
-                if self.datasets_dir.join(name).exists() {
+                if self.datasets_dir.join(&g.name).exists() {
                     return Err(Problem::conflict(format!(
-                        "a dataset named '{name}' exists already"
+                        "a dataset named '{}' exists already",
+                        g.name
                     ))
                     .field("name"));
                 }
-                Ok(
-                    json!({ "kind": "generate", "name": name, "map": map, "samples": samples, "seed": r.seed.unwrap_or(0), "method": method, "preset": preset }),
-                )
             }
-            "train" => {
-                let ds = r
-                    .dataset
-                    .as_deref()
-                    .ok_or_else(|| Problem::unprocessable("dataset", "required for a train job"))?;
-                safe_name("dataset", ds)?;
-                if self.dataset_dir(ds).is_none() {
+            JobRequest::Train(t) => {
+                safe_name("dataset", &t.dataset)?;
+                if self.dataset_dir(&t.dataset).is_none() {
                     return Err(Problem::unprocessable(
                         "dataset",
-                        format!("no dataset named '{ds}'"),
+                        format!("no dataset named '{}'", t.dataset),
                     ));
                 }
-                if let Some(h) = &r.hidden {
-                    if h.is_empty() || h.len() > 8 || h.iter().any(|w| *w == 0 || *w > 1024) {
-                        return Err(Problem::unprocessable(
-                            "hidden",
-                            "1 to 8 layers, each 1 to 1024 wide",
-                        ));
-                    }
+                let h = &t.hidden;
+                if h.is_empty() || h.len() > 8 || h.iter().any(|w| *w == 0 || *w > 1024) {
+                    return Err(Problem::unprocessable(
+                        "hidden",
+                        "1 to 8 layers, each 1 to 1024 wide",
+                    ));
                 }
-                if let Some(e) = r.max_epochs {
-                    if e == 0 || e > 10_000 {
-                        return Err(Problem::unprocessable(
-                            "max_epochs",
-                            "must lie in 1..=10000",
-                        ));
-                    }
+                if t.max_epochs == 0 || t.max_epochs > 10_000 {
+                    return Err(Problem::unprocessable(
+                        "max_epochs",
+                        "must lie in 1..=10000",
+                    ));
                 }
-                for (f, set) in [
-                    ("map", r.map.is_some()),
-                    ("samples", r.samples.is_some()),
-                    ("preset", r.preset.is_some()),
-                    ("method", r.method.is_some()),
-                ] {
-                    if set {
-                        return Err(Problem::unprocessable(f, "not a field of a train job"));
-                    }
-                }
-                if self.registry.dir().join(name).exists() {
+                if self.registry.dir().join(&t.name).exists() {
                     return Err(Problem::conflict(format!(
-                        "a model named '{name}' exists already"
+                        "a model named '{}' exists already",
+                        t.name
                     ))
                     .field("name"));
                 }
-                let d = TrainConfig::default();
-                Ok(json!({ "kind": "train", "name": name, "dataset": ds,
-                           "hidden": r.hidden.clone().unwrap_or(d.hidden),
-                           "max_epochs": r.max_epochs.unwrap_or(d.max_epochs),
-                           "seed": r.seed.unwrap_or(d.seed),
-                           "activate": r.activate.unwrap_or(false) }))
             }
-            other => Err(Problem::unprocessable(
-                "kind",
-                format!("unknown job kind '{other}'; expected generate or train"),
-            )),
         }
+        Ok(())
     }
 
-    pub fn submit(&self, params: serde_json::Value) -> Result<i64, Problem> {
-        let kind = params["kind"].as_str().unwrap_or("").to_string();
+    /// Queues a validated request; it is stored as accepted, defaults filled in.
+    pub fn submit(&self, request: &JobRequest) -> Result<i64, Problem> {
+        let params =
+            serde_json::to_value(request).map_err(|e| Problem::internal(e.to_string()))?;
         let id = self
             .db
-            .insert_job(&kind, &params)
+            .insert_job(request.kind(), &params)
             .map_err(|e| Problem::internal(e.to_string()))?;
         self.tx
             .send(id)
@@ -230,7 +139,7 @@ impl Jobs {
         let jobs = self.db.unfinished_jobs().map_err(|e| e.to_string())?;
         for j in &jobs {
             self.db
-                .set_state(j.id, "queued", Some("resumed after a restart"))
+                .set_state(j.id, JobState::Queued, Some("resumed after a restart"))
                 .map_err(|e| e.to_string())?;
             let _ = self.tx.send(j.id);
         }
@@ -243,13 +152,13 @@ impl Jobs {
             .job(id)
             .map_err(|e| Problem::internal(e.to_string()))?
             .ok_or_else(|| Problem::not_found(format!("no job {id}")))?;
-        match job.state.as_str() {
-            "queued" => {
+        match job.state {
+            JobState::Queued => {
                 self.db
-                    .set_state(id, "cancelled", Some("cancelled before it started"))
+                    .set_state(id, JobState::Cancelled, Some("cancelled before it started"))
                     .map_err(|e| Problem::internal(e.to_string()))?;
             }
-            "running" => {
+            JobState::Running => {
                 if let Some(flag) = self
                     .cancels
                     .lock()
@@ -259,13 +168,13 @@ impl Jobs {
                     flag.store(true, Ordering::Relaxed);
                 }
                 self.db
-                    .set_state(id, "cancelling", Some("stops after the work in flight"))
+                    .set_state(id, JobState::Cancelling, Some("stops after the work in flight"))
                     .map_err(|e| Problem::internal(e.to_string()))?;
             }
             _ => {
                 return Err(Problem::conflict(format!(
                     "job {id} is {} already",
-                    job.state
+                    job.state.name()
                 )))
             }
         }
@@ -305,7 +214,7 @@ impl Jobs {
             let Ok(Some(job)) = self.db.job(id) else {
                 continue;
             };
-            if job.state != "queued" {
+            if job.state != JobState::Queued {
                 continue;
             }
             let flag = Arc::new(AtomicBool::new(false));
@@ -314,7 +223,7 @@ impl Jobs {
                 .unwrap_or_else(|p| p.into_inner())
                 .insert(id, flag.clone());
             self.busy.fetch_add(1, Ordering::Relaxed);
-            let _ = self.db.set_state(id, "running", None);
+            let _ = self.db.set_state(id, JobState::Running, None);
             let me = self.clone();
             let outcome = tokio::task::spawn_blocking(move || me.execute(&job, flag)).await;
             self.busy.fetch_sub(1, Ordering::Relaxed);
@@ -324,22 +233,22 @@ impl Jobs {
                 .remove(&id);
             let shutting = self.shutting_down.load(Ordering::Relaxed);
             let _ = match outcome {
-                Ok(Ok(Some(result))) => self.db.finish(id, "succeeded", None, Some(&result)),
+                Ok(Ok(Some(result))) => self.db.finish(id, JobState::Succeeded, None, Some(&result)),
                 Ok(Ok(None)) if shutting => self.db.set_state(
                     id,
-                    "queued",
+                    JobState::Queued,
                     Some("interrupted by a shutdown; resumes at the next start"),
                 ),
                 Ok(Ok(None)) => self.db.finish(
                     id,
-                    "cancelled",
+                    JobState::Cancelled,
                     Some("cancelled; its finished work is kept"),
                     None,
                 ),
-                Ok(Err(e)) => self.db.finish(id, "failed", Some(&e), None),
+                Ok(Err(e)) => self.db.finish(id, JobState::Failed, Some(&e), None),
                 Err(e) => {
                     self.db
-                        .finish(id, "failed", Some(&format!("the job panicked: {e}")), None)
+                        .finish(id, JobState::Failed, Some(&format!("the job panicked: {e}")), None)
                 }
             };
         }
@@ -351,31 +260,24 @@ impl Jobs {
         job: &JobRow,
         cancel: Arc<AtomicBool>,
     ) -> Result<Option<serde_json::Value>, String> {
-        let p = &job.params;
-        let name = p["name"].as_str().unwrap_or_default();
+        let request: JobRequest = serde_json::from_value(job.params.clone())
+            .map_err(|e| format!("the stored job cannot be read: {e}"))?;
         let db = self.db.clone();
         let id = job.id;
-        match job.kind.as_str() {
-            "generate" => {
-                let map = MapKind::parse(p["map"].as_str().unwrap_or_default()).ok_or("bad map")?;
-                let preset =
-                    Preset::parse(p["preset"].as_str().unwrap_or_default()).ok_or("bad preset")?;
-                let method = match p["method"].as_str() {
-                    Some(m) => Method::parse(m).ok_or("bad method")?,
-                    None => DATASET_METHOD,
-                };
-                let out = self.datasets_dir.join(name);
+        match request {
+            JobRequest::Generate(g) => {
+                let out = self.datasets_dir.join(&g.name);
                 let opts = GenerateOptions {
                     design: Design {
-                        map,
-                        samples: p["samples"].as_u64().unwrap_or(1) as usize,
-                        seed: p["seed"].as_u64().unwrap_or(0),
-                        method,
-                        preset,
+                        map: g.map,
+                        samples: g.samples,
+                        seed: g.seed,
+                        method: g.method,
+                        preset: g.preset,
                         ranges: Ranges::default(),
                     },
                     shard: None,
-                    out: out.clone(),
+                    out,
                     stop_after: None,
                     command: format!("service job {id}"),
                     cancel: Some(cancel),
@@ -385,20 +287,18 @@ impl Jobs {
                 })
                 .map_err(|e| e.to_string())?;
                 Ok(m.complete.then(
-                    || json!({ "dataset": name, "samples": m.sample_count, "counts": m.counts }),
+                    || json!({ "dataset": g.name, "samples": m.sample_count, "counts": m.counts }),
                 ))
             }
-            "train" => {
-                let ds = p["dataset"].as_str().unwrap_or_default();
+            JobRequest::Train(t) => {
                 let data = self
-                    .dataset_dir(ds)
-                    .ok_or_else(|| format!("no dataset named '{ds}'"))?;
-                let out = self.registry.dir().join(name);
+                    .dataset_dir(&t.dataset)
+                    .ok_or_else(|| format!("no dataset named '{}'", t.dataset))?;
+                let out = self.registry.dir().join(&t.name);
                 let config = TrainConfig {
-                    hidden: serde_json::from_value(p["hidden"].clone())
-                        .unwrap_or(TrainConfig::default().hidden),
-                    max_epochs: p["max_epochs"].as_u64().unwrap_or(600) as usize,
-                    seed: p["seed"].as_u64().unwrap_or(2026),
+                    hidden: t.hidden,
+                    max_epochs: t.max_epochs,
+                    seed: t.seed,
                     ..TrainConfig::default()
                 };
                 let opts = TrainOptions {
@@ -416,17 +316,15 @@ impl Jobs {
                 match outcome {
                     TrainOutcome::Interrupted { .. } => Ok(None),
                     TrainOutcome::Finished(meta) => {
-                        self.registry.register(name, &out).map_err(|e| e.detail)?;
-                        let activated = p["activate"].as_bool() == Some(true)
-                            && self.registry.activate(name).is_ok();
+                        self.registry.register(&t.name, &out).map_err(|e| e.detail)?;
+                        let activated = t.activate && self.registry.activate(&t.name).is_ok();
                         Ok(Some(
-                            json!({ "model": name, "map": meta.schema.map.name(), "activated": activated,
+                            json!({ "model": t.name, "map": meta.schema.map.name(), "activated": activated,
                                         "test_metrics": meta.test_metrics, "epochs": meta.curve.len() }),
                         ))
                     }
                 }
             }
-            other => Err(format!("unknown job kind '{other}'")),
         }
     }
 }
@@ -434,7 +332,7 @@ impl Jobs {
 /// Where a job's files live, for the job's answer.
 pub fn job_json(j: &JobRow) -> serde_json::Value {
     json!({
-        "id": j.id, "kind": j.kind, "state": j.state, "params": j.params,
+        "id": j.id, "kind": j.kind, "state": j.state.name(), "params": j.params,
         "progress": { "done": j.done, "total": j.total },
         "message": j.message, "result": j.result, "created": j.created, "updated": j.updated,
     })

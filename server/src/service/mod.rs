@@ -8,6 +8,7 @@
 //! model they started with.
 
 mod db;
+mod job_types;
 mod jobs;
 mod metrics;
 mod openapi;
@@ -31,7 +32,8 @@ use axum::response::{IntoResponse, Response};
 use axum::routing::{get, post};
 use axum::{Json, Router};
 use db::Db;
-use jobs::{job_json, JobRequest};
+use job_types::JobRequest;
+use jobs::job_json;
 use metrics::{EndpointLabels, RequestLabels};
 use problem::ApiJson;
 use serde_json::json;
@@ -269,10 +271,11 @@ fn job_id(raw: &str) -> Result<i64, Problem> {
 
 async fn create_job(
     State(state): State<AppState>,
-    ApiJson(req): ApiJson<JobRequest>,
+    ApiJson(body): ApiJson<serde_json::Value>,
 ) -> Result<Response, Problem> {
-    let params = state.jobs.validate(&req)?;
-    let id = state.jobs.submit(params)?;
+    let req = JobRequest::parse(body)?;
+    state.jobs.validate(&req)?;
+    let id = state.jobs.submit(&req)?;
     let job = get_job_row(&state, id)?;
     let mut r = (StatusCode::ACCEPTED, Json(job_json(&job))).into_response();
     if let Ok(v) = HeaderValue::from_str(&format!("/v1/jobs/{id}")) {

@@ -38,6 +38,7 @@ fn with_problems(mut responses: Value) -> Value {
 }
 
 pub fn spec() -> Value {
+    let train = controller::model::TrainConfig::default();
     let secured = json!([{ "bearer": [] }]);
     let id =
         json!([{ "name": "id", "in": "path", "required": true, "schema": { "type": "integer" } }]);
@@ -140,13 +141,19 @@ pub fn spec() -> Value {
                     "search": { "$ref": "#/components/schemas/SearchReport" } } },
                 "Scene": { "type": "object", "description": "a scene (SPEC section 2); numerics.method is sph (default) or grid" },
                 "Result": { "type": "object", "description": "a result (SPEC section 3); a free object adds pose and velocity, a compliant object or hand adds deformation, and effects/timings name every optional effect that ran" },
-                "JobRequest": { "type": "object", "additionalProperties": false, "required": ["kind", "name"], "properties": {
-                    "kind": { "type": "string", "enum": ["generate", "train"] }, "name": { "type": "string", "pattern": "^[A-Za-z0-9][A-Za-z0-9._-]{0,63}$" },
-                    "map": { "type": "string", "enum": ["preshape", "approach"] }, "samples": { "type": "integer", "minimum": 1 },
-                    "seed": { "type": "integer" }, "preset": { "$ref": "#/components/schemas/Preset" },
-                    "method": { "type": "string", "enum": ["grid", "sph"], "default": "grid", "description": "fluid method of a generate job's samples" },
-                    "dataset": { "type": "string" }, "hidden": { "type": "array", "items": { "type": "integer" } },
-                    "max_epochs": { "type": "integer" }, "activate": { "type": "boolean" } } },
+                "JobRequest": { "oneOf": [
+                    { "$ref": "#/components/schemas/GenerateJob" }, { "$ref": "#/components/schemas/TrainJob" } ],
+                    "discriminator": { "propertyName": "kind" } },
+                "GenerateJob": { "type": "object", "additionalProperties": false, "required": ["kind", "name", "map", "samples"], "properties": {
+                    "kind": { "const": "generate" }, "name": { "type": "string", "pattern": "^[A-Za-z0-9][A-Za-z0-9._-]{0,63}$" },
+                    "map": { "type": "string", "enum": ["preshape", "approach"] }, "samples": { "type": "integer", "minimum": 1, "maximum": 100000 },
+                    "seed": { "type": "integer", "default": 0 }, "preset": { "$ref": "#/components/schemas/Preset" },
+                    "method": { "type": "string", "enum": ["grid", "sph"], "default": "grid", "description": "fluid method of the samples" } } },
+                "TrainJob": { "type": "object", "additionalProperties": false, "required": ["kind", "name", "dataset"], "properties": {
+                    "kind": { "const": "train" }, "name": { "type": "string", "pattern": "^[A-Za-z0-9][A-Za-z0-9._-]{0,63}$" },
+                    "dataset": { "type": "string" }, "hidden": { "type": "array", "items": { "type": "integer" }, "default": train.hidden },
+                    "max_epochs": { "type": "integer", "default": train.max_epochs }, "seed": { "type": "integer", "default": train.seed },
+                    "activate": { "type": "boolean", "default": false } } },
                 "Job": { "type": "object", "properties": {
                     "id": { "type": "integer" }, "kind": { "type": "string" },
                     "state": { "type": "string", "enum": ["queued", "running", "cancelling", "cancelled", "succeeded", "failed"] },

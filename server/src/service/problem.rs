@@ -113,7 +113,7 @@ fn path_of(path: &serde_path_to_error::Path) -> String {
 pub fn parse_body<T: DeserializeOwned>(bytes: &[u8]) -> Result<T, Problem> {
     let mut de = serde_json::Deserializer::from_slice(bytes);
     let value: T = serde_path_to_error::deserialize(&mut de).map_err(|e| {
-        let field = path_of(e.path());
+        let field = field_of(e.path(), &e.inner().to_string());
         let inner = e.into_inner();
         let detail = inner.to_string();
         if inner.is_syntax() || inner.is_eof() {
@@ -125,6 +125,28 @@ pub fn parse_body<T: DeserializeOwned>(bytes: &[u8]) -> Result<T, Problem> {
     de.end()
         .map_err(|e| Problem::bad_request("body", format!("malformed JSON: {e}")))?;
     Ok(value)
+}
+
+/// The field a serde error is about: its path, or for an error at the top of the body the field
+/// its message names (serde reports a missing field at the object that lacks it).
+fn field_of(path: &serde_path_to_error::Path, message: &str) -> String {
+    let at = path_of(path);
+    if at != "body" {
+        return at;
+    }
+    ["missing field `", "unknown field `"]
+        .iter()
+        .find_map(|p| message.strip_prefix(p))
+        .and_then(|rest| rest.split('`').next())
+        .map_or(at, str::to_string)
+}
+
+/// Reads an already parsed JSON value into `T`, with the field of any error (a 422).
+pub fn parse_value<T: DeserializeOwned>(value: serde_json::Value) -> Result<T, Problem> {
+    serde_path_to_error::deserialize(value).map_err(|e| {
+        let detail = e.inner().to_string();
+        Problem::unprocessable(field_of(e.path(), &detail), detail)
+    })
 }
 
 impl<S, T> FromRequest<S> for ApiJson<T>

@@ -5,15 +5,15 @@ use super::problem::{ApiJson, Problem};
 use super::AppState;
 use axum::extract::State;
 use axum::Json;
-use controller::dataset::{MapKind, SampleResult};
+use controller::dataset::MapKind;
 use controller::model::{
-    Mode, ModelError, Models, Query, RefineConfig, RefineReport, Settings, Simulated, MOMENT_FLOOR,
+    prove_scene, Mode, ModelError, Models, Query, RefineConfig, RefineReport, Settings, Simulated,
+    Source, MOMENT_FLOOR,
 };
 use serde::{Deserialize, Serialize};
 use sim::scene::spec::{HandSpec, ObjectSpec, PalmSpec, ShapeKind};
 use sim::scene::{Preset, SceneSpec};
 use sim::units::Real;
-use sim::SimError;
 
 /// Largest desired moment accepted (N m per metre); the datasets' moments are below 2.
 const MAX_DESIRED: Real = 100.0;
@@ -44,14 +44,16 @@ pub struct PreshapeRequest {
     pub desired: Desired,
     pub object: ObjectSpec,
     pub palm: PalmSpec,
+    /// The preset the answer is proven at; by default the one the model's samples were
+    /// simulated at.
     #[serde(default)]
-    pub preset: Option<String>,
+    pub preset: Option<Preset>,
     #[serde(default)]
     pub hand: Option<HandGeometry>,
     /// `mlp`, `tandem`, `search` or `search+refine` (the default when a surrogate is
     /// loaded: the only mode several times more accurate than the plain MLP).
     #[serde(default)]
-    pub mode: Option<String>,
+    pub mode: Option<Mode>,
     /// Candidates simulated in the search modes (default 2).
     #[serde(default)]
     pub k: Option<usize>,
@@ -72,12 +74,14 @@ pub struct ApproachRequest {
     pub desired: Desired,
     pub object: ObjectSpec,
     pub preshape: Preshape,
+    /// The preset the answer is proven at; by default the one the model's samples were
+    /// simulated at.
     #[serde(default)]
-    pub preset: Option<String>,
+    pub preset: Option<Preset>,
     #[serde(default)]
     pub hand: Option<HandGeometry>,
     #[serde(default)]
-    pub mode: Option<String>,
+    pub mode: Option<Mode>,
     #[serde(default)]
     pub k: Option<usize>,
     #[serde(default)]
@@ -145,18 +149,6 @@ pub struct ApproachAnswer {
     pub extrapolation: bool,
     pub extrapolated: Vec<String>,
     pub search: SearchReport,
-}
-
-fn preset_of(p: &Option<String>) -> Result<Preset, Problem> {
-    match p {
-        None => Ok(Preset::Fast),
-        Some(s) => Preset::parse(s).ok_or_else(|| {
-            Problem::unprocessable(
-                "preset",
-                format!("unknown preset '{s}'; expected fast, standard or accurate"),
-            )
-        }),
-    }
 }
 
 fn check_desired(d: &Desired) -> Result<(), Problem> {
@@ -279,7 +271,7 @@ pub struct SearchReport {
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct CandidateReport {
-    pub source: String,
+    pub source: Source,
     pub joints_deg: [Real; 4],
     pub palm: PalmAnswer,
     /// What the forward surrogate predicted (not simulated); null for the plain MLP mode.
@@ -291,86 +283,41 @@ pub struct CandidateReport {
     pub note: Option<String>,
 }
 
-fn mode_of(m: &Option<String>, has_surrogate: bool) -> Result<Mode, Problem> {
-    match m {
-        None => Ok(if has_surrogate {
-            Mode::SearchRefine
-        } else {
-            Mode::Mlp
-        }),
-        Some(s) => Mode::parse(s).ok_or_else(|| {
-            Problem::unprocessable(
-                "mode",
-                format!("unknown mode '{s}'; expected mlp, tandem, search or search+refine"),
-            )
-        }),
-    }
+/// The mode asked for, else `search+refine` when a surrogate is loaded (the only mode several
+/// times more accurate than the plain MLP), else `mlp`.
+fn mode_of(m: Option<Mode>, has_surrogate: bool) -> Mode {
+    m.unwrap_or(if has_surrogate {
+        Mode::SearchRefine
+    } else {
+        Mode::Mlp
+    })
 }
 
 fn finite(v: Real) -> Option<Real> {
     v.is_finite().then_some(v)
 }
 
-/// The simulator for the service: the target quantity of the answer's scene, stopped at the
-/// request's deadline.
+/// The simulator for the service: the answer's scene proven by the same rule as the datasets
+/// and `preshape evaluate` ([`prove_scene`]), stopped at the request's deadline.
 fn simulate_until(
     target: controller::model::Target,
+    min_contact_time_s: Real,
     deadline: std::time::Instant,
     limit_s: f64,
 ) -> impl Fn(SceneSpec) -> Simulated + Sync {
     move |spec| {
-        let t0 = std::time::Instant::now();
         let stop = || {
             (std::time::Instant::now() > deadline)
                 .then(|| format!("the request's time limit of {limit_s} s passed"))
         };
-        let run = sim::Scene::check(&spec)
-            .map_err(SimError::from)
-            .and_then(|scene| sim::start(scene)?.run_or_stop(&stop));
-        let mut out = Simulated {
-            moment_z: None,
-            end_window_moment_z: None,
-            end_reason: None,
-            contact_time_s: None,
-            note: None,
-            wall_time_s: 0.0,
-            stopped: false,
-            stable: None,
-        };
-        match run {
-            Ok(r) => {
-                out.moment_z = Some(target.of(&SampleResult::from_result(&r)));
-                out.end_window_moment_z = Some(r.moment_z);
-                out.end_reason = Some(r.end_reason.name().to_string());
-                out.contact_time_s = r.contact_time_s;
-                out.stable = Some(r.diagnostics.stable);
-                if !r.diagnostics.stable {
-                    out.note = Some(format!(
-                        "the re-simulation ended unstable (density {:.1}% off rest, Mach {:.2}): no proof",
-                        100.0 * r.diagnostics.max_density_deviation,
-                        r.diagnostics.max_mach
-                    ));
-                }
-                if r.contact_time_s.is_none() {
-                    out.note = Some(
-                        "the fingers did not touch the object within the simulated time".into(),
-                    );
-                }
-            }
-            Err(SimError::Stopped { time_s, reason }) => {
-                out.stopped = true;
-                out.note = Some(format!("stopped at t = {time_s:.3} s: {reason}"));
-            }
-            Err(e) => out.note = Some(format!("this hand could not be simulated: {e}")),
-        }
-        out.wall_time_s = t0.elapsed().as_secs_f64();
-        out
+        prove_scene(spec, target, min_contact_time_s, Some(&stop))
     }
 }
 
 /// How a request wants to be answered.
 struct Asked {
-    mode: Option<String>,
+    mode: Option<Mode>,
+    preset: Option<Preset>,
     k: Option<usize>,
     refine_budget_s: Option<f64>,
 }
@@ -379,7 +326,6 @@ async fn recommend(
     state: &AppState,
     query: Query,
     hand: HandSpec,
-    preset: Preset,
     asked: Asked,
 ) -> Result<Proven, Problem> {
     let map = query.map();
@@ -388,7 +334,8 @@ async fn recommend(
     })?;
     let surrogate = state.registry.surrogate(map);
     let tandem = state.registry.tandem(map);
-    let mode = mode_of(&asked.mode, surrogate.is_some())?;
+    let mode = mode_of(asked.mode, surrogate.is_some());
+    let preset = asked.preset.unwrap_or(model.checkpoint.meta.dataset.preset);
     if mode.needs_surrogate() && surrogate.is_none() {
         return Err(Problem::unprocessable(
             "mode",
@@ -430,6 +377,7 @@ async fn recommend(
         .run(timeout, move |deadline| {
             let simulate = simulate_until(
                 m.checkpoint.meta.schema.target,
+                m.checkpoint.meta.min_contact_time_s,
                 deadline,
                 timeout.as_secs_f64(),
             );
@@ -480,10 +428,8 @@ async fn recommend(
             .candidates
             .iter()
             .map(|c| {
-                c.simulated
-                    .note
-                    .clone()
-                    .unwrap_or_else(|| "no stable result".into())
+                let note = c.simulated.note.as_deref().unwrap_or("no stable result");
+                format!("{}: {note}", c.candidate.source)
             })
             .collect();
         return Err(Problem::new(
@@ -551,7 +497,7 @@ async fn recommend(
         outputs: best.candidate.outputs.clone(),
         hand: best.candidate.hand.clone(),
     };
-    let extrapolated = if best.candidate.source == "mlp" {
+    let extrapolated = if best.candidate.source == Source::Mlp {
         prediction.extrapolated
     } else {
         Vec::new()
@@ -593,7 +539,6 @@ pub async fn preshape(
     ApiJson(req): ApiJson<PreshapeRequest>,
 ) -> Result<Json<PreshapeAnswer>, Problem> {
     check_desired(&req.desired)?;
-    let preset = preset_of(&req.preset)?;
     check_object(&req.object)?;
     check_reachable(&req.object, &req.desired)?;
     let template = trained_hand(&state, MapKind::Preshape)?;
@@ -606,10 +551,11 @@ pub async fn preshape(
     };
     let asked = Asked {
         mode: req.mode,
+        preset: req.preset,
         k: req.k,
         refine_budget_s: req.refine_budget_s,
     };
-    let p = recommend(&state, query, hand, preset, asked).await?;
+    let p = recommend(&state, query, hand, asked).await?;
     Ok(Json(PreshapeAnswer {
         joints_deg: p.answer.hand.joints_deg,
         extrapolation: !p.extrapolated.is_empty(),
@@ -625,7 +571,6 @@ pub async fn approach(
     ApiJson(req): ApiJson<ApproachRequest>,
 ) -> Result<Json<ApproachAnswer>, Problem> {
     check_desired(&req.desired)?;
-    let preset = preset_of(&req.preset)?;
     check_object(&req.object)?;
     check_reachable(&req.object, &req.desired)?;
     if let Some(k) = req
@@ -648,10 +593,11 @@ pub async fn approach(
     };
     let asked = Asked {
         mode: req.mode,
+        preset: req.preset,
         k: req.k,
         refine_budget_s: req.refine_budget_s,
     };
-    let p = recommend(&state, query, hand, preset, asked).await?;
+    let p = recommend(&state, query, hand, asked).await?;
     let h = &p.answer.hand;
     Ok(Json(ApproachAnswer {
         palm: PalmAnswer {

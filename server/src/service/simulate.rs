@@ -16,16 +16,15 @@ pub async fn run_scene(
     let out = state
         .pool
         .run(timeout, move |deadline| {
-            let scene = sim::Scene::check(&spec)?;
-            let mut s = sim::start(scene)?;
-            s.run_or_stop(&|| {
+            let stop = || {
                 (Instant::now() > deadline).then(|| {
                     format!(
                         "the request's time limit of {} s passed",
                         timeout.as_secs_f64()
                     )
                 })
-            })
+            };
+            sim::run_spec(&spec, Some(&stop))
         })
         .await?;
     state.metrics.simulations.inc();

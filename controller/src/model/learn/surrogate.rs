@@ -5,10 +5,11 @@
 //! checkpoint per member in `member-K/`.
 
 use super::checkpoint::{read_json, write_json, Checkpoint};
-use super::error::ModelError;
+use super::config::TrainConfig;
 use super::schema::{FeatureSchema, Role, Target};
-use super::train::{train, EpochProgress, TrainConfig, TrainOptions, TrainOutcome};
+use super::train::{train, EpochProgress, TrainOptions, TrainOutcome};
 use crate::dataset::MapKind;
+use crate::model::error::ModelError;
 use burn::tensor::{Device, Tensor, TensorData};
 use serde::{Deserialize, Serialize};
 use sim::units::Real;

@@ -2,8 +2,8 @@
 //! and the queries and answers of the two inverse maps (thesis section 5.1). The same functions
 //! turn a dataset sample and a live query into inputs, so training and serving cannot drift.
 
-use super::error::ModelError;
 use crate::dataset::{base_angle_for_aperture, object_features, MapKind, Sample, SampleResult};
+use crate::model::error::ModelError;
 use serde::{Deserialize, Serialize};
 use sim::scene::spec::{HandSpec, ObjectSpec, PalmSpec};
 use sim::units::Real;

@@ -12,14 +12,16 @@
 use super::checkpoint::{
     load_weights, read_json, save_weights, write_json, Checkpoint, Split, WEIGHTS_FILE,
 };
-use super::error::ModelError;
+use super::config::EpochRecord;
+use super::free::Free;
 use super::mlp::{Activation, Mlp, MlpConfig};
 use super::normalise::Standardiser;
+use super::objective::{candidate_at, Candidate, Objective, Source};
 use super::schema::{FeatureSchema, Query, Role, Target};
-use super::search::{candidate_at, Candidate, Free, Objective};
 use super::surrogate::Ensemble;
-use super::train::{epoch_order, EpochRecord};
+use super::train::epoch_order;
 use crate::dataset::{read_dataset, MapKind};
+use crate::model::error::ModelError;
 use burn::module::Module;
 use burn::optim::{AdamConfig, GradientsParams, ModuleOptimizer};
 use burn::tensor::{activation, Device, Tensor, TensorData};
@@ -427,6 +429,6 @@ impl Tandem {
         )?;
         let u: Vec<f32> = unit(&self.model, x).into_data().iter::<f32>().collect();
         let u: [f64; 4] = std::array::from_fn(|k| u[k] as f64);
-        candidate_at(ens, q, template, &free_of(&self.meta), &u, "tandem")
+        candidate_at(ens, q, template, &free_of(&self.meta), &u, Source::Tandem)
     }
 }

@@ -1,9 +1,9 @@
 //! Inference: a loaded checkpoint answers queries, one at a time or in batches, and builds the
 //! scene that proves an answer by simulation.
 
-use super::checkpoint::Checkpoint;
-use super::error::ModelError;
-use super::schema::{Answer, FeatureSchema, Query};
+use crate::model::error::ModelError;
+use crate::model::learn::checkpoint::Checkpoint;
+use crate::model::learn::schema::{Answer, FeatureSchema, Query};
 use burn::tensor::{Device, Tensor, TensorData};
 use serde::{Deserialize, Serialize};
 use sim::scene::spec::HandSpec;

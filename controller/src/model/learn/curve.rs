@@ -1,7 +1,7 @@
 //! The training curve as data (`curve.csv`) and as a picture (`curve.png`).
 
-use super::error::ModelError;
-use super::train::EpochRecord;
+use super::config::EpochRecord;
+use crate::model::error::ModelError;
 use plotters::prelude::*;
 use std::path::Path;
 

@@ -11,17 +11,20 @@
 //! Every moment reported as simulated comes from the simulator; surrogate values are labelled
 //! `predicted`.
 
-use super::checkpoint::Checkpoint;
-use super::error::ModelError;
+use super::proof::{Evaluated, Simulate};
 use super::refine::{refine, RefineConfig, RefineReport};
-use super::schema::{Answer, Query};
-use super::search::{search, Candidate, SearchConfig};
-use super::surrogate::Ensemble;
-use super::tandem::Tandem;
+use super::search::{search, SearchConfig};
+use crate::model::error::ModelError;
+use crate::model::learn::checkpoint::Checkpoint;
+use crate::model::learn::free::forward_row;
+use crate::model::learn::objective::{Candidate, Source};
+use crate::model::learn::schema::{Answer, Query};
+use crate::model::learn::surrogate::Ensemble;
+use crate::model::learn::tandem::Tandem;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use sim::scene::spec::HandSpec;
-use sim::scene::{Preset, SceneSpec};
+use sim::scene::Preset;
 use sim::units::Real;
 use std::time::Instant;
 
@@ -56,32 +59,6 @@ impl Mode {
     }
 }
 
-/// What a simulation of a candidate gave.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Simulated {
-    /// The model's target quantity, simulated; `None` when the scene could not be simulated.
-    pub moment_z: Option<Real>,
-    /// The result's end-window moment and end reason, for reference.
-    pub end_window_moment_z: Option<Real>,
-    pub end_reason: Option<String>,
-    pub contact_time_s: Option<Real>,
-    pub note: Option<String>,
-    pub wall_time_s: f64,
-    /// The run was stopped by its caller (a deadline), not finished.
-    pub stopped: bool,
-    /// The run's `diagnostics.stable`; `None` when there was no run. An unstable run is no
-    /// proof: its candidate gets no error and is never chosen.
-    #[serde(default)]
-    pub stable: Option<bool>,
-}
-
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Evaluated {
-    pub candidate: Candidate,
-    pub simulated: Simulated,
-    pub abs_error: Option<Real>,
-}
-
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Recommendation {
     pub mode: Mode,
@@ -101,9 +78,6 @@ impl Recommendation {
         &self.candidates[self.chosen]
     }
 }
-
-/// Simulates a scene the way the samples were simulated and returns the target quantity.
-pub type Simulate<'a> = &'a (dyn Fn(SceneSpec) -> Simulated + Sync);
 
 /// The networks a recommendation may use: the inverse MLP always, the surrogate for every mode
 /// but `mlp`, the tandem for `tandem` (and as a further seed of `search`).
@@ -176,7 +150,7 @@ pub fn recommend(
     settings.refine.check()?;
     let mlp = inverse.predict(q)?;
     let mut candidates = vec![Candidate {
-        source: "mlp".into(),
+        source: Source::Mlp,
         hand: mlp.answer.hand.clone(),
         outputs: mlp.answer.outputs.clone(),
         predicted: Real::NAN,
@@ -199,10 +173,7 @@ pub fn recommend(
             )
         })?;
         // The surrogate's view of the MLP's answer, for the report.
-        if let Some(p) = ens
-            .predict(&[super::search::forward_row(q, &candidates[0].hand)])
-            .first()
-        {
+        if let Some(p) = ens.predict(&[forward_row(q, &candidates[0].hand)]).first() {
             candidates[0].predicted = p.0;
             candidates[0].predicted_std = p.1;
         }
@@ -231,9 +202,9 @@ pub fn recommend(
                 reason = "the tandem's answer overlaps the object or leaves the tank; the plain MLP's answer instead".into();
             }
         } else {
-            let mut seeds = vec![("mlp".to_string(), mlp.answer.clone())];
+            let mut seeds = vec![(Source::Mlp, mlp.answer.clone())];
             if let Some(t) = &tandem {
-                seeds.push(("tandem".into(), answer_of(t)));
+                seeds.push((Source::Tandem, answer_of(t)));
             }
             let found = search(
                 ens,
@@ -305,25 +276,4 @@ pub fn recommend(
         simulation_time_s: t1.elapsed().as_secs_f64(),
         refine: refine_report,
     })
-}
-
-/// The simulator as the datasets use it: the target quantity of a clean run, or why not.
-pub fn simulate_like_samples(
-    target: super::schema::Target,
-    min_contact_time_s: Real,
-) -> impl Fn(SceneSpec) -> Simulated + Sync {
-    move |spec| {
-        let t0 = Instant::now();
-        let s = crate::dataset::simulate_spec(0, spec, min_contact_time_s);
-        Simulated {
-            moment_z: s.result.as_ref().map(|r| target.of(r)),
-            end_window_moment_z: s.result.as_ref().map(|r| r.moment_z),
-            end_reason: s.result.as_ref().map(|r| r.end_reason.name().to_string()),
-            contact_time_s: s.result.as_ref().and_then(|r| r.contact_time_s),
-            note: s.reason,
-            wall_time_s: t0.elapsed().as_secs_f64(),
-            stopped: false,
-            stable: s.result.as_ref().map(|r| r.diagnostics.stable),
-        }
-    }
 }

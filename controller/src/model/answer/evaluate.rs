@@ -4,14 +4,15 @@
 //! Parameter error is reported as a diagnostic only: the inverse is many-to-one, so a right
 //! moment from other joint angles is a right answer.
 
-use super::checkpoint::Checkpoint;
-use super::error::ModelError;
-use super::recommend::{recommend, simulate_like_samples, Mode, Models, Recommendation, Settings};
+use super::proof::{simulate_like_samples, MOMENT_FLOOR};
+use super::recommend::{recommend, Mode, Models, Recommendation, Settings};
 use super::refine::RefineConfig;
-use super::schema::{Encoding, Query};
-use super::surrogate::Ensemble;
-use super::tandem::Tandem;
 use crate::dataset::{read_dataset, Sample};
+use crate::model::error::ModelError;
+use crate::model::learn::checkpoint::Checkpoint;
+use crate::model::learn::schema::{Encoding, Query};
+use crate::model::learn::surrogate::Ensemble;
+use crate::model::learn::tandem::Tandem;
 use plotters::prelude::*;
 use serde::{Deserialize, Serialize};
 use sim::scene::Preset;
@@ -39,11 +40,6 @@ pub struct EvalOptions {
     /// Budget and limits of `search+refine`.
     pub refine: RefineConfig,
 }
-
-/// Moments below this (N m per metre) count as zero: relative error and direction are not
-/// defined for them. It is 0.4% of the datasets' moment spread (0.27) and the refinement's
-/// absolute tolerance.
-pub const MOMENT_FLOOR: Real = 1e-3;
 
 /// One held-out target, as in the thesis's tables 5.1 and 5.3.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -318,7 +314,7 @@ fn eval_row(
     row.tried = r.candidates.iter().map(|c| c.simulated.moment_z).collect();
     row.refine = r.refine.clone();
     let best = r.best();
-    row.source = best.candidate.source.clone();
+    row.source = best.candidate.source.to_string();
     row.params_model = best.candidate.outputs.clone();
     row.sim_wall_time_s = best.simulated.wall_time_s;
     row.note = best.simulated.note.clone();

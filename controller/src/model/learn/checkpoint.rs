@@ -4,12 +4,12 @@
 //! whose weights were changed, truncated or never finished is detected before anything of it
 //! is loaded.
 
-use super::error::ModelError;
+use super::config::{EpochRecord, TrainConfig};
 use super::mlp::{Mlp, MlpConfig};
 use super::normalise::Standardiser;
 use super::schema::FeatureSchema;
-use super::train::{EpochRecord, TrainConfig};
 use crate::dataset::sha256_hex;
+use crate::model::error::ModelError;
 use burn::module::Module;
 use burn::tensor::Device;
 use serde::{Deserialize, Serialize};
@@ -142,14 +142,14 @@ pub fn load_weights(
 }
 
 /// Writes `v` as pretty JSON to `path` through a temporary file.
-pub(super) fn write_json<T: Serialize>(path: &Path, v: &T) -> Result<(), ModelError> {
+pub(crate) fn write_json<T: Serialize>(path: &Path, v: &T) -> Result<(), ModelError> {
     let json = serde_json::to_vec_pretty(v)
         .map_err(|e| ModelError::invalid("json", format!("{}: {e}", path.display())))?;
     write_atomic(path, &json)
 }
 
 /// Reads a JSON file of a model directory; unreadable JSON is a corrupt model.
-pub(super) fn read_json<T: serde::de::DeserializeOwned>(path: &Path) -> Result<T, ModelError> {
+pub(crate) fn read_json<T: serde::de::DeserializeOwned>(path: &Path) -> Result<T, ModelError> {
     let text = std::fs::read_to_string(path).map_err(|e| ModelError::io(path, e))?;
     serde_json::from_str(&text).map_err(|e| {
         let name = path.file_name().map(|n| n.to_string_lossy().into_owned());

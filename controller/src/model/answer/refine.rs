@@ -19,11 +19,13 @@
 //! rule (the simulated miss within tolerance, or the budget spent) is the caller's, so the loop
 //! is written out here.
 
-use super::error::ModelError;
-use super::recommend::Evaluated;
-use super::schema::Query;
-use super::search::{candidate_at, slope, Candidate, Feasible, Free};
-use super::surrogate::Ensemble;
+use super::proof::{Evaluated, MOMENT_FLOOR};
+use super::search::Feasible;
+use crate::model::error::ModelError;
+use crate::model::learn::free::Free;
+use crate::model::learn::objective::{candidate_at, slope, Candidate, Source};
+use crate::model::learn::schema::Query;
+use crate::model::learn::surrogate::Ensemble;
 use serde::{Deserialize, Serialize};
 use sim::scene::spec::HandSpec;
 use sim::units::Real;
@@ -49,7 +51,7 @@ impl Default for RefineConfig {
             budget_s: None,
             max_simulations: 8,
             rel_tolerance: 0.02,
-            abs_tolerance: super::evaluate::MOMENT_FLOOR,
+            abs_tolerance: MOMENT_FLOOR,
         }
     }
 }
@@ -145,8 +147,8 @@ impl Refinement<'_> {
             }
         }
         let u: [f64; 4] = std::array::from_fn(|k| (origin[k] + t * direction[k]).clamp(0.0, 1.0));
-        let source = format!("refine {}", self.out.len() + 1);
-        let c = candidate_at(self.ens, self.q, self.template, &self.free, &u, &source)
+        let source = Source::Refine(self.out.len() + 1);
+        let c = candidate_at(self.ens, self.q, self.template, &self.free, &u, source)
             .map_err(|e| Ended::Done(e.to_string()))?;
         let e = (self.simulate)(c);
         let n = (self.sims_before + self.out.len()) as f64;
@@ -269,7 +271,7 @@ impl Refinement<'_> {
 
 /// Refines from the simulated candidates `done`; `simulate` proves a new candidate. Returns
 /// the new candidates, all simulated, and the report.
-pub(super) fn refine(
+pub(crate) fn refine(
     ens: &Ensemble,
     q: &Query,
     template: &HandSpec,

@@ -1,0 +1,85 @@
+//! Proving an answer: simulating its scene the way the training samples were simulated and
+//! labelled, the one rule that `/v1/preshape`, `/v1/approach` and `preshape evaluate` share.
+
+use crate::dataset::label;
+use crate::model::learn::objective::Candidate;
+use crate::model::learn::schema::Target;
+use serde::{Deserialize, Serialize};
+use sim::scene::SceneSpec;
+use sim::units::Real;
+use sim::SimError;
+use std::time::Instant;
+
+/// Moments below this (N m per metre) count as zero: relative error and direction are not
+/// defined for them. It is 0.4% of the datasets' moment spread (0.27) and the refinement's
+/// absolute tolerance.
+pub const MOMENT_FLOOR: Real = 1e-3;
+
+/// What a simulation of a candidate gave.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Simulated {
+    /// The model's target quantity, simulated; `None` when the scene could not be simulated.
+    pub moment_z: Option<Real>,
+    /// The result's end-window moment and end reason, for reference.
+    pub end_window_moment_z: Option<Real>,
+    pub end_reason: Option<String>,
+    pub contact_time_s: Option<Real>,
+    pub note: Option<String>,
+    pub wall_time_s: f64,
+    /// The run was stopped by its caller (a deadline), not finished.
+    pub stopped: bool,
+    /// The run's `diagnostics.stable`; `None` when there was no run. An unstable run is no
+    /// proof: its candidate gets no error and is never chosen.
+    #[serde(default)]
+    pub stable: Option<bool>,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Evaluated {
+    pub candidate: Candidate,
+    pub simulated: Simulated,
+    pub abs_error: Option<Real>,
+}
+
+/// Simulates a scene the way the samples were simulated and returns the target quantity.
+pub type Simulate<'a> = &'a (dyn Fn(SceneSpec) -> Simulated + Sync);
+
+/// A stop condition asked before every time step; a reason ends the run (a deadline passed).
+pub type Stop<'a> = &'a (dyn Fn() -> Option<String> + Sync);
+
+/// Simulates `spec` and labels it as the datasets do (usable when the fingers touch the object,
+/// not before `min_contact_time_s`), reporting the model's `target` quantity; with `stop`, the
+/// run ends early when it gives a reason.
+pub fn prove_scene(
+    spec: SceneSpec,
+    target: Target,
+    min_contact_time_s: Real,
+    stop: Option<Stop>,
+) -> Simulated {
+    let t0 = Instant::now();
+    let outcome = match stop {
+        Some(stop) => sim::run_spec(&spec, Some(stop)),
+        None => sim::run_spec(&spec, None),
+    };
+    let stopped = matches!(outcome, Err(SimError::Stopped { .. }));
+    let s = label(0, spec, outcome, min_contact_time_s);
+    let r = s.result.as_ref();
+    Simulated {
+        moment_z: r.map(|r| target.of(r)),
+        end_window_moment_z: r.map(|r| r.moment_z),
+        end_reason: r.map(|r| r.end_reason.name().to_string()),
+        contact_time_s: r.and_then(|r| r.contact_time_s),
+        note: s.reason,
+        wall_time_s: t0.elapsed().as_secs_f64(),
+        stopped,
+        stable: r.map(|r| r.diagnostics.stable),
+    }
+}
+
+/// The simulator as the datasets use it, run to its end: [`prove_scene`] without a stop.
+pub fn simulate_like_samples(
+    target: Target,
+    min_contact_time_s: Real,
+) -> impl Fn(SceneSpec) -> Simulated + Sync {
+    move |spec| prove_scene(spec, target, min_contact_time_s, None)
+}
