@@ -1,4 +1,4 @@
-//! The preshape service, and a loopback HTTP client for its socket tests and load benchmark.
+//! The preshape service: the HTTP API, its jobs, model registry and simulation pool. The
+//! command line, its benchmarks and their loopback client live in the `preshape` binary.
 
-pub mod loopback;
 pub mod service;

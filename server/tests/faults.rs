@@ -4,7 +4,9 @@
 //! training; a minute of mixed requests and jobs loses no job, answers no 500 and keeps its
 //! memory flat.
 
-use server::loopback;
+// The binary's loopback client, shared by source with its load benchmark.
+#[path = "../src/cli/loopback.rs"]
+mod loopback;
 use std::io::{BufRead, BufReader};
 use std::net::SocketAddr;
 use std::path::Path;

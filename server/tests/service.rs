@@ -10,7 +10,9 @@ use axum::Router;
 use controller::model::{Checkpoint, Query};
 use http_body_util::BodyExt;
 use serde_json::{json, Value};
-use server::loopback;
+// The binary's loopback client, shared by source with its load benchmark.
+#[path = "../src/cli/loopback.rs"]
+mod loopback;
 use server::service::{self, AppState, Config};
 use sim::scene::Preset;
 use std::path::{Path, PathBuf};

@@ -23,6 +23,14 @@ pub fn gap(
     )
 }
 
+/// The gap between the hand, moved by its kinematics to time `t`, and the object as placed at
+/// the start (m); `None` without both. What a scene designer asks before running anything.
+pub fn gap_at(scene: &Scene, t: Real) -> Option<Real> {
+    let hand = scene.hand.as_ref()?;
+    let outline = crate::bodies::hand_outline(hand, scene.spacing);
+    gap(scene, &outline, &hand.links_at(t))
+}
+
 /// When the hand's exact kinematics bring it within the contact gap of the object as placed at
 /// the start, or `duration_s`: the predicted end of the run (a free object may end it sooner).
 pub fn predicted_end_time(scene: &Scene, outline: &[(usize, Vec2)]) -> Real {

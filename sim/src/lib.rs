@@ -12,30 +12,37 @@
 //! particles; [`Simulation::run`] steps to contact or `duration_s` and returns a [`SimResult`];
 //! [`output`] writes pictures and ParaView files.
 
-pub mod bodies;
 pub mod contact;
 pub mod effects;
 pub mod error;
-pub mod fluid;
-pub mod geometry;
-pub mod grid;
 pub mod hand;
-pub mod kernel;
 pub mod measure;
-pub mod neighbors;
 pub mod output;
-pub mod physics;
 pub mod result;
 pub mod run;
 pub mod scene;
-pub mod simulation;
 pub mod solver;
 pub mod study;
-pub mod summary;
 pub mod units;
+
+/// The methods' insides: public only with the `internals` feature, for the cross-crate physics
+/// tests that set up flows and probe the grid directly; users go through [`run`], [`Solver`]
+/// and the scene and result types.
+macro_rules! internal_modules {
+    ($($name:ident),* $(,)?) => {
+        $(
+            #[cfg(feature = "internals")]
+            pub mod $name;
+            #[cfg(not(feature = "internals"))]
+            pub(crate) mod $name;
+        )*
+    };
+}
+internal_modules!(bodies, fluid, geometry, grid, kernel, neighbors, physics, simulation, summary);
 
 pub use error::{Instability, SceneError, SimError};
 pub use grid::GridSimulation;
+pub use kernel::KernelKind;
 pub use result::SimResult;
 pub use run::{run_spec, start};
 pub use scene::Scene;

@@ -636,6 +636,7 @@ impl Simulation {
     }
 
     /// Gives a fluid particle a velocity (tests and validation cases start from a flow).
+    #[cfg(feature = "internals")]
     pub fn set_fluid_velocity(&mut self, f: impl Fn(Vec2) -> Vec2) {
         for (v, x) in self.fluid.vel.iter_mut().zip(&self.fluid.pos) {
             *v = f(*x);
@@ -644,6 +645,7 @@ impl Simulation {
     }
 
     /// Sets every fluid particle's density (tests start from a pressure field).
+    #[cfg(feature = "internals")]
     pub fn set_fluid_density(&mut self, f: impl Fn(Vec2) -> Real) {
         for (r, x) in self.fluid.rho.iter_mut().zip(&self.fluid.pos) {
             *r = f(*x);

@@ -269,11 +269,10 @@ fn clear_of_contact(spec: &SceneSpec, clearance: Real, earliest_contact_s: Real)
     let Ok(scene) = sim::Scene::check(&probe) else {
         return false;
     };
-    let Some(hand) = scene.hand.as_ref() else {
+    if scene.hand.is_none() {
         return true;
-    };
-    let outline = sim::bodies::hand_outline(hand, scene.spacing);
-    let gap_at = |t: Real| sim::contact::gap(&scene, &outline, &hand.links_at(t));
+    }
+    let gap_at = |t: Real| sim::contact::gap_at(&scene, t);
     if gap_at(0.0).is_none_or(|g| g < contact + clearance) {
         return false;
     }

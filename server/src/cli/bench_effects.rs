@@ -8,7 +8,6 @@
 use anyhow::Result;
 use sim::scene::spec::ComplianceSpec;
 use sim::scene::{self, Motion, Preset, SceneSpec};
-use sim::Simulation;
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -66,8 +65,7 @@ pub fn run(a: Args) -> Result<()> {
         spec.preset = Some(a.preset);
         spec.duration_s = a.duration_s;
         change(&mut spec);
-        let mut sim = Simulation::new(sim::Scene::check(&spec)?)?;
-        let r = sim.run(|_| {})?;
+        let r = sim::run_spec(&spec, None)?;
         let effect_s: f64 = r
             .timings
             .iter()

@@ -3,8 +3,8 @@
 //! preshape queries per preset. Reports answers by status (every request must get a 200 or a
 //! 503), throughput, p50/p99 latency and the resident memory before and after.
 
+use super::loopback;
 use anyhow::Result;
-use server::loopback;
 use server::service::{self, Config};
 use sim::scene::Preset;
 use std::sync::atomic::{AtomicUsize, Ordering};

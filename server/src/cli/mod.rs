@@ -7,6 +7,7 @@ mod bench_service;
 mod dataset;
 mod evaluate;
 mod generate;
+mod loopback;
 mod serve;
 mod simulate;
 mod study;

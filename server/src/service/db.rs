@@ -120,7 +120,13 @@ impl Db {
         self.with(|c| {
             c.execute(
                 "UPDATE jobs SET state = ?2, message = ?3, result = ?4, updated = ?5 WHERE id = ?1",
-                params![id, state.name(), message, result.map(|r| r.to_string()), now()],
+                params![
+                    id,
+                    state.name(),
+                    message,
+                    result.map(|r| r.to_string()),
+                    now()
+                ],
             )
             .map(|_| ())
         })

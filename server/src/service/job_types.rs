@@ -180,9 +180,18 @@ mod tests {
             (json!({ "name": "x" }), "kind"),
             (json!({ "kind": 3, "name": "x" }), "kind"),
             (json!({ "kind": "bake", "name": "x" }), "kind"),
-            (json!({ "kind": "generate", "name": "x", "map": "pinch", "samples": 3 }), "map"),
-            (json!({ "kind": "generate", "name": "x", "map": "preshape", "samples": -1 }), "samples"),
-            (json!({ "kind": "generate", "name": "x", "map": "preshape", "samples": 3, "preset": "slow" }), "preset"),
+            (
+                json!({ "kind": "generate", "name": "x", "map": "pinch", "samples": 3 }),
+                "map",
+            ),
+            (
+                json!({ "kind": "generate", "name": "x", "map": "preshape", "samples": -1 }),
+                "samples",
+            ),
+            (
+                json!({ "kind": "generate", "name": "x", "map": "preshape", "samples": 3, "preset": "slow" }),
+                "preset",
+            ),
         ] {
             let e = JobRequest::parse(body.clone()).expect_err("refused");
             assert_eq!(e.field.as_deref(), Some(field), "{body}: {e:?}");
@@ -191,8 +200,10 @@ mod tests {
 
     #[test]
     fn a_stored_job_reads_back_as_it_was_accepted() {
-        let j = JobRequest::parse(json!({ "kind": "generate", "name": "g", "map": "approach", "samples": 9 }))
-            .expect("parses");
+        let j = JobRequest::parse(
+            json!({ "kind": "generate", "name": "g", "map": "approach", "samples": 9 }),
+        )
+        .expect("parses");
         let stored = serde_json::to_value(&j).expect("serialises");
         assert_eq!(stored["kind"], "generate");
         assert_eq!(stored["preset"], "fast");

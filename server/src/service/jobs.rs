@@ -5,9 +5,9 @@
 //! again: generation resumes from its finished samples, training from its last epoch.
 
 use super::db::{Db, JobRow};
+use super::job_types::{JobRequest, JobState};
 use super::problem::Problem;
 use super::registry::{safe_name, Registry};
-use super::job_types::{JobRequest, JobState};
 use controller::dataset::{self, Design, GenerateOptions, Ranges};
 use controller::model::{self, TrainConfig, TrainOptions, TrainOutcome};
 use serde_json::json;
@@ -122,8 +122,7 @@ impl Jobs {
 
     /// Queues a validated request; it is stored as accepted, defaults filled in.
     pub fn submit(&self, request: &JobRequest) -> Result<i64, Problem> {
-        let params =
-            serde_json::to_value(request).map_err(|e| Problem::internal(e.to_string()))?;
+        let params = serde_json::to_value(request).map_err(|e| Problem::internal(e.to_string()))?;
         let id = self
             .db
             .insert_job(request.kind(), &params)
@@ -168,7 +167,11 @@ impl Jobs {
                     flag.store(true, Ordering::Relaxed);
                 }
                 self.db
-                    .set_state(id, JobState::Cancelling, Some("stops after the work in flight"))
+                    .set_state(
+                        id,
+                        JobState::Cancelling,
+                        Some("stops after the work in flight"),
+                    )
                     .map_err(|e| Problem::internal(e.to_string()))?;
             }
             _ => {
@@ -233,7 +236,9 @@ impl Jobs {
                 .remove(&id);
             let shutting = self.shutting_down.load(Ordering::Relaxed);
             let _ = match outcome {
-                Ok(Ok(Some(result))) => self.db.finish(id, JobState::Succeeded, None, Some(&result)),
+                Ok(Ok(Some(result))) => {
+                    self.db.finish(id, JobState::Succeeded, None, Some(&result))
+                }
                 Ok(Ok(None)) if shutting => self.db.set_state(
                     id,
                     JobState::Queued,
@@ -246,10 +251,12 @@ impl Jobs {
                     None,
                 ),
                 Ok(Err(e)) => self.db.finish(id, JobState::Failed, Some(&e), None),
-                Err(e) => {
-                    self.db
-                        .finish(id, JobState::Failed, Some(&format!("the job panicked: {e}")), None)
-                }
+                Err(e) => self.db.finish(
+                    id,
+                    JobState::Failed,
+                    Some(&format!("the job panicked: {e}")),
+                    None,
+                ),
             };
         }
     }
@@ -316,7 +323,9 @@ impl Jobs {
                 match outcome {
                     TrainOutcome::Interrupted { .. } => Ok(None),
                     TrainOutcome::Finished(meta) => {
-                        self.registry.register(&t.name, &out).map_err(|e| e.detail)?;
+                        self.registry
+                            .register(&t.name, &out)
+                            .map_err(|e| e.detail)?;
                         let activated = t.activate && self.registry.activate(&t.name).is_ok();
                         Ok(Some(
                             json!({ "model": t.name, "map": meta.schema.map.name(), "activated": activated,

@@ -34,8 +34,10 @@ pub trait Solids: Sync {
 }
 
 /// No solids: a plain box (validation flows).
+#[cfg(feature = "internals")]
 pub struct NoSolids;
 
+#[cfg(feature = "internals")]
 impl Solids for NoSolids {
     fn sample(&self, _: Vec2) -> SolidSample {
         SolidSample {

@@ -32,7 +32,12 @@ pub mod poisson;
 pub mod rigid;
 mod run;
 
-pub use field::{Boundaries, Layout, Velocity};
-pub use flow::{Flow, StepReport};
-pub use immersed::{FaceSolids, NoSolids, Owner, SolidSample, Solids};
-pub use run::{GridSimulation, WATER_VISCOSITY};
+pub use run::GridSimulation;
+// The parts the validation tests assemble flows from (the `internals` feature).
+#[cfg(feature = "internals")]
+pub use {
+    field::{Boundaries, Layout, Velocity},
+    flow::{Flow, StepReport},
+    immersed::{FaceSolids, NoSolids, Owner, SolidSample, Solids},
+    run::WATER_VISCOSITY,
+};

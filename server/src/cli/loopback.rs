@@ -1,5 +1,9 @@
-//! A minimal HTTP/1.1 client over loopback TCP, for the service's socket tests and load
-//! benchmark: one request per connection (`Connection: close`), the answer read to the end.
+//! A minimal HTTP/1.1 client over loopback TCP, for the load benchmark (`preshape bench
+//! service`) and the fault tests, which include this file: one request per connection
+//! (`Connection: close`), the answer read to the end.
+
+// Each includer uses its own part of this client.
+#![allow(dead_code)]
 
 use std::io::{Read, Write};
 use std::net::{SocketAddr, TcpStream};
