@@ -172,25 +172,3 @@ fn hand_samples(hand: &Hand, dx: Real) -> Vec<(usize, Sample)> {
     out
 }
 
-/// Points on the outline of every hand bar, `(link, local)`, about `dx / 4` apart: used to
-/// measure the gap between the hand and the object.
-pub fn hand_outline(hand: &Hand, dx: Real) -> Vec<(usize, Vec2)> {
-    let step = 0.25 * dx;
-    let mut out = Vec::new();
-    for (link, c, h) in hand.bars() {
-        let corners = [
-            c + Vec2::new(-h.x, -h.y),
-            c + Vec2::new(h.x, -h.y),
-            c + Vec2::new(h.x, h.y),
-            c + Vec2::new(-h.x, h.y),
-        ];
-        for k in 0..4 {
-            let (a, b) = (corners[k], corners[(k + 1) % 4]);
-            let n = ((b - a).length() / step).ceil().max(1.0) as usize;
-            for i in 0..n {
-                out.push((link, a + (b - a) * (i as Real / n as Real)));
-            }
-        }
-    }
-    out
-}

@@ -2,7 +2,7 @@
 //! when a finger's surface comes within `numerics.contact_gap_m` of the object, so runs at
 //! different resolutions end at the same instant.
 
-use crate::hand::{LinkState, LINK_COUNT};
+use crate::hand::{Hand, LinkState, LINK_COUNT};
 use crate::scene::Scene;
 use crate::units::{Real, Vec2};
 
@@ -15,19 +15,14 @@ pub fn gap(
 ) -> Option<Real> {
     let obj = scene.object.as_ref()?;
     scene.hand.as_ref()?;
-    Some(
-        outline
-            .iter()
-            .map(|(l, p)| obj.sdf(links[*l].position(*p)))
-            .fold(Real::INFINITY, Real::min),
-    )
+    Some(Hand::outline_distance(outline, links, |p| obj.sdf(p)))
 }
 
 /// The gap between the hand, moved by its kinematics to time `t`, and the object as placed at
 /// the start (m); `None` without both. What a scene designer asks before running anything.
 pub fn gap_at(scene: &Scene, t: Real) -> Option<Real> {
     let hand = scene.hand.as_ref()?;
-    let outline = crate::bodies::hand_outline(hand, scene.spacing);
+    let outline = hand.outline(scene.spacing);
     gap(scene, &outline, &hand.links_at(t))
 }
 

@@ -156,6 +156,42 @@ impl Hand {
         }
     }
 
+    /// Points on the outline of every hand bar, `(link, local)`, about `dx / 4` apart: used to
+    /// measure the gap between the hand and the object.
+    pub fn outline(&self, dx: Real) -> Vec<(usize, Vec2)> {
+        let step = 0.25 * dx;
+        let mut out = Vec::new();
+        for (link, c, h) in self.bars() {
+            let corners = [
+                c + Vec2::new(-h.x, -h.y),
+                c + Vec2::new(h.x, -h.y),
+                c + Vec2::new(h.x, h.y),
+                c + Vec2::new(-h.x, h.y),
+            ];
+            for k in 0..4 {
+                let (a, b) = (corners[k], corners[(k + 1) % 4]);
+                let n = ((b - a).length() / step).ceil().max(1.0) as usize;
+                for i in 0..n {
+                    out.push((link, a + (b - a) * (i as Real / n as Real)));
+                }
+            }
+        }
+        out
+    }
+
+    /// The smallest value of a signed distance `sdf` over `outline` placed by the link states
+    /// `links`: the hand's gap to whatever `sdf` describes.
+    pub fn outline_distance(
+        outline: &[(usize, Vec2)],
+        links: &[LinkState; LINK_COUNT],
+        sdf: impl Fn(Vec2) -> Real,
+    ) -> Real {
+        outline
+            .iter()
+            .map(|(l, p)| sdf(links[*l].position(*p)))
+            .fold(Real::INFINITY, Real::min)
+    }
+
     /// Each solid bar as `(link, local box centre, local half extents)`: the palm, a bar as
     /// thick as the fingers behind the wrist line and as wide as the fingers' outer faces at
     /// their bases, and the four link bars, each lying behind its link's line.

@@ -5,7 +5,7 @@
 //! Adami, Hu & Adams 2013) and reads top to bottom as its stages; the optional effects a scene
 //! asks for ([`crate::effects`]) run their hooks between them.
 
-use crate::bodies::{hand_outline, hand_sdf, Solids};
+use crate::bodies::{hand_sdf, Solids};
 use crate::effects::{self, Effect, Gravity, World};
 use crate::error::{Instability, SceneError, SimError};
 use crate::fluid::Fluid;
@@ -27,14 +27,6 @@ use std::time::{Duration, Instant};
 const DENSITY_DEVIATION_LIMIT: Real = 0.2;
 /// Fluid is kept this many spacings clear of solid outlines when the tank is filled.
 const FILL_CLEARANCE: Real = 0.45;
-/// Automatic background pressure: `rho0 (k v_body)^2`, several times the deepest suction
-/// `rho v^2 / 2` of fluid squeezed out at a few times the fingers' speed.
-const BACKGROUND_SPEED_FACTOR: Real = 5.0;
-/// Slowest sound speed chosen automatically (m/s), for scenes whose bodies barely move.
-const MIN_SOUND_SPEED: Real = 1.0;
-/// With a free surface c0 is at least this many times the free-fall speed `sqrt(2 g H)` from
-/// the highest water, so that the hydrostatic compression `g H / c0^2` stays under 0.5%.
-const FALL_SPEED_FACTOR: Real = 10.0;
 
 /// The stages of a step, timed separately.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
@@ -148,24 +140,11 @@ impl Simulation {
             .as_ref()
             .map_or(0.0, |h| h.max_point_speed(scene.duration));
         let free_surface = scene.water.has_free_surface();
-        let fall_speed = (2.0 * effects::G * scene.water.top()).sqrt();
-        let c0 = scene.numerics.sound_speed.unwrap_or(
-            (scene.numerics.sound_speed_factor * body_speed)
-                .max(FALL_SPEED_FACTOR * fall_speed)
-                .max(MIN_SOUND_SPEED),
-        );
-        // A free surface is at the atmosphere's gauge pressure, zero: no background there.
-        let background = scene
-            .numerics
-            .background_pressure
-            .unwrap_or(if free_surface {
-                0.0
-            } else {
-                rho0 * (BACKGROUND_SPEED_FACTOR * body_speed).powi(2)
-            });
+        let eos = Tait::for_scene(&scene, rho0, body_speed);
+        let c0 = eos.c0;
         let mut prm = Params {
             kernel,
-            eos: Tait::new(rho0, c0, scene.numerics.eos_exponent, background),
+            eos,
             fluid_mass: fluid.mass,
             alpha: scene.numerics.artificial_viscosity,
             delta: scene.numerics.density_diffusion,
@@ -208,7 +187,7 @@ impl Simulation {
         let outline = scene
             .hand
             .as_ref()
-            .map(|h| hand_outline(h, dx))
+            .map(|h| h.outline(dx))
             .unwrap_or_default();
         let surface = scene
             .object

@@ -235,7 +235,7 @@ fn check_outcome(name: &str, scene: sim::Scene) -> Result<SimResult, SimError> {
 /// The gap between the hand and the object at the start of a scene (m).
 fn start_gap(scene: &sim::Scene) -> f64 {
     let hand = scene.hand.as_ref().expect("hand");
-    let outline = sim::bodies::hand_outline(hand, scene.spacing);
+    let outline = hand.outline(scene.spacing);
     sim::contact::gap(scene, &outline, &hand.links_at(0.0)).expect("gap")
 }
 

@@ -6,7 +6,7 @@ use super::flow::Flow;
 use super::immersed::{FaceSolids, Owner, SolidSample, Solids};
 use super::loads::ObjectSurface;
 use super::rigid::FreeBody;
-use crate::bodies::{hand_outline, hand_sdf_link};
+use crate::bodies::hand_sdf_link;
 use crate::error::{Instability, SimError};
 use crate::hand::{Hand, LinkState, LINK_COUNT};
 use crate::measure::{History, Loads};
@@ -145,7 +145,7 @@ impl GridSimulation {
         let outline = scene
             .hand
             .as_ref()
-            .map(|hd| hand_outline(hd, scene.spacing))
+            .map(|hd| hd.outline(scene.spacing))
             .unwrap_or_default();
         let surface = scene
             .object

@@ -3,7 +3,17 @@
 //! `c0`. The thesis used a stiffness `B = 1` Pa (eq. 6.13), far too soft for water: here `c0` is
 //! at least ten times the largest flow speed, which keeps density within about 1% of rest.
 
+use crate::scene::Scene;
 use crate::units::Real;
+
+/// Automatic background pressure: `rho0 (k v_body)^2`, several times the deepest suction
+/// `rho v^2 / 2` of fluid squeezed out at a few times the fingers' speed.
+const BACKGROUND_SPEED_FACTOR: Real = 5.0;
+/// Slowest sound speed chosen automatically (m/s), for scenes whose bodies barely move.
+const MIN_SOUND_SPEED: Real = 1.0;
+/// With a free surface c0 is at least this many times the free-fall speed `sqrt(2 g H)` from
+/// the highest water, so that the hydrostatic compression `g H / c0^2` stays under 0.5%.
+const FALL_SPEED_FACTOR: Real = 10.0;
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Tait {
@@ -22,6 +32,28 @@ pub struct Tait {
 }
 
 impl Tait {
+    /// The equation of state chosen for a scene whose bodies move at up to `body_speed`: c0 is
+    /// `numerics.sound_speed`, or `sound_speed_factor` times the body speed, at least ten times
+    /// the free-fall speed under a free surface and at least 1 m/s; the background pressure is
+    /// `numerics.background_pressure`, or none under a free surface (the atmosphere is gauge
+    /// zero there), or `rho0 (5 v_body)^2`.
+    pub fn for_scene(scene: &Scene, rho0: Real, body_speed: Real) -> Tait {
+        let n = &scene.numerics;
+        let free_surface = scene.water.has_free_surface();
+        let fall_speed = (2.0 * crate::effects::G * scene.water.top()).sqrt();
+        let c0 = n.sound_speed.unwrap_or(
+            (n.sound_speed_factor * body_speed)
+                .max(FALL_SPEED_FACTOR * fall_speed)
+                .max(MIN_SOUND_SPEED),
+        );
+        let background = n.background_pressure.unwrap_or(if free_surface {
+            0.0
+        } else {
+            rho0 * (BACKGROUND_SPEED_FACTOR * body_speed).powi(2)
+        });
+        Tait::new(rho0, c0, n.eos_exponent, background)
+    }
+
     pub fn new(rho0: Real, c0: Real, gamma: Real, background: Real) -> Self {
         Self {
             rho0,

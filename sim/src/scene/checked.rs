@@ -317,13 +317,9 @@ impl Scene {
         let Some(hand) = &self.hand else {
             return Ok(());
         };
-        let outline = crate::bodies::hand_outline(hand, self.spacing);
+        let outline = hand.outline(self.spacing);
         if let Some(obj) = &self.object {
-            let links = hand.links_at(0.0);
-            let gap = outline
-                .iter()
-                .map(|(link, p)| obj.sdf(links[*link].position(*p)))
-                .fold(Real::INFINITY, Real::min);
+            let gap = Hand::outline_distance(&outline, &hand.links_at(0.0), |p| obj.sdf(p));
             if gap <= 0.0 {
                 return Err(err(
                     "hand",
