@@ -1,4 +1,4 @@
-//! Kinematics of the two-finger, two-link planar hand (SPEC section 2, thesis eqs. 4.5-4.6 and
+//! Kinematics of the two-finger, two-link planar hand (contract section 2, thesis eqs. 4.5-4.6 and
 //! 6.17-6.19): the pose, velocity and acceleration of every link at any time, exactly.
 //!
 //! Links are numbered `PALM`, `LEFT_PROXIMAL`, `LEFT_DISTAL`, `RIGHT_PROXIMAL`, `RIGHT_DISTAL`.
@@ -299,7 +299,7 @@ mod tests {
         }
     }
 
-    /// SPEC section 2: tips level with the square's top face, 3.5 cm to each side of it.
+    /// contract section 2: tips level with the square's top face, 3.5 cm to each side of it.
     #[test]
     fn example_tips_straddle_the_square() {
         let [l, r] = example().tips_at(0.0);

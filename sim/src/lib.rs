@@ -1,16 +1,19 @@
-//! preshape's fluid simulator: 2D weakly compressible SPH of a robot hand closing on an object
-//! suspended in water, measuring the moment the pushed water gives the object before any finger
-//! touches it (Ph.D. thesis in `shared/seed`, chapters 4 and 6).
+//! preshape's fluid simulator: a robot hand closing on an object suspended in water in 2D,
+//! measuring the moment the pushed water gives the object before any finger touches it (B.
+//! Özyer, *Momentum Transfer Continuum between Preshape and Grasping Based on Fluidics*, Ph.D.
+//! thesis, chapters 4 and 6). Two methods behind one interface ([`Solver`], started by
+//! [`start`] or run by [`run_spec`]): weakly compressible SPH and an incompressible grid solver
+//! with the solids immersed.
 //!
-//! The key design decision: fingers, object and tank walls are "solidified fluid" particles
+//! The key design decision of the SPH method: fingers, object and tank walls are "solidified fluid" particles
 //! whose pressure is extrapolated from the fluid (Adami et al. 2012), and the force on the object
 //! is the exact reaction of the fluid-solid pair forces, summed per surface cell. Momentum is
 //! therefore exchanged between fluid and bodies, never created, and the moment on the object is
 //! the sum of `r x F` over its cells (thesis eqs. 4.7-4.8).
 //!
-//! Flow: [`scene::parse`] checks a JSON scene into a [`Scene`]; [`Simulation::new`] builds the
-//! particles; [`Simulation::run`] steps to contact or `duration_s` and returns a [`SimResult`];
-//! [`output`] writes pictures and ParaView files.
+//! Flow: [`scene::parse_spec`] reads a JSON scene, [`Scene::check`] checks it, [`start`] builds
+//! the run of the method it names and [`Solver`] steps it to contact or `duration_s` and returns
+//! a [`SimResult`] ([`run_spec`] does all of it); [`output`] writes pictures and ParaView files.
 
 pub mod contact;
 pub mod effects;

@@ -1,4 +1,4 @@
-//! The result of a run (SPEC section 3), independent of the method that produced it.
+//! The result of a run (contract section 3), independent of the method that produced it.
 
 use crate::units::Real;
 use serde::{Deserialize, Serialize};

@@ -1,6 +1,6 @@
 //! The accuracy study: one scene run at a ladder of spacings (and of time-step safety factors),
 //! each run's wall time against the error of its moment relative to the finest run, with the
-//! observed order of convergence and a Richardson extrapolation (SPEC section 4, issue 4).
+//! observed order of convergence and a Richardson extrapolation (contract section 4, issue 4).
 //!
 //! Runs at different spacings end at different times (contact is "within one spacing"), so
 //! besides the end-window `moment_z` the study compares the mean moment and the angular impulse

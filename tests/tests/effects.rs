@@ -33,7 +33,7 @@ fn optional_effects(r: &SimResult) -> Vec<&'static str> {
     listed
 }
 
-/// SPEC section 4: a fully immersed, fixed-object scene pays for none of the optional effects,
+/// contract section 4: a fully immersed, fixed-object scene pays for none of the optional effects,
 /// and each effect scene runs exactly the effects it asks for, each with its own timing.
 #[test]
 fn only_the_effects_a_scene_asks_for_run() {

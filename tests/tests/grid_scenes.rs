@@ -9,7 +9,7 @@ use sim::result::{EndReason, Rotation};
 use sim::scene::{Method, SceneSpec};
 use sim::{SimError, SimResult};
 
-/// The SPEC example with the grid method at its `fast` preset (1 cm cells), modified by `f`.
+/// The example scene with the grid method at its `fast` preset (1 cm cells), modified by `f`.
 fn grid(f: impl FnOnce(&mut SceneSpec)) -> sim::Scene {
     example(|s| {
         s.numerics.method = Method::Grid;

@@ -46,9 +46,9 @@ fn bad_scenes_are_refused_with_their_stated_error() {
     }
 }
 
-/// The embedded default scene is the SPEC's example: its numbers, written out here from the
-/// SPEC's section 2 rather than read from the file they are compared with, parse to the same
-/// scene as the committed file and as `SceneSpec::default()`; and the geometry the SPEC states
+/// The embedded default scene is the contract's example: its numbers, written out here from the
+/// contract's section 2 rather than read from the file they are compared with, parse to the same
+/// scene as the committed file and as `SceneSpec::default()`; and the geometry the contract states
 /// holds: the fingertips level with the square's top face (y = 0.5 m) and 3.5 cm beside its
 /// side faces (x = 0.4 and 0.6 m).
 #[test]
@@ -66,7 +66,7 @@ fn embedded_example_is_the_spec_example() {
                 "joint_speeds_rad_s": [-0.4, 0.0, 0.4, 0.0], "compliance": null },
       "duration_s": 2.0
     }"#;
-    let expected = sim::scene::parse_spec(spec_example).expect("the SPEC example parses");
+    let expected = sim::scene::parse_spec(spec_example).expect("the example scene parses");
     let embedded = sim::scene::parse_spec(sim::scene::EXAMPLE_SCENE_JSON).expect("parses");
     assert_eq!(embedded, expected);
     assert_eq!(sim::scene::SceneSpec::default(), expected);

@@ -41,7 +41,7 @@ impl MapKind {
     }
 }
 
-/// The ranges sampled, all uniform (degrees and metres). The hand is the SPEC example's (links
+/// The ranges sampled, all uniform (degrees and metres). The hand is the example scene's (links
 /// 0.14 and 0.12 m, thickness 0.03 m, palm width 0.04 m, base joints closing at 0.4 rad/s) and
 /// the ranges contain the example scene's neighbourhood. The palm is placed relative to the
 /// object so that the fingers straddle it: the fingertips' aperture exceeds the object's width

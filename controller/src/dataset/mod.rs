@@ -1,4 +1,4 @@
-//! Datasets (SPEC section 5): a directory with `manifest.json` and `samples.jsonl`.
+//! Datasets (contract section 5): a directory with `manifest.json` and `samples.jsonl`.
 
 mod design;
 mod error;

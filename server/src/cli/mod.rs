@@ -29,7 +29,7 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Simulate a scene and print its result JSON (the SPEC example when no scene is given).
+    /// Simulate a scene and print its result JSON (the example scene when no scene is given).
     Simulate(simulate::Args),
     /// Generate a dataset of simulated samples for one inverse map.
     Generate(generate::Args),

@@ -7,7 +7,7 @@ use std::path::PathBuf;
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// Scene JSON file; the SPEC's example scene when omitted.
+    /// Scene JSON file; the example scene (contract section 2) when omitted.
     #[arg(long)]
     scene: Option<PathBuf>,
     /// Directory for result.json, the pictures and the VTK frames.

@@ -1,4 +1,4 @@
-//! `preshape serve`: the HTTP service (SPEC section 8). Robot software asks for a preshape or
+//! `preshape serve`: the HTTP service (contract section 8). Robot software asks for a preshape or
 //! an approach and gets the model's answer together with its re-simulation.
 //!
 //! The key design decisions: every simulation runs on a bounded pool off the async threads

@@ -53,7 +53,7 @@ pub fn spec() -> Value {
             "/v1/approach": { "post": { "summary": "Palm position, approach angle and aperture for a preshape, re-simulated",
                 "requestBody": body("ApproachRequest"),
                 "responses": with_problems(json!({ "200": ok("ApproachAnswer", "a proven recommendation: its re-simulation ran to a stable result"), "422": unproven() })) } },
-            "/v1/simulate": { "post": { "summary": "Simulate a scene (SPEC section 2) and return its result (section 3)",
+            "/v1/simulate": { "post": { "summary": "Simulate a scene (contract section 2) and return its result (section 3)",
                 "requestBody": body("Scene"),
                 "responses": with_problems(json!({ "200": ok("Result", "the simulation result") })) } },
             "/v1/jobs": {
@@ -89,7 +89,7 @@ pub fn spec() -> Value {
                     "detail": { "type": "string" }, "field": { "type": "string" }, "retry_after_s": { "type": "integer" } } },
                 "Desired": { "type": "object", "required": ["moment_z"], "additionalProperties": false,
                     "properties": { "moment_z": { "type": "number", "description": "desired moment (N m per metre); the model's target quantity, the mean moment over the approach" } } },
-                "Object": { "type": "object", "description": "as `object` in a scene (SPEC section 2)" },
+                "Object": { "type": "object", "description": "as `object` in a scene (contract section 2)" },
                 "Palm": { "type": "object", "description": "as `hand.palm` in a scene: position [x, y], approach_deg, width, speed" },
                 "Hand": { "type": "object", "additionalProperties": false, "required": ["links", "thickness"], "properties": {
                     "links": { "type": "array", "items": { "type": "number" }, "minItems": 2, "maxItems": 2 },
@@ -139,8 +139,8 @@ pub fn spec() -> Value {
                     "validation": { "$ref": "#/components/schemas/Validation" }, "model": { "$ref": "#/components/schemas/Model" },
                     "extrapolation": { "type": "boolean" }, "extrapolated": { "type": "array", "items": { "type": "string" } },
                     "search": { "$ref": "#/components/schemas/SearchReport" } } },
-                "Scene": { "type": "object", "description": "a scene (SPEC section 2); numerics.method is sph (default) or grid" },
-                "Result": { "type": "object", "description": "a result (SPEC section 3); a free object adds pose and velocity, a compliant object or hand adds deformation, and effects/timings name every optional effect that ran" },
+                "Scene": { "type": "object", "description": "a scene (contract section 2); numerics.method is sph (default) or grid" },
+                "Result": { "type": "object", "description": "a result (contract section 3); a free object adds pose and velocity, a compliant object or hand adds deformation, and effects/timings name every optional effect that ran" },
                 "JobRequest": { "oneOf": [
                     { "$ref": "#/components/schemas/GenerateJob" }, { "$ref": "#/components/schemas/TrainJob" } ],
                     "discriminator": { "propertyName": "kind" } },

@@ -1,4 +1,4 @@
-//! Gravity on the fluid, present only with a free surface (SPEC section 2). In a full tank the
+//! Gravity on the fluid, present only with a free surface (contract section 2). In a full tank the
 //! fluid's weight is balanced by a hydrostatic pressure that exerts only buoyancy, and buoyancy
 //! cancels a suspended object's weight, so the effect is left out.
 

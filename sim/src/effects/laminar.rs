@@ -1,4 +1,4 @@
-//! Laminar viscosity when the fluid has one (SPEC section 4), separate from the artificial
+//! Laminar viscosity when the fluid has one (contract section 4), separate from the artificial
 //! viscosity that stability needs. Morris, Fox & Zhu (1997), eq. 8, with `mu = rho nu`:
 //!
 //! `dv_i/dt += sum_j m_j nu (rho_i + rho_j) / (rho_i rho_j) (x_ij . grad_i W_ij) / (r^2 + eta^2) v_ij`.

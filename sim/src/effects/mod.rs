@@ -1,4 +1,4 @@
-//! The optional physics of a step (SPEC section 4: "only the effects a scene calls for are
+//! The optional physics of a step (contract section 4: "only the effects a scene calls for are
 //! computed"). Each effect is its own type behind [`Effect`]; [`for_scene`] builds only those a
 //! scene asks for, so a fully immersed scene with a fixed object runs none of them and pays
 //! nothing. The step calls every hook of every active effect at its place and times each effect

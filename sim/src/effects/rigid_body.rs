@@ -1,4 +1,4 @@
-//! A free object (SPEC `object.motion: "free"`; thesis section 4.3.4, eqs. 4.9-4.11): a rigid
+//! A free object (contract section 2, `object.motion: "free"`; thesis section 4.3.4, eqs. 4.9-4.11): a rigid
 //! body of mass `M = rho_s A` and moment of inertia `I = rho_s J` about its area centroid
 //! (`J` the polar second moment of area), moved by the fluid's force and moment,
 //!

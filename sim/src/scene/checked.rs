@@ -97,7 +97,7 @@ impl Water {
     }
 }
 
-/// A damped spring network (SPEC `compliance`): stiffness in N/m and damping in N s/m, both
+/// A damped spring network (contract section 2, `compliance`): stiffness in N/m and damping in N s/m, both
 /// per metre of depth.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Compliance {

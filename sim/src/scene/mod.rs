@@ -12,7 +12,7 @@ pub use spec::{Method, Preset, SceneSpec, DEFAULT_CONTACT_GAP_M};
 
 use crate::error::SceneError;
 
-/// The SPEC's example scene, embedded so that the main job runs with no file at all.
+/// The example scene (contract section 2), embedded so that the main job runs with no file at all.
 pub const EXAMPLE_SCENE_JSON: &str = include_str!("../../../examples/scenes/pinch_centered.json");
 
 /// Parses scene JSON; an unknown field, a wrong type or malformed JSON is an error naming the

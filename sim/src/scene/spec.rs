@@ -1,5 +1,5 @@
-//! The scene file as users write it (SPEC section 2). Every struct rejects unknown fields and
-//! documents the default of each omitted field; the defaults are the SPEC's example scene.
+//! The scene file as users write it (contract section 2). Every struct rejects unknown fields and
+//! documents the default of each omitted field; the defaults are the example scene (contract section 2).
 //! These types are checked into [`crate::scene::Scene`] before anything runs.
 
 use crate::kernel::KernelKind;
@@ -42,7 +42,7 @@ fn default_duration() -> Real {
 }
 
 impl Default for SceneSpec {
-    /// The SPEC's example: a square under a symmetric two-finger pinch.
+    /// The example scene (contract section 2): a square under a symmetric two-finger pinch.
     fn default() -> Self {
         Self {
             dimension: 2,
@@ -323,7 +323,7 @@ fn is_default_gap(g: &Real) -> bool {
 /// meaning.
 pub const DEFAULT_CONTACT_GAP_M: Real = 0.02;
 
-/// Resolution presets: accuracy traded for time (SPEC section 4), one ladder per method.
+/// Resolution presets: accuracy traded for time (contract section 4), one ladder per method.
 #[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq)]
 #[serde(rename_all = "snake_case")]
 pub enum Preset {

@@ -4,7 +4,7 @@
 use sim::scene::{parse_spec, Scene, SceneSpec};
 use sim::{SimResult, Simulation};
 
-/// The SPEC example at the `fast` preset, modified by `f`.
+/// The example scene at the `fast` preset, modified by `f`.
 pub fn example(f: impl FnOnce(&mut SceneSpec)) -> Scene {
     let mut spec = parse_spec(sim::scene::EXAMPLE_SCENE_JSON).expect("example parses");
     spec.preset = Some(sim::scene::Preset::Fast);

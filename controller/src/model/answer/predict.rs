@@ -87,7 +87,7 @@ impl Checkpoint {
             .collect()
     }
 
-    /// Refuses a hand other than the one the model was trained for (SPEC section 6).
+    /// Refuses a hand other than the one the model was trained for (contract section 6).
     pub fn check_hand(&self, hand: &HandSpec) -> Result<(), ModelError> {
         let t = &self.meta.hand;
         let same = hand.links == t.links
