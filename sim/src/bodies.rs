@@ -2,7 +2,7 @@
 //! object and the hand, each particle remembering the body frame it is fixed in so that its
 //! position, velocity and acceleration follow the body's motion exactly.
 
-use crate::geometry::{lattice_box, sample_disc, Sample};
+use crate::geometry::{box_sdf, lattice_box, sample_disc, Sample};
 use crate::hand::{Hand, LinkState, LINK_COUNT};
 use crate::scene::{Object, Tank};
 use crate::units::{rotate, Real, Vec2};
@@ -109,12 +109,6 @@ impl Solids {
             self.acc[i] = l.acceleration_at(self.local[i]);
         }
     }
-}
-
-/// Signed distance to an axis-aligned box `c +- h` (m).
-pub(crate) fn box_sdf(p: Vec2, c: Vec2, h: Vec2) -> Real {
-    let d = (p - c).abs() - h;
-    d.max(Vec2::ZERO).length() + d.x.max(d.y).min(0.0)
 }
 
 /// Signed distance from a world point to the hand whose links are at `links` (m).

@@ -27,7 +27,8 @@ pub fn gap_at(scene: &Scene, t: Real) -> Option<Real> {
 }
 
 /// When the hand's exact kinematics bring it within the contact gap of the object as placed at
-/// the start, or `duration_s`: the predicted end of the run (a free object may end it sooner).
+/// the start, or its fingers within the contact gap of each other, or `duration_s`: the
+/// predicted end of the run (a free object may end it sooner).
 pub fn predicted_end_time(scene: &Scene, outline: &[(usize, Vec2)]) -> Real {
     let Some(h) = &scene.hand else {
         return scene.duration;
@@ -35,7 +36,10 @@ pub fn predicted_end_time(scene: &Scene, outline: &[(usize, Vec2)]) -> Real {
     let n = 400;
     for k in 0..=n {
         let t = scene.duration * k as Real / n as Real;
-        if gap(scene, outline, &h.links_at(t)).is_some_and(|g| g <= scene.numerics.contact_gap_m) {
+        let links = h.links_at(t);
+        let touches =
+            gap(scene, outline, &links).is_some_and(|g| g <= scene.numerics.contact_gap_m);
+        if touches || h.finger_gap(outline, &links) <= scene.numerics.contact_gap_m {
             return t;
         }
     }

@@ -486,3 +486,9 @@ mod tests {
         assert!(!self_intersects(&sq));
     }
 }
+
+/// Signed distance to an axis-aligned box `c +- h` (m).
+pub(crate) fn box_sdf(p: Vec2, c: Vec2, h: Vec2) -> Real {
+    let d = (p - c).abs() - h;
+    d.max(Vec2::ZERO).length() + d.x.max(d.y).min(0.0)
+}

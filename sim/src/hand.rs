@@ -5,6 +5,7 @@
 //! Each link's frame has its origin at the joint it turns about and its x axis along the link;
 //! the palm's frame is at the wrist with x along the approach direction.
 
+use crate::geometry::box_sdf;
 use crate::units::{perp, rotate, unit, Real, Vec2};
 
 pub const PALM: usize = 0;
@@ -190,6 +191,30 @@ impl Hand {
             .iter()
             .map(|(l, p)| sdf(links[*l].position(*p)))
             .fold(Real::INFINITY, Real::min)
+    }
+
+    /// The distance between the two fingers (m) for link states `links`: the nearest point of
+    /// either finger's `outline` to the other finger's bars, negative where they overlap. The
+    /// palm joins the fingers' bases and is not counted.
+    pub fn finger_gap(&self, outline: &[(usize, Vec2)], links: &[LinkState; LINK_COUNT]) -> Real {
+        let bars = self.bars();
+        let side = |link: usize| match link {
+            LEFT_PROXIMAL | LEFT_DISTAL => Some(0),
+            RIGHT_PROXIMAL | RIGHT_DISTAL => Some(1),
+            _ => None,
+        };
+        let mut gap = Real::INFINITY;
+        for (link, p) in outline {
+            let Some(mine) = side(*link) else { continue };
+            let world = links[*link].position(*p);
+            for (other, c, h) in &bars {
+                if side(*other).is_some_and(|s| s != mine) {
+                    let l = &links[*other];
+                    gap = gap.min(box_sdf(rotate(world - l.origin, -l.angle), *c, *h));
+                }
+            }
+        }
+        gap
     }
 
     /// Each solid bar as `(link, local box centre, local half extents)`: the palm, a bar as

@@ -15,15 +15,19 @@ pub enum EndReason {
     /// A free object's outline came within one spacing of a tank wall: contact with the tank is
     /// not modelled, so the run ends there with what it computed so far.
     ObjectAtWall,
+    /// The two fingers came within the contact gap of each other before either touched the
+    /// object: the prescribed motion would carry them through each other, so the run ends.
+    FingersMet,
 }
 
 impl EndReason {
-    /// The name results spell it with (`contact`, `max_time`, `object_at_wall`).
+    /// The name results spell it with (`contact`, `max_time`, `object_at_wall`, `fingers_met`).
     pub fn name(self) -> &'static str {
         match self {
             EndReason::Contact => "contact",
             EndReason::MaxTime => "max_time",
             EndReason::ObjectAtWall => "object_at_wall",
+            EndReason::FingersMet => "fingers_met",
         }
     }
 }

@@ -10,7 +10,7 @@ use crate::effects::{self, Effect, Gravity, World};
 use crate::error::{Instability, SceneError, SimError};
 use crate::fluid::Fluid;
 use crate::geometry::SurfacePoint;
-use crate::hand::{LinkState, LINK_COUNT};
+use crate::hand::{Hand, LinkState, LINK_COUNT};
 use crate::kernel::Kernel;
 use crate::measure::{History, Loads};
 use crate::neighbors::Grid;
@@ -74,6 +74,8 @@ pub struct Simulation {
     /// Where the object's surface pressure is sampled.
     surface: Vec<SurfacePoint>,
     gap: Option<Real>,
+    /// The distance between the two fingers now (m).
+    finger_gap: Option<Real>,
     /// A free object came within a spacing of a wall: the run ends (contact with the tank is
     /// not modelled).
     object_at_wall: bool,
@@ -209,6 +211,7 @@ impl Simulation {
             outline,
             surface,
             gap: None,
+            finger_gap: None,
             object_at_wall: false,
             max_density_deviation: 0.0,
             max_speed: 0.0,
@@ -268,6 +271,11 @@ impl Simulation {
             .is_some_and(|g| g <= self.scene.numerics.contact_gap_m)
         {
             Some(EndReason::Contact)
+        } else if self
+            .finger_gap
+            .is_some_and(|g| g <= self.scene.numerics.contact_gap_m)
+        {
+            Some(EndReason::FingersMet)
         } else if self.time >= self.scene.duration * (1.0 - 1e-12) {
             Some(EndReason::MaxTime)
         } else {
@@ -483,15 +491,13 @@ impl Simulation {
                 self.object_at_wall |= at_wall.is_some();
             }
             if let Some(links) = self.current_links() {
-                self.gap = Some(
-                    self.outline
-                        .iter()
-                        .map(|(l, p)| obj.sdf(links[*l].position(*p)))
-                        .fold(Real::INFINITY, Real::min),
-                );
+                self.gap = Some(Hand::outline_distance(&self.outline, &links, |p| obj.sdf(p)));
             }
         } else {
             self.history.push(self.time, Loads::default(), 0.0);
+        }
+        if let (Some(hand), Some(links)) = (&self.scene.hand, self.current_links()) {
+            self.finger_gap = Some(hand.finger_gap(&self.outline, &links));
         }
         Ok(())
     }

@@ -230,6 +230,64 @@ fn a_free_object_reaching_the_wall_ends_the_run_with_its_result() {
     assert!(pose.center[1] < 0.15);
 }
 
+/// Fingers that close past an object they miss meet each other: the run ends there with
+/// `fingers_met` and its result, by both methods, when the fingers' kinematics bring them
+/// within the contact gap of each other (they are never carried through each other).
+#[test]
+fn fingers_that_meet_end_the_run_with_their_own_reason() {
+    use sim::scene::Method;
+    for method in [Method::Sph, Method::Grid] {
+        let spec = {
+            let mut s = sim::scene::parse_spec(sim::scene::EXAMPLE_SCENE_JSON).expect("parses");
+            s.preset = Some(sim::scene::Preset::Fast);
+            s.numerics.method = method;
+            s.object = None;
+            s.duration_s = 4.0;
+            s
+        };
+        let scene = sim::Scene::check(&spec).expect("valid");
+        let hand = scene.hand.clone().expect("hand");
+        let outline = hand.outline(scene.spacing);
+        let gap = scene.numerics.contact_gap_m;
+        // When the prescribed motion first brings the fingers within the gap.
+        let met = (0..=4000)
+            .map(|k| 4.0 * k as f64 / 4000.0)
+            .find(|t| hand.finger_gap(&outline, &hand.links_at(*t)) <= gap)
+            .expect("these fingers meet within 4 s");
+        let r = sim::run_spec(&spec, None).expect("a result");
+        println!(
+            "{}: fingers met at {:.3} s (kinematics {met:.3} s) after {} steps",
+            method.name(),
+            r.sim_time_s,
+            r.steps
+        );
+        assert_eq!(r.end_reason, sim::result::EndReason::FingersMet);
+        assert!(r.contact_time_s.is_none());
+        assert!(r.all_finite() && r.diagnostics.stable);
+        // It ended at the first step past the meeting, not before and not much after.
+        assert!(r.sim_time_s >= met - 1e-3, "{} < {met}", r.sim_time_s);
+        assert!(
+            r.sim_time_s <= met + 2.0 * r.diagnostics.max_dt.max(1e-3),
+            "{} ends long after {met}",
+            r.sim_time_s
+        );
+        assert!(hand.finger_gap(&outline, &hand.links_at(r.sim_time_s)) > -scene.spacing);
+    }
+}
+
+/// A hand whose fingers start within the contact gap of each other is refused, naming the
+/// joints.
+#[test]
+fn fingers_that_start_touching_are_refused() {
+    let mut s = sim::scene::parse_spec(sim::scene::EXAMPLE_SCENE_JSON).expect("parses");
+    s.object = None;
+    if let Some(h) = s.hand.as_mut() {
+        h.joints_deg = [10.0, -80.0, -10.0, 80.0];
+    }
+    let e = sim::Scene::check(&s).expect_err("refused");
+    assert_eq!(e.field, "hand.joints_deg", "{e}");
+}
+
 /// A run that does go unstable (a sound speed far too low for fingers this fast) is stopped
 /// with an error that says when and where, instead of returning numbers.
 #[test]

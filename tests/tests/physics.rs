@@ -313,6 +313,7 @@ fn end_reasons_are_spelt_as_results_spell_them() {
         EndReason::Contact,
         EndReason::MaxTime,
         EndReason::ObjectAtWall,
+        EndReason::FingersMet,
     ] {
         assert_eq!(
             serde_json::to_value(e).expect("serialises"),

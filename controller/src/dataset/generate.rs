@@ -91,6 +91,14 @@ pub fn label(
         Ok(r) if r.end_reason == EndReason::Contact => {
             (true, None, Some(SampleResult::from_result(&r)))
         }
+        Ok(r) if r.end_reason == EndReason::FingersMet => (
+            false,
+            Some(format!(
+                "the fingers met each other at {:.3} s without touching the object",
+                r.sim_time_s
+            )),
+            Some(SampleResult::from_result(&r)),
+        ),
         Ok(r) => (
             false,
             Some(format!(

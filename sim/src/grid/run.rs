@@ -84,6 +84,8 @@ pub struct GridSimulation {
     outline: Vec<(usize, Vec2)>,
     surface: Option<ObjectSurface>,
     gap: Option<Real>,
+    /// The distance between the two fingers now (m).
+    finger_gap: Option<Real>,
     /// A free object came within a cell of a wall: the run ends (contact with the tank is not
     /// modelled).
     object_at_wall: bool,
@@ -164,6 +166,7 @@ impl GridSimulation {
             outline,
             surface,
             gap: None,
+            finger_gap: None,
             object_at_wall: false,
             hand_force: Vec2::ZERO,
             max_speed: 0.0,
@@ -206,7 +209,9 @@ impl GridSimulation {
 
     fn update_gap(&mut self) {
         if let Some(h) = &self.scene.hand {
-            self.gap = crate::contact::gap(&self.scene, &self.outline, &h.links_at(self.time));
+            let links = h.links_at(self.time);
+            self.gap = crate::contact::gap(&self.scene, &self.outline, &links);
+            self.finger_gap = Some(h.finger_gap(&self.outline, &links));
         }
     }
 
@@ -403,6 +408,11 @@ impl Solver for GridSimulation {
             .is_some_and(|g| g <= self.scene.numerics.contact_gap_m)
         {
             Some(EndReason::Contact)
+        } else if self
+            .finger_gap
+            .is_some_and(|g| g <= self.scene.numerics.contact_gap_m)
+        {
+            Some(EndReason::FingersMet)
         } else if self.time >= self.scene.duration * (1.0 - 1e-12) {
             Some(EndReason::MaxTime)
         } else {

@@ -318,6 +318,17 @@ impl Scene {
             return Ok(());
         };
         let outline = hand.outline(self.spacing);
+        let contact = self.numerics.contact_gap_m;
+        let fingers = hand.finger_gap(&outline, &hand.links_at(0.0));
+        if fingers <= contact {
+            return Err(err(
+                "hand.joints_deg",
+                format!(
+                    "the fingers start {fingers:.4} m from each other, within the contact gap \
+                     numerics.contact_gap_m ({contact} m): open the joints"
+                ),
+            ));
+        }
         if let Some(obj) = &self.object {
             let gap = Hand::outline_distance(&outline, &hand.links_at(0.0), |p| obj.sdf(p));
             if gap <= 0.0 {
@@ -326,7 +337,6 @@ impl Scene {
                     "the hand overlaps the object at the start; move the palm or open the joints",
                 ));
             }
-            let contact = self.numerics.contact_gap_m;
             if gap <= contact {
                 return Err(err(
                     "hand",
