@@ -332,8 +332,8 @@ async fn recommend(
     let model = state.registry.active(map).ok_or_else(|| {
         Problem::unavailable(format!("no model is loaded for the {} map", map.name()))
     })?;
-    let surrogate = state.registry.surrogate(map);
-    let tandem = state.registry.tandem(map);
+    let surrogate = state.registry.surrogate_for(&model);
+    let tandem = state.registry.tandem_for(&model);
     let mode = mode_of(asked.mode, surrogate.is_some());
     let preset = asked.preset.unwrap_or(model.checkpoint.meta.dataset.preset);
     if mode.needs_surrogate() && surrogate.is_none() {

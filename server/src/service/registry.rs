@@ -11,6 +11,9 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, RwLock};
 
+/// In the committed models directory: which model each map starts with.
+pub const DEFAULTS_FILE: &str = "defaults.json";
+
 pub struct LoadedModel {
     pub name: String,
     /// The first 12 hex digits of the weights' sha256.
@@ -22,10 +25,11 @@ pub struct Registry {
     db: Arc<Db>,
     dir: PathBuf,
     active: RwLock<BTreeMap<&'static str, Arc<LoadedModel>>>,
-    /// The forward surrogate ensemble of each map, for candidate search.
-    surrogates: RwLock<BTreeMap<&'static str, Arc<Ensemble>>>,
-    /// The tandem inverse of each map, for the `tandem` mode.
-    tandems: RwLock<BTreeMap<&'static str, Arc<Tandem>>>,
+    /// Every forward surrogate ensemble found, for candidate search; a model uses the one
+    /// trained on its own samples.
+    surrogates: RwLock<Vec<Arc<Ensemble>>>,
+    /// Every tandem inverse found, for the `tandem` mode; likewise paired by samples.
+    tandems: RwLock<Vec<Arc<Tandem>>>,
 }
 
 /// A dataset or model name: letters, digits, `.`, `_`, `-`, starting with a letter or digit,
@@ -71,8 +75,8 @@ impl Registry {
             db,
             dir,
             active: RwLock::new(BTreeMap::new()),
-            surrogates: RwLock::new(BTreeMap::new()),
-            tandems: RwLock::new(BTreeMap::new()),
+            surrogates: RwLock::new(Vec::new()),
+            tandems: RwLock::new(Vec::new()),
         }
     }
 
@@ -86,6 +90,14 @@ impl Registry {
         std::fs::create_dir_all(&self.dir).map_err(|e| format!("{}: {e}", self.dir.display()))?;
         let mut default_names: BTreeMap<String, String> = BTreeMap::new();
         if let Some(defaults) = defaults.filter(|d| d.is_dir()) {
+            // `defaults.json` names the model each map starts with, `{"preshape": NAME, ..}`;
+            // without it, a map's only committed inverse model.
+            let chosen: BTreeMap<String, String> =
+                match std::fs::read_to_string(defaults.join(DEFAULTS_FILE)) {
+                    Ok(text) => serde_json::from_str(&text)
+                        .map_err(|e| format!("{}: {e}", defaults.join(DEFAULTS_FILE).display()))?,
+                    Err(_) => BTreeMap::new(),
+                };
             let entries =
                 std::fs::read_dir(defaults).map_err(|e| format!("{}: {e}", defaults.display()))?;
             for e in entries.flatten() {
@@ -102,7 +114,10 @@ impl Registry {
                         .map_err(|err| format!("{}: {err}", target.display()))?;
                 }
                 if let Some(meta) = meta {
-                    default_names.insert(meta.schema.map.name().into(), name);
+                    let map = meta.schema.map.name();
+                    if chosen.get(map).is_none_or(|c| *c == name) {
+                        default_names.insert(map.into(), name);
+                    }
                 }
             }
         }
@@ -111,13 +126,11 @@ impl Registry {
         for e in entries.flatten() {
             if e.path().join(ENSEMBLE_FILE).exists() {
                 match Ensemble::load(&e.path()) {
-                    Ok(ens) => {
-                        let map = ens.meta.map.name();
-                        self.surrogates
-                            .write()
-                            .unwrap_or_else(|p| p.into_inner())
-                            .insert(map, Arc::new(ens));
-                    }
+                    Ok(ens) => self
+                        .surrogates
+                        .write()
+                        .unwrap_or_else(|p| p.into_inner())
+                        .push(Arc::new(ens)),
                     Err(err) => {
                         tracing::warn!("surrogate {} not loaded: {err}", e.path().display())
                     }
@@ -126,13 +139,11 @@ impl Registry {
             }
             if e.path().join(TANDEM_FILE).exists() {
                 match Tandem::load(&e.path()) {
-                    Ok(t) => {
-                        let map = t.meta.map.name();
-                        self.tandems
-                            .write()
-                            .unwrap_or_else(|p| p.into_inner())
-                            .insert(map, Arc::new(t));
-                    }
+                    Ok(t) => self
+                        .tandems
+                        .write()
+                        .unwrap_or_else(|p| p.into_inner())
+                        .push(Arc::new(t)),
                     Err(err) => tracing::warn!("tandem {} not loaded: {err}", e.path().display()),
                 }
                 continue;
@@ -201,19 +212,35 @@ impl Registry {
         Ok(model)
     }
 
-    pub fn surrogate(&self, map: MapKind) -> Option<Arc<Ensemble>> {
+    /// The surrogate trained on the same samples as `model` (same map, same samples'
+    /// sha256): a surrogate of other samples, another method or preset, would steer the search
+    /// by another simulator's moments.
+    pub fn surrogate_for(&self, model: &LoadedModel) -> Option<Arc<Ensemble>> {
+        let meta = &model.checkpoint.meta;
         self.surrogates
             .read()
             .unwrap_or_else(|p| p.into_inner())
-            .get(map.name())
+            .iter()
+            .find(|e| {
+                e.meta.map == meta.schema.map
+                    && e.members
+                        .iter()
+                        .all(|m| m.meta.dataset.samples_sha256 == meta.dataset.samples_sha256)
+            })
             .cloned()
     }
 
-    pub fn tandem(&self, map: MapKind) -> Option<Arc<Tandem>> {
+    /// The tandem inverse trained on the same samples as `model`.
+    pub fn tandem_for(&self, model: &LoadedModel) -> Option<Arc<Tandem>> {
+        let meta = &model.checkpoint.meta;
         self.tandems
             .read()
             .unwrap_or_else(|p| p.into_inner())
-            .get(map.name())
+            .iter()
+            .find(|t| {
+                t.meta.map == meta.schema.map
+                    && t.meta.dataset_samples_sha256 == meta.dataset.samples_sha256
+            })
             .cloned()
     }
 
