@@ -54,6 +54,11 @@ pub struct TestMetrics {
     pub loss: f64,
     /// Root mean square error per output (degrees or metres; angles wrapped).
     pub rmse: BTreeMap<String, f64>,
+    /// Coefficient of determination per output, `1 - SSE / SST` about the test targets' own
+    /// mean (angles: wrapped errors about the circular mean): the share of the held-out
+    /// variance the network explains. Absent in checkpoints made before it was recorded.
+    #[serde(default)]
+    pub r2: BTreeMap<String, f64>,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

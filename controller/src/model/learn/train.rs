@@ -454,6 +454,7 @@ fn test_metrics(
     let ys: Vec<Vec<f32>> = y.iter().map(|r| output_norm.apply(r)).collect();
     let loss = mse(model, &xs, &ys, &device);
     let mut rmse = BTreeMap::new();
+    let mut r2 = BTreeMap::new();
     if !xs.is_empty() {
         let pred = model.forward(tensor(&xs, &device)).into_data();
         let pred: Vec<f32> = pred.iter::<f32>().collect();
@@ -470,9 +471,48 @@ fn test_metrics(
                 sums[j] += e * e / y.len() as f64;
             }
         }
-        for (c, s) in schema.outputs.iter().zip(sums) {
+        for (j, (c, s)) in schema.outputs.iter().zip(sums).enumerate() {
             rmse.insert(c.name.clone(), s.sqrt());
+            let spread = spread_of(truth.iter().map(|t| t[j]), c.encoding == Encoding::Angle);
+            if spread > 0.0 {
+                r2.insert(c.name.clone(), 1.0 - s / spread);
+            }
         }
     }
-    TestMetrics { loss, rmse }
+    TestMetrics { loss, rmse, r2 }
+}
+
+/// The mean squared deviation of `values` about their mean (about their circular mean, with
+/// wrapped deviations, for angles in degrees).
+fn spread_of(values: impl Iterator<Item = Real> + Clone, angle: bool) -> Real {
+    let n = values.clone().count().max(1) as Real;
+    if angle {
+        let (s, c) = values.clone().fold((0.0, 0.0), |(s, c), v: Real| {
+            (s + v.to_radians().sin(), c + v.to_radians().cos())
+        });
+        let mean = s.atan2(c).to_degrees();
+        values
+            .map(|v| ((v - mean + 180.0).rem_euclid(360.0) - 180.0).powi(2))
+            .sum::<Real>()
+            / n
+    } else {
+        let mean = values.clone().sum::<Real>() / n;
+        values.map(|v| (v - mean).powi(2)).sum::<Real>() / n
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::spread_of;
+
+    /// The spread R^2 is measured against: plain variance, and for angles the wrapped
+    /// deviations about the circular mean (179 and -179 degrees are 2 degrees apart).
+    #[test]
+    fn spread_is_the_variance_and_wraps_angles() {
+        let plain = [1.0, 2.0, 3.0, 4.0];
+        assert!((spread_of(plain.iter().copied(), false) - 1.25).abs() < 1e-12);
+        let angles = [179.0, -179.0];
+        assert!((spread_of(angles.iter().copied(), true) - 1.0).abs() < 1e-9);
+        assert!(spread_of([5.0, 5.0].iter().copied(), false).abs() < 1e-12);
+    }
 }
