@@ -1,6 +1,7 @@
 //! What people look at: pictures (particles coloured by speed, the moment over time, the
 //! per-cell moments) and ParaView-readable VTK particle frames.
 
+mod axes;
 mod frames;
 mod pictures;
 

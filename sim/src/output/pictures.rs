@@ -1,6 +1,7 @@
 //! PNG pictures: the particles coloured by speed (thesis figures 4.4, 6.5) or by pressure, the
 //! moment on the object over time (figure 4.6) and the per-cell moments (figure 4.5).
 
+use super::axes::{quiet_corner, tick_label, value_label};
 use crate::result::SimResult;
 use crate::solver::{PointKind, Snapshot};
 use crate::units::Real;
@@ -158,7 +159,7 @@ pub fn draw_particles_in(
         .disable_x_axis()
         .y_labels(8)
         .y_label_style(("sans-serif", 14))
-        .y_label_formatter(&|v| format!("{v:.3}"))
+        .y_label_formatter(&|v| tick_label(*v, lo, hi))
         .draw()?;
     let n = 100;
     cb.draw_series((0..n).map(|k| {
@@ -199,6 +200,7 @@ pub fn draw_moment(path: &Path, r: &SimResult) -> DrawResult {
         .configure_mesh()
         .x_desc("t (s)")
         .y_desc("M_z (N m / m)")
+        .y_label_formatter(&|v| tick_label(*v, lo, hi))
         .draw()?;
     let w0 = t_end - r.resolution.moment_window_s;
     chart.draw_series(std::iter::once(Rectangle::new(
@@ -217,11 +219,13 @@ pub fn draw_moment(path: &Path, r: &SimResult) -> DrawResult {
             [(w0, r.moment_z), (t_end, r.moment_z)],
             RED.stroke_width(3),
         ))?
-        .label(format!("window average {:.4}", r.moment_z))
+        .label(format!("window average {}", value_label(r.moment_z)))
         .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], RED));
     chart.draw_series(LineSeries::new([(0.0, 0.0), (t_end, 0.0)], BLACK.mix(0.4)))?;
+    let curve = s.t.iter().cloned().zip(s.moment_z.iter().cloned());
     chart
         .configure_series_labels()
+        .position(quiet_corner(curve, (0.0, t_end), (lo, hi)))
         .background_style(WHITE.mix(0.8))
         .border_style(BLACK)
         .draw()?;
@@ -251,6 +255,7 @@ pub fn draw_cell_moments(path: &Path, r: &SimResult) -> DrawResult {
         .x_label_formatter(&|x| format!("{}", x.round() as usize))
         .x_desc("cell")
         .y_desc("M (N m / m)")
+        .y_label_formatter(&|v| tick_label(*v, lo, hi))
         .draw()?;
     chart.draw_series(m.iter().enumerate().map(|(k, v)| {
         let colour = if *v >= 0.0 {
@@ -362,8 +367,14 @@ pub fn draw_study(path: &Path, report: &crate::study::StudyReport) -> DrawResult
                 .map(|p| Text::new(p.2.clone(), (p.0, p.1 * 0.8), ("sans-serif", 12))),
         )?;
     }
+    let log_points = mean.iter().chain(&end).map(|p| (p.0.log10(), p.1.log10()));
     chart
         .configure_series_labels()
+        .position(quiet_corner(
+            log_points,
+            (tmin.log10(), tmax.log10()),
+            (floor.log10(), emax.log10()),
+        ))
         .background_style(WHITE.mix(0.8))
         .border_style(BLACK)
         .draw()?;
@@ -466,8 +477,19 @@ pub fn draw_comparison(path: &Path, c: &crate::study::Comparison) -> DrawResult 
             )
         }))?;
     }
+    let log_points = c.rows.iter().map(|r| {
+        (
+            r.wall_time_s.max(1e-3).log10(),
+            r.rel_error_mean.max(floor).log10(),
+        )
+    });
     chart
         .configure_series_labels()
+        .position(quiet_corner(
+            log_points,
+            (tmin.log10(), tmax.log10()),
+            (floor.log10(), emax.log10()),
+        ))
         .background_style(WHITE.mix(0.8))
         .border_style(BLACK)
         .label_font(("sans-serif", 14))
