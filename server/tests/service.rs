@@ -19,6 +19,10 @@ use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 use tower::ServiceExt;
 
+/// The model the service starts the preshape map with (`models/defaults.json`): the one
+/// trained on the grid `standard` samples.
+const PRESHAPE_MODEL: &str = "preshape-grid";
+
 fn repo() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
 }
@@ -99,9 +103,9 @@ async fn a_preshape_answer_is_the_re_simulation_of_the_models_answer() {
     ] {
         assert!(val.get(k).is_some(), "validation.{k} missing: {v}");
     }
-    assert_eq!(v["model"]["name"], "preshape-default");
+    assert_eq!(v["model"]["name"], PRESHAPE_MODEL);
     // The same answer and the same moment from the library and the simulator directly.
-    let ck = Checkpoint::load(&repo().join("models/preshape-default")).expect("model");
+    let ck = Checkpoint::load(&repo().join("models").join(PRESHAPE_MODEL)).expect("model");
     let q: Query = serde_json::from_value(
         json!({ "map": "preshape", "desired": -0.1, "object": object(),
         "palm": { "position": [0.5, 0.7], "approach_deg": -90.0 } }),
@@ -115,12 +119,12 @@ async fn a_preshape_answer_is_the_re_simulation_of_the_models_answer() {
     assert_eq!(val["abs_error"].as_f64(), Some((actual + 0.1).abs()));
     assert_eq!(val["direction_agrees"].as_bool(), Some(actual < 0.0));
     assert_eq!(val["quantity"], "mean_moment_z");
-    assert_eq!(val["method"], "sph");
+    assert_eq!(val["method"], "grid");
     assert_eq!(
         val["preset_error"]["mean_moment_rel_error"].as_f64(),
         Some(
             Preset::Fast
-                .error(sim::scene::Method::Sph)
+                .error(sim::scene::Method::Grid)
                 .mean_moment_rel_error
         )
     );
@@ -204,7 +208,7 @@ async fn search_mode_lists_simulated_candidates_and_chooses_the_best() {
     );
     assert_eq!(v["joints_deg"], candidates[chosen]["joints_deg"]);
     // Each simulated moment is the simulator's for that candidate's hand.
-    let ck = Checkpoint::load(&repo().join("models/preshape-default")).expect("model");
+    let ck = Checkpoint::load(&repo().join("models").join(PRESHAPE_MODEL)).expect("model");
     let q: Query = serde_json::from_value(
         json!({ "map": "preshape", "desired": -0.1, "object": object(),
         "palm": { "position": [0.5, 0.7], "approach_deg": -90.0 } }),
@@ -818,7 +822,7 @@ async fn switching_models_while_a_request_is_in_flight() {
     assert_eq!(s, StatusCode::OK, "{v}");
     let (s, _, first) = in_flight.await.expect("joins");
     assert_eq!(s, StatusCode::OK, "{first}");
-    assert_eq!(first["model"]["name"], "preshape-default");
+    assert_eq!(first["model"]["name"], PRESHAPE_MODEL);
     let (_, _, second) = call(&app, "POST", "/v1/preshape", Some(&body), None).await;
     assert_eq!(second["model"]["name"], "alt", "{second}");
     let (_, _, models) = call(&app, "GET", "/v1/models", None, None).await;
@@ -887,9 +891,7 @@ async fn readiness_metrics_openapi_and_binding() {
     let paths = doc["paths"].as_object().expect("paths");
     for (path, methods) in paths {
         for method in methods.as_object().expect("methods").keys() {
-            let concrete = path
-                .replace("{id}", "1")
-                .replace("{name}", "preshape-default");
+            let concrete = path.replace("{id}", "1").replace("{name}", PRESHAPE_MODEL);
             let (s, _, v) = call(&app, &method.to_uppercase(), &concrete, None, None).await;
             assert!(
                 s != StatusCode::NOT_FOUND

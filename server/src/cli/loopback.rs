@@ -51,8 +51,7 @@ pub fn request(
     head.push_str("\r\n");
     s.write_all(head.as_bytes())?;
     s.write_all(body.as_bytes())?;
-    let mut raw = Vec::new();
-    s.read_to_end(&mut raw)?;
+    let raw = read_answer(&mut s)?;
     let text = String::from_utf8_lossy(&raw).into_owned();
     let (head, rest) = text.split_once("\r\n\r\n").unwrap_or((&text, ""));
     let mut lines = head.lines();
@@ -78,6 +77,39 @@ pub fn request(
         headers,
         body,
     })
+}
+
+/// Reads an answer: to the end of its `Content-Length` when it has one (some servers keep the
+/// connection open after an answer despite `Connection: close`), else to the end of the stream.
+fn read_answer(s: &mut TcpStream) -> std::io::Result<Vec<u8>> {
+    let mut raw = Vec::new();
+    let mut buf = [0u8; 16 * 1024];
+    loop {
+        if let Some(end) = raw.windows(4).position(|w| w == b"\r\n\r\n") {
+            let head = String::from_utf8_lossy(&raw[..end]).to_ascii_lowercase();
+            let length = head
+                .lines()
+                .find_map(|l| l.strip_prefix("content-length:"))
+                .and_then(|v| v.trim().parse::<usize>().ok());
+            if let Some(n) = length {
+                while raw.len() < end + 4 + n {
+                    let k = s.read(&mut buf)?;
+                    if k == 0 {
+                        break;
+                    }
+                    raw.extend_from_slice(&buf[..k]);
+                }
+                return Ok(raw);
+            }
+            s.read_to_end(&mut raw)?;
+            return Ok(raw);
+        }
+        let k = s.read(&mut buf)?;
+        if k == 0 {
+            return Ok(raw);
+        }
+        raw.extend_from_slice(&buf[..k]);
+    }
 }
 
 fn dechunk(mut s: &str) -> String {

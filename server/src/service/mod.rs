@@ -12,6 +12,7 @@ mod job_types;
 mod jobs;
 mod metrics;
 mod openapi;
+mod page;
 mod pool;
 mod problem;
 mod recommend;
@@ -155,6 +156,11 @@ pub fn router(state: AppState) -> Router {
         .route("/v1/preshape", post(recommend::preshape))
         .route("/v1/approach", post(recommend::approach))
         .route("/v1/simulate", post(simulate::simulate))
+        .route("/v1/outline", post(page::outline))
+        .route("/v1/example", get(page::example))
+        .route("/", get(page::index))
+        .route("/page/app.js", get(page::app_js))
+        .route("/page/app.css", get(page::app_css))
         .route("/v1/jobs", get(list_jobs))
         .route("/v1/jobs/{id}", get(get_job))
         .route("/v1/models", get(list_models))

@@ -3,6 +3,8 @@
 
 use super::problem::Problem;
 use super::AppState;
+use base64::prelude::{Engine, BASE64_STANDARD};
+use serde::Deserialize;
 use sim::scene::SceneSpec;
 use sim::{SimError, SimResult};
 use std::time::Instant;
@@ -44,13 +46,90 @@ pub fn problem_of(e: SimError) -> Problem {
     }
 }
 
+/// `POST /v1/simulate` options: `?picture=speed` (or `pressure`) adds `picture_png`, the state at
+/// the end as a base64 PNG (for the web page).
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SimulateOptions {
+    #[serde(default)]
+    pub picture: Option<Picture>,
+}
+
+#[derive(Debug, Clone, Copy, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Picture {
+    Speed,
+    Pressure,
+}
+
 /// `POST /v1/simulate`: a scene in, its result out.
 pub async fn simulate(
     axum::extract::State(state): axum::extract::State<AppState>,
+    query: Result<axum::extract::Query<SimulateOptions>, axum::extract::rejection::QueryRejection>,
     super::problem::ApiJson(spec): super::problem::ApiJson<SceneSpec>,
-) -> Result<axum::Json<SimResult>, Problem> {
-    match run_scene(&state, spec).await? {
-        Ok(r) => Ok(axum::Json(r)),
-        Err(e) => Err(problem_of(e)),
-    }
+) -> Result<axum::Json<serde_json::Value>, Problem> {
+    let options = query
+        .map_err(|e| Problem::bad_request("picture", e.body_text()))?
+        .0;
+    let Some(picture) = options.picture else {
+        return match run_scene(&state, spec).await? {
+            Ok(r) => serde_json::to_value(r)
+                .map(axum::Json)
+                .map_err(|e| Problem::internal(e.to_string())),
+            Err(e) => Err(problem_of(e)),
+        };
+    };
+    let (result, png) = match run_scene_with_picture(&state, spec, picture).await? {
+        Ok(out) => out,
+        Err(e) => return Err(problem_of(e)),
+    };
+    let mut v = serde_json::to_value(result).map_err(|e| Problem::internal(e.to_string()))?;
+    v["picture_png"] = serde_json::Value::String(BASE64_STANDARD.encode(png));
+    Ok(axum::Json(v))
+}
+
+/// Like [`run_scene`], keeping the run to draw its end state.
+async fn run_scene_with_picture(
+    state: &AppState,
+    spec: SceneSpec,
+    picture: Picture,
+) -> Result<Result<(SimResult, Vec<u8>), SimError>, Problem> {
+    let timeout = state.config.request_timeout;
+    let out = state
+        .pool
+        .run(timeout, move |deadline| {
+            let stop = || {
+                (Instant::now() > deadline).then(|| {
+                    format!(
+                        "the request's time limit of {} s passed",
+                        timeout.as_secs_f64()
+                    )
+                })
+            };
+            let mut run = sim::start(sim::Scene::check(&spec)?)?;
+            let result = run.run_or_stop(&stop)?;
+            let field = match picture {
+                Picture::Speed => sim::output::Field::Speed,
+                Picture::Pressure => sim::output::Field::Pressure,
+            };
+            let png = picture_bytes(run.as_ref(), field);
+            Ok((result, png))
+        })
+        .await?;
+    state.metrics.simulations.inc();
+    Ok(out)
+}
+
+/// The end state drawn to a PNG in memory (through a private temporary file, which plotters'
+/// bitmap encoder needs); empty when it cannot be drawn.
+fn picture_bytes(run: &dyn sim::Solver, field: sim::output::Field) -> Vec<u8> {
+    static SERIAL: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+    let n = SERIAL.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let path =
+        std::env::temp_dir().join(format!("preshape-picture-{}-{n}.png", std::process::id()));
+    let bytes = sim::output::draw_state(&path, run, field)
+        .and_then(|_| std::fs::read(&path))
+        .unwrap_or_default();
+    let _ = std::fs::remove_file(&path);
+    bytes
 }

@@ -1,11 +1,15 @@
 //! What people look at: pictures (particles coloured by speed, the moment over time, the
-//! per-cell moments) and ParaView-readable VTK particle frames.
+//! per-cell moments), ParaView-readable VTK particle frames, and the scene's outline as
+//! polygons for drawing it elsewhere.
 
 mod axes;
 mod frames;
+mod outline;
 mod pictures;
 
 pub use frames::{write_vtk, FrameWriter};
+pub use outline::{scene_outline, SceneOutline};
 pub use pictures::{
-    draw_comparison, draw_particles_in, draw_study, register_font, write_pictures, Field,
+    draw_comparison, draw_particles_in, draw_state, draw_study, register_font, write_pictures,
+    Field,
 };

@@ -30,18 +30,23 @@ fn io_err(e: impl std::fmt::Display) -> std::io::Error {
 
 /// Writes `particles.png`, `pressure.png`, `moment.png` and (with an object) `cell_moments.png`.
 pub fn write_pictures(dir: &Path, sim: &dyn Solver, result: &SimResult) -> std::io::Result<()> {
-    register_font();
-    let snap = sim.snapshot();
-    let tank = sim.scene().tank;
-    let pad = 3.0 * sim.scene().spacing;
-    let (lo, hi) = ((-pad, -pad), (tank.width + pad, tank.height + pad));
-    draw_particles_in(&dir.join("particles.png"), &snap, Field::Speed, lo, hi).map_err(io_err)?;
-    draw_particles_in(&dir.join("pressure.png"), &snap, Field::Pressure, lo, hi).map_err(io_err)?;
+    draw_state(&dir.join("particles.png"), sim, Field::Speed)?;
+    draw_state(&dir.join("pressure.png"), sim, Field::Pressure)?;
     draw_moment(&dir.join("moment.png"), result).map_err(io_err)?;
     if !result.cell_moments.is_empty() {
         draw_cell_moments(&dir.join("cell_moments.png"), result).map_err(io_err)?;
     }
     Ok(())
+}
+
+/// Draws the run's state now, the whole tank with its walls, the fluid coloured by `field`.
+pub fn draw_state(path: &Path, sim: &dyn Solver, field: Field) -> std::io::Result<()> {
+    register_font();
+    let snap = sim.snapshot();
+    let tank = sim.scene().tank;
+    let pad = 3.0 * sim.scene().spacing;
+    let (lo, hi) = ((-pad, -pad), (tank.width + pad, tank.height + pad));
+    draw_particles_in(path, &snap, field, lo, hi).map_err(io_err)
 }
 
 /// What colours the fluid particles.

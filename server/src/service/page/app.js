@@ -1,0 +1,459 @@
+// The preshape web page: pose a query, see the scene drawn from the simulator's own geometry,
+// the proven answer with every candidate and the moment over time of its proof; run any scene;
+// watch jobs and switch models. No library: the drawing and the plots are plain SVG.
+"use strict";
+
+// Console errors and uncaught exceptions are kept where a browser test can read them.
+window.__errors = [];
+window.addEventListener("error", (e) => window.__errors.push(String(e.message)));
+window.addEventListener("unhandledrejection", (e) => window.__errors.push(String(e.reason)));
+
+const $ = (id) => document.getElementById(id);
+const SVG = "http://www.w3.org/2000/svg";
+let example = null; // the built-in example scene: the hand the default models were trained for
+
+// ----- talking to the service -----
+
+async function api(method, path, body) {
+  const headers = {};
+  if (body !== undefined) headers["content-type"] = "application/json";
+  const token = $("token").value.trim();
+  if (token) headers["authorization"] = "Bearer " + token;
+  const r = await fetch(path, {
+    method,
+    headers,
+    body: body === undefined ? undefined : JSON.stringify(body),
+  });
+  const text = await r.text();
+  let json = null;
+  try { json = text ? JSON.parse(text) : null; } catch (_) { json = { detail: text }; }
+  return { status: r.status, ok: r.ok, json };
+}
+
+function clearErrors(scope) {
+  for (const e of scope.querySelectorAll(".error")) e.textContent = "";
+}
+
+/// Shows a problem (RFC 9457) next to the field it names: the error slot whose `data-for` is the
+/// longest prefix of the problem's field, else `fallback`.
+function showProblem(scope, problem, fallback) {
+  const field = (problem && problem.field) || fallback;
+  const slots = [...scope.querySelectorAll(".error[data-for]")];
+  let best = null;
+  for (const s of slots) {
+    const f = s.dataset.for;
+    if (field === f || field.startsWith(f + ".") || field.startsWith(f + "[")) {
+      if (!best || f.length > best.dataset.for.length) best = s;
+    }
+  }
+  if (!best) best = scope.querySelector(`.error[data-for="${fallback}"]`);
+  const text = (problem && (problem.detail || problem.title)) || "request failed";
+  best.textContent = (problem && problem.field ? problem.field + ": " : "") + text;
+  best.dataset.field = field;
+}
+
+// ----- number formatting (as the PNG plots do: scientific for tiny or huge ranges) -----
+
+function tickLabel(v, lo, hi) {
+  const span = Math.abs(hi - lo);
+  if (!isFinite(v) || !(span > 0)) return String(v);
+  if (Math.abs(v) <= 1e-6 * span) return "0";
+  const step = span / 10;
+  const scale = Math.max(Math.abs(lo), Math.abs(hi));
+  if (scale >= 1e-2 && scale < 1e5) {
+    return v.toFixed(Math.min(12, Math.max(0, -Math.floor(Math.log10(step)))));
+  }
+  return v.toExponential(Math.min(12, Math.max(0, Math.ceil(Math.log10(scale / step)))));
+}
+
+function fmt(v, digits = 4) {
+  if (v === null || v === undefined) return "—";
+  if (typeof v !== "number") return String(v);
+  if (v === 0) return "0";
+  const a = Math.abs(v);
+  return a >= 1e-2 && a < 1e5 ? v.toFixed(digits) : v.toExponential(digits - 1);
+}
+
+function niceTicks(lo, hi, n = 6) {
+  const raw = (hi - lo) / n;
+  const mag = Math.pow(10, Math.floor(Math.log10(raw)));
+  // Steps at most twice the raw step, so an axis always has at least n / 2 ticks.
+  const step = [1, 2, 2.5, 5, 10].map((m) => m * mag).find((s) => s >= raw) || raw;
+  const ticks = [];
+  for (let t = Math.ceil(lo / step) * step; t <= hi + 1e-9 * step; t += step) ticks.push(t);
+  return ticks;
+}
+
+// ----- SVG helpers -----
+
+function el(name, attrs, parent) {
+  const e = document.createElementNS(SVG, name);
+  for (const [k, v] of Object.entries(attrs || {})) e.setAttribute(k, v);
+  if (parent) parent.appendChild(e);
+  return e;
+}
+
+function text(parent, x, y, s, attrs) {
+  const t = el("text", Object.assign({ x, y, "font-size": 11 }, attrs || {}), parent);
+  t.textContent = s;
+  return t;
+}
+
+/// A line plot of `series` ([{x, y, colour, label}]) with labelled axes, ticks that fit the
+/// range and a legend in the corner the curves leave emptiest.
+function linePlot(svg, series, xLabel, yLabel, band) {
+  svg.replaceChildren();
+  const W = 640, H = 300, L = 80, R = 15, T = 15, B = 40;
+  const xs = series.flatMap((s) => s.x), ys = series.flatMap((s) => s.y).concat([0]);
+  let [x0, x1] = [Math.min(...xs), Math.max(...xs)];
+  let [y0, y1] = [Math.min(...ys), Math.max(...ys)];
+  if (!(x1 > x0)) x1 = x0 + 1;
+  const pad = 0.05 * Math.max(y1 - y0, 1e-300);
+  y0 -= pad; y1 += pad;
+  const px = (x) => L + (x - x0) / (x1 - x0) * (W - L - R);
+  const py = (y) => T + (y1 - y) / (y1 - y0) * (H - T - B);
+  if (band) el("rect", { x: px(band[0]), y: T, width: px(band[1]) - px(band[0]), height: H - T - B, fill: "#ffebc8" }, svg);
+  for (const t of niceTicks(y0, y1)) {
+    el("line", { x1: L, x2: W - R, y1: py(t), y2: py(t), stroke: "#e3e7ec" }, svg);
+    text(svg, L - 6, py(t) + 4, tickLabel(t, y0, y1), { "text-anchor": "end", class: "ytick" });
+  }
+  for (const t of niceTicks(x0, x1)) {
+    text(svg, px(t), H - B + 16, tickLabel(t, x0, x1), { "text-anchor": "middle" });
+  }
+  el("line", { x1: L, x2: W - R, y1: py(0), y2: py(0), stroke: "#888" }, svg);
+  el("rect", { x: L, y: T, width: W - L - R, height: H - T - B, fill: "none", stroke: "#555" }, svg);
+  text(svg, (L + W - R) / 2, H - 6, xLabel, { "text-anchor": "middle" });
+  text(svg, 14, (T + H - B) / 2, yLabel, { "text-anchor": "middle", transform: `rotate(-90 14 ${(T + H - B) / 2})` });
+  for (const s of series) {
+    const d = s.x.map((x, k) => `${k ? "L" : "M"}${px(x).toFixed(1)},${py(s.y[k]).toFixed(1)}`).join("");
+    el("path", { d, fill: "none", stroke: s.colour, "stroke-width": s.width || 1.5, class: "curve" }, svg);
+  }
+  // The legend goes to the corner with the fewest points.
+  const counts = [0, 0, 0, 0];
+  for (const s of series) s.x.forEach((x, k) => {
+    const u = (x - x0) / (x1 - x0), v = (s.y[k] - y0) / (y1 - y0);
+    if (u <= 0.45 && v >= 0.65) counts[0]++;
+    if (u >= 0.55 && v >= 0.65) counts[1]++;
+    if (u <= 0.45 && v <= 0.35) counts[2]++;
+    if (u >= 0.55 && v <= 0.35) counts[3]++;
+  });
+  const c = counts.indexOf(Math.min(...counts));
+  const lw = 220, lh = 16 * series.length + 8;
+  const lx = c % 2 === 0 ? L + 8 : W - R - lw - 8, ly = c < 2 ? T + 8 : H - B - lh - 8;
+  const g = el("g", { class: "legend" }, svg);
+  el("rect", { x: lx, y: ly, width: lw, height: lh, fill: "white", "fill-opacity": 0.85, stroke: "#555" }, g);
+  series.forEach((s, k) => {
+    el("line", { x1: lx + 8, x2: lx + 28, y1: ly + 12 + 16 * k, y2: ly + 12 + 16 * k, stroke: s.colour, "stroke-width": 2 }, g);
+    text(g, lx + 34, ly + 16 + 16 * k, s.label);
+  });
+}
+
+/// Bars of `values`, blue positive and red negative, numbered from 1.
+function barPlot(svg, values, yLabel) {
+  svg.replaceChildren();
+  const W = 640, H = 300, L = 80, R = 15, T = 15, B = 40;
+  let y0 = Math.min(0, ...values), y1 = Math.max(0, ...values);
+  const pad = 0.05 * Math.max(y1 - y0, 1e-300);
+  y0 -= pad; y1 += pad;
+  const n = Math.max(values.length, 1), w = (W - L - R) / n;
+  const py = (y) => T + (y1 - y) / (y1 - y0) * (H - T - B);
+  for (const t of niceTicks(y0, y1)) {
+    el("line", { x1: L, x2: W - R, y1: py(t), y2: py(t), stroke: "#e3e7ec" }, svg);
+    text(svg, L - 6, py(t) + 4, tickLabel(t, y0, y1), { "text-anchor": "end" });
+  }
+  values.forEach((v, k) => {
+    el("rect", { x: L + k * w + 0.1 * w, y: Math.min(py(v), py(0)), width: 0.8 * w, height: Math.abs(py(v) - py(0)), fill: v >= 0 ? "#286ec8" : "#d24632", class: "bar" }, svg);
+    text(svg, L + (k + 0.5) * w, H - B + 16, String(k + 1), { "text-anchor": "middle" });
+  });
+  el("rect", { x: L, y: T, width: W - L - R, height: H - T - B, fill: "none", stroke: "#555" }, svg);
+  text(svg, (L + W - R) / 2, H - 6, "cell", { "text-anchor": "middle" });
+  text(svg, 14, (T + H - B) / 2, yLabel, { "text-anchor": "middle", transform: `rotate(-90 14 ${(T + H - B) / 2})` });
+}
+
+/// The scene's outline (from `/v1/outline`) drawn to scale, y up.
+function drawScene(svg, o) {
+  svg.replaceChildren();
+  const [w, h] = o.tank, S = 400 / Math.max(w, h);
+  const p = ([x, y]) => `${(x * S).toFixed(2)},${((h - y) * S).toFixed(2)}`;
+  svg.setAttribute("viewBox", `0 0 ${w * S} ${h * S}`);
+  el("rect", { x: 0, y: 0, width: w * S, height: h * S, fill: o.water_top === null ? "#cfe3f7" : "#f4f6f8" }, svg);
+  if (o.water_top !== null) el("rect", { x: 0, y: (h - o.water_top) * S, width: w * S, height: o.water_top * S, fill: "#cfe3f7" }, svg);
+  if (o.object) {
+    el("polygon", { points: o.object.map(p).join(" "), fill: "#f4a261", stroke: "#6b3e17", class: "object" }, svg);
+    const [cx, cy] = p(o.object_cog).split(",");
+    el("circle", { cx, cy, r: 3, fill: "#6b3e17" }, svg);
+  }
+  for (const bar of o.hand) el("polygon", { points: bar.map(p).join(" "), fill: "#52606d", stroke: "#1f2933", class: "hand" }, svg);
+  if (o.tips) for (const t of o.tips) {
+    const [cx, cy] = p(t).split(",");
+    el("circle", { cx, cy, r: 2.5, fill: "#e63946" }, svg);
+  }
+}
+
+// ----- the query form -----
+
+function num(id) { return Number($(id).value); }
+
+function objectOfForm() {
+  const shape = $("object.shape").value;
+  const o = { shape, center: [num("object.center[0]"), num("object.center[1]")], angle_deg: num("object.angle_deg") };
+  if (shape === "circle") o.radius = num("object.radius");
+  else { o.width = num("object.width"); o.height = num("object.height"); }
+  return o;
+}
+
+function queryOfForm() {
+  const map = $("map").value;
+  const q = { desired: { moment_z: num("desired.moment_z") }, object: objectOfForm() };
+  if (map === "preshape") {
+    q.palm = { position: [num("palm.position[0]"), num("palm.position[1]")], approach_deg: num("palm.approach_deg") };
+  } else {
+    q.preshape = { joints_deg: [0, 1, 2, 3].map((k) => num(`preshape.joints_deg[${k}]`)) };
+  }
+  if ($("preset").value) q.preset = $("preset").value;
+  if ($("mode").value) q.mode = $("mode").value;
+  return q;
+}
+
+/// The scene the form describes, with the example's hand (the one the models were trained
+/// for): for the preshape map at the example's joints, for the approach map at the palm below.
+function sceneOfForm() {
+  const s = JSON.parse(JSON.stringify(example));
+  s.object = Object.assign({}, s.object || {}, objectOfForm());
+  if (s.object.shape === "circle") { delete s.object.width; delete s.object.height; delete s.object.cells_per_face; }
+  else { delete s.object.radius; delete s.object.cells; }
+  if ($("map").value === "preshape") {
+    s.hand.palm.position = [num("palm.position[0]"), num("palm.position[1]")];
+    s.hand.palm.approach_deg = num("palm.approach_deg");
+  } else {
+    s.hand.joints_deg = [0, 1, 2, 3].map((k) => num(`preshape.joints_deg[${k}]`));
+  }
+  return s;
+}
+
+let drawTimer = null;
+function redraw() {
+  clearTimeout(drawTimer);
+  drawTimer = setTimeout(async () => {
+    const scope = $("view-ask");
+    scope.querySelector('.error[data-for="scene"]').textContent = "";
+    const r = await api("POST", "/v1/outline", sceneOfForm());
+    if (r.ok) drawScene($("scene"), r.json);
+    else showProblem(scope, r.json, "scene");
+  }, 150);
+}
+
+function showMap() {
+  const pre = $("map").value === "preshape";
+  $("palm-fields").hidden = !pre;
+  $("preshape-fields").hidden = pre;
+  const circle = $("object.shape").value === "circle";
+  for (const e of document.querySelectorAll(".rect")) e.hidden = circle;
+  for (const e of document.querySelectorAll(".circ")) e.hidden = !circle;
+  redraw();
+}
+
+function row(table, cells, cls) {
+  const tr = document.createElement("tr");
+  if (cls) tr.className = cls;
+  for (const c of cells) {
+    const td = document.createElement(c.th ? "th" : "td");
+    td.textContent = c.v === undefined ? c : c.v;
+    if (c.text || typeof c === "string") td.className = "text";
+    tr.appendChild(td);
+  }
+  table.appendChild(tr);
+}
+
+async function ask(ev) {
+  ev.preventDefault();
+  const scope = $("view-ask");
+  clearErrors(scope);
+  $("answer").hidden = true;
+  $("progress").hidden = false;
+  const t0 = performance.now();
+  const tick = setInterval(() => {
+    $("progress-text").textContent = `proving the answer by simulation: ${((performance.now() - t0) / 1000).toFixed(0)} s`;
+  }, 250);
+  try {
+    const map = $("map").value;
+    const r = await api("POST", `/v1/${map}`, queryOfForm());
+    if (!r.ok) { showProblem(scope, r.json, "body"); return; }
+    await showAnswer(map, r.json);
+  } finally {
+    clearInterval(tick);
+    $("progress").hidden = true;
+  }
+}
+
+async function showAnswer(map, a) {
+  const v = a.validation;
+  const t = $("answer-table");
+  t.replaceChildren();
+  const joints = a.joints_deg.map((j) => j.toFixed(2)).join(", ");
+  row(t, [{ v: "joints (deg)", th: true }, { v: joints, text: true }]);
+  if (map === "approach") {
+    row(t, [{ v: "palm position (m)", th: true }, { v: a.palm.position.map((x) => x.toFixed(4)).join(", "), text: true }]);
+    row(t, [{ v: "approach (deg)", th: true }, fmt(a.palm.approach_deg)]);
+    row(t, [{ v: "aperture (m)", th: true }, fmt(a.aperture)]);
+  }
+  const items = [
+    ["simulated " + v.quantity + " (N m/m)", fmt(v.moment_z), "answer-moment"],
+    ["absolute error", fmt(v.abs_error)],
+    ["relative error", v.rel_error === null ? "—" : (100 * v.rel_error).toFixed(1) + "%"],
+    ["direction agrees", String(v.direction_agrees)],
+    ["contact at (s)", fmt(v.contact_time_s)],
+    ["end reason", v.end_reason],
+    ["method and preset", `${v.method} ${v.preset}`],
+    ["preset's measured error of the mean moment", (100 * v.preset_error.mean_moment_rel_error).toFixed(1) + "%"],
+    ["proof's wall time (s)", fmt(v.wall_time_s, 2)],
+    ["model", `${a.model.name} (${a.model.version})`],
+    ["outside the training ranges", a.extrapolated.length ? a.extrapolated.join(", ") : "no"],
+  ];
+  if (v.note) items.push(["note", v.note]);
+  for (const [k, val, id] of items) {
+    row(t, [{ v: k, th: true }, { v: val, text: true }]);
+    if (id) t.lastChild.lastChild.id = id;
+  }
+  const c = $("candidates");
+  c.replaceChildren();
+  row(c, ["source", "predicted", "simulated", "abs. error", "note"].map((h) => ({ v: h, th: true })));
+  a.search.candidates.forEach((cand, k) => {
+    row(c, [{ v: String(cand.source), text: true }, fmt(cand.predicted_moment_z), fmt(cand.simulated_moment_z), fmt(cand.abs_error), { v: cand.note || "", text: true }],
+      k === a.search.chosen ? "chosen" : "");
+  });
+  $("answer").hidden = false;
+  $("scene-title").textContent = "The answer at its start";
+  const o = await api("POST", "/v1/outline", v.scene);
+  if (o.ok) drawScene($("scene"), o.json);
+  // The proof's moment over time: its scene simulated again gives the same run, digit for digit.
+  const r = await api("POST", "/v1/simulate", v.scene);
+  if (r.ok) {
+    const s = r.json.series;
+    const win = r.json.resolution.moment_window_s;
+    linePlot($("proof-plot"), [{ x: s.t, y: s.moment_z, colour: "#1d4ed8", label: "moment on the object" }],
+      "t (s)", "M_z (N m / m)", [s.t[s.t.length - 1] - win, s.t[s.t.length - 1]]);
+  } else {
+    showProblem($("view-ask"), r.json, "body");
+  }
+}
+
+// ----- the simulate view -----
+
+async function runScene() {
+  const scope = $("view-simulate");
+  clearErrors(scope);
+  $("sim-result").hidden = true;
+  let scene;
+  try { scene = JSON.parse($("scene-json").value); } catch (e) {
+    showProblem(scope, { field: "sim-scene", detail: "not JSON: " + e.message }, "sim-scene");
+    return;
+  }
+  $("sim-progress").hidden = false;
+  try {
+    const r = await api("POST", "/v1/simulate?picture=speed", scene);
+    if (!r.ok) { showProblem(scope, Object.assign({}, r.json, { field: "sim-scene." + (r.json.field || "") }), "sim-scene"); return; }
+    const res = r.json;
+    const t = $("sim-table");
+    t.replaceChildren();
+    for (const [k, v] of [["end reason", res.end_reason], ["contact at (s)", fmt(res.contact_time_s)], ["mean moment (N m/m)", fmt(res.mean_moment_z)],
+      ["end-window moment (N m/m)", fmt(res.moment_z)], ["steps", res.steps], ["stable", String(res.diagnostics.stable)],
+      ["method", `${res.resolution.method} ${res.resolution.preset || ""} at ${res.resolution.spacing} m`], ["wall time (s)", fmt(res.wall_time_s, 2)]]) {
+      row(t, [{ v: k, th: true }, { v: String(v), text: true }]);
+    }
+    const s = res.series;
+    linePlot($("sim-plot"), [{ x: s.t, y: s.moment_z, colour: "#1d4ed8", label: "moment on the object" }], "t (s)", "M_z (N m / m)");
+    barPlot($("cell-plot"), res.cell_moments, "M (N m / m)");
+    if (res.picture_png) $("sim-picture").src = "data:image/png;base64," + res.picture_png;
+    $("sim-result").hidden = false;
+  } finally {
+    $("sim-progress").hidden = true;
+  }
+}
+
+// ----- jobs and models -----
+
+async function refreshJobs() {
+  const scope = $("view-jobs");
+  const j = await api("GET", "/v1/jobs");
+  const jt = $("jobs");
+  jt.replaceChildren();
+  row(jt, ["id", "kind", "name", "state", "progress", ""].map((h) => ({ v: h, th: true })));
+  for (const job of (j.json && j.json.jobs) || []) {
+    const tr = document.createElement("tr");
+    for (const v of [job.id, job.kind, job.params.name, job.state]) {
+      const td = document.createElement("td"); td.textContent = v; tr.appendChild(td);
+    }
+    const td = document.createElement("td");
+    const bar = document.createElement("progress");
+    bar.max = Math.max(job.progress.total, 1); bar.value = job.progress.done;
+    td.append(bar, ` ${job.progress.done} / ${job.progress.total}`);
+    tr.appendChild(td);
+    const act = document.createElement("td");
+    if (job.state === "queued" || job.state === "running") {
+      const b = document.createElement("button");
+      b.textContent = "cancel";
+      b.onclick = async () => {
+        const r = await api("POST", `/v1/jobs/${job.id}/cancel`);
+        if (!r.ok) showProblem(scope, Object.assign({}, r.json, { field: "jobs" }), "jobs");
+        refreshJobs();
+      };
+      act.appendChild(b);
+    }
+    tr.appendChild(act);
+    jt.appendChild(tr);
+  }
+  const m = await api("GET", "/v1/models");
+  const mt = $("models");
+  mt.replaceChildren();
+  row(mt, ["name", "map", "dataset", "test RMSE", "active", ""].map((h) => ({ v: h, th: true })));
+  for (const model of (m.json && m.json.models) || []) {
+    const tr = document.createElement("tr");
+    const rmse = model.test_metrics ? Object.entries(model.test_metrics.rmse).map(([k, v]) => `${k} ${fmt(v, 3)}`).join(", ") : "";
+    for (const v of [model.name, model.map, model.dataset || "", rmse, model.active ? "active" : ""]) {
+      const td = document.createElement("td"); td.textContent = v; td.className = "text"; tr.appendChild(td);
+    }
+    const act = document.createElement("td");
+    if (!model.active && model.loadable) {
+      const b = document.createElement("button");
+      b.textContent = "activate";
+      b.onclick = async () => {
+        const r = await api("POST", `/v1/models/${model.name}/activate`);
+        if (!r.ok) showProblem(scope, Object.assign({}, r.json, { field: "jobs" }), "jobs");
+        refreshJobs();
+      };
+      act.appendChild(b);
+    }
+    tr.appendChild(act);
+    mt.appendChild(tr);
+  }
+}
+
+// ----- start -----
+
+function show(view) {
+  for (const b of document.querySelectorAll(".tab")) b.classList.toggle("active", b.dataset.view === view);
+  for (const v of document.querySelectorAll(".view")) v.hidden = v.id !== "view-" + view;
+  if (view === "jobs") refreshJobs();
+}
+
+async function start() {
+  $("token").value = localStorage.getItem("preshape-token") || "";
+  $("token").addEventListener("change", () => localStorage.setItem("preshape-token", $("token").value));
+  for (const b of document.querySelectorAll(".tab")) b.addEventListener("click", () => show(b.dataset.view));
+  const r = await api("GET", "/v1/example");
+  example = r.json;
+  $("scene-json").value = JSON.stringify(example, null, 2);
+  $("example").addEventListener("change", () => { $("scene-json").value = JSON.stringify(example, null, 2); });
+  $("scene-file").addEventListener("change", async (e) => {
+    const f = e.target.files[0];
+    if (f) $("scene-json").value = await f.text();
+  });
+  $("run-scene").addEventListener("click", runScene);
+  for (const input of $("ask-form").querySelectorAll("input, select")) input.addEventListener("input", showMap);
+  $("ask-form").addEventListener("submit", ask);
+  setInterval(() => { if (!$("view-jobs").hidden) refreshJobs(); }, 2000);
+  showMap();
+}
+
+start();
