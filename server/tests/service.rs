@@ -69,11 +69,9 @@ fn preshape_request(preset: &str) -> Value {
             "palm": { "position": [0.5, 0.7], "approach_deg": -90.0 }, "preset": preset, "mode": "mlp" })
 }
 
+/// The mean moment of a scene, simulated directly with the method it names.
 fn mean_moment(scene: &sim::scene::SceneSpec) -> f64 {
-    let r = sim::Simulation::new(sim::Scene::check(scene).expect("valid"))
-        .expect("builds")
-        .run(|_| {})
-        .expect("runs");
+    let r = sim::run_spec(scene, None).expect("runs");
     let end = *r.series.t.last().expect("series");
     sim::measure::interval_average(&r.series.t, &r.series.moment_z, 0.0, end)
 }
@@ -903,7 +901,7 @@ async fn readiness_metrics_openapi_and_binding() {
             assert_ne!(s, StatusCode::METHOD_NOT_ALLOWED, "{method} {path}");
         }
     }
-    assert_eq!(paths.len(), 12, "{:?}", paths.keys().collect::<Vec<_>>());
+    assert_eq!(paths.len(), 15, "{:?}", paths.keys().collect::<Vec<_>>());
     // Another address than loopback needs a token.
     let mut open = config(&t.path().join("open"));
     open.addr = "0.0.0.0:0".parse().expect("addr");
