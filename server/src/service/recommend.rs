@@ -306,10 +306,7 @@ fn simulate_until(
     limit_s: f64,
 ) -> impl Fn(SceneSpec) -> Simulated + Sync {
     move |spec| {
-        let stop = || {
-            (std::time::Instant::now() > deadline)
-                .then(|| format!("the request's time limit of {limit_s} s passed"))
-        };
+        let stop = super::simulate::deadline_stop(deadline, limit_s);
         prove_scene(spec, target, min_contact_time_s, Some(&stop))
     }
 }

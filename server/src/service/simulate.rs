@@ -9,24 +9,36 @@ use sim::scene::SceneSpec;
 use sim::{SimError, SimResult};
 use std::time::Instant;
 
-/// Checks and runs `spec` on the pool; counts it in the metrics.
-pub async fn run_scene(
+/// The stop condition of a run under a request's deadline: a reason once `deadline` has passed.
+pub fn deadline_stop(deadline: Instant, limit_s: f64) -> impl Fn() -> Option<String> + Sync {
+    move || {
+        (Instant::now() > deadline)
+            .then(|| format!("the request's time limit of {limit_s} s passed"))
+    }
+}
+
+/// Checks and runs `spec` on the pool, stopped at the request's deadline, and with `picture`
+/// draws its end state to a PNG; counts it in the metrics.
+async fn run_scene_on_pool(
     state: &AppState,
     spec: SceneSpec,
-) -> Result<Result<SimResult, SimError>, Problem> {
+    picture: Option<Picture>,
+) -> Result<Result<(SimResult, Option<Vec<u8>>), SimError>, Problem> {
     let timeout = state.config.request_timeout;
     let out = state
         .pool
         .run(timeout, move |deadline| {
-            let stop = || {
-                (Instant::now() > deadline).then(|| {
-                    format!(
-                        "the request's time limit of {} s passed",
-                        timeout.as_secs_f64()
-                    )
-                })
-            };
-            sim::run_spec(&spec, Some(&stop))
+            let stop = deadline_stop(deadline, timeout.as_secs_f64());
+            let mut run = sim::start(sim::Scene::check(&spec)?)?;
+            let result = run.run_or_stop(&stop)?;
+            let png = picture.map(|p| {
+                let field = match p {
+                    Picture::Speed => sim::output::Field::Speed,
+                    Picture::Pressure => sim::output::Field::Pressure,
+                };
+                picture_bytes(run.as_ref(), field)
+            });
+            Ok((result, png))
         })
         .await?;
     state.metrics.simulations.inc();
@@ -71,53 +83,15 @@ pub async fn simulate(
     let options = query
         .map_err(|e| Problem::bad_request("picture", e.body_text()))?
         .0;
-    let Some(picture) = options.picture else {
-        return match run_scene(&state, spec).await? {
-            Ok(r) => serde_json::to_value(r)
-                .map(axum::Json)
-                .map_err(|e| Problem::internal(e.to_string())),
-            Err(e) => Err(problem_of(e)),
-        };
-    };
-    let (result, png) = match run_scene_with_picture(&state, spec, picture).await? {
+    let (result, png) = match run_scene_on_pool(&state, spec, options.picture).await? {
         Ok(out) => out,
         Err(e) => return Err(problem_of(e)),
     };
     let mut v = serde_json::to_value(result).map_err(|e| Problem::internal(e.to_string()))?;
-    v["picture_png"] = serde_json::Value::String(BASE64_STANDARD.encode(png));
+    if let Some(png) = png {
+        v["picture_png"] = serde_json::Value::String(BASE64_STANDARD.encode(png));
+    }
     Ok(axum::Json(v))
-}
-
-/// Like [`run_scene`], keeping the run to draw its end state.
-async fn run_scene_with_picture(
-    state: &AppState,
-    spec: SceneSpec,
-    picture: Picture,
-) -> Result<Result<(SimResult, Vec<u8>), SimError>, Problem> {
-    let timeout = state.config.request_timeout;
-    let out = state
-        .pool
-        .run(timeout, move |deadline| {
-            let stop = || {
-                (Instant::now() > deadline).then(|| {
-                    format!(
-                        "the request's time limit of {} s passed",
-                        timeout.as_secs_f64()
-                    )
-                })
-            };
-            let mut run = sim::start(sim::Scene::check(&spec)?)?;
-            let result = run.run_or_stop(&stop)?;
-            let field = match picture {
-                Picture::Speed => sim::output::Field::Speed,
-                Picture::Pressure => sim::output::Field::Pressure,
-            };
-            let png = picture_bytes(run.as_ref(), field);
-            Ok((result, png))
-        })
-        .await?;
-    state.metrics.simulations.inc();
-    Ok(out)
 }
 
 /// The end state drawn to a PNG in memory (through a private temporary file, which plotters'
