@@ -3,7 +3,7 @@
 //! position, velocity and acceleration follow the body's motion exactly.
 
 use crate::geometry::{box_sdf, lattice_box, sample_disc, Sample};
-use crate::hand::{Hand, LinkState, LINK_COUNT};
+use crate::hand::{Hand, LinkFrame, LinkState, LINK_COUNT};
 use crate::scene::{Object, Tank};
 use crate::units::{rotate, Real, Vec2};
 use std::ops::Range;
@@ -113,21 +113,21 @@ impl Solids {
 
 /// Signed distance from a world point to the hand whose links are at `links` (m).
 pub fn hand_sdf(hand: &Hand, links: &[LinkState; LINK_COUNT], p: Vec2) -> Real {
-    hand_sdf_link(hand, links, p).0
+    hand_sdf_link(hand, &LinkFrame::all(links), p).0
 }
 
-/// The signed distance to the hand and the link whose part (bar or fillet) is nearest.
-pub fn hand_sdf_link(hand: &Hand, links: &[LinkState; LINK_COUNT], p: Vec2) -> (Real, usize) {
+/// The signed distance to the hand and the link whose part (bar or fillet) is nearest, for the
+/// links' frames (`LinkFrame::all`, computed once per pose).
+pub fn hand_sdf_link(hand: &Hand, frames: &[LinkFrame; LINK_COUNT], p: Vec2) -> (Real, usize) {
     let mut best = (Real::INFINITY, 0);
     for (link, c, h) in hand.bars() {
-        let l = &links[link];
-        let d = box_sdf(rotate(p - l.origin, -l.angle), c, h);
+        let d = box_sdf(frames[link].to_local(p), c, h);
         if d < best.0 {
             best = (d, link);
         }
     }
     for (link, other) in Hand::fillets() {
-        let d = hand.fillet_sdf(links, link, other, p);
+        let d = hand.fillet_sdf(frames, link, other, p);
         if d < best.0 {
             best = (d, link);
         }
@@ -140,6 +140,7 @@ pub fn hand_sdf_link(hand: &Hand, links: &[LinkState; LINK_COUNT], p: Vec2) -> (
 /// filled.
 fn hand_samples(hand: &Hand, dx: Real) -> Vec<(usize, Sample)> {
     let links = hand.links_at(0.0);
+    let frames = LinkFrame::all(&links);
     let bars = hand.bars();
     let inside_bar = |world: Vec2, upto: usize| {
         bars[..upto].iter().any(|(link, c, h)| {
@@ -158,7 +159,7 @@ fn hand_samples(hand: &Hand, dx: Real) -> Vec<(usize, Sample)> {
     for (link, other) in Hand::fillets() {
         for s in sample_disc(Vec2::ZERO, hand.thickness, dx, hand.thickness) {
             let w = links[link].position(s.local);
-            if hand.fillet_sdf(&links, link, other, w) < 0.0 && !inside_bar(w, bars.len()) {
+            if hand.fillet_sdf(&frames, link, other, w) < 0.0 && !inside_bar(w, bars.len()) {
                 out.push((link, s));
             }
         }

@@ -82,6 +82,42 @@ impl LinkState {
     }
 }
 
+/// A link's frame for taking world points into it: the sine and cosine of its inverse rotation
+/// computed once, so that `to_local` equals `rotate(p - origin, -angle)` to the last bit without
+/// a `sin_cos` per point (the grid samples the hand at every face every step).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LinkFrame {
+    origin: Vec2,
+    sin: Real,
+    cos: Real,
+}
+
+impl LinkFrame {
+    pub fn of(link: &LinkState) -> LinkFrame {
+        let (sin, cos) = (-link.angle).sin_cos();
+        LinkFrame {
+            origin: link.origin,
+            sin,
+            cos,
+        }
+    }
+
+    /// Every link's frame.
+    pub fn all(links: &[LinkState; LINK_COUNT]) -> [LinkFrame; LINK_COUNT] {
+        std::array::from_fn(|k| LinkFrame::of(&links[k]))
+    }
+
+    /// World point `p` in this link's frame.
+    #[inline]
+    pub fn to_local(&self, p: Vec2) -> Vec2 {
+        let v = p - self.origin;
+        Vec2::new(
+            self.cos * v.x - self.sin * v.y,
+            self.sin * v.x + self.cos * v.y,
+        )
+    }
+}
+
 /// The start ramp: speed factor `s(t)` rising from 0 to 1 as `(1 - cos(pi t / T)) / 2`, its
 /// integral `S(t)` (the distance factor) and its derivative.
 fn ramp(t: Real, duration: Real) -> (Real, Real, Real) {
@@ -255,26 +291,23 @@ impl Hand {
         ]
     }
 
-    /// Whether world point `p` lies in the fillet of `(link, other)` for link states `links`,
+    /// Whether world point `p` lies in the fillet of `(link, other)` for link frames `frames`,
     /// and its signed distance to the fillet (an intersection of a disc and two half-planes).
     pub fn fillet_sdf(
         &self,
-        links: &[LinkState; LINK_COUNT],
+        frames: &[LinkFrame; LINK_COUNT],
         link: usize,
         other: usize,
         p: Vec2,
     ) -> Real {
         let side = Self::outer_side(link);
-        let own = rotate(p - links[link].origin, -links[link].angle);
-        let theirs = rotate(p - links[other].origin, -links[other].angle);
+        let own = frames[link].to_local(p);
+        let theirs = frames[other].to_local(p);
         let disc = own.length() - self.thickness;
         // Outside a half-plane is positive distance.
         let behind_own = -side * own.y;
         let beside_other = if other == PALM {
-            let base = rotate(
-                links[link].origin - links[other].origin,
-                -links[other].angle,
-            );
+            let base = frames[other].to_local(frames[link].origin);
             -(theirs.x - base.x)
         } else {
             -side * theirs.y

@@ -45,6 +45,14 @@ struct Level {
     diag: Vec<Real>,
 }
 
+/// One row's face coefficients and diagonal.
+struct InteriorRow<'a> {
+    cx: &'a [Real],
+    cy_south: &'a [Real],
+    cy_north: &'a [Real],
+    diag: &'a [Real],
+}
+
 impl Level {
     #[inline]
     fn cxf(&self, i: usize, j: usize) -> Real {
@@ -94,17 +102,36 @@ impl Level {
         l
     }
 
+    /// The neighbours' weighted sum at interior cell `k` (x face `f`): no wall and no wrap.
+    #[inline(always)]
+    fn interior_off_diagonal(&self, x: &[Real], k: usize, f: usize) -> Real {
+        let nx = self.nx;
+        self.cx[f] * x[k - 1]
+            + self.cx[f + 1] * x[k + 1]
+            + self.cy[k] * x[k - nx]
+            + self.cy[k + nx] * x[k + nx]
+    }
+
+    /// Row `j`'s coefficients as slices, for the interior loops (which then index rows, not the
+    /// whole field, and sum the neighbours in `interior_off_diagonal`'s order: west, east,
+    /// south, north).
+    #[inline(always)]
+    fn interior_row(&self, j: usize) -> InteriorRow<'_> {
+        let (nx, k0, f0) = (self.nx, j * self.nx, j * (self.nx + 1));
+        InteriorRow {
+            cx: &self.cx[f0..f0 + nx + 1],
+            cy_south: &self.cy[k0..k0 + nx],
+            cy_north: &self.cy[k0 + nx..k0 + 2 * nx],
+            diag: &self.diag[k0..k0 + nx],
+        }
+    }
+
     /// `sum_faces c (x_k - x_neighbour)` at cell `k`, and the neighbours' weighted sum.
     #[inline]
     fn off_diagonal(&self, x: &[Real], i: usize, j: usize) -> Real {
         let (nx, ny) = (self.nx, self.ny);
         if i > 0 && i + 1 < nx && j > 0 && j + 1 < ny {
-            let k = j * nx + i;
-            let f = j * (nx + 1) + i;
-            return self.cx[f] * x[k - 1]
-                + self.cx[f + 1] * x[k + 1]
-                + self.cy[k] * x[k - nx]
-                + self.cy[k + nx] * x[k + nx];
+            return self.interior_off_diagonal(x, j * nx + i, j * (nx + 1) + i);
         }
         let mut s = 0.0;
         let w = if i > 0 {
@@ -150,30 +177,84 @@ impl Level {
         s
     }
 
-    /// `y = A x`.
+    /// `y = A x`. Interior cells take the branch-free sum; the edge cells the general one (the
+    /// same expression in the same order, so the result is identical either way).
     fn apply(&self, x: &[Real], y: &mut [Real]) {
-        let nx = self.nx;
+        let (nx, ny) = (self.nx, self.ny);
         rows(y, nx, |j, row| {
-            for (i, out) in row.iter_mut().enumerate() {
-                let k = j * nx + i;
-                *out = self.diag[k] * x[k] - self.off_diagonal(x, i, j);
+            let k0 = j * nx;
+            if j == 0 || j + 1 == ny || nx < 3 {
+                for (i, out) in row.iter_mut().enumerate() {
+                    *out = self.diag[k0 + i] * x[k0 + i] - self.off_diagonal(x, i, j);
+                }
+                return;
             }
+            let r = self.interior_row(j);
+            let (xs, xr, xn) = (&x[k0 - nx..k0], &x[k0..k0 + nx], &x[k0 + nx..k0 + 2 * nx]);
+            row[0] = self.diag[k0] * x[k0] - self.off_diagonal(x, 0, j);
+            for i in 1..nx - 1 {
+                let off = r.cx[i] * xr[i - 1]
+                    + r.cx[i + 1] * xr[i + 1]
+                    + r.cy_south[i] * xs[i]
+                    + r.cy_north[i] * xn[i];
+                row[i] = r.diag[i] * xr[i] - off;
+            }
+            row[nx - 1] = self.diag[k0 + nx - 1] * x[k0 + nx - 1] - self.off_diagonal(x, nx - 1, j);
         });
+    }
+
+    /// Gauss-Seidel update of cell `(i, j)` from its neighbours (cells with no open face keep
+    /// their value).
+    #[inline(always)]
+    fn relax(&self, x: &mut [Real], b: &[Real], i: usize, j: usize, off: Real) {
+        let k = j * self.nx + i;
+        let d = self.diag[k];
+        if d > 0.0 {
+            x[k] = (b[k] + off) / d;
+        }
     }
 
     /// One Gauss-Seidel sweep over the cells of colour `colour` (`(i + j) % 2`), in place, on
     /// one thread: measured faster on 2 cores than a parallel sweep, which needs a copy of the
     /// field to read from (5.1 s against 5.6 s for the tilted pinch at 5 mm), and deterministic.
+    /// Cells are visited row by row in increasing `i` (the order matters where a periodic wrap
+    /// joins two cells of one colour).
     fn sweep(&self, x: &mut [Real], b: &[Real], colour: usize) {
-        let nx = self.nx;
-        for j in 0..self.ny {
-            for i in ((colour + j) % 2..nx).step_by(2) {
-                let k = j * nx + i;
-                let d = self.diag[k];
-                if d > 0.0 {
-                    let v = (b[k] + self.off_diagonal(x, i, j)) / d;
-                    x[k] = v;
+        let (nx, ny) = (self.nx, self.ny);
+        for j in 0..ny {
+            let first = (colour + j) % 2;
+            if j == 0 || j + 1 == ny || nx < 3 {
+                for i in (first..nx).step_by(2) {
+                    let off = self.off_diagonal(x, i, j);
+                    self.relax(x, b, i, j, off);
                 }
+                continue;
+            }
+            if first == 0 {
+                let off = self.off_diagonal(x, 0, j);
+                self.relax(x, b, 0, j, off);
+            }
+            let k0 = j * nx;
+            let r = self.interior_row(j);
+            let br = &b[k0..k0 + nx];
+            let (below, rest) = x.split_at_mut(k0);
+            let (xr, above) = rest.split_at_mut(nx);
+            let (xs, xn) = (&below[k0 - nx..], &above[..nx]);
+            let mut i = 2 - first;
+            while i + 1 < nx {
+                let d = r.diag[i];
+                if d > 0.0 {
+                    let off = r.cx[i] * xr[i - 1]
+                        + r.cx[i + 1] * xr[i + 1]
+                        + r.cy_south[i] * xs[i]
+                        + r.cy_north[i] * xn[i];
+                    xr[i] = (br[i] + off) / d;
+                }
+                i += 2;
+            }
+            if (nx - 1) % 2 == first {
+                let off = self.off_diagonal(x, nx - 1, j);
+                self.relax(x, b, nx - 1, j, off);
             }
         }
     }
@@ -439,6 +520,70 @@ mod tests {
                 .map(|(a, b)| (a - b).abs())
                 .fold(0.0, Real::max);
             assert!(err < 1e-8, "max residual {err}");
+        }
+    }
+
+    /// The interior loops of `apply` and `sweep` index rows; the general stencil indexes the
+    /// field. Both must give the same bits, on walls and wraps, with closed cells among them.
+    #[test]
+    fn interior_loops_match_the_general_stencil_bit_for_bit() {
+        for (nx, ny, periodic) in [
+            (37, 23, (false, false)),
+            (36, 25, (true, false)),
+            (35, 24, (true, true)),
+        ] {
+            // Uneven coefficients, and a closed block of cells (all faces 0) inside.
+            let closed = |i: usize, j: usize| (10..14).contains(&i) && (8..12).contains(&j);
+            let coefficient = |k: usize| 0.1 + ((k * 2_654_435_761) % 1000) as Real / 997.0;
+            let cx = (0..(nx + 1) * ny)
+                .map(|f| {
+                    let (i, j) = (f % (nx + 1), f / (nx + 1));
+                    if closed(i, j) || (i > 0 && closed(i - 1, j)) {
+                        0.0
+                    } else {
+                        coefficient(f)
+                    }
+                })
+                .collect();
+            let cy = (0..nx * (ny + 1))
+                .map(|f| {
+                    let (i, j) = (f % nx, f / nx);
+                    if closed(i, j) || (j > 0 && closed(i, j - 1)) {
+                        0.0
+                    } else {
+                        coefficient(f + 17)
+                    }
+                })
+                .collect();
+            let level = Level::new(nx, ny, periodic.0, periodic.1, cx, cy);
+            let x: Vec<Real> = (0..nx * ny)
+                .map(|k| ((k * 7919) % 113) as Real / 7.0 - 8.0)
+                .collect();
+            let b: Vec<Real> = (0..nx * ny)
+                .map(|k| ((k * 104_729) % 61) as Real / 3.0 - 10.0)
+                .collect();
+
+            let mut y = vec![0.0; nx * ny];
+            level.apply(&x, &mut y);
+            let general: Vec<Real> = (0..nx * ny)
+                .map(|k| level.diag[k] * x[k] - level.off_diagonal(&x, k % nx, k / nx))
+                .collect();
+            assert_eq!(y, general, "apply, {nx} x {ny}, periodic {periodic:?}");
+
+            let mut fast = x.clone();
+            let mut slow = x.clone();
+            for colour in [0, 1, 1, 0] {
+                level.sweep(&mut fast, &b, colour);
+                for j in 0..ny {
+                    for i in ((colour + j) % 2..nx).step_by(2) {
+                        let off = level.off_diagonal(&slow, i, j);
+                        level.relax(&mut slow, &b, i, j, off);
+                    }
+                }
+            }
+            assert_eq!(fast, slow, "sweep, {nx} x {ny}, periodic {periodic:?}");
+            assert!(fast.iter().all(|v| v.is_finite()));
+            assert_ne!(fast, x, "the sweep changed nothing");
         }
     }
 

@@ -8,7 +8,7 @@ use super::loads::ObjectSurface;
 use super::rigid::FreeBody;
 use crate::bodies::hand_sdf_link;
 use crate::error::{Instability, SimError};
-use crate::hand::{Hand, LinkState, LINK_COUNT};
+use crate::hand::{Hand, LinkFrame, LinkState, LINK_COUNT};
 use crate::measure::{History, Loads};
 use crate::result::{Diagnostics, EndReason, ParticleCounts, Resolution, SimResult};
 use crate::scene::{Method, Motion, Object, Scene};
@@ -38,7 +38,25 @@ const SPEED_LIMIT_FACTOR: Real = 50.0;
 struct SceneSolids<'a> {
     object: Option<&'a Object>,
     free: Option<&'a FreeBody>,
-    hand: Option<(&'a Hand, [LinkState; LINK_COUNT])>,
+    hand: Option<HandPose<'a>>,
+}
+
+/// The hand at one instant: its links' motion and their frames.
+struct HandPose<'a> {
+    hand: &'a Hand,
+    links: [LinkState; LINK_COUNT],
+    frames: [LinkFrame; LINK_COUNT],
+}
+
+impl<'a> HandPose<'a> {
+    fn at(hand: &'a Hand, t: Real) -> HandPose<'a> {
+        let links = hand.links_at(t);
+        HandPose {
+            hand,
+            links,
+            frames: LinkFrame::all(&links),
+        }
+    }
 }
 
 impl Solids for SceneSolids<'_> {
@@ -55,10 +73,10 @@ impl Solids for SceneSolids<'_> {
                 owner: Owner::Object,
             };
         }
-        if let Some((h, links)) = &self.hand {
-            let (d, link) = hand_sdf_link(h, links, x);
+        if let Some(pose) = &self.hand {
+            let (d, link) = hand_sdf_link(pose.hand, &pose.frames, x);
             if d < best.distance {
-                let l = &links[link];
+                let l = &pose.links[link];
                 best = SolidSample {
                     distance: d,
                     velocity: l.velocity + perp(x - l.origin) * l.omega,
@@ -202,7 +220,7 @@ impl GridSimulation {
         let solids = SceneSolids {
             object: self.scene.object.as_ref(),
             free: self.free.as_ref(),
-            hand: self.scene.hand.as_ref().map(|h| (h, h.links_at(t))),
+            hand: self.scene.hand.as_ref().map(|h| HandPose::at(h, t)),
         };
         FaceSolids::sample(&self.flow.layout, &solids, self.eps)
     }
@@ -577,7 +595,7 @@ impl GridSimulation {
         let solids = SceneSolids {
             object: self.scene.object.as_ref(),
             free: self.free.as_ref(),
-            hand: self.scene.hand.as_ref().map(|h| (h, h.links_at(self.time))),
+            hand: self.scene.hand.as_ref().map(|h| HandPose::at(h, self.time)),
         };
         (0..l.cells())
             .map(|k| {
