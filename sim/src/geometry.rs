@@ -73,6 +73,16 @@ impl Shape {
         }
     }
 
+    /// The radius of the smallest disc about the body-frame origin holding the outline.
+    pub fn bounding_radius(&self) -> Real {
+        match self {
+            Shape::Circle { radius, .. } => *radius,
+            Shape::Polygon { vertices, .. } => {
+                vertices.iter().map(|v| v.length()).fold(0.0, Real::max)
+            }
+        }
+    }
+
     /// Area (m^2 per metre of depth).
     pub fn area(&self) -> Real {
         match self {

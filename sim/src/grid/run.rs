@@ -28,17 +28,50 @@ const SMOOTHING_CELLS: Real = 1.0;
 const CONTACT_STEP_FLOOR: Real = 0.25;
 /// How many times one step may be taken again, shorter, when its Courant number passed 1.
 const MAX_STEP_RETRIES: usize = 4;
+/// A solid is skipped at points more than this many smoothing half-widths outside its bounding
+/// disc: beyond one half-width a face is all fluid; the second keeps rounding in the disc's
+/// distance from ever deciding it.
+const FAR_BAND: Real = 2.0;
 /// The step may grow by at most this factor from one step to the next.
 const DT_GROWTH: Real = 1.2;
 /// Speeds over this many times the hand's fastest point (plus 10 m/s) mean the run broke down.
 const SPEED_LIMIT_FACTOR: Real = 50.0;
 
 /// The solids of a scene at one instant: the object (moving as `free` says, if free) and the
-/// hand at `links`.
+/// hand at `links`. A point farther than `band` outside a solid's bounding disc skips that
+/// solid's distance: there it is all fluid (`mu0 = 1`, no surface delta, not inside), whatever
+/// the exact distance, so the faces far from both solids (most of the tank) cost a few
+/// operations instead of the hand's nine parts and the object's outline.
 struct SceneSolids<'a> {
-    object: Option<&'a Object>,
+    object: Option<(&'a Object, Disc)>,
     free: Option<&'a FreeBody>,
     hand: Option<HandPose<'a>>,
+    band: Real,
+}
+
+/// A disc holding a solid: its signed distance at `x` is at least `|x - centre| - radius`.
+#[derive(Debug, Clone, Copy)]
+struct Disc {
+    centre: Vec2,
+    radius: Real,
+}
+
+impl Disc {
+    /// The smallest disc about the mean of the parts' centres holding every part's disc.
+    fn holding(parts: &[Disc]) -> Disc {
+        let centre = parts.iter().map(|p| p.centre).sum::<Vec2>() / parts.len().max(1) as Real;
+        let radius = parts
+            .iter()
+            .map(|p| (p.centre - centre).length() + p.radius)
+            .fold(0.0, Real::max);
+        Disc { centre, radius }
+    }
+
+    /// Whether `x` lies more than `band` outside the disc (so more than `band` from the solid).
+    #[inline]
+    fn clear_of(&self, x: Vec2, band: Real) -> bool {
+        (x - self.centre).length() - self.radius > band
+    }
 }
 
 /// The hand at one instant: its links' motion and their frames.
@@ -46,15 +79,49 @@ struct HandPose<'a> {
     hand: &'a Hand,
     links: [LinkState; LINK_COUNT],
     frames: [LinkFrame; LINK_COUNT],
+    disc: Disc,
 }
 
 impl<'a> HandPose<'a> {
     fn at(hand: &'a Hand, t: Real) -> HandPose<'a> {
         let links = hand.links_at(t);
+        // Each bar within the disc through its corners; each fillet within the disc of radius
+        // `thickness` about its joint.
+        let mut parts: Vec<Disc> = hand
+            .bars()
+            .iter()
+            .map(|(link, c, h)| Disc {
+                centre: links[*link].position(*c),
+                radius: h.length(),
+            })
+            .collect();
+        parts.extend(Hand::fillets().iter().map(|(link, _)| Disc {
+            centre: links[*link].origin,
+            radius: hand.thickness,
+        }));
         HandPose {
             hand,
             links,
             frames: LinkFrame::all(&links),
+            disc: Disc::holding(&parts),
+        }
+    }
+}
+
+impl<'a> SceneSolids<'a> {
+    /// The scene's solids at time `t`, skipping each beyond `band` of its bounding disc.
+    fn at(scene: &'a Scene, free: Option<&'a FreeBody>, t: Real, band: Real) -> SceneSolids<'a> {
+        SceneSolids {
+            object: scene.object.as_ref().map(|o| {
+                let disc = Disc {
+                    centre: o.position,
+                    radius: o.shape.bounding_radius(),
+                };
+                (o, disc)
+            }),
+            free,
+            hand: scene.hand.as_ref().map(|h| HandPose::at(h, t)),
+            band,
         }
     }
 }
@@ -66,14 +133,19 @@ impl Solids for SceneSolids<'_> {
             velocity: Vec2::ZERO,
             owner: Owner::Fluid,
         };
-        if let Some(o) = self.object {
-            best = SolidSample {
-                distance: o.sdf(x),
-                velocity: self.free.map_or(Vec2::ZERO, |b| b.velocity_at(o, x)),
-                owner: Owner::Object,
-            };
+        if let Some((o, disc)) = &self.object {
+            if !disc.clear_of(x, self.band) {
+                best = SolidSample {
+                    distance: o.sdf(x),
+                    velocity: self.free.map_or(Vec2::ZERO, |b| b.velocity_at(o, x)),
+                    owner: Owner::Object,
+                };
+            }
         }
         if let Some(pose) = &self.hand {
+            if pose.disc.clear_of(x, self.band) {
+                return best;
+            }
             let (d, link) = hand_sdf_link(pose.hand, &pose.frames, x);
             if d < best.distance {
                 let l = &pose.links[link];
@@ -217,11 +289,7 @@ impl GridSimulation {
     }
 
     fn solids_at(&self, t: Real) -> FaceSolids {
-        let solids = SceneSolids {
-            object: self.scene.object.as_ref(),
-            free: self.free.as_ref(),
-            hand: self.scene.hand.as_ref().map(|h| HandPose::at(h, t)),
-        };
+        let solids = SceneSolids::at(&self.scene, self.free.as_ref(), t, FAR_BAND * self.eps);
         FaceSolids::sample(&self.flow.layout, &solids, self.eps)
     }
 
@@ -592,11 +660,12 @@ impl GridSimulation {
     /// What each cell's centre lies in now.
     fn cell_kinds(&self) -> Vec<PointKind> {
         let l = self.flow.layout;
-        let solids = SceneSolids {
-            object: self.scene.object.as_ref(),
-            free: self.free.as_ref(),
-            hand: self.scene.hand.as_ref().map(|h| HandPose::at(h, self.time)),
-        };
+        let solids = SceneSolids::at(
+            &self.scene,
+            self.free.as_ref(),
+            self.time,
+            FAR_BAND * self.eps,
+        );
         (0..l.cells())
             .map(|k| {
                 let s = solids.sample(l.cell_centre(k % l.nx, k / l.nx));
@@ -607,5 +676,50 @@ impl GridSimulation {
                 }
             })
             .collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::grid::immersed::fluid_fraction;
+    use crate::scene::{parse, EXAMPLE_SCENE_JSON};
+
+    /// Skipping the solids far from a point changes nothing the flow sees: on a fine lattice
+    /// over the tank, with the hand at three instants and the object turned, the fluid fraction
+    /// is the same everywhere, and wherever a face is not all fluid (or a point is inside a
+    /// solid) the distance, solid velocity and owner are the same to the bit.
+    #[test]
+    fn skipping_far_solids_leaves_every_face_the_same() {
+        let mut scene = parse(EXAMPLE_SCENE_JSON).expect("example");
+        if let Some(o) = scene.object.as_mut() {
+            o.angle = 0.3;
+        }
+        let eps = 0.01;
+        let mut near = 0;
+        let mut skipped = 0;
+        for t in [0.0, 0.1, 0.2] {
+            let banded = SceneSolids::at(&scene, None, t, FAR_BAND * eps);
+            let exact = SceneSolids::at(&scene, None, t, Real::INFINITY);
+            for j in 0..=200 {
+                for i in 0..=200 {
+                    let x = Vec2::new(i as Real, j as Real) * (scene.tank.width / 200.0);
+                    let (b, e) = (banded.sample(x), exact.sample(x));
+                    assert_eq!(
+                        fluid_fraction(b.distance, eps),
+                        fluid_fraction(e.distance, eps),
+                        "at {x} t = {t}"
+                    );
+                    if e.distance < eps {
+                        assert_eq!(b, e, "at {x} t = {t}");
+                        near += 1;
+                    } else if b.owner == Owner::Fluid && e.owner != Owner::Fluid {
+                        skipped += 1;
+                    }
+                }
+            }
+        }
+        assert!(near > 100, "only {near} points near a solid");
+        assert!(skipped > 10_000, "only {skipped} points skipped");
     }
 }
