@@ -223,34 +223,59 @@ pub fn generate(opts: &GenerateOptions, progress: Progress) -> Result<Manifest, 
     let t0 = Instant::now();
     let todo: Vec<usize> = indices[done.len()..].to_vec();
     let limit = opts.stop_after.unwrap_or(usize::MAX).min(todo.len());
-    let chunk = (2 * rayon::current_num_threads()).max(4);
     let mut simulated = 0;
     progress(done.len(), indices.len());
-    for block in todo[..limit].chunks(chunk) {
-        if opts
-            .cancel
-            .as_ref()
-            .is_some_and(|c| c.load(Ordering::Relaxed))
-        {
-            break;
+    // Every worker takes the next sample as soon as it is free (no barrier between blocks,
+    // where the longest of a few samples kept the other core idle), and this thread writes
+    // each sample once every one before it is in: the file is in index order whatever order
+    // they finish in. A cancel or a failed write stops the workers after the samples in flight.
+    let stop = AtomicBool::new(false);
+    let stopped = || {
+        stop.load(Ordering::Relaxed)
+            || opts
+                .cancel
+                .as_ref()
+                .is_some_and(|c| c.load(Ordering::Relaxed))
+    };
+    let (sender, finished) = std::sync::mpsc::channel::<(usize, Sample)>();
+    let mut written: Result<(), DatasetError> = Ok(());
+    rayon::in_place_scope(|scope| {
+        let (work, stopped, points) = (&todo[..limit], &stopped, &points);
+        scope.spawn(move |_| {
+            work.iter()
+                .enumerate()
+                .par_bridge()
+                .for_each_with(sender, |sender, (position, k)| {
+                    if !stopped() {
+                        // The receiver outlives every worker; a send cannot fail.
+                        let _ = sender.send((position, simulate(d, *k, &points[*k])));
+                    }
+                });
+        });
+        let mut waiting = std::collections::BTreeMap::new();
+        for (position, sample) in finished.iter() {
+            waiting.insert(position, sample);
+            while let Some(sample) = waiting.remove(&simulated) {
+                if written.is_err() {
+                    break;
+                }
+                written = line(&sample).and_then(|mut text| {
+                    text.push('\n');
+                    file.write_all(text.as_bytes())
+                        .and_then(|_| file.flush())
+                        .map_err(|e| DatasetError::io(&samples_path, e))
+                });
+                if written.is_err() {
+                    stop.store(true, Ordering::Relaxed);
+                    break;
+                }
+                simulated += 1;
+                done.push(sample);
+                progress(done.len(), indices.len());
+            }
         }
-        let new: Vec<Sample> = block
-            .par_iter()
-            .map(|k| simulate(d, *k, &points[*k]))
-            .collect();
-        let mut text = String::new();
-        for s in &new {
-            text.push_str(&line(s)?);
-            text.push('\n');
-        }
-        file.write_all(text.as_bytes())
-            .map_err(|e| DatasetError::io(&samples_path, e))?;
-        file.flush()
-            .map_err(|e| DatasetError::io(&samples_path, e))?;
-        simulated += new.len();
-        done.extend(new);
-        progress(done.len(), indices.len());
-    }
+    });
+    written?;
     drop(file);
     let wall = t0.elapsed().as_secs_f64();
     let bytes = std::fs::read(&samples_path).map_err(|e| DatasetError::io(&samples_path, e))?;
