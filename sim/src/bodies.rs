@@ -3,9 +3,9 @@
 //! position, velocity and acceleration follow the body's motion exactly.
 
 use crate::geometry::{box_sdf, lattice_box, sample_disc, Sample};
-use crate::hand::{Hand, LinkFrame, LinkState, LINK_COUNT};
+use crate::hand::{link_frames, Hand, LinkState, LINK_COUNT};
 use crate::scene::{Object, Tank};
-use crate::units::{rotate, Real, Vec2};
+use crate::units::{rotate, Frame, Real, Vec2};
 use std::ops::Range;
 
 /// Structure-of-arrays of every solid particle: walls first, then the object, then the hand.
@@ -113,12 +113,12 @@ impl Solids {
 
 /// Signed distance from a world point to the hand whose links are at `links` (m).
 pub fn hand_sdf(hand: &Hand, links: &[LinkState; LINK_COUNT], p: Vec2) -> Real {
-    hand_sdf_link(hand, &LinkFrame::all(links), p).0
+    hand_sdf_link(hand, &link_frames(links), p).0
 }
 
 /// The signed distance to the hand and the link whose part (bar or fillet) is nearest, for the
-/// links' frames (`LinkFrame::all`, computed once per pose).
-pub fn hand_sdf_link(hand: &Hand, frames: &[LinkFrame; LINK_COUNT], p: Vec2) -> (Real, usize) {
+/// links' frames (`link_frames`, computed once per pose).
+pub fn hand_sdf_link(hand: &Hand, frames: &[Frame; LINK_COUNT], p: Vec2) -> (Real, usize) {
     let mut best = (Real::INFINITY, 0);
     for (link, c, h) in hand.bars() {
         let d = box_sdf(frames[link].to_local(p), c, h);
@@ -140,7 +140,7 @@ pub fn hand_sdf_link(hand: &Hand, frames: &[LinkFrame; LINK_COUNT], p: Vec2) -> 
 /// filled.
 fn hand_samples(hand: &Hand, dx: Real) -> Vec<(usize, Sample)> {
     let links = hand.links_at(0.0);
-    let frames = LinkFrame::all(&links);
+    let frames = link_frames(&links);
     let bars = hand.bars();
     let inside_bar = |world: Vec2, upto: usize| {
         bars[..upto].iter().any(|(link, c, h)| {

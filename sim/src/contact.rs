@@ -15,7 +15,10 @@ pub fn gap(
 ) -> Option<Real> {
     let obj = scene.object.as_ref()?;
     scene.hand.as_ref()?;
-    Some(Hand::outline_distance(outline, links, |p| obj.sdf(p)))
+    let frame = obj.frame();
+    Some(Hand::outline_distance(outline, links, |p| {
+        obj.distance_in(&frame, p)
+    }))
 }
 
 /// The gap between the hand, moved by its kinematics to time `t`, and the object as placed at

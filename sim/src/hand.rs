@@ -6,7 +6,7 @@
 //! the palm's frame is at the wrist with x along the approach direction.
 
 use crate::geometry::box_sdf;
-use crate::units::{perp, rotate, unit, Real, Vec2};
+use crate::units::{perp, rotate, unit, Frame, Real, Vec2};
 
 pub const PALM: usize = 0;
 pub const LEFT_PROXIMAL: usize = 1;
@@ -56,6 +56,11 @@ impl LinkState {
         self.origin + rotate(local, self.angle)
     }
 
+    /// The link's frame, for placing many points at one instant.
+    pub fn frame(&self) -> Frame {
+        Frame::new(self.origin, self.angle)
+    }
+
     /// Velocity `v_o + omega z x r` of that point.
     #[inline]
     pub fn velocity_at(&self, local: Vec2) -> Vec2 {
@@ -82,40 +87,9 @@ impl LinkState {
     }
 }
 
-/// A link's frame for taking world points into it: the sine and cosine of its inverse rotation
-/// computed once, so that `to_local` equals `rotate(p - origin, -angle)` to the last bit without
-/// a `sin_cos` per point (the grid samples the hand at every face every step).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct LinkFrame {
-    origin: Vec2,
-    sin: Real,
-    cos: Real,
-}
-
-impl LinkFrame {
-    pub fn of(link: &LinkState) -> LinkFrame {
-        let (sin, cos) = (-link.angle).sin_cos();
-        LinkFrame {
-            origin: link.origin,
-            sin,
-            cos,
-        }
-    }
-
-    /// Every link's frame.
-    pub fn all(links: &[LinkState; LINK_COUNT]) -> [LinkFrame; LINK_COUNT] {
-        std::array::from_fn(|k| LinkFrame::of(&links[k]))
-    }
-
-    /// World point `p` in this link's frame.
-    #[inline]
-    pub fn to_local(&self, p: Vec2) -> Vec2 {
-        let v = p - self.origin;
-        Vec2::new(
-            self.cos * v.x - self.sin * v.y,
-            self.sin * v.x + self.cos * v.y,
-        )
-    }
+/// Every link's frame at the states `links`.
+pub fn link_frames(links: &[LinkState; LINK_COUNT]) -> [Frame; LINK_COUNT] {
+    std::array::from_fn(|k| links[k].frame())
 }
 
 /// The start ramp: speed factor `s(t)` rising from 0 to 1 as `(1 - cos(pi t / T)) / 2`, its
@@ -223,9 +197,10 @@ impl Hand {
         links: &[LinkState; LINK_COUNT],
         sdf: impl Fn(Vec2) -> Real,
     ) -> Real {
+        let frames = link_frames(links);
         outline
             .iter()
-            .map(|(l, p)| sdf(links[*l].position(*p)))
+            .map(|(l, p)| sdf(frames[*l].to_world(*p)))
             .fold(Real::INFINITY, Real::min)
     }
 
@@ -239,14 +214,14 @@ impl Hand {
             RIGHT_PROXIMAL | RIGHT_DISTAL => Some(1),
             _ => None,
         };
+        let frames = link_frames(links);
         let mut gap = Real::INFINITY;
         for (link, p) in outline {
             let Some(mine) = side(*link) else { continue };
-            let world = links[*link].position(*p);
+            let world = frames[*link].to_world(*p);
             for (other, c, h) in &bars {
                 if side(*other).is_some_and(|s| s != mine) {
-                    let l = &links[*other];
-                    gap = gap.min(box_sdf(rotate(world - l.origin, -l.angle), *c, *h));
+                    gap = gap.min(box_sdf(frames[*other].to_local(world), *c, *h));
                 }
             }
         }
@@ -295,7 +270,7 @@ impl Hand {
     /// and its signed distance to the fillet (an intersection of a disc and two half-planes).
     pub fn fillet_sdf(
         &self,
-        frames: &[LinkFrame; LINK_COUNT],
+        frames: &[Frame; LINK_COUNT],
         link: usize,
         other: usize,
         p: Vec2,
@@ -307,7 +282,7 @@ impl Hand {
         // Outside a half-plane is positive distance.
         let behind_own = -side * own.y;
         let beside_other = if other == PALM {
-            let base = frames[other].to_local(frames[link].origin);
+            let base = frames[other].to_local(frames[link].origin());
             -(theirs.x - base.x)
         } else {
             -side * theirs.y

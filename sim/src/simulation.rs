@@ -491,7 +491,10 @@ impl Simulation {
                 self.object_at_wall |= at_wall.is_some();
             }
             if let Some(links) = self.current_links() {
-                self.gap = Some(Hand::outline_distance(&self.outline, &links, |p| obj.sdf(p)));
+                let frame = obj.frame();
+                self.gap = Some(Hand::outline_distance(&self.outline, &links, |p| {
+                    obj.distance_in(&frame, p)
+                }));
             }
         } else {
             self.history.push(self.time, Loads::default(), 0.0);

@@ -27,6 +27,48 @@ pub fn unit(angle: Real) -> Vec2 {
 /// Rotates `v` by `angle` radians counter-clockwise.
 #[inline]
 pub fn rotate(v: Vec2, angle: Real) -> Vec2 {
-    let (s, c) = angle.sin_cos();
+    rotate_by(v, angle.sin_cos())
+}
+
+/// Rotates `v` by the angle whose `(sin, cos)` is given.
+#[inline]
+fn rotate_by(v: Vec2, (s, c): (Real, Real)) -> Vec2 {
     Vec2::new(c * v.x - s * v.y, s * v.x + c * v.y)
+}
+
+/// A rigid frame at `origin` turned by `angle`, the sine and cosine of both rotations computed
+/// once: `to_world(p)` is `origin + rotate(p, angle)` and `to_local(p)` is
+/// `rotate(p - origin, -angle)` to the last bit, without a `sin_cos` per point (the grid samples
+/// a body at every face, the scene check walks the hand's outline over its whole motion).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Frame {
+    origin: Vec2,
+    forward: (Real, Real),
+    inverse: (Real, Real),
+}
+
+impl Frame {
+    pub fn new(origin: Vec2, angle: Real) -> Frame {
+        Frame {
+            origin,
+            forward: angle.sin_cos(),
+            inverse: (-angle).sin_cos(),
+        }
+    }
+
+    pub fn origin(&self) -> Vec2 {
+        self.origin
+    }
+
+    /// World position of the frame's point `local`.
+    #[inline]
+    pub fn to_world(&self, local: Vec2) -> Vec2 {
+        self.origin + rotate_by(local, self.forward)
+    }
+
+    /// World point `p` in the frame.
+    #[inline]
+    pub fn to_local(&self, p: Vec2) -> Vec2 {
+        rotate_by(p - self.origin, self.inverse)
+    }
 }

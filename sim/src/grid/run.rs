@@ -8,13 +8,13 @@ use super::loads::ObjectSurface;
 use super::rigid::FreeBody;
 use crate::bodies::hand_sdf_link;
 use crate::error::{Instability, SimError};
-use crate::hand::{Hand, LinkFrame, LinkState, LINK_COUNT};
+use crate::hand::{link_frames, Hand, LinkState, LINK_COUNT};
 use crate::measure::{History, Loads};
 use crate::result::{Diagnostics, EndReason, ParticleCounts, Resolution, SimResult};
 use crate::scene::{Method, Motion, Object, Scene};
 use crate::solver::{PointKind, Snapshot, Solver};
 use crate::summary::{summarise, RunRecord};
-use crate::units::{perp, Real, Vec2};
+use crate::units::{perp, Frame, Real, Vec2};
 use std::collections::BTreeMap;
 use std::time::{Duration, Instant};
 
@@ -43,7 +43,7 @@ const SPEED_LIMIT_FACTOR: Real = 50.0;
 /// the exact distance, so the faces far from both solids (most of the tank) cost a few
 /// operations instead of the hand's nine parts and the object's outline.
 struct SceneSolids<'a> {
-    object: Option<(&'a Object, Disc)>,
+    object: Option<(&'a Object, Frame, Disc)>,
     free: Option<&'a FreeBody>,
     hand: Option<HandPose<'a>>,
     band: Real,
@@ -78,7 +78,7 @@ impl Disc {
 struct HandPose<'a> {
     hand: &'a Hand,
     links: [LinkState; LINK_COUNT],
-    frames: [LinkFrame; LINK_COUNT],
+    frames: [Frame; LINK_COUNT],
     disc: Disc,
 }
 
@@ -102,7 +102,7 @@ impl<'a> HandPose<'a> {
         HandPose {
             hand,
             links,
-            frames: LinkFrame::all(&links),
+            frames: link_frames(&links),
             disc: Disc::holding(&parts),
         }
     }
@@ -117,7 +117,7 @@ impl<'a> SceneSolids<'a> {
                     centre: o.position,
                     radius: o.shape.bounding_radius(),
                 };
-                (o, disc)
+                (o, o.frame(), disc)
             }),
             free,
             hand: scene.hand.as_ref().map(|h| HandPose::at(h, t)),
@@ -133,10 +133,10 @@ impl Solids for SceneSolids<'_> {
             velocity: Vec2::ZERO,
             owner: Owner::Fluid,
         };
-        if let Some((o, disc)) = &self.object {
+        if let Some((o, frame, disc)) = &self.object {
             if !disc.clear_of(x, self.band) {
                 best = SolidSample {
-                    distance: o.sdf(x),
+                    distance: o.distance_in(frame, x),
                     velocity: self.free.map_or(Vec2::ZERO, |b| b.velocity_at(o, x)),
                     owner: Owner::Object,
                 };

@@ -8,8 +8,8 @@ use super::spec::{
 };
 use crate::error::SceneError;
 use crate::geometry::{self_intersects, signed_area, Shape};
-use crate::hand::Hand;
-use crate::units::{rotate, Real, Vec2};
+use crate::hand::{link_frames, Hand};
+use crate::units::{rotate, Frame, Real, Vec2};
 
 /// The most particles (fluid and solid together) one run may have. At about 250 bytes each
 /// this is 0.5 GB, and at the measured rate on 2 cores such a run takes hours.
@@ -138,6 +138,14 @@ impl Object {
     /// Signed distance from a world point to the outline (m).
     pub fn sdf(&self, world: Vec2) -> Real {
         self.shape.sdf(self.to_local(world))
+    }
+    /// The object frame now, for many distances at one pose (`distance_in`).
+    pub fn frame(&self) -> Frame {
+        Frame::new(self.position, self.angle)
+    }
+    /// `sdf(world)` with the pose's `frame()` computed once: the same value to the bit.
+    pub fn distance_in(&self, frame: &Frame, world: Vec2) -> Real {
+        self.shape.sdf(frame.to_local(world))
     }
 }
 
@@ -330,7 +338,10 @@ impl Scene {
             ));
         }
         if let Some(obj) = &self.object {
-            let gap = Hand::outline_distance(&outline, &hand.links_at(0.0), |p| obj.sdf(p));
+            let frame = obj.frame();
+            let gap = Hand::outline_distance(&outline, &hand.links_at(0.0), |p| {
+                obj.distance_in(&frame, p)
+            });
             if gap <= 0.0 {
                 return Err(err(
                     "hand",
@@ -350,9 +361,9 @@ impl Scene {
         let steps = 100;
         for i in 0..=steps {
             let t = self.duration * i as Real / steps as Real;
-            let links = hand.links_at(t);
+            let frames = link_frames(&hand.links_at(t));
             for (link, p) in &outline {
-                let w = links[*link].position(*p);
+                let w = frames[*link].to_world(*p);
                 let margin = 0.5 * self.spacing;
                 if w.x < margin
                     || w.y < margin
