@@ -22,6 +22,7 @@ use tower::ServiceExt;
 /// The model the service starts the preshape map with (`models/defaults.json`): the one
 /// trained on the grid `standard` samples.
 const PRESHAPE_MODEL: &str = "preshape-grid";
+const APPROACH_MODEL: &str = "approach-grid";
 
 fn repo() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
@@ -144,10 +145,12 @@ async fn an_approach_answer_is_the_re_simulation_of_the_models_answer() {
     let t = tempfile::tempdir().expect("tmp");
     let app = service::router(AppState::open(config(t.path())).expect("opens"));
     let body = json!({ "desired": { "moment_z": 0.05 }, "object": object(),
-                       "preshape": { "joints_deg": [50.0, -55.0, -50.0, 55.0] }, "mode": "mlp" });
+                       "preshape": { "joints_deg": [50.0, -55.0, -50.0, 55.0] }, "mode": "mlp",
+                       "preset": "fast" });
     let (s, _, v) = call(&app, "POST", "/v1/approach", Some(&body.to_string()), None).await;
     assert_eq!(s, StatusCode::OK, "{v}");
-    let ck = Checkpoint::load(&repo().join("models/approach-default")).expect("model");
+    assert_eq!(v["model"]["name"], APPROACH_MODEL);
+    let ck = Checkpoint::load(&repo().join("models").join(APPROACH_MODEL)).expect("model");
     let q: Query = serde_json::from_value(
         json!({ "map": "approach", "desired": 0.05, "object": object(),
         "joints_deg": [50.0, -55.0, -50.0, 55.0] }),
@@ -832,7 +835,7 @@ async fn switching_models_while_a_request_is_in_flight() {
         .filter_map(|m| m["name"].as_str())
         .collect();
     assert!(
-        active.contains(&"alt") && active.contains(&"approach-default"),
+        active.contains(&"alt") && active.contains(&APPROACH_MODEL),
         "{models}"
     );
     let (s, _, _) = call(&app, "POST", "/v1/models/nothing/activate", None, None).await;
