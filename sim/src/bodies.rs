@@ -5,7 +5,7 @@
 use crate::geometry::{box_sdf, lattice_box, sample_disc, Sample};
 use crate::hand::{link_frames, Hand, LinkState, LINK_COUNT};
 use crate::scene::{Object, Tank};
-use crate::units::{rotate, Frame, Real, Vec2};
+use crate::units::{Frame, Real, Vec2};
 use std::ops::Range;
 
 /// Structure-of-arrays of every solid particle: walls first, then the object, then the hand.
@@ -143,10 +143,9 @@ fn hand_samples(hand: &Hand, dx: Real) -> Vec<(usize, Sample)> {
     let frames = link_frames(&links);
     let bars = hand.bars();
     let inside_bar = |world: Vec2, upto: usize| {
-        bars[..upto].iter().any(|(link, c, h)| {
-            let l = &links[*link];
-            box_sdf(rotate(world - l.origin, -l.angle), *c, *h) < 0.0
-        })
+        bars[..upto]
+            .iter()
+            .any(|(link, c, h)| box_sdf(frames[*link].to_local(world), *c, *h) < 0.0)
     };
     let mut out = Vec::new();
     for (k, (link, c, h)) in bars.iter().enumerate() {

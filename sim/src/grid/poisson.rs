@@ -53,6 +53,19 @@ struct InteriorRow<'a> {
     diag: &'a [Real],
 }
 
+impl InteriorRow<'_> {
+    /// The neighbours' weighted sum at interior column `i`, from this row's values `row` and
+    /// those of the rows below and above: west, east, south, north, in that order (the order
+    /// every path sums in, so all give the same bits).
+    #[inline(always)]
+    fn off_diagonal(&self, i: usize, south: &[Real], row: &[Real], north: &[Real]) -> Real {
+        self.cx[i] * row[i - 1]
+            + self.cx[i + 1] * row[i + 1]
+            + self.cy_south[i] * south[i]
+            + self.cy_north[i] * north[i]
+    }
+}
+
 impl Level {
     #[inline]
     fn cxf(&self, i: usize, j: usize) -> Real {
@@ -102,19 +115,8 @@ impl Level {
         l
     }
 
-    /// The neighbours' weighted sum at interior cell `k` (x face `f`): no wall and no wrap.
-    #[inline(always)]
-    fn interior_off_diagonal(&self, x: &[Real], k: usize, f: usize) -> Real {
-        let nx = self.nx;
-        self.cx[f] * x[k - 1]
-            + self.cx[f + 1] * x[k + 1]
-            + self.cy[k] * x[k - nx]
-            + self.cy[k + nx] * x[k + nx]
-    }
-
-    /// Row `j`'s coefficients as slices, for the interior loops (which then index rows, not the
-    /// whole field, and sum the neighbours in `interior_off_diagonal`'s order: west, east,
-    /// south, north).
+    /// Row `j`'s coefficients as slices, for the interior cells (which then index rows, not the
+    /// whole field).
     #[inline(always)]
     fn interior_row(&self, j: usize) -> InteriorRow<'_> {
         let (nx, k0, f0) = (self.nx, j * self.nx, j * (self.nx + 1));
@@ -131,7 +133,13 @@ impl Level {
     fn off_diagonal(&self, x: &[Real], i: usize, j: usize) -> Real {
         let (nx, ny) = (self.nx, self.ny);
         if i > 0 && i + 1 < nx && j > 0 && j + 1 < ny {
-            return self.interior_off_diagonal(x, j * nx + i, j * (nx + 1) + i);
+            let k0 = j * nx;
+            return self.interior_row(j).off_diagonal(
+                i,
+                &x[k0 - nx..k0],
+                &x[k0..k0 + nx],
+                &x[k0 + nx..k0 + 2 * nx],
+            );
         }
         let mut s = 0.0;
         let w = if i > 0 {
@@ -193,11 +201,7 @@ impl Level {
             let (xs, xr, xn) = (&x[k0 - nx..k0], &x[k0..k0 + nx], &x[k0 + nx..k0 + 2 * nx]);
             row[0] = self.diag[k0] * x[k0] - self.off_diagonal(x, 0, j);
             for i in 1..nx - 1 {
-                let off = r.cx[i] * xr[i - 1]
-                    + r.cx[i + 1] * xr[i + 1]
-                    + r.cy_south[i] * xs[i]
-                    + r.cy_north[i] * xn[i];
-                row[i] = r.diag[i] * xr[i] - off;
+                row[i] = r.diag[i] * xr[i] - r.off_diagonal(i, xs, xr, xn);
             }
             row[nx - 1] = self.diag[k0 + nx - 1] * x[k0 + nx - 1] - self.off_diagonal(x, nx - 1, j);
         });
@@ -244,11 +248,7 @@ impl Level {
             while i + 1 < nx {
                 let d = r.diag[i];
                 if d > 0.0 {
-                    let off = r.cx[i] * xr[i - 1]
-                        + r.cx[i + 1] * xr[i + 1]
-                        + r.cy_south[i] * xs[i]
-                        + r.cy_north[i] * xn[i];
-                    xr[i] = (br[i] + off) / d;
+                    xr[i] = (br[i] + r.off_diagonal(i, xs, xr, xn)) / d;
                 }
                 i += 2;
             }
