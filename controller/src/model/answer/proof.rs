@@ -34,11 +34,28 @@ pub struct Simulated {
     pub stable: Option<bool>,
 }
 
+impl Simulated {
+    /// Whether the run is one the datasets would learn from: contact with the object, not
+    /// sooner than `min_contact_time_s`, stable (no note). Early contact, no contact or fingers
+    /// that meet each other give a moment too, but not the approach the models were trained on.
+    pub fn like_samples(&self) -> bool {
+        self.note.is_none() && self.moment_z.is_some()
+    }
+}
+
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Evaluated {
     pub candidate: Candidate,
     pub simulated: Simulated,
     pub abs_error: Option<Real>,
+}
+
+impl Evaluated {
+    /// The order in which proven candidates are preferred: those like the samples first, then
+    /// the smaller simulated error; `None` when the candidate has no error (it is never chosen).
+    pub fn preference(&self) -> Option<(bool, Real)> {
+        Some((!self.simulated.like_samples(), self.abs_error?))
+    }
 }
 
 /// Simulates a scene the way the samples were simulated and returns the target quantity.

@@ -8,6 +8,11 @@
 //! - `search+refine`: `search`, then root finding of the simulated moment from the best
 //!   candidates within a time budget (see `refine`).
 //!
+//! The search modes choose, among the simulated candidates, the one with the lowest simulated
+//! error among those whose run is like the training samples (the fingers touch the object, not
+//! before `min_contact_time_s`); a candidate with early contact or none is chosen only when no
+//! simulated candidate is clean, and the reason says so.
+//!
 //! Every moment reported as simulated comes from the simulator; surrogate values are labelled
 //! `predicted`.
 
@@ -247,8 +252,8 @@ pub fn recommend(
     let chosen = evaluated
         .iter()
         .enumerate()
-        .filter_map(|(i, e)| Some((i, e.abs_error?)))
-        .min_by(|a, b| a.1.total_cmp(&b.1))
+        .filter_map(|(i, e)| Some((i, e.preference()?)))
+        .min_by(|a, b| a.1 .0.cmp(&b.1 .0).then(a.1 .1.total_cmp(&b.1 .1)))
         .map_or(0, |(i, _)| i);
     match mode {
         Mode::Mlp | Mode::Tandem => {}
@@ -264,6 +269,14 @@ pub fn recommend(
                     None => String::new(),
                 }
             );
+            if let Some(note) = evaluated
+                .get(chosen)
+                .and_then(|e| e.simulated.note.as_ref())
+            {
+                reason.push_str(&format!(
+                    "; no candidate touched the object the way the training samples do, and this one ran with: {note}"
+                ));
+            }
         }
     }
     Ok(Recommendation {
