@@ -332,12 +332,11 @@ fn tandem_and_refinement() {
     );
 }
 
-/// Answers are chosen among runs like the training samples: a candidate whose fingers touch
-/// the object too early is passed over even when its moment is exactly the desired one, the
-/// refinement does not stop on it, and only when every run is early is one of them chosen,
-/// with the reason saying so.
+/// An answer whose run is not like the training samples (here every run touches the object
+/// too early) is still chosen by its simulated error, and its reason says what it ran with;
+/// which of two runs on target wins is `choose`'s unit test.
 #[test]
-fn early_contact_answers_are_chosen_only_when_nothing_clean_was_simulated() {
+fn an_answer_with_early_contact_says_so() {
     let t = tempfile::tempdir().expect("tmp");
     let ens = small_ensemble(t.path());
     let inverse =
@@ -347,15 +346,7 @@ fn early_contact_answers_are_chosen_only_when_nothing_clean_was_simulated() {
     let q = samples
         .iter()
         .filter(|s| inverse.meta.split.test.contains(&s.index))
-        .filter_map(|s| {
-            let mut q = inverse.meta.schema.query_of(s)?;
-            let m = analytic(s.scene.clone()?).moment_z?;
-            match &mut q {
-                Query::Preshape { desired, .. } | Query::Approach { desired, .. } => *desired = m,
-            }
-            Some(q)
-        })
-        .find(|q| q.desired().abs() > 0.02)
+        .find_map(|s| inverse.meta.schema.query_of(s))
         .expect("a held-out query");
     let models = Models {
         inverse: &inverse,
@@ -368,38 +359,13 @@ fn early_contact_answers_are_chosen_only_when_nothing_clean_was_simulated() {
             steps: 20,
             ..SearchConfig::default()
         },
-        ..Settings::new(Mode::SearchRefine, 2, Preset::Fast)
+        ..Settings::new(Mode::Search, 2, Preset::Fast)
     };
-    let early = |mut s: Simulated| {
+    let all_early = |spec: sim::scene::SceneSpec| {
+        let mut s = analytic(spec);
         s.note = Some("early contact at 0.050 s, before min_contact_time_s = 0.1 s".into());
         s
     };
-    // The MLP's own answer lands exactly on the target, but with early contact.
-    let mlp_hand = inverse.predict(&q).expect("predicts").answer.hand;
-    let desired = q.desired();
-    let mlp_exact = |spec: sim::scene::SceneSpec| {
-        if spec.hand.as_ref() == Some(&mlp_hand) {
-            let mut s = early(analytic(spec));
-            s.moment_z = Some(desired);
-            s
-        } else {
-            analytic(spec)
-        }
-    };
-    let r = recommend(models, &q, &settings, &mlp_exact).expect("recommends");
-    assert_eq!(r.candidates[0].candidate.source, Source::Mlp);
-    assert_eq!(r.candidates[0].abs_error, Some(0.0));
-    let best = r.best();
-    assert!(best.simulated.like_samples(), "chose {:?}", best.simulated);
-    assert_ne!(best.candidate.source, Source::Mlp);
-    let report = r.refine.as_ref().expect("a refinement report");
-    assert!(
-        !report.stop_reason.contains("already within"),
-        "stopped on the early answer: {}",
-        report.stop_reason
-    );
-    // Every run early: the lowest error among them, and the reason says what it ran with.
-    let all_early = |spec: sim::scene::SceneSpec| early(analytic(spec));
     let r = recommend(models, &q, &settings, &all_early).expect("recommends");
     let lowest = r
         .candidates
@@ -407,5 +373,13 @@ fn early_contact_answers_are_chosen_only_when_nothing_clean_was_simulated() {
         .filter_map(|c| c.abs_error)
         .fold(f64::INFINITY, f64::min);
     assert_eq!(r.best().abs_error, Some(lowest));
-    assert!(r.reason.contains("early contact"), "{}", r.reason);
+    assert!(
+        r.reason
+            .contains("not like the training samples: early contact"),
+        "{}",
+        r.reason
+    );
+    // With clean runs the reason says nothing of the kind.
+    let r = recommend(models, &q, &settings, &analytic).expect("recommends");
+    assert!(!r.reason.contains("not like"), "{}", r.reason);
 }

@@ -77,6 +77,29 @@ fn mean_moment(scene: &sim::scene::SceneSpec) -> f64 {
     sim::measure::interval_average(&r.series.t, &r.series.moment_z, 0.0, end)
 }
 
+/// The chosen candidate has the lowest simulated error, or is a clean run on target (within
+/// the refinement's default tolerance, `max(2% |desired|, 0.001)`) chosen over an unclean
+/// one on target with a smaller error.
+fn assert_chosen_by_the_rule(candidates: &[Value], chosen: usize, desired: f64) {
+    let errors: Vec<f64> = candidates
+        .iter()
+        .map(|c| c["abs_error"].as_f64().unwrap_or(f64::INFINITY))
+        .collect();
+    let tolerance = (0.02 * desired.abs()).max(0.001);
+    let clean = |i: usize| candidates[i]["note"].is_null();
+    let lowest = (0..errors.len())
+        .min_by(|a, b| errors[*a].total_cmp(&errors[*b]))
+        .expect("candidates");
+    assert!(
+        errors[chosen] <= errors[lowest]
+            || (clean(chosen)
+                && errors[chosen] <= tolerance
+                && !clean(lowest)
+                && errors[lowest] <= tolerance),
+        "{errors:?} chose {chosen}"
+    );
+}
+
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_preshape_answer_is_the_re_simulation_of_the_models_answer() {
     let t = tempfile::tempdir().expect("tmp");
@@ -175,7 +198,8 @@ async fn an_approach_answer_is_the_re_simulation_of_the_models_answer() {
 
 /// Search mode: the plain MLP's answer and the search's
 /// candidates are all simulated, their reported moments are the simulator's, and the chosen one
-/// has the lowest simulated error, so it is never worse than the MLP's.
+/// has the lowest simulated error (or is a clean run on target), so it is never worse than the
+/// MLP's unless both are on target.
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn search_mode_lists_simulated_candidates_and_chooses_the_best() {
     let t = tempfile::tempdir().expect("tmp");
@@ -195,14 +219,7 @@ async fn search_mode_lists_simulated_candidates_and_chooses_the_best() {
     );
     assert_eq!(candidates[0]["source"], "mlp");
     let chosen = search["chosen"].as_u64().expect("chosen") as usize;
-    let errors: Vec<f64> = candidates
-        .iter()
-        .map(|c| c["abs_error"].as_f64().unwrap_or(f64::INFINITY))
-        .collect();
-    assert!(
-        errors.iter().all(|e| errors[chosen] <= *e),
-        "{errors:?} chose {chosen}"
-    );
+    assert_chosen_by_the_rule(candidates, chosen, -0.1);
     assert_eq!(
         v["validation"]["moment_z"],
         candidates[chosen]["simulated_moment_z"]
@@ -282,11 +299,7 @@ async fn tandem_and_refinement_modes() {
         Some(candidates.len() as u64)
     );
     let chosen = search["chosen"].as_u64().expect("chosen") as usize;
-    let errors: Vec<f64> = candidates
-        .iter()
-        .map(|c| c["abs_error"].as_f64().unwrap_or(f64::INFINITY))
-        .collect();
-    assert!(errors.iter().all(|e| errors[chosen] <= *e), "{errors:?}");
+    assert_chosen_by_the_rule(candidates, chosen, -0.1);
     assert_eq!(
         v["validation"]["moment_z"],
         candidates[chosen]["simulated_moment_z"]

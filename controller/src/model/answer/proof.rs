@@ -50,12 +50,25 @@ pub struct Evaluated {
     pub abs_error: Option<Real>,
 }
 
-impl Evaluated {
-    /// The order in which proven candidates are preferred: those like the samples first, then
-    /// the smaller simulated error; `None` when the candidate has no error (it is never chosen).
-    pub fn preference(&self) -> Option<(bool, Real)> {
-        Some((!self.simulated.like_samples(), self.abs_error?))
-    }
+/// The candidate to answer with: among those on target (simulated error within `tolerance`),
+/// the lowest error of the runs like the samples, else the lowest error of the others; off
+/// target, the lowest error whatever the run. A run with early contact that hits the target
+/// loses to a clean one that hits it too, but not to a clean one that misses. Candidates
+/// without an error (not simulated, unstable) are never chosen; with none at all, the first.
+pub fn choose(evaluated: &[Evaluated], tolerance: Real) -> usize {
+    evaluated
+        .iter()
+        .enumerate()
+        .filter_map(|(i, e)| {
+            let err = e.abs_error?;
+            let on_target = err <= tolerance;
+            Some((
+                i,
+                (!on_target, on_target && !e.simulated.like_samples(), err),
+            ))
+        })
+        .min_by(|(_, a), (_, b)| a.0.cmp(&b.0).then(a.1.cmp(&b.1)).then(a.2.total_cmp(&b.2)))
+        .map_or(0, |(i, _)| i)
 }
 
 /// Simulates a scene the way the samples were simulated and returns the target quantity.
@@ -99,4 +112,57 @@ pub fn simulate_like_samples(
     min_contact_time_s: Real,
 ) -> impl Fn(SceneSpec) -> Simulated + Sync {
     move |spec| prove_scene(spec, target, min_contact_time_s, None)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::learn::objective::Source;
+
+    fn proven(abs_error: Option<Real>, note: Option<&str>) -> Evaluated {
+        Evaluated {
+            candidate: Candidate {
+                source: Source::Search,
+                hand: Default::default(),
+                outputs: Default::default(),
+                predicted: Real::NAN,
+                predicted_std: Real::NAN,
+                objective: Real::NAN,
+            },
+            simulated: Simulated {
+                moment_z: abs_error.map(|_| 0.1),
+                end_window_moment_z: None,
+                end_reason: None,
+                contact_time_s: None,
+                note: note.map(String::from),
+                wall_time_s: 0.0,
+                stopped: false,
+                stable: Some(true),
+            },
+            abs_error,
+        }
+    }
+
+    #[test]
+    fn a_clean_run_on_target_beats_an_early_one_but_a_miss_does_not() {
+        let early = Some("early contact at 0.087 s, before min_contact_time_s = 0.1 s");
+        let tol = 0.002;
+        // Both on target: the clean one, though its error is larger.
+        let c = [proven(Some(0.0), early), proven(Some(0.0015), None)];
+        assert_eq!(choose(&c, tol), 1);
+        // The clean one misses: the early run on target wins.
+        let c = [proven(Some(0.1665), None), proven(Some(0.0), early)];
+        assert_eq!(choose(&c, tol), 1);
+        // Both off target: the lower error, whatever the run.
+        let c = [proven(Some(0.05), None), proven(Some(0.01), early)];
+        assert_eq!(choose(&c, tol), 1);
+        // All clean: the lowest error; candidates without an error are never chosen.
+        let c = [
+            proven(None, None),
+            proven(Some(0.003), None),
+            proven(Some(0.001), None),
+        ];
+        assert_eq!(choose(&c, tol), 2);
+        assert_eq!(choose(&[proven(None, None), proven(None, early)], tol), 0);
+    }
 }

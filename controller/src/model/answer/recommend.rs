@@ -8,15 +8,15 @@
 //! - `search+refine`: `search`, then root finding of the simulated moment from the best
 //!   candidates within a time budget (see `refine`).
 //!
-//! The search modes choose, among the simulated candidates, the one with the lowest simulated
-//! error among those whose run is like the training samples (the fingers touch the object, not
-//! before `min_contact_time_s`); a candidate with early contact or none is chosen only when no
-//! simulated candidate is clean, and the reason says so.
+//! The search modes choose the candidate with the lowest simulated error; among those on
+//! target (within the refinement's tolerance), one whose run is like the training samples (the
+//! fingers touch the object, not before `min_contact_time_s`) comes first, and the reason says
+//! when the chosen run is not.
 //!
 //! Every moment reported as simulated comes from the simulator; surrogate values are labelled
 //! `predicted`.
 
-use super::proof::{Evaluated, Simulate};
+use super::proof::{choose, Evaluated, Simulate};
 use super::refine::{refine, RefineConfig, RefineReport};
 use super::search::{search, SearchConfig};
 use crate::model::error::ModelError;
@@ -249,12 +249,7 @@ pub fn recommend(
         evaluated.extend(more);
         refine_report = Some(report);
     }
-    let chosen = evaluated
-        .iter()
-        .enumerate()
-        .filter_map(|(i, e)| Some((i, e.preference()?)))
-        .min_by(|a, b| a.1 .0.cmp(&b.1 .0).then(a.1 .1.total_cmp(&b.1 .1)))
-        .map_or(0, |(i, _)| i);
+    let chosen = choose(&evaluated, settings.refine.tolerance(q.desired()));
     match mode {
         Mode::Mlp | Mode::Tandem => {}
         Mode::Search | Mode::SearchRefine => {
@@ -274,7 +269,7 @@ pub fn recommend(
                 .and_then(|e| e.simulated.note.as_ref())
             {
                 reason.push_str(&format!(
-                    "; no candidate touched the object the way the training samples do, and this one ran with: {note}"
+                    "; its run is not like the training samples: {note}"
                 ));
             }
         }

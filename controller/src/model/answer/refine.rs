@@ -13,8 +13,6 @@
 //! - A line that stalls (the moment jumps across the target, which contact makes possible, or
 //!   the secant finds no way down) gives way to a new one from the points simulated so far,
 //!   three lines at most.
-//! - Points whose run is not like the samples (early contact, none) take part in brackets, but
-//!   never end the refinement as within tolerance, and lines start from clean points first.
 //!
 //! A generic optimiser (Nelder-Mead, CMA-ES) would spend its simulations on a four-dimensional
 //! simplex or population, where a scalar target needs a one-dimensional search; the stopping
@@ -59,6 +57,11 @@ impl Default for RefineConfig {
 }
 
 impl RefineConfig {
+    /// The miss that counts as on target for the desired moment `desired`.
+    pub fn tolerance(&self, desired: Real) -> Real {
+        (self.rel_tolerance * desired.abs()).max(self.abs_tolerance)
+    }
+
     pub fn check(&self) -> Result<(), ModelError> {
         if self
             .budget_s
@@ -87,24 +90,6 @@ pub struct RefineReport {
     pub simulations: usize,
     pub stop_reason: String,
     pub wall_time_s: f64,
-}
-
-/// A simulated point of the unit cube: its miss, and whether its run is like the samples
-/// (contact, not too early; see [`super::proof::Simulated::like_samples`]).
-#[derive(Debug, Clone, Copy)]
-struct Known {
-    u: [f64; 4],
-    miss: Real,
-    clean: bool,
-}
-
-impl Known {
-    /// Clean points first, then the smaller miss.
-    fn rank(&self, other: &Known) -> std::cmp::Ordering {
-        (!self.clean)
-            .cmp(&!other.clean)
-            .then(self.miss.abs().total_cmp(&other.miss.abs()))
-    }
 }
 
 /// One simulated point on a line.
@@ -137,8 +122,8 @@ struct Refinement<'a> {
     simulate: &'a dyn Fn(Candidate) -> Evaluated,
     started: Instant,
     tolerance: Real,
-    /// Every simulated point: the candidates, then the refinement's.
-    known: Vec<Known>,
+    /// Every simulated point (unit cube) and its miss: the candidates, then the refinement's.
+    known: Vec<([f64; 4], Real)>,
     mean_sim_s: f64,
     sims_before: usize,
     out: Vec<Evaluated>,
@@ -146,7 +131,8 @@ struct Refinement<'a> {
 
 impl Refinement<'_> {
     fn best(&self) -> Option<usize> {
-        (0..self.known.len()).min_by(|a, b| self.known[*a].rank(&self.known[*b]))
+        (0..self.known.len())
+            .min_by(|a, b| self.known[*a].1.abs().total_cmp(&self.known[*b].1.abs()))
     }
 
     /// Simulates the line's point `t`, or says why not.
@@ -173,7 +159,6 @@ impl Refinement<'_> {
         let n = (self.sims_before + self.out.len()) as f64;
         self.mean_sim_s = (self.mean_sim_s * n + e.simulated.wall_time_s) / (n + 1.0);
         let moment = e.simulated.moment_z;
-        let clean = e.simulated.like_samples();
         self.out.push(e);
         let Some(m) = moment else {
             return Err(Ended::Done(format!(
@@ -181,8 +166,8 @@ impl Refinement<'_> {
             )));
         };
         let miss = m - self.q.desired();
-        self.known.push(Known { u, miss, clean });
-        if clean && miss.abs() <= self.tolerance {
+        self.known.push((u, miss));
+        if miss.abs() <= self.tolerance {
             return Err(Ended::Done(format!(
                 "simulated miss {:.4} within {:.4}",
                 miss.abs(),
@@ -316,15 +301,14 @@ pub(crate) fn refine(
         cfg,
         simulate,
         started: Instant::now(),
-        tolerance: (cfg.rel_tolerance * desired.abs()).max(cfg.abs_tolerance),
+        tolerance: cfg.tolerance(desired),
         known: done
             .iter()
             .filter_map(|e| {
-                Some(Known {
-                    u: free.unit_of(q, &e.candidate.hand),
-                    miss: e.simulated.moment_z? - desired,
-                    clean: e.simulated.like_samples(),
-                })
+                Some((
+                    free.unit_of(q, &e.candidate.hand),
+                    e.simulated.moment_z? - desired,
+                ))
             })
             .collect(),
         mean_sim_s: sims.iter().sum::<f64>() / sims.len().max(1) as f64,
@@ -341,39 +325,23 @@ pub(crate) fn refine(
             stop = "no candidate could be simulated".into();
             break;
         };
-        let Known {
-            u: u_b,
-            miss: miss_b,
-            clean: clean_b,
-        } = r.known[b];
-        if clean_b && miss_b.abs() <= r.tolerance {
+        let (u_b, miss_b) = r.known[b];
+        if miss_b.abs() <= r.tolerance {
             stop = format!("the best candidate is already within {:.4}", r.tolerance);
             break;
         }
-        // The nearest point on the other side of the target not yet paired with this one
-        // (clean points first).
+        // The nearest point on the other side of the target not yet paired with this one.
         let partner = r
             .known
             .iter()
-            .filter(|k| {
-                k.miss.signum() != miss_b.signum()
-                    && !same(&k.u, &u_b)
-                    && !used_pairs
-                        .iter()
-                        .any(|(x, y)| same(x, &u_b) && same(y, &k.u))
+            .filter(|(u, m)| {
+                m.signum() != miss_b.signum()
+                    && !same(u, &u_b)
+                    && !used_pairs.iter().any(|(x, y)| same(x, &u_b) && same(y, u))
             })
-            .min_by(|a, c| {
-                (!a.clean)
-                    .cmp(&!c.clean)
-                    .then(distance(&a.u, &u_b).total_cmp(&distance(&c.u, &u_b)))
-            })
+            .min_by(|a, c| distance(&a.0, &u_b).total_cmp(&distance(&c.0, &u_b)))
             .copied();
-        let ended = if let Some(Known {
-            u: u_j,
-            miss: miss_j,
-            ..
-        }) = partner
-        {
+        let ended = if let Some((u_j, miss_j)) = partner {
             used_pairs.push((u_b, u_j));
             lines.push(format!(
                 "between simulated points missing by {miss_b:.4} and {miss_j:.4}"
@@ -393,19 +361,15 @@ pub(crate) fn refine(
         } else {
             // Along the surrogate's gradient from the best point not yet an origin.
             let mut order: Vec<usize> = (0..r.known.len()).collect();
-            order.sort_by(|a, c| r.known[*a].rank(&r.known[*c]));
+            order.sort_by(|a, c| r.known[*a].1.abs().total_cmp(&r.known[*c].1.abs()));
             let Some(o) = order
                 .into_iter()
-                .find(|i| !used_origins.iter().any(|u| same(u, &r.known[*i].u)))
+                .find(|i| !used_origins.iter().any(|u| same(u, &r.known[*i].0)))
             else {
                 stop = "every simulated point has been a line's origin".into();
                 break;
             };
-            let Known {
-                u: u_o,
-                miss: miss_o,
-                ..
-            } = r.known[o];
+            let (u_o, miss_o) = r.known[o];
             used_origins.push(u_o);
             let (_, g) = slope(ens, q, &free, &u_o)?;
             let norm = distance(&g, &[0.0; 4]);
