@@ -23,6 +23,21 @@ fn small() -> TrainConfig {
     }
 }
 
+/// The committed plain inverse MLP of the preshape map.
+fn default_inverse() -> Checkpoint {
+    Checkpoint::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("../models/preshape-default"))
+        .expect("inverse model")
+}
+
+/// A short search, enough for the tests' stand-in simulator.
+fn small_search() -> SearchConfig {
+    SearchConfig {
+        starts: 16,
+        steps: 20,
+        ..SearchConfig::default()
+    }
+}
+
 /// A two-member ensemble of small surrogates in `dir/sur`.
 fn small_ensemble(dir: &Path) -> Ensemble {
     model::train_ensemble(&data(), &dir.join("sur"), 2, &small(), "test", &|_, _| {})
@@ -36,9 +51,7 @@ fn search_respects_ranges_and_recommendations_report_simulated_moments() {
     assert_eq!(ens.members.len(), 2);
     // Reloaded, it predicts what it predicted.
     let again = Ensemble::load(&t.path().join("sur")).expect("loads");
-    let inverse =
-        Checkpoint::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("../models/preshape-default"))
-            .expect("inverse model");
+    let inverse = default_inverse();
     let (_, samples) = read_dataset(&data()).expect("dataset");
     let sample = samples
         .iter()
@@ -150,9 +163,7 @@ fn analytic(spec: sim::scene::SceneSpec) -> Simulated {
 fn tandem_and_refinement() {
     let t = tempfile::tempdir().expect("tmp");
     let ens = small_ensemble(t.path());
-    let inverse =
-        Checkpoint::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("../models/preshape-default"))
-            .expect("inverse model");
+    let inverse = default_inverse();
     let cfg = TandemConfig {
         hidden: vec![16, 16],
         max_epochs: 4,
@@ -217,11 +228,7 @@ fn tandem_and_refinement() {
         surrogate: Some(&ens),
         tandem: Some(&tandem),
     };
-    let search_cfg = SearchConfig {
-        starts: 16,
-        steps: 20,
-        ..SearchConfig::default()
-    };
+    let search_cfg = small_search();
     // The tandem mode simulates its one answer: the tandem's own whenever it can be simulated;
     // only an answer that overlaps the object or leaves the tank falls back to the MLP's,
     // saying so. At least one of the queries takes the tandem's path, so the mode is exercised.
@@ -339,9 +346,7 @@ fn tandem_and_refinement() {
 fn an_answer_with_early_contact_says_so() {
     let t = tempfile::tempdir().expect("tmp");
     let ens = small_ensemble(t.path());
-    let inverse =
-        Checkpoint::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("../models/preshape-default"))
-            .expect("inverse model");
+    let inverse = default_inverse();
     let (_, samples) = read_dataset(&data()).expect("dataset");
     let q = samples
         .iter()
@@ -354,11 +359,7 @@ fn an_answer_with_early_contact_says_so() {
         tandem: None,
     };
     let settings = Settings {
-        search: SearchConfig {
-            starts: 16,
-            steps: 20,
-            ..SearchConfig::default()
-        },
+        search: small_search(),
         ..Settings::new(Mode::Search, 2, Preset::Fast)
     };
     let all_early = |spec: sim::scene::SceneSpec| {

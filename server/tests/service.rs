@@ -7,7 +7,7 @@
 use axum::body::Body;
 use axum::http::{header, Request, StatusCode};
 use axum::Router;
-use controller::model::{Checkpoint, Query};
+use controller::model::{Checkpoint, Query, RefineConfig};
 use http_body_util::BodyExt;
 use serde_json::{json, Value};
 // The binary's loopback client, shared by source with its load benchmark.
@@ -78,14 +78,14 @@ fn mean_moment(scene: &sim::scene::SceneSpec) -> f64 {
 }
 
 /// The chosen candidate has the lowest simulated error, or is a clean run on target (within
-/// the refinement's default tolerance, `max(2% |desired|, 0.001)`) chosen over an unclean
-/// one on target with a smaller error.
+/// the refinement's default tolerance) chosen over an unclean one on target with a smaller
+/// error.
 fn assert_chosen_by_the_rule(candidates: &[Value], chosen: usize, desired: f64) {
     let errors: Vec<f64> = candidates
         .iter()
         .map(|c| c["abs_error"].as_f64().unwrap_or(f64::INFINITY))
         .collect();
-    let tolerance = (0.02 * desired.abs()).max(0.001);
+    let tolerance = RefineConfig::default().tolerance(desired);
     let clean = |i: usize| candidates[i]["note"].is_null();
     let lowest = (0..errors.len())
         .min_by(|a, b| errors[*a].total_cmp(&errors[*b]))
