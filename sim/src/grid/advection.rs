@@ -44,70 +44,86 @@ pub struct Unknowns {
     pub j: (usize, usize),
 }
 
-/// `R(u)` for both components into `out`, on the unknown faces (ghosts of `vel` filled).
-pub fn rhs(l: &Layout, vel: &Velocity, nu: Real, uk: Unknowns, vk: Unknowns, out: &mut Velocity) {
-    let (dx, dy) = (l.dx, l.dy);
-    let (u, v) = (&vel.u, &vel.v);
-    let (idx2, idy2) = (1.0 / (dx * dx), 1.0 / (dy * dy));
-    let ru = |i: isize, j: isize| -> Real {
-        let c = u.at(i, j);
-        let east = {
-            let t = 0.5 * (c + u.at(i + 1, j));
-            t * face_value(t, u.at(i - 1, j), c, u.at(i + 1, j), u.at(i + 2, j))
-        };
-        let west = {
-            let t = 0.5 * (u.at(i - 1, j) + c);
-            t * face_value(t, u.at(i - 2, j), u.at(i - 1, j), c, u.at(i + 1, j))
-        };
-        let north = {
-            let t = 0.5 * (v.at(i - 1, j + 1) + v.at(i, j + 1));
-            t * face_value(t, u.at(i, j - 1), c, u.at(i, j + 1), u.at(i, j + 2))
-        };
-        let south = {
-            let t = 0.5 * (v.at(i - 1, j) + v.at(i, j));
-            t * face_value(t, u.at(i, j - 2), u.at(i, j - 1), c, u.at(i, j + 1))
-        };
-        let lap = (u.at(i + 1, j) - 2.0 * c + u.at(i - 1, j)) * idx2
-            + (u.at(i, j + 1) - 2.0 * c + u.at(i, j - 1)) * idy2;
-        -(east - west) / dx - (north - south) / dy + nu * lap
-    };
-    let rv = |i: isize, j: isize| -> Real {
-        let c = v.at(i, j);
-        let east = {
-            let t = 0.5 * (u.at(i + 1, j - 1) + u.at(i + 1, j));
-            t * face_value(t, v.at(i - 1, j), c, v.at(i + 1, j), v.at(i + 2, j))
-        };
-        let west = {
-            let t = 0.5 * (u.at(i, j - 1) + u.at(i, j));
-            t * face_value(t, v.at(i - 2, j), v.at(i - 1, j), c, v.at(i + 1, j))
-        };
-        let north = {
-            let t = 0.5 * (c + v.at(i, j + 1));
-            t * face_value(t, v.at(i, j - 1), c, v.at(i, j + 1), v.at(i, j + 2))
-        };
-        let south = {
-            let t = 0.5 * (v.at(i, j - 1) + c);
-            t * face_value(t, v.at(i, j - 2), v.at(i, j - 1), c, v.at(i, j + 1))
-        };
-        let lap = (v.at(i + 1, j) - 2.0 * c + v.at(i - 1, j)) * idx2
-            + (v.at(i, j + 1) - 2.0 * c + v.at(i, j - 1)) * idy2;
-        -(east - west) / dx - (north - south) / dy + nu * lap
-    };
-    fill_rows(&mut out.u, uk, ru);
-    fill_rows(&mut out.v, vk, rv);
+/// Rows of `R(u)` one task computes in turn: within a block each row's south fluxes are the
+/// row below's north fluxes, reused; each block computes its first row's south fluxes anew.
+const ROWS_PER_BLOCK: usize = 16;
+
+/// The four flux functions of one component at its faces `(i, j)`: the flux across the face
+/// between `(i, j)` and `(i + 1, j)`, and across the face between `(i, j)` and `(i, j + 1)`.
+struct Fluxes<X, Y> {
+    x: X,
+    y: Y,
 }
 
-/// Writes `f(i, j)` on the unknown faces of `a`, rows in parallel.
-fn fill_rows(a: &mut Array, k: Unknowns, f: impl Fn(isize, isize) -> Real + Sync) {
-    let stride = a.stride();
-    a.data
-        .par_chunks_mut(stride)
+/// `R(u)` for both components into `out`, on the unknown faces (ghosts of `vel` filled).
+///
+/// Each flux is computed once and used by the two faces it separates (the east flux of one
+/// face is the west flux of the next), with the same expression either side, so the result is
+/// what a face-by-face evaluation gives, to the last bit.
+pub fn rhs(l: &Layout, vel: &Velocity, nu: Real, uk: Unknowns, vk: Unknowns, out: &mut Velocity) {
+    let (u, v) = (&vel.u, &vel.v);
+    let fu = Fluxes {
+        x: |i: isize, j: isize| {
+            let t = 0.5 * (u.at(i, j) + u.at(i + 1, j));
+            t * face_value(t, u.at(i - 1, j), u.at(i, j), u.at(i + 1, j), u.at(i + 2, j))
+        },
+        y: |i: isize, j: isize| {
+            let t = 0.5 * (v.at(i - 1, j + 1) + v.at(i, j + 1));
+            t * face_value(t, u.at(i, j - 1), u.at(i, j), u.at(i, j + 1), u.at(i, j + 2))
+        },
+    };
+    let fv = Fluxes {
+        x: |i: isize, j: isize| {
+            let t = 0.5 * (u.at(i + 1, j - 1) + u.at(i + 1, j));
+            t * face_value(t, v.at(i - 1, j), v.at(i, j), v.at(i + 1, j), v.at(i + 2, j))
+        },
+        y: |i: isize, j: isize| {
+            let t = 0.5 * (v.at(i, j) + v.at(i, j + 1));
+            t * face_value(t, v.at(i, j - 1), v.at(i, j), v.at(i, j + 1), v.at(i, j + 2))
+        },
+    };
+    fill(l, u, nu, uk, &fu, &mut out.u);
+    fill(l, v, nu, vk, &fv, &mut out.v);
+}
+
+/// `-(east - west) / dx - (north - south) / dy + nu lap c` on the unknown faces of one
+/// component `c`, blocks of rows in parallel.
+fn fill<X, Y>(l: &Layout, c: &Array, nu: Real, k: Unknowns, f: &Fluxes<X, Y>, out: &mut Array)
+where
+    X: Fn(isize, isize) -> Real + Sync,
+    Y: Fn(isize, isize) -> Real + Sync,
+{
+    let (dx, dy) = (l.dx, l.dy);
+    let (idx2, idy2) = (1.0 / (dx * dx), 1.0 / (dy * dy));
+    let stride = out.stride();
+    let (i0, i1) = (k.i.0 as isize, k.i.1 as isize);
+    let first_row = GHOST + k.j.0;
+    let rows = k.j.1.saturating_sub(k.j.0);
+    if rows == 0 || i1 <= i0 {
+        return;
+    }
+    let interior = &mut out.data[first_row * stride..(first_row + rows) * stride];
+    interior
+        .par_chunks_mut(ROWS_PER_BLOCK * stride)
         .enumerate()
-        .filter(|(r, _)| *r >= GHOST + k.j.0 && *r < GHOST + k.j.1)
-        .for_each(|(r, row)| {
-            let j = (r - GHOST) as isize;
-            for i in k.i.0..k.i.1 {
-                row[i + GHOST] = f(i as isize, j);
+        .for_each(|(block, chunk)| {
+            let j_first = (k.j.0 + block * ROWS_PER_BLOCK) as isize;
+            let mut south: Vec<Real> = (i0..i1).map(|i| (f.y)(i, j_first - 1)).collect();
+            let mut north = vec![0.0; south.len()];
+            for (r, row) in chunk.chunks_mut(stride).enumerate() {
+                let j = j_first + r as isize;
+                let mut west = (f.x)(i0 - 1, j);
+                for (n, i) in (i0..i1).enumerate() {
+                    let east = (f.x)(i, j);
+                    north[n] = (f.y)(i, j);
+                    let centre = c.at(i, j);
+                    let lap = (c.at(i + 1, j) - 2.0 * centre + c.at(i - 1, j)) * idx2
+                        + (c.at(i, j + 1) - 2.0 * centre + c.at(i, j - 1)) * idy2;
+                    row[i as usize + GHOST] =
+                        -(east - west) / dx - (north[n] - south[n]) / dy + nu * lap;
+                    west = east;
+                }
+                std::mem::swap(&mut south, &mut north);
             }
         });
 }

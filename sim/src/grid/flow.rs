@@ -166,7 +166,7 @@ impl Flow {
     /// started from `phi`), then `u -= mu grad phi`; returns how the solve went and `grad phi`.
     fn project(
         &mut self,
-        poisson: &Poisson,
+        poisson: &mut Poisson,
         vel: &mut Velocity,
         which: usize,
         tol: Real,
@@ -259,8 +259,8 @@ impl Flow {
         self.blend(&mut u1, &outflow);
         self.timings.blend += t.elapsed();
         let t = Instant::now();
-        let poisson = self.pressure_operator();
-        let (rep1, g1) = self.project(&poisson, &mut u1, 0, PREDICTOR_TOLERANCE);
+        let mut poisson = self.pressure_operator();
+        let (rep1, g1) = self.project(&mut poisson, &mut u1, 0, PREDICTOR_TOLERANCE);
         self.timings.poisson += t.elapsed();
         // Corrector.
         let t = Instant::now();
@@ -279,7 +279,7 @@ impl Flow {
         self.blend(&mut u2, &outflow);
         self.timings.blend += t.elapsed();
         let t = Instant::now();
-        let (rep2, g2) = self.project(&poisson, &mut u2, 1, POISSON_TOLERANCE);
+        let (rep2, g2) = self.project(&mut poisson, &mut u2, 1, POISSON_TOLERANCE);
         self.timings.poisson += t.elapsed();
         // Pressure over the step and the solids' forcing.
         let t = Instant::now();

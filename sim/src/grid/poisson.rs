@@ -43,6 +43,8 @@ struct Level {
     /// y faces, `nx x (ny + 1)`.
     cy: Vec<Real>,
     diag: Vec<Real>,
+    /// `1 / diag`, or 0 for a cell with no open face (which the sweeps leave alone).
+    inv_diag: Vec<Real>,
 }
 
 /// One row's face coefficients and diagonal.
@@ -51,6 +53,7 @@ struct InteriorRow<'a> {
     cy_south: &'a [Real],
     cy_north: &'a [Real],
     diag: &'a [Real],
+    inv_diag: &'a [Real],
 }
 
 impl InteriorRow<'_> {
@@ -85,6 +88,7 @@ impl Level {
             cx,
             cy,
             diag: Vec::new(),
+            inv_diag: Vec::new(),
         };
         if px {
             for j in 0..ny {
@@ -112,6 +116,11 @@ impl Level {
                 l.cxf(i, j) + l.cxf(i + 1, j) + l.cyf(i, j) + l.cyf(i, j + 1)
             })
             .collect();
+        l.inv_diag = l
+            .diag
+            .iter()
+            .map(|d| if *d > 0.0 { 1.0 / d } else { 0.0 })
+            .collect();
         l
     }
 
@@ -125,6 +134,7 @@ impl Level {
             cy_south: &self.cy[k0..k0 + nx],
             cy_north: &self.cy[k0 + nx..k0 + 2 * nx],
             diag: &self.diag[k0..k0 + nx],
+            inv_diag: &self.inv_diag[k0..k0 + nx],
         }
     }
 
@@ -212,9 +222,9 @@ impl Level {
     #[inline(always)]
     fn relax(&self, x: &mut [Real], b: &[Real], i: usize, j: usize, off: Real) {
         let k = j * self.nx + i;
-        let d = self.diag[k];
-        if d > 0.0 {
-            x[k] = (b[k] + off) / d;
+        let inv = self.inv_diag[k];
+        if inv > 0.0 {
+            x[k] = (b[k] + off) * inv;
         }
     }
 
@@ -246,9 +256,9 @@ impl Level {
             let (xs, xn) = (&below[k0 - nx..], &above[..nx]);
             let mut i = 2 - first;
             while i + 1 < nx {
-                let d = r.diag[i];
-                if d > 0.0 {
-                    xr[i] = (br[i] + r.off_diagonal(i, xs, xr, xn)) / d;
+                let inv = r.inv_diag[i];
+                if inv > 0.0 {
+                    xr[i] = (br[i] + r.off_diagonal(i, xs, xr, xn)) * inv;
                 }
                 i += 2;
             }
@@ -303,10 +313,21 @@ fn rows(data: &mut [Real], nx: usize, f: impl Fn(usize, &mut [Real]) + Sync) {
     }
 }
 
+/// The work vectors a V-cycle needs on one level, allocated once with the hierarchy: this
+/// level's residual and the coarse problem it hands down (right-hand side and correction).
+#[derive(Debug, Clone)]
+struct Scratch {
+    residual: Vec<Real>,
+    coarse_rhs: Vec<Real>,
+    coarse_correction: Vec<Real>,
+}
+
 /// The hierarchy for one set of face coefficients.
 #[derive(Debug, Clone)]
 pub struct Poisson {
     levels: Vec<Level>,
+    /// One per level above the coarsest.
+    scratch: Vec<Scratch>,
 }
 
 /// How a solve went.
@@ -318,19 +339,43 @@ pub struct SolveReport {
     pub converged: bool,
 }
 
+/// Independent partial sums of one chunk's dot product: a single running sum waits on the
+/// latency of each addition (2-4x slower at 200 x 200 cells, measured); lanes let the
+/// additions overlap.
+const DOT_LANES: usize = 8;
+
+/// The dot product of one chunk, summed in [`DOT_LANES`] lanes and then a fixed tree.
+fn chunk_dot(x: &[Real], y: &[Real]) -> Real {
+    let mut lanes = [0.0; DOT_LANES];
+    let (xs, ys) = (x.chunks_exact(DOT_LANES), y.chunks_exact(DOT_LANES));
+    let tail: Real = xs
+        .remainder()
+        .iter()
+        .zip(ys.remainder())
+        .map(|(p, q)| p * q)
+        .sum();
+    for (a, b) in xs.zip(ys) {
+        for l in 0..DOT_LANES {
+            lanes[l] += a[l] * b[l];
+        }
+    }
+    let [a, b, c, d, e, f, g, h] = lanes;
+    ((a + b) + (c + d)) + ((e + f) + (g + h)) + tail
+}
+
 /// Dot product summed in fixed chunks in a fixed order.
 pub fn dot(a: &[Real], b: &[Real]) -> Real {
     if a.len() < PARALLEL_CELLS {
         return a
             .chunks(DOT_CHUNK)
             .zip(b.chunks(DOT_CHUNK))
-            .map(|(x, y)| x.iter().zip(y).map(|(p, q)| p * q).sum::<Real>())
+            .map(|(x, y)| chunk_dot(x, y))
             .fold(0.0, |s, c| s + c);
     }
     let parts: Vec<Real> = a
         .par_chunks(DOT_CHUNK)
         .zip(b.par_chunks(DOT_CHUNK))
-        .map(|(x, y)| x.iter().zip(y).map(|(p, q)| p * q).sum::<Real>())
+        .map(|(x, y)| chunk_dot(x, y))
         .collect();
     parts.iter().sum()
 }
@@ -349,7 +394,20 @@ impl Poisson {
         while let Some(c) = levels.last().and_then(Level::coarsen) {
             levels.push(c);
         }
-        Poisson { levels }
+        let scratch = levels
+            .windows(2)
+            .map(|pair| Scratch {
+                residual: vec![0.0; pair[0].nx * pair[0].ny],
+                coarse_rhs: vec![0.0; pair[1].nx * pair[1].ny],
+                coarse_correction: vec![0.0; pair[1].nx * pair[1].ny],
+            })
+            .collect();
+        Poisson { levels, scratch }
+    }
+
+    /// `z = B r`, one V-cycle (`z` zeroed by the caller).
+    fn precondition(&mut self, r: &[Real], z: &mut [Real]) {
+        Poisson::v_cycle(&self.levels, &mut self.scratch, r, z);
     }
 
     /// Whether cell `k` takes part (some face of it is open to the fluid).
@@ -362,9 +420,11 @@ impl Poisson {
         self.levels[0].apply(x, y);
     }
 
-    fn v_cycle(&self, level: usize, b: &[Real], x: &mut [Real]) {
-        let l = &self.levels[level];
-        if level + 1 == self.levels.len() {
+    /// One V-cycle on `levels[0]` (the `levels` and `scratch` from some level down), improving
+    /// `x` for `A x = b`.
+    fn v_cycle(levels: &[Level], scratch: &mut [Scratch], b: &[Real], x: &mut [Real]) {
+        let l = &levels[0];
+        let Some((work, deeper)) = scratch.split_first_mut() else {
             for _ in 0..COARSEST_SWEEPS {
                 l.sweep(x, b, 0);
                 l.sweep(x, b, 1);
@@ -374,26 +434,29 @@ impl Poisson {
                 l.sweep(x, b, 0);
             }
             return;
-        }
+        };
         for _ in 0..SWEEPS {
             l.sweep(x, b, 0);
             l.sweep(x, b, 1);
         }
-        let mut r = vec![0.0; x.len()];
-        l.apply(x, &mut r);
+        let r = &mut work.residual;
+        l.apply(x, r);
         r.iter_mut().zip(b).for_each(|(r, b)| *r = b - *r);
-        let c = &self.levels[level + 1];
-        let mut rc = vec![0.0; c.nx * c.ny];
-        for j in 0..l.ny {
-            for i in 0..l.nx {
-                rc[(j / 2) * c.nx + i / 2] += r[j * l.nx + i];
+        let c = &levels[1];
+        let (rc, ec) = (&mut work.coarse_rhs, &mut work.coarse_correction);
+        rc.fill(0.0);
+        for (j, row) in r.chunks_exact(l.nx).enumerate() {
+            let coarse = &mut rc[(j / 2) * c.nx..(j / 2 + 1) * c.nx];
+            for (i, v) in row.iter().enumerate() {
+                coarse[i / 2] += v;
             }
         }
-        let mut ec = vec![0.0; rc.len()];
-        self.v_cycle(level + 1, &rc, &mut ec);
-        for j in 0..l.ny {
-            for i in 0..l.nx {
-                x[j * l.nx + i] += ec[(j / 2) * c.nx + i / 2];
+        ec.fill(0.0);
+        Poisson::v_cycle(&levels[1..], deeper, rc, ec);
+        for (j, row) in x.chunks_exact_mut(l.nx).enumerate() {
+            let coarse = &ec[(j / 2) * c.nx..(j / 2 + 1) * c.nx];
+            for (i, v) in row.iter_mut().enumerate() {
+                *v += coarse[i / 2];
             }
         }
         for _ in 0..SWEEPS {
@@ -406,7 +469,7 @@ impl Poisson {
     /// compatible with the null space first (its mean over the active cells removed), and `x`
     /// comes back with zero mean over them (the pressure's gauge).
     pub fn solve(
-        &self,
+        &mut self,
         b: &mut [Real],
         x: &mut [Real],
         tol: Real,
@@ -444,7 +507,7 @@ impl Poisson {
         self.apply(x, &mut r);
         r.iter_mut().zip(b.iter()).for_each(|(r, b)| *r = b - *r);
         let mut z = vec![0.0; n];
-        self.v_cycle(0, &r, &mut z);
+        self.precondition(&r, &mut z);
         let mut p = z.clone();
         let mut rz = dot(&r, &z);
         let mut ap = vec![0.0; n];
@@ -465,8 +528,8 @@ impl Poisson {
             let alpha = rz / pap;
             x.iter_mut().zip(&p).for_each(|(x, p)| *x += alpha * p);
             r.iter_mut().zip(&ap).for_each(|(r, a)| *r -= alpha * a);
-            z.iter_mut().for_each(|z| *z = 0.0);
-            self.v_cycle(0, &r, &mut z);
+            z.fill(0.0);
+            self.precondition(&r, &mut z);
             let rz_new = dot(&r, &z);
             let beta = rz_new / rz;
             rz = rz_new;
@@ -498,7 +561,7 @@ mod tests {
     #[test]
     fn solves_a_neumann_problem_to_tolerance_in_few_iterations() {
         for (nx, ny) in [(64, 64), (75, 41)] {
-            let p = uniform(nx, ny, (false, false));
+            let mut p = uniform(nx, ny, (false, false));
             // A right-hand side with zero mean: a smooth mode plus a point source and sink.
             let mut b: Vec<Real> = (0..nx * ny)
                 .map(|k| {
@@ -592,7 +655,7 @@ mod tests {
         // Over PARALLEL_CELLS, so the finest level takes the parallel paths; odd in y, so the
         // periodic wrap joins cells of one colour.
         let (nx, ny) = (400, 331);
-        let p = uniform(nx, ny, (true, true));
+        let mut p = uniform(nx, ny, (true, true));
         let mk = || -> Vec<Real> {
             (0..nx * ny)
                 .map(|k| ((k * 7919) % 97) as Real - 48.0)
@@ -605,9 +668,10 @@ mod tests {
             .num_threads(1)
             .build()
             .expect("pool");
+        let mut p2 = p.clone();
         let x2 = pool.install(|| {
             let mut x = vec![0.0; nx * ny];
-            p.solve(&mut mk(), &mut x, 1e-10, 200);
+            p2.solve(&mut mk(), &mut x, 1e-10, 200);
             x
         });
         assert_eq!(x1, x2);
