@@ -25,8 +25,13 @@ use std::time::{Duration, Instant};
 /// Relative residual of the corrector's pressure solve, whose field is the step's result.
 pub const POISSON_TOLERANCE: Real = 1e-8;
 /// Relative residual of the predictor's solve: its field only feeds the corrector, which
-/// projects again, so its error does not reach the result's divergence.
-pub const PREDICTOR_TOLERANCE: Real = 1e-5;
+/// projects again, so its error does not reach the result's divergence; it reaches the moment
+/// only through the corrector's convection of the predicted field. Measured on 11 scenes of the
+/// approach dataset at grid `standard`: 1e-4 instead of 1e-5 takes 6.8-8.0 iterations per step
+/// instead of 8.6-10.0 and moves the moments by at most 1.8e-5 of themselves. 1e-3 would save
+/// two more (moments within 8.7e-5) but breaks the mirror symmetry of a symmetric scene by
+/// 1.8e-6 of the gross moment, over the 1e-6 the symmetry tests allow.
+pub const PREDICTOR_TOLERANCE: Real = 1e-4;
 /// Smallest Poisson coefficient of a face (its fluid fraction otherwise). Deep inside a solid
 /// the coefficient would be 0 and its cells cut off; but where two solids or two links meet,
 /// the sampled rigid velocities jump, the cut-off cells hold a net source, and the open

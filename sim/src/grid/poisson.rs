@@ -217,15 +217,12 @@ impl Level {
         });
     }
 
-    /// Gauss-Seidel update of cell `(i, j)` from its neighbours (cells with no open face keep
-    /// their value).
+    /// Gauss-Seidel update of cell `(i, j)` from its neighbours. A cell with no open face
+    /// (inverse diagonal 0) is set to 0, the value the solve gives it.
     #[inline(always)]
     fn relax(&self, x: &mut [Real], b: &[Real], i: usize, j: usize, off: Real) {
         let k = j * self.nx + i;
-        let inv = self.inv_diag[k];
-        if inv > 0.0 {
-            x[k] = (b[k] + off) * inv;
-        }
+        x[k] = (b[k] + off) * self.inv_diag[k];
     }
 
     /// One Gauss-Seidel sweep over the cells of colour `colour` (`(i + j) % 2`), in place, on
@@ -254,13 +251,8 @@ impl Level {
             let (below, rest) = x.split_at_mut(k0);
             let (xr, above) = rest.split_at_mut(nx);
             let (xs, xn) = (&below[k0 - nx..], &above[..nx]);
-            let mut i = 2 - first;
-            while i + 1 < nx {
-                let inv = r.inv_diag[i];
-                if inv > 0.0 {
-                    xr[i] = (br[i] + r.off_diagonal(i, xs, xr, xn)) * inv;
-                }
-                i += 2;
+            for i in (2 - first..nx - 1).step_by(2) {
+                xr[i] = (br[i] + r.off_diagonal(i, xs, xr, xn)) * r.inv_diag[i];
             }
             if (nx - 1) % 2 == first {
                 let off = self.off_diagonal(x, nx - 1, j);
