@@ -127,3 +127,54 @@ where
             }
         });
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::grid::field::Boundaries;
+
+    /// In a periodic box `R(u)` is a sum of flux differences (and of Laplacians), so over all
+    /// faces of a component it telescopes to zero: momentum is conserved. It holds only if every
+    /// face's flux is the one its two neighbours share, across the blocks of rows too (29 rows:
+    /// two blocks).
+    #[test]
+    fn convection_conserves_momentum_in_a_periodic_box() {
+        let l = Layout {
+            nx: 37,
+            ny: 29,
+            dx: 0.01,
+            dy: 0.012,
+        };
+        let bc = Boundaries {
+            periodic_x: true,
+            periodic_y: true,
+            lid_speed: 0.0,
+            inflow: None,
+        };
+        let mut vel = Velocity::zeros(&l);
+        for j in 0..l.ny as isize {
+            for i in 0..l.nx as isize {
+                let (x, y) = (i as Real * 0.37, j as Real * 0.61);
+                vel.u.set(i, j, 0.3 * (x.sin() + (1.7 * y).cos()) + 0.05);
+                vel.v.set(i, j, 0.2 * (2.3 * x).cos() * y.sin() - 0.04);
+            }
+        }
+        vel.apply_boundaries(&l, &bc);
+        let all = Unknowns {
+            i: (0, l.nx),
+            j: (0, l.ny),
+        };
+        let mut out = Velocity::zeros(&l);
+        rhs(&l, &vel, 1e-3, all, all, &mut out);
+        for (name, a) in [("u", &out.u), ("v", &out.v)] {
+            let values: Vec<Real> = (0..l.ny as isize)
+                .flat_map(|j| (0..l.nx as isize).map(move |i| (i, j)))
+                .map(|(i, j)| a.at(i, j))
+                .collect();
+            let gross: Real = values.iter().map(|r| r.abs()).sum();
+            let net: Real = values.iter().sum();
+            assert!(gross > 1.0, "{name}: no convection to speak of ({gross})");
+            assert!(net.abs() <= 1e-12 * gross, "{name}: net {net} of gross {gross}");
+        }
+    }
+}
