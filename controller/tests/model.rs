@@ -88,6 +88,16 @@ fn an_interrupted_run_resumes_to_the_uninterrupted_weights() {
         TrainOutcome::Finished(_) => panic!("should have stopped after 3 epochs"),
     }
     assert!(!cut.join("meta.json").exists());
+    // A kill while epoch 4 was being saved: its model file written (other, valid weights), its
+    // state not yet; planted under the epoch's name and under the single name earlier versions
+    // overwrote. The resume must take epoch 3's set.
+    for name in ["model-4.bpk", "model.bpk"] {
+        std::fs::copy(
+            whole.join(model::WEIGHTS_FILE),
+            cut.join("resume").join(name),
+        )
+        .expect("plants a half-saved epoch");
+    }
     let TrainOutcome::Finished(meta) = train_to(&cut, &preshape_data(), small(9, 8), None) else {
         panic!("not finished")
     };

@@ -188,6 +188,22 @@ struct ResumeState {
 
 const RESUME_DIR: &str = "resume";
 
+/// The resume file `name` (model, best, optimizer) saved after `epoch` epochs. Each epoch's
+/// files get their own names, and `state.json`, renamed into place after them, names the epoch
+/// whose files are complete: a kill while they are written leaves the last epoch's set whole
+/// (with one name per file, a kill between the weights and `state.json` resumed new weights with
+/// the old state, and the resumed curve parted from the uninterrupted one).
+fn resume_file(dir: &Path, name: &str, epoch: usize) -> PathBuf {
+    let numbered = dir.join(format!("{name}-{epoch}.bpk"));
+    let unnumbered = dir.join(format!("{name}.bpk"));
+    // A run interrupted by an earlier version saved each file under one name.
+    if !numbered.exists() && unnumbered.exists() {
+        unnumbered
+    } else {
+        numbered
+    }
+}
+
 /// Trains (or resumes training) a model for the dataset in `opts.data` into `opts.out`.
 pub fn train(opts: &TrainOptions, progress: EpochProgress) -> Result<TrainOutcome, ModelError> {
     let cfg = &opts.config;
@@ -256,9 +272,10 @@ pub fn train(opts: &TrainOptions, progress: EpochProgress) -> Result<TrainOutcom
                 ),
             ));
         }
-        let model = load_weights(&mlp, &resume_dir.join("model.bpk"), None, &device)?;
-        let best = load_weights(&mlp, &resume_dir.join("best.bpk"), None, &plain)?;
-        let opt_path = resume_dir.join("optimizer.bpk");
+        let at = |name| resume_file(&resume_dir, name, state.epochs_done);
+        let model = load_weights(&mlp, &at("model"), None, &device)?;
+        let best = load_weights(&mlp, &at("best"), None, &plain)?;
+        let opt_path = at("optimizer");
         let optim = fresh_optimizer()
             .load(&opt_path)
             .map_err(|e| ModelError::corrupt(&opt_path, e.to_string()))?;
@@ -347,9 +364,10 @@ pub fn train(opts: &TrainOptions, progress: EpochProgress) -> Result<TrainOutcom
         };
         state.wall_time_s = record.wall_time_s;
         state.curve.push(record.clone());
-        save_weights(&model.valid(), &resume_dir.join("model.bpk"))?;
-        save_weights(&best, &resume_dir.join("best.bpk"))?;
-        let opt_path = resume_dir.join("optimizer.bpk");
+        let at = |name| resume_dir.join(format!("{name}-{epoch}.bpk"));
+        save_weights(&model.valid(), &at("model"))?;
+        save_weights(&best, &at("best"))?;
+        let opt_path = at("optimizer");
         optim
             .save(&opt_path)
             .map_err(|e| ModelError::corrupt(&opt_path, e.to_string()))?;
@@ -358,6 +376,11 @@ pub fn train(opts: &TrainOptions, progress: EpochProgress) -> Result<TrainOutcom
         let tmp = state_path.with_extension("tmp");
         std::fs::write(&tmp, json).map_err(|e| ModelError::io(&tmp, e))?;
         std::fs::rename(&tmp, &state_path).map_err(|e| ModelError::io(&state_path, e))?;
+        // The previous epoch's set is no longer named by the state (gone already after a resume
+        // from unnumbered files: nothing to remove then).
+        for name in ["model", "best", "optimizer"] {
+            let _ = std::fs::remove_file(resume_dir.join(format!("{name}-{}.bpk", epoch - 1)));
+        }
         progress(&record, cfg.max_epochs);
         epochs_this_call += 1;
     }
