@@ -48,7 +48,7 @@ pub struct Unknowns {
 /// row below's north fluxes, reused; each block computes its first row's south fluxes anew.
 const ROWS_PER_BLOCK: usize = 16;
 
-/// The four flux functions of one component at its faces `(i, j)`: the flux across the face
+/// The two flux functions of one component at its faces `(i, j)`: the flux across the face
 /// between `(i, j)` and `(i + 1, j)`, and across the face between `(i, j)` and `(i, j + 1)`.
 struct Fluxes<X, Y> {
     x: X,

@@ -43,7 +43,7 @@ struct Level {
     /// y faces, `nx x (ny + 1)`.
     cy: Vec<Real>,
     diag: Vec<Real>,
-    /// `1 / diag`, or 0 for a cell with no open face (which the sweeps leave alone).
+    /// `1 / diag`, or 0 for a cell with no open face (which the sweeps then set to 0).
     inv_diag: Vec<Real>,
 }
 
@@ -397,11 +397,6 @@ impl Poisson {
         Poisson { levels, scratch }
     }
 
-    /// `z = B r`, one V-cycle (`z` zeroed by the caller).
-    fn precondition(&mut self, r: &[Real], z: &mut [Real]) {
-        Poisson::v_cycle(&self.levels, &mut self.scratch, r, z);
-    }
-
     /// Whether cell `k` takes part (some face of it is open to the fluid).
     pub fn active(&self, k: usize) -> bool {
         self.levels[0].diag[k] > 0.0
@@ -499,7 +494,7 @@ impl Poisson {
         self.apply(x, &mut r);
         r.iter_mut().zip(b.iter()).for_each(|(r, b)| *r = b - *r);
         let mut z = vec![0.0; n];
-        self.precondition(&r, &mut z);
+        Poisson::v_cycle(&self.levels, &mut self.scratch, &r, &mut z);
         let mut p = z.clone();
         let mut rz = dot(&r, &z);
         let mut ap = vec![0.0; n];
@@ -521,7 +516,7 @@ impl Poisson {
             x.iter_mut().zip(&p).for_each(|(x, p)| *x += alpha * p);
             r.iter_mut().zip(&ap).for_each(|(r, a)| *r -= alpha * a);
             z.fill(0.0);
-            self.precondition(&r, &mut z);
+            Poisson::v_cycle(&self.levels, &mut self.scratch, &r, &mut z);
             let rz_new = dot(&r, &z);
             let beta = rz_new / rz;
             rz = rz_new;

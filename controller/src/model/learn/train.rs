@@ -194,15 +194,23 @@ const RESUME_DIR: &str = "resume";
 /// (with one name per file, a kill between the weights and `state.json` resumed new weights with
 /// the old state, and the resumed curve parted from the uninterrupted one).
 fn resume_file(dir: &Path, name: &str, epoch: usize) -> PathBuf {
-    let numbered = dir.join(format!("{name}-{epoch}.bpk"));
+    dir.join(format!("{name}-{epoch}.bpk"))
+}
+
+/// The resume file to load: [`resume_file`], or the single name an earlier version saved each
+/// file under when a run it interrupted left only that.
+fn saved_resume_file(dir: &Path, name: &str, epoch: usize) -> PathBuf {
+    let numbered = resume_file(dir, name, epoch);
     let unnumbered = dir.join(format!("{name}.bpk"));
-    // A run interrupted by an earlier version saved each file under one name.
     if !numbered.exists() && unnumbered.exists() {
         unnumbered
     } else {
         numbered
     }
 }
+
+/// The files of one epoch's resume set.
+const RESUME_FILES: [&str; 3] = ["model", "best", "optimizer"];
 
 /// Trains (or resumes training) a model for the dataset in `opts.data` into `opts.out`.
 pub fn train(opts: &TrainOptions, progress: EpochProgress) -> Result<TrainOutcome, ModelError> {
@@ -272,7 +280,7 @@ pub fn train(opts: &TrainOptions, progress: EpochProgress) -> Result<TrainOutcom
                 ),
             ));
         }
-        let at = |name| resume_file(&resume_dir, name, state.epochs_done);
+        let at = |name| saved_resume_file(&resume_dir, name, state.epochs_done);
         let model = load_weights(&mlp, &at("model"), None, &device)?;
         let best = load_weights(&mlp, &at("best"), None, &plain)?;
         let opt_path = at("optimizer");
@@ -364,7 +372,7 @@ pub fn train(opts: &TrainOptions, progress: EpochProgress) -> Result<TrainOutcom
         };
         state.wall_time_s = record.wall_time_s;
         state.curve.push(record.clone());
-        let at = |name| resume_dir.join(format!("{name}-{epoch}.bpk"));
+        let at = |name| resume_file(&resume_dir, name, epoch);
         save_weights(&model.valid(), &at("model"))?;
         save_weights(&best, &at("best"))?;
         let opt_path = at("optimizer");
@@ -376,10 +384,10 @@ pub fn train(opts: &TrainOptions, progress: EpochProgress) -> Result<TrainOutcom
         let tmp = state_path.with_extension("tmp");
         std::fs::write(&tmp, json).map_err(|e| ModelError::io(&tmp, e))?;
         std::fs::rename(&tmp, &state_path).map_err(|e| ModelError::io(&state_path, e))?;
-        // The previous epoch's set is no longer named by the state (gone already after a resume
-        // from unnumbered files: nothing to remove then).
-        for name in ["model", "best", "optimizer"] {
-            let _ = std::fs::remove_file(resume_dir.join(format!("{name}-{}.bpk", epoch - 1)));
+        // The previous epoch's set is no longer named by the state (absent after a resume from
+        // an earlier version's files, which the end of the run removes with the directory).
+        for name in RESUME_FILES {
+            let _ = std::fs::remove_file(resume_file(&resume_dir, name, epoch - 1));
         }
         progress(&record, cfg.max_epochs);
         epochs_this_call += 1;
