@@ -91,6 +91,18 @@ fn search_respects_ranges_and_recommendations_report_simulated_moments() {
     }
     // Ranked best first by the objective.
     assert!(found.windows(2).all(|w| w[0].objective <= w[1].objective));
+    // The starts descend in batches side by side: one, two or three threads find the same
+    // points to the bit (an answer must not depend on the machine's core count).
+    for threads in [1, 3] {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .expect("pool");
+        let again = pool
+            .install(|| search(&ens, &q, &inverse.meta.hand, &[], None, &cfg))
+            .expect("searches");
+        assert_eq!(again, found, "{threads} threads");
+    }
 
     let simulate =
         simulate_like_samples(inverse.meta.schema.target, inverse.meta.min_contact_time_s);

@@ -18,9 +18,14 @@ use crate::model::learn::surrogate::Ensemble;
 use burn::tensor::{Device, Tensor, TensorData};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
+use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use sim::scene::spec::HandSpec;
 use sim::units::Real;
+
+/// Batches the starts descend in, side by side (the service's machines have two cores; the
+/// candidate search took 0.45 s in one batch, most of it the surrogates' tanh).
+const SEARCH_BATCHES: usize = 2;
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SearchConfig {
@@ -120,41 +125,16 @@ pub fn search(
         u0.push(u);
     }
     let n = u0.len();
-    let device = Device::flex().autodiff();
-    let queries = vec![q.clone(); n];
-    let objective = Objective::new(
-        ens,
-        &queries,
-        &free,
-        cfg.disagreement_weight,
-        cfg.range_weight,
-        &device,
-    )?;
-    // Adam on u, by hand: the variables are few and the state is plain numbers.
-    let mut u: Vec<f32> = u0
-        .iter()
-        .flat_map(|r| r.iter().map(|v| *v as f32))
-        .collect();
-    let (mut m1, mut m2) = (vec![0.0f32; u.len()], vec![0.0f32; u.len()]);
-    let (b1, b2, lr) = (0.9f32, 0.999f32, cfg.learning_rate as f32);
-    for step in 1..=cfg.steps {
-        let ut = Tensor::<2>::from_data(TensorData::new(u.clone(), [n, 4]), &device).require_grad();
-        let grads = objective.score(ut.clone()).objective.sum().backward();
-        let Some(g) = ut.grad(&grads) else { break };
-        let g: Vec<f32> = g.into_data().iter::<f32>().collect();
-        for i in 0..u.len() {
-            if !g[i].is_finite() {
-                continue;
-            }
-            m1[i] = b1 * m1[i] + (1.0 - b1) * g[i];
-            m2[i] = b2 * m2[i] + (1.0 - b2) * g[i] * g[i];
-            let mh = m1[i] / (1.0 - b1.powi(step as i32));
-            let vh = m2[i] / (1.0 - b2.powi(step as i32));
-            u[i] -= lr * mh / (vh.sqrt() + 1e-8);
-            // Never leave the training ranges: the surrogate knows nothing outside them.
-            u[i] = u[i].clamp(0.0, 1.0);
-        }
-    }
+    // Each start descends on its own (the objective is a sum over rows), so the starts are cut
+    // into batches that descend side by side. Their number is fixed, not the machine's core
+    // count: a batch's matrix products round by its size, and an answer must not depend on the
+    // machine.
+    let batch = n.div_ceil(SEARCH_BATCHES).max(1);
+    let u: Vec<f32> = u0
+        .par_chunks(batch)
+        .map(|starts| descend(ens, q, &free, starts, cfg))
+        .collect::<Result<Vec<_>, _>>()?
+        .concat();
     let mut ends: Vec<Option<[f64; 4]>> = (0..n)
         .map(|i| Some(std::array::from_fn(|k| u[i * 4 + k] as f64)))
         .collect();
@@ -205,4 +185,52 @@ pub fn search(
             }
         })
         .collect())
+}
+
+/// Adam on the unit-cube points `starts` down the objective, clamped to the training ranges;
+/// returns the end points, row-major.
+fn descend(
+    ens: &Ensemble,
+    q: &Query,
+    free: &Free,
+    starts: &[[f64; 4]],
+    cfg: &SearchConfig,
+) -> Result<Vec<f32>, ModelError> {
+    let n = starts.len();
+    let device = Device::flex().autodiff();
+    let queries = vec![q.clone(); n];
+    let objective = Objective::new(
+        ens,
+        &queries,
+        free,
+        cfg.disagreement_weight,
+        cfg.range_weight,
+        &device,
+    )?;
+    // Adam on u, by hand: the variables are few and the state is plain numbers.
+    let mut u: Vec<f32> = starts
+        .iter()
+        .flat_map(|r| r.iter().map(|v| *v as f32))
+        .collect();
+    let (mut m1, mut m2) = (vec![0.0f32; u.len()], vec![0.0f32; u.len()]);
+    let (b1, b2, lr) = (0.9f32, 0.999f32, cfg.learning_rate as f32);
+    for step in 1..=cfg.steps {
+        let ut = Tensor::<2>::from_data(TensorData::new(u.clone(), [n, 4]), &device).require_grad();
+        let grads = objective.score(ut.clone()).objective.sum().backward();
+        let Some(g) = ut.grad(&grads) else { break };
+        let g: Vec<f32> = g.into_data().iter::<f32>().collect();
+        for i in 0..u.len() {
+            if !g[i].is_finite() {
+                continue;
+            }
+            m1[i] = b1 * m1[i] + (1.0 - b1) * g[i];
+            m2[i] = b2 * m2[i] + (1.0 - b2) * g[i] * g[i];
+            let mh = m1[i] / (1.0 - b1.powi(step as i32));
+            let vh = m2[i] / (1.0 - b2.powi(step as i32));
+            u[i] -= lr * mh / (vh.sqrt() + 1e-8);
+            // Never leave the training ranges: the surrogate knows nothing outside them.
+            u[i] = u[i].clamp(0.0, 1.0);
+        }
+    }
+    Ok(u)
 }
