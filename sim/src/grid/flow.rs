@@ -23,7 +23,12 @@ use crate::units::{Real, Vec2};
 use std::time::{Duration, Instant};
 
 /// Relative residual of the corrector's pressure solve, whose field is the step's result.
-pub const POISSON_TOLERANCE: Real = 1e-8;
+/// Measured on 15 scenes of the approach dataset at grid `standard`, against 1e-8: the mean
+/// moments move by at most 2.8e-7 of themselves and the final ones by 6.2e-8 (the preset is 2%
+/// from converged), the cells' volume error per step stays under 1.5e-7, and the solves take
+/// about 15% fewer iterations (1208 against 1414 in one run). 1e-5 would save 8% more but lets
+/// the volume error pass 1e-6 per step, over what the tests allow.
+pub const POISSON_TOLERANCE: Real = 1e-6;
 /// Relative residual of the predictor's solve: its field only feeds the corrector, which
 /// projects again, so its error does not reach the result's divergence; it reaches the moment
 /// only through the corrector's convection of the predicted field. Measured on 11 scenes of the
