@@ -32,8 +32,8 @@ fn mirror_cell(c: usize) -> usize {
 }
 
 /// The symmetric pinch over the square gives no moment: the grid and the scene are mirror
-/// images of themselves about x = 0.5, so only the pressure solver's tolerance (1e-8) and
-/// rounding separate the halves. Measured: |M| / gross ~ 1e-9.
+/// images of themselves about x = 0.5, so only the pressure solver's tolerance (1e-6) and
+/// rounding separate the halves. Measured: |M| / gross ~ 2e-7 (1e-9 with the solver at 1e-8).
 #[test]
 fn symmetric_pinch_gives_no_moment_on_the_grid() {
     let r = run(grid(|_| {}));
@@ -285,6 +285,48 @@ fn grid_fingers_two_cells_thick() {
         grid(|s| s.hand.as_mut().expect("hand").thickness = 0.02),
     )
     .expect("runs");
+}
+
+/// A fingertip that meets a flat face at an angle (a scene of the approach dataset): the gap
+/// closes at about half the hand's fastest point speed, so a landing step cut to the room left
+/// at that speed covers about half of it. When the next step could grow only from the cut one,
+/// the steps shrank geometrically towards contact (37 of 76 under 0.1 ms, down to 1e-12 s),
+/// and the blend's impulsive pressure, which goes as 1 / dt, gave moments of 2e6 N m/m (3.5x
+/// wrong mean moments in other scenes). Now it lands in a few steps of at least a quarter of the
+/// planned one, its moment bounded.
+#[test]
+fn landing_at_an_angle_takes_no_vanishing_steps() {
+    let spec = sim::scene::parse_spec(include_str!("../scenes/hard/landing_at_an_angle.json"))
+        .expect("parses");
+    let r = check_outcome(
+        "landing at an angle",
+        sim::Scene::check(&spec).expect("valid"),
+    )
+    .expect("runs");
+    assert_eq!(r.end_reason, EndReason::Contact);
+    let t = &r.series.t;
+    let mut steps: Vec<f64> = t.windows(2).map(|w| w[1] - w[0]).collect();
+    steps.sort_by(f64::total_cmp);
+    let median = steps[steps.len() / 2];
+    assert!(
+        r.diagnostics.min_dt >= 0.1 * median,
+        "shortest step {:.2e} s against a median of {median:.2e} s",
+        r.diagnostics.min_dt
+    );
+    let end = t[t.len() - 1];
+    let largest = |late: bool| {
+        t.iter()
+            .zip(&r.series.moment_z)
+            .filter(|(t, _)| (**t > 0.9 * end) == late)
+            .map(|(_, m)| m.abs())
+            .fold(0.0, f64::max)
+    };
+    assert!(
+        largest(true) <= 5.0 * largest(false),
+        "moment in the last tenth {:.3e} against {:.3e} before",
+        largest(true),
+        largest(false)
+    );
 }
 
 /// A 20 s run: the fingers open slowly and never touch; the water keeps moving finite.

@@ -339,8 +339,9 @@ impl GridSimulation {
         &self.flow
     }
 
-    /// Checks the new state and picks the next time step.
-    fn check_and_pick_dt(&mut self, dt: Real) -> Result<(), Instability> {
+    /// Checks the new state after a step of `dt` and picks the next time step, which may grow
+    /// by at most [`DT_GROWTH`] from `growth_base`.
+    fn check_and_pick_dt(&mut self, dt: Real, growth_base: Real) -> Result<(), Instability> {
         let l = self.flow.layout;
         let mut vmax: Real = 0.0;
         let mut worst = Vec2::ZERO;
@@ -386,21 +387,31 @@ impl GridSimulation {
         let speed = vmax.max(self.body_speed).max(1e-9);
         self.dt = (self.scene.numerics.cfl * h / speed)
             .min(self.dt_max)
-            .min(DT_GROWTH * dt);
+            .min(DT_GROWTH * growth_base);
         Ok(())
     }
 }
 
 impl Solver for GridSimulation {
     fn step(&mut self) -> Result<(), Instability> {
-        let mut dt = self.dt;
+        let planned = self.dt;
+        let mut dt = planned;
         // Land on contact: no step carries the fingers (at most the hand's fastest point speed)
-        // past the contact gap by more than a quarter of a step.
+        // past the contact gap, unless it is already the shortest a landing step may be, a
+        // quarter of the planned step.
         if let Some(g) = self.gap {
             let room = g - self.scene.numerics.contact_gap_m;
             dt = dt.min((room / self.body_speed.max(1e-9)).max(CONTACT_STEP_FLOOR * dt));
         }
-        let mut dt = dt.min(self.scene.duration - self.time).max(1e-12);
+        // End on the run's duration, with no sliver of a step left over (a step a quarter or
+        // less of the planned one ends the run instead, up to 1.25 times longer).
+        let left = self.scene.duration - self.time;
+        let mut dt = if left <= (1.0 + CONTACT_STEP_FLOOR) * dt {
+            left
+        } else {
+            dt
+        }
+        .max(1e-12);
         let h = self.flow.layout.dx.min(self.flow.layout.dy);
         // The step is picked from the last step's speeds; when the flow speeds up within a step
         // (a jet squeezed out as fingers meet) so much that the Courant number passes 1, the
@@ -438,7 +449,14 @@ impl Solver for GridSimulation {
                 self.unconverged_solves += 1;
             }
         }
-        self.check_and_pick_dt(dt)?;
+        // A step cut short to land on contact (or on the end of the run) does not cap the next
+        // one: the next grows from the step the CFL number planned. Growing from the short step
+        // shrank the landing steps geometrically (each about half the last when the gap closes
+        // at half the hand's fastest speed): dozens of steps towards 1e-12 s, with the blend's
+        // impulsive pressure, which goes as 1 / dt, giving moments of 1e6 N m/m (seen in 4 of
+        // 15 dataset scenes, 15% of their steps). A step the flow forced shorter (a retry)
+        // still caps it.
+        self.check_and_pick_dt(dt, if retries > 0 { dt } else { planned })?;
         if let (Some(_), Some(o)) = (&self.free, &self.scene.object) {
             let dx = self.scene.spacing;
             let at_wall = crate::contact::point_at_wall(
