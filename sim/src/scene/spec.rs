@@ -390,14 +390,14 @@ impl Preset {
 
 /// SPH: the larger of the two committed comparisons (`docs/accuracy/both/`, the unequal-speed
 /// pinch, and `docs/accuracy/both-tilted/`, the tilted pinch) against the converged grid (its
-/// finest run, 1.8 mm cells; its three finest runs scatter by +-2.6% and +-1.9% on the mean
+/// finest run, 1.8 mm cells; its three finest runs scatter by +-2.7% and +-2.0% on the mean
 /// moment), as (mean moment, end-window moment), for the ladder's run at the preset's spacing.
 /// Before the grid existed they were measured against SPH's own finest run (`docs/accuracy/`,
 /// `docs/accuracy/tilted/`), which is not converged. The test
 /// `every_preset_reports_the_error_its_study_measured` reads them back from the studies.
-const SPH_FAST_ERR: (Real, Real) = (0.3178, 0.360);
-const SPH_STANDARD_ERR: (Real, Real) = (0.198, 0.366);
-const SPH_ACCURATE_ERR: (Real, Real) = (0.273, 0.877);
+const SPH_FAST_ERR: (Real, Real) = (0.3138, 0.3472);
+const SPH_STANDARD_ERR: (Real, Real) = (0.1988, 0.3666);
+const SPH_ACCURATE_ERR: (Real, Real) = (0.2741, 0.8774);
 /// Grid presets `(cell size m, CFL)`.
 const GRID_FAST: (Real, Real) = (0.01, 0.5);
 const GRID_STANDARD: (Real, Real) = (0.005, 0.5);
@@ -407,9 +407,9 @@ const GRID_ACCURATE: (Real, Real) = (0.0035, 0.5);
 /// two against the finest grid run (1.8 mm cells). `accurate` is no closer than `standard` on
 /// the mean moment: below 5 mm the mean scatters by a few per cent from grid to grid (BDIM's
 /// force spikes as solid edges cross cells), which is the floor of what "converged" means here.
-const GRID_FAST_ERR: (Real, Real) = (0.143, 0.441);
-const GRID_STANDARD_ERR: (Real, Real) = (0.020, 0.117);
-const GRID_ACCURATE_ERR: (Real, Real) = (0.054, 0.064);
+const GRID_FAST_ERR: (Real, Real) = (0.1436, 0.1358);
+const GRID_STANDARD_ERR: (Real, Real) = (0.0184, 0.1178);
+const GRID_ACCURATE_ERR: (Real, Real) = (0.0538, 0.0638);
 
 /// Numerical settings; every one has a physically chosen default.
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
