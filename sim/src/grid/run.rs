@@ -453,9 +453,9 @@ impl Solver for GridSimulation {
         // one: the next grows from the step the CFL number planned. Growing from the short step
         // shrank the landing steps geometrically (each about half the last when the gap closes
         // at half the hand's fastest speed): dozens of steps towards 1e-12 s, with the blend's
-        // impulsive pressure, which goes as 1 / dt, giving moments of 1e6 N m/m (seen in 4 of
-        // 15 dataset scenes, 15% of their steps). A step the flow forced shorter (a retry)
-        // still caps it.
+        // impulsive pressure, which goes as 1 / dt, giving moments of 1e6 N m/m (in 4 of 15
+        // dataset scenes, a quarter to a half of their steps). A step the flow forced shorter
+        // (a retry) still caps it.
         self.check_and_pick_dt(dt, if retries > 0 { dt } else { planned })?;
         if let (Some(_), Some(o)) = (&self.free, &self.scene.object) {
             let dx = self.scene.spacing;
