@@ -300,12 +300,15 @@ impl Level {
     /// a sweep visits them: all of a wrapping row's, else the ends of a periodic x axis.
     fn general_cells(&self, c: usize, j: usize) -> impl Iterator<Item = usize> {
         let nx = self.nx;
-        let first = (c + j) % 2;
         let all = self.wraps(j);
-        let ends = self.periodic_x && !all;
-        (first..nx)
-            .step_by(2)
-            .filter(move |&i| all || (ends && (i == 0 || i + 1 == nx)))
+        // Only the cells returned are visited: a sweep asks for every row.
+        let whole_row = ((c + j) % 2..if all { nx } else { 0 }).step_by(2);
+        let ends = if self.periodic_x && !all { nx.min(2) } else { 0 };
+        let end_cells = [0, nx.saturating_sub(1)]
+            .into_iter()
+            .take(ends)
+            .filter(move |i| (i + j) % 2 == c);
+        whole_row.chain(end_cells)
     }
 
     /// The other colour's values around a run from index `k` with column parity `parity`.
