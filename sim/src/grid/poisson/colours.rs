@@ -7,8 +7,16 @@
 //! padding below and above the level and one value of padding before and after each row, all
 //! kept 0 with coefficients 0, so a wall needs no test. A periodic wrap joins cells across the
 //! padding: those cells take the general stencil, after the contiguous part of their row.
+//!
+//! The V-cycle computes in single precision ([`Low`]): it is only the preconditioner, whose
+//! output the conjugate gradients (in double precision) use as a search direction, so its
+//! rounding changes how fast the solve converges, not what it converges to. Half the bytes per
+//! value halve the memory traffic of the sweeps, which is what bounds them.
 
 use crate::units::Real;
+
+/// The V-cycle's arithmetic.
+pub(super) type Low = f32;
 
 /// Where a level's cells lie in its two colour arrays.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -20,7 +28,7 @@ pub(super) struct Colours {
 }
 
 /// One colour array per colour.
-pub(super) type Split = [Vec<Real>; 2];
+pub(super) type Split = [Vec<Low>; 2];
 
 impl Colours {
     pub fn new(nx: usize, ny: usize) -> Colours {
@@ -60,7 +68,7 @@ impl Colours {
         ((self.nx + 1 - parity) / 2, parity)
     }
 
-    /// The row-major field `natural` into colour arrays (padding untouched).
+    /// The row-major field `natural` into colour arrays, rounded to [`Low`] (padding untouched).
     pub fn split(&self, natural: &[Real], out: &mut Split) {
         for (j, row) in natural.chunks_exact(self.nx).enumerate() {
             // Even columns are of the row's colour j % 2, odd ones of the other.
@@ -70,10 +78,10 @@ impl Colours {
             let (even, odd) = (&mut even[k..k + n], &mut odd[k..k + n]);
             let pairs = row.chunks_exact(2);
             if let [last] = pairs.remainder() {
-                even[n - 1] = *last;
+                even[n - 1] = *last as Low;
             }
             for ((e, o), pair) in even.iter_mut().zip(odd.iter_mut()).zip(pairs) {
-                (*e, *o) = (pair[0], pair[1]);
+                (*e, *o) = (pair[0] as Low, pair[1] as Low);
             }
         }
     }
@@ -87,10 +95,10 @@ impl Colours {
             let (even, odd) = (&even[k..k + n], &odd[k..k + n]);
             let mut pairs = row.chunks_exact_mut(2);
             for ((e, o), pair) in even.iter().zip(odd).zip(&mut pairs) {
-                (pair[0], pair[1]) = (*e, *o);
+                (pair[0], pair[1]) = (Real::from(*e), Real::from(*o));
             }
             if let [last] = pairs.into_remainder() {
-                *last = even[n - 1];
+                *last = Real::from(even[n - 1]);
             }
         }
     }
@@ -98,7 +106,7 @@ impl Colours {
 
 /// The array of colour `c` to write and the other colour's to read.
 #[inline(always)]
-pub(super) fn this_and_other(x: &mut Split, c: usize) -> (&mut Vec<Real>, &Vec<Real>) {
+pub(super) fn this_and_other(x: &mut Split, c: usize) -> (&mut Vec<Low>, &Vec<Low>) {
     let [red, black] = x;
     if c == 0 {
         (red, black)
@@ -110,10 +118,10 @@ pub(super) fn this_and_other(x: &mut Split, c: usize) -> (&mut Vec<Real>, &Vec<R
 /// The four neighbours' values of a run of cells, or the four face coefficients joining them.
 #[derive(Clone, Copy)]
 pub(super) struct Four<'a> {
-    pub west: &'a [Real],
-    pub east: &'a [Real],
-    pub south: &'a [Real],
-    pub north: &'a [Real],
+    pub west: &'a [Low],
+    pub east: &'a [Low],
+    pub south: &'a [Low],
+    pub north: &'a [Low],
 }
 
 impl<'a> Four<'a> {
@@ -132,13 +140,13 @@ impl<'a> Four<'a> {
 /// `sum_faces c x_neighbour` at position `m`: west, east, south, north, in that order (the
 /// order of every path, so all give the same bits).
 #[inline(always)]
-fn off_diagonal(c: &Four, x: &Four, m: usize) -> Real {
+fn off_diagonal(c: &Four, x: &Four, m: usize) -> Low {
     c.west[m] * x.west[m] + c.east[m] * x.east[m] + c.south[m] * x.south[m] + c.north[m] * x.north[m]
 }
 
 /// Gauss-Seidel values of a run of cells of one colour: `out = (b + off) / diag`.
 #[inline(always)]
-pub(super) fn relax(out: &mut [Real], b: &[Real], inv_diag: &[Real], c: Four, x: Four) {
+pub(super) fn relax(out: &mut [Low], b: &[Low], inv_diag: &[Low], c: Four, x: Four) {
     let n = out.len();
     let (b, inv_diag, c, x) = (&b[..n], &inv_diag[..n], c.cut(n), x.cut(n));
     for m in 0..n {
@@ -148,7 +156,7 @@ pub(super) fn relax(out: &mut [Real], b: &[Real], inv_diag: &[Real], c: Four, x:
 
 /// Residuals of a run of cells: `out = b - (diag x - off)`.
 #[inline(always)]
-pub(super) fn residual(out: &mut [Real], b: &[Real], diag: &[Real], centre: &[Real], c: Four, x: Four) {
+pub(super) fn residual(out: &mut [Low], b: &[Low], diag: &[Low], centre: &[Low], c: Four, x: Four) {
     let n = out.len();
     let (b, diag, centre, c, x) = (&b[..n], &diag[..n], &centre[..n], c.cut(n), x.cut(n));
     for m in 0..n {

@@ -10,7 +10,9 @@
 //! rediscretised one; it smooths with red-black Gauss-Seidel, red then black on the way down and
 //! black then red on the way up, which keeps the preconditioner symmetric as CG needs. The
 //! V-cycle keeps each level's cells split by colour ([`colours`]), so a sweep runs along
-//! contiguous memory; the conjugate gradients keep the row-major order of the flow.
+//! contiguous memory, and computes in single precision; the conjugate gradients keep the
+//! row-major order of the flow and double precision, in their flexible (Polak-Ribiere) form,
+//! which tolerates the preconditioner's rounding.
 //!
 //! Every sweep and reduction is deterministic: sweeps run in place on one thread, the operator
 //! and the dot products run in parallel on large levels but each value or fixed chunk is summed
@@ -18,7 +20,7 @@
 
 mod colours;
 
-use colours::{Colours, Four, Split};
+use colours::{Colours, Four, Low, Split};
 use crate::units::Real;
 use rayon::prelude::*;
 
@@ -58,12 +60,12 @@ struct Level {
 /// then set to 0, the value the solve gives it.
 #[derive(Debug, Clone)]
 struct ColourStencil {
-    west: Vec<Real>,
-    east: Vec<Real>,
-    south: Vec<Real>,
-    north: Vec<Real>,
-    diag: Vec<Real>,
-    inv_diag: Vec<Real>,
+    west: Vec<Low>,
+    east: Vec<Low>,
+    south: Vec<Low>,
+    north: Vec<Low>,
+    diag: Vec<Low>,
+    inv_diag: Vec<Low>,
 }
 
 impl ColourStencil {
@@ -169,9 +171,10 @@ impl Level {
                 let d = l.diag[j * nx + i];
                 let (w, e, s, n) = (l.cxf(i, j), l.cxf(i + 1, j), l.cyf(i, j), l.cyf(i, j + 1));
                 let st = &mut l.stencil[c];
-                (st.west[q], st.east[q], st.south[q], st.north[q]) = (w, e, s, n);
-                st.diag[q] = d;
-                st.inv_diag[q] = if d > 0.0 { 1.0 / d } else { 0.0 };
+                (st.west[q], st.east[q]) = (w as Low, e as Low);
+                (st.south[q], st.north[q]) = (s as Low, n as Low);
+                st.diag[q] = d as Low;
+                st.inv_diag[q] = if d > 0.0 { (1.0 / d) as Low } else { 0.0 };
             }
         }
         l
@@ -210,31 +213,33 @@ impl Level {
         ]
     }
 
-    /// The neighbours' weighted sum at cell `(i, j)` by the general stencil (walls and wraps),
-    /// reading each neighbour's value with `value(i, j)`.
-    #[inline]
-    fn general_off_diagonal(&self, i: usize, j: usize, value: impl Fn(usize, usize) -> Real) -> Real {
+    /// The neighbours' weighted sum at cell `(i, j)` of a row-major field by the general
+    /// stencil (walls and wraps).
+    fn off_diagonal(&self, x: &[Real], i: usize, j: usize) -> Real {
         let faces = [self.cxf(i, j), self.cxf(i + 1, j), self.cyf(i, j), self.cyf(i, j + 1)];
         let mut s = 0.0;
         for (c, n) in faces.iter().zip(self.neighbours(i, j)) {
             if let Some((ni, nj)) = n {
-                s += c * value(ni, nj);
+                s += c * x[nj * self.nx + ni];
             }
         }
         s
     }
 
-    /// The general stencil's neighbour sum of a row-major field.
-    fn off_diagonal(&self, x: &[Real], i: usize, j: usize) -> Real {
-        self.general_off_diagonal(i, j, |ni, nj| x[nj * self.nx + ni])
-    }
-
-    /// The general stencil's neighbour sum of a colour-split field.
-    fn split_off_diagonal(&self, x: &Split, i: usize, j: usize) -> Real {
-        self.general_off_diagonal(i, j, |ni, nj| {
-            let (c, q) = self.colours.cell(ni, nj);
-            x[c][q]
-        })
+    /// The same sum of a colour-split field, with the colour stencil's coefficients, in the
+    /// same order (a wall's coefficient is 0 there, so leaving it out adds nothing).
+    fn split_off_diagonal(&self, x: &Split, i: usize, j: usize) -> Low {
+        let (c, q) = self.colours.cell(i, j);
+        let st = &self.stencil[c];
+        let faces = [st.west[q], st.east[q], st.south[q], st.north[q]];
+        let mut s = 0.0;
+        for (f, n) in faces.iter().zip(self.neighbours(i, j)) {
+            if let Some((ni, nj)) = n {
+                let (nc, nq) = self.colours.cell(ni, nj);
+                s += f * x[nc][nq];
+            }
+        }
+        s
     }
 
     /// `y = A x` on row-major fields. Interior cells take the branch-free sum; the edge cells
@@ -313,7 +318,7 @@ impl Level {
 
     /// The other colour's values around a run from index `k` with column parity `parity`.
     #[inline(always)]
-    fn around<'a>(&self, other: &'a [Real], k: usize, parity: usize) -> Four<'a> {
+    fn around<'a>(&self, other: &'a [Low], k: usize, parity: usize) -> Four<'a> {
         let stride = self.colours.stride;
         Four {
             west: &other[k + parity - 1..],
@@ -365,7 +370,7 @@ impl Level {
 
     /// The coarse right-hand side: each coarse cell the sum of the (up to) four fine residuals
     /// it covers, in row-major order; `row` holds one coarse row.
-    fn restrict(&self, coarse: &Level, r: &Split, rc: &mut Split, row: &mut [Real]) {
+    fn restrict(&self, coarse: &Level, r: &Split, rc: &mut Split, row: &mut [Low]) {
         let (fine, cg) = (self.colours, coarse.colours);
         let n = cg.nx;
         let row = &mut row[..n];
@@ -386,7 +391,7 @@ impl Level {
     }
 
     /// Adds the coarse correction `ec` to every fine cell it covers; `row` holds one coarse row.
-    fn prolong(&self, coarse: &Level, ec: &Split, x: &mut Split, row: &mut [Real]) {
+    fn prolong(&self, coarse: &Level, ec: &Split, x: &mut Split, row: &mut [Low]) {
         let (fine, cg) = (self.colours, coarse.colours);
         let row = &mut row[..cg.nx];
         for jc in 0..cg.ny {
@@ -457,7 +462,7 @@ struct Work {
     rhs: Split,
     x: Split,
     residual: Split,
-    coarse_row: Vec<Real>,
+    coarse_row: Vec<Low>,
 }
 
 /// The hierarchy for one set of face coefficients.
@@ -666,8 +671,11 @@ impl Poisson {
             x.iter_mut().zip(&p).for_each(|(x, p)| *x += alpha * p);
             r.iter_mut().zip(&ap).for_each(|(r, a)| *r -= alpha * a);
             self.precondition(&r, &mut z);
+            // Polak-Ribiere's beta, z_new . (r_new - r_old) / rz_old with r_new - r_old =
+            // -alpha A p: the flexible form, which stays robust when the preconditioner is not
+            // exactly one symmetric linear operator (single-precision rounding makes it not).
             let rz_new = dot(&r, &z);
-            let beta = rz_new / rz;
+            let beta = -alpha * dot(&z, &ap) / rz;
             rz = rz_new;
             p.iter_mut().zip(&z).for_each(|(p, z)| *p = z + beta * *p);
         }
@@ -765,20 +773,43 @@ mod tests {
         (0..n).map(|k| ((k * a) % m) as Real / 7.0 - 4.0).collect()
     }
 
+    /// The general stencil's neighbour sum at `(i, j)` of a row-major field in [`Low`], the
+    /// face coefficients rounded from the level's own.
+    fn reference_off_diagonal(l: &Level, x: &[Low], i: usize, j: usize) -> Low {
+        let faces = [l.cxf(i, j), l.cxf(i + 1, j), l.cyf(i, j), l.cyf(i, j + 1)];
+        let mut s: Low = 0.0;
+        for (c, n) in faces.iter().zip(l.neighbours(i, j)) {
+            if let Some((ni, nj)) = n {
+                s += *c as Low * x[nj * l.nx + ni];
+            }
+        }
+        s
+    }
+
     /// The plain row-major Gauss-Seidel sweep, cell after cell in row order, by the general
     /// stencil: what the colour-split sweep must reproduce.
-    fn reference_sweep(l: &Level, x: &mut [Real], b: &[Real], colour: usize) {
+    fn reference_sweep(l: &Level, x: &mut [Low], b: &[Low], colour: usize) {
         for j in 0..l.ny {
             for i in ((colour + j) % 2..l.nx).step_by(2) {
                 let k = j * l.nx + i;
-                let inv = if l.diag[k] > 0.0 { 1.0 / l.diag[k] } else { 0.0 };
-                x[k] = (b[k] + l.off_diagonal(x, i, j)) * inv;
+                let inv = if l.diag[k] > 0.0 { (1.0 / l.diag[k]) as Low } else { 0.0 };
+                x[k] = (b[k] + reference_off_diagonal(l, x, i, j)) * inv;
             }
         }
     }
 
+    /// `b - A x` row-major in [`Low`].
+    fn reference_residual(l: &Level, x: &[Low], b: &[Low]) -> Vec<Low> {
+        (0..l.nx * l.ny)
+            .map(|k| {
+                let (i, j) = (k % l.nx, k / l.nx);
+                b[k] - (l.diag[k] as Low * x[k] - reference_off_diagonal(l, x, i, j))
+            })
+            .collect()
+    }
+
     /// The V-cycle written on row-major fields with the reference sweep.
-    fn reference_v_cycle(levels: &[Level], b: &[Real], x: &mut [Real]) {
+    fn reference_v_cycle(levels: &[Level], b: &[Low], x: &mut [Low]) {
         let l = &levels[0];
         let Some(c) = levels.get(1) else {
             for colours in [[0, 1], [1, 0]] {
@@ -790,9 +821,7 @@ mod tests {
         };
         reference_sweep(l, x, b, 0);
         reference_sweep(l, x, b, 1);
-        let mut r = vec![0.0; l.nx * l.ny];
-        l.apply(x, &mut r);
-        r.iter_mut().zip(b).for_each(|(r, b)| *r = b - *r);
+        let r = reference_residual(l, x, b);
         let mut rc = vec![0.0; c.nx * c.ny];
         for (k, v) in r.iter().enumerate() {
             rc[(k / l.nx / 2) * c.nx + (k % l.nx) / 2] += v;
@@ -806,6 +835,10 @@ mod tests {
         reference_sweep(l, x, b, 0);
     }
 
+    fn widened(x: &[Low]) -> Vec<Real> {
+        x.iter().map(|v| Real::from(*v)).collect()
+    }
+
     /// The colour-split sweep, residual and V-cycle against the row-major ones, bit for bit, on
     /// walls and wraps with closed cells among them.
     #[test]
@@ -814,35 +847,35 @@ mod tests {
             let mut p = uneven(nx, ny, periodic);
             let (n, l) = (nx * ny, &p.levels[0]);
             let (x, b) = (pattern(n, 7919, 113), pattern(n, 104_729, 61));
+            let low = |v: &[Real]| -> Vec<Low> { v.iter().map(|v| *v as Low).collect() };
+            let (x_low, b_low) = (low(&x), low(&b));
             let g = l.colours;
             let (mut xs, mut bs) = (g.zeros(), g.zeros());
             g.split(&x, &mut xs);
             g.split(&b, &mut bs);
 
-            let mut r = vec![0.0; n];
-            l.apply(&x, &mut r);
-            r.iter_mut().zip(&b).for_each(|(r, b)| *r = b - *r);
+            let r = reference_residual(l, &x_low, &b_low);
             let (mut rs, mut joined) = (g.zeros(), vec![0.0; n]);
             l.residual(&xs, &bs, &mut rs);
             g.join(&rs, &mut joined);
-            assert_eq!(joined, r, "residual, {nx} x {ny}, periodic {periodic:?}");
+            assert_eq!(joined, widened(&r), "residual, {nx} x {ny}, periodic {periodic:?}");
 
-            let mut reference = x.clone();
+            let mut reference = x_low.clone();
             for colour in [0, 1, 1, 0] {
-                reference_sweep(l, &mut reference, &b, colour);
+                reference_sweep(l, &mut reference, &b_low, colour);
                 l.sweep(&mut xs, &bs, colour);
             }
             g.join(&xs, &mut joined);
-            assert_eq!(joined, reference, "sweep, {nx} x {ny}, periodic {periodic:?}");
-            assert_ne!(reference, x, "the sweep changed nothing");
+            assert_eq!(joined, widened(&reference), "sweep, {nx} x {ny}, periodic {periodic:?}");
+            assert_ne!(reference, x_low, "the sweep changed nothing");
             assert!(xs.iter().flatten().all(|v| v.is_finite()));
 
             let mut z = vec![0.0; n];
             let mut reference = vec![0.0; n];
-            reference_v_cycle(&p.levels, &b, &mut reference);
+            reference_v_cycle(&p.levels, &b_low, &mut reference);
             p.precondition(&b, &mut z);
             assert!(p.levels.len() > 1 || nx * ny <= COARSEST_CELLS);
-            assert_eq!(z, reference, "V-cycle, {nx} x {ny}, periodic {periodic:?}");
+            assert_eq!(z, widened(&reference), "V-cycle, {nx} x {ny}, periodic {periodic:?}");
             // The padding stays 0 (walls need it so).
             let w = &p.work[0];
             for (c, array) in w.x.iter().chain(&w.rhs).enumerate() {
