@@ -15,25 +15,30 @@ use rayon::prelude::*;
 /// The limited correction `psi(r) (d - c)` of a face value reconstructed upwind of the face:
 /// `a = c - cu` is the upwind difference, `b = d - c` the downwind one, `r = a / b`, and
 /// `psi(r) = max(0, min(2r, (1 + 2r) / 3, 2))` (Koren).
-#[inline]
+#[inline(always)]
 fn koren(a: Real, b: Real) -> Real {
+    let limited = b.signum()
+        * (2.0 * a.abs())
+            .min(((b + 2.0 * a) / 3.0).abs())
+            .min(2.0 * b.abs());
+    // Computed either way and then chosen, so a row of faces runs without branches.
     if a * b <= 0.0 {
-        return 0.0;
+        0.0
+    } else {
+        limited
     }
-    let s = b.signum();
-    s * (2.0 * a.abs())
-        .min(((b + 2.0 * a) / 3.0).abs())
-        .min(2.0 * b.abs())
 }
 
 /// The value at the face between `c` and `d` carried by `velocity` (positive from `c` to `d`);
 /// `cu` lies upstream of `c`, `dd` downstream of `d`.
-#[inline]
+#[inline(always)]
 pub fn face_value(velocity: Real, cu: Real, c: Real, d: Real, dd: Real) -> Real {
+    let from_c = c + 0.5 * koren(c - cu, d - c);
+    let from_d = d + 0.5 * koren(d - dd, c - d);
     if velocity >= 0.0 {
-        c + 0.5 * koren(c - cu, d - c)
+        from_c
     } else {
-        d + 0.5 * koren(d - dd, c - d)
+        from_d
     }
 }
 
@@ -48,8 +53,35 @@ pub struct Unknowns {
 /// row below's north fluxes, reused; each block computes its first row's south fluxes anew.
 const ROWS_PER_BLOCK: usize = 16;
 
-/// The two flux functions of one component at its faces `(i, j)`: the flux across the face
-/// between `(i, j)` and `(i + 1, j)`, and across the face between `(i, j)` and `(i, j + 1)`.
+/// The values of `a` from `(i, j)` on along its row.
+#[inline(always)]
+fn from(a: &Array, i: isize, j: isize) -> &[Real] {
+    &a.data[a.idx(i, j)..]
+}
+
+/// What the fluxes across a run of faces read, position by position: the transport velocity
+/// `0.5 (ta + tb)` and the transported component at four points, upstream to downstream
+/// across the face.
+struct FluxRow<'a> {
+    ta: &'a [Real],
+    tb: &'a [Real],
+    p: [&'a [Real]; 4],
+}
+
+/// `out = t face_value(t, p)` with `t = 0.5 (ta + tb)` along a run of faces.
+#[inline(always)]
+fn fluxes(out: &mut [Real], r: FluxRow) {
+    let n = out.len();
+    let (ta, tb) = (&r.ta[..n], &r.tb[..n]);
+    let [p0, p1, p2, p3] = r.p.map(|p| &p[..n]);
+    for m in 0..n {
+        let t = 0.5 * (ta[m] + tb[m]);
+        out[m] = t * face_value(t, p0[m], p1[m], p2[m], p3[m]);
+    }
+}
+
+/// The two flux rows of one component from its face `(i, j)` on: across the faces between
+/// `(i, j)` and `(i + 1, j)`, and between `(i, j)` and `(i, j + 1)`.
 struct Fluxes<X, Y> {
     x: X,
     y: Y,
@@ -63,23 +95,27 @@ struct Fluxes<X, Y> {
 pub fn rhs(l: &Layout, vel: &Velocity, nu: Real, uk: Unknowns, vk: Unknowns, out: &mut Velocity) {
     let (u, v) = (&vel.u, &vel.v);
     let fu = Fluxes {
-        x: |i: isize, j: isize| {
-            let t = 0.5 * (u.at(i, j) + u.at(i + 1, j));
-            t * face_value(t, u.at(i - 1, j), u.at(i, j), u.at(i + 1, j), u.at(i + 2, j))
+        x: |i: isize, j: isize| FluxRow {
+            ta: from(u, i, j),
+            tb: from(u, i + 1, j),
+            p: [from(u, i - 1, j), from(u, i, j), from(u, i + 1, j), from(u, i + 2, j)],
         },
-        y: |i: isize, j: isize| {
-            let t = 0.5 * (v.at(i - 1, j + 1) + v.at(i, j + 1));
-            t * face_value(t, u.at(i, j - 1), u.at(i, j), u.at(i, j + 1), u.at(i, j + 2))
+        y: |i: isize, j: isize| FluxRow {
+            ta: from(v, i - 1, j + 1),
+            tb: from(v, i, j + 1),
+            p: [from(u, i, j - 1), from(u, i, j), from(u, i, j + 1), from(u, i, j + 2)],
         },
     };
     let fv = Fluxes {
-        x: |i: isize, j: isize| {
-            let t = 0.5 * (u.at(i + 1, j - 1) + u.at(i + 1, j));
-            t * face_value(t, v.at(i - 1, j), v.at(i, j), v.at(i + 1, j), v.at(i + 2, j))
+        x: |i: isize, j: isize| FluxRow {
+            ta: from(u, i + 1, j - 1),
+            tb: from(u, i + 1, j),
+            p: [from(v, i - 1, j), from(v, i, j), from(v, i + 1, j), from(v, i + 2, j)],
         },
-        y: |i: isize, j: isize| {
-            let t = 0.5 * (v.at(i, j) + v.at(i, j + 1));
-            t * face_value(t, v.at(i, j - 1), v.at(i, j), v.at(i, j + 1), v.at(i, j + 2))
+        y: |i: isize, j: isize| FluxRow {
+            ta: from(v, i, j),
+            tb: from(v, i, j + 1),
+            p: [from(v, i, j - 1), from(v, i, j), from(v, i, j + 1), from(v, i, j + 2)],
         },
     };
     fill(l, u, nu, uk, &fu, &mut out.u);
@@ -87,11 +123,11 @@ pub fn rhs(l: &Layout, vel: &Velocity, nu: Real, uk: Unknowns, vk: Unknowns, out
 }
 
 /// `-(east - west) / dx - (north - south) / dy + nu lap c` on the unknown faces of one
-/// component `c`, blocks of rows in parallel.
-fn fill<X, Y>(l: &Layout, c: &Array, nu: Real, k: Unknowns, f: &Fluxes<X, Y>, out: &mut Array)
+/// component `c`, blocks of rows in parallel, each row's fluxes a run of faces at a time.
+fn fill<'a, X, Y>(l: &Layout, c: &Array, nu: Real, k: Unknowns, f: &Fluxes<X, Y>, out: &mut Array)
 where
-    X: Fn(isize, isize) -> Real + Sync,
-    Y: Fn(isize, isize) -> Real + Sync,
+    X: Fn(isize, isize) -> FluxRow<'a> + Sync,
+    Y: Fn(isize, isize) -> FluxRow<'a> + Sync,
 {
     let (dx, dy) = (l.dx, l.dy);
     let (idx2, idy2) = (1.0 / (dx * dx), 1.0 / (dy * dy));
@@ -102,26 +138,32 @@ where
     if rows == 0 || i1 <= i0 {
         return;
     }
+    let n = (i1 - i0) as usize;
     let interior = &mut out.data[first_row * stride..(first_row + rows) * stride];
     interior
         .par_chunks_mut(ROWS_PER_BLOCK * stride)
         .enumerate()
         .for_each(|(block, chunk)| {
             let j_first = (k.j.0 + block * ROWS_PER_BLOCK) as isize;
-            let mut south: Vec<Real> = (i0..i1).map(|i| (f.y)(i, j_first - 1)).collect();
-            let mut north = vec![0.0; south.len()];
+            let mut south = vec![0.0; n];
+            fluxes(&mut south, (f.y)(i0, j_first - 1));
+            let mut north = vec![0.0; n];
+            // The x fluxes of a row: faces i0 - 1 to i1 - 1, west of the first to east of the
+            // last.
+            let mut across = vec![0.0; n + 1];
             for (r, row) in chunk.chunks_mut(stride).enumerate() {
                 let j = j_first + r as isize;
-                let mut west = (f.x)(i0 - 1, j);
-                for (n, i) in (i0..i1).enumerate() {
-                    let east = (f.x)(i, j);
-                    north[n] = (f.y)(i, j);
-                    let centre = c.at(i, j);
-                    let lap = (c.at(i + 1, j) - 2.0 * centre + c.at(i - 1, j)) * idx2
-                        + (c.at(i, j + 1) - 2.0 * centre + c.at(i, j - 1)) * idy2;
-                    row[i as usize + GHOST] =
-                        -(east - west) / dx - (north[n] - south[n]) / dy + nu * lap;
-                    west = east;
+                fluxes(&mut across, (f.x)(i0 - 1, j));
+                fluxes(&mut north, (f.y)(i0, j));
+                let (west, east) = (&across[..n], &across[1..]);
+                let centre = &from(c, i0, j)[..n];
+                let (cw, ce) = (&from(c, i0 - 1, j)[..n], &from(c, i0 + 1, j)[..n]);
+                let (cs, cn) = (&from(c, i0, j - 1)[..n], &from(c, i0, j + 1)[..n]);
+                let row = &mut row[i0 as usize + GHOST..][..n];
+                for m in 0..n {
+                    let lap = (ce[m] - 2.0 * centre[m] + cw[m]) * idx2
+                        + (cn[m] - 2.0 * centre[m] + cs[m]) * idy2;
+                    row[m] = -(east[m] - west[m]) / dx - (north[m] - south[m]) / dy + nu * lap;
                 }
                 std::mem::swap(&mut south, &mut north);
             }
