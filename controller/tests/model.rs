@@ -78,6 +78,36 @@ fn training_lowers_the_loss_and_one_seed_gives_one_set_of_weights() {
         .all(|i| !s.train.contains(i) && !s.validation.contains(i)));
 }
 
+/// A learning curve's point: a share of the training rows, the same validation and test rows,
+/// and a share outside (0, 1] refused by name.
+#[test]
+fn a_train_share_keeps_the_held_out_rows_and_uses_the_first_training_rows() {
+    let t = tempfile::tempdir().expect("tmp");
+    let (all, half) = (t.path().join("all"), t.path().join("half"));
+    let TrainOutcome::Finished(full) = train_to(&all, &preshape_data(), small(3, 2), None) else {
+        panic!("not finished")
+    };
+    let config = TrainConfig {
+        train_share: 0.5,
+        ..small(3, 2)
+    };
+    let TrainOutcome::Finished(part) = train_to(&half, &preshape_data(), config, None) else {
+        panic!("not finished")
+    };
+    let (f, p) = (&full.split, &part.split);
+    assert_eq!((&p.validation, &p.test), (&f.validation, &f.test));
+    assert_eq!(p.train.len(), (f.train.len() as f64 * 0.5).round() as usize);
+    assert_eq!(p.train[..], f.train[..p.train.len()]);
+    for share in [0.0, 1.5, f64::NAN] {
+        let config = TrainConfig {
+            train_share: share,
+            ..small(3, 2)
+        };
+        let e = config.check().expect_err("refused");
+        assert!(e.to_string().contains("train_share"), "{e}");
+    }
+}
+
 #[test]
 fn an_interrupted_run_resumes_to_the_uninterrupted_weights() {
     let t = tempfile::tempdir().expect("tmp");

@@ -36,6 +36,10 @@ pub struct Args {
     weight_decay: f64,
     #[arg(long, default_value_t = TrainConfig::default().seed)]
     seed: u64,
+    /// Share of the training rows to use (the validation and test rows stay the same): runs at
+    /// several shares give a learning curve.
+    #[arg(long, default_value_t = TrainConfig::default().train_share)]
+    train_share: f64,
     /// Train the forward surrogate ensemble (moment and force from the hand and object)
     /// instead of the inverse map; --out then holds one checkpoint per member.
     #[arg(long)]
@@ -77,6 +81,7 @@ pub fn run(a: Args) -> Result<()> {
         weight_decay: a.weight_decay,
         seed: a.seed,
         target: a.target,
+        train_share: a.train_share,
         ..TrainConfig::default()
     };
     if let (true, Some(through), Some(inverse)) = (a.tandem, &a.through, &a.inverse) {

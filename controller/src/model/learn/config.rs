@@ -30,6 +30,14 @@ pub struct TrainConfig {
     /// unseen by every network that answers them.
     #[serde(default)]
     pub split_seed: Option<u64>,
+    /// Share of the training rows used, the first of them in the split's order; validation and
+    /// test rows stay the same, so runs at several shares form a learning curve.
+    #[serde(default = "all_rows")]
+    pub train_share: f64,
+}
+
+fn all_rows() -> f64 {
+    1.0
 }
 
 impl Default for TrainConfig {
@@ -50,6 +58,7 @@ impl Default for TrainConfig {
             target: Target::MeanMomentZ,
             role: Role::Inverse,
             split_seed: None,
+            train_share: 1.0,
         }
     }
 }
@@ -83,6 +92,9 @@ impl TrainConfig {
                 "validation_share",
                 "validation must be > 0 and validation + test below 0.9",
             );
+        }
+        if !(self.train_share > 0.0 && self.train_share <= 1.0) {
+            return bad("train_share", "must lie in (0, 1]");
         }
         Ok(())
     }

@@ -148,7 +148,11 @@ fn split(n: usize, cfg: &TrainConfig) -> (Vec<usize>, Vec<usize>, Vec<usize>) {
     let n_val = ((n as f64 * cfg.validation_share).round() as usize).max(1);
     let test = order[..n_test].to_vec();
     let val = order[n_test..n_test + n_val].to_vec();
-    let train = order[n_test + n_val..].to_vec();
+    let rest = &order[n_test + n_val..];
+    let n_train = ((rest.len() as f64 * cfg.train_share).round() as usize)
+        .max(1)
+        .min(rest.len());
+    let train = rest[..n_train].to_vec();
     (train, val, test)
 }
 
