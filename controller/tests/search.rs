@@ -396,3 +396,58 @@ fn an_answer_with_early_contact_says_so() {
     let r = recommend(models, &q, &settings, &analytic).expect("recommends");
     assert!(!r.reason.contains("not like"), "{}", r.reason);
 }
+
+/// Whether `hand` can run like the samples before anything is simulated: the scene check
+/// passes and its kinematics keep it clear of contact for the inverse's `min_contact_time_s`.
+fn runs_like_the_samples(
+    inverse: &Checkpoint,
+    q: &Query,
+    hand: &sim::scene::spec::HandSpec,
+) -> bool {
+    let answer = model::Answer {
+        outputs: Default::default(),
+        hand: hand.clone(),
+    };
+    let Ok(scene) = sim::Scene::check(&inverse.scene_for(q, &answer, Preset::Fast)) else {
+        return false;
+    };
+    let outline = scene.hand.as_ref().expect("a hand").outline(scene.spacing);
+    sim::contact::first_touch(&scene, &outline, inverse.meta.min_contact_time_s).is_none()
+}
+
+/// The search modes prove only hands that can run like the samples: for a held-out query
+/// whose plain MLP answer touches the object too early, that answer is left out, and every
+/// proven candidate, the refinement's too, keeps clear for `min_contact_time_s`.
+#[test]
+fn the_search_modes_prove_only_hands_that_can_run_like_the_samples() {
+    let t = tempfile::tempdir().expect("tmp");
+    let ens = small_ensemble(t.path());
+    let inverse = default_inverse();
+    let (_, samples) = read_dataset(&data()).expect("dataset");
+    let q = samples
+        .iter()
+        .filter(|s| inverse.meta.split.test.contains(&s.index))
+        .filter_map(|s| inverse.meta.schema.query_of(s))
+        .find(|q| {
+            let mlp = inverse.predict(q).expect("answers");
+            !runs_like_the_samples(&inverse, q, &mlp.answer.hand)
+        })
+        .expect("a held-out query whose MLP answer touches too early");
+    let models = Models {
+        inverse: &inverse,
+        surrogate: Some(&ens),
+        tandem: None,
+    };
+    for mode in [Mode::Search, Mode::SearchRefine] {
+        let settings = Settings {
+            search: small_search(),
+            ..Settings::new(mode, 2, Preset::Fast)
+        };
+        let r = recommend(models, &q, &settings, &analytic).expect("recommends");
+        assert!(r.candidates.len() >= 2, "{} candidates", r.candidates.len());
+        for c in &r.candidates {
+            assert_ne!(c.candidate.source, Source::Mlp, "{}", mode.name());
+            assert!(runs_like_the_samples(&inverse, &q, &c.candidate.hand));
+        }
+    }
+}

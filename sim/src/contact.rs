@@ -29,24 +29,30 @@ pub fn gap_at(scene: &Scene, t: Real) -> Option<Real> {
     gap(scene, &outline, &hand.links_at(t))
 }
 
+/// Instants at which [`predicted_end_time`] checks a run of `duration_s`.
+const END_CHECKS: usize = 400;
+
 /// When the hand's exact kinematics bring it within the contact gap of the object as placed at
 /// the start, or its fingers within the contact gap of each other, or `duration_s`: the
 /// predicted end of the run (a free object may end it sooner).
 pub fn predicted_end_time(scene: &Scene, outline: &[(usize, Vec2)]) -> Real {
-    let Some(h) = &scene.hand else {
-        return scene.duration;
-    };
-    let n = 400;
-    for k in 0..=n {
-        let t = scene.duration * k as Real / n as Real;
-        let links = h.links_at(t);
-        let touches =
-            gap(scene, outline, &links).is_some_and(|g| g <= scene.numerics.contact_gap_m);
-        if touches || h.finger_gap(outline, &links) <= scene.numerics.contact_gap_m {
-            return t;
-        }
-    }
-    scene.duration
+    first_touch(scene, outline, scene.duration).unwrap_or(scene.duration)
+}
+
+/// The first instant up to `horizon` at which the run would end as [`predicted_end_time`] says
+/// (hand within the contact gap of the object, or fingers of each other), checked at that
+/// function's instants; `None` when the kinematics stay clear until `horizon`.
+pub fn first_touch(scene: &Scene, outline: &[(usize, Vec2)], horizon: Real) -> Option<Real> {
+    let h = scene.hand.as_ref()?;
+    (0..=END_CHECKS)
+        .map(|k| scene.duration * k as Real / END_CHECKS as Real)
+        .take_while(|t| *t <= horizon)
+        .find(|t| {
+            let links = h.links_at(*t);
+            let touches =
+                gap(scene, outline, &links).is_some_and(|g| g <= scene.numerics.contact_gap_m);
+            touches || h.finger_gap(outline, &links) <= scene.numerics.contact_gap_m
+        })
 }
 
 /// The first of `points` (a free object's outline, in the world) within one `spacing` of a
@@ -58,4 +64,35 @@ pub fn point_at_wall(
 ) -> Option<Vec2> {
     let (w, h, dx) = (tank.width, tank.height, spacing);
     points.find(|p| p.x < dx || p.y < dx || p.x > w - dx || p.y > h - dx)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scene::{parse, EXAMPLE_SCENE_JSON};
+
+    /// The example's fingers close onto the object before its duration ends: the first touch
+    /// is the predicted end, found by any horizon past it and by none before it, and the gap
+    /// there is within the contact gap while an instant earlier it is not.
+    #[test]
+    fn the_first_touch_is_the_predicted_end_within_its_horizon() {
+        let scene = parse(EXAMPLE_SCENE_JSON).expect("example");
+        let hand = scene.hand.as_ref().expect("a hand");
+        let outline = hand.outline(scene.spacing);
+        let end = predicted_end_time(&scene, &outline);
+        assert!(
+            end > 0.0 && end < scene.duration,
+            "the example touches at {end}"
+        );
+        assert_eq!(first_touch(&scene, &outline, scene.duration), Some(end));
+        assert_eq!(first_touch(&scene, &outline, end), Some(end));
+        let before = end - scene.duration / END_CHECKS as Real;
+        assert_eq!(
+            first_touch(&scene, &outline, 0.999 * before + 0.001 * end),
+            None
+        );
+        let gap_of = |t: Real| gap(&scene, &outline, &hand.links_at(t)).expect("a gap");
+        assert!(gap_of(end) <= scene.numerics.contact_gap_m);
+        assert!(gap_of(before) > scene.numerics.contact_gap_m);
+    }
 }

@@ -8,6 +8,12 @@
 //! - `search+refine`: `search`, then root finding of the simulated moment from the best
 //!   candidates within a time budget (see `refine`).
 //!
+//! The search modes prove only hands that can run like the training samples: the scene check
+//! passes and, by the hand's kinematics, no finger comes within the contact gap before
+//! `min_contact_time_s` (an earlier contact is a run unlike every sample, its moment the start's
+//! transient). The MLP's answer is proven only if it is such a hand, the search's best such
+//! hands fill the `k` places, and the refinement steps only onto such hands.
+//!
 //! The search modes choose the candidate with the lowest simulated error; among those on
 //! target (within the refinement's tolerance), one whose run is like the training samples (the
 //! fingers touch the object, not before `min_contact_time_s`) comes first, and the reason says
@@ -169,6 +175,20 @@ pub fn recommend(
         };
         sim::Scene::check(&inverse.scene_for(q, &a, settings.preset)).is_ok()
     };
+    let provable = |h: &HandSpec| -> bool {
+        let a = Answer {
+            outputs: Default::default(),
+            hand: h.clone(),
+        };
+        let Ok(scene) = sim::Scene::check(&inverse.scene_for(q, &a, settings.preset)) else {
+            return false;
+        };
+        let Some(hand) = scene.hand.as_ref() else {
+            return true;
+        };
+        let outline = hand.outline(scene.spacing);
+        sim::contact::first_touch(&scene, &outline, inverse.meta.min_contact_time_s).is_none()
+    };
     let mut reason = String::from("the plain MLP's answer");
     if mode.needs_surrogate() {
         let ens = models.surrogate.ok_or_else(|| {
@@ -219,9 +239,16 @@ pub fn recommend(
                 Some(&feasible),
                 &settings.search,
             )?;
-            let room = settings.k.max(1).saturating_sub(candidates.len());
-            candidates.extend(found.into_iter().take(room));
-            candidates.truncate(settings.k.max(1));
+            let k = settings.k.max(1);
+            let fallback = candidates.clone();
+            candidates.retain(|c| provable(&c.hand));
+            let room = k.saturating_sub(candidates.len());
+            candidates.extend(found.into_iter().filter(|c| provable(&c.hand)).take(room));
+            candidates.truncate(k);
+            if candidates.is_empty() {
+                // No hand to prove like the samples: the MLP's answer, whose proof says why.
+                candidates = fallback;
+            }
         }
     }
     let search_time_s = t0.elapsed().as_secs_f64();
@@ -241,7 +268,7 @@ pub fn recommend(
             ens,
             q,
             &inverse.meta.hand,
-            &feasible,
+            &provable,
             &evaluated,
             &settings.refine,
             &proof,

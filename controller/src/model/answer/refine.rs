@@ -177,7 +177,7 @@ impl Refinement<'_> {
         Ok(miss)
     }
 
-    /// Whether the hand at `t` on the line passes the scene check.
+    /// Whether the hand at `t` on the line may be proven (the caller's test).
     fn feasible_at(&self, origin: &[f64; 4], direction: &[f64; 4], t: f64) -> bool {
         let u: [f64; 4] = std::array::from_fn(|k| (origin[k] + t * direction[k]).clamp(0.0, 1.0));
         (self.feasible)(&self.free.hand_at(self.q, self.template, &u))
@@ -231,8 +231,9 @@ impl Refinement<'_> {
                     t
                 }
             };
-            // A hand the scene check refuses (overlapping the object): halve the step from
-            // the nearest simulated point, three times at most.
+            // A hand that cannot be proven like the samples (the scene check refuses it, or it
+            // touches before `min_contact_time_s`): halve the step from the nearest simulated
+            // point, three times at most.
             let nearest = points
                 .iter()
                 .map(|p| p.t)
@@ -246,7 +247,7 @@ impl Refinement<'_> {
             }
             if !self.feasible_at(&origin, &direction, t) {
                 return Ended::Stalled(format!(
-                    "the line reaches hands the scene check refuses (t = {t:.3})"
+                    "the line reaches hands that cannot run like the samples (t = {t:.3})"
                 ));
             }
             let miss = match self.probe(&origin, &direction, t) {
