@@ -168,26 +168,23 @@ pub fn recommend(
         predicted_std: Real::NAN,
         objective: Real::NAN,
     }];
-    let feasible = |h: &HandSpec| -> bool {
+    // The scene a hand would be proven in, if the scene check passes.
+    let checked = |h: &HandSpec| -> Option<sim::Scene> {
         let a = Answer {
             outputs: Default::default(),
             hand: h.clone(),
         };
-        sim::Scene::check(&inverse.scene_for(q, &a, settings.preset)).is_ok()
+        sim::Scene::check(&inverse.scene_for(q, &a, settings.preset)).ok()
     };
+    let feasible = |h: &HandSpec| -> bool { checked(h).is_some() };
     let provable = |h: &HandSpec| -> bool {
-        let a = Answer {
-            outputs: Default::default(),
-            hand: h.clone(),
-        };
-        let Ok(scene) = sim::Scene::check(&inverse.scene_for(q, &a, settings.preset)) else {
-            return false;
-        };
-        let Some(hand) = scene.hand.as_ref() else {
-            return true;
-        };
-        let outline = hand.outline(scene.spacing);
-        sim::contact::first_touch(&scene, &outline, inverse.meta.min_contact_time_s).is_none()
+        checked(h).is_some_and(|scene| {
+            scene.hand.as_ref().is_none_or(|hand| {
+                let outline = hand.outline(scene.spacing);
+                let early = inverse.meta.min_contact_time_s;
+                sim::contact::first_touch(&scene, &outline, early).is_none()
+            })
+        })
     };
     let mut reason = String::from("the plain MLP's answer");
     if mode.needs_surrogate() {
