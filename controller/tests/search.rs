@@ -29,6 +29,16 @@ fn default_inverse() -> Checkpoint {
         .expect("inverse model")
 }
 
+/// The queries of the committed dataset's held-out samples, in order.
+fn held_out_queries(inverse: &Checkpoint) -> Vec<Query> {
+    let (_, samples) = read_dataset(&data()).expect("dataset");
+    samples
+        .iter()
+        .filter(|s| inverse.meta.split.test.contains(&s.index))
+        .filter_map(|s| inverse.meta.schema.query_of(s))
+        .collect()
+}
+
 /// A short search, enough for the tests' stand-in simulator.
 fn small_search() -> SearchConfig {
     SearchConfig {
@@ -359,11 +369,9 @@ fn an_answer_with_early_contact_says_so() {
     let t = tempfile::tempdir().expect("tmp");
     let ens = small_ensemble(t.path());
     let inverse = default_inverse();
-    let (_, samples) = read_dataset(&data()).expect("dataset");
-    let q = samples
-        .iter()
-        .filter(|s| inverse.meta.split.test.contains(&s.index))
-        .find_map(|s| inverse.meta.schema.query_of(s))
+    let q = held_out_queries(&inverse)
+        .into_iter()
+        .next()
         .expect("a held-out query");
     let models = Models {
         inverse: &inverse,
@@ -423,11 +431,8 @@ fn the_search_modes_prove_only_hands_that_can_run_like_the_samples() {
     let t = tempfile::tempdir().expect("tmp");
     let ens = small_ensemble(t.path());
     let inverse = default_inverse();
-    let (_, samples) = read_dataset(&data()).expect("dataset");
-    let q = samples
-        .iter()
-        .filter(|s| inverse.meta.split.test.contains(&s.index))
-        .filter_map(|s| inverse.meta.schema.query_of(s))
+    let q = held_out_queries(&inverse)
+        .into_iter()
         .find(|q| {
             let mlp = inverse.predict(q).expect("answers");
             !runs_like_the_samples(&inverse, q, &mlp.answer.hand)

@@ -240,12 +240,15 @@ impl Refinement<'_> {
                 .min_by(|a, b| (a - t).abs().total_cmp(&(b - t).abs()))
                 .unwrap_or(0.0);
             let mut t = t;
-            let mut tries = 0;
-            while !self.feasible_at(&origin, &direction, t) && tries < 3 {
+            let mut provable = self.feasible_at(&origin, &direction, t);
+            for _ in 0..3 {
+                if provable {
+                    break;
+                }
                 t = nearest + 0.5 * (t - nearest);
-                tries += 1;
+                provable = self.feasible_at(&origin, &direction, t);
             }
-            if !self.feasible_at(&origin, &direction, t) {
+            if !provable {
                 return Ended::Stalled(format!(
                     "the line reaches hands that cannot run like the samples (t = {t:.3})"
                 ));
