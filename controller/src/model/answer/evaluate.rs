@@ -65,6 +65,10 @@ pub struct EvalRow {
     pub source: String,
     pub simulator_calls: usize,
     pub time_s: f64,
+    /// The part of `time_s` before the first simulation: the inverse nets and the surrogate
+    /// search.
+    #[serde(default)]
+    pub search_time_s: f64,
     /// The simulated moment of every candidate tried, in order (search modes).
     #[serde(default)]
     pub tried: Vec<Option<Real>>,
@@ -298,6 +302,7 @@ fn eval_row(
         source: String::new(),
         simulator_calls: 0,
         time_s: 0.0,
+        search_time_s: 0.0,
         tried: Vec::new(),
         refine: None,
     };
@@ -311,6 +316,7 @@ fn eval_row(
     row.extrapolation = ck.predict(q).map(|p| p.extrapolation()).unwrap_or(false);
     row.simulator_calls = r.simulator_calls;
     row.time_s = r.search_time_s + r.simulation_time_s;
+    row.search_time_s = r.search_time_s;
     row.tried = r.candidates.iter().map(|c| c.simulated.moment_z).collect();
     row.refine = r.refine.clone();
     let best = r.best();

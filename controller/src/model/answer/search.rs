@@ -24,7 +24,8 @@ use sim::scene::spec::HandSpec;
 use sim::units::Real;
 
 /// Batches the starts descend in, side by side (the service's machines have two cores; the
-/// candidate search took 0.45 s in one batch, most of it the surrogates' tanh).
+/// candidate search took 0.45 s in one batch, most of it the surrogates' tanh, before the tanh
+/// went through `sigmoid`; the whole search, scene checks included, now takes 0.26-0.37 s).
 const SEARCH_BATCHES: usize = 2;
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

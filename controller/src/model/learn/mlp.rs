@@ -34,9 +34,20 @@ impl Activation {
             Activation::Relu => activation::relu(x),
             Activation::Gelu => activation::gelu(x),
             Activation::Silu => activation::silu(x),
-            Activation::Tanh => activation::tanh(x),
+            Activation::Tanh => tanh_by_sigmoid(x),
         }
     }
+}
+
+/// `tanh(x) = 2 sigmoid(2x) - 1`, equal within f32 rounding (absolute error ~1e-7). The
+/// candidate search runs ~10^7 activations per query, and burn's `tanh` (libm's `tanhf`, ~17 ns
+/// an element here, evaluated again in the backward pass with four more passes for `1 - tanh^2`)
+/// took 60% of it; `sigmoid` is one `expf` (~4 ns) with a fused backward, so the search is about
+/// twice as fast with the same network.
+fn tanh_by_sigmoid(x: Tensor<2>) -> Tensor<2> {
+    activation::sigmoid(x.mul_scalar(2.0))
+        .mul_scalar(2.0)
+        .sub_scalar(1.0)
 }
 
 /// Depth, width and activation of an MLP.
@@ -122,5 +133,43 @@ impl Mlp {
             }
         }
         out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn points() -> Vec<f32> {
+        (0..=2000).map(|i| -10.0 + 0.01 * i as f32).collect()
+    }
+
+    #[test]
+    fn tanh_by_sigmoid_is_tanh_and_its_gradient_within_f32_rounding() {
+        let x = points();
+        let device = Device::flex().autodiff();
+        let xt = Tensor::<2>::from_data(TensorData::new(x.clone(), [x.len(), 1]), &device)
+            .require_grad();
+        let y = tanh_by_sigmoid(xt.clone());
+        let grads = y.clone().sum().backward();
+        let y: Vec<f32> = y.into_data().iter::<f32>().collect();
+        let g: Vec<f32> = xt
+            .grad(&grads)
+            .expect("a gradient")
+            .into_data()
+            .iter::<f32>()
+            .collect();
+        for ((x, y), g) in x.iter().zip(&y).zip(&g) {
+            let exact = (*x as f64).tanh();
+            assert!(
+                (*y as f64 - exact).abs() <= 2.5e-7,
+                "tanh({x}) = {y}, not {exact}"
+            );
+            let slope = 1.0 - exact * exact;
+            assert!(
+                (*g as f64 - slope).abs() <= 5e-7,
+                "tanh'({x}) = {g}, not {slope}"
+            );
+        }
     }
 }
