@@ -69,9 +69,16 @@ pub struct EvalRow {
     /// search.
     #[serde(default)]
     pub search_time_s: f64,
+    /// Rounds of simulation one after another (the latency's unit): the candidates' proofs,
+    /// side by side, then the refinement's rounds.
+    #[serde(default)]
+    pub rounds: usize,
     /// The simulated moment of every candidate tried, in order (search modes).
     #[serde(default)]
     pub tried: Vec<Option<Real>>,
+    /// The simulator wall time of each candidate tried, in the same order.
+    #[serde(default)]
+    pub tried_wall_s: Vec<f64>,
     /// What the refinement did (`search+refine`).
     #[serde(default)]
     pub refine: Option<super::refine::RefineReport>,
@@ -114,6 +121,11 @@ pub struct EvalSummary {
     /// Mean simulations and mean time (search and simulations) per query.
     pub simulator_calls_per_query: f64,
     pub time_per_query_s: f64,
+    /// Median time per query (s), and the mean rounds of simulation one after another.
+    #[serde(default)]
+    pub median_time_s: f64,
+    #[serde(default)]
+    pub rounds_per_query: f64,
     /// Root mean square parameter error per output (diagnostic).
     pub parameter_rmse: BTreeMap<String, Real>,
 }
@@ -303,7 +315,9 @@ fn eval_row(
         simulator_calls: 0,
         time_s: 0.0,
         search_time_s: 0.0,
+        rounds: 0,
         tried: Vec::new(),
+        tried_wall_s: Vec::new(),
         refine: None,
     };
     let r = match recommendation {
@@ -317,7 +331,13 @@ fn eval_row(
     row.simulator_calls = r.simulator_calls;
     row.time_s = r.search_time_s + r.simulation_time_s;
     row.search_time_s = r.search_time_s;
+    row.rounds = usize::from(r.simulator_calls > 0) + r.refine.as_ref().map_or(0, |f| f.rounds);
     row.tried = r.candidates.iter().map(|c| c.simulated.moment_z).collect();
+    row.tried_wall_s = r
+        .candidates
+        .iter()
+        .map(|c| c.simulated.wall_time_s)
+        .collect();
     row.refine = r.refine.clone();
     let best = r.best();
     row.source = best.candidate.source.to_string();
@@ -416,6 +436,12 @@ fn summarise(
         wall_time_s: started.elapsed().as_secs_f64(),
         simulator_calls_per_query: rows.iter().map(|r| r.simulator_calls as f64).sum::<f64>() / n,
         time_per_query_s: rows.iter().map(|r| r.time_s).sum::<f64>() / n,
+        median_time_s: {
+            let mut t: Vec<f64> = rows.iter().map(|r| r.time_s).collect();
+            t.sort_by(|a, b| a.total_cmp(b));
+            quantile(&t, 0.5)
+        },
+        rounds_per_query: rows.iter().map(|r| r.rounds as f64).sum::<f64>() / n,
         parameter_rmse,
     }
 }

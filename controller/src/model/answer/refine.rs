@@ -88,6 +88,10 @@ pub struct RefineReport {
     /// Which lines were searched, in order.
     pub line: String,
     pub simulations: usize,
+    /// Rounds of simulation, one after another: a round is one point, or two side by side (a
+    /// point and its companion). The answer's latency is that of its rounds.
+    #[serde(default)]
+    pub rounds: usize,
     pub stop_reason: String,
     pub wall_time_s: f64,
 }
@@ -119,7 +123,7 @@ struct Refinement<'a> {
     free: Free,
     feasible: Feasible<'a>,
     cfg: &'a RefineConfig,
-    simulate: &'a dyn Fn(Candidate) -> Evaluated,
+    simulate: &'a (dyn Fn(Candidate) -> Evaluated + Sync),
     started: Instant,
     tolerance: Real,
     /// Every simulated point (unit cube) and its miss: the candidates, then the refinement's.
@@ -127,6 +131,8 @@ struct Refinement<'a> {
     mean_sim_s: f64,
     sims_before: usize,
     out: Vec<Evaluated>,
+    /// Rounds run so far (see [`RefineReport::rounds`]).
+    rounds: usize,
 }
 
 impl Refinement<'_> {
@@ -135,8 +141,15 @@ impl Refinement<'_> {
             .min_by(|a, b| self.known[*a].1.abs().total_cmp(&self.known[*b].1.abs()))
     }
 
-    /// Simulates the line's point `t`, or says why not.
-    fn probe(&mut self, origin: &[f64; 4], direction: &[f64; 4], t: f64) -> Result<Real, Ended> {
+    /// Simulates the line's point `t` and, on the other core, its `companion` if one is given
+    /// and the count of simulations allows it; returns both misses, or says why the line ends.
+    fn probe(
+        &mut self,
+        origin: &[f64; 4],
+        direction: &[f64; 4],
+        t: f64,
+        companion: Option<f64>,
+    ) -> Result<(Real, Option<Real>), Ended> {
         if self.out.len() >= self.cfg.max_simulations {
             return Err(Ended::Done(format!(
                 "{} simulations done",
@@ -151,30 +164,56 @@ impl Refinement<'_> {
                 )));
             }
         }
-        let u: [f64; 4] = std::array::from_fn(|k| (origin[k] + t * direction[k]).clamp(0.0, 1.0));
-        let source = Source::Refine(self.out.len() + 1);
-        let c = candidate_at(self.ens, self.q, self.template, &self.free, &u, source)
+        let companion = companion.filter(|_| self.out.len() + 2 <= self.cfg.max_simulations);
+        let candidate = |t: f64, n: usize| {
+            let u: [f64; 4] =
+                std::array::from_fn(|k| (origin[k] + t * direction[k]).clamp(0.0, 1.0));
+            let c = candidate_at(
+                self.ens,
+                self.q,
+                self.template,
+                &self.free,
+                &u,
+                Source::Refine(n),
+            )
             .map_err(|e| Ended::Done(e.to_string()))?;
-        let e = (self.simulate)(c);
-        let n = (self.sims_before + self.out.len()) as f64;
-        self.mean_sim_s = (self.mean_sim_s * n + e.simulated.wall_time_s) / (n + 1.0);
-        let moment = e.simulated.moment_z;
-        self.out.push(e);
-        let Some(m) = moment else {
-            return Err(Ended::Done(format!(
-                "a refined candidate could not be simulated (t = {t:.3})"
-            )));
+            Ok::<_, Ended>((u, c))
         };
-        let miss = m - self.q.desired();
-        self.known.push((u, miss));
-        if miss.abs() <= self.tolerance {
-            return Err(Ended::Done(format!(
-                "simulated miss {:.4} within {:.4}",
-                miss.abs(),
-                self.tolerance
-            )));
+        let n = self.out.len();
+        let (u, c) = candidate(t, n + 1)?;
+        self.rounds += 1;
+        let (e, second) = match companion {
+            None => ((self.simulate)(c), None),
+            Some(tc) => {
+                let (uc, cc) = candidate(tc, n + 2)?;
+                let (e, ec) = rayon::join(|| (self.simulate)(c), || (self.simulate)(cc));
+                (e, Some((tc, uc, ec)))
+            }
+        };
+        let mut misses = Vec::new();
+        for (t, u, e) in std::iter::once((t, u, e)).chain(second) {
+            let done = (self.sims_before + self.out.len()) as f64;
+            self.mean_sim_s = (self.mean_sim_s * done + e.simulated.wall_time_s) / (done + 1.0);
+            let moment = e.simulated.moment_z;
+            self.out.push(e);
+            let Some(m) = moment else {
+                return Err(Ended::Done(format!(
+                    "a refined candidate could not be simulated (t = {t:.3})"
+                )));
+            };
+            let miss = m - self.q.desired();
+            self.known.push((u, miss));
+            misses.push(miss);
         }
-        Ok(miss)
+        if let Some(best) = misses.iter().map(|m| m.abs()).min_by(|a, b| a.total_cmp(b)) {
+            if best <= self.tolerance {
+                return Err(Ended::Done(format!(
+                    "simulated miss {best:.4} within {:.4}",
+                    self.tolerance
+                )));
+            }
+        }
+        Ok((misses[0], misses.get(1).copied()))
     }
 
     /// Whether the hand at `t` on the line may be proven (the caller's test).
@@ -253,7 +292,9 @@ impl Refinement<'_> {
                     "the line reaches hands that cannot run like the samples (t = {t:.3})"
                 ));
             }
-            let miss = match self.probe(&origin, &direction, t) {
+            let companion = companion_of(nearest, t, bracket.as_ref())
+                .filter(|tc| self.feasible_at(&origin, &direction, *tc));
+            let (miss, companion_miss) = match self.probe(&origin, &direction, t, companion) {
                 Ok(m) => m,
                 Err(ended) => return ended,
             };
@@ -274,8 +315,37 @@ impl Refinement<'_> {
                     *side = 1;
                 }
             }
+            if let (Some(tc), Some(miss)) = (companion, companion_miss) {
+                let pc = Point { t: tc, miss };
+                points.push(pc);
+                // The companion tightens a bracket it falls in: it replaces the end on its side,
+                // whose halved miss (Illinois) it makes moot.
+                if let Some((a, c, side)) = bracket.as_mut() {
+                    let inside = (a.t.min(c.t) < tc) && (tc < a.t.max(c.t));
+                    if inside {
+                        if pc.miss.signum() == a.miss.signum() {
+                            *a = pc;
+                        } else {
+                            *c = pc;
+                        }
+                        *side = 0;
+                    }
+                }
+            }
         }
     }
+}
+
+/// The point simulated beside the next one `t` on the other core (a single grid run keeps one
+/// core busy; two side by side take ~1.1x the time of one): half a step beyond `t`, away from
+/// `nearest`, the simulated point the step left from. A step from one side of a root tends to
+/// stop short of it (regula falsi approaches a convex miss from one side; a Newton step from
+/// the surrogate's slope is off by the surrogate's error in it), so the companion often lands
+/// across the root and the next step has a tight bracket. Inside a bracket it stays inside.
+fn companion_of(nearest: f64, t: f64, bracket: Option<&(Point, Point, i8)>) -> Option<f64> {
+    let tc = t + 0.5 * (t - nearest);
+    let inside = bracket.is_none_or(|(a, c, _)| a.t.min(c.t) < tc && tc < a.t.max(c.t));
+    (inside && (tc - t).abs() >= 1e-3).then_some(tc)
 }
 
 /// Refines from the simulated candidates `done`; `simulate` proves a new candidate. Returns
@@ -287,7 +357,7 @@ pub(crate) fn refine(
     feasible: Feasible,
     done: &[Evaluated],
     cfg: &RefineConfig,
-    simulate: &dyn Fn(Candidate) -> Evaluated,
+    simulate: &(dyn Fn(Candidate) -> Evaluated + Sync),
 ) -> Result<(Vec<Evaluated>, RefineReport), ModelError> {
     let free = Free::of(ens, q)?;
     let desired = q.desired();
@@ -318,6 +388,7 @@ pub(crate) fn refine(
         mean_sim_s: sims.iter().sum::<f64>() / sims.len().max(1) as f64,
         sims_before: sims.len(),
         out: Vec::new(),
+        rounds: 0,
     };
     let mut lines: Vec<String> = Vec::new();
     let mut used_pairs: Vec<([f64; 4], [f64; 4])> = Vec::new();
@@ -406,6 +477,7 @@ pub(crate) fn refine(
     let report = RefineReport {
         line: lines.join("; then "),
         simulations: r.out.len(),
+        rounds: r.rounds,
         stop_reason: stop,
         wall_time_s: r.started.elapsed().as_secs_f64(),
     };
@@ -441,5 +513,22 @@ mod tests {
         let b = bracket_of(&[p(0.0, 1.0), p(1.0, -1.0), p(0.4, 0.5), p(0.6, -0.2)]).expect("one");
         assert_eq!((b.0.t, b.1.t), (0.4, 0.6));
         assert!(bracket_of(&[p(0.0, 1.0), p(0.3, 0.5)]).is_none());
+    }
+
+    #[test]
+    fn the_companion_goes_half_a_step_on_and_stays_in_its_bracket() {
+        let p = |t, miss| Point { t, miss };
+        // A Newton step of 0.2 from the origin: the companion at 0.3.
+        let tc = companion_of(0.0, 0.2, None).expect("a companion");
+        assert!((tc - 0.3).abs() < 1e-12);
+        // A step back towards 0 from 0.5 goes on past 0.3.
+        assert!((companion_of(0.5, 0.3, None).expect("one") - 0.2).abs() < 1e-12);
+        // Inside the bracket [0, 1], from 0.2 to 0.6: the companion at 0.8; from 0.2 to 0.9 it
+        // would leave the bracket, so there is none.
+        let b = (p(0.0, 1.0), p(1.0, -1.0), 0);
+        assert!((companion_of(0.2, 0.6, Some(&b)).expect("one") - 0.8).abs() < 1e-12);
+        assert!(companion_of(0.2, 0.9, Some(&b)).is_none());
+        // No companion on top of the point itself.
+        assert!(companion_of(0.3, 0.3, None).is_none());
     }
 }

@@ -110,21 +110,28 @@ pub fn search(
         sources.push(name.searched());
         u0.push(free.unit_of(q, &a.hand));
     }
-    let mut rng = ChaCha8Rng::seed_from_u64(cfg.seed);
-    for _ in 0..cfg.starts {
-        // Up to 20 draws for a feasible start; the last draw is kept either way.
-        let mut u: [f64; 4] = std::array::from_fn(|_| rng.random::<f64>());
-        if let Some(ok) = feasible {
-            for _ in 0..20 {
-                if ok(&free.hand_at(q, template, &u)) {
-                    break;
+    // Each start draws from its own stream of the seeded generator, so the starts are drawn
+    // side by side (the scene checks are most of the time) and are the same on any machine.
+    let drawn: Vec<[f64; 4]> = (0..cfg.starts)
+        .into_par_iter()
+        .map(|s| {
+            let mut rng = ChaCha8Rng::seed_from_u64(cfg.seed);
+            rng.set_stream(s as u64);
+            // Up to 20 draws for a feasible start; the last draw is kept either way.
+            let mut u: [f64; 4] = std::array::from_fn(|_| rng.random::<f64>());
+            if let Some(ok) = feasible {
+                for _ in 0..20 {
+                    if ok(&free.hand_at(q, template, &u)) {
+                        break;
+                    }
+                    u = std::array::from_fn(|_| rng.random::<f64>());
                 }
-                u = std::array::from_fn(|_| rng.random::<f64>());
             }
-        }
-        sources.push(Source::Search);
-        u0.push(u);
-    }
+            u
+        })
+        .collect();
+    sources.extend(std::iter::repeat_n(Source::Search, drawn.len()));
+    u0.extend(drawn);
     let n = u0.len();
     // Each start descends on its own (the objective is a sum over rows), so the starts are cut
     // into batches that descend side by side. Their number is fixed, not the machine's core
@@ -141,7 +148,7 @@ pub fn search(
         .collect();
     if let Some(ok) = feasible {
         ends = ends
-            .iter()
+            .par_iter()
             .zip(&u0)
             .map(|(end, start)| pull_back(&free, q, template, ok, start, &(*end)?))
             .collect();
