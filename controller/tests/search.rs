@@ -142,7 +142,7 @@ fn search_respects_ranges_and_recommendations_report_simulated_moments() {
             outputs: c.candidate.outputs.clone(),
             hand: c.candidate.hand.clone(),
         };
-        let direct = simulate(inverse.scene_for(&q, &answer, Preset::Fast));
+        let direct = simulate(inverse.scene_for(&q, &answer, Preset::Fast), None);
         assert_eq!(
             c.simulated.moment_z, direct.moment_z,
             "{}",
@@ -163,7 +163,7 @@ fn search_respects_ranges_and_recommendations_report_simulated_moments() {
 
 /// A stand-in simulator whose moment is a smooth, known function of the joint angles, so
 /// that the refinement's root finding is checked apart from the physics.
-fn analytic(spec: sim::scene::SceneSpec) -> Simulated {
+fn analytic(spec: sim::scene::SceneSpec, _stop: Option<model::Stop>) -> Simulated {
     let j = spec.hand.expect("a hand").joints_deg;
     let m = 0.004 * (j[0] + j[2]) + 0.0005 * (j[1] - j[3]) + 1e-5 * j[0] * j[0];
     Simulated {
@@ -214,7 +214,7 @@ fn tandem_and_refinement() {
         .filter(|s| inverse.meta.split.test.contains(&s.index))
         .filter_map(|s| {
             let mut q = inverse.meta.schema.query_of(s)?;
-            let m = analytic(s.scene.clone()?).moment_z?;
+            let m = analytic(s.scene.clone()?, None).moment_z?;
             match &mut q {
                 Query::Preshape { desired, .. } | Query::Approach { desired, .. } => *desired = m,
             }
@@ -307,6 +307,13 @@ fn tandem_and_refinement() {
         let report = r.refine.as_ref().expect("a refinement report");
         assert!(r.simulator_calls <= 2 + refine.max_simulations);
         assert_eq!(r.simulator_calls, r.candidates.len());
+        // A round is one point or a point and its companion.
+        assert!(
+            report.rounds <= report.simulations && report.simulations <= 2 * report.rounds,
+            "{} simulations in {} rounds",
+            report.simulations,
+            report.rounds
+        );
         // The search's candidates come first, the same as without refinement (compared as
         // printed: the MLP's answer has no search objective, NaN).
         assert_eq!(
@@ -330,14 +337,17 @@ fn tandem_and_refinement() {
                     "{j} outside {rg:?}"
                 );
             }
-            let direct = analytic(inverse.scene_for(
-                q,
-                &model::Answer {
-                    outputs: c.candidate.outputs.clone(),
-                    hand: c.candidate.hand.clone(),
-                },
-                Preset::Fast,
-            ));
+            let direct = analytic(
+                inverse.scene_for(
+                    q,
+                    &model::Answer {
+                        outputs: c.candidate.outputs.clone(),
+                        hand: c.candidate.hand.clone(),
+                    },
+                    Preset::Fast,
+                ),
+                None,
+            );
             assert_eq!(c.simulated.moment_z, direct.moment_z);
         }
     }
@@ -382,8 +392,8 @@ fn an_answer_with_early_contact_says_so() {
         search: small_search(),
         ..Settings::new(Mode::Search, 2, Preset::Fast)
     };
-    let all_early = |spec: sim::scene::SceneSpec| {
-        let mut s = analytic(spec);
+    let all_early = |spec: sim::scene::SceneSpec, _: Option<model::Stop>| {
+        let mut s = analytic(spec, None);
         s.note = Some("early contact at 0.050 s, before min_contact_time_s = 0.1 s".into());
         s
     };
@@ -403,6 +413,63 @@ fn an_answer_with_early_contact_says_so() {
     // With clean runs the reason says nothing of the kind.
     let r = recommend(models, &q, &settings, &analytic).expect("recommends");
     assert!(!r.reason.contains("not like"), "{}", r.reason);
+}
+
+/// In `search+refine` the first clean proof on target ends the first round: the other run is
+/// stopped and left out, and the reason says so; `search` proves all of its candidates.
+#[test]
+fn the_first_proof_on_target_stops_the_other_in_search_refine() {
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    use std::time::{Duration, Instant};
+    let t = tempfile::tempdir().expect("tmp");
+    let ens = small_ensemble(t.path());
+    let inverse = default_inverse();
+    let q = held_out_queries(&inverse)
+        .into_iter()
+        .next()
+        .expect("a held-out query");
+    let models = Models {
+        inverse: &inverse,
+        surrogate: Some(&ens),
+        tandem: None,
+    };
+    for (mode, proofs) in [(Mode::SearchRefine, 1), (Mode::Search, 2)] {
+        let settings = Settings {
+            search: small_search(),
+            ..Settings::new(mode, 2, Preset::Fast)
+        };
+        // Every run lands on the target; all but the first take up to 2 s and end early
+        // when told to.
+        let calls = AtomicUsize::new(0);
+        let on_target = |spec: sim::scene::SceneSpec, stop: Option<model::Stop>| {
+            let mut s = analytic(spec, None);
+            s.moment_z = Some(q.desired());
+            if calls.fetch_add(1, Ordering::SeqCst) > 0 {
+                let started = Instant::now();
+                while started.elapsed() < Duration::from_secs(2) {
+                    if let Some(reason) = stop.and_then(|f| f()) {
+                        s.stopped = true;
+                        s.moment_z = None;
+                        s.note = Some(reason);
+                        return s;
+                    }
+                    std::thread::sleep(Duration::from_millis(2));
+                }
+            }
+            s
+        };
+        let r = recommend(models, &q, &settings, &on_target).expect("recommends");
+        assert_eq!(calls.load(Ordering::SeqCst), 2, "{}", mode.name());
+        assert_eq!(r.candidates.len(), proofs, "{}: {}", mode.name(), r.reason);
+        assert!(r.candidates.iter().all(|c| !c.simulated.stopped));
+        assert_eq!(r.best().abs_error, Some(0.0));
+        assert_eq!(
+            r.reason.contains("stopped once this one was on target"),
+            mode == Mode::SearchRefine,
+            "{}",
+            r.reason
+        );
+    }
 }
 
 /// Whether `hand` can run like the samples before anything is simulated: the scene check

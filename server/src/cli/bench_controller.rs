@@ -160,8 +160,10 @@ pub fn run(a: Args) -> Result<()> {
             batch_us
         );
         if let Some((tandem_us, search_s)) = side {
+            let cfg = model::SearchConfig::default();
             println!(
-                "surrogate side: tandem answer p50 {tandem_us:.0} us; candidate search (96 starts x 120 steps, 5 members) p50 {search_s:.2} s"
+                "surrogate side: tandem answer p50 {tandem_us:.0} us; candidate search ({} starts x {} steps, 5 members) p50 {search_s:.2} s",
+                cfg.starts, cfg.steps
             );
         }
     }

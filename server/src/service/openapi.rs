@@ -110,6 +110,7 @@ pub fn spec() -> Value {
                     "mode": { "type": "string" }, "chosen": { "type": "integer" }, "reason": { "type": "string" },
                     "simulator_calls": { "type": "integer" }, "search_time_s": { "type": "number" }, "simulation_time_s": { "type": "number" },
                     "refine": { "type": ["object", "null"], "properties": { "line": { "type": "string" }, "simulations": { "type": "integer" },
+                        "rounds": { "type": "integer", "description": "rounds of simulation one after another: a point, or a point and its companion side by side" },
                         "stop_reason": { "type": "string" }, "wall_time_s": { "type": "number" } } },
                     "candidates": { "type": "array", "items": { "type": "object", "properties": {
                         "source": { "type": "string" }, "joints_deg": { "type": "array", "items": { "type": "number" } },

@@ -8,7 +8,7 @@ use axum::Json;
 use controller::dataset::MapKind;
 use controller::model::{
     prove_scene, Mode, ModelError, Models, Query, RefineConfig, RefineReport, Settings, Simulated,
-    Source, MOMENT_FLOOR,
+    Source, Stop, MOMENT_FLOOR,
 };
 use serde::{Deserialize, Serialize};
 use sim::scene::spec::{HandSpec, ObjectSpec, PalmSpec, ShapeKind};
@@ -304,9 +304,10 @@ fn simulate_until(
     min_contact_time_s: Real,
     deadline: std::time::Instant,
     limit_s: f64,
-) -> impl Fn(SceneSpec) -> Simulated + Sync {
-    move |spec| {
-        let stop = super::simulate::deadline_stop(deadline, limit_s);
+) -> impl Fn(SceneSpec, Option<Stop>) -> Simulated + Sync {
+    move |spec, caller: Option<Stop>| {
+        let deadline = super::simulate::deadline_stop(deadline, limit_s);
+        let stop = || deadline().or_else(|| caller.and_then(|c| c()));
         prove_scene(spec, target, min_contact_time_s, Some(&stop))
     }
 }

@@ -71,8 +71,9 @@ pub fn choose(evaluated: &[Evaluated], tolerance: Real) -> usize {
         .map_or(0, |(i, _)| i)
 }
 
-/// Simulates a scene the way the samples were simulated and returns the target quantity.
-pub type Simulate<'a> = &'a (dyn Fn(SceneSpec) -> Simulated + Sync);
+/// Simulates a scene the way the samples were simulated and returns the target quantity; a
+/// given [`Stop`] may end the run early (the caller no longer needs it).
+pub type Simulate<'a> = &'a (dyn Fn(SceneSpec, Option<Stop>) -> Simulated + Sync);
 
 /// A stop condition asked before every time step; a reason ends the run (a deadline passed).
 pub type Stop<'a> = &'a (dyn Fn() -> Option<String> + Sync);
@@ -106,12 +107,13 @@ pub fn prove_scene(
     }
 }
 
-/// The simulator as the datasets use it, run to its end: [`prove_scene`] without a stop.
+/// The simulator as the datasets use it: [`prove_scene`], run to its end unless the caller
+/// stops it.
 pub fn simulate_like_samples(
     target: Target,
     min_contact_time_s: Real,
-) -> impl Fn(SceneSpec) -> Simulated + Sync {
-    move |spec| prove_scene(spec, target, min_contact_time_s, None)
+) -> impl Fn(SceneSpec, Option<Stop>) -> Simulated + Sync {
+    move |spec, stop| prove_scene(spec, target, min_contact_time_s, stop)
 }
 
 #[cfg(test)]

@@ -22,7 +22,7 @@
 //! Every moment reported as simulated comes from the simulator; surrogate values are labelled
 //! `predicted`.
 
-use super::proof::{choose, Evaluated, Simulate};
+use super::proof::{choose, Evaluated, Simulate, Stop};
 use super::refine::{refine, RefineConfig, RefineReport};
 use super::search::{search, SearchConfig};
 use crate::model::error::ModelError;
@@ -37,6 +37,7 @@ use serde::{Deserialize, Serialize};
 use sim::scene::spec::HandSpec;
 use sim::scene::Preset;
 use sim::units::Real;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -134,9 +135,10 @@ fn prove(
     q: &Query,
     preset: Preset,
     simulate: Simulate,
+    stop: Option<Stop>,
     c: Candidate,
 ) -> Evaluated {
-    let simulated = simulate(inverse.scene_for(q, &answer_of(&c), preset));
+    let simulated = simulate(inverse.scene_for(q, &answer_of(&c), preset), stop);
     let abs_error = simulated
         .moment_z
         .filter(|_| simulated.stable == Some(true))
@@ -250,9 +252,39 @@ pub fn recommend(
     }
     let search_time_s = t0.elapsed().as_secs_f64();
     let t1 = Instant::now();
-    let mut evaluated: Vec<Evaluated> = candidates
+    let tolerance = settings.refine.tolerance(q.desired());
+    // In `search+refine` the first clean proof on target ends the round: the others' runs are
+    // stopped and left out (the answer is within the tolerance the refinement would stop at,
+    // and waiting for the slower run bought nothing). `search` proves all `k`.
+    let on_target = AtomicBool::new(false);
+    let stop_others = || {
+        on_target
+            .load(Ordering::Relaxed)
+            .then(|| "another candidate was proven on target".to_string())
+    };
+    let early: Option<Stop> = (mode == Mode::SearchRefine).then_some(&stop_others);
+    let proven: Vec<Evaluated> = candidates
         .into_par_iter()
-        .map(|c| prove(inverse, q, settings.preset, simulate, c))
+        .map(|c| {
+            let e = prove(inverse, q, settings.preset, simulate, early, c);
+            if early.is_some()
+                && !e.simulated.stopped
+                && e.simulated.like_samples()
+                && e.abs_error.is_some_and(|x| x <= tolerance)
+            {
+                on_target.store(true, Ordering::Relaxed);
+            }
+            e
+        })
+        .collect();
+    let ended_early = on_target.into_inner();
+    let abandoned = proven
+        .iter()
+        .filter(|e| ended_early && e.simulated.stopped)
+        .count();
+    let mut evaluated: Vec<Evaluated> = proven
+        .into_iter()
+        .filter(|e| !(ended_early && e.simulated.stopped))
         .collect();
     let searched = evaluated.len();
     let mut refine_report = None;
@@ -260,7 +292,7 @@ pub fn recommend(
         let ens = models
             .surrogate
             .ok_or_else(|| ModelError::invalid("mode", "no surrogate"))?;
-        let proof = |c: Candidate| prove(inverse, q, settings.preset, simulate, c);
+        let proof = |c: Candidate| prove(inverse, q, settings.preset, simulate, None, c);
         let (more, report) = refine(
             ens,
             q,
@@ -273,7 +305,7 @@ pub fn recommend(
         evaluated.extend(more);
         refine_report = Some(report);
     }
-    let chosen = choose(&evaluated, settings.refine.tolerance(q.desired()));
+    let chosen = choose(&evaluated, tolerance);
     match mode {
         Mode::Mlp | Mode::Tandem => {}
         Mode::Search | Mode::SearchRefine => {
@@ -288,6 +320,11 @@ pub fn recommend(
                     None => String::new(),
                 }
             );
+            if abandoned > 0 {
+                reason.push_str(&format!(
+                    "; {abandoned} other run(s) of the first round stopped once this one was on target"
+                ));
+            }
             if let Some(note) = evaluated
                 .get(chosen)
                 .and_then(|e| e.simulated.note.as_ref())

@@ -47,7 +47,7 @@ impl Default for SearchConfig {
     fn default() -> Self {
         SearchConfig {
             starts: 96,
-            steps: 120,
+            steps: 60,
             learning_rate: 0.03,
             range_weight: RANGE_WEIGHT,
             disagreement_weight: DISAGREEMENT_WEIGHT,
