@@ -371,11 +371,8 @@ fn tandem_and_refinement() {
     );
 }
 
-/// An answer whose run is not like the training samples (here every run touches the object
-/// too early) is still chosen by its simulated error, and its reason says what it ran with;
-/// which of two runs on target wins is `choose`'s unit test.
-#[test]
-fn an_answer_with_early_contact_says_so() {
+/// A small ensemble (in the returned directory), the default inverse and its first held-out query.
+fn ensemble_and_first_held_out_query() -> (tempfile::TempDir, Ensemble, Checkpoint, Query) {
     let t = tempfile::tempdir().expect("tmp");
     let ens = small_ensemble(t.path());
     let inverse = default_inverse();
@@ -383,6 +380,15 @@ fn an_answer_with_early_contact_says_so() {
         .into_iter()
         .next()
         .expect("a held-out query");
+    (t, ens, inverse, q)
+}
+
+/// An answer whose run is not like the training samples (here every run touches the object
+/// too early) is still chosen by its simulated error, and its reason says what it ran with;
+/// which of two runs on target wins is `choose`'s unit test.
+#[test]
+fn an_answer_with_early_contact_says_so() {
+    let (_dir, ens, inverse, q) = ensemble_and_first_held_out_query();
     let models = Models {
         inverse: &inverse,
         surrogate: Some(&ens),
@@ -421,13 +427,7 @@ fn an_answer_with_early_contact_says_so() {
 fn the_first_proof_on_target_stops_the_other_in_search_refine() {
     use std::sync::atomic::{AtomicUsize, Ordering};
     use std::time::{Duration, Instant};
-    let t = tempfile::tempdir().expect("tmp");
-    let ens = small_ensemble(t.path());
-    let inverse = default_inverse();
-    let q = held_out_queries(&inverse)
-        .into_iter()
-        .next()
-        .expect("a held-out query");
+    let (_dir, ens, inverse, q) = ensemble_and_first_held_out_query();
     let models = Models {
         inverse: &inverse,
         surrogate: Some(&ens),

@@ -436,11 +436,7 @@ fn summarise(
         wall_time_s: started.elapsed().as_secs_f64(),
         simulator_calls_per_query: rows.iter().map(|r| r.simulator_calls as f64).sum::<f64>() / n,
         time_per_query_s: rows.iter().map(|r| r.time_s).sum::<f64>() / n,
-        median_time_s: {
-            let mut t: Vec<f64> = rows.iter().map(|r| r.time_s).collect();
-            t.sort_by(|a, b| a.total_cmp(b));
-            quantile(&t, 0.5)
-        },
+        median_time_s: quantile(&sorted(&|r| Some(r.time_s)), 0.5),
         rounds_per_query: rows.iter().map(|r| r.rounds as f64).sum::<f64>() / n,
         parameter_rmse,
     }

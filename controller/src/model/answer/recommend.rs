@@ -267,8 +267,8 @@ pub fn recommend(
         .into_par_iter()
         .map(|c| {
             let e = prove(inverse, q, settings.preset, simulate, early, c);
+            // A stopped run has no moment, so it is never like the samples.
             if early.is_some()
-                && !e.simulated.stopped
                 && e.simulated.like_samples()
                 && e.abs_error.is_some_and(|x| x <= tolerance)
             {
@@ -278,14 +278,10 @@ pub fn recommend(
         })
         .collect();
     let ended_early = on_target.into_inner();
-    let abandoned = proven
-        .iter()
-        .filter(|e| ended_early && e.simulated.stopped)
-        .count();
-    let mut evaluated: Vec<Evaluated> = proven
+    let (mut evaluated, abandoned): (Vec<Evaluated>, Vec<Evaluated>) = proven
         .into_iter()
-        .filter(|e| !(ended_early && e.simulated.stopped))
-        .collect();
+        .partition(|e| !(ended_early && e.simulated.stopped));
+    let abandoned = abandoned.len();
     let searched = evaluated.len();
     let mut refine_report = None;
     if mode == Mode::SearchRefine {

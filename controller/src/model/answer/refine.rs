@@ -321,8 +321,7 @@ impl Refinement<'_> {
                 // The companion tightens a bracket it falls in: it replaces the end on its side,
                 // whose halved miss (Illinois) it makes moot.
                 if let Some((a, c, side)) = bracket.as_mut() {
-                    let inside = (a.t.min(c.t) < tc) && (tc < a.t.max(c.t));
-                    if inside {
+                    if strictly_between(a, c, tc) {
                         if pc.miss.signum() == a.miss.signum() {
                             *a = pc;
                         } else {
@@ -344,8 +343,13 @@ impl Refinement<'_> {
 /// across the root and the next step has a tight bracket. Inside a bracket it stays inside.
 fn companion_of(nearest: f64, t: f64, bracket: Option<&(Point, Point, i8)>) -> Option<f64> {
     let tc = t + 0.5 * (t - nearest);
-    let inside = bracket.is_none_or(|(a, c, _)| a.t.min(c.t) < tc && tc < a.t.max(c.t));
+    let inside = bracket.is_none_or(|(a, c, _)| strictly_between(a, c, tc));
     (inside && (tc - t).abs() >= 1e-3).then_some(tc)
+}
+
+/// Whether `t` lies strictly inside the bracket's ends `a` and `c` (in either order).
+fn strictly_between(a: &Point, c: &Point, t: f64) -> bool {
+    a.t.min(c.t) < t && t < a.t.max(c.t)
 }
 
 /// Refines from the simulated candidates `done`; `simulate` proves a new candidate. Returns
