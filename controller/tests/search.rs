@@ -305,6 +305,7 @@ fn tandem_and_refinement() {
         let s = recommend(models, q, &plain, &analytic).expect("search");
         let r = recommend(models, q, &refined, &analytic).expect("search+refine");
         let report = r.refine.as_ref().expect("a refinement report");
+        let tolerance = refine.tolerance(q.desired());
         assert!(r.simulator_calls <= 2 + refine.max_simulations);
         assert_eq!(r.simulator_calls, r.candidates.len());
         // A round is one point or a point and its companion.
@@ -315,14 +316,25 @@ fn tandem_and_refinement() {
             report.rounds
         );
         // The search's candidates come first, the same as without refinement (compared as
-        // printed: the MLP's answer has no search objective, NaN).
+        // printed: the MLP's answer has no search objective, NaN), up to the first one on
+        // target, which ends the first round.
+        let first_round = r
+            .candidates
+            .iter()
+            .take_while(|c| !matches!(c.candidate.source, Source::Refine(_)))
+            .count();
         assert_eq!(
-            format!("{:?}", &r.candidates[..s.candidates.len()]),
-            format!("{:?}", &s.candidates[..])
+            format!("{:?}", &r.candidates[..first_round]),
+            format!("{:?}", &s.candidates[..first_round])
         );
+        if first_round < s.candidates.len() {
+            assert!(s.candidates[first_round - 1].clean_on_target(tolerance));
+            assert!(!s.candidates[..first_round - 1]
+                .iter()
+                .any(|c| c.clean_on_target(tolerance)));
+        }
         let err = r.best().abs_error.expect("simulated");
         assert!(err <= s.best().abs_error.expect("simulated"));
-        let tolerance = (refine.rel_tolerance * q.desired().abs()).max(refine.abs_tolerance);
         assert!(
             err <= tolerance,
             "miss {err} > {tolerance} after {} refinement simulations: {}",
@@ -421,11 +433,11 @@ fn an_answer_with_early_contact_says_so() {
     assert!(!r.reason.contains("not like"), "{}", r.reason);
 }
 
-/// In `search+refine` the first clean proof on target ends the first round: the other run is
-/// stopped and left out, and the reason says so; `search` proves all of its candidates.
+/// In `search+refine` the best-ranked clean proof on target ends the first round: the runs of
+/// later-ranked candidates are stopped and left out, and the reason says so; `search` proves
+/// all of its candidates. Which candidate is kept does not depend on which run ends first.
 #[test]
-fn the_first_proof_on_target_stops_the_other_in_search_refine() {
-    use std::sync::atomic::{AtomicUsize, Ordering};
+fn the_best_ranked_proof_on_target_ends_the_round_in_search_refine_however_timed() {
     use std::time::{Duration, Instant};
     let (_dir, ens, inverse, q) = ensemble_and_first_held_out_query();
     let models = Models {
@@ -433,42 +445,51 @@ fn the_first_proof_on_target_stops_the_other_in_search_refine() {
         surrogate: Some(&ens),
         tandem: None,
     };
-    for (mode, proofs) in [(Mode::SearchRefine, 1), (Mode::Search, 2)] {
-        let settings = Settings {
-            search: small_search(),
-            ..Settings::new(mode, 2, Preset::Fast)
-        };
-        // Every run lands on the target; all but the first take up to 2 s and end early
-        // when told to.
-        let calls = AtomicUsize::new(0);
-        let on_target = |spec: sim::scene::SceneSpec, stop: Option<model::Stop>| {
+    let mlp = inverse.predict(&q).expect("answers");
+    let mlp_scene = inverse.scene_for(&q, &mlp.answer, Preset::Fast);
+    // Every run lands on the target; the slow ones take 2 s and end early when told to.
+    let timed = |mlp_is_slow: bool| {
+        let mlp_scene = mlp_scene.clone();
+        let desired = q.desired();
+        move |spec: sim::scene::SceneSpec, stop: Option<model::Stop>| {
+            let slow = (spec == mlp_scene) == mlp_is_slow;
             let mut s = analytic(spec, None);
-            s.moment_z = Some(q.desired());
-            if calls.fetch_add(1, Ordering::SeqCst) > 0 {
-                let started = Instant::now();
-                while started.elapsed() < Duration::from_secs(2) {
-                    if let Some(reason) = stop.and_then(|f| f()) {
-                        s.stopped = true;
-                        s.moment_z = None;
-                        s.note = Some(reason);
-                        return s;
-                    }
-                    std::thread::sleep(Duration::from_millis(2));
+            s.moment_z = Some(desired);
+            let started = Instant::now();
+            while slow && started.elapsed() < Duration::from_secs(2) {
+                if let Some(reason) = stop.and_then(|f| f()) {
+                    s.stopped = true;
+                    s.moment_z = None;
+                    s.note = Some(reason);
+                    return s;
                 }
+                std::thread::sleep(Duration::from_millis(2));
             }
             s
-        };
-        let r = recommend(models, &q, &settings, &on_target).expect("recommends");
-        assert_eq!(calls.load(Ordering::SeqCst), 2, "{}", mode.name());
-        assert_eq!(r.candidates.len(), proofs, "{}: {}", mode.name(), r.reason);
-        assert!(r.candidates.iter().all(|c| !c.simulated.stopped));
-        assert_eq!(r.best().abs_error, Some(0.0));
-        assert_eq!(
-            r.reason.contains("stopped once this one was on target"),
-            mode == Mode::SearchRefine,
-            "{}",
-            r.reason
-        );
+        }
+    };
+    for mlp_is_slow in [false, true] {
+        let simulate = timed(mlp_is_slow);
+        for (mode, proofs) in [(Mode::SearchRefine, 1), (Mode::Search, 2)] {
+            let settings = Settings {
+                search: small_search(),
+                ..Settings::new(mode, 2, Preset::Fast)
+            };
+            let r = recommend(models, &q, &settings, &simulate).expect("recommends");
+            let what = format!("{}, MLP slow {mlp_is_slow}: {}", mode.name(), r.reason);
+            assert_eq!(r.candidates.len(), proofs, "{what}");
+            assert!(r.candidates.iter().all(|c| !c.simulated.stopped), "{what}");
+            // The MLP's answer ranks first: it is the answer, whichever run ended first.
+            assert_eq!(r.candidates[0].candidate.source, Source::Mlp, "{what}");
+            assert_eq!(r.chosen, 0, "{what}");
+            assert_eq!(r.best().abs_error, Some(0.0));
+            assert_eq!(
+                r.reason
+                    .contains("left out once an earlier one was proven on target"),
+                mode == Mode::SearchRefine,
+                "{what}"
+            );
+        }
     }
 }
 

@@ -4,10 +4,12 @@
 use crate::dataset::label;
 use crate::model::learn::objective::Candidate;
 use crate::model::learn::schema::Target;
+use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use sim::scene::SceneSpec;
 use sim::units::Real;
 use sim::SimError;
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
 /// Moments below this (N m per metre) count as zero: relative error and direction are not
@@ -77,6 +79,52 @@ pub type Simulate<'a> = &'a (dyn Fn(SceneSpec, Option<Stop>) -> Simulated + Sync
 
 /// A stop condition asked before every time step; a reason ends the run (a deadline passed).
 pub type Stop<'a> = &'a (dyn Fn() -> Option<String> + Sync);
+
+/// Proves one candidate; a given [`Stop`] may end its run early.
+pub type Prove<'a> = &'a (dyn Fn(Candidate, Option<Stop>) -> Evaluated + Sync);
+
+impl Evaluated {
+    /// On target (error within `tolerance`) by a run like the training samples: the proof the
+    /// refinement stops at.
+    pub fn clean_on_target(&self, tolerance: Real) -> bool {
+        self.simulated.like_samples() && self.abs_error.is_some_and(|x| x <= tolerance)
+    }
+}
+
+/// Proves `candidates`, best-ranked first, side by side. With `end_early`, the first-ranked
+/// candidate proven clean on target ends the round: later-ranked runs still going are stopped,
+/// and every later-ranked candidate is left out, finished or not. A candidate is stopped only
+/// by an earlier-ranked one, so the candidates kept, and their proofs, are the same however
+/// the runs were timed. Returns the proofs kept, in rank order, and how many were left out.
+pub fn prove_ranked(
+    candidates: Vec<Candidate>,
+    end_early: bool,
+    tolerance: Real,
+    prove: Prove,
+) -> (Vec<Evaluated>, usize) {
+    let first_on_target = AtomicUsize::new(usize::MAX);
+    let proven: Vec<Evaluated> = candidates
+        .into_par_iter()
+        .enumerate()
+        .map(|(rank, c)| {
+            if !end_early {
+                return prove(c, None);
+            }
+            let stop = || {
+                (first_on_target.load(Ordering::Relaxed) < rank)
+                    .then(|| "a better-ranked candidate was proven on target".to_string())
+            };
+            let e = prove(c, Some(&stop));
+            if e.clean_on_target(tolerance) {
+                first_on_target.fetch_min(rank, Ordering::Relaxed);
+            }
+            e
+        })
+        .collect();
+    let keep = first_on_target.into_inner().saturating_add(1);
+    let left_out = proven.len().saturating_sub(keep);
+    (proven.into_iter().take(keep).collect(), left_out)
+}
 
 /// Simulates `spec` and labels it as the datasets do (usable when the fingers touch the object,
 /// not before `min_contact_time_s`), reporting the model's `target` quantity; with `stop`, the
@@ -166,5 +214,78 @@ mod tests {
         ];
         assert_eq!(choose(&c, tol), 2);
         assert_eq!(choose(&[proven(None, None), proven(None, early)], tol), 0);
+    }
+    /// Candidate `rank` (in its `objective`) proven after `delay_ms`, on target or missing by
+    /// 0.1; a stop ends the wait, and the run then has no moment.
+    fn timed_proof(
+        plan: &[(u64, bool)],
+    ) -> impl Fn(Candidate, Option<Stop>) -> Evaluated + Sync + '_ {
+        move |c, stop| {
+            let (delay_ms, hits) = plan[c.objective as usize];
+            let mut e = proven(Some(if hits { 0.0 } else { 0.1 }), None);
+            e.candidate = c;
+            let started = Instant::now();
+            while started.elapsed().as_millis() < u128::from(delay_ms) {
+                if let Some(reason) = stop.and_then(|f| f()) {
+                    e.simulated.stopped = true;
+                    e.simulated.moment_z = None;
+                    e.simulated.note = Some(reason);
+                    e.abs_error = None;
+                    return e;
+                }
+                std::thread::sleep(std::time::Duration::from_millis(1));
+            }
+            e
+        }
+    }
+
+    fn ranked(n: usize) -> Vec<Candidate> {
+        (0..n)
+            .map(|rank| {
+                let mut c = proven(None, None).candidate;
+                c.objective = rank as Real;
+                c
+            })
+            .collect()
+    }
+
+    fn ranks(kept: &[Evaluated]) -> Vec<usize> {
+        kept.iter()
+            .map(|e| e.candidate.objective as usize)
+            .collect()
+    }
+
+    #[test]
+    fn the_best_ranked_proof_on_target_ends_the_round_whichever_run_ends_first() {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(3)
+            .build()
+            .expect("a pool");
+        pool.install(|| {
+            let tol = 0.002;
+            // Rank 0 on target and quick: the slow later runs are stopped and left out.
+            let plan = [(0, true), (2000, true), (2000, false)];
+            let (kept, left_out) = prove_ranked(ranked(3), true, tol, &timed_proof(&plan));
+            assert_eq!((ranks(&kept), left_out), (vec![0], 2));
+            // Rank 1 on target ends first, rank 0 on target later: rank 0 is kept alone, the
+            // same answer as when it ended first; rank 1's finished run is left out too.
+            let plan = [(150, true), (0, true), (2000, false)];
+            let (kept, left_out) = prove_ranked(ranked(3), true, tol, &timed_proof(&plan));
+            assert_eq!((ranks(&kept), left_out), (vec![0], 2));
+            assert!(!kept[0].simulated.stopped);
+            // Rank 0 misses: rank 1 on target ends the round, rank 0 is kept as proven.
+            let plan = [(100, false), (0, true), (2000, true)];
+            let (kept, left_out) = prove_ranked(ranked(3), true, tol, &timed_proof(&plan));
+            assert_eq!((ranks(&kept), left_out), (vec![0, 1], 1));
+            assert!(kept.iter().all(|e| !e.simulated.stopped));
+            // None on target, or no early end: every candidate is kept, none stopped.
+            let plan = [(0, false), (30, false), (10, false)];
+            let (kept, left_out) = prove_ranked(ranked(3), true, tol, &timed_proof(&plan));
+            assert_eq!((ranks(&kept), left_out), (vec![0, 1, 2], 0));
+            let plan = [(0, true), (30, true), (10, true)];
+            let (kept, left_out) = prove_ranked(ranked(3), false, tol, &timed_proof(&plan));
+            assert_eq!((ranks(&kept), left_out), (vec![0, 1, 2], 0));
+            assert!(kept.iter().all(|e| !e.simulated.stopped));
+        });
     }
 }

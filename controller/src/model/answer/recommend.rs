@@ -22,7 +22,7 @@
 //! Every moment reported as simulated comes from the simulator; surrogate values are labelled
 //! `predicted`.
 
-use super::proof::{choose, Evaluated, Simulate, Stop};
+use super::proof::{choose, prove_ranked, Evaluated, Simulate, Stop};
 use super::refine::{refine, RefineConfig, RefineReport};
 use super::search::{search, SearchConfig};
 use crate::model::error::ModelError;
@@ -32,12 +32,10 @@ use crate::model::learn::objective::{Candidate, Source};
 use crate::model::learn::schema::{Answer, Query};
 use crate::model::learn::surrogate::Ensemble;
 use crate::model::learn::tandem::Tandem;
-use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use sim::scene::spec::HandSpec;
 use sim::scene::Preset;
 use sim::units::Real;
-use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -253,42 +251,19 @@ pub fn recommend(
     let search_time_s = t0.elapsed().as_secs_f64();
     let t1 = Instant::now();
     let tolerance = settings.refine.tolerance(q.desired());
-    // In `search+refine` the first clean proof on target ends the round: the others' runs are
-    // stopped and left out (the answer is within the tolerance the refinement would stop at,
-    // and waiting for the slower run bought nothing). `search` proves all `k`.
-    let on_target = AtomicBool::new(false);
-    let stop_others = || {
-        on_target
-            .load(Ordering::Relaxed)
-            .then(|| "another candidate was proven on target".to_string())
-    };
-    let early: Option<Stop> = (mode == Mode::SearchRefine).then_some(&stop_others);
-    let proven: Vec<Evaluated> = candidates
-        .into_par_iter()
-        .map(|c| {
-            let e = prove(inverse, q, settings.preset, simulate, early, c);
-            // A stopped run has no moment, so it is never like the samples.
-            if early.is_some()
-                && e.simulated.like_samples()
-                && e.abs_error.is_some_and(|x| x <= tolerance)
-            {
-                on_target.store(true, Ordering::Relaxed);
-            }
-            e
-        })
-        .collect();
-    let ended_early = on_target.into_inner();
-    let (mut evaluated, abandoned): (Vec<Evaluated>, Vec<Evaluated>) = proven
-        .into_iter()
-        .partition(|e| !(ended_early && e.simulated.stopped));
-    let abandoned = abandoned.len();
+    // In `search+refine` the best-ranked clean proof on target ends the round (the answer is
+    // within the tolerance the refinement would stop at): later-ranked runs are stopped and
+    // left out. `search` proves all `k`.
+    let proof =
+        |c: Candidate, stop: Option<Stop>| prove(inverse, q, settings.preset, simulate, stop, c);
+    let (mut evaluated, abandoned) =
+        prove_ranked(candidates, mode == Mode::SearchRefine, tolerance, &proof);
     let searched = evaluated.len();
     let mut refine_report = None;
     if mode == Mode::SearchRefine {
         let ens = models
             .surrogate
             .ok_or_else(|| ModelError::invalid("mode", "no surrogate"))?;
-        let proof = |c: Candidate| prove(inverse, q, settings.preset, simulate, None, c);
         let (more, report) = refine(
             ens,
             q,
@@ -318,7 +293,7 @@ pub fn recommend(
             );
             if abandoned > 0 {
                 reason.push_str(&format!(
-                    "; {abandoned} other run(s) of the first round stopped once this one was on target"
+                    "; {abandoned} later-ranked candidate(s) of the first round left out once an earlier one was proven on target"
                 ));
             }
             if let Some(note) = evaluated

@@ -19,11 +19,11 @@
 //! rule (the simulated miss within tolerance, or the budget spent) is the caller's, so the loop
 //! is written out here.
 
-use super::proof::{Evaluated, MOMENT_FLOOR};
+use super::proof::{prove_ranked, Evaluated, Prove, MOMENT_FLOOR};
 use super::search::Feasible;
 use crate::model::error::ModelError;
 use crate::model::learn::free::Free;
-use crate::model::learn::objective::{candidate_at, slope, Candidate, Source};
+use crate::model::learn::objective::{candidate_at, slope, Source};
 use crate::model::learn::schema::Query;
 use crate::model::learn::surrogate::Ensemble;
 use serde::{Deserialize, Serialize};
@@ -123,7 +123,7 @@ struct Refinement<'a> {
     free: Free,
     feasible: Feasible<'a>,
     cfg: &'a RefineConfig,
-    simulate: &'a (dyn Fn(Candidate) -> Evaluated + Sync),
+    simulate: Prove<'a>,
     started: Instant,
     tolerance: Real,
     /// Every simulated point (unit cube) and its miss: the candidates, then the refinement's.
@@ -143,6 +143,8 @@ impl Refinement<'_> {
 
     /// Simulates the line's point `t` and, on the other core, its `companion` if one is given
     /// and the count of simulations allows it; returns both misses, or says why the line ends.
+    /// The point ranks first: once it is proven on target, the companion's run is stopped and
+    /// left out (see [`prove_ranked`]), so the answer never waits for it.
     fn probe(
         &mut self,
         origin: &[f64; 4],
@@ -182,28 +184,33 @@ impl Refinement<'_> {
         let n = self.out.len();
         let (u, c) = candidate(t, n + 1)?;
         self.rounds += 1;
-        let (e, second) = match companion {
-            None => ((self.simulate)(c), None),
-            Some(tc) => {
-                let (uc, cc) = candidate(tc, n + 2)?;
-                let (e, ec) = rayon::join(|| (self.simulate)(c), || (self.simulate)(cc));
-                (e, Some((tc, uc, ec)))
-            }
-        };
+        let mut ts = vec![(t, u)];
+        let mut round = vec![c];
+        if let Some(tc) = companion {
+            let (uc, cc) = candidate(tc, n + 2)?;
+            ts.push((tc, uc));
+            round.push(cc);
+        }
+        let (proven, _) = prove_ranked(round, true, self.tolerance, self.simulate);
         let mut misses = Vec::new();
-        for (t, u, e) in std::iter::once((t, u, e)).chain(second) {
+        let mut failed = None;
+        for ((t, u), e) in ts.into_iter().zip(proven) {
             let done = (self.sims_before + self.out.len()) as f64;
             self.mean_sim_s = (self.mean_sim_s * done + e.simulated.wall_time_s) / (done + 1.0);
-            let moment = e.simulated.moment_z;
+            match e.simulated.moment_z {
+                Some(m) => {
+                    let miss = m - self.q.desired();
+                    self.known.push((u, miss));
+                    misses.push(miss);
+                }
+                None => failed = failed.or(Some(t)),
+            }
             self.out.push(e);
-            let Some(m) = moment else {
-                return Err(Ended::Done(format!(
-                    "a refined candidate could not be simulated (t = {t:.3})"
-                )));
-            };
-            let miss = m - self.q.desired();
-            self.known.push((u, miss));
-            misses.push(miss);
+        }
+        if let Some(t) = failed {
+            return Err(Ended::Done(format!(
+                "a refined candidate could not be simulated (t = {t:.3})"
+            )));
         }
         if let Some(best) = misses.iter().map(|m| m.abs()).min_by(|a, b| a.total_cmp(b)) {
             if best <= self.tolerance {
@@ -361,7 +368,7 @@ pub(crate) fn refine(
     feasible: Feasible,
     done: &[Evaluated],
     cfg: &RefineConfig,
-    simulate: &(dyn Fn(Candidate) -> Evaluated + Sync),
+    simulate: Prove,
 ) -> Result<(Vec<Evaluated>, RefineReport), ModelError> {
     let free = Free::of(ens, q)?;
     let desired = q.desired();
