@@ -315,21 +315,19 @@ fn tandem_and_refinement() {
             report.simulations,
             report.rounds
         );
-        // The search's candidates come first, the same as without refinement (compared as
-        // printed: the MLP's answer has no search objective, NaN), up to the first one on
-        // target, which ends the first round.
-        let first_round = r
+        // The first round's candidates come first, each as proven without refinement
+        // (compared as printed: the MLP's answer has no search objective, NaN); one is left
+        // out only when another kept one is on target.
+        let first_round: Vec<String> = r
             .candidates
             .iter()
             .take_while(|c| !matches!(c.candidate.source, Source::Refine(_)))
-            .count();
-        assert_eq!(
-            format!("{:?}", &r.candidates[..first_round]),
-            format!("{:?}", &s.candidates[..first_round])
-        );
-        if first_round < s.candidates.len() {
-            assert!(s.candidates[first_round - 1].clean_on_target(tolerance));
-            assert!(!s.candidates[..first_round - 1]
+            .map(|c| format!("{c:?}"))
+            .collect();
+        let searched: Vec<String> = s.candidates.iter().map(|c| format!("{c:?}")).collect();
+        assert!(first_round.iter().all(|c| searched.contains(c)));
+        if first_round.len() < searched.len() {
+            assert!(r.candidates[..first_round.len()]
                 .iter()
                 .any(|c| c.clean_on_target(tolerance)));
         }
@@ -433,9 +431,21 @@ fn an_answer_with_early_contact_says_so() {
     assert!(!r.reason.contains("not like"), "{}", r.reason);
 }
 
-/// In `search+refine` the best-ranked clean proof on target ends the first round: the runs of
-/// later-ranked candidates are stopped and left out, and the reason says so; `search` proves
-/// all of its candidates. Which candidate is kept does not depend on which run ends first.
+/// The kinematic end of `hand`'s run for `q` (s): how `search+refine` ranks its proofs.
+fn run_length(inverse: &Checkpoint, q: &Query, hand: &sim::scene::spec::HandSpec) -> f64 {
+    let answer = model::Answer {
+        outputs: Default::default(),
+        hand: hand.clone(),
+    };
+    let scene = sim::Scene::check(&inverse.scene_for(q, &answer, Preset::Fast)).expect("checks");
+    let outline = scene.hand.as_ref().expect("a hand").outline(scene.spacing);
+    sim::contact::predicted_end_time(&scene, &outline)
+}
+
+/// In `search+refine` the best-ranked clean proof on target (the shortest predicted run ranks
+/// first) ends the first round: the runs of lower-ranked candidates are stopped and left out,
+/// and the reason says so; `search` proves all of its candidates. Which candidate is kept does
+/// not depend on which run ends first.
 #[test]
 fn the_best_ranked_proof_on_target_ends_the_round_in_search_refine_however_timed() {
     use std::time::{Duration, Instant};
@@ -468,24 +478,33 @@ fn the_best_ranked_proof_on_target_ends_the_round_in_search_refine_however_timed
             s
         }
     };
+    let settings = |mode| Settings {
+        search: small_search(),
+        ..Settings::new(mode, 2, Preset::Fast)
+    };
+    let all = recommend(models, &q, &settings(Mode::Search), &analytic).expect("recommends");
+    assert_eq!(all.candidates.len(), 2);
+    let lengths: Vec<f64> = all
+        .candidates
+        .iter()
+        .map(|c| run_length(&inverse, &q, &c.candidate.hand))
+        .collect();
+    assert_ne!(lengths[0], lengths[1], "the test needs two run lengths");
+    let shortest = &all.candidates[usize::from(lengths[1] < lengths[0])].candidate;
     for mlp_is_slow in [false, true] {
         let simulate = timed(mlp_is_slow);
         for (mode, proofs) in [(Mode::SearchRefine, 1), (Mode::Search, 2)] {
-            let settings = Settings {
-                search: small_search(),
-                ..Settings::new(mode, 2, Preset::Fast)
-            };
-            let r = recommend(models, &q, &settings, &simulate).expect("recommends");
+            let r = recommend(models, &q, &settings(mode), &simulate).expect("recommends");
             let what = format!("{}, MLP slow {mlp_is_slow}: {}", mode.name(), r.reason);
             assert_eq!(r.candidates.len(), proofs, "{what}");
             assert!(r.candidates.iter().all(|c| !c.simulated.stopped), "{what}");
-            // The MLP's answer ranks first: it is the answer, whichever run ended first.
-            assert_eq!(r.candidates[0].candidate.source, Source::Mlp, "{what}");
-            assert_eq!(r.chosen, 0, "{what}");
             assert_eq!(r.best().abs_error, Some(0.0));
+            if mode == Mode::SearchRefine {
+                // The shortest run's candidate is the answer, whichever run ended first.
+                assert_eq!(r.candidates[0].candidate.hand, shortest.hand, "{what}");
+            }
             assert_eq!(
-                r.reason
-                    .contains("left out once an earlier one was proven on target"),
+                r.reason.contains("left out once a better-ranked one"),
                 mode == Mode::SearchRefine,
                 "{what}"
             );

@@ -428,6 +428,16 @@ async fn bad_requests_get_problems_naming_the_field() {
         ),
         (
             "/v1/preshape",
+            "zero refinement tolerance",
+            with(&|v| {
+                v["mode"] = json!("search+refine");
+                v["refine_tolerance"] = json!(0.0);
+            }),
+            422,
+            "refine_tolerance",
+        ),
+        (
+            "/v1/preshape",
             "no candidates",
             with(&|v| {
                 v["mode"] = json!("search");

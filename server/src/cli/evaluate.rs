@@ -45,6 +45,9 @@ pub struct Args {
     /// Most simulations of the refinement in search+refine.
     #[arg(long, default_value_t = RefineConfig::default().max_simulations)]
     refine_simulations: usize,
+    /// Relative miss at which search+refine stops refining.
+    #[arg(long, default_value_t = RefineConfig::default().rel_tolerance)]
+    refine_tolerance: f64,
 }
 
 fn parse_mode(s: &str) -> Result<Mode, String> {
@@ -66,6 +69,7 @@ pub fn run(a: Args) -> Result<()> {
         refine: RefineConfig {
             budget_s: a.refine_budget_s,
             max_simulations: a.refine_simulations,
+            rel_tolerance: a.refine_tolerance,
             ..RefineConfig::default()
         },
     };

@@ -121,13 +121,15 @@ pub fn spec() -> Value {
                     "palm": { "$ref": "#/components/schemas/Palm" }, "preset": { "$ref": "#/components/schemas/Preset" },
                     "hand": { "$ref": "#/components/schemas/Hand" }, "mode": { "$ref": "#/components/schemas/Mode" },
                     "k": { "type": "integer", "minimum": 1, "maximum": 8, "default": 2 },
-                    "refine_budget_s": { "type": "number", "minimum": 0, "maximum": 600, "description": "optional wall-time budget of the refinement; without it (the default) the refinement stops after a fixed number of simulations, so the same query gets the same answer however busy the service is" } } },
+                    "refine_budget_s": { "type": "number", "minimum": 0, "maximum": 600, "description": "optional wall-time budget of the refinement; without it (the default) the refinement stops after a fixed number of simulations, so the same query gets the same answer however busy the service is" },
+                    "refine_tolerance": { "type": "number", "exclusiveMinimum": 0, "maximum": 0.5, "default": 0.02, "description": "search+refine stops once the simulated moment is within this fraction of the desired one (or within 0.001 N m/m); a looser tolerance takes fewer simulations, see the README's table of accuracy against time" } } },
                 "ApproachRequest": { "type": "object", "additionalProperties": false, "required": ["desired", "object", "preshape"], "properties": {
                     "desired": { "$ref": "#/components/schemas/Desired" }, "object": { "$ref": "#/components/schemas/Object" },
                     "preshape": { "type": "object", "required": ["joints_deg"], "properties": { "joints_deg": { "type": "array", "items": { "type": "number" }, "minItems": 4, "maxItems": 4 } } },
                     "preset": { "$ref": "#/components/schemas/Preset" }, "hand": { "$ref": "#/components/schemas/Hand" },
                     "mode": { "$ref": "#/components/schemas/Mode" }, "k": { "type": "integer", "minimum": 1, "maximum": 8, "default": 2 },
-                    "refine_budget_s": { "type": "number", "minimum": 0, "maximum": 600, "default": 10 } } },
+                    "refine_budget_s": { "type": "number", "minimum": 0, "maximum": 600, "description": "optional wall-time budget of the refinement, as for /v1/preshape" },
+                    "refine_tolerance": { "type": "number", "exclusiveMinimum": 0, "maximum": 0.5, "default": 0.02, "description": "search+refine stops once the simulated moment is within this fraction of the desired one (or within 0.001 N m/m); a looser tolerance takes fewer simulations, see the README's table of accuracy against time" } } },
                 "Validation": { "type": "object", "properties": {
                     "moment_z": { "type": ["number", "null"] }, "quantity": { "type": "string" }, "end_window_moment_z": { "type": ["number", "null"] },
                     "abs_error": { "type": ["number", "null"] }, "rel_error": { "type": ["number", "null"] },

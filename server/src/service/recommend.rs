@@ -57,9 +57,14 @@ pub struct PreshapeRequest {
     /// Candidates simulated in the search modes (default 2).
     #[serde(default)]
     pub k: Option<usize>,
-    /// Wall time (s) the refinement of `search+refine` may spend (default 10).
+    /// Wall time (s) the refinement of `search+refine` may spend (default: none, so the answer
+    /// does not depend on how busy the service is).
     #[serde(default)]
     pub refine_budget_s: Option<f64>,
+    /// The relative miss at which `search+refine` stops refining (see
+    /// `RefineConfig::rel_tolerance`).
+    #[serde(default)]
+    pub refine_tolerance: Option<Real>,
 }
 
 #[derive(Debug, Clone, Deserialize)]
@@ -86,6 +91,8 @@ pub struct ApproachRequest {
     pub k: Option<usize>,
     #[serde(default)]
     pub refine_budget_s: Option<f64>,
+    #[serde(default)]
+    pub refine_tolerance: Option<Real>,
 }
 
 /// The re-simulation of an answer.
@@ -318,6 +325,7 @@ struct Asked {
     preset: Option<Preset>,
     k: Option<usize>,
     refine_budget_s: Option<f64>,
+    refine_tolerance: Option<Real>,
 }
 
 async fn recommend(
@@ -361,9 +369,11 @@ async fn recommend(
         ));
     }
     let timeout = state.config.request_timeout;
+    let defaults = RefineConfig::default();
     let refine = RefineConfig {
         budget_s: asked.refine_budget_s,
-        ..RefineConfig::default()
+        rel_tolerance: asked.refine_tolerance.unwrap_or(defaults.rel_tolerance),
+        ..defaults
     };
     refine.check().map_err(model_problem)?;
     let ck = &model.checkpoint;
@@ -552,6 +562,7 @@ pub async fn preshape(
         preset: req.preset,
         k: req.k,
         refine_budget_s: req.refine_budget_s,
+        refine_tolerance: req.refine_tolerance,
     };
     let p = recommend(&state, query, hand, asked).await?;
     Ok(Json(PreshapeAnswer {
@@ -594,6 +605,7 @@ pub async fn approach(
         preset: req.preset,
         k: req.k,
         refine_budget_s: req.refine_budget_s,
+        refine_tolerance: req.refine_tolerance,
     };
     let p = recommend(&state, query, hand, asked).await?;
     let h = &p.answer.hand;

@@ -91,25 +91,39 @@ impl Evaluated {
     }
 }
 
-/// Proves `candidates`, best-ranked first, side by side. With `end_early`, the first-ranked
-/// candidate proven clean on target ends the round: later-ranked runs still going are stopped,
-/// and every later-ranked candidate is left out, finished or not. A candidate is stopped only
-/// by an earlier-ranked one, so the candidates kept, and their proofs, are the same however
-/// the runs were timed. Returns the proofs kept, in rank order, and how many were left out.
+/// A candidate's predicted run length (s of simulated time, the kinematic end of its run):
+/// a grid run's wall time grows with it (correlation 0.88 over 40 approach proofs).
+pub type RunLength<'a> = &'a (dyn Fn(&Candidate) -> Real + Sync);
+
+/// Proves `candidates` side by side. With `early`, they are ranked by its predicted run length,
+/// shortest first (ties in the given order), and the best-ranked candidate proven clean on
+/// target ends the round: lower-ranked runs still going are stopped, and every lower-ranked
+/// candidate is left out, finished or not. A candidate is stopped only by a better-ranked one,
+/// so the candidates kept, and their proofs, are the same however the runs were timed; ranking
+/// the shortest first makes the run that can end the round the one likely to end first.
+/// Returns the proofs kept, in the given order, and how many were left out.
 pub fn prove_ranked(
     candidates: Vec<Candidate>,
-    end_early: bool,
+    early: Option<RunLength>,
     tolerance: Real,
     prove: Prove,
 ) -> (Vec<Evaluated>, usize) {
+    let Some(run_length) = early else {
+        let all = candidates.into_par_iter().map(|c| prove(c, None)).collect();
+        return (all, 0);
+    };
+    let lengths: Vec<Real> = candidates.iter().map(run_length).collect();
+    let mut order: Vec<usize> = (0..candidates.len()).collect();
+    order.sort_by(|a, b| lengths[*a].total_cmp(&lengths[*b]));
+    let mut rank_of = vec![0; order.len()];
+    for (rank, i) in order.into_iter().enumerate() {
+        rank_of[i] = rank;
+    }
     let first_on_target = AtomicUsize::new(usize::MAX);
-    let proven: Vec<Evaluated> = candidates
+    let proven: Vec<(usize, Evaluated)> = candidates
         .into_par_iter()
-        .enumerate()
-        .map(|(rank, c)| {
-            if !end_early {
-                return prove(c, None);
-            }
+        .zip(rank_of)
+        .map(|(c, rank)| {
             let stop = || {
                 (first_on_target.load(Ordering::Relaxed) < rank)
                     .then(|| "a better-ranked candidate was proven on target".to_string())
@@ -118,12 +132,13 @@ pub fn prove_ranked(
             if e.clean_on_target(tolerance) {
                 first_on_target.fetch_min(rank, Ordering::Relaxed);
             }
-            e
+            (rank, e)
         })
         .collect();
-    let keep = first_on_target.into_inner().saturating_add(1);
-    let left_out = proven.len().saturating_sub(keep);
-    (proven.into_iter().take(keep).collect(), left_out)
+    let last_kept = first_on_target.into_inner();
+    let (kept, left_out): (Vec<_>, Vec<_>) =
+        proven.into_iter().partition(|(rank, _)| *rank <= last_kept);
+    (kept.into_iter().map(|(_, e)| e).collect(), left_out.len())
 }
 
 /// Simulates `spec` and labels it as the datasets do (usable when the fingers touch the object,
@@ -215,8 +230,8 @@ mod tests {
         assert_eq!(choose(&c, tol), 2);
         assert_eq!(choose(&[proven(None, None), proven(None, early)], tol), 0);
     }
-    /// Candidate `rank` (in its `objective`) proven after `delay_ms`, on target or missing by
-    /// 0.1; a stop ends the wait, and the run then has no moment.
+    /// Candidate `i` (in its `objective`) proven after `plan[i].0` ms, on target or missing by
+    /// 0.1 as `plan[i].1` says; a stop ends the wait, and the run then has no moment.
     fn timed_proof(
         plan: &[(u64, bool)],
     ) -> impl Fn(Candidate, Option<Stop>) -> Evaluated + Sync + '_ {
@@ -239,17 +254,17 @@ mod tests {
         }
     }
 
-    fn ranked(n: usize) -> Vec<Candidate> {
+    fn numbered(n: usize) -> Vec<Candidate> {
         (0..n)
-            .map(|rank| {
+            .map(|i| {
                 let mut c = proven(None, None).candidate;
-                c.objective = rank as Real;
+                c.objective = i as Real;
                 c
             })
             .collect()
     }
 
-    fn ranks(kept: &[Evaluated]) -> Vec<usize> {
+    fn numbers(kept: &[Evaluated]) -> Vec<usize> {
         kept.iter()
             .map(|e| e.candidate.objective as usize)
             .collect()
@@ -263,28 +278,34 @@ mod tests {
             .expect("a pool");
         pool.install(|| {
             let tol = 0.002;
-            // Rank 0 on target and quick: the slow later runs are stopped and left out.
-            let plan = [(0, true), (2000, true), (2000, false)];
-            let (kept, left_out) = prove_ranked(ranked(3), true, tol, &timed_proof(&plan));
-            assert_eq!((ranks(&kept), left_out), (vec![0], 2));
-            // Rank 1 on target ends first, rank 0 on target later: rank 0 is kept alone, the
-            // same answer as when it ended first; rank 1's finished run is left out too.
-            let plan = [(150, true), (0, true), (2000, false)];
-            let (kept, left_out) = prove_ranked(ranked(3), true, tol, &timed_proof(&plan));
-            assert_eq!((ranks(&kept), left_out), (vec![0], 2));
-            assert!(!kept[0].simulated.stopped);
-            // Rank 0 misses: rank 1 on target ends the round, rank 0 is kept as proven.
-            let plan = [(100, false), (0, true), (2000, true)];
-            let (kept, left_out) = prove_ranked(ranked(3), true, tol, &timed_proof(&plan));
-            assert_eq!((ranks(&kept), left_out), (vec![0, 1], 1));
-            assert!(kept.iter().all(|e| !e.simulated.stopped));
-            // None on target, or no early end: every candidate is kept, none stopped.
-            let plan = [(0, false), (30, false), (10, false)];
-            let (kept, left_out) = prove_ranked(ranked(3), true, tol, &timed_proof(&plan));
-            assert_eq!((ranks(&kept), left_out), (vec![0, 1, 2], 0));
+            // Predicted run lengths rank the candidates 1, 0, 2.
+            let lengths = [0.3, 0.2, 0.5];
+            let length = |c: &Candidate| lengths[c.objective as usize];
+            let early = Some(&length as RunLength);
+            let run = |plan: &[(u64, bool)]| {
+                let (kept, left_out) = prove_ranked(numbered(3), early, tol, &timed_proof(plan));
+                assert!(kept.iter().all(|e| !e.simulated.stopped));
+                (numbers(&kept), left_out)
+            };
+            // The best-ranked (1) on target and quick: the slower runs are stopped, left out.
+            assert_eq!(run(&[(2000, true), (0, true), (2000, false)]), (vec![1], 2));
+            // Candidate 0 on target ends first, 1 on target later: 1 is kept alone, the same
+            // answer as when it ended first; 0's finished run is left out too.
+            assert_eq!(run(&[(0, true), (150, true), (2000, false)]), (vec![1], 2));
+            // The best-ranked misses: the next on target ends the round, both are kept.
+            assert_eq!(
+                run(&[(0, true), (100, false), (2000, true)]),
+                (vec![0, 1], 1)
+            );
+            // None on target: every candidate is kept.
+            assert_eq!(
+                run(&[(0, false), (30, false), (10, false)]),
+                (vec![0, 1, 2], 0)
+            );
+            // Without an early end every candidate is proven to its end.
             let plan = [(0, true), (30, true), (10, true)];
-            let (kept, left_out) = prove_ranked(ranked(3), false, tol, &timed_proof(&plan));
-            assert_eq!((ranks(&kept), left_out), (vec![0, 1, 2], 0));
+            let (kept, left_out) = prove_ranked(numbered(3), None, tol, &timed_proof(&plan));
+            assert_eq!((numbers(&kept), left_out), (vec![0, 1, 2], 0));
             assert!(kept.iter().all(|e| !e.simulated.stopped));
         });
     }

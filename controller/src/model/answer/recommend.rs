@@ -22,7 +22,7 @@
 //! Every moment reported as simulated comes from the simulator; surrogate values are labelled
 //! `predicted`.
 
-use super::proof::{choose, prove_ranked, Evaluated, Simulate, Stop};
+use super::proof::{choose, prove_ranked, Evaluated, RunLength, Simulate, Stop};
 use super::refine::{refine, RefineConfig, RefineReport};
 use super::search::{search, SearchConfig};
 use crate::model::error::ModelError;
@@ -186,6 +186,19 @@ pub fn recommend(
             })
         })
     };
+    // The kinematic end of a candidate's run, which ranks the proofs of `search+refine`'s
+    // rounds (the shortest first: see `prove_ranked`).
+    let run_length = |c: &Candidate| -> Real {
+        checked(&c.hand).map_or(Real::INFINITY, |scene| {
+            let outline = scene
+                .hand
+                .as_ref()
+                .map(|h| h.outline(scene.spacing))
+                .unwrap_or_default();
+            sim::contact::predicted_end_time(&scene, &outline)
+        })
+    };
+    let early: Option<RunLength> = (mode == Mode::SearchRefine).then_some(&run_length);
     let mut reason = String::from("the plain MLP's answer");
     if mode.needs_surrogate() {
         let ens = models.surrogate.ok_or_else(|| {
@@ -252,12 +265,11 @@ pub fn recommend(
     let t1 = Instant::now();
     let tolerance = settings.refine.tolerance(q.desired());
     // In `search+refine` the best-ranked clean proof on target ends the round (the answer is
-    // within the tolerance the refinement would stop at): later-ranked runs are stopped and
+    // within the tolerance the refinement would stop at): lower-ranked runs are stopped and
     // left out. `search` proves all `k`.
     let proof =
         |c: Candidate, stop: Option<Stop>| prove(inverse, q, settings.preset, simulate, stop, c);
-    let (mut evaluated, abandoned) =
-        prove_ranked(candidates, mode == Mode::SearchRefine, tolerance, &proof);
+    let (mut evaluated, abandoned) = prove_ranked(candidates, early, tolerance, &proof);
     let searched = evaluated.len();
     let mut refine_report = None;
     if mode == Mode::SearchRefine {
@@ -269,6 +281,7 @@ pub fn recommend(
             q,
             &inverse.meta.hand,
             &provable,
+            &run_length,
             &evaluated,
             &settings.refine,
             &proof,
@@ -293,7 +306,7 @@ pub fn recommend(
             );
             if abandoned > 0 {
                 reason.push_str(&format!(
-                    "; {abandoned} later-ranked candidate(s) of the first round left out once an earlier one was proven on target"
+                    "; {abandoned} lower-ranked candidate(s) of the first round left out once a better-ranked one (shorter run) was proven on target"
                 ));
             }
             if let Some(note) = evaluated

@@ -19,7 +19,7 @@
 //! rule (the simulated miss within tolerance, or the budget spent) is the caller's, so the loop
 //! is written out here.
 
-use super::proof::{prove_ranked, Evaluated, Prove, MOMENT_FLOOR};
+use super::proof::{prove_ranked, Evaluated, Prove, RunLength, MOMENT_FLOOR};
 use super::search::Feasible;
 use crate::model::error::ModelError;
 use crate::model::learn::free::Free;
@@ -72,6 +72,15 @@ impl RefineConfig {
                 "must be a number of seconds in 0..=600",
             ));
         }
+        if !(self.rel_tolerance.is_finite()
+            && self.rel_tolerance > 0.0
+            && self.rel_tolerance <= 0.5)
+        {
+            return Err(ModelError::invalid(
+                "refine_tolerance",
+                "must be a relative miss in (0, 0.5]",
+            ));
+        }
         if self.max_simulations > 64 {
             return Err(ModelError::invalid(
                 "refine_simulations",
@@ -122,6 +131,7 @@ struct Refinement<'a> {
     template: &'a HandSpec,
     free: Free,
     feasible: Feasible<'a>,
+    run_length: RunLength<'a>,
     cfg: &'a RefineConfig,
     simulate: Prove<'a>,
     started: Instant,
@@ -143,8 +153,8 @@ impl Refinement<'_> {
 
     /// Simulates the line's point `t` and, on the other core, its `companion` if one is given
     /// and the count of simulations allows it; returns both misses, or says why the line ends.
-    /// The point ranks first: once it is proven on target, the companion's run is stopped and
-    /// left out (see [`prove_ranked`]), so the answer never waits for it.
+    /// The two are ranked by their predicted run length: once the better-ranked is proven on
+    /// target, the other's run is stopped and left out (see [`prove_ranked`]).
     fn probe(
         &mut self,
         origin: &[f64; 4],
@@ -184,17 +194,22 @@ impl Refinement<'_> {
         let n = self.out.len();
         let (u, c) = candidate(t, n + 1)?;
         self.rounds += 1;
-        let mut ts = vec![(t, u)];
+        // Where each of the round's candidates lies on the line, by its source.
+        let mut at = vec![(c.source, t, u)];
         let mut round = vec![c];
         if let Some(tc) = companion {
             let (uc, cc) = candidate(tc, n + 2)?;
-            ts.push((tc, uc));
+            at.push((cc.source, tc, uc));
             round.push(cc);
         }
-        let (proven, _) = prove_ranked(round, true, self.tolerance, self.simulate);
+        let (proven, _) = prove_ranked(round, Some(self.run_length), self.tolerance, self.simulate);
         let mut misses = Vec::new();
         let mut failed = None;
-        for ((t, u), e) in ts.into_iter().zip(proven) {
+        // Kept in the given order (point, companion); one left out means the other is on target.
+        for e in proven {
+            let Some(&(_, t, u)) = at.iter().find(|(s, _, _)| *s == e.candidate.source) else {
+                continue;
+            };
             let done = (self.sims_before + self.out.len()) as f64;
             self.mean_sim_s = (self.mean_sim_s * done + e.simulated.wall_time_s) / (done + 1.0);
             match e.simulated.moment_z {
@@ -366,6 +381,7 @@ pub(crate) fn refine(
     q: &Query,
     template: &HandSpec,
     feasible: Feasible,
+    run_length: RunLength,
     done: &[Evaluated],
     cfg: &RefineConfig,
     simulate: Prove,
@@ -383,6 +399,7 @@ pub(crate) fn refine(
         template,
         free,
         feasible,
+        run_length,
         cfg,
         simulate,
         started: Instant::now(),
