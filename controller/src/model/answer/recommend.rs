@@ -32,6 +32,7 @@ use crate::model::learn::objective::{Candidate, Source};
 use crate::model::learn::schema::{Answer, Query};
 use crate::model::learn::surrogate::Ensemble;
 use crate::model::learn::tandem::Tandem;
+use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use sim::scene::spec::HandSpec;
 use sim::scene::Preset;
@@ -119,6 +120,34 @@ impl Settings {
             refine: RefineConfig::default(),
         }
     }
+}
+
+/// How many of the search's best provable candidates compete on the length of their runs.
+const SHORTLIST: usize = 8;
+
+/// The search's best candidates `best` (by objective) in the order to prove them: those the
+/// surrogate predicts on target (miss within `max(tolerance, its ensemble's std)`) shortest run
+/// first, then the others by objective. The inverse is many-to-one: the search's best ends
+/// differ in their predicted miss by less than the surrogate's own error (its held-out RMSE is
+/// ten times the miss that separates them), but their runs by up to a factor of 7 (0.14 to 1 s
+/// of simulated time on approach queries), and a proof's wall time follows its run. (Within
+/// the tolerance alone, without the std, was measured too: half the gain on approach.)
+fn shortest_first(
+    best: Vec<Candidate>,
+    desired: Real,
+    tolerance: Real,
+    run_length: RunLength,
+) -> Vec<Candidate> {
+    let (on_target, off): (Vec<Candidate>, Vec<Candidate>) = best
+        .into_iter()
+        .partition(|c| (c.predicted - desired).abs() <= tolerance.max(c.predicted_std));
+    let mut timed: Vec<(Real, Candidate)> = on_target
+        .into_par_iter()
+        .map(|c| (run_length(&c), c))
+        .collect();
+    // A stable sort: equal runs keep the objective's order.
+    timed.sort_by(|a, b| a.0.total_cmp(&b.0));
+    timed.into_iter().map(|(_, c)| c).chain(off).collect()
 }
 
 fn answer_of(c: &Candidate) -> Answer {
@@ -253,7 +282,29 @@ pub fn recommend(
             let fallback = candidates.clone();
             candidates.retain(|c| provable(&c.hand));
             let room = k.saturating_sub(candidates.len());
-            candidates.extend(found.into_iter().filter(|c| provable(&c.hand)).take(room));
+            // The best provable ones, checked a shortlist at a time side by side.
+            let wanted = SHORTLIST.max(room);
+            let mut best: Vec<Candidate> = Vec::new();
+            for chunk in found.chunks(wanted) {
+                let passed: Vec<bool> = chunk.par_iter().map(|c| provable(&c.hand)).collect();
+                best.extend(
+                    chunk
+                        .iter()
+                        .zip(passed)
+                        .filter(|(_, ok)| *ok)
+                        .map(|(c, _)| c.clone()),
+                );
+                if best.len() >= wanted {
+                    break;
+                }
+            }
+            best.truncate(wanted);
+            let tolerance = settings.refine.tolerance(q.desired());
+            candidates.extend(
+                shortest_first(best, q.desired(), tolerance, &run_length)
+                    .into_iter()
+                    .take(room),
+            );
             candidates.truncate(k);
             if candidates.is_empty() {
                 // No hand to prove like the samples: the MLP's answer, whose proof says why.
@@ -329,4 +380,41 @@ pub fn recommend(
         simulation_time_s: t1.elapsed().as_secs_f64(),
         refine: refine_report,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn of_the_candidates_predicted_on_target_the_shortest_run_is_proven_first() {
+        // (predicted, std, run length); the objective is the index, the search's order.
+        let found = [
+            (0.1010, 0.001, 0.9),
+            (0.0990, 0.001, 0.3),
+            (0.1300, 0.010, 0.1),
+            (0.1040, 0.005, 0.2),
+            (0.1000, 0.001, 0.3),
+        ];
+        let best: Vec<Candidate> = found
+            .iter()
+            .enumerate()
+            .map(|(i, (predicted, std, _))| Candidate {
+                source: Source::Search,
+                hand: HandSpec::default(),
+                outputs: Default::default(),
+                predicted: *predicted,
+                predicted_std: *std,
+                objective: i as Real,
+            })
+            .collect();
+        let length = |c: &Candidate| found[c.objective as usize].2;
+        let order: Vec<usize> = shortest_first(best, 0.1, 0.002, &length)
+            .iter()
+            .map(|c| c.objective as usize)
+            .collect();
+        // 2 misses by 0.03, beyond its std; 3 misses by 0.004, within its std of 0.005. Equal
+        // runs (1 and 4) keep the search's order.
+        assert_eq!(order, vec![3, 1, 4, 0, 2]);
+    }
 }
