@@ -125,29 +125,47 @@ impl Settings {
 /// How many of the search's best provable candidates compete on the length of their runs.
 const SHORTLIST: usize = 8;
 
-/// The search's best candidates `best` (by objective) in the order to prove them: those the
-/// surrogate predicts on target (miss within `max(tolerance, its ensemble's std)`) shortest run
-/// first, then the others by objective. The inverse is many-to-one: the search's best ends
-/// differ in their predicted miss by less than the surrogate's own error (its held-out RMSE is
-/// ten times the miss that separates them), but their runs by up to a factor of 7 (0.14 to 1 s
-/// of simulated time on approach queries), and a proof's wall time follows its run. (Within
-/// the tolerance alone, without the std, was measured too: half the gain on approach.)
+/// A shortlisted candidate is proven before the search's best when its run is at most this
+/// share of the best's.
+const SHORTER_RUN: Real = 0.7;
+
+/// The search's best candidates `best` (by objective) in the order to prove them. Of those the
+/// surrogate predicts on target (miss within `max(tolerance, its ensemble's std)`), the ones
+/// whose runs are at most [`SHORTER_RUN`] of the best such candidate's come first, shortest
+/// first; the others follow in the search's order. The inverse is many-to-one: the search's
+/// best ends differ in their predicted miss by less than the surrogate's own error (its
+/// held-out RMSE is ten times the miss that separates them), but their runs by up to a factor
+/// of 7 (0.14 to 1 s of simulated time on approach queries), and a proof's wall time follows
+/// its run. Only a clear saving outranks the objective: on the preshape map, where runs differ
+/// less, taking the shortest run whatever the saving cost rounds (2.05 -> 2.27 a query).
 fn shortest_first(
     best: Vec<Candidate>,
     desired: Real,
     tolerance: Real,
     run_length: RunLength,
 ) -> Vec<Candidate> {
-    let (on_target, off): (Vec<Candidate>, Vec<Candidate>) = best
-        .into_iter()
-        .partition(|c| (c.predicted - desired).abs() <= tolerance.max(c.predicted_std));
-    let mut timed: Vec<(Real, Candidate)> = on_target
-        .into_par_iter()
-        .map(|c| (run_length(&c), c))
+    let predicted_on_target =
+        |c: &Candidate| (c.predicted - desired).abs() <= tolerance.max(c.predicted_std);
+    let lengths: Vec<Real> = best
+        .par_iter()
+        .map(|c| {
+            if predicted_on_target(c) {
+                run_length(c)
+            } else {
+                Real::INFINITY
+            }
+        })
         .collect();
-    // A stable sort: equal runs keep the objective's order.
-    timed.sort_by(|a, b| a.0.total_cmp(&b.0));
-    timed.into_iter().map(|(_, c)| c).chain(off).collect()
+    let Some(reference) = lengths.iter().copied().find(|l| l.is_finite()) else {
+        return best;
+    };
+    let (mut shorter, rest): (Vec<(Real, Candidate)>, Vec<(Real, Candidate)>) = lengths
+        .into_iter()
+        .zip(best)
+        .partition(|(l, _)| *l <= SHORTER_RUN * reference);
+    // A stable sort: equal runs keep the search's order.
+    shorter.sort_by(|a, b| a.0.total_cmp(&b.0));
+    shorter.into_iter().chain(rest).map(|(_, c)| c).collect()
 }
 
 fn answer_of(c: &Candidate) -> Answer {
@@ -387,13 +405,14 @@ mod tests {
     use super::*;
 
     #[test]
-    fn of_the_candidates_predicted_on_target_the_shortest_run_is_proven_first() {
+    fn a_candidate_predicted_on_target_with_a_much_shorter_run_is_proven_first() {
         // (predicted, std, run length); the objective is the index, the search's order.
         let found = [
-            (0.1010, 0.001, 0.9),
-            (0.0990, 0.001, 0.3),
             (0.1300, 0.010, 0.1),
+            (0.1010, 0.001, 1.0),
+            (0.0990, 0.001, 0.3),
             (0.1040, 0.005, 0.2),
+            (0.1000, 0.001, 0.8),
             (0.1000, 0.001, 0.3),
         ];
         let best: Vec<Candidate> = found
@@ -409,12 +428,18 @@ mod tests {
             })
             .collect();
         let length = |c: &Candidate| found[c.objective as usize].2;
-        let order: Vec<usize> = shortest_first(best, 0.1, 0.002, &length)
-            .iter()
-            .map(|c| c.objective as usize)
-            .collect();
-        // 2 misses by 0.03, beyond its std; 3 misses by 0.004, within its std of 0.005. Equal
-        // runs (1 and 4) keep the search's order.
-        assert_eq!(order, vec![3, 1, 4, 0, 2]);
+        let order = |best: Vec<Candidate>| -> Vec<usize> {
+            shortest_first(best, 0.1, 0.002, &length)
+                .iter()
+                .map(|c| c.objective as usize)
+                .collect()
+        };
+        // 0 misses by 0.03, beyond its std, so its short run does not count; 3 misses by 0.004,
+        // within its std of 0.005. Against the first on target (1, a run of 1.0), 3, 2 and 5
+        // save more than 30% (2 and 5 in the search's order); 4 (0.8) does not.
+        assert_eq!(order(best.clone()), vec![3, 2, 5, 0, 1, 4]);
+        // Without a clear saving the search's order stands.
+        assert_eq!(order(vec![best[1].clone(), best[4].clone()]), vec![1, 4]);
+        assert_eq!(order(best[..2].to_vec()), vec![0, 1]);
     }
 }
