@@ -431,14 +431,25 @@ fn an_answer_with_early_contact_says_so() {
     assert!(!r.reason.contains("not like"), "{}", r.reason);
 }
 
-/// The kinematic end of `hand`'s run for `q` (s): how `search+refine` ranks its proofs.
-fn run_length(inverse: &Checkpoint, q: &Query, hand: &sim::scene::spec::HandSpec) -> f64 {
+/// The scene `hand` would be proven in for `q`, if the scene check passes, and its hand's
+/// outline.
+fn checked_scene(
+    inverse: &Checkpoint,
+    q: &Query,
+    hand: &sim::scene::spec::HandSpec,
+) -> Option<(sim::Scene, Vec<(usize, sim::units::Vec2)>)> {
     let answer = model::Answer {
         outputs: Default::default(),
         hand: hand.clone(),
     };
-    let scene = sim::Scene::check(&inverse.scene_for(q, &answer, Preset::Fast)).expect("checks");
+    let scene = sim::Scene::check(&inverse.scene_for(q, &answer, Preset::Fast)).ok()?;
     let outline = scene.hand.as_ref().expect("a hand").outline(scene.spacing);
+    Some((scene, outline))
+}
+
+/// The kinematic end of `hand`'s run for `q` (s): how `search+refine` ranks its proofs.
+fn run_length(inverse: &Checkpoint, q: &Query, hand: &sim::scene::spec::HandSpec) -> f64 {
+    let (scene, outline) = checked_scene(inverse, q, hand).expect("checks");
     sim::contact::predicted_end_time(&scene, &outline)
 }
 
@@ -519,15 +530,9 @@ fn runs_like_the_samples(
     q: &Query,
     hand: &sim::scene::spec::HandSpec,
 ) -> bool {
-    let answer = model::Answer {
-        outputs: Default::default(),
-        hand: hand.clone(),
-    };
-    let Ok(scene) = sim::Scene::check(&inverse.scene_for(q, &answer, Preset::Fast)) else {
-        return false;
-    };
-    let outline = scene.hand.as_ref().expect("a hand").outline(scene.spacing);
-    sim::contact::first_touch(&scene, &outline, inverse.meta.min_contact_time_s).is_none()
+    checked_scene(inverse, q, hand).is_some_and(|(scene, outline)| {
+        sim::contact::first_touch(&scene, &outline, inverse.meta.min_contact_time_s).is_none()
+    })
 }
 
 /// The search modes prove only hands that can run like the samples: for a held-out query

@@ -233,8 +233,8 @@ pub fn recommend(
             })
         })
     };
-    // The kinematic end of a candidate's run, which ranks the proofs of `search+refine`'s
-    // rounds (the shortest first: see `prove_ranked`).
+    // The kinematic end of a candidate's run: it orders the search modes' shortlist
+    // (`shortest_first`) and ranks the proofs of `search+refine`'s rounds (`prove_ranked`).
     let run_length = |c: &Candidate| -> Real {
         checked(&c.hand).map_or(Real::INFINITY, |scene| {
             let outline = scene
