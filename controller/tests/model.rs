@@ -278,6 +278,7 @@ fn corrupt_or_mismatched_checkpoints_are_refused() {
     assert!(e.to_string().starts_with("hand:"), "{e}");
     let e = model::evaluate(
         &EvalOptions {
+            only: Vec::new(),
             model: dir.clone(),
             data: committed("approach-fast-1500"),
             out: None,
@@ -309,6 +310,7 @@ fn evaluation_re_simulates_answers_through_the_simulator() {
     let out = t.path().join("eval");
     let e = model::evaluate(
         &EvalOptions {
+            only: Vec::new(),
             model: dir.clone(),
             data: preshape_data(),
             out: Some(out.clone()),
@@ -360,4 +362,29 @@ fn evaluation_re_simulates_answers_through_the_simulator() {
             row.index
         );
     }
+    // The machine's speed is recorded beside the answers: the reference run before and after.
+    let reference = e.summary.reference_sim_s;
+    assert!(reference.iter().all(|t| *t > 0.0), "{reference:?}");
+    // One target alone (`--only`) is answered exactly as within the whole run.
+    let second = e.rows[1].index;
+    let one = model::evaluate(
+        &EvalOptions {
+            only: vec![second],
+            model: dir.clone(),
+            data: preshape_data(),
+            out: None,
+            limit: Some(2),
+            preset: Some(Preset::Fast),
+            modes: vec![],
+            surrogate: None,
+            tandem: None,
+            k: 1,
+            refine: Default::default(),
+        },
+        &|_, _| {},
+    )
+    .expect("evaluates one target");
+    let rows = &one.modes[0].rows;
+    assert_eq!(rows.len(), 1);
+    assert_eq!((rows[0].index, rows[0].actual), (second, e.rows[1].actual));
 }

@@ -22,6 +22,10 @@ pub struct Args {
     /// Evaluate only the first N held-out targets.
     #[arg(long)]
     limit: Option<usize>,
+    /// Evaluate only the held-out targets with these sample indices (comma separated; the
+    /// rows' `index`), after `--limit`.
+    #[arg(long, value_delimiter = ',')]
+    only: Vec<usize>,
     /// Re-simulate at this preset instead of the dataset's.
     #[arg(long, value_parser = super::simulate::parse_preset)]
     preset: Option<Preset>,
@@ -61,6 +65,7 @@ pub fn run(a: Args) -> Result<()> {
         data: a.data,
         out: a.out,
         limit: a.limit,
+        only: a.only,
         preset: a.preset,
         modes: a.modes,
         surrogate: a.surrogate,

@@ -27,6 +27,9 @@ pub struct EvalOptions {
     pub out: Option<PathBuf>,
     /// Evaluate only the first N held-out targets.
     pub limit: Option<usize>,
+    /// Evaluate only the held-out targets with these sample indices (after `limit`), e.g. to
+    /// time one target at a time or look into one answer.
+    pub only: Vec<usize>,
     /// Re-simulate at this preset instead of the dataset's.
     pub preset: Option<Preset>,
     /// The modes to compare on the same targets (default: the plain MLP alone).
@@ -128,6 +131,12 @@ pub struct EvalSummary {
     pub rounds_per_query: f64,
     /// Root mean square parameter error per output (diagnostic).
     pub parameter_rmse: BTreeMap<String, Real>,
+    /// The machine's speed while the mode ran: the wall time (s) of one fixed simulation, the
+    /// contract's example scene with the dataset's method at the evaluation's preset, run
+    /// before the mode's queries and after them. Times from different runs compare only
+    /// through it: a shared machine's speed moves (here by up to 60% within a day).
+    #[serde(default)]
+    pub reference_sim_s: [f64; 2],
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -209,6 +218,9 @@ pub fn evaluate(
     if let Some(n) = opts.limit {
         samples.truncate(n);
     }
+    if !opts.only.is_empty() {
+        samples.retain(|s| opts.only.contains(&s.index));
+    }
     let schema = &ck.meta.schema;
     let queries: Vec<(Sample, Query)> = samples
         .into_iter()
@@ -239,7 +251,9 @@ pub fn evaluate(
         tandem: tandem.as_ref(),
     };
     let mut evaluations = Vec::new();
+    let reference = || reference_sim_s(ck.meta.dataset.method, preset);
     for mode in &modes {
+        let before = reference()?;
         let started = Instant::now();
         // One query at a time, so that each query's time is the latency a user sees (every
         // simulation runs on all cores by itself).
@@ -259,7 +273,8 @@ pub fn evaluate(
                 row
             })
             .collect();
-        let summary = summarise(&ck, opts, *mode, preset, &rows, query_time_us, started);
+        let mut summary = summarise(&ck, opts, *mode, preset, &rows, query_time_us, started);
+        summary.reference_sim_s = [before, reference()?];
         evaluations.push(Evaluation { summary, rows });
     }
     let comparison = Comparison { modes: evaluations };
@@ -277,6 +292,19 @@ pub fn evaluate(
         }
     }
     Ok(comparison)
+}
+
+/// Wall time (s) of the example scene simulated with `method` at `preset`: the evaluation's
+/// measure of the machine's speed.
+fn reference_sim_s(method: sim::scene::Method, preset: Preset) -> Result<f64, ModelError> {
+    let mut spec = sim::scene::parse_spec(sim::scene::EXAMPLE_SCENE_JSON)
+        .map_err(|e| ModelError::invalid("reference scene", e.to_string()))?;
+    spec.preset = Some(preset);
+    spec.numerics.method = method;
+    let t0 = Instant::now();
+    sim::run_spec(&spec, None)
+        .map_err(|e| ModelError::invalid("reference scene", e.to_string()))?;
+    Ok(t0.elapsed().as_secs_f64())
 }
 
 fn write_json<T: Serialize>(path: &Path, v: &T) -> Result<(), ModelError> {
@@ -438,6 +466,7 @@ fn summarise(
         time_per_query_s: rows.iter().map(|r| r.time_s).sum::<f64>() / n,
         median_time_s: quantile(&sorted(&|r| Some(r.time_s)), 0.5),
         rounds_per_query: rows.iter().map(|r| r.rounds as f64).sum::<f64>() / n,
+        reference_sim_s: [0.0; 2],
         parameter_rmse,
     }
 }
