@@ -387,4 +387,26 @@ fn evaluation_re_simulates_answers_through_the_simulator() {
     let rows = &one.modes[0].rows;
     assert_eq!(rows.len(), 1);
     assert_eq!((rows[0].index, rows[0].actual), (second, e.rows[1].actual));
+    // A sample that is not a held-out target is refused, naming the option.
+    let unknown = model::evaluate(
+        &EvalOptions {
+            only: vec![second, usize::MAX],
+            model: dir.clone(),
+            data: preshape_data(),
+            out: None,
+            limit: Some(2),
+            preset: Some(Preset::Fast),
+            modes: vec![],
+            surrogate: None,
+            tandem: None,
+            k: 1,
+            refine: Default::default(),
+        },
+        &|_, _| {},
+    )
+    .expect_err("not a held-out target");
+    assert!(
+        matches!(unknown, ModelError::Invalid { ref field, .. } if field == "only"),
+        "{unknown}"
+    );
 }

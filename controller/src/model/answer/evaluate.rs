@@ -220,6 +220,16 @@ pub fn evaluate(
     }
     if !opts.only.is_empty() {
         samples.retain(|s| opts.only.contains(&s.index));
+        if let Some(i) = opts
+            .only
+            .iter()
+            .find(|i| !samples.iter().any(|s| s.index == **i))
+        {
+            return Err(ModelError::invalid(
+                "only",
+                format!("sample {i} is not among the held-out targets evaluated (the rows' index, within --limit)"),
+            ));
+        }
     }
     let schema = &ck.meta.schema;
     let queries: Vec<(Sample, Query)> = samples
