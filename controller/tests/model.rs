@@ -299,6 +299,24 @@ fn corrupt_or_mismatched_checkpoints_are_refused() {
     );
 }
 
+/// The evaluation of the model in `dir` on the first two held-out preshape targets, proven at
+/// `fast`, restricted to the samples `only` (all when empty).
+fn fast_evaluation(dir: &Path, only: Vec<usize>, out: Option<PathBuf>) -> EvalOptions {
+    EvalOptions {
+        only,
+        model: dir.to_path_buf(),
+        data: preshape_data(),
+        out,
+        limit: Some(2),
+        preset: Some(Preset::Fast),
+        modes: vec![],
+        surrogate: None,
+        tandem: None,
+        k: 1,
+        refine: Default::default(),
+    }
+}
+
 /// Evaluation simulates each answer with the real simulator: the reported actual moment is
 /// what a direct simulation of the answer's scene gives, and the scene an answer is simulated
 /// in is the one the dataset simulated when the answer equals the dataset's own parameters.
@@ -309,19 +327,7 @@ fn evaluation_re_simulates_answers_through_the_simulator() {
     train_to(&dir, &preshape_data(), small(2, 4), None);
     let out = t.path().join("eval");
     let e = model::evaluate(
-        &EvalOptions {
-            only: Vec::new(),
-            model: dir.clone(),
-            data: preshape_data(),
-            out: Some(out.clone()),
-            limit: Some(2),
-            preset: Some(Preset::Fast),
-            modes: vec![],
-            surrogate: None,
-            tandem: None,
-            k: 1,
-            refine: Default::default(),
-        },
+        &fast_evaluation(&dir, Vec::new(), Some(out.clone())),
         &|_, _| {},
     )
     .expect("evaluates");
@@ -367,41 +373,14 @@ fn evaluation_re_simulates_answers_through_the_simulator() {
     assert!(reference.iter().all(|t| *t > 0.0), "{reference:?}");
     // One target alone (`--only`) is answered exactly as within the whole run.
     let second = e.rows[1].index;
-    let one = model::evaluate(
-        &EvalOptions {
-            only: vec![second],
-            model: dir.clone(),
-            data: preshape_data(),
-            out: None,
-            limit: Some(2),
-            preset: Some(Preset::Fast),
-            modes: vec![],
-            surrogate: None,
-            tandem: None,
-            k: 1,
-            refine: Default::default(),
-        },
-        &|_, _| {},
-    )
-    .expect("evaluates one target");
+    let one = model::evaluate(&fast_evaluation(&dir, vec![second], None), &|_, _| {})
+        .expect("evaluates one target");
     let rows = &one.modes[0].rows;
     assert_eq!(rows.len(), 1);
     assert_eq!((rows[0].index, rows[0].actual), (second, e.rows[1].actual));
     // A sample that is not a held-out target is refused, naming the option.
     let unknown = model::evaluate(
-        &EvalOptions {
-            only: vec![second, usize::MAX],
-            model: dir.clone(),
-            data: preshape_data(),
-            out: None,
-            limit: Some(2),
-            preset: Some(Preset::Fast),
-            modes: vec![],
-            surrogate: None,
-            tandem: None,
-            k: 1,
-            refine: Default::default(),
-        },
+        &fast_evaluation(&dir, vec![second, usize::MAX], None),
         &|_, _| {},
     )
     .expect_err("not a held-out target");

@@ -262,8 +262,9 @@ pub fn evaluate(
     };
     let mut evaluations = Vec::new();
     let reference = || reference_sim_s(ck.meta.dataset.method, preset);
+    // One reference run between two modes serves as the first's "after" and the next's "before".
+    let mut before = reference()?;
     for mode in &modes {
-        let before = reference()?;
         let started = Instant::now();
         // One query at a time, so that each query's time is the latency a user sees (every
         // simulation runs on all cores by itself).
@@ -284,7 +285,9 @@ pub fn evaluate(
             })
             .collect();
         let mut summary = summarise(&ck, opts, *mode, preset, &rows, query_time_us, started);
-        summary.reference_sim_s = [before, reference()?];
+        let after = reference()?;
+        summary.reference_sim_s = [before, after];
+        before = after;
         evaluations.push(Evaluation { summary, rows });
     }
     let comparison = Comparison { modes: evaluations };
