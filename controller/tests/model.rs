@@ -6,7 +6,7 @@
 use controller::dataset::read_dataset;
 use controller::model::{
     self, Answer, Checkpoint, EvalOptions, ModelError, Query, TrainConfig, TrainOptions,
-    TrainOutcome,
+    TrainOutcome, Truth,
 };
 use sim::scene::Preset;
 use std::path::{Path, PathBuf};
@@ -289,6 +289,7 @@ fn corrupt_or_mismatched_checkpoints_are_refused() {
             tandem: None,
             k: 1,
             refine: Default::default(),
+            truth: None,
         },
         &|_, _| {},
     )
@@ -314,6 +315,45 @@ fn fast_evaluation(dir: &Path, only: Vec<usize>, out: Option<PathBuf>) -> EvalOp
         tandem: None,
         k: 1,
         refine: Default::default(),
+        truth: None,
+    }
+}
+
+/// The finer truth simulates each chosen answer once more at the resolution it names: at the
+/// proof's own resolution it is the proof to the bit (proof error 0), at a finer one a run of
+/// its own whose distance from the proof and from the desired moment are both reported.
+#[test]
+fn evaluation_measures_answers_against_a_finer_truth() {
+    let t = tempfile::tempdir().expect("tmp");
+    let dir = t.path().join("m");
+    train_to(&dir, &preshape_data(), small(2, 4), None);
+    let ck = Checkpoint::load(&dir).expect("loads");
+    let (spacing, cfl) = Preset::Fast.settings_for(ck.meta.dataset.method);
+    let at = |truth: Truth| {
+        let opts = EvalOptions {
+            truth: Some(truth),
+            ..fast_evaluation(&dir, Vec::new(), None)
+        };
+        model::evaluate(&opts, &|_, _| {}).expect("evaluates").modes[0].clone()
+    };
+    let same = at(Truth { spacing, cfl });
+    for row in &same.rows {
+        assert!(row.actual.is_some(), "row {}", row.index);
+        assert_eq!(row.truth_actual, row.actual, "row {}", row.index);
+        assert_eq!(row.truth_rel_error, row.rel_error, "row {}", row.index);
+    }
+    let s = same.summary.truth.as_ref().expect("truth summary");
+    assert_eq!((s.simulated, s.median_proof_error), (2, 0.0));
+    let finer = at(Truth {
+        spacing: 0.7 * spacing,
+        cfl,
+    });
+    let s = finer.summary.truth.as_ref().expect("truth summary");
+    assert_eq!(s.simulated, 2);
+    assert!(s.median_proof_error > 0.0 && s.median_proof_error.is_finite(), "{s:?}");
+    for row in &finer.rows {
+        let (p, m) = (row.actual.expect("proof"), row.truth_actual.expect("truth"));
+        assert!(m.is_finite() && m != p, "row {}: {p} vs {m}", row.index);
     }
 }
 

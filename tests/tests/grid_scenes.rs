@@ -103,9 +103,11 @@ fn mirrored_scene_gives_the_opposite_moment_on_the_grid() {
     assert!((ta - tb).abs() <= 1e-6, "{ta} vs {tb}");
 }
 
-/// The surface-integral moment (eqs. 4.7-4.8) and the immersed-boundary forcing's moment are
-/// two independent estimates; at the standard grid they agree within 5% on the tilted pinch
-/// (measured 2.9% here; 4.2% and 0.6% on the offset tilted example at 5 and 3.5 mm).
+/// The immersed-boundary forcing's moment (the record on a fixed object) and the surface
+/// integral's (eqs. 4.7-4.8, the cross-check, whose cells are `cell_moments`) are two
+/// independent estimates; at the standard grid they agree within 5% on the tilted pinch
+/// (measured 2.9% here; 4.2% and 0.6% on the offset tilted example at 5 and 3.5 mm), and the
+/// cells sum to the cross-check.
 #[test]
 fn surface_and_forcing_moments_agree() {
     let r = run(grid(|s| {
@@ -113,8 +115,54 @@ fn surface_and_forcing_moments_agree() {
         s.preset = Some(sim::scene::Preset::Standard);
     }));
     let (m, x) = (r.moment_z, r.diagnostics.reaction_moment_z);
-    println!("surface moment {m:.5}, forcing moment {x:.5}");
+    println!("forcing moment {m:.5}, surface moment {x:.5}");
     assert!((m - x).abs() <= 0.05 * m.abs(), "{m} vs {x}");
+    let cells: f64 = r.cell_moments.iter().sum();
+    assert!((cells - x).abs() <= 1e-9 * x.abs().max(1e-12), "{cells} vs {x}");
+}
+
+/// A scene moved by a fraction of a cell is the same scene: its moment should not depend on
+/// where the outlines fall between grid points. An approach sample of the dataset (the study's
+/// `approach_sample_2`) at 5 mm, object and hand shifted together by 0, 1/4, 1/2 and 3/4 of a
+/// cell along the diagonal (the tank walls, 0.15 m away and more, stay): measured mean
+/// moments -0.1803, -0.1839, -0.1902 and -0.1863 N m/m from the forcing (the record), at most
+/// 2.7% from their mean, against -0.163, -0.245, -0.205 and -0.162 from the surface integral
+/// (up to 23%); at the end window -0.158, -0.169, -0.173 and -0.163 (4.7%) against -0.146,
+/// -0.192, -0.177 and -0.148 (16%). Required: the record's mean moment within 6% of the
+/// shifts' mean, and its end-window moment steadier than the surface integral's.
+#[test]
+fn a_sub_cell_shift_leaves_the_moment_of_record_alone() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let text = std::fs::read_to_string(root.join("examples/scenes/study_approach_sample_2.json"))
+        .expect("study scene");
+    let base = sim::scene::parse_spec(&text).expect("scene JSON");
+    let h = 0.005;
+    let (mut record, mut end, mut surface) = (Vec::new(), Vec::new(), Vec::new());
+    for quarter in 0..4 {
+        let mut spec = base.clone();
+        spec.fluid.spacing = h;
+        spec.numerics.cfl = Some(0.5);
+        let shift = 0.25 * quarter as f64 * h;
+        let o = spec.object.as_mut().expect("object");
+        o.center = [o.center[0] + shift, o.center[1] + shift];
+        let palm = &mut spec.hand.as_mut().expect("hand").palm.position;
+        *palm = [palm[0] + shift, palm[1] + shift];
+        let r = run(sim::Scene::check(&spec).expect("valid scene"));
+        record.push(r.mean_moment_z);
+        end.push(r.moment_z);
+        surface.push(r.diagnostics.reaction_moment_z);
+    }
+    let spread = |v: &[f64]| {
+        let mean = v.iter().sum::<f64>() / v.len() as f64;
+        v.iter().map(|x| (x / mean - 1.0).abs()).fold(0.0, f64::max)
+    };
+    let (a, e, b) = (spread(&record), spread(&end), spread(&surface));
+    println!(
+        "shifted by quarter cells: mean moments {record:?} (spread {a:.4}); end window {end:?} \
+         ({e:.4}), surface integral's {surface:?} ({b:.4})"
+    );
+    assert!(a <= 0.06, "mean moment spread {a}: {record:?}");
+    assert!(e < b, "end-window spread {e} vs the surface integral's {b}");
 }
 
 /// Serial and parallel runs give the same numbers bit for bit. At 5 mm cells the pressure

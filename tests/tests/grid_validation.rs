@@ -155,13 +155,15 @@ impl sim::grid::Solids for Cylinder {
 /// Re = 20, steady. Published: C_D in 5.57-5.59, C_L in 0.0104-0.0110 (C = 2 F / (rho U^2 D),
 /// U = 0.2 m/s the mean inflow). The band's relaxation time is the product's rule with the
 /// inflow's peak speed as the scale. At D / dx = 16:
-/// - the flow's momentum exchange with the cylinder (the immersed-boundary forcing, the
-///   cross-check) gives C_D within 2% (measured 5.476, 1.9% low; zeroth-order BDIM at this
-///   step gave 5.581, its band a little stiffer): the solver's forces are right;
-/// - the load of record, the surface integral of pressure and wall shear (eqs. 4.7-4.8), is
-///   first order in the cell size where viscous traction is a third of the drag: measured 5.421,
-///   2.8% low (5.32 with zeroth-order BDIM); bounded here at 6%. (At the scenes' Reynolds numbers pressure dominates and the two
-///   agree within a few per cent, `surface_and_forcing_moments_agree`.)
+/// - the flow's momentum exchange with the cylinder (the immersed-boundary forcing, a fixed
+///   object's load of record since 0.3.3) gives C_D within 2% (measured 5.476, 1.9% low;
+///   zeroth-order BDIM at this step gave 5.581, its band a little stiffer); issue 31's 1% at
+///   this cell is not met;
+/// - the surface integral of pressure and wall shear (eqs. 4.7-4.8, the cells' split and the
+///   cross-check) is first order in the cell size where viscous traction is a third of the
+///   drag: measured 5.421, 2.8% low (5.32 with zeroth-order BDIM); bounded here at 6%. (At the
+///   scenes' Reynolds numbers pressure dominates and the two agree within a few per cent,
+///   `surface_and_forcing_moments_agree`.)
 /// - the lift, 500 times smaller than the drag, converges slowly and has the wrong sign at 16
 ///   cells (measured -0.019 by the forcing, -0.006 by the surface; zeroth-order BDIM -0.033,
 ///   +0.028, +0.018 at 16, 24, 32 cells per diameter); only its size is bounded, under 1% of

@@ -10,7 +10,9 @@ mod answer;
 mod error;
 mod learn;
 
-pub use answer::evaluate::{evaluate, Comparison, EvalOptions, EvalRow, EvalSummary, Evaluation};
+pub use answer::evaluate::{
+    evaluate, Comparison, EvalOptions, EvalRow, EvalSummary, Evaluation, Truth, TruthSummary,
+};
 pub use answer::predict::Prediction;
 pub use answer::proof::{
     prove_scene, simulate_like_samples, Evaluated, Simulate, Simulated, Stop, MOMENT_FLOOR,

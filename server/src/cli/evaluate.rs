@@ -2,7 +2,7 @@
 //! answers for held-out targets and compare desired with actual moments.
 
 use anyhow::Result;
-use controller::model::{self, EvalOptions, Mode, RefineConfig};
+use controller::model::{self, EvalOptions, Mode, RefineConfig, Truth};
 use indicatif::{ProgressBar, ProgressStyle};
 use sim::scene::Preset;
 use std::path::PathBuf;
@@ -52,6 +52,15 @@ pub struct Args {
     /// Relative miss at which search+refine stops refining.
     #[arg(long, default_value_t = RefineConfig::default().rel_tolerance)]
     refine_tolerance: f64,
+    /// Also simulate each chosen answer at this finer cell or spacing (m) and measure it there:
+    /// the answers against a finer truth than their proof (e.g. 0.0025, half the grid
+    /// `standard` cell).
+    #[arg(long)]
+    truth_spacing: Option<f64>,
+    /// The CFL number of the truth runs (0.5 by default: the grid's moment moves by under 0.3%
+    /// from there to 0.125 at 2.5 mm, docs/accuracy/convergence).
+    #[arg(long, default_value_t = 0.5, requires = "truth_spacing")]
+    truth_cfl: f64,
 }
 
 fn parse_mode(s: &str) -> Result<Mode, String> {
@@ -77,6 +86,10 @@ pub fn run(a: Args) -> Result<()> {
             rel_tolerance: a.refine_tolerance,
             ..RefineConfig::default()
         },
+        truth: a.truth_spacing.map(|spacing| Truth {
+            spacing,
+            cfl: a.truth_cfl,
+        }),
     };
     let bar = ProgressBar::new(0);
     bar.set_style(

@@ -21,7 +21,7 @@ pub struct ConvergenceArgs {
     /// scenes of `examples/scenes/` (two dataset samples and two asymmetric pinches).
     #[arg(long, value_delimiter = ',')]
     scenes: Option<Vec<PathBuf>>,
-    /// Cell sizes (m), at least three. Default 0.01,0.007,0.005,0.0035,0.0025.
+    /// Cell sizes (m), at least three. Default 0.01,0.007,0.005,0.0035,0.0025,0.0018.
     #[arg(long, value_delimiter = ',')]
     spacings: Option<Vec<f64>>,
     /// CFL numbers, at least three. Default 0.5,0.25,0.125.
@@ -71,7 +71,7 @@ fn convergence(a: ConvergenceArgs) -> Result<()> {
     let spacings = a
         .spacings
         .clone()
-        .unwrap_or_else(|| vec![0.01, 0.007, 0.005, 0.0035, 0.0025]);
+        .unwrap_or_else(|| vec![0.01, 0.007, 0.005, 0.0035, 0.0025, 0.0018]);
     let cfls = a.cfls.clone().unwrap_or_else(|| vec![0.5, 0.25, 0.125]);
     let mut reports = Vec::new();
     for (name, json) in &scenes {

@@ -1,25 +1,33 @@
 //! The loads on the object from the grid's flow, two ways.
 //!
-//! **Surface integral (the load of record, thesis eqs. 4.7-4.8).** Each surface cell carries
-//! `F_c = int_c (-p n + tau n) ds` with `tau = rho nu (grad u + grad u^T)`, and
-//! `M = sum_c r x F_c`. The outline integral is taken as a volume integral over the cells near
-//! the surface against BDIM's smoothed surface delta, `ds -> delta(d) dA`, which is the
+//! **Immersed-boundary forcing (the totals of record).** The blend's velocity change on the
+//! faces the object owns, times `rho dA / dt`, is the force the object exerts on the water
+//! (BDIM's momentum exchange, as the pair reactions are SPH's); its negative is the fluid's load
+//! on the object, pressure and viscous traction together. It is the discrete momentum balance
+//! itself: it needs no surface, no normal and no pressure interpolation. It is the record of a
+//! fixed object's force and moment because it is the estimate that depends least on where the
+//! outline falls between grid points. A free object is still moved by (and reports) the surface
+//! integral: the forcing's share for the water held inside it weighs that water by `1 - w`,
+//! which follows the band's stiffness, so its buoyancy came out a few per cent light (a light
+//! free circle under a body force: 0.0799 m/s at 5 mm after 0.1 s, under the confined ideal's
+//! 0.0845-0.0876, where the surface integral gives 0.0826). Measured on a dataset approach scene at
+//! 5 mm cells, the scene shifted by 0, 1/4, 1/2 and 3/4 of a cell along the diagonal: mean
+//! moment -0.180, -0.184, -0.190, -0.186 N m/m from the forcing against -0.163, -0.245, -0.205,
+//! -0.162 from the surface integral; the forcing's ladder from 7 to 1.25 mm stays within 4% of
+//! -0.184 where the surface integral's spans 25%.
+//!
+//! **Surface integral (the cells' shares, and the cross-check, thesis eqs. 4.7-4.8).** Each
+//! surface cell carries `F_c = int_c (-p n + tau n) ds` with `tau = rho nu (grad u + grad u^T)`,
+//! and `M = sum_c r x F_c`. The outline integral is taken as a volume integral over the cells
+//! near the surface against BDIM's smoothed surface delta, `ds -> delta(d) dA`, which is the
 //! same smoothing the immersed boundary applies to the flow; each grid cell's share goes to the
 //! surface cell of its closest outline point, with its moment arm from that point. The wall
 //! shear is taken from two probes just outside the band (one and two cells beyond it), fitting
 //! `u_t = a s + b s^2` with no slip at the surface: inside the band the velocity is the blended
-//! one and its gradient there would be half the wall's (measured: Schafer & Turek's drag 20% low
-//! that way, 4.7% low with the probes, at 16 cells per diameter). At the scenes' Reynolds
-//! numbers, where pressure dominates, it agrees with the forcing within a few per cent and
-//! converges fastest with the cell size.
-//!
-//! **Immersed-boundary forcing (the cross-check).** The blend's velocity change on the faces the
-//! object owns, times `rho dA / dt`, is the force the object exerts on the water (BDIM's
-//! momentum exchange, as the pair reactions are SPH's); its negative is the fluid's load on the
-//! object, pressure and viscous traction together. It needs no surface, no normal and no
-//! pressure interpolation, and it reproduces Schafer & Turek's drag to 0.05% (tested). It is not
-//! the record because it cannot be split by surface cell: inside the body the forcing carries
-//! the pressure's gradient, whose share near each cell is not that cell's `-p n`.
+//! one and its gradient there would be half the wall's. The forcing cannot be split by surface
+//! cell this way: inside the body it carries the pressure's gradient, whose share near each cell
+//! is not that cell's `-p n`; so `cell_moments` and `cell_forces` are the surface integral's,
+//! and on the grid they sum to the cross-check, not to the totals of record.
 
 use super::field::Layout;
 use super::flow::Flow;

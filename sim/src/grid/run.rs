@@ -541,10 +541,26 @@ impl Solver for GridSimulation {
             }
             let rigid = s.free.as_ref().map(|b| b.rigid_motion());
             let (loads, cross_check) = match (&s.scene.object, &s.surface) {
-                (Some(o), Some(surf)) => (
-                    surf.surface_loads(&s.flow),
-                    super::loads::object_forcing_load(&s.flow, o, dt, rigid).1,
-                ),
+                (Some(o), Some(surf)) => {
+                    let surface = surf.surface_loads(&s.flow);
+                    let (force, moment) = super::loads::object_forcing_load(&s.flow, o, dt, rigid);
+                    if s.free.is_some() {
+                        // A free object is moved by, and reports, the surface integral.
+                        (surface, moment)
+                    } else {
+                        // A fixed object's totals of record are the forcing's, its cells'
+                        // shares the surface integral's (loads.rs says why).
+                        let cross_check = surface.moment;
+                        (
+                            Loads {
+                                force,
+                                moment,
+                                ..surface
+                            },
+                            cross_check,
+                        )
+                    }
+                }
                 _ => (Loads::default(), 0.0),
             };
             if let (Some(b), Some(o)) = (s.free.as_mut(), s.scene.object.as_ref()) {

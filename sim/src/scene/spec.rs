@@ -431,15 +431,17 @@ impl Preset {
 }
 
 /// SPH: the larger of the two committed comparisons (`docs/accuracy/both/`, the unequal-speed
-/// pinch, and `docs/accuracy/both-tilted/`, the tilted pinch) against the converged grid (its
-/// finest run, 1.8 mm cells; its three finest runs scatter by +-2.7% and +-2.0% on the mean
-/// moment), as (mean moment, end-window moment), for the ladder's run at the preset's spacing.
+/// pinch, and `docs/accuracy/both-tilted/`, the tilted pinch) against the finest grid run
+/// (1.8 mm cells; re-run 2026-12-19 with the forcing's moment as the grid's record, its three
+/// finest runs give -0.0741, -0.0749, -0.0757 and -0.1325, -0.1345, -0.1415 N m/m, still rising
+/// from below: a reference a few per cent short of converged), as (mean moment, end-window
+/// moment), for the ladder's run at the preset's spacing.
 /// Before the grid existed they were measured against SPH's own finest run (`docs/accuracy/`,
 /// `docs/accuracy/tilted/`), which is not converged. The test
 /// `every_preset_reports_the_error_its_study_measured` reads them back from the studies.
-const SPH_FAST_ERR: (Real, Real) = (0.2597, 0.3672);
-const SPH_STANDARD_ERR: (Real, Real) = (0.2544, 0.3106);
-const SPH_ACCURATE_ERR: (Real, Real) = (0.3331, 0.8665);
+const SPH_FAST_ERR: (Real, Real) = (0.25, 0.3805);
+const SPH_STANDARD_ERR: (Real, Real) = (0.2737, 0.3038);
+const SPH_ACCURATE_ERR: (Real, Real) = (0.3537, 0.8652);
 /// Grid presets `(cell size m, CFL)`.
 const GRID_FAST: (Real, Real) = (0.01, 0.5);
 const GRID_STANDARD: (Real, Real) = (0.005, 0.5);
@@ -448,16 +450,16 @@ const GRID_ACCURATE: (Real, Real) = (0.0035, 0.5);
 pub const GRID_STUDY: &str = "docs/accuracy/convergence/convergence.md";
 /// The largest relative uncertainty of the two-way study's estimates of the converged mean
 /// moment over its scenes.
-const GRID_REFERENCE_UNCERTAINTY: Real = 0.2715;
+const GRID_REFERENCE_UNCERTAINTY: Real = 0.1792;
 /// Grid: measured by `preshape study convergence` (`docs/accuracy/convergence/`: four scenes,
-/// two of them dataset samples, at cells 10 to 2.5 mm and CFL 0.5, 0.25 and 0.125), the largest
+/// two of them dataset samples, at cells 10 to 1.8 mm and CFL 0.5, 0.25 and 0.125), the largest
 /// over the scenes of the run at the preset's cell and CFL against the Richardson estimate, as
-/// (mean moment, end-window moment). Until 0.3.2 they were measured against the finest run of
-/// a ladder refined at a fixed CFL of 0.5, whose step-dependent band cancelled part of the
-/// error in space (`standard` said 1.8%).
-const GRID_FAST_ERR: (Real, Real) = (0.4234, 0.2981);
-const GRID_STANDARD_ERR: (Real, Real) = (0.1144, 0.3239);
-const GRID_ACCURATE_ERR: (Real, Real) = (0.0995, 0.0804);
+/// (mean moment, end-window moment), the forcing's moment being the record. Until 0.3.2 they
+/// were measured against the finest run of a ladder refined at a fixed CFL of 0.5, whose
+/// step-dependent band cancelled part of the error in space (`standard` said 1.8%).
+const GRID_FAST_ERR: (Real, Real) = (0.2991, 0.3202);
+const GRID_STANDARD_ERR: (Real, Real) = (0.1418, 0.2033);
+const GRID_ACCURATE_ERR: (Real, Real) = (0.0485, 0.0445);
 
 /// Numerical settings; every one has a physically chosen default.
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]

@@ -5,7 +5,7 @@
 //! moment from other joint angles is a right answer.
 
 use super::proof::{simulate_like_samples, MOMENT_FLOOR};
-use super::recommend::{recommend, Mode, Models, Recommendation, Settings};
+use super::recommend::{answer_of, recommend, Mode, Models, Recommendation, Settings};
 use super::refine::RefineConfig;
 use crate::dataset::{read_dataset, Sample};
 use crate::model::error::ModelError;
@@ -42,6 +42,40 @@ pub struct EvalOptions {
     pub k: usize,
     /// Budget and limits of `search+refine`.
     pub refine: RefineConfig,
+    /// A finer resolution to measure the chosen answers against, besides their proof.
+    pub truth: Option<Truth>,
+}
+
+/// The resolution of the finer truth an evaluation measures the answers against: each chosen
+/// answer is simulated once more there, and its moment there is compared with the desired one.
+/// A proof measures an answer at the resolution it was found at; the truth says how far that
+/// resolution's own error carries the answer from what a converged simulation would give.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Truth {
+    /// Cell size or particle spacing (m).
+    pub spacing: Real,
+    pub cfl: Real,
+}
+
+/// The answers against the finer truth.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TruthSummary {
+    pub spacing: Real,
+    pub cfl: Real,
+    /// Answers simulated at the truth's resolution.
+    pub simulated: usize,
+    /// `|truth - desired| / |desired|` over the targets above the moment floor.
+    pub median_rel_error: Real,
+    pub p95_rel_error: Real,
+    pub within_5pct: Real,
+    pub within_10pct: Real,
+    pub direction_agreement: Real,
+    /// How far the proofs are from the truth, `|proof - truth| / |truth|` (median, p95): the
+    /// proof's resolution error on these answers.
+    pub median_proof_error: Real,
+    pub p95_proof_error: Real,
+    /// Mean wall time of a truth run (s).
+    pub sim_wall_time_s: f64,
 }
 
 /// One held-out target, as in the thesis's tables 5.1 and 5.3.
@@ -85,6 +119,16 @@ pub struct EvalRow {
     /// What the refinement did (`search+refine`).
     #[serde(default)]
     pub refine: Option<super::refine::RefineReport>,
+    /// The chosen answer simulated at the evaluation's finer truth (`--truth-spacing`), when
+    /// asked for and simulated.
+    #[serde(default)]
+    pub truth_actual: Option<Real>,
+    #[serde(default)]
+    pub truth_rel_error: Option<Real>,
+    #[serde(default)]
+    pub truth_direction_agrees: Option<bool>,
+    #[serde(default)]
+    pub truth_wall_time_s: Option<f64>,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -137,6 +181,9 @@ pub struct EvalSummary {
     /// through it: a shared machine's speed moves (here by up to 60% within a day).
     #[serde(default)]
     pub reference_sim_s: [f64; 2],
+    /// The answers against a finer truth than their proof, when asked for.
+    #[serde(default)]
+    pub truth: Option<TruthSummary>,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -276,7 +323,20 @@ pub fn evaluate(
                     ..Settings::new(*mode, opts.k.max(1), preset)
                 };
                 let r = recommend(models, q, &settings, &simulate);
-                let row = eval_row(&ck, sample, q, r);
+                let truth = match (&r, opts.truth) {
+                    (Ok(r), Some(t)) => {
+                        let mut spec = ck.scene_for(q, &answer_of(&r.best().candidate), preset);
+                        spec.preset = None;
+                        spec.fluid.spacing = t.spacing;
+                        spec.numerics.cfl = Some(t.cfl);
+                        Some(simulate(spec, None))
+                    }
+                    _ => None,
+                };
+                let mut row = eval_row(&ck, sample, q, r);
+                if let Some(t) = truth {
+                    add_truth(&mut row, &t);
+                }
                 progress(
                     done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1,
                     total,
@@ -285,6 +345,7 @@ pub fn evaluate(
             })
             .collect();
         let mut summary = summarise(&ck, opts, *mode, preset, &rows, query_time_us, started);
+        summary.truth = opts.truth.map(|t| summarise_truth(t, &rows));
         let after = reference()?;
         summary.reference_sim_s = [before, after];
         before = after;
@@ -360,6 +421,10 @@ fn eval_row(
         tried: Vec::new(),
         tried_wall_s: Vec::new(),
         refine: None,
+        truth_actual: None,
+        truth_rel_error: None,
+        truth_direction_agrees: None,
+        truth_wall_time_s: None,
     };
     let r = match recommendation {
         Ok(r) => r,
@@ -395,6 +460,57 @@ fn eval_row(
         }
     }
     row
+}
+
+/// Records the chosen answer's run at the finer truth in its row.
+fn add_truth(row: &mut EvalRow, truth: &super::proof::Simulated) {
+    row.truth_wall_time_s = Some(truth.wall_time_s);
+    let Some(m) = truth.moment_z.filter(|_| truth.stable == Some(true)) else {
+        return;
+    };
+    row.truth_actual = Some(m);
+    if row.desired.abs() >= MOMENT_FLOOR {
+        row.truth_rel_error = Some((m - row.desired).abs() / row.desired.abs());
+        row.truth_direction_agrees = Some(m.signum() == row.desired.signum());
+    }
+}
+
+fn summarise_truth(t: Truth, rows: &[EvalRow]) -> TruthSummary {
+    let sorted = |f: &dyn Fn(&EvalRow) -> Option<Real>| {
+        let mut v: Vec<Real> = rows.iter().filter_map(f).collect();
+        v.sort_by(|a, b| a.total_cmp(b));
+        v
+    };
+    let rel = sorted(&|r| r.truth_rel_error);
+    let proof = sorted(&|r| {
+        let (p, t) = (r.actual?, r.truth_actual?);
+        (t.abs() >= MOMENT_FLOOR).then(|| (p - t).abs() / t.abs())
+    });
+    // Targets above the floor; an answer with no truth run counts as a miss.
+    let n_rel = rows
+        .iter()
+        .filter(|r| r.desired.abs() >= MOMENT_FLOOR)
+        .count()
+        .max(1) as Real;
+    let share = |x: Real| rel.iter().filter(|e| **e <= x).count() as Real / n_rel;
+    let walls: Vec<f64> = rows.iter().filter_map(|r| r.truth_wall_time_s).collect();
+    TruthSummary {
+        spacing: t.spacing,
+        cfl: t.cfl,
+        simulated: rows.iter().filter(|r| r.truth_actual.is_some()).count(),
+        median_rel_error: quantile(&rel, 0.5),
+        p95_rel_error: quantile(&rel, 0.95),
+        within_5pct: share(0.05),
+        within_10pct: share(0.10),
+        direction_agreement: rows
+            .iter()
+            .filter(|r| r.truth_direction_agrees == Some(true))
+            .count() as Real
+            / n_rel,
+        median_proof_error: quantile(&proof, 0.5),
+        p95_proof_error: quantile(&proof, 0.95),
+        sim_wall_time_s: walls.iter().sum::<f64>() / walls.len().max(1) as f64,
+    }
 }
 
 fn summarise(
@@ -480,6 +596,7 @@ fn summarise(
         median_time_s: quantile(&sorted(&|r| Some(r.time_s)), 0.5),
         rounds_per_query: rows.iter().map(|r| r.rounds as f64).sum::<f64>() / n,
         reference_sim_s: [0.0; 2],
+        truth: None,
         parameter_rmse,
     }
 }

@@ -168,7 +168,7 @@ fn shortest_first(
     shorter.into_iter().chain(rest).map(|(_, c)| c).collect()
 }
 
-fn answer_of(c: &Candidate) -> Answer {
+pub(super) fn answer_of(c: &Candidate) -> Answer {
     Answer {
         outputs: c.outputs.clone(),
         hand: c.hand.clone(),
