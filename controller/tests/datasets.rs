@@ -92,12 +92,20 @@ fn kill_and_resume_equals_an_uninterrupted_run() {
         .expect("open");
     std::io::Write::write_all(&mut f, b"{\"index\": 4, \"feat").expect("write");
     drop(f);
-    let m = dataset::generate(&opts(d, &resumed, None, None), &|_, _| {}).expect("resumes");
+    let first_wall = m.timing.wall_time_s;
+    let m = dataset::generate(&opts(d.clone(), &resumed, None, None), &|_, _| {}).expect("resumes");
     assert!(m.complete);
     assert!(
         samples_bytes(&whole) == samples_bytes(&resumed),
         "resumed file differs"
     );
+    // The timing is both runs': every sample simulated once, the first run's time kept.
+    assert_eq!(m.timing.simulated, 8);
+    assert!(m.timing.wall_time_s > first_wall, "{:?}", m.timing);
+    // Rerunning a complete dataset simulates nothing and keeps its timing.
+    let again = dataset::generate(&opts(d, &resumed, None, None), &|_, _| {}).expect("reruns");
+    assert_eq!(again.timing.simulated, 8);
+    assert!(again.timing.wall_time_s >= m.timing.wall_time_s, "{:?}", again.timing);
 }
 
 #[test]
@@ -120,6 +128,14 @@ fn shards_merge_into_the_unsharded_file() {
     let refs: Vec<&Path> = shards.iter().map(|p| p.as_path()).collect();
     let m = dataset::merge(&refs, &merged).expect("merges");
     assert_eq!(m.sample_count, 7);
+    // The merged timing is the shards' together, not the first shard's.
+    let parts: Vec<dataset::Manifest> = shards
+        .iter()
+        .map(|d| dataset::read_dataset(d).expect("shard").0)
+        .collect();
+    let wall: f64 = parts.iter().map(|p| p.timing.wall_time_s).sum();
+    assert_eq!(m.timing.simulated, 7);
+    assert!((m.timing.wall_time_s - wall).abs() <= 1e-12 * wall, "{:?}", m.timing);
     assert!(
         samples_bytes(&whole) == samples_bytes(&merged),
         "merged shards differ from the unsharded file"

@@ -1,4 +1,5 @@
-# One dataset in 16 shards as a Kubernetes Indexed Job, then a merge Job.
+# One dataset in 16 shards as a Kubernetes Indexed Job, then a merge Job: the preshape map's
+# grid `standard` design of 4,400 samples that the project ships (the name says method and preset).
 #
 #   kubectl apply -f deploy/kubernetes/generate.yaml
 #   kubectl wait --for=condition=complete job/preshape-generate --timeout=6h
@@ -25,9 +26,9 @@ spec:
           command: ["sh", "-c"]
           args:
             - >-
-              preshape generate --map preshape --samples 20000 --seed 2026 --preset fast
+              preshape generate --map preshape --samples 4400 --seed 2026 --method grid --preset standard
               --shard "$JOB_COMPLETION_INDEX/16"
-              --out "/data/preshape-fast-20000/shards/$JOB_COMPLETION_INDEX"
+              --out "/data/preshape-grid-standard-4400/shards/$JOB_COMPLETION_INDEX"
           env:
             - name: RAYON_NUM_THREADS
               value: "4"

@@ -14,8 +14,8 @@ spec:
           command: ["sh", "-c"]
           args:
             - >-
-              preshape dataset merge /data/preshape-fast-20000/shards/* --out /data/preshape-fast-20000
-              && preshape dataset info /data/preshape-fast-20000 > /data/preshape-fast-20000/info.json
+              preshape dataset merge /data/preshape-grid-standard-4400/shards/* --out /data/preshape-grid-standard-4400
+              && preshape dataset info /data/preshape-grid-standard-4400 > /data/preshape-grid-standard-4400/info.json
           volumeMounts:
             - { name: data, mountPath: /data }
       volumes:

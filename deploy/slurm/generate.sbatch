@@ -1,25 +1,35 @@
 #!/usr/bin/env bash
-# One dataset in N shards as a Slurm array, then a merge that waits for all of them:
+# One share of one dataset's design; run as an array whose task ids are the shard indices, with
+# the design's shard count in SHARDS (the same for every submission of the dataset):
 #
-#   sbatch --array=0-15 deploy/slurm/generate.sbatch          # the shards
-#   sbatch --dependency=afterok:<array job id> deploy/slurm/merge.sbatch
+#   deploy/slurm/submit.sh                          # all shards, then the merge (see there)
+#   SHARDS=8 sbatch --array=0-7 deploy/slurm/generate.sbatch
+#   SHARDS=8 sbatch --array=3 deploy/slurm/generate.sbatch   # shard 3 again: it resumes
 #
-# Every shard computes the samples k with k mod N = I of the same seeded design, so the merge
-# is byte for byte what one machine would have written. A shard killed by the scheduler
-# resumes where it stopped when resubmitted (same command, same --out).
+# Every shard computes the samples k with k mod SHARDS = I of the same seeded design, so the
+# merge is byte for byte what one machine would have written. A shard that was killed, cancelled
+# or requeued resumes where it stopped when it runs again (same SHARDS, same --out); a complete
+# one simulates nothing and keeps its samples and timing.
 #SBATCH --job-name=preshape-generate
-#SBATCH --cpus-per-task=8
+#SBATCH --cpus-per-task=2
 #SBATCH --time=04:00:00
-#SBATCH --output=logs/generate-%A_%a.out
+#SBATCH --output=preshape-generate-%A_%a.out
 set -euo pipefail
 
 MAP=${MAP:-preshape}
-SAMPLES=${SAMPLES:-20000}
+METHOD=${METHOD:-grid}
+PRESET=${PRESET:-standard}
+SAMPLES=${SAMPLES:-4400}
 SEED=${SEED:-2026}
-PRESET=${PRESET:-fast}
-SHARDS=${SLURM_ARRAY_TASK_COUNT:?run as an array job}
-DATA=${DATA:-$PWD/datasets/$MAP-$PRESET-$SAMPLES}
+SHARDS=${SHARDS:?set SHARDS to the number of shards of the design (the array task ids are the shard indices)}
+DATA=${DATA:-$PWD/datasets/$MAP-$METHOD-$PRESET-$SAMPLES}
+SHARD=${SLURM_ARRAY_TASK_ID:?run as an array job: sbatch --array=I or I-J}
+PRESHAPE=${PRESHAPE:-preshape}
 
+if [ "$SHARD" -ge "$SHARDS" ]; then
+  echo "array task $SHARD is not a shard of $SHARDS (ids 0-$((SHARDS - 1)))" >&2
+  exit 2
+fi
 export RAYON_NUM_THREADS=${SLURM_CPUS_PER_TASK:-1}
-preshape generate --map "$MAP" --samples "$SAMPLES" --seed "$SEED" --preset "$PRESET" \
-  --shard "$SLURM_ARRAY_TASK_ID/$SHARDS" --out "$DATA/shards/$SLURM_ARRAY_TASK_ID"
+"$PRESHAPE" generate --map "$MAP" --samples "$SAMPLES" --seed "$SEED" --method "$METHOD" \
+  --preset "$PRESET" --shard "$SHARD/$SHARDS" --out "$DATA/shards/$SHARD"

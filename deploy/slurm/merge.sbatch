@@ -1,15 +1,21 @@
 #!/usr/bin/env bash
-# Joins the shards of deploy/slurm/generate.sbatch (same MAP, SAMPLES, SEED, PRESET).
+# Joins the shards of deploy/slurm/generate.sbatch (same MAP, METHOD, PRESET, SAMPLES, DATA).
+# Submit it with --dependency=afterany on the array (deploy/slurm/submit.sh does): it runs once
+# every shard has ended, however they ended, and the merge itself refuses shards that do not
+# cover the design exactly once, naming the first missing sample. (afterok never fires after a
+# shard was cancelled and requeued, even when the requeued run completed it.)
 #SBATCH --job-name=preshape-merge
 #SBATCH --cpus-per-task=1
 #SBATCH --time=00:30:00
-#SBATCH --output=logs/merge-%j.out
+#SBATCH --output=preshape-merge-%j.out
 set -euo pipefail
 
 MAP=${MAP:-preshape}
-SAMPLES=${SAMPLES:-20000}
-PRESET=${PRESET:-fast}
-DATA=${DATA:-$PWD/datasets/$MAP-$PRESET-$SAMPLES}
+METHOD=${METHOD:-grid}
+PRESET=${PRESET:-standard}
+SAMPLES=${SAMPLES:-4400}
+DATA=${DATA:-$PWD/datasets/$MAP-$METHOD-$PRESET-$SAMPLES}
+PRESHAPE=${PRESHAPE:-preshape}
 
-preshape dataset merge "$DATA"/shards/* --out "$DATA"
-preshape dataset info "$DATA" > "$DATA/info.json"
+"$PRESHAPE" dataset merge "$DATA"/shards/* --out "$DATA"
+"$PRESHAPE" dataset info "$DATA" > "$DATA/info.json"

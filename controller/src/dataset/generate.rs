@@ -12,6 +12,9 @@ use sim::result::EndReason;
 use sim::scene::SceneSpec;
 use sim::units::Real;
 use sim::{SimError, SimResult};
+
+/// How often a running generation records its time so far in the manifest.
+const TIMING_CHECKPOINT: std::time::Duration = std::time::Duration::from_secs(5);
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -194,6 +197,8 @@ pub fn generate(opts: &GenerateOptions, progress: Progress) -> Result<Manifest, 
     };
     let samples_path = out.join("samples.jsonl");
     if let Ok(old) = Manifest::read(out) {
+        // A resumed run adds its time to the runs before it.
+        manifest.timing = old.timing.plus(0.0, 0, manifest.timing.threads);
         if old.design() != manifest.design()
             || old.shard != manifest.shard
             || old.generator_version != manifest.generator_version
@@ -221,6 +226,8 @@ pub fn generate(opts: &GenerateOptions, progress: Progress) -> Result<Manifest, 
         .open(&samples_path)
         .map_err(|e| DatasetError::io(&samples_path, e))?;
     let t0 = Instant::now();
+    let run_timing = manifest.timing.clone();
+    let mut last_checkpoint = t0;
     let todo: Vec<usize> = indices[done.len()..].to_vec();
     let limit = opts.stop_after.unwrap_or(usize::MAX).min(todo.len());
     let mut simulated = 0;
@@ -272,6 +279,18 @@ pub fn generate(opts: &GenerateOptions, progress: Progress) -> Result<Manifest, 
                 simulated += 1;
                 done.push(sample);
                 progress(done.len(), indices.len());
+                // The time so far goes into the manifest every few seconds, so that a run
+                // killed by a scheduler still counts in the shard's timing when it resumes.
+                if last_checkpoint.elapsed() >= TIMING_CHECKPOINT {
+                    last_checkpoint = Instant::now();
+                    let mut m = manifest.clone();
+                    m.timing = run_timing.plus(t0.elapsed().as_secs_f64(), simulated, 0);
+                    if let Err(e) = m.write(out) {
+                        written = Err(e);
+                        stop.store(true, Ordering::Relaxed);
+                        break;
+                    }
+                }
             }
         }
     });
@@ -283,13 +302,7 @@ pub fn generate(opts: &GenerateOptions, progress: Progress) -> Result<Manifest, 
     manifest.complete = done.len() == indices.len();
     manifest.samples_sha256 = sha256_hex(&bytes);
     manifest.counts = Counts::of(&done);
-    manifest.timing.wall_time_s = wall;
-    manifest.timing.simulated = simulated;
-    manifest.timing.samples_per_minute = if wall > 0.0 {
-        60.0 * simulated as f64 / wall
-    } else {
-        0.0
-    };
+    manifest.timing = run_timing.plus(wall, simulated, 0);
     manifest.write(out)?;
     Ok(manifest)
 }

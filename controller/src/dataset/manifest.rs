@@ -49,12 +49,34 @@ impl Counts {
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Timing {
-    /// Wall time of the generating run (the last one, if it was resumed) (s).
+    /// Wall time of the runs that simulated the samples (s): every run of a resumed shard
+    /// added, and for a merged dataset the sum over its shards (machine time, not the time the
+    /// shards took side by side). (Until 0.3.3 a shard kept its last run's alone, zero after a
+    /// rerun that found it complete, and a merge copied the first shard's.)
     pub wall_time_s: Real,
-    /// Samples simulated in that run.
+    /// Samples those runs simulated.
     pub simulated: usize,
+    /// `60 simulated / wall_time_s`: the rate of one process with `threads` threads.
     pub samples_per_minute: Real,
+    /// Threads of the run (for a merge, the most any shard used).
     pub threads: usize,
+}
+
+impl Timing {
+    /// This timing with a run of `wall` seconds that simulated `simulated` samples added.
+    pub fn plus(&self, wall: Real, simulated: usize, threads: usize) -> Timing {
+        let (wall, simulated) = (self.wall_time_s + wall, self.simulated + simulated);
+        Timing {
+            wall_time_s: wall,
+            simulated,
+            samples_per_minute: if wall > 0.0 {
+                60.0 * simulated as Real / wall
+            } else {
+                0.0
+            },
+            threads: self.threads.max(threads),
+        }
+    }
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -195,6 +217,15 @@ pub fn merge(dirs: &[&Path], out: &Path) -> Result<Manifest, DatasetError> {
         parts.push(read_dataset(d)?);
     }
     let first = parts[0].0.clone();
+    let zero = Timing {
+        wall_time_s: 0.0,
+        simulated: 0,
+        samples_per_minute: 0.0,
+        threads: 0,
+    };
+    let timing = parts.iter().fold(zero, |t, (m, _)| {
+        t.plus(m.timing.wall_time_s, m.timing.simulated, m.timing.threads)
+    });
     for (m, _) in &parts {
         if m.design() != first.design() || m.generator_version != first.generator_version {
             return Err(DatasetError::invalid(
@@ -240,6 +271,7 @@ pub fn merge(dirs: &[&Path], out: &Path) -> Result<Manifest, DatasetError> {
         complete: true,
         samples_sha256: sha256_hex(text.as_bytes()),
         counts: Counts::of(&samples),
+        timing,
         command: format!("preshape dataset merge ... --out {}", out.display()),
         ..first
     };
