@@ -78,19 +78,28 @@ fi
 export MAP=approach PRESET=fast SAMPLES=${SAMPLES:-300} SHARDS=2 CPUS=1
 fail() { echo "FAIL: $*" >&2; exit 1; }
 wait_for() { while squeue -h -j "$1" 2>/dev/null | grep -q .; do sleep 2; done; }
+# submit.sh with these arguments; sets $shards and $merge to the two job ids.
+submit() {
+  local out
+  out=$("$repo/deploy/slurm/submit.sh" "$@")
+  echo "$out"
+  shards=$(echo "$out" | sed -n 's/^shards: job \([0-9]*\).*/\1/p')
+  merge=$(echo "$out" | sed -n 's/.*merge: job \([0-9]*\).*/\1/p')
+}
+# Stops shard 1 with `$1` (scontrol requeue, scancel) once it has written a few samples.
+stop_shard_1() {
+  until [ -s "$DATA/shards/1/samples.jsonl" ]; do sleep 1; done
+  sleep 3
+  $1 "${shards}_1"
+  wait_for "$shards"; wait_for "$merge"
+}
 
 # 2. Requeue shard 1 while it runs: it resumes, the merge waits for it and succeeds.
 export SEED=8
 data=$PWD/datasets/$MAP-grid-$PRESET-$SAMPLES-requeue
 export DATA=$data
-out=$("$repo/deploy/slurm/submit.sh")
-echo "$out"
-shards=$(echo "$out" | sed -n 's/^shards: job \([0-9]*\).*/\1/p')
-merge=$(echo "$out" | sed -n 's/.*merge: job \([0-9]*\).*/\1/p')
-until [ -s "$data/shards/1/samples.jsonl" ]; do sleep 1; done
-sleep 3
-scontrol requeue "${shards}_1"
-wait_for "$shards"; wait_for "$merge"
+submit
+stop_shard_1 "scontrol requeue"
 grep -q "merged 2 shards: $SAMPLES samples" "logs/preshape-merge-$merge.out" \
   || fail "the merge after a requeued shard: $(cat "logs/preshape-merge-$merge.out")"
 echo "ok: a requeued shard resumed and the merge waited for it"
@@ -99,23 +108,13 @@ echo "ok: a requeued shard resumed and the merge waited for it"
 export SEED=7
 data=$PWD/datasets/$MAP-grid-$PRESET-$SAMPLES
 export DATA=$data
-out=$("$repo/deploy/slurm/submit.sh")
-echo "$out"
-shards=$(echo "$out" | sed -n 's/^shards: job \([0-9]*\).*/\1/p')
-merge=$(echo "$out" | sed -n 's/.*merge: job \([0-9]*\).*/\1/p')
-# Cancel shard 1 once it has written a few samples.
-until [ -s "$data/shards/1/samples.jsonl" ]; do sleep 1; done
-sleep 3
-scancel "${shards}_1"
-wait_for "$shards"; wait_for "$merge"
+submit
+stop_shard_1 scancel
 grep -q "shards/1: the dataset is incomplete" "logs/preshape-merge-$merge.out" \
   || fail "the merge after a cancelled shard did not name it: $(cat "logs/preshape-merge-$merge.out")"
 echo "ok: the merge ran after the cancelled shard and named it"
 
-out=$("$repo/deploy/slurm/submit.sh" --array=1)
-echo "$out"
-shards=$(echo "$out" | sed -n 's/^shards: job \([0-9]*\).*/\1/p')
-merge=$(echo "$out" | sed -n 's/.*merge: job \([0-9]*\).*/\1/p')
+submit --array=1
 wait_for "$shards"; wait_for "$merge"
 grep -q "merged 2 shards: $SAMPLES samples" "logs/preshape-merge-$merge.out" \
   || fail "the merge after the resubmitted shard: $(cat "logs/preshape-merge-$merge.out")"
