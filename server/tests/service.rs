@@ -810,9 +810,11 @@ async fn a_job_in_flight_resumes_after_a_restart() {
     let (m, samples) =
         controller::dataset::read_dataset(&t.path().join("datasets/small")).expect("reads");
     assert!(m.complete && samples.len() == 12);
-    assert!(
-        m.timing.simulated < 12,
-        "the restart simulated everything again: {}",
+    // The timing counts both runs (since 0.3.3): every sample simulated exactly once means
+    // the restart resumed; simulating everything again would count more than 12.
+    assert_eq!(
+        m.timing.simulated, 12,
+        "the two runs simulated {} samples for 12",
         m.timing.simulated
     );
 }
