@@ -105,7 +105,11 @@ fn kill_and_resume_equals_an_uninterrupted_run() {
     // Rerunning a complete dataset simulates nothing and keeps its timing.
     let again = dataset::generate(&opts(d, &resumed, None, None), &|_, _| {}).expect("reruns");
     assert_eq!(again.timing.simulated, 8);
-    assert!(again.timing.wall_time_s >= m.timing.wall_time_s, "{:?}", again.timing);
+    assert!(
+        again.timing.wall_time_s >= m.timing.wall_time_s,
+        "{:?}",
+        again.timing
+    );
 }
 
 #[test]
@@ -135,7 +139,11 @@ fn shards_merge_into_the_unsharded_file() {
         .collect();
     let wall: f64 = parts.iter().map(|p| p.timing.wall_time_s).sum();
     assert_eq!(m.timing.simulated, 7);
-    assert!((m.timing.wall_time_s - wall).abs() <= 1e-12 * wall, "{:?}", m.timing);
+    assert!(
+        (m.timing.wall_time_s - wall).abs() <= 1e-12 * wall,
+        "{:?}",
+        m.timing
+    );
     assert!(
         samples_bytes(&whole) == samples_bytes(&merged),
         "merged shards differ from the unsharded file"

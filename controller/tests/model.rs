@@ -350,7 +350,10 @@ fn evaluation_measures_answers_against_a_finer_truth() {
     });
     let s = finer.summary.truth.as_ref().expect("truth summary");
     assert_eq!(s.simulated, 2);
-    assert!(s.median_proof_error > 0.0 && s.median_proof_error.is_finite(), "{s:?}");
+    assert!(
+        s.median_proof_error > 0.0 && s.median_proof_error.is_finite(),
+        "{s:?}"
+    );
     for row in &finer.rows {
         let (p, m) = (row.actual.expect("proof"), row.truth_actual.expect("truth"));
         assert!(m.is_finite() && m != p, "row {}: {p} vs {m}", row.index);

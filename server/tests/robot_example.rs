@@ -19,17 +19,23 @@ fn the_robot_example_prints_the_proven_preshape_in_robot_units() {
         .expect("starts");
     let mut lines = BufReader::new(server.stderr.take().expect("stderr")).lines();
     let url = loop {
-        let line = lines.next().expect("the service printed its address").expect("line");
+        let line = lines
+            .next()
+            .expect("the service printed its address")
+            .expect("line");
         if let Some(a) = line.strip_prefix("preshape serving on ") {
             break a.trim().to_string();
         }
     };
     std::thread::spawn(move || for _ in lines {});
-    let script = Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples/robot/grasp_from_service.py");
+    let script =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples/robot/grasp_from_service.py");
     let run = |map: &str| {
         let out = Command::new("python3")
             .arg(&script)
-            .args(["--url", &url, "--map", map, "--preset", "fast", "--moment", "-0.05"])
+            .args([
+                "--url", &url, "--map", map, "--preset", "fast", "--moment", "-0.05",
+            ])
             .output()
             .expect("python3 runs");
         assert!(
@@ -44,7 +50,12 @@ fn the_robot_example_prints_the_proven_preshape_in_robot_units() {
         let posture = &g["pre_grasp_posture"];
         assert_eq!(
             posture["joint_names"],
-            serde_json::json!(["left_proximal", "left_distal", "right_proximal", "right_distal"])
+            serde_json::json!([
+                "left_proximal",
+                "left_distal",
+                "right_proximal",
+                "right_distal"
+            ])
         );
         let radians: Vec<f64> = posture["points"][0]["positions"]
             .as_array()
@@ -56,13 +67,19 @@ fn the_robot_example_prints_the_proven_preshape_in_robot_units() {
         // The service's answer in degrees, beside it: the radians are those joints.
         let degrees = g["preshape"]["joints_deg"].as_array().expect("joints_deg");
         for (r, d) in radians.iter().zip(degrees) {
-            assert!((r - d.as_f64().expect("number").to_radians()).abs() < 1e-12, "{map}");
+            assert!(
+                (r - d.as_f64().expect("number").to_radians()).abs() < 1e-12,
+                "{map}"
+            );
         }
         let shown = g["preshape"]["simulated_moment_z"].as_f64().expect("proof");
         assert!(shown.is_finite(), "{map}: {shown}");
         let q = &g["grasp_pose"]["pose"]["orientation"];
         let (z, w) = (q["z"].as_f64().expect("z"), q["w"].as_f64().expect("w"));
-        assert!((z * z + w * w - 1.0).abs() < 1e-12, "{map}: not a unit quaternion");
+        assert!(
+            (z * z + w * w - 1.0).abs() < 1e-12,
+            "{map}: not a unit quaternion"
+        );
         let yaw = 2.0 * z.atan2(w);
         let d = &g["pre_grasp_approach"]["direction"]["vector"];
         assert!(
@@ -73,7 +90,10 @@ fn the_robot_example_prints_the_proven_preshape_in_robot_units() {
         if map == "preshape" {
             // The query's palm: at (0.5, 0.7), pointing down (-90 degrees).
             assert!((yaw.to_degrees() + 90.0).abs() < 1e-9, "{yaw}");
-            assert!(radians.iter().all(|r| r.abs() <= std::f64::consts::PI), "{radians:?}");
+            assert!(
+                radians.iter().all(|r| r.abs() <= std::f64::consts::PI),
+                "{radians:?}"
+            );
         }
         assert_eq!(g["grasp_pose"]["header"]["frame_id"], "tank");
     }

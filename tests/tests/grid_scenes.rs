@@ -118,7 +118,10 @@ fn surface_and_forcing_moments_agree() {
     println!("forcing moment {m:.5}, surface moment {x:.5}");
     assert!((m - x).abs() <= 0.05 * m.abs(), "{m} vs {x}");
     let cells: f64 = r.cell_moments.iter().sum();
-    assert!((cells - x).abs() <= 1e-9 * x.abs().max(1e-12), "{cells} vs {x}");
+    assert!(
+        (cells - x).abs() <= 1e-9 * x.abs().max(1e-12),
+        "{cells} vs {x}"
+    );
 }
 
 /// A scene moved by a fraction of a cell is the same scene: its moment should not depend on
