@@ -13,8 +13,8 @@
 //! 0.0845-0.0876, where the surface integral gives 0.0826). Measured on a dataset approach scene at
 //! 5 mm cells, the scene shifted by 0, 1/4, 1/2 and 3/4 of a cell along the diagonal: mean
 //! moment -0.180, -0.184, -0.190, -0.186 N m/m from the forcing against -0.163, -0.245, -0.205,
-//! -0.162 from the surface integral; the forcing's ladder from 7 to 1.25 mm stays within 4% of
-//! -0.184 where the surface integral's spans 25%.
+//! -0.162 from the surface integral; the forcing's ladder from 7 to 1.8 mm stays within 2.4% of
+//! -0.184 where the surface integral's, 7 to 1.25 mm, spans 25%.
 //!
 //! **Surface integral (the cells' shares, and the cross-check, thesis eqs. 4.7-4.8).** Each
 //! surface cell carries `F_c = int_c (-p n + tau n) ds` with `tau = rho nu (grad u + grad u^T)`,
