@@ -3,33 +3,16 @@
 //! proven answer in degrees, under the contract's joint names, with the palm pose as a
 //! quaternion about z.
 
-use std::io::{BufRead, BufReader};
-use std::path::Path;
-use std::process::{Command, Stdio};
+mod common;
+
+use std::process::Command;
 
 #[test]
 fn the_robot_example_prints_the_proven_preshape_in_robot_units() {
     let data = tempfile::tempdir().expect("tmp");
-    let mut server = Command::new(env!("CARGO_BIN_EXE_preshape"))
-        .args(["serve", "--addr", "127.0.0.1:0", "--data-dir"])
-        .arg(data.path())
-        .stderr(Stdio::piped())
-        .stdout(Stdio::null())
-        .spawn()
-        .expect("starts");
-    let mut lines = BufReader::new(server.stderr.take().expect("stderr")).lines();
-    let url = loop {
-        let line = lines
-            .next()
-            .expect("the service printed its address")
-            .expect("line");
-        if let Some(a) = line.strip_prefix("preshape serving on ") {
-            break a.trim().to_string();
-        }
-    };
-    std::thread::spawn(move || for _ in lines {});
-    let script =
-        Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples/robot/grasp_from_service.py");
+    let service = common::Service::start(data.path(), &[]);
+    let url = service.url.clone();
+    let script = common::repo_file("examples/robot/grasp_from_service.py");
     let run = |map: &str| {
         let out = Command::new("python3")
             .arg(&script)
@@ -97,6 +80,5 @@ fn the_robot_example_prints_the_proven_preshape_in_robot_units() {
         }
         assert_eq!(g["grasp_pose"]["header"]["frame_id"], "tank");
     }
-    server.kill().ok();
-    server.wait().ok();
+    drop(service);
 }

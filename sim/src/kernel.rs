@@ -5,11 +5,12 @@
 //! (eq. 6.7) are kept as options for comparison.
 
 use crate::units::{Real, Vec2};
+use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
 /// Which kernel function a run uses.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema, Default)]
 #[serde(rename_all = "snake_case")]
 pub enum KernelKind {
     /// Wendland C2, `W = 7/(4 pi h^2) (1 - q/2)^4 (1 + 2q)` (Wendland 1995; Dehnen & Aly 2012).

@@ -1,11 +1,12 @@
 //! The result of a run (contract section 3), independent of the method that produced it.
 
 use crate::units::Real;
+use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 
 /// Why a run ended.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum EndReason {
     /// A finger came within one particle spacing of the object (thesis step 6).
@@ -32,7 +33,7 @@ impl EndReason {
     }
 }
 
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct ParticleCounts {
     pub fluid: usize,
     pub wall: usize,
@@ -40,7 +41,7 @@ pub struct ParticleCounts {
     pub fingers: usize,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum Rotation {
     Clockwise,
@@ -49,7 +50,7 @@ pub enum Rotation {
 }
 
 /// Which way the object would go if let free.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct Tendency {
     /// From the sign of `angular_impulse_z`, the spin the object would gain if free; `none`
     /// when the impulse is under 0.5% of the cells' gross impulse (their moments cancel) or at
@@ -61,7 +62,7 @@ pub struct Tendency {
 }
 
 /// Time series, one entry per step (thinned evenly to at most 4000 points on long runs).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema, Default)]
 pub struct Series {
     pub t: Vec<Real>,
     pub moment_z: Vec<Real>,
@@ -80,7 +81,7 @@ pub struct Series {
 }
 
 /// A free object's pose at the end of the run.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct Pose {
     /// The object frame's origin, as the scene's `object.center` (m).
     pub center: [Real; 2],
@@ -91,7 +92,7 @@ pub struct Pose {
 }
 
 /// A free object's velocities at the end of the run.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct BodyVelocity {
     /// Velocity of the centre of gravity (m/s).
     pub linear: [Real; 2],
@@ -100,7 +101,7 @@ pub struct BodyVelocity {
 }
 
 /// The largest deformation over the run of whatever is compliant.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema, Default)]
 pub struct Deformation {
     /// The largest of the ones below (m).
     pub max_m: Real,
@@ -111,7 +112,7 @@ pub struct Deformation {
     pub fingertip_max_deg: Option<Real>,
 }
 
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct Diagnostics {
     /// Largest `|rho - rho0| / rho0` of any fluid particle over the run.
     pub max_density_deviation: Real,
@@ -139,7 +140,7 @@ pub struct Diagnostics {
 }
 
 /// How the run was discretised.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct Resolution {
     pub method: String,
     pub preset: Option<String>,
@@ -159,7 +160,7 @@ pub struct Resolution {
 }
 
 /// The error a preset carried in its method's committed study.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct PresetError {
     /// Relative error of the mean moment over the interval all runs cover.
     pub mean_moment_rel_error: Real,
@@ -176,7 +177,7 @@ pub struct PresetError {
 }
 
 /// The hand at the start and the end of the run.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct HandSummary {
     pub aperture_start: Real,
     pub aperture_end: Real,
@@ -185,7 +186,7 @@ pub struct HandSummary {
     pub force: [Real; 2],
 }
 
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct SimResult {
     pub end_reason: EndReason,
     pub contact_time_s: Option<Real>,

@@ -15,7 +15,7 @@ use sim::units::Real;
 pub const DATASET_METHOD: Method = Method::Grid;
 
 /// Which inverse map a dataset serves (thesis section 5.1).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum MapKind {
     /// Case 1: desired moment, object and palm pose -> the four joint angles.

@@ -8,6 +8,7 @@ mod dataset;
 mod evaluate;
 mod generate;
 mod loopback;
+mod openapi;
 mod serve;
 mod simulate;
 mod study;
@@ -45,6 +46,9 @@ enum Command {
     /// Studies of the simulator itself.
     #[command(subcommand)]
     Study(study::Study),
+    /// Print the service's OpenAPI 3.1 document (what `GET /openapi.json` serves), e.g. to
+    /// regenerate the Python client (`clients/python/regenerate.sh`).
+    Openapi(openapi::Args),
     /// Measure simulator speed: particle-steps per second and the example scene at three
     /// spacings.
     Bench(bench::Args),
@@ -67,6 +71,7 @@ pub fn main() -> ExitCode {
         Command::Train(a) => train::run(a),
         Command::Serve(a) => serve::run(a),
         Command::Evaluate(a) => evaluate::run(a),
+        Command::Openapi(a) => openapi::run(a),
     };
     match r {
         Ok(()) => ExitCode::SUCCESS,

@@ -4,26 +4,32 @@
 use super::problem::{parse_value, Problem};
 use controller::dataset::{MapKind, DATASET_METHOD};
 use controller::model::TrainConfig;
+use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 use sim::scene::spec::Method;
 use sim::scene::Preset;
 
 /// `POST /v1/jobs` body, told apart by its `kind`; stored with the job as accepted, defaults
 /// filled in, so that a job resumed after a restart runs exactly what was asked.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(tag = "kind", rename_all = "snake_case")]
 pub enum JobRequest {
+    #[schemars(title = "GenerateJob")]
     Generate(GenerateJob),
+    #[schemars(title = "TrainJob")]
     Train(TrainJob),
 }
 
 /// Generates a dataset of `samples` scenes of `map`'s design (`seed`), simulated with `method`
 /// at `preset`, into the data directory's `datasets/NAME`.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct GenerateJob {
+    /// The dataset's name: letters, digits, `.`, `_` and `-`, starting with a letter or digit.
+    #[schemars(regex(pattern = r"^[A-Za-z0-9][A-Za-z0-9._-]{0,63}$"))]
     pub name: String,
     pub map: MapKind,
+    #[schemars(range(min = 1, max = 100000))]
     pub samples: usize,
     #[serde(default)]
     pub seed: u64,
@@ -35,10 +41,13 @@ pub struct GenerateJob {
 
 /// Trains an inverse MLP on `dataset` and registers it as model `name` (the active model of its
 /// map when `activate`); unset fields take [`TrainConfig::default`]'s values.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct TrainJob {
+    /// The model's name, as a dataset's.
+    #[schemars(regex(pattern = r"^[A-Za-z0-9][A-Za-z0-9._-]{0,63}$"))]
     pub name: String,
+    /// A dataset of the data directory or a committed one, by name.
     pub dataset: String,
     #[serde(default = "train_hidden")]
     pub hidden: Vec<usize>,
@@ -108,7 +117,7 @@ impl JobRequest {
 
 /// Where a job is: `queued -> running -> succeeded | failed | cancelled`, with `cancelling`
 /// between `running` and `cancelled` while the work in flight finishes.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum JobState {
     Queued,

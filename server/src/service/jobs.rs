@@ -337,12 +337,3 @@ impl Jobs {
         }
     }
 }
-
-/// Where a job's files live, for the job's answer.
-pub fn job_json(j: &JobRow) -> serde_json::Value {
-    json!({
-        "id": j.id, "kind": j.kind, "state": j.state.name(), "params": j.params,
-        "progress": { "done": j.done, "total": j.total },
-        "message": j.message, "result": j.result, "created": j.created, "updated": j.updated,
-    })
-}

@@ -18,9 +18,11 @@ mod problem;
 mod recommend;
 mod registry;
 mod simulate;
+mod views;
 
 pub use jobs::Jobs;
 pub use metrics::Metrics;
+pub use openapi::spec as openapi_document;
 pub use pool::SimPool;
 pub use problem::Problem;
 pub use recommend::{ApproachAnswer, PreshapeAnswer, Validation};
@@ -34,10 +36,8 @@ use axum::routing::{get, post};
 use axum::{Json, Router};
 use db::Db;
 use job_types::JobRequest;
-use jobs::job_json;
 use metrics::{EndpointLabels, RequestLabels};
 use problem::ApiJson;
-use serde_json::json;
 use std::net::SocketAddr;
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -215,16 +215,18 @@ async fn require_token(State(state): State<AppState>, req: Request, next: Next) 
     next.run(req).await
 }
 
-async fn healthz() -> Json<serde_json::Value> {
-    Json(json!({ "status": "ok" }))
+async fn healthz() -> Json<views::Health> {
+    Json(views::Health {
+        status: "ok".into(),
+    })
 }
 
 async fn readyz(State(state): State<AppState>) -> Response {
     use controller::dataset::MapKind;
-    let loaded: Vec<&str> = [MapKind::Preshape, MapKind::Approach]
+    let loaded: Vec<String> = [MapKind::Preshape, MapKind::Approach]
         .into_iter()
         .filter(|m| state.registry.active(*m).is_some())
-        .map(|m| m.name())
+        .map(|m| m.name().to_string())
         .collect();
     let ready = !loaded.is_empty();
     let status = if ready {
@@ -234,7 +236,10 @@ async fn readyz(State(state): State<AppState>) -> Response {
     };
     (
         status,
-        Json(json!({ "ready": ready, "models_loaded": loaded })),
+        Json(views::Readiness {
+            ready,
+            models_loaded: loaded,
+        }),
     )
         .into_response()
 }
@@ -253,21 +258,24 @@ async fn metrics_text(State(state): State<AppState>) -> Response {
     r
 }
 
-async fn list_models(State(state): State<AppState>) -> Result<Json<serde_json::Value>, Problem> {
+async fn list_models(State(state): State<AppState>) -> Result<Json<views::ModelList>, Problem> {
     state.registry.list().map(Json)
 }
 
 async fn activate_model(
     State(state): State<AppState>,
     UrlPath(name): UrlPath<String>,
-) -> Result<Json<serde_json::Value>, Problem> {
+) -> Result<Json<views::Activated>, Problem> {
     let reg = state.registry.clone();
     let m = tokio::task::spawn_blocking(move || reg.activate(&name))
         .await
         .map_err(|e| Problem::internal(e.to_string()))??;
-    Ok(Json(json!({
-        "name": m.name, "version": m.version, "map": m.checkpoint.meta.schema.map.name(), "active": true
-    })))
+    Ok(Json(views::Activated {
+        name: m.name.clone(),
+        version: m.version.clone(),
+        map: m.checkpoint.meta.schema.map.name().to_string(),
+        active: true,
+    }))
 }
 
 fn job_id(raw: &str) -> Result<i64, Problem> {
@@ -283,7 +291,7 @@ async fn create_job(
     state.jobs.validate(&req)?;
     let id = state.jobs.submit(&req)?;
     let job = get_job_row(&state, id)?;
-    let mut r = (StatusCode::ACCEPTED, Json(job_json(&job))).into_response();
+    let mut r = (StatusCode::ACCEPTED, Json(views::JobView::from(&job))).into_response();
     if let Ok(v) = HeaderValue::from_str(&format!("/v1/jobs/{id}")) {
         r.headers_mut().insert(header::LOCATION, v);
     }
@@ -307,26 +315,29 @@ impl AppState {
 async fn get_job(
     State(state): State<AppState>,
     UrlPath(id): UrlPath<String>,
-) -> Result<Json<serde_json::Value>, Problem> {
-    Ok(Json(job_json(&get_job_row(&state, job_id(&id)?)?)))
+) -> Result<Json<views::JobView>, Problem> {
+    Ok(Json(views::JobView::from(&get_job_row(
+        &state,
+        job_id(&id)?,
+    )?)))
 }
 
-async fn list_jobs(State(state): State<AppState>) -> Result<Json<serde_json::Value>, Problem> {
+async fn list_jobs(State(state): State<AppState>) -> Result<Json<views::JobList>, Problem> {
     let jobs = state
         .jobs_db()
         .jobs()
         .map_err(|e| Problem::internal(e.to_string()))?;
-    Ok(Json(
-        json!({ "jobs": jobs.iter().map(job_json).collect::<Vec<_>>() }),
-    ))
+    Ok(Json(views::JobList {
+        jobs: jobs.iter().map(views::JobView::from).collect(),
+    }))
 }
 
 async fn cancel_job(
     State(state): State<AppState>,
     UrlPath(id): UrlPath<String>,
-) -> Result<Json<serde_json::Value>, Problem> {
+) -> Result<Json<views::JobView>, Problem> {
     let job = state.jobs.cancel(job_id(&id)?)?;
-    Ok(Json(job_json(&job)))
+    Ok(Json(views::JobView::from(&job)))
 }
 
 /// Serves until SIGINT or SIGTERM, then stops taking connections, lets requests in flight

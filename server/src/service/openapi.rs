@@ -1,179 +1,245 @@
-//! `GET /openapi.json`: the OpenAPI 3.1 description of every endpoint. Written out by hand
-//! (the request types embed the simulator's scene types); a test checks that the document and
-//! the router list the same paths.
+//! `GET /openapi.json`: the OpenAPI 3.1 description of every endpoint. The schemas of every
+//! request and answer body are derived from the Rust types the handlers parse and send
+//! (`schemars`, JSON Schema 2020-12, the dialect of OpenAPI 3.1), so the document cannot drift
+//! from the code: a field added to a type appears here with its doc comment as description.
+//! The paths are listed here, each naming its types; a test checks that the document and the
+//! router list the same paths, and CI validates the document (`openapi-spec-validator`).
 
+use super::job_types::JobRequest;
+use super::problem::Problem;
+use super::recommend::{ApproachAnswer, ApproachRequest, PreshapeAnswer, PreshapeRequest};
+use super::simulate::Picture;
+use super::views;
 use axum::Json;
-use serde_json::{json, Value};
+use schemars::generate::{SchemaGenerator, SchemaSettings};
+use schemars::transform::RecursiveTransform;
+use schemars::{JsonSchema, Schema};
+use serde_json::{json, Map, Value};
+use sim::output::SceneOutline;
+use sim::scene::SceneSpec;
 
-fn problem_responses() -> Value {
-    let p = json!({ "description": "problem details (RFC 9457) naming the field at fault",
-                    "content": { "application/problem+json": { "schema": { "$ref": "#/components/schemas/Problem" } } } });
-    json!({ "400": p, "413": p, "415": p, "422": p,
-            "503": { "description": "every simulation worker and queue slot is taken; see Retry-After",
-                     "content": { "application/problem+json": { "schema": { "$ref": "#/components/schemas/Problem" } } } },
-            "504": p })
+/// The document under construction: the paths, and the generator that collects every type
+/// they name under `#/components/schemas`.
+struct Document {
+    generator: SchemaGenerator,
 }
 
-/// 422 on the recommendation endpoints: a field out of range (`type` .../invalid-value, with
-/// `field`), or no candidate answer could be proven (`type` .../unproven: every candidate's
-/// re-simulation was refused or ended unstable; `detail` lists why).
-fn unproven() -> Value {
-    json!({ "description": "problem details: type https://preshape.dev/problems/invalid-value naming the field, or https://preshape.dev/problems/unproven when no candidate answer re-simulated to a stable result (detail says why for each)",
-            "content": { "application/problem+json": { "schema": { "$ref": "#/components/schemas/Problem" } } } })
-}
-
-fn body(schema: &str) -> Value {
-    json!({ "required": true, "content": { "application/json": { "schema": { "$ref": format!("#/components/schemas/{schema}") } } } })
-}
-
-fn ok(schema: &str, description: &str) -> Value {
-    json!({ "description": description, "content": { "application/json": { "schema": { "$ref": format!("#/components/schemas/{schema}") } } } })
-}
-
-fn with_problems(mut responses: Value) -> Value {
-    if let (Some(r), Value::Object(p)) = (responses.as_object_mut(), problem_responses()) {
-        r.extend(p);
+impl Document {
+    fn new() -> Self {
+        let settings = SchemaSettings::draft2020_12()
+            .with(|s| {
+                s.definitions_path = "/components/schemas".into();
+                s.meta_schema = None;
+            })
+            .with_transform(RecursiveTransform(unwrap_description))
+            .with_transform(RecursiveTransform(string_enum));
+        Document {
+            generator: settings.into_generator(),
+        }
     }
-    responses
+
+    /// A `$ref` to `T`'s schema (or the schema itself for a plain type), registering `T`.
+    fn schema<T: JsonSchema>(&mut self) -> Value {
+        self.generator.subschema_for::<T>().to_value()
+    }
+
+    fn body<T: JsonSchema>(&mut self) -> Value {
+        json!({ "required": true, "content": { "application/json": { "schema": self.schema::<T>() } } })
+    }
+
+    fn ok<T: JsonSchema>(&mut self, description: &str) -> Value {
+        json!({ "description": description, "content": { "application/json": { "schema": self.schema::<T>() } } })
+    }
+
+    fn problem(&mut self, description: &str) -> Value {
+        json!({ "description": description,
+                "content": { "application/problem+json": { "schema": self.schema::<Problem>() } } })
+    }
+
+    /// The problems every body-taking endpoint can answer with, added to `responses`.
+    fn with_problems(&mut self, mut responses: Value) -> Value {
+        let p = "problem details (RFC 9457) naming the field at fault";
+        let mut problems = Map::new();
+        for status in ["400", "413", "415", "422", "504"] {
+            problems.insert(status.into(), self.problem(p));
+        }
+        problems.insert(
+            "503".into(),
+            self.problem("every simulation worker and queue slot is taken; see Retry-After"),
+        );
+        if let Some(r) = responses.as_object_mut() {
+            for (status, v) in problems {
+                r.entry(status).or_insert(v);
+            }
+        }
+        responses
+    }
+
+    /// 422 on the recommendation endpoints: a field out of range (`type` .../invalid-value, with
+    /// `field`), or no candidate answer could be proven (`type` .../unproven: every candidate's
+    /// re-simulation was refused or ended unstable; `detail` lists why).
+    fn unproven(&mut self) -> Value {
+        self.problem("problem details: type https://preshape.dev/problems/invalid-value naming the field, or https://preshape.dev/problems/unproven when no candidate answer re-simulated to a stable result (detail says why for each)")
+    }
+
+    fn paths(&mut self) -> Value {
+        let secured = json!([{ "bearer": [] }]);
+        let id = json!([{ "name": "id", "in": "path", "required": true, "schema": { "type": "integer" } }]);
+        let name = json!([{ "name": "name", "in": "path", "required": true, "schema": { "type": "string" } }]);
+        let unauthorised = self.problem("missing or wrong bearer token");
+        let no_job = self.problem("no such job");
+        let proven = "a proven recommendation: its re-simulation ran to a stable result";
+        let r = json!({ "200": self.ok::<PreshapeAnswer>(proven), "422": self.unproven() });
+        let preshape_r = self.with_problems(r);
+        let r = json!({ "200": self.ok::<ApproachAnswer>(proven), "422": self.unproven() });
+        let approach_r = self.with_problems(r);
+        let r = json!({ "200": self.ok::<views::Simulated>("the simulation result") });
+        let simulate_r = self.with_problems(r);
+        let r = json!({ "200": self.ok::<SceneOutline>("the scene's polygons") });
+        let outline_r = self.with_problems(r);
+        let r = json!({ "202": self.ok::<views::JobView>("the job, queued; Location names it"),
+                        "401": unauthorised.clone(),
+                        "409": self.problem("a dataset or model of that name exists") });
+        let create_job_r = self.with_problems(r);
+        json!({
+            "/v1/preshape": { "post": { "operationId": "preshape",
+                "summary": "Joint angles that give the desired moment from a palm pose, re-simulated",
+                "requestBody": self.body::<PreshapeRequest>(),
+                "responses": preshape_r } },
+            "/v1/approach": { "post": { "operationId": "approach",
+                "summary": "Palm position, approach angle and aperture for a preshape, re-simulated",
+                "requestBody": self.body::<ApproachRequest>(),
+                "responses": approach_r } },
+            "/v1/simulate": { "post": { "operationId": "simulate",
+                "summary": "Simulate a scene (contract section 2) and return its result (section 3)",
+                "parameters": [{ "name": "picture", "in": "query", "required": false, "schema": self.schema::<Picture>(),
+                    "description": "adds picture_png: the state at the end, coloured by this field, as a base64 PNG" }],
+                "requestBody": self.body::<SceneSpec>(),
+                "responses": simulate_r } },
+            "/v1/outline": { "post": { "operationId": "outline",
+                "summary": "A scene's tank, object and hand at the start as polygons (m), from the simulator's geometry, checked as /v1/simulate checks it",
+                "requestBody": self.body::<SceneSpec>(),
+                "responses": outline_r } },
+            "/v1/example": { "get": { "operationId": "example", "summary": "The built-in example scene (contract section 2)",
+                "responses": { "200": self.ok::<SceneSpec>("the example scene") } } },
+            "/": { "get": { "operationId": "page", "summary": "The web page: ask, simulate, jobs and models",
+                "responses": { "200": { "description": "the page", "content": { "text/html": { "schema": { "type": "string" } } } } } } },
+            "/v1/jobs": {
+                "get": { "operationId": "list_jobs", "summary": "List jobs",
+                    "responses": { "200": self.ok::<views::JobList>("every job") } },
+                "post": { "operationId": "create_job", "summary": "Start a dataset generation or training job", "security": secured,
+                    "requestBody": self.body::<JobRequest>(),
+                    "responses": create_job_r } },
+            "/v1/jobs/{id}": { "get": { "operationId": "get_job", "summary": "A job's state and progress", "parameters": id,
+                "responses": { "200": self.ok::<views::JobView>("the job"), "400": self.problem("not a job id"), "404": no_job } } },
+            "/v1/jobs/{id}/cancel": { "post": { "operationId": "cancel_job",
+                "summary": "Stop a job after the work in flight; finished work is kept",
+                "parameters": id, "security": secured,
+                "responses": { "200": self.ok::<views::JobView>("the job, cancelling or cancelled"), "401": unauthorised,
+                               "400": self.problem("not a job id"), "404": no_job,
+                               "409": self.problem("the job has ended already") } } },
+            "/v1/models": { "get": { "operationId": "list_models", "summary": "Checkpoints with their metrics, and which is active per map",
+                "responses": { "200": self.ok::<views::ModelList>("the model registry") } } },
+            "/v1/models/{name}/activate": { "post": { "operationId": "activate_model",
+                "summary": "Make a checkpoint the active model of its map, without a restart",
+                "parameters": name, "security": secured,
+                "responses": { "200": self.ok::<views::Activated>("activated"), "401": unauthorised,
+                               "404": self.problem("no such model"), "422": self.problem("the checkpoint cannot be loaded") } } },
+            "/healthz": { "get": { "operationId": "healthz", "summary": "Liveness",
+                "responses": { "200": self.ok::<views::Health>("alive") } } },
+            "/readyz": { "get": { "operationId": "readyz", "summary": "Ready once a model is loaded",
+                "responses": { "200": self.ok::<views::Readiness>("ready"), "503": self.ok::<views::Readiness>("no model loaded") } } },
+            "/metrics": { "get": { "operationId": "metrics",
+                "summary": "Prometheus text: requests, latencies, simulations, queue depth, re-simulation error",
+                "responses": { "200": { "description": "metrics", "content": { "text/plain": { "schema": { "type": "string" } } } } } } },
+            "/openapi.json": { "get": { "operationId": "openapi", "summary": "This document",
+                "responses": { "200": { "description": "OpenAPI 3.1", "content": { "application/json": { "schema": { "type": "object" } } } } } } }
+        })
+    }
 }
 
+/// A doc comment as a description: its hard-wrapped lines joined into paragraphs, and rustdoc's
+/// link brackets (``[`Method::default_cfl`]``) dropped for the code span inside.
+fn unwrap_description(schema: &mut Schema) {
+    let Some(Value::String(text)) = schema.get_mut("description") else {
+        return;
+    };
+    let paragraphs: Vec<String> = text
+        .split("\n\n")
+        .map(|p| p.split('\n').map(str::trim).collect::<Vec<_>>().join(" "))
+        .collect();
+    let mut joined = paragraphs.join("\n\n");
+    while let Some(start) = joined.find("[`") {
+        let Some(len) = joined[start..].find("`]") else {
+            break;
+        };
+        let end = start + len;
+        joined.replace_range(end + 1..end + 2, "");
+        joined.replace_range(start..start + 1, "");
+    }
+    *text = joined;
+}
+
+/// A unit-variant enum as `{"type": "string", "enum": [...]}`. schemars writes an enum whose
+/// variants have doc comments as a `oneOf` of `const`s, one per variant, to keep each one's
+/// description; client generators read a plain `enum` best (openapi-python-client 0.29 parses
+/// such a `oneOf` as its first `const` only). Each variant's description moves into the
+/// enum's as "`name`: description".
+fn string_enum(schema: &mut Schema) {
+    let Some(Value::Array(variants)) = schema.get("oneOf") else {
+        return;
+    };
+    let mut names = Vec::new();
+    let mut described = Vec::new();
+    for v in variants {
+        let (Some(Value::String(name)), Some("string") | None) =
+            (v.get("const"), v.get("type").and_then(Value::as_str))
+        else {
+            return;
+        };
+        if v.as_object().is_some_and(|o| {
+            o.keys()
+                .any(|k| !matches!(k.as_str(), "const" | "type" | "description"))
+        }) {
+            return;
+        }
+        if let Some(Value::String(d)) = v.get("description") {
+            described.push(format!("`{name}`: {d}"));
+        }
+        names.push(Value::String(name.clone()));
+    }
+    let Some(object) = schema.as_object_mut() else {
+        return;
+    };
+    object.remove("oneOf");
+    object.insert("type".into(), "string".into());
+    object.insert("enum".into(), Value::Array(names));
+    if !described.is_empty() {
+        let own = object
+            .get("description")
+            .and_then(Value::as_str)
+            .map(|d| format!("{d} "))
+            .unwrap_or_default();
+        let text = format!("{own}{}", described.join("; "));
+        object.insert("description".into(), text.into());
+    }
+}
+
+/// The whole document.
 pub fn spec() -> Value {
-    let train = controller::model::TrainConfig::default();
-    let secured = json!([{ "bearer": [] }]);
-    let id =
-        json!([{ "name": "id", "in": "path", "required": true, "schema": { "type": "integer" } }]);
+    let mut doc = Document::new();
+    let paths = doc.paths();
+    let schemas = doc.generator.take_definitions(true);
     json!({
         "openapi": "3.1.0",
         "info": { "title": "preshape", "version": env!("CARGO_PKG_VERSION"),
-                  "description": "Hand preshapes and approaches that give an underwater object a desired moment, each answer proven by re-simulation." },
-        "paths": {
-            "/v1/preshape": { "post": { "summary": "Joint angles that give the desired moment from a palm pose, re-simulated",
-                "requestBody": body("PreshapeRequest"),
-                "responses": with_problems(json!({ "200": ok("PreshapeAnswer", "a proven recommendation: its re-simulation ran to a stable result"), "422": unproven() })) } },
-            "/v1/approach": { "post": { "summary": "Palm position, approach angle and aperture for a preshape, re-simulated",
-                "requestBody": body("ApproachRequest"),
-                "responses": with_problems(json!({ "200": ok("ApproachAnswer", "a proven recommendation: its re-simulation ran to a stable result"), "422": unproven() })) } },
-            "/v1/simulate": { "post": { "summary": "Simulate a scene (contract section 2) and return its result (section 3)",
-                "parameters": [{ "name": "picture", "in": "query", "required": false,
-                    "schema": { "type": "string", "enum": ["speed", "pressure"] },
-                    "description": "adds picture_png: the state at the end, coloured by this field, as a base64 PNG" }],
-                "requestBody": body("Scene"),
-                "responses": with_problems(json!({ "200": ok("Result", "the simulation result") })) } },
-            "/v1/outline": { "post": { "summary": "A scene's tank, object and hand at the start as polygons (m), from the simulator's geometry, checked as /v1/simulate checks it",
-                "requestBody": body("Scene"),
-                "responses": with_problems(json!({ "200": { "description": "tank [w, h], water_top, object (polygon), object_cog, hand (one polygon per bar), tips, time_s" } })) } },
-            "/v1/example": { "get": { "summary": "The built-in example scene (contract section 2)",
-                "responses": { "200": ok("Scene", "the example scene") } } },
-            "/": { "get": { "summary": "The web page: ask, simulate, jobs and models",
-                "responses": { "200": { "description": "text/html" } } } },
-            "/v1/jobs": {
-                "get": { "summary": "List jobs", "responses": { "200": ok("JobList", "every job") } },
-                "post": { "summary": "Start a dataset generation or training job", "security": secured,
-                    "requestBody": body("JobRequest"),
-                    "responses": with_problems(json!({ "202": ok("Job", "the job, queued; Location names it"),
-                                                      "401": { "description": "missing or wrong bearer token" },
-                                                      "409": { "description": "a dataset or model of that name exists" } })) } },
-            "/v1/jobs/{id}": { "get": { "summary": "A job's state and progress", "parameters": id,
-                "responses": { "200": ok("Job", "the job"), "404": { "description": "no such job" } } } },
-            "/v1/jobs/{id}/cancel": { "post": { "summary": "Stop a job after the work in flight; finished work is kept",
-                "parameters": id, "security": secured,
-                "responses": { "200": ok("Job", "the job, cancelling or cancelled"), "401": { "description": "missing or wrong bearer token" },
-                               "404": { "description": "no such job" }, "409": { "description": "the job has ended already" } } } },
-            "/v1/models": { "get": { "summary": "Checkpoints with their metrics, and which is active per map",
-                "responses": { "200": { "description": "the model registry" } } } },
-            "/v1/models/{name}/activate": { "post": { "summary": "Make a checkpoint the active model of its map, without a restart",
-                "parameters": [{ "name": "name", "in": "path", "required": true, "schema": { "type": "string" } }], "security": secured,
-                "responses": { "200": { "description": "activated" }, "401": { "description": "missing or wrong bearer token" },
-                               "404": { "description": "no such model" }, "422": { "description": "the checkpoint cannot be loaded" } } } },
-            "/healthz": { "get": { "summary": "Liveness", "responses": { "200": { "description": "alive" } } } },
-            "/readyz": { "get": { "summary": "Ready once a model is loaded", "responses": { "200": { "description": "ready" }, "503": { "description": "no model loaded" } } } },
-            "/metrics": { "get": { "summary": "Prometheus text: requests, latencies, simulations, queue depth, re-simulation error",
-                "responses": { "200": { "description": "metrics", "content": { "text/plain": {} } } } } },
-            "/openapi.json": { "get": { "summary": "This document", "responses": { "200": { "description": "OpenAPI 3.1" } } } }
-        },
+                  "description": "Hand preshapes and approaches that give an underwater object a desired moment, each answer proven by re-simulation. Contract: docs/contract.md.",
+                  "license": { "name": "MIT OR Apache-2.0", "identifier": "MIT OR Apache-2.0" } },
+        "servers": [{ "url": "http://127.0.0.1:8080", "description": "preshape serve on its defaults" }],
+        "paths": paths,
         "components": {
             "securitySchemes": { "bearer": { "type": "http", "scheme": "bearer" } },
-            "schemas": {
-                "Problem": { "type": "object", "required": ["type", "title", "status", "detail"], "properties": {
-                    "type": { "type": "string" }, "title": { "type": "string" }, "status": { "type": "integer" },
-                    "detail": { "type": "string" }, "field": { "type": "string" }, "retry_after_s": { "type": "integer" } } },
-                "Desired": { "type": "object", "required": ["moment_z"], "additionalProperties": false,
-                    "properties": { "moment_z": { "type": "number", "description": "desired moment (N m per metre); the model's target quantity, the mean moment over the approach" } } },
-                "Object": { "type": "object", "description": "as `object` in a scene (contract section 2)" },
-                "Palm": { "type": "object", "description": "as `hand.palm` in a scene: position [x, y], approach_deg, width, speed" },
-                "Hand": { "type": "object", "additionalProperties": false, "required": ["links", "thickness"], "properties": {
-                    "links": { "type": "array", "items": { "type": "number" }, "minItems": 2, "maxItems": 2 },
-                    "thickness": { "type": "number" }, "joint_speeds_rad_s": { "type": "array", "items": { "type": "number" }, "minItems": 4, "maxItems": 4 } } },
-                "Preset": { "type": "string", "enum": ["fast", "standard", "accurate"], "default": "fast" },
-                "Mode": { "type": "string", "enum": ["mlp", "tandem", "search", "search+refine"], "description": "plain MLP answer; the tandem inverse's answer; surrogate search with the best of k simulated candidates (default when a surrogate is loaded); search, then root finding with the simulator (at most 8 simulations)" },
-                "SearchReport": { "type": "object", "properties": {
-                    "mode": { "type": "string" }, "chosen": { "type": "integer" }, "reason": { "type": "string" },
-                    "simulator_calls": { "type": "integer" }, "search_time_s": { "type": "number" }, "simulation_time_s": { "type": "number" },
-                    "refine": { "type": ["object", "null"], "properties": { "line": { "type": "string" }, "simulations": { "type": "integer" },
-                        "rounds": { "type": "integer", "description": "rounds of simulation one after another: a point, or a point and its companion side by side" },
-                        "stop_reason": { "type": "string" }, "wall_time_s": { "type": "number" } } },
-                    "candidates": { "type": "array", "items": { "type": "object", "properties": {
-                        "source": { "type": "string" }, "joints_deg": { "type": "array", "items": { "type": "number" } },
-                        "palm": { "type": "object" }, "predicted_moment_z": { "type": ["number", "null"] }, "predicted_std": { "type": ["number", "null"] },
-                        "simulated_moment_z": { "type": ["number", "null"] }, "abs_error": { "type": ["number", "null"] }, "note": { "type": ["string", "null"] } } } } } },
-                "PreshapeRequest": { "type": "object", "additionalProperties": false, "required": ["desired", "object", "palm"], "properties": {
-                    "desired": { "$ref": "#/components/schemas/Desired" }, "object": { "$ref": "#/components/schemas/Object" },
-                    "palm": { "$ref": "#/components/schemas/Palm" }, "preset": { "$ref": "#/components/schemas/Preset" },
-                    "hand": { "$ref": "#/components/schemas/Hand" }, "mode": { "$ref": "#/components/schemas/Mode" },
-                    "k": { "type": "integer", "minimum": 1, "maximum": 8, "default": 2 },
-                    "refine_budget_s": { "type": "number", "minimum": 0, "maximum": 600, "description": "optional wall-time budget of the refinement; without it (the default) the refinement stops after a fixed number of simulations, so the same query gets the same answer however busy the service is" },
-                    "refine_tolerance": { "type": "number", "exclusiveMinimum": 0, "maximum": 0.5, "default": 0.02, "description": "search+refine stops once the simulated moment is within this fraction of the desired one (or within 0.001 N m/m); a looser tolerance takes fewer simulations, see the README's table of accuracy against time" } } },
-                "ApproachRequest": { "type": "object", "additionalProperties": false, "required": ["desired", "object", "preshape"], "properties": {
-                    "desired": { "$ref": "#/components/schemas/Desired" }, "object": { "$ref": "#/components/schemas/Object" },
-                    "preshape": { "type": "object", "required": ["joints_deg"], "properties": { "joints_deg": { "type": "array", "items": { "type": "number" }, "minItems": 4, "maxItems": 4 } } },
-                    "preset": { "$ref": "#/components/schemas/Preset" }, "hand": { "$ref": "#/components/schemas/Hand" },
-                    "mode": { "$ref": "#/components/schemas/Mode" }, "k": { "type": "integer", "minimum": 1, "maximum": 8, "default": 2 },
-                    "refine_budget_s": { "type": "number", "minimum": 0, "maximum": 600, "description": "optional wall-time budget of the refinement, as for /v1/preshape" },
-                    "refine_tolerance": { "type": "number", "exclusiveMinimum": 0, "maximum": 0.5, "default": 0.02, "description": "search+refine stops once the simulated moment is within this fraction of the desired one (or within 0.001 N m/m); a looser tolerance takes fewer simulations, see the README's table of accuracy against time" } } },
-                "Validation": { "type": "object", "properties": {
-                    "moment_z": { "type": ["number", "null"] }, "quantity": { "type": "string" }, "end_window_moment_z": { "type": ["number", "null"] },
-                    "abs_error": { "type": ["number", "null"] }, "rel_error": { "type": ["number", "null"] },
-                    "direction_agrees": { "type": ["boolean", "null"] }, "contact_time_s": { "type": ["number", "null"] },
-                    "end_reason": { "type": ["string", "null"] }, "preset": { "type": "string" },
-                    "method": { "type": "string", "enum": ["sph", "grid"], "description": "the fluid method of the proof: the model's training samples' method" },
-                    "preset_error": { "type": "object", "description": "how far this method at this preset was from the converged value in its committed study, what that was measured against and the reference's relative uncertainty",
-                        "properties": { "mean_moment_rel_error": { "type": "number" }, "moment_z_rel_error": { "type": "number" }, "source": { "type": "string" }, "measured_against": { "type": "string" }, "reference_uncertainty": { "type": "number" } } },
-                    "wall_time_s": { "type": "number" },
-                    "note": { "type": ["string", "null"] } } },
-                "Model": { "type": "object", "properties": { "name": { "type": "string" }, "version": { "type": "string" } } },
-                "PreshapeAnswer": { "type": "object", "properties": {
-                    "joints_deg": { "type": "array", "items": { "type": "number" } }, "validation": { "$ref": "#/components/schemas/Validation" },
-                    "model": { "$ref": "#/components/schemas/Model" }, "extrapolation": { "type": "boolean" },
-                    "extrapolated": { "type": "array", "items": { "type": "string" } },
-                    "search": { "$ref": "#/components/schemas/SearchReport" } } },
-                "ApproachAnswer": { "type": "object", "properties": {
-                    "palm": { "type": "object", "properties": { "position": { "type": "array", "items": { "type": "number" } }, "approach_deg": { "type": "number" } } },
-                    "aperture": { "type": "number" }, "joints_deg": { "type": "array", "items": { "type": "number" } },
-                    "validation": { "$ref": "#/components/schemas/Validation" }, "model": { "$ref": "#/components/schemas/Model" },
-                    "extrapolation": { "type": "boolean" }, "extrapolated": { "type": "array", "items": { "type": "string" } },
-                    "search": { "$ref": "#/components/schemas/SearchReport" } } },
-                "Scene": { "type": "object", "description": "a scene (contract section 2); numerics.method is sph (default) or grid" },
-                "Result": { "type": "object", "description": "a result (contract section 3); a free object adds pose and velocity, a compliant object or hand adds deformation, and effects/timings name every optional effect that ran" },
-                "JobRequest": { "oneOf": [
-                    { "$ref": "#/components/schemas/GenerateJob" }, { "$ref": "#/components/schemas/TrainJob" } ],
-                    "discriminator": { "propertyName": "kind" } },
-                "GenerateJob": { "type": "object", "additionalProperties": false, "required": ["kind", "name", "map", "samples"], "properties": {
-                    "kind": { "const": "generate" }, "name": { "type": "string", "pattern": "^[A-Za-z0-9][A-Za-z0-9._-]{0,63}$" },
-                    "map": { "type": "string", "enum": ["preshape", "approach"] }, "samples": { "type": "integer", "minimum": 1, "maximum": 100000 },
-                    "seed": { "type": "integer", "default": 0 }, "preset": { "$ref": "#/components/schemas/Preset" },
-                    "method": { "type": "string", "enum": ["grid", "sph"], "default": "grid", "description": "fluid method of the samples" } } },
-                "TrainJob": { "type": "object", "additionalProperties": false, "required": ["kind", "name", "dataset"], "properties": {
-                    "kind": { "const": "train" }, "name": { "type": "string", "pattern": "^[A-Za-z0-9][A-Za-z0-9._-]{0,63}$" },
-                    "dataset": { "type": "string" }, "hidden": { "type": "array", "items": { "type": "integer" }, "default": train.hidden },
-                    "max_epochs": { "type": "integer", "default": train.max_epochs }, "seed": { "type": "integer", "default": train.seed },
-                    "activate": { "type": "boolean", "default": false } } },
-                "Job": { "type": "object", "properties": {
-                    "id": { "type": "integer" }, "kind": { "type": "string" },
-                    "state": { "type": "string", "enum": ["queued", "running", "cancelling", "cancelled", "succeeded", "failed"] },
-                    "progress": { "type": "object", "properties": { "done": { "type": "integer" }, "total": { "type": "integer" } } },
-                    "params": { "type": "object" }, "message": { "type": ["string", "null"] }, "result": {} } },
-                "JobList": { "type": "object", "properties": { "jobs": { "type": "array", "items": { "$ref": "#/components/schemas/Job" } } } }
-            }
+            "schemas": schemas
         }
     })
 }

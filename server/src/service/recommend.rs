@@ -10,6 +10,7 @@ use controller::model::{
     prove_scene, Mode, ModelError, Models, Query, RefineConfig, RefineReport, Settings, Simulated,
     Source, Stop, MOMENT_FLOOR,
 };
+use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 use sim::scene::spec::{HandSpec, ObjectSpec, PalmSpec, ShapeKind};
 use sim::scene::{Preset, SceneSpec};
@@ -22,14 +23,17 @@ const MAX_DESIRED: Real = 100.0;
 const DEFAULT_K: usize = 2;
 const MAX_K: usize = 8;
 
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Desired {
+    /// The desired moment (N m per metre): the model's target quantity, the mean moment over
+    /// the approach; finite and within +-100.
+    #[schemars(range(min = -100.0, max = 100.0))]
     pub moment_z: Real,
 }
 
 /// The hand a request is for; refused unless it is the hand the model was trained for.
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct HandGeometry {
     pub links: [Real; 2],
@@ -38,7 +42,7 @@ pub struct HandGeometry {
     pub joint_speeds_rad_s: Option<[Real; 4]>,
 }
 
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct PreshapeRequest {
     pub desired: Desired,
@@ -56,24 +60,27 @@ pub struct PreshapeRequest {
     pub mode: Option<Mode>,
     /// Candidates simulated in the search modes (default 2).
     #[serde(default)]
+    #[schemars(range(min = 1, max = 8))]
     pub k: Option<usize>,
     /// Wall time (s) the refinement of `search+refine` may spend (default: none, so the answer
     /// does not depend on how busy the service is).
     #[serde(default)]
+    #[schemars(range(min = 0.0, max = 600.0))]
     pub refine_budget_s: Option<f64>,
-    /// The relative miss at which `search+refine` stops refining (see
-    /// `RefineConfig::rel_tolerance`).
+    /// The relative miss at which `search+refine` stops refining (default 0.02): once the
+    /// simulated moment is within this fraction of the desired one (or within 0.001 N m/m).
     #[serde(default)]
+    #[schemars(range(max = 0.5), extend("exclusiveMinimum" = 0))]
     pub refine_tolerance: Option<Real>,
 }
 
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Preshape {
     pub joints_deg: [Real; 4],
 }
 
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct ApproachRequest {
     pub desired: Desired,
@@ -85,18 +92,25 @@ pub struct ApproachRequest {
     pub preset: Option<Preset>,
     #[serde(default)]
     pub hand: Option<HandGeometry>,
+    /// As in a preshape request.
     #[serde(default)]
     pub mode: Option<Mode>,
+    /// Candidates simulated in the search modes (default 2).
     #[serde(default)]
+    #[schemars(range(min = 1, max = 8))]
     pub k: Option<usize>,
+    /// Wall time (s) the refinement of `search+refine` may spend (default: none).
     #[serde(default)]
+    #[schemars(range(min = 0.0, max = 600.0))]
     pub refine_budget_s: Option<f64>,
+    /// The relative miss at which `search+refine` stops refining (default 0.02).
     #[serde(default)]
+    #[schemars(range(max = 0.5), extend("exclusiveMinimum" = 0))]
     pub refine_tolerance: Option<Real>,
 }
 
 /// The re-simulation of an answer.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct Validation {
     /// The re-simulated value of the model's target quantity (`quantity`); `None` when the
     /// answer could not be simulated (see `note`).
@@ -123,13 +137,13 @@ pub struct Validation {
     pub note: Option<String>,
 }
 
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct ModelInfo {
     pub name: String,
     pub version: String,
 }
 
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct PreshapeAnswer {
     pub joints_deg: [Real; 4],
     pub validation: Validation,
@@ -140,13 +154,13 @@ pub struct PreshapeAnswer {
     pub search: SearchReport,
 }
 
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct PalmAnswer {
     pub position: [Real; 2],
     pub approach_deg: Real,
 }
 
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct ApproachAnswer {
     pub palm: PalmAnswer,
     pub aperture: Real,
@@ -263,7 +277,7 @@ struct Proven {
 }
 
 /// How an answer was found: the candidates, each with its simulated moment, and the choice.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct SearchReport {
     pub mode: String,
     pub chosen: usize,
@@ -276,7 +290,7 @@ pub struct SearchReport {
     pub refine: Option<RefineReport>,
 }
 
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct CandidateReport {
     pub source: Source,
     pub joints_deg: [Real; 4],

@@ -6,7 +6,6 @@ use super::db::Db;
 use super::problem::Problem;
 use controller::dataset::MapKind;
 use controller::model::{Checkpoint, Ensemble, Meta, Tandem, ENSEMBLE_FILE, TANDEM_FILE};
-use serde_json::json;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, RwLock};
@@ -254,13 +253,13 @@ impl Registry {
 
     /// Every registered model with its test metrics, evaluation summary (when its directory
     /// holds one) and whether it is active.
-    pub fn list(&self) -> Result<serde_json::Value, Problem> {
+    pub fn list(&self) -> Result<super::views::ModelList, Problem> {
         let rows = self
             .db
             .models()
             .map_err(|e| Problem::internal(e.to_string()))?;
         let active = self.active.read().unwrap_or_else(|p| p.into_inner());
-        let models: Vec<serde_json::Value> = rows
+        let models = rows
             .iter()
             .map(|r| {
                 let dir = Path::new(&r.path);
@@ -270,19 +269,21 @@ impl Registry {
                     .and_then(|t| serde_json::from_str::<serde_json::Value>(&t).ok())
                     .map(|v| v["summary"].clone());
                 let is_active = active.get(r.map.as_str()).is_some_and(|m| m.name == r.name);
-                json!({
-                    "name": r.name,
-                    "map": r.map,
-                    "active": is_active,
-                    "version": meta.as_ref().map(|m| m.weights_sha256.chars().take(12).collect::<String>()),
-                    "target": meta.as_ref().map(|m| m.schema.target.name()),
-                    "dataset": meta.as_ref().map(|m| m.dataset.path.clone()),
-                    "test_metrics": meta.as_ref().map(|m| m.test_metrics.clone()),
-                    "evaluation": evaluation,
-                    "loadable": meta.is_some(),
-                })
+                super::views::ModelView {
+                    name: r.name.clone(),
+                    map: r.map.clone(),
+                    active: is_active,
+                    version: meta
+                        .as_ref()
+                        .map(|m| m.weights_sha256.chars().take(12).collect()),
+                    target: meta.as_ref().map(|m| m.schema.target.name().to_string()),
+                    dataset: meta.as_ref().map(|m| m.dataset.path.clone()),
+                    test_metrics: meta.as_ref().map(|m| m.test_metrics.clone()),
+                    evaluation,
+                    loadable: meta.is_some(),
+                }
             })
             .collect();
-        Ok(json!({ "models": models }))
+        Ok(super::views::ModelList { models })
     }
 }

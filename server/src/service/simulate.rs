@@ -60,14 +60,14 @@ pub fn problem_of(e: SimError) -> Problem {
 
 /// `POST /v1/simulate` options: `?picture=speed` (or `pressure`) adds `picture_png`, the state at
 /// the end as a base64 PNG (for the web page).
-#[derive(Debug, Deserialize)]
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct SimulateOptions {
     #[serde(default)]
     pub picture: Option<Picture>,
 }
 
-#[derive(Debug, Clone, Copy, Deserialize)]
+#[derive(Debug, Clone, Copy, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum Picture {
     Speed,
@@ -79,7 +79,7 @@ pub async fn simulate(
     axum::extract::State(state): axum::extract::State<AppState>,
     query: Result<axum::extract::Query<SimulateOptions>, axum::extract::rejection::QueryRejection>,
     super::problem::ApiJson(spec): super::problem::ApiJson<SceneSpec>,
-) -> Result<axum::Json<serde_json::Value>, Problem> {
+) -> Result<axum::Json<super::views::Simulated>, Problem> {
     let options = query
         .map_err(|e| Problem::bad_request("picture", e.body_text()))?
         .0;
@@ -87,11 +87,10 @@ pub async fn simulate(
         Ok(out) => out,
         Err(e) => return Err(problem_of(e)),
     };
-    let mut v = serde_json::to_value(result).map_err(|e| Problem::internal(e.to_string()))?;
-    if let Some(png) = png {
-        v["picture_png"] = serde_json::Value::String(BASE64_STANDARD.encode(png));
-    }
-    Ok(axum::Json(v))
+    Ok(axum::Json(super::views::Simulated {
+        result,
+        picture_png: png.map(|png| BASE64_STANDARD.encode(png)),
+    }))
 }
 
 /// The end state drawn to a PNG in memory (through a private temporary file, which plotters'

@@ -8,7 +8,7 @@ use crate::units::{Real, Vec2};
 use serde::{Deserialize, Serialize};
 
 /// Polygons of a scene at one instant (m, world frame).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct SceneOutline {
     pub tank: [Real; 2],
     /// The water's surface height, when there is a free surface.

@@ -4,10 +4,11 @@
 
 use crate::kernel::KernelKind;
 use crate::units::Real;
+use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
 /// A whole scene file.
-#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[derive(Debug, Clone, Serialize, Deserialize, JsonSchema, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct SceneSpec {
     /// Spatial dimension; only `2` runs today (default 2). 3D scenes are planned.
@@ -74,7 +75,7 @@ impl Default for SceneSpec {
 }
 
 /// The tank `[0, width] x [0, height]` (m), default 1 x 1.
-#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[derive(Debug, Clone, Serialize, Deserialize, JsonSchema, PartialEq)]
 #[serde(deny_unknown_fields, default)]
 pub struct TankSpec {
     pub width: Real,
@@ -97,7 +98,7 @@ impl Default for TankSpec {
 }
 
 /// The water.
-#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[derive(Debug, Clone, Serialize, Deserialize, JsonSchema, PartialEq)]
 #[serde(deny_unknown_fields, default)]
 pub struct FluidSpec {
     /// Rest density rho0 (kg/m^3), default 1000.
@@ -132,7 +133,7 @@ impl Default for FluidSpec {
 }
 
 /// The object's outline family.
-#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, Default)]
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, JsonSchema, PartialEq, Eq, Default)]
 #[serde(rename_all = "snake_case")]
 pub enum ShapeKind {
     #[default]
@@ -142,7 +143,7 @@ pub enum ShapeKind {
 }
 
 /// How the object moves.
-#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, Default)]
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, JsonSchema, PartialEq, Eq, Default)]
 #[serde(rename_all = "snake_case")]
 pub enum Motion {
     /// Held in place; the moment on it is measured (default).
@@ -155,7 +156,7 @@ pub enum Motion {
 /// A damped spring network (section 4.3.8). On the object every spring of its surface
 /// network has this stiffness and damping; on the hand they are the fingertip's lateral
 /// stiffness and damping, a torsion spring `k L^2` at each distal joint.
-#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[derive(Debug, Clone, Serialize, Deserialize, JsonSchema, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct ComplianceSpec {
     /// Spring stiffness (N/m per metre of depth), positive, at most `MAX_STIFFNESS`.
@@ -165,7 +166,7 @@ pub struct ComplianceSpec {
 }
 
 /// The object. Which size fields apply depends on `shape`; a field of another shape is an error.
-#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[derive(Debug, Clone, Serialize, Deserialize, JsonSchema, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct ObjectSpec {
     /// `rectangle` (default), `circle` or `polygon`.
@@ -234,7 +235,7 @@ impl Default for ObjectSpec {
 }
 
 /// The palm: its wrist point, where it points and how fast it moves that way.
-#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[derive(Debug, Clone, Serialize, Deserialize, JsonSchema, PartialEq)]
 #[serde(deny_unknown_fields, default)]
 pub struct PalmSpec {
     /// Wrist point (m), default (0.5, 0.7).
@@ -259,7 +260,7 @@ impl Default for PalmSpec {
 }
 
 /// The two-finger, two-link planar hand (thesis figure 4.2b).
-#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[derive(Debug, Clone, Serialize, Deserialize, JsonSchema, PartialEq)]
 #[serde(deny_unknown_fields, default)]
 pub struct HandSpec {
     pub palm: PalmSpec,
@@ -294,7 +295,9 @@ impl Default for HandSpec {
 }
 
 /// The fluid method of a run (`numerics.method`).
-#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, Default, PartialOrd, Ord)]
+#[derive(
+    Debug, Clone, Copy, Serialize, Deserialize, JsonSchema, PartialEq, Eq, Default, PartialOrd, Ord,
+)]
 #[serde(rename_all = "snake_case")]
 pub enum Method {
     /// Weakly compressible SPH, fingers and object as "solidified fluid" particles (default).
@@ -348,7 +351,7 @@ fn is_default_gap(g: &Real) -> bool {
 pub const DEFAULT_CONTACT_GAP_M: Real = 0.02;
 
 /// Resolution presets: accuracy traded for time (contract section 4), one ladder per method.
-#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, JsonSchema, PartialEq, Eq)]
 #[serde(rename_all = "snake_case")]
 pub enum Preset {
     Fast,
@@ -462,7 +465,7 @@ const GRID_STANDARD_ERR: (Real, Real) = (0.1418, 0.2033);
 const GRID_ACCURATE_ERR: (Real, Real) = (0.0485, 0.0445);
 
 /// Numerical settings; every one has a physically chosen default.
-#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[derive(Debug, Clone, Serialize, Deserialize, JsonSchema, PartialEq)]
 #[serde(deny_unknown_fields, default)]
 pub struct NumericsSpec {
     /// Smoothing kernel, default `wendland_c2`.

@@ -39,7 +39,7 @@ use sim::scene::Preset;
 use sim::units::Real;
 use std::time::Instant;
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]
 pub enum Mode {
     #[serde(rename = "mlp")]
     Mlp,

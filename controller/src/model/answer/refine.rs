@@ -92,7 +92,7 @@ impl RefineConfig {
 }
 
 /// What the refinement did, for the answer's report.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct RefineReport {
     /// Which lines were searched, in order.
     pub line: String,

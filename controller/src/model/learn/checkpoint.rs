@@ -48,7 +48,7 @@ pub struct Split {
 }
 
 /// Errors on the held-out test split, in physical units per output.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct TestMetrics {
     /// Mean squared error in standardised units (the training loss).
     pub loss: f64,

@@ -22,7 +22,7 @@ pub const DISAGREEMENT_WEIGHT: f64 = 1.0;
 
 /// Where a candidate answer came from; written as `mlp`, `tandem`, `search`, `search from mlp`,
 /// `search from tandem` or `refine N` (the N-th simulation of the refinement).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(into = "String", try_from = "String")]
 pub enum Source {
     /// The plain inverse MLP's answer, as it was.

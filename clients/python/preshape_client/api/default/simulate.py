@@ -1,0 +1,212 @@
+from http import HTTPStatus
+from typing import Any
+
+import httpx
+
+from ... import errors
+from ...client import AuthenticatedClient, Client
+from ...models.picture import Picture
+from ...models.problem import Problem
+from ...models.scene_spec import SceneSpec
+from ...models.simulated import Simulated
+from ...types import UNSET, Response, Unset
+
+
+def _get_kwargs(
+    *,
+    body: SceneSpec,
+    picture: Picture | Unset = UNSET,
+) -> dict[str, Any]:
+    headers: dict[str, Any] = {}
+
+    params: dict[str, Any] = {}
+
+    json_picture: str | Unset = UNSET
+    if not isinstance(picture, Unset):
+        json_picture = picture.value
+
+    params["picture"] = json_picture
+
+    params = {k: v for k, v in params.items() if v is not UNSET and v is not None}
+
+    _kwargs: dict[str, Any] = {
+        "method": "post",
+        "url": "/v1/simulate",
+        "params": params,
+    }
+
+    _kwargs["json"] = body.to_dict()
+
+    headers["Content-Type"] = "application/json"
+
+    _kwargs["headers"] = headers
+    return _kwargs
+
+
+def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Problem | Simulated | None:
+    if response.status_code == 200:
+        response_200 = Simulated.from_dict(response.json())
+
+        return response_200
+
+    if response.status_code == 400:
+        response_400 = Problem.from_dict(response.json())
+
+        return response_400
+
+    if response.status_code == 413:
+        response_413 = Problem.from_dict(response.json())
+
+        return response_413
+
+    if response.status_code == 415:
+        response_415 = Problem.from_dict(response.json())
+
+        return response_415
+
+    if response.status_code == 422:
+        response_422 = Problem.from_dict(response.json())
+
+        return response_422
+
+    if response.status_code == 503:
+        response_503 = Problem.from_dict(response.json())
+
+        return response_503
+
+    if response.status_code == 504:
+        response_504 = Problem.from_dict(response.json())
+
+        return response_504
+
+    if client.raise_on_unexpected_status:
+        raise errors.UnexpectedStatus(response.status_code, response.content)
+    else:
+        return None
+
+
+def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Response[Problem | Simulated]:
+    return Response(
+        status_code=HTTPStatus(response.status_code),
+        content=response.content,
+        headers=response.headers,
+        parsed=_parse_response(client=client, response=response),
+    )
+
+
+def sync_detailed(
+    *,
+    client: AuthenticatedClient | Client,
+    body: SceneSpec,
+    picture: Picture | Unset = UNSET,
+) -> Response[Problem | Simulated]:
+    """Simulate a scene (contract section 2) and return its result (section 3)
+
+    Args:
+        picture (Picture | Unset):
+        body (SceneSpec): A whole scene file.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[Problem | Simulated]
+    """
+
+    kwargs = _get_kwargs(
+        body=body,
+        picture=picture,
+    )
+
+    response = client.get_httpx_client().request(
+        **kwargs,
+    )
+
+    return _build_response(client=client, response=response)
+
+
+def sync(
+    *,
+    client: AuthenticatedClient | Client,
+    body: SceneSpec,
+    picture: Picture | Unset = UNSET,
+) -> Problem | Simulated | None:
+    """Simulate a scene (contract section 2) and return its result (section 3)
+
+    Args:
+        picture (Picture | Unset):
+        body (SceneSpec): A whole scene file.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Problem | Simulated
+    """
+
+    return sync_detailed(
+        client=client,
+        body=body,
+        picture=picture,
+    ).parsed
+
+
+async def asyncio_detailed(
+    *,
+    client: AuthenticatedClient | Client,
+    body: SceneSpec,
+    picture: Picture | Unset = UNSET,
+) -> Response[Problem | Simulated]:
+    """Simulate a scene (contract section 2) and return its result (section 3)
+
+    Args:
+        picture (Picture | Unset):
+        body (SceneSpec): A whole scene file.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[Problem | Simulated]
+    """
+
+    kwargs = _get_kwargs(
+        body=body,
+        picture=picture,
+    )
+
+    response = await client.get_async_httpx_client().request(**kwargs)
+
+    return _build_response(client=client, response=response)
+
+
+async def asyncio(
+    *,
+    client: AuthenticatedClient | Client,
+    body: SceneSpec,
+    picture: Picture | Unset = UNSET,
+) -> Problem | Simulated | None:
+    """Simulate a scene (contract section 2) and return its result (section 3)
+
+    Args:
+        picture (Picture | Unset):
+        body (SceneSpec): A whole scene file.
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Problem | Simulated
+    """
+
+    return (
+        await asyncio_detailed(
+            client=client,
+            body=body,
+            picture=picture,
+        )
+    ).parsed

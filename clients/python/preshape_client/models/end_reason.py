@@ -1,0 +1,11 @@
+from enum import StrEnum
+
+
+class EndReason(StrEnum):
+    CONTACT = "contact"
+    FINGERS_MET = "fingers_met"
+    MAX_TIME = "max_time"
+    OBJECT_AT_WALL = "object_at_wall"
+
+    def __str__(self) -> str:
+        return str(self.value)

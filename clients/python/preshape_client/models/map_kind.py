@@ -1,0 +1,9 @@
+from enum import StrEnum
+
+
+class MapKind(StrEnum):
+    APPROACH = "approach"
+    PRESHAPE = "preshape"
+
+    def __str__(self) -> str:
+        return str(self.value)

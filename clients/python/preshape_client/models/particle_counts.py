@@ -1,0 +1,85 @@
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any, TypeVar
+
+from attrs import define as _attrs_define
+from attrs import field as _attrs_field
+
+T = TypeVar("T", bound="ParticleCounts")
+
+
+@_attrs_define
+class ParticleCounts:
+    """
+    Attributes:
+        fingers (int):
+        fluid (int):
+        object_ (int):
+        wall (int):
+    """
+
+    fingers: int
+    fluid: int
+    object_: int
+    wall: int
+    additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
+
+    def to_dict(self) -> dict[str, Any]:
+        fingers = self.fingers
+
+        fluid = self.fluid
+
+        object_ = self.object_
+
+        wall = self.wall
+
+        field_dict: dict[str, Any] = {}
+        field_dict.update(self.additional_properties)
+        field_dict.update(
+            {
+                "fingers": fingers,
+                "fluid": fluid,
+                "object": object_,
+                "wall": wall,
+            }
+        )
+
+        return field_dict
+
+    @classmethod
+    def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        d = dict(src_dict)
+        fingers = d.pop("fingers")
+
+        fluid = d.pop("fluid")
+
+        object_ = d.pop("object")
+
+        wall = d.pop("wall")
+
+        particle_counts = cls(
+            fingers=fingers,
+            fluid=fluid,
+            object_=object_,
+            wall=wall,
+        )
+
+        particle_counts.additional_properties = d
+        return particle_counts
+
+    @property
+    def additional_keys(self) -> list[str]:
+        return list(self.additional_properties.keys())
+
+    def __getitem__(self, key: str) -> Any:
+        return self.additional_properties[key]
+
+    def __setitem__(self, key: str, value: Any) -> None:
+        self.additional_properties[key] = value
+
+    def __delitem__(self, key: str) -> None:
+        del self.additional_properties[key]
+
+    def __contains__(self, key: str) -> bool:
+        return key in self.additional_properties

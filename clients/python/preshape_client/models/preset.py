@@ -1,0 +1,10 @@
+from enum import StrEnum
+
+
+class Preset(StrEnum):
+    ACCURATE = "accurate"
+    FAST = "fast"
+    STANDARD = "standard"
+
+    def __str__(self) -> str:
+        return str(self.value)

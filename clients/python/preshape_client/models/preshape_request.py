@@ -1,0 +1,231 @@
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import TYPE_CHECKING, Any, TypeVar, cast
+
+from attrs import define as _attrs_define
+
+from ..models.mode import Mode
+from ..models.preset import Preset
+from ..types import UNSET, Unset
+
+if TYPE_CHECKING:
+    from ..models.desired import Desired
+    from ..models.hand_geometry import HandGeometry
+    from ..models.object_spec import ObjectSpec
+    from ..models.palm_spec import PalmSpec
+
+
+T = TypeVar("T", bound="PreshapeRequest")
+
+
+@_attrs_define
+class PreshapeRequest:
+    """
+    Attributes:
+        desired (Desired):
+        object_ (ObjectSpec): The object. Which size fields apply depends on `shape`; a field of another shape is an
+            error.
+        palm (PalmSpec): The palm: its wrist point, where it points and how fast it moves that way.
+        hand (HandGeometry | None | Unset):
+        k (int | None | Unset): Candidates simulated in the search modes (default 2).
+        mode (Mode | None | Unset): `mlp`, `tandem`, `search` or `search+refine` (the default when a surrogate is
+            loaded: the only mode several times more accurate than the plain MLP).
+        preset (None | Preset | Unset): The preset the answer is proven at; by default the one the model's samples were
+            simulated at.
+        refine_budget_s (float | None | Unset): Wall time (s) the refinement of `search+refine` may spend (default:
+            none, so the answer does not depend on how busy the service is).
+        refine_tolerance (float | None | Unset): The relative miss at which `search+refine` stops refining (default
+            0.02): once the simulated moment is within this fraction of the desired one (or within 0.001 N m/m).
+    """
+
+    desired: Desired
+    object_: ObjectSpec
+    palm: PalmSpec
+    hand: HandGeometry | None | Unset = UNSET
+    k: int | None | Unset = UNSET
+    mode: Mode | None | Unset = UNSET
+    preset: None | Preset | Unset = UNSET
+    refine_budget_s: float | None | Unset = UNSET
+    refine_tolerance: float | None | Unset = UNSET
+
+    def to_dict(self) -> dict[str, Any]:
+        from ..models.hand_geometry import HandGeometry  # noqa: PLC0415
+
+        desired = self.desired.to_dict()
+
+        object_ = self.object_.to_dict()
+
+        palm = self.palm.to_dict()
+
+        hand: dict[str, Any] | None | Unset
+        if isinstance(self.hand, Unset):
+            hand = UNSET
+        elif isinstance(self.hand, HandGeometry):
+            hand = self.hand.to_dict()
+        else:
+            hand = self.hand
+
+        k: int | None | Unset
+        if isinstance(self.k, Unset):
+            k = UNSET
+        else:
+            k = self.k
+
+        mode: None | str | Unset
+        if isinstance(self.mode, Unset):
+            mode = UNSET
+        elif isinstance(self.mode, Mode):
+            mode = self.mode.value
+        else:
+            mode = self.mode
+
+        preset: None | str | Unset
+        if isinstance(self.preset, Unset):
+            preset = UNSET
+        elif isinstance(self.preset, Preset):
+            preset = self.preset.value
+        else:
+            preset = self.preset
+
+        refine_budget_s: float | None | Unset
+        if isinstance(self.refine_budget_s, Unset):
+            refine_budget_s = UNSET
+        else:
+            refine_budget_s = self.refine_budget_s
+
+        refine_tolerance: float | None | Unset
+        if isinstance(self.refine_tolerance, Unset):
+            refine_tolerance = UNSET
+        else:
+            refine_tolerance = self.refine_tolerance
+
+        field_dict: dict[str, Any] = {}
+
+        field_dict.update(
+            {
+                "desired": desired,
+                "object": object_,
+                "palm": palm,
+            }
+        )
+        if hand is not UNSET:
+            field_dict["hand"] = hand
+        if k is not UNSET:
+            field_dict["k"] = k
+        if mode is not UNSET:
+            field_dict["mode"] = mode
+        if preset is not UNSET:
+            field_dict["preset"] = preset
+        if refine_budget_s is not UNSET:
+            field_dict["refine_budget_s"] = refine_budget_s
+        if refine_tolerance is not UNSET:
+            field_dict["refine_tolerance"] = refine_tolerance
+
+        return field_dict
+
+    @classmethod
+    def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.desired import Desired  # noqa: PLC0415
+        from ..models.hand_geometry import HandGeometry  # noqa: PLC0415
+        from ..models.object_spec import ObjectSpec  # noqa: PLC0415
+        from ..models.palm_spec import PalmSpec  # noqa: PLC0415
+
+        d = dict(src_dict)
+        desired = Desired.from_dict(d.pop("desired"))
+
+        object_ = ObjectSpec.from_dict(d.pop("object"))
+
+        palm = PalmSpec.from_dict(d.pop("palm"))
+
+        def _parse_hand(data: object) -> HandGeometry | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                hand_type_0 = HandGeometry.from_dict(data)
+
+                return hand_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(HandGeometry | None | Unset, data)
+
+        hand = _parse_hand(d.pop("hand", UNSET))
+
+        def _parse_k(data: object) -> int | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(int | None | Unset, data)
+
+        k = _parse_k(d.pop("k", UNSET))
+
+        def _parse_mode(data: object) -> Mode | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, str):
+                    raise TypeError()
+                mode_type_0 = Mode(data)
+
+                return mode_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(Mode | None | Unset, data)
+
+        mode = _parse_mode(d.pop("mode", UNSET))
+
+        def _parse_preset(data: object) -> None | Preset | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, str):
+                    raise TypeError()
+                preset_type_0 = Preset(data)
+
+                return preset_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | Preset | Unset, data)
+
+        preset = _parse_preset(d.pop("preset", UNSET))
+
+        def _parse_refine_budget_s(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        refine_budget_s = _parse_refine_budget_s(d.pop("refine_budget_s", UNSET))
+
+        def _parse_refine_tolerance(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        refine_tolerance = _parse_refine_tolerance(d.pop("refine_tolerance", UNSET))
+
+        preshape_request = cls(
+            desired=desired,
+            object_=object_,
+            palm=palm,
+            hand=hand,
+            k=k,
+            mode=mode,
+            preset=preset,
+            refine_budget_s=refine_budget_s,
+            refine_tolerance=refine_tolerance,
+        )
+
+        return preshape_request
