@@ -121,8 +121,8 @@ proptest! {
             Ok(r) => {
                 prop_assert!(r.all_finite(), "non-finite result for {s}");
                 // A returned result tells the truth about itself: `stable` exactly when the
-                // density stayed within 3% of rest and the Mach number under 0.2 (README,
-                // "Hard cases"), so a run past the trusted regime that the simulator's 20% stop
+                // density stayed within 3% of rest and the Mach number under 0.2
+                // (docs/hard-cases.md), so a run past the trusted regime that the simulator's 20% stop
                 // did not catch is marked, never passed off as a good one. Runs are marked so
                 // in about 1 scene in 1,500 here: fingers started within 5 ms (3.0-3.6%) and
                 // palms at 8 m/s (to 7.2%).
@@ -146,7 +146,7 @@ proptest! {
 /// wanted every returned result stable, failed on them about once in 30 runs): fingers started
 /// within 4 ms (density 3.5% off rest) and a palm driven at 8 m/s, where particle shifting
 /// flings the fluid to 5x the palm's speed (7.2%; 0.6% without shifting). Each is returned,
-/// finite and marked by its `stable` flag, as the README's hard cases say (today both are
+/// finite and marked by its `stable` flag, as docs/hard-cases.md says (today both are
 /// `stable: false`).
 #[test]
 fn captured_scenes_past_the_trusted_regime_say_so() {

@@ -11,7 +11,7 @@ use sim::scene::{Preset, SceneSpec};
 use sim::units::Real;
 
 /// The method new datasets are simulated with unless told otherwise: the incompressible grid,
-/// whose moments converge with resolution (README, "Accuracy and what it costs").
+/// whose moments converge with resolution (docs/accuracy-and-cost.md).
 pub const DATASET_METHOD: Method = Method::Grid;
 
 /// Which inverse map a dataset serves (thesis section 5.1).

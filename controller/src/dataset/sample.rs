@@ -33,7 +33,7 @@ pub struct SampleResult {
     pub sim_time_s: Real,
     pub moment_z: Real,
     /// Mean moment over the whole run: reproducible across resolutions where `moment_z` is
-    /// not (README, "Accuracy and what it costs").
+    /// not (docs/accuracy-and-cost.md).
     pub mean_moment_z: Real,
     pub angular_impulse_z: Real,
     pub force: [Real; 2],

@@ -1,7 +1,7 @@
 //! `preshape bench controller`: training throughput (samples per second through forward,
 //! backward and Adam), inference latency (one query, and per query in a batch), and the cost
 //! of the surrogate-side work of the other modes (a tandem answer, one candidate search,
-//! simulations excluded) on this machine. Nothing is asserted; the numbers go to the README
+//! simulations excluded) on this machine. Nothing is asserted; the numbers go to docs/benchmarks.md
 //! with the machine.
 
 use anyhow::{Context, Result};

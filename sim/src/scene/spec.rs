@@ -274,7 +274,7 @@ pub struct HandSpec {
     /// Joint speeds (rad/s), default [-0.4, 0, 0.4, 0]: both base joints close at 0.4 rad/s.
     pub joint_speeds_rad_s: [Real; 4],
     /// Time over which the joint and palm speeds rise smoothly from rest (s), default 0.05.
-    /// Real joints accelerate in finite time; 0 starts impulsively (see the README).
+    /// Real joints accelerate in finite time; 0 starts impulsively (see docs/scenes.md).
     pub start_ramp_s: Real,
     /// Flexible distal links; default none (rigid).
     pub compliance: Option<ComplianceSpec>,
@@ -499,7 +499,7 @@ pub struct NumericsSpec {
     /// Window at the end of the run over which `moment_z`, `force` and `cell_moments` are
     /// averaged (s), default 0.05.
     pub moment_window_s: Real,
-    /// `sph` (default) or `grid`: the fluid method (see the README).
+    /// `sph` (default) or `grid`: the fluid method (see docs/methods.md).
     #[serde(skip_serializing_if = "is_sph")]
     pub method: Method,
     /// The run ends at contact: when a finger's surface comes within this gap of the object

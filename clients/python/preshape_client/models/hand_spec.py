@@ -28,7 +28,7 @@ class HandSpec:
         links (list[float] | Unset): Proximal and distal link lengths (m), default [0.14, 0.12].
         palm (PalmSpec | Unset): The palm: its wrist point, where it points and how fast it moves that way.
         start_ramp_s (float | Unset): Time over which the joint and palm speeds rise smoothly from rest (s), default
-            0.05. Real joints accelerate in finite time; 0 starts impulsively (see the README). Default: 0.05.
+            0.05. Real joints accelerate in finite time; 0 starts impulsively (see docs/scenes.md). Default: 0.05.
         thickness (float | Unset): Finger thickness (m), default 0.03. Default: 0.03.
     """
 

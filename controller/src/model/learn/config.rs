@@ -43,7 +43,7 @@ fn all_rows() -> f64 {
 impl Default for TrainConfig {
     fn default() -> Self {
         TrainConfig {
-            // Chosen by validation loss over a small sweep (README, "The neuro-controller").
+            // Chosen by validation loss over a small sweep (docs/controller.md).
             hidden: vec![64, 64, 64],
             activation: Activation::Tanh,
             learning_rate: 1e-3,

@@ -14,7 +14,7 @@ use std::collections::BTreeMap;
 #[serde(rename_all = "snake_case")]
 pub enum Target {
     /// Mean moment on the object over the whole approach (N m per metre of depth): the
-    /// quantity that converges with resolution (README, "Accuracy and what it costs").
+    /// quantity that converges with resolution (docs/accuracy-and-cost.md).
     MeanMomentZ,
     /// The result's end-window `moment_z`; it rings acoustically and scatters between
     /// resolutions, so it is a poor training target.
