@@ -5,39 +5,12 @@
 //! memory flat.
 
 // The binary's loopback client, shared by source with its load benchmark.
+mod common;
 #[path = "../src/cli/loopback.rs"]
 mod loopback;
-use std::io::{BufRead, BufReader};
-use std::net::SocketAddr;
-use std::path::Path;
-use std::process::{Child, Command, Stdio};
-use std::time::{Duration, Instant};
 
-/// Starts `preshape serve` on a free loopback port over `data_dir`; returns the process and its
-/// address (read from the line it prints when it listens).
-fn serve(data_dir: &Path) -> (Child, SocketAddr) {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_preshape"))
-        .args(["serve", "--addr", "127.0.0.1:0", "--data-dir"])
-        .arg(data_dir)
-        .stderr(Stdio::piped())
-        .stdout(Stdio::null())
-        .spawn()
-        .expect("starts");
-    let stderr = child.stderr.take().expect("stderr");
-    let mut lines = BufReader::new(stderr).lines();
-    let addr = loop {
-        let line = lines
-            .next()
-            .expect("the service printed its address")
-            .expect("a line");
-        if let Some(a) = line.strip_prefix("preshape serving on http://") {
-            break a.trim().parse().expect("an address");
-        }
-    };
-    // Keep draining stderr so the service never blocks on a full pipe.
-    std::thread::spawn(move || for _ in lines {});
-    (child, addr)
-}
+use std::net::SocketAddr;
+use std::time::{Duration, Instant};
 
 fn job(addr: SocketAddr, id: i64) -> serde_json::Value {
     loopback::request(
@@ -55,7 +28,8 @@ fn job(addr: SocketAddr, id: i64) -> serde_json::Value {
 #[test]
 fn a_training_job_killed_with_sigkill_resumes_and_ends_with_the_uninterrupted_weights() {
     let data = tempfile::tempdir().expect("tmp");
-    let (mut first, addr) = serve(data.path());
+    let mut first = common::Service::start(data.path(), &[]);
+    let addr = first.addr();
     let request =
         serde_json::json!({ "kind": "train", "name": "killed", "dataset": "approach-fast-1500",
         "max_epochs": 120, "seed": 11 })
@@ -86,13 +60,13 @@ fn a_training_job_killed_with_sigkill_resumes_and_ends_with_the_uninterrupted_we
         assert!(t0.elapsed() < Duration::from_secs(300), "no progress: {v}");
         std::thread::sleep(Duration::from_millis(20));
     };
-    first.kill().expect("SIGKILL");
-    first.wait().expect("reaped");
+    first.kill();
     assert!(
         data.path().join("models/killed/resume").is_dir(),
         "no saved training state to resume from"
     );
-    let (mut second, addr) = serve(data.path());
+    let second = common::Service::start(data.path(), &[]);
+    let addr = second.addr();
     let t0 = Instant::now();
     let mut first_seen = None;
     let v = loop {
@@ -107,8 +81,7 @@ fn a_training_job_killed_with_sigkill_resumes_and_ends_with_the_uninterrupted_we
         );
         std::thread::sleep(Duration::from_millis(200));
     };
-    let _ = second.kill();
-    let _ = second.wait();
+    drop(second);
     assert_eq!(v["state"], "succeeded", "{v}");
     let epochs = v["result"]["epochs"].as_u64().expect("epochs");
     println!(
@@ -127,7 +100,7 @@ fn a_training_job_killed_with_sigkill_resumes_and_ends_with_the_uninterrupted_we
 
     // The same training, never interrupted.
     let reference = tempfile::tempdir().expect("tmp");
-    let repo = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let repo = common::repo_file("");
     let opts = controller::model::TrainOptions {
         data: repo.join("datasets/approach-fast-1500"),
         out: reference.path().join("m"),
@@ -204,9 +177,9 @@ fn a_mixed_load_loses_no_job_answers_no_500_and_keeps_memory_flat() {
         .and_then(|s| s.parse().ok())
         .unwrap_or(60);
     let data = tempfile::tempdir().expect("tmp");
-    let (mut child, addr) = serve(data.path());
-    let pid = child.id();
-    let repo = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let service = common::Service::start(data.path(), &[]);
+    let (addr, pid) = (service.addr(), service.pid());
+    let repo = common::repo_file("");
     let scene =
         std::fs::read_to_string(repo.join("examples/scenes/pinch_centered.json")).expect("example");
     let mut quick: serde_json::Value = serde_json::from_str(&scene).expect("json");
@@ -296,8 +269,7 @@ fn a_mixed_load_loses_no_job_answers_no_500_and_keeps_memory_flat() {
         }
     }
     let after = rss_kb(pid);
-    let _ = child.kill();
-    let _ = child.wait();
+    drop(service);
     println!(
         "{seconds} s of load: answers by status {counts:?}; {} jobs succeeded; resident memory {baseline:?} kB after the first round, {after:?} kB after the load",
         jobs.len()

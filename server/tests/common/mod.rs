@@ -39,6 +39,30 @@ impl Service {
     }
 }
 
+impl Service {
+    /// The address it listens on.
+    #[allow(dead_code)] // not every test binary that includes this module asks for it
+    pub fn addr(&self) -> std::net::SocketAddr {
+        self.url
+            .trim_start_matches("http://")
+            .parse()
+            .expect("an address")
+    }
+
+    /// Its process id (for reading its memory).
+    #[allow(dead_code)]
+    pub fn pid(&self) -> u32 {
+        self.child.id()
+    }
+
+    /// Kills it with SIGKILL, as a crash would, and reaps it.
+    #[allow(dead_code)]
+    pub fn kill(&mut self) {
+        self.child.kill().expect("SIGKILL");
+        self.child.wait().expect("reaped");
+    }
+}
+
 impl Drop for Service {
     fn drop(&mut self) {
         self.child.kill().ok();
@@ -47,6 +71,7 @@ impl Drop for Service {
 }
 
 /// A file of the repository, by its path from the root.
+#[allow(dead_code)]
 pub fn repo_file(path: &str) -> std::path::PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("..").join(path)
 }
