@@ -124,6 +124,9 @@ pub struct History {
     pub loads: Vec<Loads>,
     /// Moment from the particle pair reactions, the cross-check of `loads[k].moment`.
     pub reaction_moment: Vec<Real>,
+    /// The grid's moment of the pressure alone at every step (empty for SPH), from
+    /// `grid::loads::pressure_volume_load`.
+    pub pressure_moment: Vec<Real>,
 }
 
 impl History {
@@ -161,6 +164,20 @@ impl History {
     /// `int_0^T M dt` (N*m*s/m).
     pub fn angular_impulse(&self) -> Real {
         self.integral(|l| l.moment)
+    }
+
+    /// The run's mean of the pressure's moment, held over each step as the grid's loads are;
+    /// `None` without one value per step.
+    pub fn pressure_mean_moment(&self) -> Option<Real> {
+        let end = *self.t.last()?;
+        (self.pressure_moment.len() == self.t.len() && end > 0.0).then(|| {
+            held_integral(
+                &self.t,
+                &self.pressure_moment,
+                Real::NEG_INFINITY,
+                Real::INFINITY,
+            ) / end
+        })
     }
 }
 

@@ -137,6 +137,13 @@ pub struct Diagnostics {
     /// Standard deviation of the moment inside the averaging window (N*m/m): how much
     /// acoustic ringing the window average smooths away.
     pub moment_window_std: Real,
+    /// (grid, fixed object; since 0.3.4) The mean over the run of the pressure's moment alone,
+    /// `-int chi (r x grad p) dA` over the object's smoothed inside, without the traction that
+    /// the moment of record (the immersed-boundary forcing) also carries: `mean_moment_z` minus
+    /// this is the band's tangential pull, which on a circle is all of it. Absent for SPH and
+    /// for a free object.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub pressure_mean_moment_z: Option<Real>,
 }
 
 /// How the run was discretised.
@@ -248,6 +255,7 @@ impl SimResult {
             d.max_mach,
             d.reaction_moment_z,
             d.moment_window_std,
+            d.pressure_mean_moment_z.unwrap_or(0.0),
             d.final_gap.unwrap_or(0.0),
             self.contact_time_s.unwrap_or(0.0),
         ];

@@ -545,6 +545,7 @@ impl Simulation {
                 stable: self.max_density_deviation <= 0.03 && self.max_speed / c0 <= 0.2,
                 final_gap: self.gap,
                 reaction_moment_z: 0.0,
+                pressure_mean_moment_z: None,
                 moment_window_std: 0.0,
             },
             resolution: Resolution {

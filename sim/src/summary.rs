@@ -106,6 +106,7 @@ pub fn summarise(r: RunRecord) -> SimResult {
     diagnostics.reaction_moment_z =
         window_average_of(&h.t, &h.reaction_moment, window, h.sampling).0;
     diagnostics.moment_window_std = h.moment_window_std(window);
+    diagnostics.pressure_mean_moment_z = h.pressure_mean_moment();
     let mut resolution = r.resolution;
     resolution.moment_window_s = used;
     let end = series.t.last().copied().unwrap_or(0.0);

@@ -141,6 +141,7 @@ fn a_sub_cell_shift_leaves_the_moment_of_record_alone() {
     let base = sim::scene::parse_spec(&text).expect("scene JSON");
     let h = 0.005;
     let (mut record, mut end, mut surface) = (Vec::new(), Vec::new(), Vec::new());
+    let mut pressure = Vec::new();
     for quarter in 0..4 {
         let mut spec = base.clone();
         spec.fluid.spacing = h;
@@ -154,18 +155,63 @@ fn a_sub_cell_shift_leaves_the_moment_of_record_alone() {
         record.push(r.mean_moment_z);
         end.push(r.moment_z);
         surface.push(r.diagnostics.reaction_moment_z);
+        pressure.push(
+            r.diagnostics
+                .pressure_mean_moment_z
+                .expect("a fixed object's"),
+        );
     }
     let spread = |v: &[f64]| {
         let mean = v.iter().sum::<f64>() / v.len() as f64;
         v.iter().map(|x| (x / mean - 1.0).abs()).fold(0.0, f64::max)
     };
     let (a, e, b) = (spread(&record), spread(&end), spread(&surface));
+    let p = spread(&pressure);
     println!(
         "shifted by quarter cells: mean moments {record:?} (spread {a:.4}); end window {end:?} \
-         ({e:.4}), surface integral's {surface:?} ({b:.4})"
+         ({e:.4}), surface integral's {surface:?} ({b:.4}); the pressure's mean {pressure:?} \
+         ({p:.4})"
     );
     assert!(a <= 0.06, "mean moment spread {a}: {record:?}");
+    assert!(p <= 0.06, "pressure moment spread {p}: {pressure:?}");
     assert!(e < b, "end-window spread {e} vs the surface integral's {b}");
+}
+
+/// The moment of record (the immersed-boundary forcing) carries the band's tangential pull on
+/// the water besides the pressure; `diagnostics.pressure_mean_moment_z` is the pressure's
+/// alone, a volume integral over the smoothed body. On a circle the pressure acts through the
+/// centre: a circle of the `preshape` dataset (its sample 3, at `standard`) gets 4.7e-3 N m/m
+/// from the forcing and 1.1e-4 from the pressure (the dataset's circles: a median 3.3e-3 from
+/// the forcing). On a square, the approach sample, the two are -0.1803 and -0.1779 (1.3%).
+/// Required: on the circle the pressure's under 5% of the record's (and the record over
+/// 1e-3), on the square within 5% of it.
+#[test]
+fn the_pressure_alone_gives_a_circle_almost_no_moment() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let at_standard = |name: &str| {
+        let text = std::fs::read_to_string(root.join("examples/scenes").join(name)).expect("scene");
+        let mut spec = sim::scene::parse_spec(&text).expect("scene JSON");
+        spec.preset = Some(sim::scene::Preset::Standard);
+        spec.numerics.method = sim::scene::spec::Method::Grid;
+        let r = run(sim::Scene::check(&spec).expect("valid scene"));
+        let p = r
+            .diagnostics
+            .pressure_mean_moment_z
+            .expect("a fixed object's");
+        println!("{name}: record {} pressure {p}", r.mean_moment_z);
+        (r.mean_moment_z, p)
+    };
+    let (record, pressure) = at_standard("study_circle_sample_3.json");
+    assert!(record.abs() > 1e-3, "{record}");
+    assert!(
+        pressure.abs() < 0.05 * record.abs(),
+        "{pressure} vs {record}"
+    );
+    let (record, pressure) = at_standard("study_approach_sample_2.json");
+    assert!(
+        (pressure / record - 1.0).abs() < 0.05,
+        "{pressure} vs {record}"
+    );
 }
 
 /// Serial and parallel runs give the same numbers bit for bit. At 5 mm cells the pressure

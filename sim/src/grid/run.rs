@@ -344,6 +344,9 @@ impl GridSimulation {
             .as_ref()
             .map_or(0, |o| o.shape.cell_count());
         sim.history.push(0.0, Loads::empty(cells).close(), 0.0);
+        if sim.scene.object.is_some() && sim.free.is_none() {
+            sim.history.pressure_moment.push(0.0);
+        }
         Ok(sim)
     }
 
@@ -544,6 +547,10 @@ impl Solver for GridSimulation {
                 (Some(o), Some(surf)) => {
                     let surface = surf.surface_loads(&s.flow);
                     let (force, moment) = super::loads::object_forcing_load(&s.flow, o, dt, rigid);
+                    if s.free.is_none() {
+                        let pressure = super::loads::pressure_volume_load(&s.flow, o).1;
+                        s.history.pressure_moment.push(pressure);
+                    }
                     if s.free.is_some() {
                         // A free object is moved by, and reports, the surface integral.
                         (surface, moment)
@@ -649,6 +656,7 @@ impl Solver for GridSimulation {
                 stable: self.unconverged_solves == 0 && self.max_cfl <= 1.0,
                 final_gap: self.gap,
                 reaction_moment_z: 0.0,
+                pressure_mean_moment_z: None,
                 moment_window_std: 0.0,
             },
             resolution: Resolution {

@@ -29,6 +29,10 @@ class Diagnostics:
             compressible regime whose pressures can be trusted.
         final_gap (float | None | Unset): Smallest gap between the hand and the object at the end (m); null without
             both.
+        pressure_mean_moment_z (float | None | Unset): (grid, fixed object; since 0.3.4) The mean over the run of the
+            pressure's moment alone, `-int chi (r x grad p) dA` over the object's smoothed inside, without the traction that
+            the moment of record (the immersed-boundary forcing) also carries: `mean_moment_z` minus this is the band's
+            tangential pull, which on a circle is all of it. Absent for SPH and for a free object.
     """
 
     max_density_deviation: float
@@ -41,6 +45,7 @@ class Diagnostics:
     sound_speed: float
     stable: bool
     final_gap: float | None | Unset = UNSET
+    pressure_mean_moment_z: float | None | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
@@ -68,6 +73,12 @@ class Diagnostics:
         else:
             final_gap = self.final_gap
 
+        pressure_mean_moment_z: float | None | Unset
+        if isinstance(self.pressure_mean_moment_z, Unset):
+            pressure_mean_moment_z = UNSET
+        else:
+            pressure_mean_moment_z = self.pressure_mean_moment_z
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
         field_dict.update(
@@ -85,6 +96,8 @@ class Diagnostics:
         )
         if final_gap is not UNSET:
             field_dict["final_gap"] = final_gap
+        if pressure_mean_moment_z is not UNSET:
+            field_dict["pressure_mean_moment_z"] = pressure_mean_moment_z
 
         return field_dict
 
@@ -118,6 +131,15 @@ class Diagnostics:
 
         final_gap = _parse_final_gap(d.pop("final_gap", UNSET))
 
+        def _parse_pressure_mean_moment_z(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        pressure_mean_moment_z = _parse_pressure_mean_moment_z(d.pop("pressure_mean_moment_z", UNSET))
+
         diagnostics = cls(
             max_density_deviation=max_density_deviation,
             max_dt=max_dt,
@@ -129,6 +151,7 @@ class Diagnostics:
             sound_speed=sound_speed,
             stable=stable,
             final_gap=final_gap,
+            pressure_mean_moment_z=pressure_mean_moment_z,
         )
 
         diagnostics.additional_properties = d
