@@ -308,3 +308,53 @@ fn an_unstable_run_is_stopped_with_when_and_where() {
         other => panic!("expected an instability, got {other:?}"),
     }
 }
+
+/// A light free square (density 700, 0.1 m) rising under a body force of 9.81 m/s^2 in a full
+/// tank with no hand, with SPH: the sound speed comes from everything that moves the water,
+/// here ten times `sqrt(2 |g| H)` over the tank's 1 m (44.3 m/s; it was the 1 m/s floor, and
+/// the same scene died at step 11 with the density 20.8% off). Measured at 2 cm: it runs to
+/// `object_at_wall` at 0.614 s, density within 0.7%, where the grid at 1 cm ends at 0.662 s;
+/// at 1 cm the issue's square of density 300 ends at 0.616 s (the grid 0.639 s), 83 s of wall
+/// time, too long for the suite. Required: the run ends at the wall with a stable result, the
+/// object risen and rising, and within 15% of the grid's time.
+#[test]
+fn a_light_square_rises_under_a_body_force_with_sph() {
+    let spec = |method: sim::scene::Method, spacing: f64| {
+        let mut s = sim::scene::parse_spec(
+            r#"{"tank": {"width": 1.0, "height": 1.0},
+                "object": {"shape": "rectangle", "width": 0.1, "height": 0.1,
+                           "center": [0.5, 0.4], "motion": "free", "density": 700.0},
+                "duration_s": 1.0}"#,
+        )
+        .expect("scene JSON");
+        s.fluid.spacing = spacing;
+        s.fluid.body_force = Some([0.0, -9.81]);
+        s.numerics.method = method;
+        sim::Scene::check(&s).expect("valid scene")
+    };
+    let r = check_outcome("rising square", spec(sim::scene::Method::Sph, 0.02)).expect("runs");
+    assert_eq!(r.end_reason, sim::result::EndReason::ObjectAtWall);
+    assert!(r.diagnostics.stable, "{:?}", r.diagnostics);
+    assert!(
+        r.diagnostics.sound_speed >= 10.0 * (2.0f64 * 9.81).sqrt() - 1e-9,
+        "{}",
+        r.diagnostics.sound_speed
+    );
+    let pose = r.pose.as_ref().expect("pose");
+    let velocity = r.velocity.as_ref().expect("velocity");
+    assert!(
+        pose.center[1] > 0.85 && velocity.linear[1] > 0.0,
+        "{pose:?} {velocity:?}"
+    );
+    let grid = sim::start(spec(sim::scene::Method::Grid, 0.01))
+        .expect("builds")
+        .run(|_| {})
+        .expect("runs");
+    println!("sph {} s, grid {} s", r.sim_time_s, grid.sim_time_s);
+    assert!(
+        (r.sim_time_s / grid.sim_time_s - 1.0).abs() < 0.15,
+        "{} against {}",
+        r.sim_time_s,
+        grid.sim_time_s
+    );
+}

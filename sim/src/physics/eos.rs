@@ -3,6 +3,7 @@
 //! `c0`. The thesis used a stiffness `B = 1` Pa (eq. 6.13), far too soft for water: here `c0` is
 //! at least ten times the largest flow speed, which keeps density within about 1% of rest.
 
+use crate::scene::spec::Motion;
 use crate::scene::Scene;
 use crate::units::Real;
 
@@ -14,6 +15,45 @@ const MIN_SOUND_SPEED: Real = 1.0;
 /// With a free surface c0 is at least this many times the free-fall speed `sqrt(2 g H)` from
 /// the highest water, so that the hydrostatic compression `g H / c0^2` stays under 0.5%.
 const FALL_SPEED_FACTOR: Real = 10.0;
+
+/// The speed a body force `g` on the water (`fluid.body_force`) gives it across the water's
+/// extent along `g`, `sqrt(2 |g| L)`: its hydrostatic compression is `|g| L / c0^2`, so c0 ten
+/// times this speed keeps it under 0.5% (Morris, Fox & Zhu 1997: `c0^2 >= |a| L / delta`). A
+/// periodic direction builds no pressure and adds no length. 0 without a body force.
+fn body_force_speed(scene: &Scene) -> Real {
+    let Some(g) = scene.body_force else {
+        return 0.0;
+    };
+    let magnitude = g.length();
+    if magnitude == 0.0 {
+        return 0.0;
+    }
+    let across_x = if scene.tank.periodic_x {
+        0.0
+    } else {
+        scene.tank.width
+    };
+    let length = (g.x.abs() * across_x + g.y.abs() * scene.tank.height) / magnitude;
+    (2.0 * magnitude * length).sqrt()
+}
+
+/// The speed a free object reaches under the water's body force (or gravity under a free
+/// surface) from its density contrast, `sqrt(|g| D |rho_s - rho| / max(rho_s, rho))` over its
+/// size `D`: the flow it drives moves about that fast, and c0 must stay ten times above it
+/// (Monaghan 1994). 0 for a fixed or neutrally buoyant object.
+fn buoyant_speed(scene: &Scene) -> Real {
+    let Some(o) = scene.object.as_ref().filter(|o| o.motion == Motion::Free) else {
+        return 0.0;
+    };
+    let g = match scene.body_force {
+        Some(g) => g.length(),
+        None if scene.water.has_free_surface() => crate::effects::G,
+        None => 0.0,
+    };
+    let size = 2.0 * o.shape.bounding_radius();
+    let contrast = (o.density - scene.density).abs() / o.density.max(scene.density);
+    (g * size * contrast).sqrt()
+}
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Tait {
@@ -34,7 +74,9 @@ pub struct Tait {
 impl Tait {
     /// The equation of state chosen for a scene whose bodies move at up to `body_speed`: c0 is
     /// `numerics.sound_speed`, or `sound_speed_factor` times the body speed, at least ten times
-    /// the free-fall speed under a free surface and at least 1 m/s; the background pressure is
+    /// the free-fall speed under a free surface, ten times the speed a body force gives the
+    /// water ([`body_force_speed`]) and ten times a free object's buoyant speed
+    /// ([`buoyant_speed`]), and at least 1 m/s; the background pressure is
     /// `numerics.background_pressure`, or none under a free surface (the atmosphere is gauge
     /// zero there), or `rho0 (5 v_body)^2`.
     pub fn for_scene(scene: &Scene, rho0: Real, body_speed: Real) -> Tait {
@@ -44,6 +86,8 @@ impl Tait {
         let c0 = n.sound_speed.unwrap_or(
             (n.sound_speed_factor * body_speed)
                 .max(FALL_SPEED_FACTOR * fall_speed)
+                .max(FALL_SPEED_FACTOR * body_force_speed(scene))
+                .max(FALL_SPEED_FACTOR * buoyant_speed(scene))
                 .max(MIN_SOUND_SPEED),
         );
         let background = n.background_pressure.unwrap_or(if free_surface {

@@ -479,7 +479,8 @@ pub struct NumericsSpec {
     #[serde(skip_serializing_if = "Option::is_none")]
     pub cfl: Option<Real>,
     /// Artificial sound speed c0 (m/s); default `null` = `sound_speed_factor` times the largest
-    /// speed the hand's kinematics reach (and never below 1 m/s).
+    /// speed the hand's kinematics reach, and at least ten times each speed that gravity or a
+    /// body force gives the water or a free object (docs/scenes.md), never below 1 m/s.
     pub sound_speed: Option<Real>,
     /// c0 over the largest body speed, default 100. Water squeezed out between closing fingers
     /// and the object moves up to about ten times as fast as the fingers (measured: 1.3 m/s

@@ -43,7 +43,8 @@ class NumericsSpec:
             true. Default: True.
         smoothing_ratio (float | Unset): Smoothing length over spacing, `h / dx`, default 1.3. Default: 1.3.
         sound_speed (float | None | Unset): Artificial sound speed c0 (m/s); default `null` = `sound_speed_factor` times
-            the largest speed the hand's kinematics reach (and never below 1 m/s).
+            the largest speed the hand's kinematics reach, and at least ten times each speed that gravity or a body force
+            gives the water or a free object (docs/scenes.md), never below 1 m/s.
         sound_speed_factor (float | Unset): c0 over the largest body speed, default 100. Water squeezed out between
             closing fingers and the object moves up to about ten times as fast as the fingers (measured: 1.3 m/s jets for
             0.1 m/s fingertips in the example), and c0 must stay ten times above that. Default: 100.0.
