@@ -182,15 +182,18 @@ fn check_desired(d: &Desired) -> Result<(), Problem> {
     Ok(())
 }
 
-/// A circle cannot be given a moment: the moment is integrated from the surface pressure
-/// (thesis eqs. 4.7-4.11), which on a circle acts through its centre (every circle sample of
-/// the datasets has |moment| below 1e-15 N m/m). Refused at once rather than searched for.
+/// A circle cannot be given a moment: the fluid's pressure acts through its centre (thesis eqs.
+/// 4.7-4.11). What the grid's moment of record gives a circle since 0.3.3 is the band's
+/// tangential pull on the water over a boundary layer no method here resolves (a median 3.3e-3
+/// N m/m over the `preshape` dataset's circles, up to 1.1e-2, shrinking with the cell; the
+/// pressure's alone, `diagnostics.pressure_mean_moment_z`, about 1e-4): not a moment a hand can
+/// be aimed at. Refused at once rather than searched for.
 fn check_reachable(object: &ObjectSpec, d: &Desired) -> Result<(), Problem> {
     if object.shape == ShapeKind::Circle && d.moment_z.abs() >= MOMENT_FLOOR {
         return Err(Problem::unprocessable(
             "desired.moment_z",
             format!(
-                "a circle receives no moment from the fluid's pressure, which acts through its centre; only |moment_z| < {MOMENT_FLOOR} N m per metre is reachable"
+                "a circle receives no moment from the fluid's pressure, which acts through its centre (what a simulation shows on one, up to about 0.01 N m per metre, is the unresolved drag of its boundary layer); only |moment_z| < {MOMENT_FLOOR} N m per metre is reachable"
             ),
         ));
     }
