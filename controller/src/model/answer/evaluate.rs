@@ -146,8 +146,10 @@ pub struct EvalSummary {
     pub median_abs_error: Real,
     pub p95_abs_error: Real,
     /// Relative errors, shares and direction are over the targets with `|desired|` of at
-    /// least `moment_floor`: below it the sign and the ratio are numerical noise (a circle
-    /// takes no pressure moment, so its samples' moments are ~1e-16 N m/m).
+    /// least `moment_floor`: below it the sign and the ratio are numerical noise. (A circle
+    /// takes no pressure moment; under the surface integral, until 0.3.2, its samples' moments
+    /// were ~1e-16 N m/m, but the grid's forcing since 0.3.3 gives most circles 1e-3 to 1e-2
+    /// from the band's tangential pull, so they count as targets above the floor.)
     pub moment_floor: Real,
     /// Targets below the floor, and the median absolute error of their answers.
     pub zero_targets: usize,
