@@ -125,7 +125,7 @@ pub struct History {
     /// Moment from the particle pair reactions, the cross-check of `loads[k].moment`.
     pub reaction_moment: Vec<Real>,
     /// The grid's moment of the pressure alone at every step (empty for SPH), from
-    /// `grid::loads::pressure_volume_load`.
+    /// `grid::loads::pressure_volume_moment`.
     pub pressure_moment: Vec<Real>,
 }
 

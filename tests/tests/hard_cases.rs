@@ -11,9 +11,9 @@ use sim::{SimError, Simulation};
 
 /// A hard case that returns a result must be finite, with a positive time step, and its
 /// `stable` flag must say what its diagnostics say (density within 3% of rest and Mach number
-/// under 0.2; docs/scenes.md, the result's fields), so an unstable result is never reported as a good
-/// one. Each case then asserts its own bound on the density (docs/hard-cases.md), all far
-/// inside the 20% at which the simulator stops a run itself.
+/// under 0.2; docs/scenes.md, the result's fields), so an unstable result is never reported as
+/// a good one. Each case then asserts its own bound on the density (docs/hard-cases.md), all
+/// far inside the 20% at which the simulator stops a run itself.
 fn check_outcome(name: &str, scene: sim::Scene) -> Result<sim::SimResult, SimError> {
     let r = Simulation::new(scene).and_then(|mut s| s.run(|_| {}));
     match &r {

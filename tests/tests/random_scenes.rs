@@ -122,8 +122,8 @@ proptest! {
                 prop_assert!(r.all_finite(), "non-finite result for {s}");
                 // A returned result tells the truth about itself: `stable` exactly when the
                 // density stayed within 3% of rest and the Mach number under 0.2
-                // (docs/hard-cases.md), so a run past the trusted regime that the simulator's 20% stop
-                // did not catch is marked, never passed off as a good one. Runs are marked so
+                // (docs/hard-cases.md), so a run past the trusted regime that the simulator's
+                // 20% stop did not catch is marked, never passed off as a good one. Runs are marked so
                 // in about 1 scene in 1,500 here: fingers started within 5 ms (3.0-3.6%) and
                 // palms at 8 m/s (to 7.2%).
                 let d = &r.diagnostics;

@@ -214,40 +214,36 @@ pub fn object_forcing_load(
     })
 }
 
-/// The pressure's load on the object, `(force, moment about cog)`, as a volume integral over
-/// its smoothed inside: `F = -int chi grad p dA`, `M = -int chi (r x grad p) dA`, with
-/// `chi = 1 - mu0` on the faces the object owns and `grad p` the step's pressure differenced
-/// onto the faces. Summed by parts this is `-oint p n ds` over BDIM's smoothed surface, so it
-/// is the pressure alone, with no traction: on a circle `r x n = 0` and it gives no moment.
-pub fn pressure_volume_load(flow: &Flow, object: &Object) -> (Vec2, Real) {
+/// The pressure's moment on the object about its centre of gravity, as a volume integral over
+/// its smoothed inside: `M = -int chi (r x grad p) dA`, with `chi = 1 - mu0` on the faces the
+/// object owns and `grad p` the step's pressure differenced onto the faces. Summed by parts
+/// this is `-oint p (r x n) ds` over BDIM's smoothed surface, so it is the pressure alone, with
+/// no traction: on a circle `r x n = 0` and it gives no moment.
+pub fn pressure_volume_moment(flow: &Flow, object: &Object) -> Real {
     let l = flow.layout;
     let (nx, ny) = (l.nx, l.ny);
     let area = l.cell_area();
     let cog = object.center_of_gravity();
     let s = &flow.solids;
     let p = |i: usize, j: usize| flow.pressure[j * nx + i];
-    let mut total = (Vec2::ZERO, 0.0);
+    let mut moment = 0.0;
     for j in 0..ny {
         for i in 1..nx {
-            if s.owner_u[j * (nx + 1) + i] != Owner::Object {
-                continue;
+            if s.owner_u[j * (nx + 1) + i] == Owner::Object {
+                let chi = 1.0 - s.mu.u.at(i as isize, j as isize);
+                let fx = -chi * (p(i, j) - p(i - 1, j)) / l.dx * area;
+                moment += cross(l.u_face(i, j) - cog, Vec2::new(fx, 0.0));
             }
-            let chi = 1.0 - s.mu.u.at(i as isize, j as isize);
-            let f = Vec2::new(-chi * (p(i, j) - p(i - 1, j)) / l.dx * area, 0.0);
-            total.0 += f;
-            total.1 += cross(l.u_face(i, j) - cog, f);
         }
     }
     for j in 1..ny {
         for i in 0..nx {
-            if s.owner_v[j * nx + i] != Owner::Object {
-                continue;
+            if s.owner_v[j * nx + i] == Owner::Object {
+                let chi = 1.0 - s.mu.v.at(i as isize, j as isize);
+                let fy = -chi * (p(i, j) - p(i, j - 1)) / l.dy * area;
+                moment += cross(l.v_face(i, j) - cog, Vec2::new(0.0, fy));
             }
-            let chi = 1.0 - s.mu.v.at(i as isize, j as isize);
-            let f = Vec2::new(0.0, -chi * (p(i, j) - p(i, j - 1)) / l.dy * area);
-            total.0 += f;
-            total.1 += cross(l.v_face(i, j) - cog, f);
         }
     }
-    total
+    moment
 }

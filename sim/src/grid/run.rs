@@ -547,14 +547,12 @@ impl Solver for GridSimulation {
                 (Some(o), Some(surf)) => {
                     let surface = surf.surface_loads(&s.flow);
                     let (force, moment) = super::loads::object_forcing_load(&s.flow, o, dt, rigid);
-                    if s.free.is_none() {
-                        let pressure = super::loads::pressure_volume_load(&s.flow, o).1;
-                        s.history.pressure_moment.push(pressure);
-                    }
                     if s.free.is_some() {
                         // A free object is moved by, and reports, the surface integral.
                         (surface, moment)
                     } else {
+                        let pressure = super::loads::pressure_volume_moment(&s.flow, o);
+                        s.history.pressure_moment.push(pressure);
                         // A fixed object's totals of record are the forcing's, its cells'
                         // shares the surface integral's (loads.rs says why).
                         let cross_check = surface.moment;
