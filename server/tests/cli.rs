@@ -128,6 +128,44 @@ fn an_unstable_result_exits_3_with_a_warning() {
     assert_eq!(printed["end_reason"], "contact");
 }
 
+/// A run that goes unstable part way (a sound speed far too low for fast fingers) prints and
+/// writes the result of its steps before, `end_reason: unstable` with where and when, and exits
+/// 3 saying so: until 0.3.4 it exited 1 with the error alone.
+#[test]
+fn a_run_that_goes_unstable_prints_what_it_computed_and_exits_3() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let mut spec: serde_json::Value =
+        serde_json::from_str(sim::scene::EXAMPLE_SCENE_JSON).expect("example");
+    spec["numerics"] = serde_json::json!({ "sound_speed": 0.05 });
+    spec["hand"]["joint_speeds_rad_s"] = serde_json::json!([-2.0, 0.0, 2.0, 0.0]);
+    let path = dir.path().join("too_soft.json");
+    std::fs::write(&path, spec.to_string()).expect("write");
+    let out = preshape()
+        .args(["simulate", "--scene"])
+        .arg(&path)
+        .arg("--out")
+        .arg(dir.path().join("out"))
+        .output()
+        .expect("runs");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(3), "{stderr}");
+    assert!(
+        stderr.contains("the run became unstable at step"),
+        "{stderr}"
+    );
+    let printed: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON on stdout");
+    assert_eq!(printed["end_reason"], "unstable");
+    assert_eq!(printed["diagnostics"]["stable"], false);
+    assert!(printed["diagnostics"]["instability"]["what"]
+        .as_str()
+        .is_some_and(|w| w.contains("density")));
+    let written = std::fs::read_to_string(dir.path().join("out/result.json")).expect("written");
+    assert_eq!(
+        serde_json::from_str::<serde_json::Value>(&written).expect("JSON"),
+        printed
+    );
+}
+
 #[test]
 fn bad_scene_fails_naming_the_field() {
     let dir = tempfile::tempdir().expect("tempdir");

@@ -10,7 +10,18 @@
 //! `U = 1.25 |M_0 - M_t(h_finest)|` when the three values converge monotonically, and for
 //! oscillating or stalled values, which no order describes, their mean with the same safety
 //! factor on their range, `U = 1.25 (max - min)`: an oscillation whose amplitude decays keeps
-//! the converged value inside the envelope of its last three values. The extrapolation uses
+//! the converged value inside the envelope of its last three values.
+//!
+//! **The third direction: where the scene falls within a cell.** A fixed object's moment
+//! depends on its sub-cell position (the immersed boundary's band samples its outline at two
+//! faces; [`crate::grid`]): at every cell the study also runs the scene moved along the diagonal
+//! by the given shares of a cell (`offsets`, e.g. 1/4, 1/2, 3/4), at the ladder's largest CFL
+//! number. Each cell's time-converged value is then moved by the offsets' mean minus the
+//! unmoved run, `M_a(h) = M_t(h) + mean_k m(h, o_k) - m(h, 0)`, so that the extrapolation in
+//! space sees the scene's value averaged over its placement rather than one placement's luck;
+//! the finest cell's standard error of that mean is added to `U`, and a run's or a preset's
+//! error is the worst over the placements (what a user's scene, wherever it lies, can get).
+//! Without offsets the study is the two-way one. The extrapolation uses
 //! the observed order clamped to `[1, 2]` (the method is first order at the immersed boundary and second
 //! order in the bulk; an order outside that range is noise, not a rate). Every run's error, and
 //! every preset's, is measured against `M_0`, with `U` beside it.
@@ -26,6 +37,8 @@ use serde::Serialize;
 pub struct ConvergenceRow {
     pub spacing: Real,
     pub cfl: Real,
+    /// The scene's shift along the diagonal, as a share of the cell (0: where it was given).
+    pub offset: Real,
     pub cells: usize,
     pub steps: u64,
     pub wall_time_s: Real,
@@ -51,20 +64,68 @@ pub struct Extrapolation {
     pub monotone: bool,
 }
 
+/// How one cell's value moves with the scene's placement: the runs at the ladder's largest
+/// CFL number at every offset, the unmoved one included.
+#[derive(Debug, Clone, Copy, Serialize, PartialEq)]
+pub struct Alignment {
+    pub runs: usize,
+    pub mean: Real,
+    pub min: Real,
+    pub max: Real,
+    /// The unmoved run's value.
+    pub unmoved: Real,
+    /// Standard error of `mean`: the sample standard deviation over `sqrt(runs)` (0 for one).
+    pub standard_error: Real,
+}
+
+impl Alignment {
+    fn of(unmoved: Real, values: &[Real]) -> Alignment {
+        let n = values.len();
+        let mean = values.iter().sum::<Real>() / n as Real;
+        let var = if n > 1 {
+            values.iter().map(|v| (v - mean).powi(2)).sum::<Real>() / (n - 1) as Real
+        } else {
+            0.0
+        };
+        Alignment {
+            runs: n,
+            mean,
+            min: values.iter().copied().fold(Real::INFINITY, Real::min),
+            max: values.iter().copied().fold(Real::NEG_INFINITY, Real::max),
+            unmoved,
+            standard_error: (var / n as Real).sqrt(),
+        }
+    }
+
+    /// Half the range over the placements, as a share of their mean.
+    pub fn relative_spread(&self) -> Real {
+        0.5 * (self.max - self.min) / self.mean.abs().max(1e-300)
+    }
+}
+
 /// A whole study of one scene.
 #[derive(Debug, Clone, Serialize)]
 pub struct ConvergenceReport {
     pub scene: String,
     pub t_common: Real,
     pub rows: Vec<ConvergenceRow>,
+    /// The scene's sub-cell offsets (shares of a cell along the diagonal) besides 0.
+    pub offsets: Vec<Real>,
     /// Per cell size (coarsest first): the extrapolation in time.
     pub in_time: Vec<(Real, Extrapolation)>,
-    /// Over the cells' time-converged values: the estimate of the converged mean moment.
+    /// Per cell size: the mean moment over the placements.
+    pub alignment: Vec<(Real, Alignment)>,
+    /// Over the cells' time-converged, placement-averaged values: the estimate of the converged
+    /// mean moment.
     pub estimate: Extrapolation,
-    /// The same two extrapolations of the end-window `moment_z`.
+    /// The same for the end-window `moment_z`.
     pub end_in_time: Vec<(Real, Extrapolation)>,
+    pub end_alignment: Vec<(Real, Alignment)>,
     pub end_estimate: Extrapolation,
 }
+
+/// One run: cell, CFL number, offset, cells, result.
+type Run = (Real, Real, Real, usize, crate::SimResult);
 
 /// Richardson extrapolation of three values `f1, f2, f3` at parameters `h1 > h2 > h3` (a
 /// constant ratio is not needed: the mean ratio is used).
@@ -94,13 +155,15 @@ pub fn extrapolate(h: [Real; 3], f: [Real; 3]) -> Extrapolation {
     }
 }
 
-/// Runs `spec` (with its `preset` dropped) at every `(spacing, cfl)` pair; at least three of
-/// each. `progress` hears about each run as it ends.
+/// Runs `spec` (with its `preset` dropped) at every `(spacing, cfl)` pair, at least three of
+/// each, and at every spacing moved by each of `offsets` (shares of a cell in `(0, 1)`, along
+/// the diagonal) at the largest CFL number. `progress` hears about each run as it ends.
 pub fn two_way_study(
     name: &str,
     spec: &SceneSpec,
     spacings: &[Real],
     cfls: &[Real],
+    offsets: &[Real],
     mut progress: impl FnMut(&str),
 ) -> Result<ConvergenceReport, SimError> {
     let ladder = |field: &str, values: &[Real]| {
@@ -117,7 +180,14 @@ pub fn two_way_study(
     };
     let spacings = ladder("spacings", spacings)?;
     let cfls = ladder("cfls", cfls)?;
-    let mut runs = Vec::new();
+    if offsets.iter().any(|o| !(*o > 0.0 && *o < 1.0)) {
+        return Err(crate::SceneError::new(
+            "offsets",
+            "each offset is a share of a cell strictly between 0 and 1",
+        )
+        .into());
+    }
+    let mut runs: Vec<Run> = Vec::new();
     for &dx in &spacings {
         for &cfl in &cfls {
             let (cells, r) = crate::study::run_at(spec, dx, cfl)?;
@@ -125,16 +195,25 @@ pub fn two_way_study(
                 "{name}: cell {dx} cfl {cfl}: {} steps, {:.1} s wall",
                 r.steps, r.wall_time_s
             ));
-            runs.push((dx, cfl, cells, r));
+            runs.push((dx, cfl, 0.0, cells, r));
+        }
+        for &o in offsets {
+            let moved = crate::study::translated(spec, [o * dx, o * dx]);
+            let (cells, r) = crate::study::run_at(&moved, dx, cfls[0])?;
+            progress(&format!(
+                "{name}: cell {dx} cfl {} moved by {o} of a cell: {} steps, {:.1} s wall",
+                cfls[0], r.steps, r.wall_time_s
+            ));
+            runs.push((dx, cfls[0], o, cells, r));
         }
     }
     let t_common = runs
         .iter()
-        .map(|(_, _, _, r)| r.sim_time_s)
+        .map(|(_, _, _, _, r)| r.sim_time_s)
         .fold(Real::INFINITY, Real::min);
     let means: Vec<Real> = runs
         .iter()
-        .map(|(_, _, _, r)| {
+        .map(|(_, _, _, _, r)| {
             interval_average_of(
                 &r.series.t,
                 &r.series.moment_z,
@@ -144,16 +223,20 @@ pub fn two_way_study(
             )
         })
         .collect();
-    let ends: Vec<Real> = runs.iter().map(|(_, _, _, r)| r.moment_z).collect();
-    let (in_time, estimate) = extrapolate_both(&runs, &means, &spacings, &cfls);
-    let (end_in_time, end_estimate) = extrapolate_both(&runs, &ends, &spacings, &cfls);
+    let ends: Vec<Real> = runs.iter().map(|(_, _, _, _, r)| r.moment_z).collect();
+    let keys: Vec<(Real, Real, Real)> = runs.iter().map(|(h, c, o, _, _)| (*h, *c, *o)).collect();
+    let mean = extrapolate_all(&keys, &means, &spacings, &cfls);
+    let end = extrapolate_all(&keys, &ends, &spacings, &cfls);
     let rel = |m: Real, e: &Extrapolation| (m - e.value).abs() / e.value.abs().max(1e-300);
+    let estimate = mean.estimate;
+    let end_estimate = end.estimate;
     let rows = runs
         .iter()
         .zip(means.iter().zip(&ends))
-        .map(|((dx, cfl, cells, r), (m, end))| ConvergenceRow {
+        .map(|((dx, cfl, offset, cells, r), (m, end))| ConvergenceRow {
             spacing: *dx,
             cfl: *cfl,
+            offset: *offset,
             cells: *cells,
             steps: r.steps,
             wall_time_s: r.wall_time_s,
@@ -168,26 +251,37 @@ pub fn two_way_study(
         scene: name.to_string(),
         t_common,
         rows,
-        in_time,
+        offsets: offsets.to_vec(),
+        in_time: mean.in_time,
+        alignment: mean.alignment,
         estimate,
-        end_in_time,
+        end_in_time: end.in_time,
+        end_alignment: end.alignment,
         end_estimate,
     })
 }
 
-/// The two extrapolations of one quantity (`values`, in the order of `runs`): per cell to
-/// `dt -> 0` over the three finest steps, then over the three finest cells to `h -> 0`, the
-/// finest cell's uncertainty in time added to the estimate's.
-fn extrapolate_both(
-    runs: &[(Real, Real, usize, crate::SimResult)],
+/// The extrapolations of one quantity.
+struct Extrapolated {
+    in_time: Vec<(Real, Extrapolation)>,
+    alignment: Vec<(Real, Alignment)>,
+    estimate: Extrapolation,
+}
+
+/// The extrapolations of one quantity (`values`, in the order of `runs`): per cell to
+/// `dt -> 0` over the three finest steps of the unmoved scene, moved by the placements' mean
+/// minus the unmoved run, then over the three finest cells to `h -> 0`, the finest cell's
+/// uncertainty in time and standard error over the placements added to the estimate's.
+fn extrapolate_all(
+    runs: &[(Real, Real, Real)],
     values: &[Real],
     spacings: &[Real],
     cfls: &[Real],
-) -> (Vec<(Real, Extrapolation)>, Extrapolation) {
-    let at = |dx: Real, cfl: Real| {
+) -> Extrapolated {
+    let at = |dx: Real, cfl: Real, offset: Real| {
         runs.iter()
             .zip(values)
-            .find(|((h, c, _, _), _)| *h == dx && *c == cfl)
+            .find(|((h, c, o), _)| *h == dx && *c == cfl && *o == offset)
             .map(|(_, m)| *m)
             .unwrap_or(Real::NAN)
     };
@@ -196,56 +290,106 @@ fn extrapolate_both(
         .iter()
         .map(|&dx| {
             let c = [cfls[n - 3], cfls[n - 2], cfls[n - 1]];
-            (dx, extrapolate(c, c.map(|c| at(dx, c))))
+            (dx, extrapolate(c, c.map(|c| at(dx, c, 0.0))))
         })
         .collect();
+    let alignment: Vec<(Real, Alignment)> = spacings
+        .iter()
+        .map(|&dx| {
+            let placed: Vec<Real> = runs
+                .iter()
+                .zip(values)
+                .filter(|((h, c, _), _)| *h == dx && *c == cfls[0])
+                .map(|(_, m)| *m)
+                .collect();
+            (dx, Alignment::of(at(dx, cfls[0], 0.0), &placed))
+        })
+        .collect();
+    let aligned: Vec<Real> = in_time
+        .iter()
+        .zip(&alignment)
+        .map(|((_, t), (_, a))| t.value + a.mean - a.unmoved)
+        .collect();
     let k = spacings.len();
-    let finest = [&in_time[k - 3], &in_time[k - 2], &in_time[k - 1]];
-    let mut estimate = extrapolate(finest.map(|(h, _)| *h), finest.map(|(_, e)| e.value));
-    estimate.uncertainty += finest[2].1.uncertainty;
-    (in_time, estimate)
+    let finest = [k - 3, k - 2, k - 1];
+    let mut estimate = extrapolate(finest.map(|i| spacings[i]), finest.map(|i| aligned[i]));
+    estimate.uncertainty += in_time[k - 1].1.uncertainty + alignment[k - 1].1.standard_error;
+    Extrapolated {
+        in_time,
+        alignment,
+        estimate,
+    }
 }
 
 impl ConvergenceReport {
-    /// The run at `(spacing, cfl)`, if the study has it.
-    pub fn row_at(&self, spacing: Real, cfl: Real) -> Option<&ConvergenceRow> {
+    /// The runs at `(spacing, cfl)`: the unmoved scene first, then its placements, if any.
+    fn rows_at(&self, spacing: Real, cfl: Real) -> impl Iterator<Item = &ConvergenceRow> {
         self.rows
             .iter()
-            .find(|r| (r.spacing - spacing).abs() < 1e-12 && (r.cfl - cfl).abs() < 1e-12)
+            .filter(move |r| (r.spacing - spacing).abs() < 1e-12 && (r.cfl - cfl).abs() < 1e-12)
     }
 
-    /// The relative error of the run at `(spacing, cfl)` against the estimate, and the
-    /// estimate's relative uncertainty.
+    /// The unmoved scene's run at `(spacing, cfl)`, if the study has it.
+    pub fn row_at(&self, spacing: Real, cfl: Real) -> Option<&ConvergenceRow> {
+        self.rows_at(spacing, cfl).find(|r| r.offset == 0.0)
+    }
+
+    /// The largest relative error over the placements run at `(spacing, cfl)` against the
+    /// estimate, and the estimate's relative uncertainty.
     pub fn error_at(&self, spacing: Real, cfl: Real) -> Option<(Real, Real)> {
-        self.row_at(spacing, cfl)
-            .map(|r| (r.rel_error, relative_uncertainty(&self.estimate)))
+        self.rows_at(spacing, cfl)
+            .map(|r| r.rel_error)
+            .reduce(Real::max)
+            .map(|e| (e, relative_uncertainty(&self.estimate)))
     }
 
     /// The same for the end-window `moment_z`.
     pub fn end_error_at(&self, spacing: Real, cfl: Real) -> Option<(Real, Real)> {
-        self.row_at(spacing, cfl)
-            .map(|r| (r.rel_error_end, relative_uncertainty(&self.end_estimate)))
+        self.rows_at(spacing, cfl)
+            .map(|r| r.rel_error_end)
+            .reduce(Real::max)
+            .map(|e| (e, relative_uncertainty(&self.end_estimate)))
     }
 
     pub fn to_markdown(&self) -> String {
         let mut cfls: Vec<Real> = self.rows.iter().map(|r| r.cfl).collect();
         cfls.sort_by(|a, b| b.total_cmp(a));
         cfls.dedup();
+        let placed = !self.offsets.is_empty();
         let mut md = format!(
             "### {}\n\nMean moment (N m/m) over [0, {:.4}] s, the interval every run covers; in \
-             brackets the error against the estimate, then the wall time.\n\n| cell (m) |",
-            self.scene, self.t_common
+             brackets the error against the estimate, then the wall time.{}\n\n| cell (m) |",
+            self.scene,
+            self.t_common,
+            if placed {
+                format!(
+                    " Placements: the scene also moved by {} of a cell along the diagonal at \
+                     CFL {}; their mean, half their range, and the worst placement's error.",
+                    self.offsets
+                        .iter()
+                        .map(|o| o.to_string())
+                        .collect::<Vec<_>>()
+                        .join(", "),
+                    cfls[0]
+                )
+            } else {
+                String::new()
+            }
         );
         for c in &cfls {
             md += &format!(" CFL {c} |");
         }
-        md += " dt -> 0 | order in time |\n|---|";
-        md += &"---|".repeat(cfls.len() + 2);
+        md += " dt -> 0 | order in time |";
+        if placed {
+            md += " placements |";
+        }
+        md += "\n|---|";
+        md += &"---|".repeat(cfls.len() + 2 + usize::from(placed));
         md += "\n";
-        for (dx, t) in &self.in_time {
+        for ((dx, t), (_, a)) in self.in_time.iter().zip(&self.alignment) {
             md += &format!("| {dx} |");
             for c in &cfls {
-                match self.rows.iter().find(|r| r.spacing == *dx && r.cfl == *c) {
+                match self.row_at(*dx, *c) {
                     Some(r) => {
                         md += &format!(
                             " {:.4} ({:.1}%, {:.2} s) |",
@@ -258,16 +402,26 @@ impl ConvergenceReport {
                 }
             }
             md += &format!(
-                " {:.4} +- {:.4} | {} |\n",
+                " {:.4} +- {:.4} | {} |",
                 t.value,
                 t.uncertainty,
                 order(t.observed_order)
             );
+            if placed {
+                let worst = self.error_at(*dx, cfls[0]).map_or(Real::NAN, |(e, _)| e);
+                md += &format!(
+                    " {:.4} (+- {:.1}%, worst {:.1}%) |",
+                    a.mean,
+                    100.0 * a.relative_spread(),
+                    100.0 * worst
+                );
+            }
+            md += "\n";
         }
         let e = &self.estimate;
         md += &format!(
             "\nEstimate of the converged mean moment: **{:.4} +- {:.4} N m/m** ({:.1}%), {} over \
-             the three finest cells' dt -> 0 values; observed order in space {}.\n",
+             the three finest cells' dt -> 0 values{}; observed order in space {}.\n",
             e.value,
             e.uncertainty,
             100.0 * e.uncertainty / e.value.abs().max(1e-300),
@@ -275,6 +429,11 @@ impl ConvergenceReport {
                 "Richardson extrapolation (uncertainty 1.25 x the extrapolated distance, plus the finest cell's in time)"
             } else {
                 "not monotone: their mean (uncertainty 1.25 x their range, plus the finest cell's in time)"
+            },
+            if placed {
+                " moved by the placements' mean (plus the finest cell's standard error over them)"
+            } else {
+                ""
             },
             order(e.observed_order)
         );
@@ -292,14 +451,15 @@ impl ConvergenceReport {
 
     pub fn to_csv(&self) -> String {
         let mut csv = String::from(
-            "scene,spacing,cfl,cells,steps,wall_time_s,sim_time_s,mean_moment,rel_error,moment_z,rel_error_end\n",
+            "scene,spacing,cfl,offset,cells,steps,wall_time_s,sim_time_s,mean_moment,rel_error,moment_z,rel_error_end\n",
         );
         for r in &self.rows {
             csv += &format!(
-                "{},{},{},{},{},{},{},{},{},{},{}\n",
+                "{},{},{},{},{},{},{},{},{},{},{},{}\n",
                 self.scene,
                 r.spacing,
                 r.cfl,
+                r.offset,
                 r.cells,
                 r.steps,
                 r.wall_time_s,
@@ -326,6 +486,7 @@ fn order(p: Option<Real>) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::f64::consts::PI;
 
     /// A value converging at second order is extrapolated to its limit; an oscillating one gets
     /// its mean and 1.25 times its range.
@@ -345,6 +506,51 @@ mod tests {
         assert!((o.value - 31.0 / 30.0).abs() < 1e-12 && (o.uncertainty - 0.375).abs() < 1e-12);
     }
 
+    /// A value with first-order errors in space and in time and a placement error that averages
+    /// out over a cell: the placements' mean removes it, and the estimate finds the limit;
+    /// without the correction the unmoved placement's error stays in the estimate.
+    #[test]
+    fn the_placements_average_out_the_error_of_where_a_scene_falls_in_a_cell() {
+        let (spacings, cfls, offsets) =
+            ([0.01, 0.005, 0.0025], [0.5, 0.25, 0.125], [0.25, 0.5, 0.75]);
+        // Where an object at 0.4567 m falls within a cell changes with the cell.
+        let phase = |h: Real| (0.4567 / h).fract();
+        let f = |h: Real, c: Real, o: Real| {
+            1.0 + 10.0 * h + 0.02 * c * h / 0.01 + 30.0 * h * (2.0 * PI * (o + phase(h))).sin()
+        };
+        let mut keys = Vec::new();
+        for h in spacings {
+            for c in cfls {
+                keys.push((h, c, 0.0));
+            }
+            for o in offsets {
+                keys.push((h, cfls[0], o));
+            }
+        }
+        let values: Vec<Real> = keys.iter().map(|(h, c, o)| f(*h, *c, *o)).collect();
+        let e = extrapolate_all(&keys, &values, &spacings, &cfls);
+        assert!((e.estimate.value - 1.0).abs() < 1e-9, "{:?}", e.estimate);
+        let (_, a) = e.alignment[0];
+        assert_eq!(a.runs, 4);
+        assert!((a.unmoved - f(0.01, 0.5, 0.0)).abs() < 1e-15);
+        let sines = [0.0, 0.25, 0.5, 0.75].map(|o| (2.0 * PI * (o + phase(0.01))).sin());
+        let range = sines.iter().copied().fold(Real::NEG_INFINITY, Real::max)
+            - sines.iter().copied().fold(Real::INFINITY, Real::min);
+        assert!(
+            (a.relative_spread() - 0.15 * range / a.mean).abs() < 1e-9,
+            "{a:?}"
+        );
+        let unmoved: Vec<(Real, Real, Real)> =
+            keys.iter().copied().filter(|k| k.2 == 0.0).collect();
+        let unmoved_values: Vec<Real> = unmoved.iter().map(|(h, c, o)| f(*h, *c, *o)).collect();
+        let plain = extrapolate_all(&unmoved, &unmoved_values, &spacings, &cfls);
+        assert!(
+            (plain.estimate.value - 1.0).abs() > 1e-3,
+            "{:?}",
+            plain.estimate
+        );
+    }
+
     /// A ladder with fewer than three different values is refused naming it, before any run.
     #[test]
     fn a_short_ladder_is_refused_by_name() {
@@ -354,6 +560,7 @@ mod tests {
             &spec,
             &[0.01, 0.01, 0.007],
             &[0.5, 0.25, 0.125],
+            &[],
             |_| {},
         )
         .expect_err("two spacings");
@@ -366,9 +573,23 @@ mod tests {
             &spec,
             &[0.01, 0.007, 0.005],
             &[0.5, -1.0, 0.25],
+            &[],
             |_| {},
         )
         .expect_err("a negative CFL");
         assert!(matches!(&e, SimError::Scene(s) if s.field == "cfls"), "{e}");
+        let e = two_way_study(
+            "x",
+            &spec,
+            &[0.01, 0.007, 0.005],
+            &[0.5, 0.25, 0.125],
+            &[0.5, 1.0],
+            |_| {},
+        )
+        .expect_err("a whole cell");
+        assert!(
+            matches!(&e, SimError::Scene(s) if s.field == "offsets"),
+            "{e}"
+        );
     }
 }

@@ -19,16 +19,24 @@ pub enum EndReason {
     /// The two fingers came within the contact gap of each other before either touched the
     /// object: the prescribed motion would carry them through each other, so the run ends.
     FingersMet,
+    /// (since 0.3.5) The numbers stopped being physical (SPH: the density more than 20% off
+    /// rest, a collapsed step; the grid: speeds far beyond the hand's, a pressure solve that
+    /// failed; either: a non-finite value): the run ends with what it computed up to the last
+    /// good step, `diagnostics.stable` false and `diagnostics.instability` saying when, where
+    /// and what. Until 0.3.4 such a run was an error and its result was lost.
+    Unstable,
 }
 
 impl EndReason {
-    /// The name results spell it with (`contact`, `max_time`, `object_at_wall`, `fingers_met`).
+    /// The name results spell it with (`contact`, `max_time`, `object_at_wall`, `fingers_met`,
+    /// `unstable`).
     pub fn name(self) -> &'static str {
         match self {
             EndReason::Contact => "contact",
             EndReason::MaxTime => "max_time",
             EndReason::ObjectAtWall => "object_at_wall",
             EndReason::FingersMet => "fingers_met",
+            EndReason::Unstable => "unstable",
         }
     }
 }
@@ -144,6 +152,34 @@ pub struct Diagnostics {
     /// for a free object.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub pressure_mean_moment_z: Option<Real>,
+    /// (since 0.3.5) When the run ended `unstable`: the step, time and place where its numbers
+    /// stopped being physical, and what went wrong. Absent otherwise.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub instability: Option<InstabilityReport>,
+}
+
+/// Where and when a run's numbers stopped being physical (`end_reason: "unstable"`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+pub struct InstabilityReport {
+    /// The step that failed (the result holds the steps before it).
+    pub step: u64,
+    /// Simulated time of that step (s).
+    pub time_s: Real,
+    /// Where the worst particle or cell was (m).
+    pub position: [Real; 2],
+    /// What went wrong, and what to change.
+    pub what: String,
+}
+
+impl From<&crate::error::Instability> for InstabilityReport {
+    fn from(i: &crate::error::Instability) -> InstabilityReport {
+        InstabilityReport {
+            step: i.step,
+            time_s: i.time_s,
+            position: [i.position.x, i.position.y],
+            what: i.what.clone(),
+        }
+    }
 }
 
 /// How the run was discretised.
@@ -238,6 +274,25 @@ pub struct SimResult {
 impl SimResult {
     /// Whether every number in the result is finite. (JSON writes NaN as `null`, so this is
     /// checked on the values themselves; the simulator never returns a result that fails it.)
+    /// This result, of the steps before `instability`, marked as ended by it: `end_reason`
+    /// `unstable`, `diagnostics.stable` false, and the instability reported. Only when even
+    /// those steps left a non-finite number is it the error [`crate::SimError::Unstable`]: a
+    /// run that started ends in a result, never in silent garbage.
+    pub fn ended_unstable(
+        mut self,
+        instability: crate::error::Instability,
+    ) -> Result<SimResult, crate::SimError> {
+        self.end_reason = EndReason::Unstable;
+        self.contact_time_s = None;
+        self.diagnostics.stable = false;
+        self.diagnostics.instability = Some((&instability).into());
+        if self.all_finite() {
+            Ok(self)
+        } else {
+            Err(instability.into())
+        }
+    }
+
     pub fn all_finite(&self) -> bool {
         let d = &self.diagnostics;
         let scalars = [

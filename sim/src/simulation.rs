@@ -283,11 +283,14 @@ impl Simulation {
         }
     }
 
-    /// Steps until contact or `duration_s`, calling `observe` after every step.
+    /// Steps until contact or `duration_s`, calling `observe` after every step; a run whose
+    /// numbers stop being physical ends there ([`SimResult::ended_unstable`]).
     pub fn run(&mut self, mut observe: impl FnMut(&Simulation)) -> Result<SimResult, SimError> {
         let start = Instant::now();
         while self.end_reason().is_none() {
-            self.step()?;
+            if let Err(i) = self.step() {
+                return self.result(start.elapsed()).ended_unstable(i);
+            }
             observe(self);
         }
         Ok(self.result(start.elapsed()))
@@ -439,6 +442,8 @@ impl Simulation {
             amax = amax.max(a.length());
         }
         if dev > DENSITY_DEVIATION_LIMIT {
+            // The result of the steps before says how far off this one was.
+            self.max_density_deviation = self.max_density_deviation.max(dev);
             return Err(self.instability(
                 self.fluid.pos[worst],
                 &format!(
@@ -547,6 +552,7 @@ impl Simulation {
                 reaction_moment_z: 0.0,
                 pressure_mean_moment_z: None,
                 moment_window_std: 0.0,
+                instability: None,
             },
             resolution: Resolution {
                 method: Method::Sph.result_name().into(),

@@ -55,14 +55,27 @@ pub trait Solver {
 }
 
 impl dyn Solver + '_ {
-    /// Steps until contact or `duration_s`, calling `observe` after every step.
+    /// Steps until contact or `duration_s`, calling `observe` after every step. A run whose
+    /// numbers stop being physical ends there with the result of the steps before
+    /// ([`SimResult::ended_unstable`]); only when even those hold a non-finite number is it
+    /// [`SimError::Unstable`].
     pub fn run(&mut self, mut observe: impl FnMut(&dyn Solver)) -> Result<SimResult, SimError> {
         let start = Instant::now();
         while self.end_reason().is_none() {
-            self.step()?;
+            if let Err(i) = self.step() {
+                return self.unstable_result(start.elapsed(), i);
+            }
             observe(self);
         }
         Ok(self.result(start.elapsed()))
+    }
+
+    fn unstable_result(
+        &self,
+        wall: Duration,
+        instability: Instability,
+    ) -> Result<SimResult, SimError> {
+        self.result(wall).ended_unstable(instability)
     }
 
     /// Like [`run`](Self::run), but asks `stop` before every step and ends with
@@ -79,7 +92,9 @@ impl dyn Solver + '_ {
                     reason,
                 });
             }
-            self.step()?;
+            if let Err(i) = self.step() {
+                return self.unstable_result(start.elapsed(), i);
+            }
         }
         Ok(self.result(start.elapsed()))
     }

@@ -83,6 +83,26 @@ pub fn run_at(
     Ok((size, sim.run(|_| {})?))
 }
 
+/// `spec` with its contents (the object, the hand and any fluid region) moved by `by` (m)
+/// inside the same tank: at a sub-cell `by` the same scene falls differently on the grid.
+pub fn translated(spec: &SceneSpec, by: [Real; 2]) -> SceneSpec {
+    let mut s = spec.clone();
+    let shift = |p: &mut [Real; 2]| {
+        p[0] += by[0];
+        p[1] += by[1];
+    };
+    if let Some(o) = s.object.as_mut() {
+        shift(&mut o.center);
+    }
+    if let Some(h) = s.hand.as_mut() {
+        shift(&mut h.palm.position);
+    }
+    if let Some(r) = s.fluid.region.as_mut() {
+        *r = [r[0] + by[0], r[1] + by[1], r[2] + by[0], r[3] + by[1]];
+    }
+    s
+}
+
 /// Runs `spec` at every spacing of `spacings` (with its own CFL) and at every CFL of `cfls`
 /// (at `cfl_spacing`); `progress` hears about each run as it finishes.
 pub fn accuracy_study(

@@ -132,7 +132,12 @@ fn surface_and_forcing_moments_agree() {
 /// 2.7% from their mean, against -0.163, -0.245, -0.205 and -0.162 from the surface integral
 /// (up to 23%); at the end window -0.158, -0.169, -0.173 and -0.163 (4.7%) against -0.146,
 /// -0.192, -0.177 and -0.148 (16%). Required: the record's mean moment within 6% of the
-/// shifts' mean, and its end-window moment steadier than the surface integral's.
+/// shifts' mean, and its end-window moment steadier than the surface integral's; and a whole
+/// cell's shift, which changes nothing but the distance to the walls, moving the record by less
+/// than a fifth of the quarter-cell spread, so that the sub-cell shifts measure where the
+/// outlines fall and not the walls, as the convergence study's placements assume (measured
+/// here -0.18007 against -0.18030, 0.13%; 0.01-0.13% on the study's four scenes at 5 and
+/// 3.5 mm).
 #[test]
 fn a_sub_cell_shift_leaves_the_moment_of_record_alone() {
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
@@ -142,16 +147,14 @@ fn a_sub_cell_shift_leaves_the_moment_of_record_alone() {
     let h = 0.005;
     let (mut record, mut end, mut surface) = (Vec::new(), Vec::new(), Vec::new());
     let mut pressure = Vec::new();
-    for quarter in 0..4 {
-        let mut spec = base.clone();
+    let at = |shift: f64| {
+        let mut spec = sim::study::translated(&base, [shift, shift]);
         spec.fluid.spacing = h;
         spec.numerics.cfl = Some(0.5);
-        let shift = 0.25 * quarter as f64 * h;
-        let o = spec.object.as_mut().expect("object");
-        o.center = [o.center[0] + shift, o.center[1] + shift];
-        let palm = &mut spec.hand.as_mut().expect("hand").palm.position;
-        *palm = [palm[0] + shift, palm[1] + shift];
-        let r = run(sim::Scene::check(&spec).expect("valid scene"));
+        run(sim::Scene::check(&spec).expect("valid scene"))
+    };
+    for quarter in 0..4 {
+        let r = at(0.25 * quarter as f64 * h);
         record.push(r.mean_moment_z);
         end.push(r.moment_z);
         surface.push(r.diagnostics.reaction_moment_z);
@@ -175,6 +178,17 @@ fn a_sub_cell_shift_leaves_the_moment_of_record_alone() {
     assert!(a <= 0.06, "mean moment spread {a}: {record:?}");
     assert!(p <= 0.06, "pressure moment spread {p}: {pressure:?}");
     assert!(e < b, "end-window spread {e} vs the surface integral's {b}");
+    let whole = at(h).mean_moment_z;
+    let walls = (whole / record[0] - 1.0).abs();
+    println!(
+        "moved by a whole cell: {whole} against {} ({walls:.4})",
+        record[0]
+    );
+    assert!(
+        walls <= 0.2 * a,
+        "{whole} vs {}: {walls} against {a}",
+        record[0]
+    );
 }
 
 /// The moment of record (the immersed-boundary forcing) carries the band's tangential pull on
@@ -304,6 +318,20 @@ fn grid_refuses_what_it_cannot_carry() {
 fn check_outcome(name: &str, scene: sim::Scene) -> Result<SimResult, SimError> {
     let r = sim::start(scene).and_then(|mut s| s.run(|_| {}));
     match &r {
+        Ok(res) if res.end_reason == EndReason::Unstable => {
+            assert!(res.all_finite(), "{name}: non-finite numbers");
+            assert!(
+                !res.diagnostics.stable,
+                "{name}: an unstable end marked stable"
+            );
+            let i = res
+                .diagnostics
+                .instability
+                .as_ref()
+                .expect("the instability");
+            assert!(i.time_s.is_finite() && !i.what.is_empty(), "{name}: {i:?}");
+            println!("{name}: ended unstable: {i:?}");
+        }
         Ok(res) => {
             assert!(res.all_finite(), "{name}: non-finite numbers");
             assert!(res.diagnostics.stable, "{name}: not stable");
@@ -533,9 +561,10 @@ fn very_light_free_square_stays_stable_on_the_grid() {
 /// names where.
 /// The errors every result reports in `resolution.preset_error` are the committed studies'
 /// numbers, not copies that drift from them, to the three decimals the constants keep: for the
-/// grid, the largest over the two-way study's scenes (`docs/accuracy/convergence/`, every run
-/// against the Richardson estimate in space and time) of the run at the preset's cell and CFL,
-/// with the largest uncertainty of the estimates; for SPH, the larger over the two comparisons
+/// grid, the largest over the study's scenes (`docs/accuracy/convergence/`, every run against
+/// the Richardson estimate in space, time and placement) of the runs at the preset's cell and
+/// CFL, the scene where it was given and moved by 1/4, 1/2 and 3/4 of a cell, with the largest
+/// uncertainty of the estimates; for SPH, the larger over the two comparisons
 /// (`docs/accuracy/both*/accuracy.json`, against the finest grid run) of the ladder's run at
 /// the preset's spacing. Rerunning a study and forgetting the constants fails here.
 #[test]
@@ -559,19 +588,28 @@ fn every_preset_reports_the_error_its_study_measured() {
             let (spacing, cfl) = p.settings_for(m);
             let (mut mean, mut end, mut uncertainty) = (0.0_f64, 0.0_f64, 0.0_f64);
             if m == Method::Grid {
-                // Against the two-way study's estimates, the largest over its scenes.
+                // Against the study's estimates, the largest over its scenes and over each
+                // scene's placements within a cell.
                 for sc in scenes {
-                    let row = sc["rows"]
+                    let rows: Vec<&serde_json::Value> = sc["rows"]
                         .as_array()
                         .expect("rows")
                         .iter()
-                        .find(|r| {
+                        .filter(|r| {
                             (num(&r["spacing"]) - spacing).abs() < 1e-9
                                 && (num(&r["cfl"]) - cfl).abs() < 1e-9
                         })
-                        .unwrap_or_else(|| panic!("grid {} not in the study", p.name()));
-                    mean = mean.max(num(&row["rel_error"]));
-                    end = end.max(num(&row["rel_error_end"]));
+                        .collect();
+                    assert!(
+                        rows.len() >= 4,
+                        "grid {}: {} placements",
+                        p.name(),
+                        rows.len()
+                    );
+                    for row in rows {
+                        mean = mean.max(num(&row["rel_error"]));
+                        end = end.max(num(&row["rel_error_end"]));
+                    }
                     let est = &sc["estimate"];
                     uncertainty =
                         uncertainty.max(num(&est["uncertainty"]) / num(&est["value"]).abs());

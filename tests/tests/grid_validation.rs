@@ -203,7 +203,7 @@ fn cylinder_in_a_channel_matches_schafer_turek_2d1() {
         density: 1.0,
         compliance: None,
     };
-    let eps = l.dx.max(l.dy);
+    let eps = sim::grid::smoothing_half_width(&l);
     f.solids = sim::grid::FaceSolids::sample(&l, &Cylinder(cylinder.clone()), eps);
     let surface = sim::grid::loads::ObjectSurface::new(&l, &cylinder, eps);
     // The grid method's own step rule at CFL 0.5: advective and viscous limits.
@@ -294,7 +294,7 @@ fn turning_plate_feels_its_added_moment_of_inertia() {
             density: rho,
             compliance: None,
         };
-        let eps = l.dx.max(l.dy);
+        let eps = sim::grid::smoothing_half_width(&l);
         let steps = (0.1 / dt).round() as usize;
         let mut moments = Vec::new();
         for k in 1..=steps {
@@ -367,7 +367,7 @@ fn accelerated_circle_feels_its_added_mass() {
         let l = Layout::of_box(1.0, 1.0, spacing);
         let mut f = Flow::new(l, Boundaries::closed(), 1e-6, rho);
         f.relaxation_time = Some(sim::grid::relaxation_time(spacing, accel * 0.1));
-        let eps = l.dx.max(l.dy);
+        let eps = sim::grid::smoothing_half_width(&l);
         let steps = (0.1 / dt).round() as usize;
         let start = sim::units::Vec2::new(0.5, 0.5);
         let mut forces = Vec::new();

@@ -26,8 +26,13 @@ fn check_outcome(name: &str, scene: sim::Scene) -> Result<sim::SimResult, SimErr
             );
             assert_eq!(
                 d.stable,
-                d.max_density_deviation <= 0.03 && d.max_mach <= 0.2,
+                d.instability.is_none() && d.max_density_deviation <= 0.03 && d.max_mach <= 0.2,
                 "{name}: the stable flag disagrees with the diagnostics"
+            );
+            assert_eq!(
+                res.end_reason == sim::result::EndReason::Unstable,
+                d.instability.is_some(),
+                "{name}: an instability is reported exactly when the run ended on one"
             );
             assert!(res.diagnostics.min_dt > 0.0, "{name}: time step collapsed");
         }
@@ -288,25 +293,40 @@ fn fingers_that_start_touching_are_refused() {
     assert_eq!(e.field, "hand.joints_deg", "{e}");
 }
 
-/// A run that does go unstable (a sound speed far too low for fingers this fast) is stopped
-/// with an error that says when and where, instead of returning numbers.
+/// A run that does go unstable (a sound speed far too low for fingers this fast) ends there
+/// with the result of the steps before it (issue 33: never an error that loses it), marked
+/// `end_reason: unstable` and `stable: false`, saying when, where and what: the density off
+/// rest by more than the 20% at which the run stops, which the diagnostics report too.
 #[test]
-fn an_unstable_run_is_stopped_with_when_and_where() {
+fn an_unstable_run_ends_in_its_result_with_when_and_where() {
     let r = check_outcome(
         "too soft",
         scene(|s| {
             s.numerics.sound_speed = Some(0.05);
             s.hand.as_mut().expect("hand").joint_speeds_rad_s = [-2.0, 0.0, 2.0, 0.0];
         }),
+    )
+    .expect("a result, not an error");
+    assert_eq!(r.end_reason, sim::result::EndReason::Unstable);
+    assert!(!r.diagnostics.stable);
+    let i = r.diagnostics.instability.as_ref().expect("the instability");
+    println!(
+        "ended unstable at step {} (t = {} s): {}",
+        i.step, i.time_s, i.what
     );
-    match r {
-        Err(SimError::Unstable(i)) => {
-            assert!(i.step > 0 && i.time_s > 0.0);
-            let text = i.to_string();
-            assert!(text.contains("step") && text.contains("near"), "{text}");
-        }
-        other => panic!("expected an instability, got {other:?}"),
-    }
+    assert!(i.step > 0 && i.time_s > 0.0 && i.position.iter().all(|x| x.is_finite()));
+    assert!(i.what.contains("density"), "{}", i.what);
+    assert!(
+        r.diagnostics.max_density_deviation > 0.2,
+        "{:?}",
+        r.diagnostics
+    );
+    assert_eq!(
+        r.steps, i.step,
+        "the result holds the steps before the failing one"
+    );
+    assert!(r.sim_time_s <= i.time_s && !r.series.t.is_empty());
+    assert!(r.contact_time_s.is_none());
 }
 
 /// A light free square (density 700, 0.1 m) rising under a body force of 9.81 m/s^2 in a full

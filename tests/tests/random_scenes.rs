@@ -129,7 +129,7 @@ proptest! {
                 let d = &r.diagnostics;
                 prop_assert_eq!(
                     d.stable,
-                    d.max_density_deviation <= 0.03 && d.max_mach <= 0.2,
+                    d.instability.is_none() && d.max_density_deviation <= 0.03 && d.max_mach <= 0.2,
                     "the stable flag disagrees with {:?} for {}",
                     d,
                     s

@@ -94,6 +94,14 @@ pub fn run(a: Args) -> Result<()> {
     }
     println!("{text}");
     let d = &result.diagnostics;
+    if let Some(i) = &d.instability {
+        return Err(UnstableResult(format!(
+            "the run became unstable at step {} (t = {:.5} s) near ({:.4}, {:.4}) m: {}; the \
+             result above holds the steps before it and is not one to trust",
+            i.step, i.time_s, i.position[0], i.position[1], i.what
+        ))
+        .into());
+    }
     if !d.stable {
         return Err(UnstableResult(format!(
             "the run ended unstable (density {:.1}% off rest, Mach {:.2}, Courant or pressure \

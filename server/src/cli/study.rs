@@ -27,6 +27,12 @@ pub struct ConvergenceArgs {
     /// CFL numbers, at least three. Default 0.5,0.25,0.125.
     #[arg(long, value_delimiter = ',')]
     cfls: Option<Vec<f64>>,
+    /// Sub-cell placements: at every cell the scene is also run moved along the diagonal by
+    /// these shares of a cell (each strictly between 0 and 1), at the largest CFL number; the
+    /// estimate averages over them and each preset's error is its worst placement's. Default
+    /// 0.25,0.5,0.75; `--offsets none` for the two-way study alone.
+    #[arg(long, value_delimiter = ',', value_parser = parse_offset)]
+    offsets: Option<Vec<Option<f64>>>,
     /// Directory for convergence.md, convergence.csv, convergence.json and one PNG per scene;
     /// without it the tables are printed.
     #[arg(long)]
@@ -73,6 +79,10 @@ fn convergence(a: ConvergenceArgs) -> Result<()> {
         .clone()
         .unwrap_or_else(|| vec![0.01, 0.007, 0.005, 0.0035, 0.0025, 0.0018]);
     let cfls = a.cfls.clone().unwrap_or_else(|| vec![0.5, 0.25, 0.125]);
+    let offsets: Vec<f64> = match &a.offsets {
+        Some(list) => list.iter().flatten().copied().collect(),
+        None => vec![0.25, 0.5, 0.75],
+    };
     let mut reports = Vec::new();
     for (name, json) in &scenes {
         let mut spec = scene::parse_spec(json).with_context(|| format!("scene {name}"))?;
@@ -82,6 +92,7 @@ fn convergence(a: ConvergenceArgs) -> Result<()> {
             &spec,
             &spacings,
             &cfls,
+            &offsets,
             |msg| eprintln!("{msg}"),
         )?);
     }
@@ -116,13 +127,25 @@ fn convergence(a: ConvergenceArgs) -> Result<()> {
     Ok(())
 }
 
+/// One `--offsets` value: a share of a cell, or `none`.
+fn parse_offset(v: &str) -> std::result::Result<Option<f64>, String> {
+    if v == "none" {
+        return Ok(None);
+    }
+    v.parse::<f64>()
+        .map(Some)
+        .map_err(|e| format!("{v:?} is not a number or `none`: {e}"))
+}
+
 /// Every scene's table, then each grid preset's largest error against the estimates.
 fn convergence_markdown(reports: &[sim::convergence::ConvergenceReport]) -> String {
     let mut md = String::from(
         "## The grid converged in space and time\n\n`preshape study convergence`: every scene at \
-         every pair of cell size and CFL number, the mean moment extrapolated to dt -> 0 per \
-         cell, then to h -> 0 over the three finest cells (sim/src/convergence.rs says how the \
-         uncertainty is made). Each cell: the mean moment's error against the estimate (its \
+         every pair of cell size and CFL number, and at every cell moved within it (when the \
+         study has placements), the mean moment extrapolated to dt -> 0 per cell and averaged \
+         over the placements, then to h -> 0 over the three finest cells \
+         (sim/src/convergence.rs says how the uncertainty is made). Each cell: the mean \
+         moment's error against the estimate, the worst over the placements (the estimate's \
          uncertainty), then the end-window `moment_z`'s.\n\n| preset | cell (m) | CFL |",
     );
     for r in reports {

@@ -41,5 +41,5 @@ pub use {
     field::{Boundaries, Layout, Velocity},
     flow::{Flow, StepReport},
     immersed::{FaceSolids, NoSolids, Owner, SolidSample, Solids},
-    run::{relaxation_time, WATER_VISCOSITY},
+    run::{relaxation_time, smoothing_half_width, WATER_VISCOSITY},
 };

@@ -21,9 +21,27 @@ use std::time::{Duration, Instant};
 /// Kinematic viscosity of water (m^2/s), used when the scene gives none: the grid method has
 /// no artificial viscosity to stand in for it.
 pub const WATER_VISCOSITY: Real = 1.0e-6;
-/// Half-width of the immersed boundary's smoothing, in cells (Weymouth & Yue 2011 use 2 cells
-/// in all; so do we).
-const SMOOTHING_CELLS: Real = 1.0;
+/// Half-width of the immersed boundary's smoothing, in cells, as Weymouth & Yue (2011) and
+/// WaterLily.jl have it: a band two cells wide. Its two samples across the outline fall where
+/// the scene's position within a cell puts them, so a fixed object's moment depends on that
+/// position (measured, 0.3.5: moving a whole scene by 1/4, 1/2 and 3/4 of a cell along the
+/// diagonal moved the study scenes' mean moments at 5 mm by up to +-16%, +-9% at 3.5 mm, +-10% at
+/// 2.5 mm and +-4% at 1.8 mm; a whole cell's shift, which moves only the tank's walls, by
+/// 0.01-0.13%). The two-way study measures it (`convergence`). Tried and not kept: 1.5 cells cut
+/// that to +-0.7-3.8% at 5 mm and 2 cells to +-0.5-2.5%, but the wider band makes bodies
+/// effectively larger under acceleration (the accelerated circle's added mass 12.4% high at
+/// 5 mm with 1.5, against 9.0% with 1; the turning plate 5.9% low against 2.0%), moves the
+/// moments at 1.8 mm by 0.5-3.4% (1.5) and 3-8% (2), and at 1 cm cells lets the two bodies'
+/// bands overlap across the 2 cm contact gap (the `fast` preset's moments 15-49% low with 1.5,
+/// 11-39% with 1, against the 1.8 mm values); retracting the surface by 0.4 of the half-width
+/// (Breugem 2012's remedy for the effective size) put the circle within 1% but the plate 23% low
+/// and Schafer-Turek's drag 7% low. A linear (hat) kernel of the same width gave +-10.7%.
+pub const SMOOTHING_CELLS: Real = 1.0;
+
+/// The immersed boundary's smoothing half-width `eps` (m) on `layout`.
+pub fn smoothing_half_width(layout: &Layout) -> Real {
+    SMOOTHING_CELLS * layout.dx.max(layout.dy)
+}
 /// The shortest step, as a share of the CFL step, that approaching contact may ask for.
 const CONTACT_STEP_FLOOR: Real = 0.25;
 /// How many times one step may be taken again, shorter, when its Courant number passed 1.
@@ -262,7 +280,7 @@ impl GridSimulation {
         };
         let mut flow = Flow::new(layout, bc, nu, scene.density);
         flow.body_force = scene.body_force.unwrap_or(Vec2::ZERO);
-        let eps = SMOOTHING_CELLS * layout.dx.max(layout.dy);
+        let eps = smoothing_half_width(&layout);
         let body_speed = scene
             .hand
             .as_ref()
@@ -656,6 +674,7 @@ impl Solver for GridSimulation {
                 reaction_moment_z: 0.0,
                 pressure_mean_moment_z: None,
                 moment_window_std: 0.0,
+                instability: None,
             },
             resolution: Resolution {
                 method: Method::Grid.result_name().into(),

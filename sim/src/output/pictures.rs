@@ -520,8 +520,9 @@ pub fn draw_comparison(path: &Path, c: &crate::study::Comparison) -> DrawResult 
 }
 
 /// The two-way study on a log-log plot: each run's error against the converged estimate
-/// against its wall time, one line per CFL number along the cell ladder, and the estimate's
-/// relative uncertainty as a dashed floor.
+/// against its wall time, one line per CFL number along the cell ladder, the runs of the scene
+/// moved within a cell as grey crosses, and the estimate's relative uncertainty as a dashed
+/// floor.
 pub fn draw_convergence(path: &Path, report: &crate::convergence::ConvergenceReport) -> DrawResult {
     register_font();
     let root = BitMapBackend::new(path, (900, 600)).into_drawing_area();
@@ -548,7 +549,7 @@ pub fn draw_convergence(path: &Path, report: &crate::convergence::ConvergenceRep
         let pts: Vec<(Real, Real, String)> = report
             .rows
             .iter()
-            .filter(|r| r.cfl == *c)
+            .filter(|r| r.cfl == *c && r.offset == 0.0)
             .map(|r| {
                 (
                     r.wall_time_s.max(1e-3),
@@ -572,6 +573,23 @@ pub fn draw_convergence(path: &Path, report: &crate::convergence::ConvergenceRep
             pts.iter()
                 .map(|p| Text::new(p.2.clone(), (p.0, p.1 * 1.15), ("sans-serif", 12))),
         )?;
+    }
+    let moved: Vec<(Real, Real)> = report
+        .rows
+        .iter()
+        .filter(|r| r.offset != 0.0)
+        .map(|r| (r.wall_time_s.max(1e-3), r.rel_error.max(floor)))
+        .collect();
+    if !moved.is_empty() {
+        let grey = RGBColor(120, 120, 120);
+        chart
+            .draw_series(
+                moved
+                    .iter()
+                    .map(|p| Cross::new(*p, 4, grey.stroke_width(1))),
+            )?
+            .label("the scene moved within a cell")
+            .legend(move |(x, y)| Cross::new((x + 10, y), 4, grey.stroke_width(1)));
     }
     if band > floor {
         chart

@@ -401,9 +401,11 @@ impl Preset {
                 mean_moment_rel_error: mean,
                 moment_z_rel_error: end,
                 source: GRID_STUDY.into(),
-                measured_against: "the Richardson estimate of the converged value in space and \
-                                   time (cells 5, 3.5 and 2.5 mm, each at CFL 0.5, 0.25 and \
-                                   0.125), the largest error over four scenes"
+                measured_against: "the Richardson estimate of the converged value in space, \
+                                   time and placement (cells 3.5, 2.5 and 1.8 mm, each at CFL \
+                                   0.5, 0.25 and 0.125 and moved by 1/4, 1/2 and 3/4 of a \
+                                   cell), the largest error over four scenes and their \
+                                   placements within a cell"
                     .into(),
                 reference_uncertainty: Some(GRID_REFERENCE_UNCERTAINTY),
             },
@@ -451,18 +453,22 @@ const GRID_STANDARD: (Real, Real) = (0.005, 0.5);
 const GRID_ACCURATE: (Real, Real) = (0.0035, 0.5);
 /// The grid presets' study: `preshape study convergence --out docs/accuracy/convergence`.
 pub const GRID_STUDY: &str = "docs/accuracy/convergence/convergence.md";
-/// The largest relative uncertainty of the two-way study's estimates of the converged mean
-/// moment over its scenes.
-const GRID_REFERENCE_UNCERTAINTY: Real = 0.1792;
+/// The largest relative uncertainty of the study's estimates of the converged mean moment over
+/// its scenes (0.1792 before 0.3.5, when one placement's luck decided each cell's value).
+const GRID_REFERENCE_UNCERTAINTY: Real = 0.0778;
 /// Grid: measured by `preshape study convergence` (`docs/accuracy/convergence/`: four scenes,
-/// two of them dataset samples, at cells 10 to 1.8 mm and CFL 0.5, 0.25 and 0.125), the largest
-/// over the scenes of the run at the preset's cell and CFL against the Richardson estimate, as
-/// (mean moment, end-window moment), the forcing's moment being the record. Until 0.3.2 they
-/// were measured against the finest run of a ladder refined at a fixed CFL of 0.5, whose
+/// two of them dataset samples, at cells 10 to 1.8 mm and CFL 0.5, 0.25 and 0.125, and each
+/// cell at CFL 0.5 with the scene moved by 1/4, 1/2 and 3/4 of a cell along the diagonal), the
+/// largest over the scenes and their placements of the runs at the preset's cell and CFL
+/// against the Richardson estimate, as (mean moment, end-window moment), the forcing's moment
+/// being the record. Since 0.3.5 the placements are in: where a scene falls within a cell moves
+/// a fixed object's moment by up to +-16% at 5 mm (`grid::run::SMOOTHING_CELLS`), which one
+/// placement per cell hid (`standard` said 14.2%, `accurate` 4.8%, `fast` 29.9%). Until 0.3.2
+/// they were measured against the finest run of a ladder refined at a fixed CFL of 0.5, whose
 /// step-dependent band cancelled part of the error in space (`standard` said 1.8%).
-const GRID_FAST_ERR: (Real, Real) = (0.2991, 0.3202);
-const GRID_STANDARD_ERR: (Real, Real) = (0.1418, 0.2033);
-const GRID_ACCURATE_ERR: (Real, Real) = (0.0485, 0.0445);
+const GRID_FAST_ERR: (Real, Real) = (0.5972, 0.5798);
+const GRID_STANDARD_ERR: (Real, Real) = (0.3008, 0.2308);
+const GRID_ACCURATE_ERR: (Real, Real) = (0.1193, 0.0899);
 
 /// Numerical settings; every one has a physically chosen default.
 #[derive(Debug, Clone, Serialize, Deserialize, JsonSchema, PartialEq)]

@@ -16,6 +16,7 @@ from .hand_geometry import HandGeometry
 from .hand_spec import HandSpec
 from .hand_summary import HandSummary
 from .health import Health
+from .instability_report import InstabilityReport
 from .job_list import JobList
 from .job_state import JobState
 from .job_view import JobView
@@ -78,6 +79,7 @@ __all__ = (
     "HandSpec",
     "HandSummary",
     "Health",
+    "InstabilityReport",
     "JobList",
     "JobState",
     "JobView",

@@ -1,12 +1,16 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import Any, TypeVar, cast
+from typing import TYPE_CHECKING, Any, TypeVar, cast
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
 from ..types import UNSET, Unset
+
+if TYPE_CHECKING:
+    from ..models.instability_report import InstabilityReport
+
 
 T = TypeVar("T", bound="Diagnostics")
 
@@ -29,6 +33,8 @@ class Diagnostics:
             compressible regime whose pressures can be trusted.
         final_gap (float | None | Unset): Smallest gap between the hand and the object at the end (m); null without
             both.
+        instability (InstabilityReport | None | Unset): (since 0.3.5) When the run ended `unstable`: the step, time and
+            place where its numbers stopped being physical, and what went wrong. Absent otherwise.
         pressure_mean_moment_z (float | None | Unset): (grid, fixed object; since 0.3.4) The mean over the run of the
             pressure's moment alone, `-int chi (r x grad p) dA` over the object's smoothed inside, without the traction that
             the moment of record (the immersed-boundary forcing) also carries: `mean_moment_z` minus this is the band's
@@ -45,10 +51,13 @@ class Diagnostics:
     sound_speed: float
     stable: bool
     final_gap: float | None | Unset = UNSET
+    instability: InstabilityReport | None | Unset = UNSET
     pressure_mean_moment_z: float | None | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
+        from ..models.instability_report import InstabilityReport  # noqa: PLC0415
+
         max_density_deviation = self.max_density_deviation
 
         max_dt = self.max_dt
@@ -73,6 +82,14 @@ class Diagnostics:
         else:
             final_gap = self.final_gap
 
+        instability: dict[str, Any] | None | Unset
+        if isinstance(self.instability, Unset):
+            instability = UNSET
+        elif isinstance(self.instability, InstabilityReport):
+            instability = self.instability.to_dict()
+        else:
+            instability = self.instability
+
         pressure_mean_moment_z: float | None | Unset
         if isinstance(self.pressure_mean_moment_z, Unset):
             pressure_mean_moment_z = UNSET
@@ -96,6 +113,8 @@ class Diagnostics:
         )
         if final_gap is not UNSET:
             field_dict["final_gap"] = final_gap
+        if instability is not UNSET:
+            field_dict["instability"] = instability
         if pressure_mean_moment_z is not UNSET:
             field_dict["pressure_mean_moment_z"] = pressure_mean_moment_z
 
@@ -103,6 +122,8 @@ class Diagnostics:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.instability_report import InstabilityReport  # noqa: PLC0415
+
         d = dict(src_dict)
         max_density_deviation = d.pop("max_density_deviation")
 
@@ -131,6 +152,23 @@ class Diagnostics:
 
         final_gap = _parse_final_gap(d.pop("final_gap", UNSET))
 
+        def _parse_instability(data: object) -> InstabilityReport | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                instability_type_0 = InstabilityReport.from_dict(data)
+
+                return instability_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(InstabilityReport | None | Unset, data)
+
+        instability = _parse_instability(d.pop("instability", UNSET))
+
         def _parse_pressure_mean_moment_z(data: object) -> float | None | Unset:
             if data is None:
                 return data
@@ -151,6 +189,7 @@ class Diagnostics:
             sound_speed=sound_speed,
             stable=stable,
             final_gap=final_gap,
+            instability=instability,
             pressure_mean_moment_z=pressure_mean_moment_z,
         )
 

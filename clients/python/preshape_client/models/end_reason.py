@@ -6,6 +6,7 @@ class EndReason(StrEnum):
     FINGERS_MET = "fingers_met"
     MAX_TIME = "max_time"
     OBJECT_AT_WALL = "object_at_wall"
+    UNSTABLE = "unstable"
 
     def __str__(self) -> str:
         return str(self.value)

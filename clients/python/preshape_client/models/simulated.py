@@ -40,7 +40,11 @@ class Simulated:
             (thesis step 6).; `max_time`: `duration_s` elapsed without contact.; `object_at_wall`: A free object's outline
             came within one spacing of a tank wall: contact with the tank is not modelled, so the run ends there with what
             it computed so far.; `fingers_met`: The two fingers came within the contact gap of each other before either
-            touched the object: the prescribed motion would carry them through each other, so the run ends.
+            touched the object: the prescribed motion would carry them through each other, so the run ends.; `unstable`:
+            (since 0.3.5) The numbers stopped being physical (SPH: the density more than 20% off rest, a collapsed step; the
+            grid: speeds far beyond the hand's, a pressure solve that failed; either: a non-finite value): the run ends with
+            what it computed up to the last good step, `diagnostics.stable` false and `diagnostics.instability` saying when,
+            where and what. Until 0.3.4 such a run was an error and its result was lost.
         force (list[float]): Net force on the object, same window average (N/m).
         moment_z (float): Moment on the object about its centre of gravity, averaged over the last
             `resolution.moment_window_s` (N*m/m, counter-clockwise positive).
