@@ -325,6 +325,18 @@ async fn simulate_returns_what_the_simulator_returns() {
     let direct = sim::simulate_json(&scene.to_string()).expect("runs");
     assert_eq!(v["moment_z"].as_f64(), Some(direct.moment_z));
     assert_eq!(v["steps"].as_u64(), Some(direct.steps));
+    // A run that goes unstable part way is answered with the result of its steps before,
+    // marked (since 0.3.5; it was a 422 that lost them).
+    scene["numerics"] = json!({ "sound_speed": 0.05 });
+    scene["hand"]["joint_speeds_rad_s"] = json!([-2.0, 0.0, 2.0, 0.0]);
+    let (s, _, v) = call(&app, "POST", "/v1/simulate", Some(&scene.to_string()), None).await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    assert_eq!(v["end_reason"], "unstable", "{v}");
+    assert_eq!(v["diagnostics"]["stable"], false);
+    let step = v["diagnostics"]["instability"]["step"]
+        .as_u64()
+        .expect("step");
+    assert_eq!(v["steps"].as_u64(), Some(step), "{v}");
 }
 
 /// Every bad request gets a 4xx problem+json naming the field and the reason; none is a 500.
