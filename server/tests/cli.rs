@@ -323,3 +323,23 @@ fn train_and_evaluate_end_to_end() {
     assert!(!out.status.success());
     assert!(String::from_utf8_lossy(&out.stderr).contains("meta.json"));
 }
+
+/// A study asked for a cell too coarse for the scene's fingers is refused naming the field, and
+/// says the reason once (the refusal used to be printed twice, once as the error and once as
+/// its source).
+#[test]
+fn a_refused_study_says_why_once() {
+    let out = preshape()
+        .args(["study", "convergence", "--scenes"])
+        .arg(
+            std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join("../examples/scenes/unequal_finger_speeds.json"),
+        )
+        .args(["--spacings", "0.02,0.014,0.01", "--offsets", "none"])
+        .output()
+        .expect("runs");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success(), "{stderr}");
+    assert_eq!(stderr.matches("hand.thickness").count(), 1, "{stderr}");
+    assert!(stderr.contains("refine fluid.spacing"), "{stderr}");
+}

@@ -37,11 +37,19 @@ pub struct Instability {
 /// Everything that can go wrong running a scene.
 #[derive(Debug, Clone, Error, PartialEq)]
 pub enum SimError {
+    /// (Its message carries the scene error's, so the scene error is not also its `source`:
+    /// a chain printed whole, as the command line prints errors, would say it twice.)
     #[error("invalid scene: {0}")]
-    Scene(#[from] SceneError),
+    Scene(SceneError),
     #[error(transparent)]
     Unstable(#[from] Instability),
     /// The caller stopped the run (a deadline passed, a job was cancelled).
     #[error("stopped at t = {time_s} s: {reason}")]
     Stopped { time_s: f64, reason: String },
+}
+
+impl From<SceneError> for SimError {
+    fn from(e: SceneError) -> SimError {
+        SimError::Scene(e)
+    }
 }
