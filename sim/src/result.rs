@@ -272,8 +272,6 @@ pub struct SimResult {
 }
 
 impl SimResult {
-    /// Whether every number in the result is finite. (JSON writes NaN as `null`, so this is
-    /// checked on the values themselves; the simulator never returns a result that fails it.)
     /// This result, of the steps before `instability`, marked as ended by it: `end_reason`
     /// `unstable`, `diagnostics.stable` false, and the instability reported. Only when even
     /// those steps left a non-finite number is it the error [`crate::SimError::Unstable`]: a
@@ -293,6 +291,8 @@ impl SimResult {
         }
     }
 
+    /// Whether every number in the result is finite. (JSON writes NaN as `null`, so this is
+    /// checked on the values themselves; the simulator never returns a result that fails it.)
     pub fn all_finite(&self) -> bool {
         let d = &self.diagnostics;
         let scalars = [

@@ -63,19 +63,11 @@ impl dyn Solver + '_ {
         let start = Instant::now();
         while self.end_reason().is_none() {
             if let Err(i) = self.step() {
-                return self.unstable_result(start.elapsed(), i);
+                return self.result(start.elapsed()).ended_unstable(i);
             }
             observe(self);
         }
         Ok(self.result(start.elapsed()))
-    }
-
-    fn unstable_result(
-        &self,
-        wall: Duration,
-        instability: Instability,
-    ) -> Result<SimResult, SimError> {
-        self.result(wall).ended_unstable(instability)
     }
 
     /// Like [`run`](Self::run), but asks `stop` before every step and ends with
@@ -93,7 +85,7 @@ impl dyn Solver + '_ {
                 });
             }
             if let Err(i) = self.step() {
-                return self.unstable_result(start.elapsed(), i);
+                return self.result(start.elapsed()).ended_unstable(i);
             }
         }
         Ok(self.result(start.elapsed()))

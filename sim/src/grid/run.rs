@@ -200,11 +200,7 @@ pub fn relaxation_time(h: Real, speed: Real) -> Real {
 /// `sqrt(g L |rho_s - rho_f| / max(rho_s, rho_f))` over its size `L`; never below 1 mm/s.
 fn velocity_scale(scene: &Scene, hand_speed: Real) -> Real {
     let buoyant = match (&scene.object, scene.body_force) {
-        (Some(o), Some(g)) if o.motion == Motion::Free => {
-            let size = 2.0 * o.shape.bounding_radius();
-            let contrast = (o.density - scene.density).abs() / o.density.max(scene.density);
-            (g.length() * size * contrast).sqrt()
-        }
+        (Some(o), Some(g)) => o.buoyant_speed(g.length(), scene.density),
         _ => 0.0,
     };
     hand_speed.max(buoyant).max(1e-3)

@@ -3,7 +3,6 @@
 //! `c0`. The thesis used a stiffness `B = 1` Pa (eq. 6.13), far too soft for water: here `c0` is
 //! at least ten times the largest flow speed, which keeps density within about 1% of rest.
 
-use crate::scene::spec::Motion;
 use crate::scene::Scene;
 use crate::units::Real;
 
@@ -42,17 +41,15 @@ fn body_force_speed(scene: &Scene) -> Real {
 /// size `D`: the flow it drives moves about that fast, and c0 must stay ten times above it
 /// (Monaghan 1994). 0 for a fixed or neutrally buoyant object.
 fn buoyant_speed(scene: &Scene) -> Real {
-    let Some(o) = scene.object.as_ref().filter(|o| o.motion == Motion::Free) else {
-        return 0.0;
-    };
     let g = match scene.body_force {
         Some(g) => g.length(),
         None if scene.water.has_free_surface() => crate::effects::G,
         None => 0.0,
     };
-    let size = 2.0 * o.shape.bounding_radius();
-    let contrast = (o.density - scene.density).abs() / o.density.max(scene.density);
-    (g * size * contrast).sqrt()
+    scene
+        .object
+        .as_ref()
+        .map_or(0.0, |o| o.buoyant_speed(g, scene.density))
 }
 
 #[derive(Debug, Clone, Copy, PartialEq)]

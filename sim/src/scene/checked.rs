@@ -131,6 +131,17 @@ impl Object {
     pub fn to_local(&self, world: Vec2) -> Vec2 {
         rotate(world - self.position, -self.angle)
     }
+    /// The speed a free object reaches rising or sinking under an acceleration `g` (m/s^2)
+    /// in water of density `fluid_density`, `sqrt(g D |rho_s - rho| / max(rho_s, rho))` over
+    /// its size `D`: the speed scale of the flow it drives. 0 for a fixed object.
+    pub fn buoyant_speed(&self, g: Real, fluid_density: Real) -> Real {
+        if self.motion != Motion::Free {
+            return 0.0;
+        }
+        let size = 2.0 * self.shape.bounding_radius();
+        let contrast = (self.density - fluid_density).abs() / self.density.max(fluid_density);
+        (g * size * contrast).sqrt()
+    }
     /// The centre of gravity in the world: the area centroid.
     pub fn center_of_gravity(&self) -> Vec2 {
         self.to_world(self.shape.centroid())
