@@ -117,6 +117,30 @@ impl Kernel {
         self.sigma * dq / self.h
     }
 
+    /// `(W(r), dW/dr, (dW/dr) / r)` for `0 < r`, as [`Kernel::w`] and [`Kernel::dw_dr`] give
+    /// them (to rounding): the neighbour passes need all three for every pair. For the
+    /// Wendland kernel `(dW/dr) / r = -5 sigma (1 - q/2)^3 / h^2` needs no division by `r`.
+    #[inline]
+    pub fn pair_values(&self, r: Real) -> (Real, Real, Real) {
+        match self.kind {
+            KernelKind::WendlandC2 => {
+                let inv_h = 1.0 / self.h;
+                let q = r * inv_h;
+                if q >= 2.0 {
+                    return (0.0, 0.0, 0.0);
+                }
+                let a = 1.0 - 0.5 * q;
+                let a3 = a * a * a;
+                let dw_over_r = -5.0 * self.sigma * inv_h * inv_h * a3;
+                (self.sigma * (a3 * a * (1.0 + 2.0 * q)), dw_over_r * r, dw_over_r)
+            }
+            _ => {
+                let dw = self.dw_dr(r);
+                (self.w(r), dw, dw / r)
+            }
+        }
+    }
+
     /// `grad_i W(x_i - x_j)` for `xij = x_i - x_j` at distance `r = |xij| > 0`.
     #[inline]
     pub fn grad(&self, xij: Vec2, r: Real) -> Vec2 {

@@ -12,6 +12,7 @@
 use crate::bodies::Solids;
 use crate::fluid::Fluid;
 use crate::units::{Real, Vec2};
+use rayon::prelude::*;
 
 #[derive(Debug, Clone)]
 pub struct Grid {
@@ -28,6 +29,83 @@ pub struct Grid {
     solid_index: Vec<u32>,
     keys: Vec<u32>,
     order: Vec<u32>,
+}
+
+/// Neighbours as `(index, x_i - x_j)` (the nearest image in a periodic grid), in the order
+/// [`Grid::for_each_fluid`] and [`Grid::for_each_solid`] visit them.
+pub type Hits = Vec<(u32, Vec2)>;
+
+/// Fluid particles per block of [`Pairs`], the blocks the passes share out between threads.
+const PAIR_BLOCK: usize = 256;
+
+/// Every fluid particle's fluid and solid neighbours within the kernel's support, found once
+/// per step after the particles are binned ([`Pairs::find`]), so that the continuity and the
+/// momentum passes, which run at the same positions, search the cells once between them and
+/// loop over the pairs directly instead of through a closure per pair.
+#[derive(Debug, Clone, Default)]
+pub struct Pairs {
+    blocks: Vec<PairBlock>,
+}
+
+/// The pairs of [`PAIR_BLOCK`] consecutive fluid particles.
+#[derive(Debug, Clone, Default)]
+struct PairBlock {
+    fluid: Hits,
+    /// Where each particle's fluid neighbours end in `fluid`.
+    fluid_end: Vec<u32>,
+    solid: Hits,
+    solid_end: Vec<u32>,
+}
+
+/// One fluid particle's neighbours: `(index, x_i - x_j)`, itself left out.
+pub struct Neighbourhood<'a> {
+    pub fluid: &'a [(u32, Vec2)],
+    pub solid: &'a [(u32, Vec2)],
+}
+
+impl Pairs {
+    /// Finds the neighbours within `radius` of every fluid particle at `fluid` (binned in
+    /// `grid`) among the fluid and the solids at `solid`.
+    pub fn find(&mut self, grid: &Grid, fluid: &[Vec2], solid: &[Vec2], radius: Real) {
+        let n = fluid.len();
+        self.blocks
+            .resize_with(n.div_ceil(PAIR_BLOCK), PairBlock::default);
+        self.blocks.par_iter_mut().enumerate().for_each(|(b, block)| {
+            block.fluid.clear();
+            block.fluid_end.clear();
+            block.solid.clear();
+            block.solid_end.clear();
+            for i in b * PAIR_BLOCK..((b + 1) * PAIR_BLOCK).min(n) {
+                grid.fluid_within(fluid[i], fluid, radius, i, &mut block.fluid);
+                block.fluid_end.push(block.fluid.len() as u32);
+                grid.solid_within(fluid[i], solid, radius, &mut block.solid);
+                block.solid_end.push(block.solid.len() as u32);
+            }
+        });
+    }
+
+    /// `f(i, neighbourhood of i)` for every fluid particle `i`, in parallel, collected in order.
+    pub fn map<T: Send>(&self, f: impl Fn(usize, Neighbourhood) -> T + Sync) -> Vec<T> {
+        self.blocks
+            .par_iter()
+            .enumerate()
+            .flat_map_iter(|(b, block)| {
+                let f = &f;
+                (0..block.fluid_end.len()).map(move |k| {
+                    let start = |ends: &[u32]| if k == 0 { 0 } else { ends[k - 1] as usize };
+                    let (f0, f1) = (start(&block.fluid_end), block.fluid_end[k] as usize);
+                    let (s0, s1) = (start(&block.solid_end), block.solid_end[k] as usize);
+                    f(
+                        b * PAIR_BLOCK + k,
+                        Neighbourhood {
+                            fluid: &block.fluid[f0..f1],
+                            solid: &block.solid[s0..s1],
+                        },
+                    )
+                })
+            })
+            .collect()
+    }
 }
 
 /// A particle that left the grid: the simulation has gone wrong.
@@ -173,6 +251,34 @@ impl Grid {
         }
     }
 
+    /// Appends to `hits` the fluid particles but `skip` within `radius` of `p`, as
+    /// [`Grid::for_each_fluid`] finds them.
+    #[inline]
+    fn fluid_within(&self, p: Vec2, pos: &[Vec2], radius: Real, skip: usize, hits: &mut Hits) {
+        let r2max = radius * radius;
+        if let Some(w) = self.period {
+            let at = |k| (k, pos[k]);
+            return self.for_each_periodic(p, w, r2max, &self.fluid_start, at, |j, d, _| {
+                if j != skip {
+                    hits.push((j as u32, d))
+                }
+            });
+        }
+        let (i0, i1, j0, j1) = self.block(p);
+        for cj in j0..=j1 {
+            let a = self.fluid_start[cj * self.nx + i0] as usize;
+            let b = self.fluid_start[cj * self.nx + i1 + 1] as usize;
+            sift(p, &pos[a..b], a, skip, r2max, hits);
+        }
+    }
+
+    /// Appends to `hits` the solid particles within `radius` of `p`, as
+    /// [`Grid::for_each_solid`] finds them.
+    #[inline]
+    fn solid_within(&self, p: Vec2, pos: &[Vec2], radius: Real, hits: &mut Hits) {
+        self.for_each_solid(p, pos, radius, |w, d, _| hits.push((w as u32, d)));
+    }
+
     /// Calls `f(w, x_i - x_w, r)` for every solid particle `w` within `radius` of `p`.
     #[inline]
     pub fn for_each_solid(
@@ -243,6 +349,24 @@ impl Grid {
             }
         }
     }
+}
+
+/// Appends `(offset + k, p - q_k)` to `hits` for every `q_k` of `candidates` closer than
+/// `sqrt(r2max)` but `offset + k = skip`, in order. About a third of a 3x3 block of cells as
+/// wide as the support lies within it, at random, so a branch per candidate would be
+/// mispredicted about as often as not: every candidate is written and the count advanced by
+/// the test instead.
+#[inline]
+fn sift(p: Vec2, candidates: &[Vec2], offset: usize, skip: usize, r2max: Real, hits: &mut Hits) {
+    let base = hits.len();
+    hits.resize(base + candidates.len(), (0, Vec2::ZERO));
+    let mut n = base;
+    for (k, q) in candidates.iter().enumerate() {
+        let d = p - *q;
+        hits[n] = ((offset + k) as u32, d);
+        n += (d.length_squared() < r2max && offset + k != skip) as usize;
+    }
+    hits.truncate(n);
 }
 
 #[derive(Clone, Copy)]

@@ -13,12 +13,13 @@ use crate::geometry::SurfacePoint;
 use crate::hand::{Hand, LinkState, LINK_COUNT};
 use crate::kernel::Kernel;
 use crate::measure::{History, Loads};
-use crate::neighbors::Grid;
+use crate::neighbors::{Grid, Pairs};
 use crate::physics::{self, Gauge, Params, Tait};
 use crate::result::{Diagnostics, EndReason, ParticleCounts, Resolution, SimResult};
 use crate::scene::{Method, Motion, Scene};
 use crate::summary::{summarise, RunRecord};
 use crate::units::{Real, Vec2};
+use rayon::prelude::*;
 use std::collections::BTreeMap;
 use std::time::{Duration, Instant};
 
@@ -89,6 +90,8 @@ pub struct Simulation {
     effect_names: Vec<&'static str>,
     /// The optional effects this scene asked for (see [`crate::effects`]).
     effects: Vec<Box<dyn Effect>>,
+    /// Every fluid particle's neighbours at the current positions.
+    pairs: Pairs,
 }
 
 impl Simulation {
@@ -220,6 +223,7 @@ impl Simulation {
             max_dt: 0.0,
             effect_names,
             effects,
+            pairs: Pairs::default(),
         };
         sim.with_effects(|e, w| e.start(w));
         sim.rebuild_neighbours()?;
@@ -243,10 +247,7 @@ impl Simulation {
         self.with_effects(|e, w| e.move_solids(w, dt));
         self.timed(Stage::Bodies, |s| s.move_bodies());
         self.timed(Stage::Neighbours, |s| s.rebuild_neighbours())?;
-        self.timed(Stage::Continuity, |s| {
-            s.integrate_density(dt);
-            s.update_pressure();
-        });
+        self.timed(Stage::Continuity, |s| s.integrate_density(dt));
         self.with_effects(|e, w| e.after_density(w));
         self.compute_forces();
         self.with_effects(|e, w| e.take_loads(w, dt));
@@ -384,32 +385,43 @@ impl Simulation {
         }
     }
 
+    /// Bins the particles by cell (reordering the fluid) and finds every fluid particle's
+    /// neighbours for the step's passes.
     fn rebuild_neighbours(&mut self) -> Result<(), Instability> {
         self.grid
             .rebuild(&mut self.fluid, &self.solids)
-            .map_err(|e| self.instability(e.position, "a particle left the tank"))
+            .map_err(|e| self.instability(e.position, "a particle left the tank"))?;
+        let support = self.prm.kernel.support();
+        self.pairs
+            .find(&self.grid, &self.fluid.pos, &self.solids.pos, support);
+        Ok(())
     }
 
+    /// `rho^{n+1} = rho^n + dt (drho/dt)`, the rate at the new positions and the half-step
+    /// velocities, and its pressure.
     fn integrate_density(&mut self, dt: Real) {
-        physics::density_rate(&mut self.fluid, &self.solids, &self.grid, &self.prm);
+        physics::density_rate(&mut self.fluid, &self.solids, &self.pairs, &self.prm);
         let f = &mut self.fluid;
         for (r, d) in f.rho.iter_mut().zip(&f.drho) {
             *r += dt * d;
         }
+        self.update_pressure();
     }
 
     fn update_pressure(&mut self) {
         let eos = self.prm.eos;
         let f = &mut self.fluid;
-        for (p, r) in f.pressure.iter_mut().zip(&f.rho) {
-            *p = eos.pressure(*r);
-        }
+        f.pressure
+            .par_iter_mut()
+            .zip(&f.rho)
+            .with_min_len(physics::CHUNK)
+            .for_each(|(p, r)| *p = eos.pressure(*r));
     }
 
     /// The pressure and artificial-viscosity forces (momentum stage), then the effects' forces.
     fn compute_forces(&mut self) {
         self.timed(Stage::Momentum, |s| {
-            physics::fluid_accelerations(&mut s.fluid, &s.solids, &s.grid, &s.prm);
+            physics::accelerations(&mut s.fluid, &s.solids, &s.pairs, &s.prm);
             let measured = s.solids.object.start..s.solids.hand.end;
             physics::solid_forces(
                 &mut s.solids,
@@ -615,7 +627,7 @@ impl Simulation {
     /// they cancel. Computed on demand: a run needs only the object's and the hand's loads.
     pub fn momentum_exchange(&self) -> (Vec2, Vec2) {
         let mut f = self.fluid.clone();
-        physics::fluid_accelerations(&mut f, &self.solids, &self.grid, &self.prm);
+        physics::accelerations(&mut f, &self.solids, &self.pairs, &self.prm);
         let fluid = f.acc.iter().fold(Vec2::ZERO, |s, a| s + *a) * f.mass;
         let mut s = self.solids.clone();
         let all = 0..s.len();
@@ -636,6 +648,14 @@ impl Simulation {
         for (v, x) in self.fluid.vel.iter_mut().zip(&self.fluid.pos) {
             *v = f(*x);
         }
+        self.compute_forces();
+    }
+
+    /// Evaluates the continuity equation's rate (into `fluid().drho`) and the forces at the
+    /// current state, as a step does after its drift (tests compare them with the formulas).
+    #[cfg(feature = "internals")]
+    pub fn evaluate_rates(&mut self) {
+        physics::density_rate(&mut self.fluid, &self.solids, &self.pairs, &self.prm);
         self.compute_forces();
     }
 

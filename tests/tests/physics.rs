@@ -48,6 +48,87 @@ fn velocity_noise_decays_without_a_source() {
     assert!(e1 < e0, "no dissipation: {e1} vs {e0}");
 }
 
+/// The neighbour passes evaluate the continuity equation (with its density diffusion) and the
+/// momentum equation (pressure and artificial viscosity, fluid and solid neighbours) as their
+/// modules write them, over the pairs found once per step: checked on a stirred, compressed
+/// tank with the example's object and hand against a direct sum over every pair of particles,
+/// written here from the formulas (the passes share each pair's kernel work and take
+/// `1 / (r^2 + eta^2)` once, so the tolerance is rounding, 1e-9 of the largest term).
+#[test]
+fn the_neighbour_passes_evaluate_the_equations_as_written() {
+    let scene = example(|_| {});
+    let mut sim = Simulation::new(scene).expect("builds");
+    sim.set_fluid_velocity(|x| {
+        let k = ((x.x * 1e4) as u64) * 100_003 + (x.y * 1e4) as u64;
+        Vec2::new(hash_unit(2 * k), hash_unit(2 * k + 1)) * 0.05
+    });
+    sim.set_fluid_density(|x| 1000.0 * (1.0 + 2e-3 * (31.0 * x.x).sin() * (17.0 * x.y).cos()));
+    sim.evaluate_rates();
+    let (f, s, prm) = (sim.fluid(), sim.solids(), sim.params());
+    let k = prm.kernel;
+    let (h, c0, m) = (k.h(), prm.eos.c0, f.mass);
+    let eta2 = 0.01 * h * h;
+    let (mut worst_rate, mut scale_rate) = (0.0_f64, 0.0_f64);
+    let (mut worst_acc, mut scale_acc) = (0.0_f64, 0.0_f64);
+    for i in 0..f.len() {
+        let (xi, vi, ri, pi) = (f.pos[i], f.vel[i], f.rho[i], f.pressure[i]);
+        let (mut div, mut diff, mut acc) = (0.0, 0.0, Vec2::ZERO);
+        for j in 0..f.len() {
+            let xij = xi - f.pos[j];
+            let r = xij.length();
+            if j == i || r >= k.support() {
+                continue;
+            }
+            let grad = xij * (k.dw_dr(r) / r);
+            let vj = m / f.rho[j];
+            div += vj * (vi - f.vel[j]).dot(grad);
+            diff += 2.0 * (f.rho[j] - ri) * (-k.dw_dr(r) * r) / (r * r + eta2) * vj;
+            let vx = (vi - f.vel[j]).dot(xij);
+            let visc = if vx < 0.0 {
+                -prm.alpha * c0 * h * vx / (r * r + eta2) / (0.5 * (ri + f.rho[j]))
+            } else {
+                0.0
+            };
+            acc -= grad * (m * (pi / (ri * ri) + f.pressure[j] / (f.rho[j] * f.rho[j]) + visc));
+        }
+        for w in 0..s.len() {
+            let xiw = xi - s.pos[w];
+            let r = xiw.length();
+            if r <= 0.0 || r >= k.support() {
+                continue;
+            }
+            let grad = xiw * (k.dw_dr(r) / r);
+            div += s.volume[w] * (vi - s.vel[w]).dot(grad);
+            // Adami et al. 2012 without gravity: p_w = p_i - rho_i a_w . (x_w - x_i), rho_w = rho_i.
+            let pw = pi - ri * s.acc[w].dot(-xiw);
+            let vx = (vi - s.vel[w]).dot(xiw);
+            let visc = if vx < 0.0 {
+                -prm.alpha * c0 * h * vx / (r * r + eta2) / ri
+            } else {
+                0.0
+            };
+            acc -= grad * (ri * s.volume[w] * ((pi + pw) / (ri * ri) + visc));
+        }
+        let rate = ri * div + prm.delta * h * c0 * diff;
+        worst_rate = worst_rate.max((rate - f.drho[i]).abs());
+        scale_rate = scale_rate.max(rate.abs());
+        worst_acc = worst_acc.max((acc - f.acc[i]).length());
+        scale_acc = scale_acc.max(acc.length());
+    }
+    assert!(
+        scale_rate > 0.0 && scale_acc > 0.0,
+        "the state is not stirred"
+    );
+    assert!(
+        worst_rate <= 1e-9 * scale_rate,
+        "density rate off by {worst_rate} (largest {scale_rate})"
+    );
+    assert!(
+        worst_acc <= 1e-9 * scale_acc,
+        "acceleration off by {worst_acc} (largest {scale_acc})"
+    );
+}
+
 /// Momentum is exchanged, never made: the fluid's total `m a` is exactly the opposite of the
 /// sum of the pair forces it puts on every solid particle (walls, object, hand), to rounding
 /// (1e-9 of the largest of them), at every step of a driven run.

@@ -34,6 +34,8 @@ enum What {
     Service(super::bench_service::Args),
     /// What each optional physical effect costs on the example scene.
     Effects(super::bench_effects::Args),
+    /// SPH throughput and its stages on a 2D dam break (20,000 fluid particles).
+    Sph(super::bench_sph::Args),
 }
 
 pub fn run(a: Args) -> Result<()> {
@@ -41,6 +43,7 @@ pub fn run(a: Args) -> Result<()> {
         Some(What::Controller(c)) => return super::bench_controller::run(c),
         Some(What::Service(s)) => return super::bench_service::run(s),
         Some(What::Effects(e)) => return super::bench_effects::run(e),
+        Some(What::Sph(s)) => return super::bench_sph::run(s),
         None => {}
     }
     let threads = rayon::current_num_threads();

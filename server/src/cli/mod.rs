@@ -4,6 +4,7 @@ mod bench;
 mod bench_controller;
 mod bench_effects;
 mod bench_service;
+mod bench_sph;
 mod dataset;
 mod evaluate;
 mod generate;

@@ -8,76 +8,113 @@
 //! (Adami et al. 2012). Under gravity the diffusion acts on the density minus its hydrostatic
 //! part, `rho_j - rho_i - rho0 g . x_ji / c0^2` (Antuono et al. 2012), so that it does not
 //! slowly flatten the hydrostatic density profile; without gravity the correction is zero.
+//!
+//! The sums run in [`super::interaction`]'s one pass beside the momentum equation's; this
+//! module holds what one pair adds.
 
-use super::{Params, CHUNK};
-use crate::bodies::Solids;
-use crate::fluid::Fluid;
-use crate::neighbors::Grid;
-use crate::units::Vec2;
-use rayon::prelude::*;
+use super::interaction::Pair;
+use super::{shifting, Params};
+use crate::units::{Real, Vec2};
 
-/// Writes `fluid.drho` from the current positions and velocities, and `fluid.shift_dir`, the
-/// concentration gradient the particle shifting needs (see [`super::shifting`]), which runs
-/// over the same neighbours, and `fluid.kernel_sum`, which tells the surface layer apart.
-pub fn density_rate(fluid: &mut Fluid, solids: &Solids, grid: &Grid, prm: &Params) {
-    let k = prm.kernel;
-    let support = k.support();
-    let eta2 = prm.eta2();
-    let diffusion = prm.delta * k.h() * prm.eos.c0;
-    let w_dx = k.w(prm.spacing);
-    // d rho / d (g . x) of water at rest, rho0 / c0^2; the term vanishes without gravity.
-    let hydrostatic = prm.eos.rho0 / (prm.eos.c0 * prm.eos.c0);
-    let g = prm.gravity;
-    let w0 = k.w(0.0);
-    // With mirrored walls the image, of volume rho0 V_w / rho_i, approaches at 2 (v_i - v_w);
-    // see `boundary`.
-    let mirror = prm.mirror_walls;
-    let (pos, vel, rho, m) = (&fluid.pos, &fluid.vel, &fluid.rho, fluid.mass);
-    fluid
-        .drho
-        .par_iter_mut()
-        .zip(fluid.shift_dir.par_iter_mut())
-        .zip(fluid.kernel_sum.par_iter_mut())
-        .enumerate()
-        .with_min_len(CHUNK)
-        .for_each(|(i, ((out, grad_c), sum))| {
-            let (xi, vi, rhoi) = (pos[i], vel[i], rho[i]);
-            let mut div = 0.0;
-            let mut diff = 0.0;
-            let mut gc = Vec2::ZERO;
-            let mut ws = w0 * m / rhoi;
-            let wall_rate = if mirror {
-                2.0 * prm.eos.rho0 / rhoi
-            } else {
-                1.0
-            };
-            grid.for_each_fluid(xi, pos, support, |j, xij, r| {
-                if j == i {
-                    return;
-                }
-                let dw = k.dw_dr(r);
-                let grad = xij * (dw / r);
-                let vj = m / rho[j];
-                let wij = k.w(r);
-                div += vj * (vi - vel[j]).dot(grad);
-                // x_ji . grad_i W = -dW/dr r; the hydrostatic difference rho0 g . x_ji / c0^2.
-                let drho = rho[j] - rhoi + hydrostatic * g.dot(xij);
-                diff += 2.0 * drho * (-dw * r) / (r * r + eta2) * vj;
-                gc += grad * (vj * super::shifting::weight(wij, w_dx));
-                ws += vj * wij;
-            });
-            grid.for_each_solid(xi, &solids.pos, support, |w, xiw, r| {
-                if r <= 0.0 {
-                    return;
-                }
-                let grad = k.grad(xiw, r);
-                let wiw = k.w(r);
-                div += wall_rate * solids.volume[w] * (vi - solids.vel[w]).dot(grad);
-                gc += grad * (solids.volume[w] * super::shifting::weight(wiw, w_dx));
-                ws += solids.volume[w] * wiw;
-            });
-            *out = rhoi * div + diffusion * diff;
-            *grad_c = gc;
-            *sum = ws;
-        });
+/// The continuity equation's constants for one run.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Continuity {
+    /// `delta h c0`.
+    diffusion: Real,
+    /// `rho0 / c0^2`: `d rho / d (g . x)` of water at rest.
+    hydrostatic: Real,
+    gravity: Vec2,
+    /// `W(dx)`, the shifting weight's reference.
+    w_dx: Real,
+    rho0: Real,
+    mirror_walls: bool,
+}
+
+/// One fluid particle's sums over its neighbours.
+#[derive(Debug, Clone, Copy, Default)]
+pub(super) struct DensitySums {
+    /// `sum_j V_j (v_i - v_j) . grad_i W_ij`.
+    divergence: Real,
+    /// `sum_j psi_ji . grad_i W_ij V_j`.
+    diffusion: Real,
+    /// The concentration gradient the shifting needs ([`shifting`]).
+    pub concentration: Vec2,
+    /// `sum_j V_j W_ij`, self and solids included.
+    pub kernel_sum: Real,
+}
+
+impl Continuity {
+    pub fn new(prm: &Params) -> Continuity {
+        let k = prm.kernel;
+        Continuity {
+            diffusion: prm.delta * k.h() * prm.eos.c0,
+            hydrostatic: prm.eos.rho0 / (prm.eos.c0 * prm.eos.c0),
+            gravity: prm.gravity,
+            w_dx: k.w(prm.spacing),
+            rho0: prm.eos.rho0,
+            mirror_walls: prm.mirror_walls,
+        }
+    }
+
+    /// Fluid neighbour `j` of volume `V_j`, velocity difference `v_i - v_j`.
+    #[inline]
+    pub fn fluid_pair(
+        &self,
+        s: &mut DensitySums,
+        pair: &Pair,
+        (rho_i, rho_j): (Real, Real),
+        volume_j: Real,
+        v_ij: Vec2,
+    ) {
+        let Pair {
+            xij,
+            r,
+            dw,
+            grad,
+            w,
+            inv_r2,
+        } = *pair;
+        s.divergence += volume_j * v_ij.dot(grad);
+        // x_ji . grad_i W = -dW/dr r; the hydrostatic difference rho0 g . x_ji / c0^2.
+        let drho = rho_j - rho_i + self.hydrostatic * self.gravity.dot(xij);
+        s.diffusion += 2.0 * drho * (-dw * r) * inv_r2 * volume_j;
+        s.concentration += grad * (volume_j * shifting::weight(w, self.w_dx));
+        s.kernel_sum += volume_j * w;
+    }
+
+    /// Solid neighbour of volume `V_w`, velocity difference `v_i - v_w`. With mirrored walls
+    /// the image, of volume `rho0 V_w / rho_i`, approaches at `2 (v_i - v_w)`; see `boundary`.
+    #[inline]
+    pub fn solid_pair(
+        &self,
+        s: &mut DensitySums,
+        pair: &Pair,
+        rho_i: Real,
+        volume_w: Real,
+        v_iw: Vec2,
+    ) {
+        let rate = if self.mirror_walls {
+            2.0 * self.rho0 / rho_i
+        } else {
+            1.0
+        };
+        s.divergence += rate * volume_w * v_iw.dot(pair.grad);
+        s.concentration += pair.grad * (volume_w * shifting::weight(pair.w, self.w_dx));
+        s.kernel_sum += volume_w * pair.w;
+    }
+
+    /// The sums before any neighbour: the particle's own kernel value `V_i W(0)`.
+    #[inline]
+    pub fn start(&self, self_weight: Real) -> DensitySums {
+        DensitySums {
+            kernel_sum: self_weight,
+            ..DensitySums::default()
+        }
+    }
+
+    /// `drho_i / dt` from the sums.
+    #[inline]
+    pub fn rate(&self, s: &DensitySums, rho_i: Real) -> Real {
+        rho_i * s.divergence + self.diffusion * s.diffusion
+    }
 }

@@ -105,10 +105,19 @@ impl Tait {
         }
     }
 
-    /// Pressure (Pa) at density `rho` (kg/m^3), background included.
+    /// Pressure (Pa) at density `rho` (kg/m^3), background included. A whole exponent (the
+    /// default 7) is taken by repeated multiplication, several times faster than `powf` and
+    /// equal to it within a few units in the last place; the equation of state runs twice per
+    /// particle and step.
     #[inline]
     pub fn pressure(&self, rho: Real) -> Real {
-        self.b * ((rho / self.rho0).powf(self.gamma) - 1.0) + self.background
+        let x = rho / self.rho0;
+        let power = if self.gamma == self.gamma.round() && (1.0..=16.0).contains(&self.gamma) {
+            x.powi(self.gamma as i32)
+        } else {
+            x.powf(self.gamma)
+        };
+        self.b * (power - 1.0) + self.background
     }
 
     /// Density (kg/m^3) at pressure `p` (Pa, background included); clamped near a vacuum.

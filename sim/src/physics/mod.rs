@@ -1,18 +1,19 @@
 //! The weakly compressible SPH equations, one file per job: the equation of state, the
-//! continuity equation with density diffusion, the solid boundary, the momentum equation and
-//! the time-step limits. Each function is a parallel gather over particles (no scatter), so
+//! continuity equation with density diffusion, the solid boundary, the momentum equation, the
+//! one pass over the neighbours that evaluates them together, and the time-step limits. Each function is a parallel gather over particles (no scatter), so
 //! results do not depend on the number of threads.
 
 mod boundary;
 mod continuity;
 mod eos;
+mod interaction;
 mod momentum;
 pub mod shifting;
 mod timestep;
 
-pub use continuity::density_rate;
 pub use eos::Tait;
-pub use momentum::{fluid_accelerations, solid_forces, Gauge};
+pub use interaction::{accelerations, density_rate};
+pub use momentum::{solid_forces, Gauge};
 pub use timestep::stable_time_step;
 
 use crate::kernel::Kernel;

@@ -10,6 +10,7 @@
 //! fluid (the same pair term, evaluated the same way), so momentum is exchanged, never made.
 
 use super::boundary::mirrored_state;
+use super::interaction::Pair;
 use super::{Params, CHUNK};
 use crate::bodies::Solids;
 use crate::fluid::Fluid;
@@ -18,69 +19,34 @@ use crate::units::{Real, Vec2};
 use rayon::prelude::*;
 
 /// The scalar pair coefficient `p_i/rho_i^2 + p_j/rho_j^2 + Pi_ij` for particles `i`, `j`
-/// with `x_ij = x_i - x_j`.
+/// of `pair`, each given as `(p / rho^2, rho, v)`. The viscosity's switch is taken without a
+/// branch (`min(v_ij . x_ij, 0)`): approaching and receding pairs are mixed at random, and a
+/// branch on them was mispredicted about half the time.
 #[inline]
-fn pair_term(
+pub(super) fn pair_term(
     prm: &Params,
-    (pi, rhoi, vi): (Real, Real, Vec2),
-    (pj, rhoj, vj): (Real, Real, Vec2),
-    xij: Vec2,
-    r: Real,
+    (pti, rhoi, vi): (Real, Real, Vec2),
+    (ptj, rhoj, vj): (Real, Real, Vec2),
+    pair: &Pair,
 ) -> Real {
-    let mut c = pi / (rhoi * rhoi) + pj / (rhoj * rhoj);
-    let vx = (vi - vj).dot(xij);
-    if vx < 0.0 {
-        let h = prm.kernel.h();
-        let mu = h * vx / (r * r + prm.eta2());
-        c += -prm.alpha * prm.eos.c0 * mu / (0.5 * (rhoi + rhoj));
-    }
-    c
+    let vx = (vi - vj).dot(pair.xij).min(0.0);
+    let mu = prm.kernel.h() * vx * pair.inv_r2;
+    pti + ptj - prm.alpha * prm.eos.c0 * mu / (0.5 * (rhoi + rhoj))
 }
 
-/// Writes `fluid.acc`.
-pub fn fluid_accelerations(fluid: &mut Fluid, solids: &Solids, grid: &Grid, prm: &Params) {
-    let k = prm.kernel;
-    let support = k.support();
-    let m = fluid.mass;
-    let (pos, vel, rho, p) = (&fluid.pos, &fluid.vel, &fluid.rho, &fluid.pressure);
-    fluid
-        .acc
-        .par_iter_mut()
-        .enumerate()
-        .with_min_len(CHUNK)
-        .for_each(|(i, out)| {
-            let me = (p[i], rho[i], vel[i]);
-            let mut a = Vec2::ZERO;
-            grid.for_each_fluid(pos[i], pos, support, |j, xij, r| {
-                if j == i {
-                    return;
-                }
-                let c = pair_term(prm, me, (p[j], rho[j], vel[j]), xij, r);
-                a -= k.grad(xij, r) * (m * c);
-            });
-            grid.for_each_solid(pos[i], &solids.pos, support, |w, xiw, r| {
-                a -= solid_pair(prm, me, solids, w, xiw, r, 0.0);
-            });
-            *out = a;
-        });
-}
-
-/// Acceleration of a fluid particle (state `me`) due to solid particle `w`, `x_iw = x_i - x_w`,
-/// with `offset` subtracted from both pressures (0 for the dynamics).
+/// Acceleration of a fluid particle (state `me`, `(p, rho, v)`) due to solid particle `w` of
+/// `pair` (`x_iw = x_i - x_w`), with `offset` subtracted from both pressures (0 for the
+/// dynamics).
 #[inline]
-fn solid_pair(
+pub(super) fn solid_pair(
     prm: &Params,
     me: (Real, Real, Vec2),
     solids: &Solids,
     w: usize,
-    xiw: Vec2,
-    r: Real,
+    pair: &Pair,
     offset: Real,
 ) -> Vec2 {
-    if r <= 0.0 {
-        return Vec2::ZERO;
-    }
-    let (p_w, rho_w) = mirrored_state(prm, me.0, me.1, solids.acc[w], -xiw);
+    let (p_w, rho_w) = mirrored_state(prm, me.0, me.1, solids.acc[w], -pair.xij);
     let m_w = if prm.mirror_walls {
         prm.eos.rho0
     } else {
@@ -88,12 +54,11 @@ fn solid_pair(
     } * solids.volume[w];
     let c = pair_term(
         prm,
-        (me.0 - offset, me.1, me.2),
-        (p_w - offset, rho_w, solids.vel[w]),
-        xiw,
-        r,
+        ((me.0 - offset) / (me.1 * me.1), me.1, me.2),
+        ((p_w - offset) / (rho_w * rho_w), rho_w, solids.vel[w]),
+        &pair,
     );
-    prm.kernel.grad(xiw, r) * (m_w * c)
+    pair.grad * (m_w * c)
 }
 
 /// How solid forces are reported.
@@ -107,7 +72,7 @@ pub enum Gauge {
 }
 
 /// Writes `solids.force` for the particles in `which`: the force (N/m) the fluid exerts on
-/// each, the reaction to [`fluid_accelerations`]'s solid terms.
+/// each, the reaction to the solid terms of [`super::interaction::interact`].
 pub fn solid_forces(
     solids: &mut Solids,
     which: std::ops::Range<usize>,
@@ -117,6 +82,7 @@ pub fn solid_forces(
     gauge: Gauge,
 ) {
     let support = prm.kernel.support();
+    let eta2 = prm.eta2();
     let m = fluid.mass;
     let offset = match gauge {
         Gauge::Absolute => 0.0,
@@ -132,9 +98,13 @@ pub fn solid_forces(
             let w = which.start + k;
             let mut f = Vec2::ZERO;
             grid.for_each_fluid(s.pos[w], &fluid.pos, support, |i, xwi, r| {
+                if r <= 0.0 {
+                    return;
+                }
                 let me = (fluid.pressure[i], fluid.rho[i], fluid.vel[i]);
                 // The same expression the fluid side evaluates, with x_iw = -x_wi.
-                f += solid_pair(prm, me, s, w, -xwi, r, offset) * m;
+                let pair = Pair::new(&prm.kernel, eta2, -xwi, r);
+                f += solid_pair(prm, me, s, w, &pair, offset) * m;
             });
             *out = f;
         });
