@@ -216,6 +216,7 @@ fn info_and_export_describe_the_samples() {
 #[test]
 fn an_unstable_run_is_an_unusable_sample() {
     let mut spec = sim::scene::parse_spec(sim::scene::EXAMPLE_SCENE_JSON).expect("example");
+    spec.numerics.method = sim::scene::Method::Sph;
     spec.numerics.contact_gap_m = 0.005;
     spec.object.as_mut().expect("object").center = [0.52, 0.4];
     let s = dataset::simulate_spec(0, spec, 0.0);

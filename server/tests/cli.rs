@@ -20,11 +20,15 @@ fn assert_pictures(dir: &std::path::Path) {
     }
 }
 
+/// SPH through the command line (the example names no method and runs the grid since 0.4.0;
+/// the grid's frames are the next test's).
 #[test]
 fn simulate_writes_result_pictures_and_frames() {
     let dir = tempfile::tempdir().expect("tempdir");
     let out = preshape()
-        .args(["simulate", "--preset", "fast", "--frames", "3", "--out"])
+        .args([
+            "simulate", "--method", "sph", "--preset", "fast", "--frames", "3", "--out",
+        ])
         .arg(dir.path())
         .output()
         .expect("runs");
@@ -108,7 +112,7 @@ fn an_unstable_result_exits_3_with_a_warning() {
     let dir = tempfile::tempdir().expect("tempdir");
     let mut spec: serde_json::Value =
         serde_json::from_str(sim::scene::EXAMPLE_SCENE_JSON).expect("example");
-    spec["numerics"] = serde_json::json!({ "contact_gap_m": 0.005 });
+    spec["numerics"] = serde_json::json!({ "contact_gap_m": 0.005, "method": "sph" });
     spec["object"]["center"] = serde_json::json!([0.52, 0.4]);
     let path = dir.path().join("near_contact.json");
     std::fs::write(&path, spec.to_string()).expect("write");
@@ -136,7 +140,7 @@ fn a_run_that_goes_unstable_prints_what_it_computed_and_exits_3() {
     let dir = tempfile::tempdir().expect("tempdir");
     let mut spec: serde_json::Value =
         serde_json::from_str(sim::scene::EXAMPLE_SCENE_JSON).expect("example");
-    spec["numerics"] = serde_json::json!({ "sound_speed": 0.05 });
+    spec["numerics"] = serde_json::json!({ "sound_speed": 0.05, "method": "sph" });
     spec["hand"]["joint_speeds_rad_s"] = serde_json::json!([-2.0, 0.0, 2.0, 0.0]);
     let path = dir.path().join("too_soft.json");
     std::fs::write(&path, spec.to_string()).expect("write");

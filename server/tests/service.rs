@@ -327,7 +327,7 @@ async fn simulate_returns_what_the_simulator_returns() {
     assert_eq!(v["steps"].as_u64(), Some(direct.steps));
     // A run that goes unstable part way is answered with the result of its steps before,
     // marked (since 0.3.5; it was a 422 that lost them).
-    scene["numerics"] = json!({ "sound_speed": 0.05 });
+    scene["numerics"] = json!({ "sound_speed": 0.05, "method": "sph" });
     scene["hand"]["joint_speeds_rad_s"] = json!([-2.0, 0.0, 2.0, 0.0]);
     let (s, _, v) = call(&app, "POST", "/v1/simulate", Some(&scene.to_string()), None).await;
     assert_eq!(s, StatusCode::OK, "{v}");
@@ -641,6 +641,8 @@ async fn a_full_pool_answers_503_with_retry_after() {
     let mut scene: Value = serde_json::from_str(sim::scene::EXAMPLE_SCENE_JSON).expect("example");
     scene["duration_s"] = json!(0.3);
     scene["preset"] = json!("fast");
+    // SPH at `fast` takes long enough (about 0.4 s) for the four calls to overlap.
+    scene["numerics"] = json!({ "method": "sph" });
     let body = scene.to_string();
     let calls: Vec<_> = (0..4)
         .map(|_| {
@@ -714,6 +716,10 @@ async fn jobs_need_the_token_and_a_cancelled_job_keeps_its_samples() {
         (
             json!({ "kind": "generate", "name": "x", "map": "preshape", "samples": 0 }),
             "samples",
+        ),
+        (
+            json!({ "kind": "generate", "name": "x", "map": "preshape", "samples": 4, "method": "auto" }),
+            "method",
         ),
         (json!({ "kind": "bake", "name": "x" }), "kind"),
     ] {

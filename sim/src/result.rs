@@ -185,7 +185,11 @@ impl From<&crate::error::Instability> for InstabilityReport {
 /// How the run was discretised.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct Resolution {
+    /// The method that ran: `sph` or `grid`.
     pub method: String,
+    /// Why that method ran (since 0.4.0): named by the scene, or what `auto` saw in it.
+    #[serde(default)]
+    pub method_reason: String,
     pub preset: Option<String>,
     /// Particle spacing (m).
     pub spacing: Real,

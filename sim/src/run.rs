@@ -12,7 +12,8 @@ use crate::solver::Solver;
 pub fn start(scene: Scene) -> Result<Box<dyn Solver>, SimError> {
     Ok(match scene.numerics.method {
         Method::Sph => Box::new(Simulation::new(scene)?),
-        Method::Grid => Box::new(GridSimulation::new(scene)?),
+        // A checked scene names the method that runs, never `auto`.
+        Method::Grid | Method::Auto => Box::new(GridSimulation::new(scene)?),
     })
 }
 

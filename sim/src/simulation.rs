@@ -568,6 +568,7 @@ impl Simulation {
             },
             resolution: Resolution {
                 method: Method::Sph.result_name().into(),
+                method_reason: self.scene.method_reason.clone(),
                 preset: self.scene.preset.map(|p| p.name().to_string()),
                 spacing: self.scene.spacing,
                 smoothing_length: self.prm.kernel.h(),

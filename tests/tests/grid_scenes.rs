@@ -315,6 +315,79 @@ fn grid_refuses_what_it_cannot_carry() {
     refused(&|s| s.fluid.spacing = 0.02, "hand.thickness");
 }
 
+/// A scene that names no method runs `auto` (contract section 2, since 0.4.0): the grid on a
+/// fully immersed scene with rigid bodies, SPH where only it carries the scene (a free surface,
+/// a compliant object, flexible fingers, fingers under two grid cells), each with its reason in
+/// the checked scene and the result; a named method is kept; the proof's scene names the
+/// method that ran, and `auto` is what an unnamed method reads back as.
+#[test]
+fn auto_runs_the_grid_unless_the_scene_needs_sph() {
+    let checked = |f: &dyn Fn(&mut SceneSpec)| {
+        let mut spec = sim::scene::parse_spec(sim::scene::EXAMPLE_SCENE_JSON).expect("parses");
+        f(&mut spec);
+        sim::Scene::check(&spec).expect("valid")
+    };
+    let plain = checked(&|_| {});
+    assert_eq!(plain.numerics.method, Method::Grid);
+    assert!(
+        plain.method_reason.starts_with("auto: grid"),
+        "{}",
+        plain.method_reason
+    );
+    let springs = sim::scene::spec::ComplianceSpec {
+        stiffness: 1000.0,
+        damping: 1.0,
+    };
+    let needs_sph: [(&dyn Fn(&mut SceneSpec), &str); 5] = [
+        (&|s| s.fluid.fill_height = Some(0.8), "free surface"),
+        (
+            &|s| s.fluid.region = Some([0.0, 0.0, 0.3, 0.6]),
+            "free surface",
+        ),
+        (
+            &|s| s.object.as_mut().expect("object").compliance = Some(springs.clone()),
+            "compliant object",
+        ),
+        (
+            &|s| s.hand.as_mut().expect("hand").compliance = Some(springs.clone()),
+            "flexible fingers",
+        ),
+        (&|s| s.fluid.spacing = 0.02, "thinner than two grid cells"),
+    ];
+    for (f, why) in needs_sph {
+        let scene = checked(f);
+        assert_eq!(scene.numerics.method, Method::Sph, "{why}");
+        assert!(
+            scene.method_reason.contains(why),
+            "{why}: {}",
+            scene.method_reason
+        );
+    }
+    // A named method is kept, whatever auto would pick.
+    let named = checked(&|s| s.numerics.method = Method::Sph);
+    assert_eq!(named.numerics.method, Method::Sph);
+    assert!(
+        named.method_reason.starts_with("named"),
+        "{}",
+        named.method_reason
+    );
+    // The scene as written back: `auto` is left out, the proof's scene names what ran.
+    let spec = sim::scene::parse_spec(sim::scene::EXAMPLE_SCENE_JSON).expect("parses");
+    assert_eq!(spec.numerics.method, Method::Auto);
+    let text = serde_json::to_string(&spec).expect("serialises");
+    assert!(!text.contains("\"method\""), "{text}");
+    let back: SceneSpec = serde_json::from_str(&text).expect("reads back");
+    assert_eq!(back.numerics.method, Method::Auto);
+    assert_eq!(
+        spec.with_resolution_written_out().numerics.method,
+        Method::Grid
+    );
+    // The result says which method ran and why.
+    let r = run(checked(&|s| s.preset = Some(sim::scene::Preset::Fast)));
+    assert_eq!(r.resolution.method, "grid");
+    assert_eq!(r.resolution.method_reason, plain.method_reason);
+}
+
 fn check_outcome(name: &str, scene: sim::Scene) -> Result<SimResult, SimError> {
     let r = sim::start(scene).and_then(|mut s| s.run(|_| {}));
     match &r {

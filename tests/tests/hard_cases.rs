@@ -128,6 +128,7 @@ fn small_object_at_coarse_resolution() {
     let small = |w: f64| {
         sim::Scene::check(&{
             let mut s = sim::scene::parse_spec(sim::scene::EXAMPLE_SCENE_JSON).expect("parses");
+            s.numerics.method = sim::scene::Method::Sph;
             s.preset = Some(sim::scene::Preset::Fast);
             s.duration_s = 0.3;
             let o = s.object.as_mut().expect("object");

@@ -344,6 +344,7 @@ fn circle_takes_a_smaller_moment_than_the_square() {
     let square = run(unequal_speeds(0.02, 0.4, 0.15));
     let circle = run({
         let mut s = sim::scene::parse_spec(sim::scene::EXAMPLE_SCENE_JSON).expect("parses");
+        s.numerics.method = sim::scene::Method::Sph;
         s.fluid.spacing = 0.02;
         s.duration_s = 0.15;
         s.hand.as_mut().expect("hand").joint_speeds_rad_s = [-0.4, 0.0, 0.2, 0.0];

@@ -4,10 +4,22 @@
 use serde::{Deserialize, Serialize};
 use sim::result::{Diagnostics, EndReason, HandSummary, Tendency};
 use sim::scene::spec::{ObjectSpec, ShapeKind};
-use sim::scene::SceneSpec;
+use sim::scene::{Method, SceneSpec};
 use sim::units::Real;
 use sim::SimResult;
 use std::collections::BTreeMap;
+
+fn scene_named_sph_if_unnamed<'de, D: serde::Deserializer<'de>>(
+    d: D,
+) -> Result<Option<SceneSpec>, D::Error> {
+    let mut scene: Option<SceneSpec> = Option::deserialize(d)?;
+    if let Some(s) = scene.as_mut() {
+        if s.numerics.method == Method::Auto {
+            s.numerics.method = Method::Sph;
+        }
+    }
+    Ok(scene)
+}
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Sample {
@@ -15,7 +27,10 @@ pub struct Sample {
     pub index: usize,
     /// Flat named inputs for learning (degrees and metres; `object_circle` is 0 or 1).
     pub features: BTreeMap<String, Real>,
-    /// The whole scene that was simulated.
+    /// The whole scene that was simulated, naming its method. Samples written before 0.4.0
+    /// left the method out when it was SPH, then the default; read back, such a scene names
+    /// SPH, not the `auto` an unnamed method now means.
+    #[serde(deserialize_with = "scene_named_sph_if_unnamed", default)]
     pub scene: Option<SceneSpec>,
     /// Whether training should use the sample.
     pub usable: bool,

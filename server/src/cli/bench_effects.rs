@@ -58,7 +58,9 @@ const VARIANTS: [Variant; 6] = [
 ];
 
 pub fn run(a: Args) -> Result<()> {
-    let base = scene::parse_spec(scene::EXAMPLE_SCENE_JSON)?;
+    let mut base = scene::parse_spec(scene::EXAMPLE_SCENE_JSON)?;
+    // SPH's effects: the example names no method and would run the grid where it can.
+    base.numerics.method = sim::scene::Method::Sph;
     let mut rows = Vec::new();
     for (name, change) in VARIANTS {
         let mut spec = base.clone();

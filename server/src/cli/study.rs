@@ -218,7 +218,7 @@ fn default_ladder(method: Method) -> (Vec<f64>, Vec<f64>, f64) {
             vec![0.35, 0.15],
             0.01,
         ),
-        Method::Grid => (
+        Method::Grid | Method::Auto => (
             vec![0.014, 0.01, 0.007, 0.005, 0.0035, 0.0025, 0.0018],
             vec![0.25],
             0.0035,

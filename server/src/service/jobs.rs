@@ -79,6 +79,12 @@ impl Jobs {
                         format!("must lie in 1..={MAX_SAMPLES}"),
                     ));
                 }
+                if g.method == sim::scene::Method::Auto {
+                    return Err(Problem::unprocessable(
+                        "method",
+                        "a dataset names the method that made it: \"grid\" or \"sph\"",
+                    ));
+                }
                 if self.datasets_dir.join(&g.name).exists() {
                     return Err(Problem::conflict(format!(
                         "a dataset named '{}' exists already",

@@ -674,6 +674,7 @@ impl Solver for GridSimulation {
             },
             resolution: Resolution {
                 method: Method::Grid.result_name().into(),
+                method_reason: self.scene.method_reason.clone(),
                 preset: self.scene.preset.map(|p| p.name().to_string()),
                 spacing: self.scene.spacing,
                 smoothing_length: self.eps,

@@ -37,8 +37,12 @@ pub struct Scene {
     pub duration: Real,
     /// The preset that set the resolution, if any.
     pub preset: Option<super::Preset>,
-    /// The numerical settings, checked (their ranges are those of [`check_numerics`]).
+    /// The numerical settings, checked (their ranges are those of [`check_numerics`]);
+    /// `numerics.method` is the method that runs, `sph` or `grid`, never `auto`.
     pub numerics: NumericsSpec,
+    /// Why that method runs ([`SceneSpec::resolved_method`]), as `resolution.method_reason`
+    /// reports it.
+    pub method_reason: String,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -209,13 +213,15 @@ impl Scene {
             spacing,
             ..spec.fluid.clone()
         };
+        // `resolved` names the method that runs (`auto` decided); so does the checked scene.
+        let (_, method_reason) = spec.resolved_method();
         let numerics = check_numerics(&NumericsSpec {
             cfl,
-            ..spec.numerics.clone()
+            ..resolved.numerics.clone()
         })?;
         let (density, spacing, viscosity, water) = check_fluid(&fluid, &tank)?;
         if numerics.method == Method::Grid {
-            check_grid_can_carry(spec, &water, spacing)?;
+            check_grid_can_carry(&resolved, &water, spacing)?;
         }
         if water.has_free_surface() && numerics.background_pressure.is_some_and(|p| p != 0.0) {
             return Err(err(
@@ -287,6 +293,7 @@ impl Scene {
             duration,
             preset: spec.preset,
             numerics,
+            method_reason,
         };
         scene.check_clearance()?;
         if scene.numerics.method == Method::Grid {

@@ -41,6 +41,7 @@ impl SceneSpec {
     /// method's default CFL written out. A proof's scene says which resolution ran.
     pub fn with_resolution_written_out(&self) -> SceneSpec {
         let mut spec = self.clone();
+        spec.numerics.method = self.resolved_method().0;
         let (spacing, cfl) = match spec.preset {
             Some(p) => p.settings_for(spec.numerics.method),
             None => (spec.fluid.spacing, spec.numerics.cfl()),
@@ -48,6 +49,57 @@ impl SceneSpec {
         spec.fluid.spacing = spacing;
         spec.numerics.cfl = Some(cfl);
         spec
+    }
+}
+
+impl SceneSpec {
+    /// The method that runs and why: the one `numerics.method` names, or for `auto` the grid
+    /// (on fully immersed scenes the more accurate and the faster method, docs/status.md)
+    /// unless the scene needs what only SPH carries: a free surface, a compliant object,
+    /// flexible fingers, or fingers thinner than two of the grid's cells at its resolution.
+    pub fn resolved_method(&self) -> (Method, String) {
+        if self.numerics.method != Method::Auto {
+            return (
+                self.numerics.method,
+                format!(
+                    "named by the scene (numerics.method \"{}\")",
+                    self.numerics.method.name()
+                ),
+            );
+        }
+        let sph = |why: &str| {
+            (
+                Method::Sph,
+                format!("auto: sph, the only method that carries {why}"),
+            )
+        };
+        if self.fluid.fill_height.is_some() || self.fluid.region.is_some() {
+            return sph("a free surface (fluid.fill_height or fluid.region)");
+        }
+        if self.object.as_ref().is_some_and(|o| o.compliance.is_some()) {
+            return sph("a compliant object (object.compliance)");
+        }
+        if let Some(h) = &self.hand {
+            if h.compliance.is_some() {
+                return sph("flexible fingers (hand.compliance)");
+            }
+            let cell = self
+                .preset
+                .map_or(self.fluid.spacing, |p| p.settings_for(Method::Grid).0);
+            if h.thickness.is_finite() && h.thickness < 2.0 * cell {
+                return (
+                    Method::Sph,
+                    format!(
+                        "auto: sph, as fingers {} m thick are thinner than two grid cells of {cell} m",
+                        h.thickness
+                    ),
+                );
+            }
+        }
+        (
+            Method::Grid,
+            "auto: grid, the scene is fully immersed with rigid bodies".to_string(),
+        )
     }
 }
 
@@ -295,19 +347,28 @@ impl Default for HandSpec {
 }
 
 /// The fluid method of a run (`numerics.method`).
+///
+/// A scene that names none asks for `auto` (since 0.4.0; until 0.3.6 it ran SPH): the grid
+/// unless it needs what only SPH carries ([`SceneSpec::resolved_method`]). A checked scene,
+/// a result, a dataset and a model always name `sph` or `grid`. `Default` is `Sph`, what a
+/// dataset manifest or a checkpoint that names no method was made with (before the grid).
 #[derive(
     Debug, Clone, Copy, Serialize, Deserialize, JsonSchema, PartialEq, Eq, Default, PartialOrd, Ord,
 )]
 #[serde(rename_all = "snake_case")]
 pub enum Method {
-    /// Weakly compressible SPH, fingers and object as "solidified fluid" particles (default).
+    /// Weakly compressible SPH, fingers and object as "solidified fluid" particles.
     #[default]
     Sph,
     /// Incompressible Navier-Stokes on a staggered grid with the solids immersed (BDIM).
     Grid,
+    /// The scene's default: the grid unless the scene has a free surface, a compliant object
+    /// or flexible fingers (or fingers thinner than two of the grid's cells), which SPH.
+    Auto,
 }
 
 impl Method {
+    /// The methods that run.
     pub const ALL: [Method; 2] = [Method::Sph, Method::Grid];
 
     /// The name in scenes and results (`resolution.method`).
@@ -315,14 +376,17 @@ impl Method {
         match self {
             Method::Sph => "sph",
             Method::Grid => "grid",
+            Method::Auto => "auto",
         }
     }
 
     /// The CFL number of a scene that names none: SPH 0.25, the grid 0.5 (its presets' value).
+    /// `Auto` is resolved per scene before anything runs; asked directly, it answers for the
+    /// grid, what it picks for a fully immersed scene (so do the other per-method tables).
     pub fn default_cfl(self) -> Real {
         match self {
             Method::Sph => 0.25,
-            Method::Grid => GRID_STANDARD.1,
+            Method::Grid | Method::Auto => GRID_STANDARD.1,
         }
     }
 
@@ -336,8 +400,8 @@ impl Method {
     }
 }
 
-fn is_sph(m: &Method) -> bool {
-    *m == Method::Sph
+fn is_auto(m: &Method) -> bool {
+    *m == Method::Auto
 }
 
 fn is_default_gap(g: &Real) -> bool {
@@ -368,9 +432,9 @@ impl Preset {
             (Method::Sph, Preset::Fast) => (0.02, 0.3),
             (Method::Sph, Preset::Standard) => (0.01, 0.25),
             (Method::Sph, Preset::Accurate) => (0.007, 0.2),
-            (Method::Grid, Preset::Fast) => GRID_FAST,
-            (Method::Grid, Preset::Standard) => GRID_STANDARD,
-            (Method::Grid, Preset::Accurate) => GRID_ACCURATE,
+            (Method::Grid | Method::Auto, Preset::Fast) => GRID_FAST,
+            (Method::Grid | Method::Auto, Preset::Standard) => GRID_STANDARD,
+            (Method::Grid | Method::Auto, Preset::Accurate) => GRID_ACCURATE,
         }
     }
 
@@ -386,9 +450,9 @@ impl Preset {
             (Method::Sph, Preset::Fast) => SPH_FAST_ERR,
             (Method::Sph, Preset::Standard) => SPH_STANDARD_ERR,
             (Method::Sph, Preset::Accurate) => SPH_ACCURATE_ERR,
-            (Method::Grid, Preset::Fast) => GRID_FAST_ERR,
-            (Method::Grid, Preset::Standard) => GRID_STANDARD_ERR,
-            (Method::Grid, Preset::Accurate) => GRID_ACCURATE_ERR,
+            (Method::Grid | Method::Auto, Preset::Fast) => GRID_FAST_ERR,
+            (Method::Grid | Method::Auto, Preset::Standard) => GRID_STANDARD_ERR,
+            (Method::Grid | Method::Auto, Preset::Accurate) => GRID_ACCURATE_ERR,
         }
     }
 
@@ -397,7 +461,7 @@ impl Preset {
     pub fn error(self, method: Method) -> crate::result::PresetError {
         let (mean, end) = self.measured_error_for(method);
         match method {
-            Method::Grid => crate::result::PresetError {
+            Method::Grid | Method::Auto => crate::result::PresetError {
                 mean_moment_rel_error: mean,
                 moment_z_rel_error: end,
                 source: GRID_STUDY.into(),
@@ -506,8 +570,8 @@ pub struct NumericsSpec {
     /// Window at the end of the run over which `moment_z`, `force` and `cell_moments` are
     /// averaged (s), default 0.05.
     pub moment_window_s: Real,
-    /// `sph` (default) or `grid`: the fluid method (see docs/methods.md).
-    #[serde(skip_serializing_if = "is_sph")]
+    /// `auto` (default since 0.4.0), `sph` or `grid`: the fluid method (see docs/methods.md).
+    #[serde(skip_serializing_if = "is_auto")]
     pub method: Method,
     /// The run ends at contact: when a finger's surface comes within this gap of the object
     /// (m), default [`DEFAULT_CONTACT_GAP_M`] for every method and resolution. A scene whose
@@ -537,7 +601,7 @@ impl Default for NumericsSpec {
             density_diffusion: 0.1,
             particle_shifting: true,
             moment_window_s: 0.05,
-            method: Method::Sph,
+            method: Method::Auto,
             contact_gap_m: DEFAULT_CONTACT_GAP_M,
         }
     }

@@ -8,6 +8,9 @@ use sim::{SimResult, Simulation};
 pub fn example(f: impl FnOnce(&mut SceneSpec)) -> Scene {
     let mut spec = parse_spec(sim::scene::EXAMPLE_SCENE_JSON).expect("example parses");
     spec.preset = Some(sim::scene::Preset::Fast);
+    // The SPH tests' scene: it names the method, as the example itself names none and runs
+    // `auto` (the grid) since 0.4.0. Grid tests set `Method::Grid` in `f`.
+    spec.numerics.method = sim::scene::Method::Sph;
     f(&mut spec);
     Scene::check(&spec).expect("scene is valid")
 }

@@ -25,9 +25,15 @@ class GenerateJob:
                 -> palm position, approach angle and aperture.
             name (str): The dataset's name: letters, digits, `.`, `_` and `-`, starting with a letter or digit.
             samples (int):
-            method (Method | Unset): The fluid method of a run (`numerics.method`). `sph`: Weakly compressible SPH, fingers
-                and object as "solidified fluid" particles (default).; `grid`: Incompressible Navier-Stokes on a staggered grid
-                with the solids immersed (BDIM).
+            method (Method | Unset): The fluid method of a run (`numerics.method`).
+
+                A scene that names none asks for `auto` (since 0.4.0; until 0.3.6 it ran SPH): the grid unless it needs what
+                only SPH carries (`SceneSpec::resolved_method`). A checked scene, a result, a dataset and a model always name
+                `sph` or `grid`. `Default` is `Sph`, what a dataset manifest or a checkpoint that names no method was made with
+                (before the grid). `sph`: Weakly compressible SPH, fingers and object as "solidified fluid" particles.; `grid`:
+                Incompressible Navier-Stokes on a staggered grid with the solids immersed (BDIM).; `auto`: The scene's default:
+                the grid unless the scene has a free surface, a compliant object or flexible fingers (or fingers thinner than
+                two of the grid's cells), which SPH.
             preset (Preset | Unset): Resolution presets: accuracy traded for time (contract section 4), one ladder per
                 method.
             seed (int | Unset):  Default: 0.

@@ -2,6 +2,7 @@ from enum import StrEnum
 
 
 class Method(StrEnum):
+    AUTO = "auto"
     GRID = "grid"
     SPH = "sph"
 

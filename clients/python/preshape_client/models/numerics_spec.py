@@ -34,9 +34,15 @@ class NumericsSpec:
             h^2)` (Monaghan & Lattanzio 1985).; `gaussian`: The thesis's Gaussian `e^{-q^2}` cut at `q = 2` (eq. 6.7). Here
             it is shifted by its value at the cut so that it reaches zero continuously, and renormalised to integrate to
             one.
-        method (Method | Unset): The fluid method of a run (`numerics.method`). `sph`: Weakly compressible SPH, fingers
-            and object as "solidified fluid" particles (default).; `grid`: Incompressible Navier-Stokes on a staggered grid
-            with the solids immersed (BDIM).
+        method (Method | Unset): The fluid method of a run (`numerics.method`).
+
+            A scene that names none asks for `auto` (since 0.4.0; until 0.3.6 it ran SPH): the grid unless it needs what
+            only SPH carries (`SceneSpec::resolved_method`). A checked scene, a result, a dataset and a model always name
+            `sph` or `grid`. `Default` is `Sph`, what a dataset manifest or a checkpoint that names no method was made with
+            (before the grid). `sph`: Weakly compressible SPH, fingers and object as "solidified fluid" particles.; `grid`:
+            Incompressible Navier-Stokes on a staggered grid with the solids immersed (BDIM).; `auto`: The scene's default:
+            the grid unless the scene has a free surface, a compliant object or flexible fingers (or fingers thinner than
+            two of the grid's cells), which SPH.
         moment_window_s (float | Unset): Window at the end of the run over which `moment_z`, `force` and `cell_moments`
             are averaged (s), default 0.05. Default: 0.05.
         particle_shifting (bool | Unset): Particle shifting (Sun et al. 2017) keeps particles evenly spread, default

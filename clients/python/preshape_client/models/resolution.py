@@ -22,10 +22,12 @@ class Resolution:
     Attributes:
         cfl (float):
         kernel (str): The SPH kernel as scenes name it (`wendland_c2`), or `bdim` for the grid's immersed boundary.
-        method (str):
+        method (str): The method that ran: `sph` or `grid`.
         moment_window_s (float): Length of the end-of-run averaging window actually used (s).
         smoothing_length (float): Smoothing length h (m).
         spacing (float): Particle spacing (m).
+        method_reason (str | Unset): Why that method ran (since 0.4.0): named by the scene, or what `auto` saw in it.
+            Default: ''.
         preset (None | str | Unset):
         preset_error (None | PresetError | Unset): For a run that names a preset: the relative error that preset's
             moments carried in the committed accuracy study.
@@ -37,6 +39,7 @@ class Resolution:
     moment_window_s: float
     smoothing_length: float
     spacing: float
+    method_reason: str | Unset = ""
     preset: None | str | Unset = UNSET
     preset_error: None | PresetError | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
@@ -55,6 +58,8 @@ class Resolution:
         smoothing_length = self.smoothing_length
 
         spacing = self.spacing
+
+        method_reason = self.method_reason
 
         preset: None | str | Unset
         if isinstance(self.preset, Unset):
@@ -82,6 +87,8 @@ class Resolution:
                 "spacing": spacing,
             }
         )
+        if method_reason is not UNSET:
+            field_dict["method_reason"] = method_reason
         if preset is not UNSET:
             field_dict["preset"] = preset
         if preset_error is not UNSET:
@@ -105,6 +112,8 @@ class Resolution:
         smoothing_length = d.pop("smoothing_length")
 
         spacing = d.pop("spacing")
+
+        method_reason = d.pop("method_reason", UNSET)
 
         def _parse_preset(data: object) -> None | str | Unset:
             if data is None:
@@ -139,6 +148,7 @@ class Resolution:
             moment_window_s=moment_window_s,
             smoothing_length=smoothing_length,
             spacing=spacing,
+            method_reason=method_reason,
             preset=preset,
             preset_error=preset_error,
         )

@@ -360,7 +360,8 @@ async function runScene() {
     t.replaceChildren();
     for (const [k, v] of [["end reason", res.end_reason], ["contact at (s)", fmt(res.contact_time_s)], ["mean moment (N m/m)", fmt(res.mean_moment_z)],
       ["end-window moment (N m/m)", fmt(res.moment_z)], ["steps", res.steps], ["stable", String(res.diagnostics.stable)],
-      ["method", `${res.resolution.method} ${res.resolution.preset || ""} at ${res.resolution.spacing} m`], ["wall time (s)", fmt(res.wall_time_s, 2)]]) {
+      ["method", `${res.resolution.method} ${res.resolution.preset || ""} at ${res.resolution.spacing} m`],
+      ["why this method", res.resolution.method_reason || ""], ["wall time (s)", fmt(res.wall_time_s, 2)]]) {
       row(t, [{ v: k, th: true }, { v: String(v), text: true }]);
     }
     const s = res.series;
