@@ -405,6 +405,61 @@ mod tests {
         }
     }
 
+    /// `Pairs` holds, for every fluid particle, exactly the fluid pairs (itself left out) and
+    /// the solid pairs a brute-force search finds, with their separation vectors, in a plain
+    /// and in a periodic grid.
+    #[test]
+    fn the_pairs_are_the_brute_force_pairs() {
+        let lattice = Vec2::splat(0.01);
+        let width = 0.2;
+        let radius = 0.026;
+        let mut fluid = Fluid::fill(20, 12, lattice, 1000.0, |p| {
+            (p.x * 7.3 + p.y * 3.1).sin() > -0.5
+        });
+        for (k, p) in fluid.pos.iter_mut().enumerate() {
+            *p += Vec2::new(((k * 37) % 11) as Real, ((k * 53) % 7) as Real) * 3e-4;
+            p.x = p.x.rem_euclid(width);
+        }
+        let mut solids = Solids::default();
+        for k in 0..15 {
+            solids.pos.push(Vec2::new(0.013 * k as Real, -0.004));
+        }
+        let plain = Grid::new(Vec2::splat(-0.05), Vec2::new(0.25, 0.17), radius);
+        let periodic = Grid::periodic_x(width, -0.05, 0.17, radius);
+        for (mut grid, wrap) in [(plain, false), (periodic, true)] {
+            grid.rebuild(&mut fluid, &solids).expect("inside grid");
+            let sep = |a: Vec2, b: Vec2| {
+                let d = a - b;
+                if wrap {
+                    Vec2::new(d.x - width * (d.x / width).round(), d.y)
+                } else {
+                    d
+                }
+            };
+            let mut pairs = Pairs::default();
+            pairs.find(&grid, &fluid.pos, &solids.pos, radius);
+            let found = pairs.map(|_, n| (n.fluid.to_vec(), n.solid.to_vec()));
+            for (i, (near, walls)) in found.iter().enumerate() {
+                let brute = |pos: &[Vec2], skip: Option<usize>| -> Vec<(u32, Vec2)> {
+                    let mut v: Vec<(u32, Vec2)> = (0..pos.len())
+                        .filter(|&j| Some(j) != skip)
+                        .map(|j| (j as u32, sep(fluid.pos[i], pos[j])))
+                        .filter(|(_, d)| d.length() < radius)
+                        .collect();
+                    v.sort_by_key(|h| h.0);
+                    v
+                };
+                let sorted = |h: &[(u32, Vec2)]| {
+                    let mut v = h.to_vec();
+                    v.sort_by_key(|h| h.0);
+                    v
+                };
+                assert_eq!(sorted(near), brute(&fluid.pos, Some(i)), "fluid, particle {i}");
+                assert_eq!(sorted(walls), brute(&solids.pos, None), "solids, particle {i}");
+            }
+        }
+    }
+
     /// A periodic grid finds exactly the pairs a brute-force nearest-image search finds, across
     /// the seam too.
     #[test]
