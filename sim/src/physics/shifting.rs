@@ -27,11 +27,32 @@
 //! - `U` unchanged and each shift capped at half the hand's speed times `dt`: the palms at
 //!   1.8-2.4%, but the tilted pinch at 7 and 5 mm 3.5% and 5.0% off rest, and the unequal
 //!   pinch at 5 mm twice the grid's moment.
-//! The pocket itself is the likelier place for the fix: the worst particle's kernel sum is
-//! 0.65 (a third of its support empty, as at a free surface), so the shift chases a void at
-//! the hinge. Whether the hand's sampling there (one layer across a hand 1.4 spacings thick,
-//! the fillets on their own rings) or a wake the flow does not fill makes it is the next thing
-//! to find.
+//! - Shifting off where the kernel sum is under a threshold, as at a free surface: 0.7-2.2% at
+//!   0.9 but 3.6-12% at 0.85 and 0.95, a gate too sharp to trust.
+//! - A start from a packed fill (2026-12-22; branch `wip/packed-fill`). The lattice fill leaves
+//!   the first fluid row 0.45-1.45 spacings from any solid not on the lattice: within 1.5
+//!   spacings of the tilted pinch's hand at 7 mm the kernel sums average 0.87, and over the
+//!   first 0.15 s the fluid closes that gap (45% more particles come that near the hand) while
+//!   the object's moment is measured. Packing the fill before the first step (50 iterations of
+//!   this gradient, the solids fixed, the free-surface band frozen) raises the sums to about
+//!   0.97 and leaves the dipping pinch as it was (-0.0267 N m/m at 0.01 m), but alone it leaves
+//!   the palms at 5.2%, 7.1% and 9.4% and moves the immersed SPH errors against the grid by
+//!   noise-sized amounts both ways (mean moment `fast` 37%, `standard` 15%, `accurate` 63%).
+//! - The packed fill and each shift bounded by half the particle's own displacement in the
+//!   step: the palms at 2.0%, 2.4% and 2.8%, robust (2.2-2.7% at 8 m/s for 30 to 70 packing
+//!   iterations), and SPH's mean moment on the immersed pinches nearer the grid (`fast` 32%,
+//!   `standard` 12.5%, `accurate` 23%; the tilted pinch's converging, 32%, 9.8%, 3.5%, 2.2% from
+//!   0.02 to 0.005 m). Not landed for two reasons. A particle slow beside a finger one spacing
+//!   thick can no longer be shifted off it and ends 0.23 spacings inside the outline at the
+//!   inner corner of a hinge, between solid particles 1.4 spacings apart
+//!   (`thin_fingers_keep_the_fluid_out`): bounded at the whole displacement it stays out but the
+//!   palms end at 4.7-6.5%, and a floor of the hand's speed gives 2.9-6.3%. And the free-surface
+//!   dipping pinch's mean moment moves from -0.0267 to +0.0178 N m/m at 0.01 m, its ladder no
+//!   longer settling (+0.046, +0.024, +0.018, -0.005, -0.007 from 0.02 to 0.005 m against
+//!   -0.002, -0.056, -0.027, -0.028, -0.025), so its reported error would go from 4.8% to 342%:
+//!   slow flows lose the shift that kept their particles ordered. Next: what holds the fluid off
+//!   a thin finger without the shift (the hinge's solid sampling, the boundary's repulsion at a
+//!   background pressure of 250 Pa), then the bound, re-measured on the dipping ladder.
 
 use crate::fluid::Fluid;
 use crate::units::{Real, Vec2};
