@@ -35,7 +35,8 @@
 //!   first 0.15 s the fluid closes that gap (45% more particles come that near the hand) while
 //!   the object's moment is measured. Packing the fill before the first step (50 iterations of
 //!   this gradient, the solids fixed, the free-surface band frozen) raises the sums to about
-//!   0.97 and leaves the dipping pinch as it was (-0.0267 N m/m at 0.01 m), but alone it leaves
+//!   0.97 and leaves the dipping pinch nearly as it was (-0.0307, -0.0504, -0.0266, -0.0339,
+//!   -0.0254 N m/m from 0.02 to 0.005 m; the same at 0.01 and 0.005), but alone it leaves
 //!   the palms at 5.2%, 7.1% and 9.4% and moves the immersed SPH errors against the grid by
 //!   noise-sized amounts both ways (mean moment `fast` 37%, `standard` 15%, `accurate` 63%).
 //! - The packed fill and each shift bounded by half the particle's own displacement in the
@@ -46,13 +47,16 @@
 //!   thick can no longer be shifted off it and ends 0.23 spacings inside the outline at the
 //!   inner corner of a hinge, between solid particles 1.4 spacings apart
 //!   (`thin_fingers_keep_the_fluid_out`): bounded at the whole displacement it stays out but the
-//!   palms end at 4.7-6.5%, and a floor of the hand's speed gives 2.9-6.3%. And the free-surface
+//!   palms end at 4.7-6.5%, and a floor of the hand's speed gives 2.9-6.3%; what keeps it out
+//!   is then the boundary's pressure, which the background sets (0.23 spacings in at the
+//!   automatic 230 Pa, 0.12 at 1,000 Pa; at 4,000 Pa, a third of the stiffness `B`, the run's
+//!   density strays 3.2%, past the trusted regime). And the free-surface
 //!   dipping pinch's mean moment moves from -0.0267 to +0.0178 N m/m at 0.01 m, its ladder no
 //!   longer settling (+0.046, +0.024, +0.018, -0.005, -0.007 from 0.02 to 0.005 m against
 //!   -0.002, -0.056, -0.027, -0.028, -0.025), so its reported error would go from 4.8% to 342%:
 //!   slow flows lose the shift that kept their particles ordered. Next: what holds the fluid off
 //!   a thin finger without the shift (the hinge's solid sampling, the boundary's repulsion at a
-//!   background pressure of 250 Pa), then the bound, re-measured on the dipping ladder.
+//!   background pressure of 230 Pa), then the bound, re-measured on the dipping ladder.
 
 use crate::fluid::Fluid;
 use crate::units::{Real, Vec2};
