@@ -137,7 +137,11 @@ pub fn hand_sdf_link(hand: &Hand, frames: &[Frame; LINK_COUNT], p: Vec2) -> (Rea
 
 /// The hand's particles as `(link, sample)`: each bar on its own lattice with layers across
 /// its thickness, then the hinge fillets, never placing a particle inside a part already
-/// filled.
+/// filled. A bar's lattice cell that lies partly in the bars before it keeps a particle for
+/// the rest ([`outside_part`]): where two bars meet at an angle the cell's centre may fall in
+/// the earlier bar while part of the cell does not, and dropping the whole cell left a hole
+/// (1.4 spacings between solid particles at the inner corner of a hinge of a finger one spacing
+/// thick, which the fluid entered once particle shifting was bounded; 0.4.2).
 fn hand_samples(hand: &Hand, dx: Real) -> Vec<(usize, Sample)> {
     let links = hand.links_at(0.0);
     let frames = link_frames(&links);
@@ -149,8 +153,11 @@ fn hand_samples(hand: &Hand, dx: Real) -> Vec<(usize, Sample)> {
     };
     let mut out = Vec::new();
     for (k, (link, c, h)) in bars.iter().enumerate() {
+        let cell = |half: Real| 2.0 * half / (2.0 * half / dx).round().max(1.0);
+        let size = Vec2::new(cell(h.x), cell(h.y));
         for s in lattice_box(*c, *h, dx) {
-            if !inside_bar(links[*link].position(s.local), k) {
+            let earlier = |local: Vec2| inside_bar(links[*link].position(local), k);
+            if let Some(s) = outside_part(s, size, earlier) {
                 out.push((*link, s));
             }
         }
@@ -166,3 +173,90 @@ fn hand_samples(hand: &Hand, dx: Real) -> Vec<(usize, Sample)> {
     out
 }
 
+/// Points per side of the grid that measures how much of a lattice cell lies outside.
+const CELL_PROBES: usize = 4;
+
+/// The part of a lattice sample's cell (of size `size`, centred on the sample) that `inside`
+/// does not claim, measured on a 4 x 4 grid of points: the whole sample when no point is
+/// claimed, none when every point is, and otherwise a sample at the free points' centroid with
+/// their share of the cell's area.
+fn outside_part(s: Sample, size: Vec2, inside: impl Fn(Vec2) -> bool) -> Option<Sample> {
+    let n = CELL_PROBES;
+    let (mut free, mut centroid) = (0, Vec2::ZERO);
+    for a in 0..n {
+        for b in 0..n {
+            let step = |k: usize| (k as Real + 0.5) / n as Real - 0.5;
+            let p = s.local + Vec2::new(step(a) * size.x, step(b) * size.y);
+            if !inside(p) {
+                free += 1;
+                centroid += p;
+            }
+        }
+    }
+    match free {
+        0 => None,
+        f if f == n * n => Some(s),
+        f => Some(Sample {
+            local: centroid / f as Real,
+            volume: s.volume * f as Real / (n * n) as Real,
+        }),
+    }
+}
+
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scene::{parse_spec, Scene, EXAMPLE_SCENE_JSON};
+
+    /// The hand of the example scene with fingers `thickness` thick, sampled at spacing `dx`:
+    /// the largest distance from a point inside its outline to its nearest particle, and the
+    /// particles' total area against the outline's (both measured on a fine grid of points).
+    fn sampling(thickness: Real, dx: Real) -> (Real, Real) {
+        let mut spec = parse_spec(EXAMPLE_SCENE_JSON).expect("example");
+        spec.preset = None;
+        spec.fluid.spacing = dx;
+        spec.hand.as_mut().expect("hand").thickness = thickness;
+        let hand = Scene::check(&spec).expect("valid").hand.expect("hand");
+        let links = hand.links_at(0.0);
+        let samples: Vec<(Vec2, Real)> = hand_samples(&hand, dx)
+            .into_iter()
+            .map(|(link, s)| (links[link].position(s.local), s.volume))
+            .collect();
+        let fine = dx / 10.0;
+        let (mut worst, mut inside): (Real, usize) = (0.0, 0);
+        for i in 0..(1.0 / fine) as usize {
+            for j in 0..(1.0 / fine) as usize {
+                let p = Vec2::new((i as Real + 0.5) * fine, (j as Real + 0.5) * fine);
+                if hand_sdf(&hand, &links, p) < 0.0 {
+                    inside += 1;
+                    let near = samples
+                        .iter()
+                        .map(|(q, _)| (*q - p).length())
+                        .fold(Real::INFINITY, Real::min);
+                    worst = worst.max(near);
+                }
+            }
+        }
+        let area = inside as Real * fine * fine;
+        let sampled: Real = samples.iter().map(|(_, v)| v).sum();
+        (worst / dx, sampled / area)
+    }
+
+    /// Where two bars meet at a hinge, no part of the hand is left without a particle: a cell
+    /// partly inside the earlier bar keeps a particle for its outside part. Fingers one spacing
+    /// thick (the thinnest accepted) and the example's 2 spacings: every point inside the
+    /// outline lies within 0.8 spacings of a particle (a lattice's own corner is 0.71 away;
+    /// dropping the whole cell, as until 0.4.1, left points 0.91 away and 1.3% of the area
+    /// unsampled), and the particles' area matches the outline's within 3% (measured 1.3% and
+    /// 1.6% over).
+    #[test]
+    fn the_hand_is_sampled_without_holes_at_its_hinges() {
+        for (thickness, dx) in [(0.015, 0.015), (0.03, 0.015)] {
+            let (worst, area) = sampling(thickness, dx);
+            println!("thickness {thickness}, dx {dx}: farthest point {worst:.3} dx, area ratio {area:.4}");
+            assert!(worst < 0.8, "a point {worst} spacings from any particle");
+            assert!((area - 1.0).abs() < 0.03, "sampled area {area} of the outline's");
+        }
+    }
+}

@@ -29,9 +29,19 @@ const DENSITY_DEVIATION_LIMIT: Real = 0.2;
 /// Fluid is kept this many spacings clear of solid outlines when the tank is filled.
 const FILL_CLEARANCE: Real = 0.45;
 
+/// Iterations of the fill's packing. The gap to close is up to a spacing and each iteration
+/// moves a particle at most a tenth of one; measured on the pinches, the palms and a fast-closing
+/// hand, the run's density deviation is flat from 30 to 70 iterations (2.2-2.7% on the palm at
+/// 8 m/s, 2.8-2.9% on the hand closing in 4 ms) and the mean shift stops shrinking after 30-45
+/// (beyond that the lattice far from any solid slowly starts to drift). Each costs a neighbour
+/// search and a continuity pass, about half a step.
+const PACKING_ITERATIONS: usize = 50;
+
 /// The stages of a step, timed separately.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
 pub enum Stage {
+    /// The fill's packing before the first step ([`physics::shifting::pack_step`]).
+    Packing,
     Integrate,
     Shifting,
     Bodies,
@@ -46,6 +56,7 @@ pub enum Stage {
 impl Stage {
     fn name(self) -> &'static str {
         match self {
+            Stage::Packing => "packing",
             Stage::Integrate => "integrate",
             Stage::Shifting => "shifting",
             Stage::Bodies => "bodies",
@@ -92,6 +103,8 @@ pub struct Simulation {
     effects: Vec<Box<dyn Effect>>,
     /// Every fluid particle's neighbours at the current positions.
     pairs: Pairs,
+    /// The largest flow speed the scene's drivers make ([`physics::driven_speed`], m/s).
+    driven_speed: Real,
 }
 
 impl Simulation {
@@ -146,6 +159,7 @@ impl Simulation {
             .map_or(0.0, |h| h.max_point_speed(scene.duration));
         let free_surface = scene.water.has_free_surface();
         let eos = Tait::for_scene(&scene, rho0, body_speed);
+        let driven_speed = physics::driven_speed(&scene, body_speed);
         let c0 = eos.c0;
         let mut prm = Params {
             kernel,
@@ -224,7 +238,11 @@ impl Simulation {
             effect_names,
             effects,
             pairs: Pairs::default(),
+            driven_speed,
         };
+        if sim.scene.numerics.particle_shifting {
+            sim.timed(Stage::Packing, |s| s.pack_fill())?;
+        }
         sim.with_effects(|e, w| e.start(w));
         sim.rebuild_neighbours()?;
         sim.update_pressure();
@@ -232,6 +250,22 @@ impl Simulation {
         sim.with_effects(|e, w| e.take_loads(w, 0.0));
         sim.measure()?;
         Ok(sim)
+    }
+
+    /// Packs the lattice fill against the solids before the first step
+    /// ([`physics::shifting::pack_step`], [`PACKING_ITERATIONS`] times).
+    fn pack_fill(&mut self) -> Result<(), Instability> {
+        let (h, dx) = (self.prm.kernel.h(), self.scene.spacing);
+        let support = self.prm.kernel.support();
+        let water = self.scene.water;
+        for _ in 0..PACKING_ITERATIONS {
+            self.rebuild_neighbours()?;
+            physics::density_rate(&mut self.fluid, &self.solids, &self.pairs, &self.prm);
+            physics::shifting::pack_step(&mut self.fluid, h, dx, |x| {
+                water.surface_distance(x) < support
+            });
+        }
+        Ok(())
     }
 
     /// Advances one time step.
@@ -355,6 +389,7 @@ impl Simulation {
                 self.prm.kernel.h(),
                 self.scene.spacing,
                 u,
+                self.driven_speed,
                 dt,
             );
         }

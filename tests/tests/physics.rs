@@ -319,26 +319,41 @@ fn faster_closing_gives_a_larger_moment() {
     assert!(mf.abs() > 2.0 * ms.abs(), "fast {mf} vs slow {ms}");
 }
 
-/// The moment converges as the spacing shrinks: the mean moment over the first 0.15 s of the
-/// unequal-speed pinch changes less from spacing 0.01 to 0.007 than from 0.014 to 0.01, and
-/// keeps its sign. Measured: -0.067, -0.114, -0.127 N m/m. (Over the longer interval of the
-/// accuracy study, `docs/accuracy/`, spacing 0.005 moves back by 10%: the method's scatter.)
+/// The moment settles as the spacing shrinks: the mean moment over the first 0.15 s of the
+/// unequal-speed pinch keeps its sign at spacings 0.014, 0.01 and 0.007, and each spacing moves
+/// it by under a quarter. Measured since 0.4.2: -0.088, -0.094, -0.109 N m/m (7% and 15%).
+/// Until 0.4.1 this test asked instead that the second change be smaller than the first, and
+/// passed on -0.067, -0.114, -0.127 (70% and 11%): the coarse run's early window then held the
+/// fluid falling into the gap the lattice fill left beside the solids, which the packed start
+/// removed. SPH does not converge monotonically on the immersed pinches at these spacings (the
+/// studies against the converged grid, `docs/accuracy/both*`, scatter by 3-52%), so what is
+/// checked is that the scatter stays bounded. (The grid gives -0.054 and -0.058 N m/m over this
+/// window at 5 and 2.5 mm: SPH is 60-90% above it.)
 #[test]
-fn moment_converges_with_resolution() {
+fn moment_settles_with_resolution() {
     let m: Vec<f64> = [0.014, 0.01, 0.007]
         .iter()
         .map(|dx| mean_moment(&run(unequal_speeds(*dx, 0.4, 0.15))))
         .collect();
+    println!("mean moment over 0.15 s at 0.014, 0.01, 0.007: {m:?}");
     assert!(m.iter().all(|x| *x < 0.0), "{m:?}");
-    assert!(
-        (m[2] - m[1]).abs() < (m[1] - m[0]).abs(),
-        "not converging: {m:?}"
-    );
+    for pair in m.windows(2) {
+        let change = (pair[1] - pair[0]).abs() / pair[0].abs();
+        assert!(
+            change < 0.25,
+            "a spacing moved the moment by {change:.3}: {m:?}"
+        );
+    }
 }
 
 /// A circle takes a smaller moment than the square under the same hand (thesis section 4.3.6):
 /// the pressure on a circle pushes along its radius, through its centre, so its pressure moment
-/// vanishes (to rounding) while the square's is clearly clockwise.
+/// vanishes (to rounding) while the square's is clearly clockwise. The closing fingers push the
+/// water down onto the circle over the run: its mean vertical force is negative (measured
+/// -32 N/m here; the grid gives -14.7 N/m at 5 mm). The end window's force is not the measure:
+/// SPH's swings by +-50 N/m from spacing to spacing there (the grid's is -3.0 N/m), and until
+/// 0.4.2 its -88 N/m at this spacing, the fluid still falling into the gap the lattice fill left
+/// around the circle, passed this check.
 #[test]
 fn circle_takes_a_smaller_moment_than_the_square() {
     let square = run(unequal_speeds(0.02, 0.4, 0.15));
@@ -354,7 +369,17 @@ fn circle_takes_a_smaller_moment_than_the_square() {
     let (ms, mc) = (mean_moment(&square), mean_moment(&circle));
     assert!(mc.abs() < 0.01 * ms.abs(), "circle {mc} vs square {ms}");
     assert_eq!(circle.tendency.rotation, sim::result::Rotation::None);
-    assert!(circle.force[1] < 0.0, "the water pushed down on the circle");
+    let s = &circle.series;
+    let end = *s.t.last().expect("samples");
+    let mean_down = sim::measure::interval_average(&s.t, &s.force_y, 0.0, end);
+    println!(
+        "circle: mean vertical force {mean_down:.3} N/m, end window {:.3}",
+        circle.force[1]
+    );
+    assert!(
+        mean_down < 0.0,
+        "the water pushed up on the circle: {mean_down} N/m"
+    );
 }
 
 /// The tilted, offset pinch (thesis figures 6.8-6.9) turns the square clockwise, at every
@@ -402,4 +427,81 @@ fn end_reasons_are_spelt_as_results_spell_them() {
             serde_json::Value::String(e.name().into())
         );
     }
+}
+
+/// Mean kernel sum of the fluid within 1.5 spacings of the object, right after the build, and
+/// the smallest distance from any fluid particle to the object (in spacings).
+fn fill_beside_the_object(shifting: bool) -> (f64, f64) {
+    let scene = example(|s| {
+        s.hand = None;
+        s.numerics.particle_shifting = shifting;
+        let o = s.object.as_mut().expect("object");
+        o.center = [0.5037, 0.4113];
+        o.angle_deg = 17.0;
+    });
+    let dx = scene.spacing;
+    let mut sim = Simulation::new(scene).expect("builds");
+    sim.evaluate_rates();
+    let object = sim.scene().object.clone().expect("object");
+    let f = sim.fluid();
+    let (mut sum, mut n, mut closest) = (0.0, 0, f64::INFINITY);
+    for (x, k) in f.pos.iter().zip(&f.kernel_sum) {
+        let d = object.sdf(*x) / dx;
+        closest = closest.min(d);
+        if d < 1.5 {
+            sum += k;
+            n += 1;
+        }
+    }
+    (sum / n as f64, closest)
+}
+
+/// The lattice fill leaves a gap beside a solid that is not on the lattice: the first fluid
+/// row stands 0.45 to 1.45 spacings from a tilted square's outline, and the kernel sums there
+/// fall short of 1. The packing before the first step (`physics::shifting`, on with particle
+/// shifting) closes it without pushing any particle into the solid. Measured at the
+/// `fast` spacing: 0.876 plain, 0.966 packed; bounds 0.9 and 0.95. No particle comes within 0.3 spacings of the
+/// outline (measured 0.43; the solid's own particles keep the fluid off).
+#[test]
+fn the_packed_fill_closes_the_gap_beside_an_off_lattice_solid() {
+    let (plain, _) = fill_beside_the_object(false);
+    let (packed, closest) = fill_beside_the_object(true);
+    eprintln!("mean kernel sum beside the square: plain {plain:.3}, packed {packed:.3}; closest {closest:.2} dx");
+    assert!(
+        plain < 0.9,
+        "the plain lattice fill leaves no gap to close: {plain}"
+    );
+    assert!(packed > 0.95, "packing left the gap: {packed}");
+    assert!(
+        closest > 0.3,
+        "packing pushed fluid into the solid: {closest} spacings"
+    );
+}
+
+/// The packing moves nothing within a kernel's support of a free surface, so the water's
+/// outline stays where the scene put it: the particles there are the plain lattice's, exactly.
+#[test]
+fn the_packing_leaves_the_free_surface_where_the_scene_put_it() {
+    let near_surface = |shifting: bool| {
+        let scene = example(|s| {
+            s.hand = None;
+            s.fluid.fill_height = Some(0.7);
+            s.numerics.particle_shifting = shifting;
+        });
+        let sim = Simulation::new(scene).expect("builds");
+        let support = sim.params().kernel.support();
+        let water = sim.scene().water;
+        let mut at: Vec<(i64, i64)> = sim
+            .fluid()
+            .pos
+            .iter()
+            .filter(|x| water.surface_distance(**x) < support)
+            .map(|x| ((x.x * 1e9).round() as i64, (x.y * 1e9).round() as i64))
+            .collect();
+        at.sort_unstable();
+        at
+    };
+    let (plain, packed) = (near_surface(false), near_surface(true));
+    assert!(!plain.is_empty());
+    assert_eq!(plain, packed);
 }

@@ -131,7 +131,7 @@ proptest! {
                 // (docs/hard-cases.md), so a run past the trusted regime that the simulator's
                 // 20% stop did not catch is marked, never passed off as a good one. Runs are marked so
                 // in about 1 scene in 1,500 here: fingers started within 5 ms (3.0-3.6%) and,
-                // with SPH, palms at 8 m/s (to 7.2%).
+                // with SPH before 0.4.2, palms at 8 m/s (to 7.4%).
                 let d = &r.diagnostics;
                 prop_assert_eq!(
                     d.stable,
@@ -148,15 +148,25 @@ proptest! {
     }
 }
 
-/// Two scenes the property test drew with SPH that end past the trusted regime (the former
-/// check, which wanted every returned result stable, failed on them about once in 30 runs):
-/// fingers started within 4 ms (density 3.5% off rest) and a palm driven at 8 m/s, where
-/// particle shifting flings the fluid to 5x the palm's speed (7.2%; 0.6% without shifting).
-/// Each is returned, finite and marked by its `stable` flag, as docs/hard-cases.md says (today
-/// both are `stable: false`). They name SPH: since 0.4.0 a scene that names no method runs
-/// the grid.
+/// Two scenes the property test drew with SPH that used to end past the trusted regime (the
+/// former check, which wanted every returned result stable, failed on them about once in 30
+/// runs): fingers started within 4 ms (density 3.5% off rest) and a palm driven at 8 m/s, where
+/// particle shifting fed on its own speed and flung the fluid to 5x the palm's speed (7.4%;
+/// 0.6% without shifting; issue 33, item 3). Since 0.4.2 (the fill packed before the first
+/// step, each shift bounded by the particle's own motion, the hand's hinges filled:
+/// `sim::physics::shifting`) both end within the trusted regime, 3% density and Mach 0.2:
+/// measured 2.9% and 2.75%, and the palm at 5 m/s 2.1% (at 10 m/s it ends at 3.2%, still
+/// `stable: false`). They name SPH: since 0.4.0 a scene that names no method runs the grid.
 #[test]
-fn captured_scenes_past_the_trusted_regime_say_so() {
+fn captured_scenes_that_left_the_trusted_regime_stay_in_it() {
+    let palm = |speed: f64| {
+        json!({"duration_s": 0.02352, "fluid": {"density": 886.42, "spacing": 0.02364},
+            "hand": {"joint_speeds_rad_s": [0.4456, 0.4592, -0.5860, -0.6157],
+                "joints_deg": [18.56, 6.074, -13.43, -63.91], "links": [0.15341, 0.11411],
+                "palm": {"approach_deg": -73.31, "position": [0.61928, 0.76223], "speed": speed,
+                    "width": 0.03594}, "start_ramp_s": 0.0244, "thickness": 0.03339},
+            "numerics": {"method": "sph"}, "tank": {"height": 1.03462, "width": 0.88051}})
+    };
     let captured = [
         json!({"duration_s": 0.0121, "fluid": {"density": 1161.76, "spacing": 0.02657},
             "hand": {"joint_speeds_rad_s": [-1.883, -0.231, 1.935, -1.787],
@@ -165,22 +175,17 @@ fn captured_scenes_past_the_trusted_regime_say_so() {
                     "width": 0.06995}, "start_ramp_s": 0.00434, "thickness": 0.04875},
             "numerics": {"method": "sph"}, "object": {"cells": 11, "center": [0.57741, 0.21956],
                 "radius": 0.13117, "shape": "circle"}, "tank": {"height": 1.12228, "width": 0.90633}}),
-        json!({"duration_s": 0.02352, "fluid": {"density": 886.42, "spacing": 0.02364},
-            "hand": {"joint_speeds_rad_s": [0.4456, 0.4592, -0.5860, -0.6157],
-                "joints_deg": [18.56, 6.074, -13.43, -63.91], "links": [0.15341, 0.11411],
-                "palm": {"approach_deg": -73.31, "position": [0.61928, 0.76223], "speed": 8.0,
-                    "width": 0.03594}, "start_ramp_s": 0.0244, "thickness": 0.03339},
-            "numerics": {"method": "sph"}, "tank": {"height": 1.03462, "width": 0.88051}}),
+        palm(5.0),
+        palm(8.0),
     ];
     for s in captured {
         let r = sim::simulate_json(&s.to_string()).expect("runs to the end");
         let d = &r.diagnostics;
         assert!(r.all_finite(), "{s}");
-        assert_eq!(
-            d.stable,
-            d.max_density_deviation <= 0.03 && d.max_mach <= 0.2,
-            "{d:?} for {s}"
-        );
+        assert!(d.instability.is_none(), "{d:?} for {s}");
+        assert!(d.max_density_deviation <= 0.03, "{d:?} for {s}");
+        assert!(d.max_mach <= 0.2, "{d:?} for {s}");
+        assert!(d.stable, "{d:?} for {s}");
     }
 }
 

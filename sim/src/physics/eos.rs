@@ -68,6 +68,17 @@ pub struct Tait {
     pub background: Real,
 }
 
+/// The largest flow speed a scene's own drivers make: the hand's fastest point `body_speed`,
+/// the free fall from the highest water, a body force's speed and a free object's buoyant
+/// speed (m/s).
+pub fn driven_speed(scene: &Scene, body_speed: Real) -> Real {
+    let fall_speed = (2.0 * crate::effects::G * scene.water.top()).sqrt();
+    body_speed
+        .max(fall_speed)
+        .max(body_force_speed(scene))
+        .max(buoyant_speed(scene))
+}
+
 impl Tait {
     /// The equation of state chosen for a scene whose bodies move at up to `body_speed`: c0 is
     /// `numerics.sound_speed`, or `sound_speed_factor` times the body speed, at least ten times

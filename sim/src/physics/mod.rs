@@ -11,7 +11,7 @@ mod momentum;
 pub mod shifting;
 mod timestep;
 
-pub use eos::Tait;
+pub use eos::{driven_speed, Tait};
 pub use interaction::{accelerations, density_rate};
 pub use momentum::{solid_forces, Gauge};
 pub use timestep::stable_time_step;

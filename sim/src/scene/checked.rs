@@ -80,6 +80,18 @@ impl Water {
         }
     }
 
+    /// Distance from a point in the water to the nearest part of its starting free surface
+    /// (m): infinite for a full tank; a region's sides count, even where a wall stands.
+    pub fn surface_distance(&self, p: Vec2) -> Real {
+        match *self {
+            Water::Full => Real::INFINITY,
+            Water::UpTo(h) => h - p.y,
+            Water::Region { lo, hi } => {
+                (hi.y - p.y).min(p.y - lo.y).min(p.x - lo.x).min(hi.x - p.x)
+            }
+        }
+    }
+
     /// Height of the water surface above the point at the start (m), for the hydrostatic
     /// initial pressure; 0 for a full tank.
     pub fn depth(&self, p: Vec2) -> Real {

@@ -540,29 +540,34 @@ impl Preset {
 
 /// SPH: the larger of the two committed comparisons (`docs/accuracy/both/`, the unequal-speed
 /// pinch, and `docs/accuracy/both-tilted/`, the tilted pinch) against the finest grid run
-/// (1.8 mm cells; re-run 2026-12-19 with the forcing's moment as the grid's record, its three
-/// finest runs give -0.0741, -0.0749, -0.0757 and -0.1325, -0.1345, -0.1415 N m/m, still rising
-/// from below: a reference a few per cent short of converged), as (mean moment, end-window
-/// moment), for the ladder's run at the preset's spacing.
+/// (1.8 mm cells, with the forcing's moment as the grid's record: its three finest runs give
+/// -0.0741, -0.0749, -0.0757 and -0.1325, -0.1345, -0.1415 N m/m, still rising from below: a
+/// reference a few per cent short of converged), as (mean moment, end-window moment), for the
+/// ladder's run at the preset's spacing. Re-run 2026-12-22 on 0.4.2 (the packed fill, the
+/// bounded shift and the filled hinges of `physics::shifting`): mean moment 38.4%, 19.0% and
+/// 31.7% (0.4.1: 25.0%, 27.4%, 35.4%), end window 48.2%, 111.2% and 66.0% (38.1%, 30.4%,
+/// 86.5%); the unequal pinch's SPH end-window moment is near zero at `standard` (0.014 against
+/// the grid's -0.123 N m/m).
 /// Before the grid existed they were measured against SPH's own finest run (`docs/accuracy/`,
 /// `docs/accuracy/tilted/`), which is not converged. The test
 /// `every_preset_reports_the_error_its_study_measured` reads them back from the studies.
-const SPH_FAST_ERR: (Real, Real) = (0.25, 0.3805);
-const SPH_STANDARD_ERR: (Real, Real) = (0.2737, 0.3038);
-const SPH_ACCURATE_ERR: (Real, Real) = (0.3537, 0.8652);
+const SPH_FAST_ERR: (Real, Real) = (0.3844, 0.4823);
+const SPH_STANDARD_ERR: (Real, Real) = (0.1898, 1.1119);
+const SPH_ACCURATE_ERR: (Real, Real) = (0.3174, 0.6603);
 /// The free-surface study: `preshape study accuracy --scene
 /// examples/scenes/dipping_pinch_asymmetric.json --spacings 0.02,0.014,0.01,0.007,0.005 --cfls
 /// 0.15 --out docs/accuracy/dipping`.
 pub const SPH_FREE_SURFACE_STUDY: &str = "docs/accuracy/dipping/accuracy.md";
 /// SPH with a free surface: the dipping study's runs at the presets' spacings against its
-/// finest (0.005 m), as (mean moment, end-window moment), measured 2026-12-22 on 0.4.1. The
-/// mean moment settles from 0.01 m down (-0.0266, -0.0283, -0.0254 N m/m at 0.01, 0.007 and
-/// 0.005; CFL 0.15 moves it by 0.3% at 0.01), the end-window moment does not (-0.289, -0.322,
-/// -0.215); at 0.02 and 0.014 the hand's entry is not resolved (-0.0024, -0.0560). The test
+/// finest (0.005 m), as (mean moment, end-window moment), measured 2026-12-22 on 0.4.2. The
+/// mean moment goes -0.0331, -0.0505, -0.0266, -0.0339, -0.0254 N m/m from 0.02 to 0.005 m
+/// (0.4.1: -0.0024, -0.0560, -0.0266, -0.0283, -0.0254; the packed start and the bounded shift
+/// leave 0.01 and 0.005 as they were; CFL 0.15 moves 0.01 by 0.4%); the end-window moment does
+/// not settle (-0.873, -0.657, -0.289, -0.303, -0.215). The test
 /// `every_preset_reports_the_error_its_study_measured` reads them back.
-const SPH_FREE_SURFACE_FAST_ERR: (Real, Real) = (0.904, 2.0192);
-const SPH_FREE_SURFACE_STANDARD_ERR: (Real, Real) = (0.0475, 0.342);
-const SPH_FREE_SURFACE_ACCURATE_ERR: (Real, Real) = (0.1141, 0.4952);
+const SPH_FREE_SURFACE_FAST_ERR: (Real, Real) = (0.3008, 3.0543);
+const SPH_FREE_SURFACE_STANDARD_ERR: (Real, Real) = (0.0473, 0.3417);
+const SPH_FREE_SURFACE_ACCURATE_ERR: (Real, Real) = (0.3349, 0.4058);
 /// Grid presets `(cell size m, CFL)`.
 const GRID_FAST: (Real, Real) = (0.01, 0.5);
 const GRID_STANDARD: (Real, Real) = (0.005, 0.5);
