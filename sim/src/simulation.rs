@@ -31,10 +31,12 @@ const FILL_CLEARANCE: Real = 0.45;
 
 /// Iterations of the fill's packing. The gap to close is up to a spacing and each iteration
 /// moves a particle at most a tenth of one; measured on the pinches, the palms and a fast-closing
-/// hand, the run's density deviation is flat from 30 to 70 iterations (2.2-2.7% on the palm at
-/// 8 m/s, 2.8-2.9% on the hand closing in 4 ms) and the mean shift stops shrinking after 30-45
-/// (beyond that the lattice far from any solid slowly starts to drift). Each costs a neighbour
-/// search and a continuity pass, about half a step.
+/// hand (with the shift bounded by the particle's own motion, before the bound's floor and the
+/// hand's filled hinges), the run's density deviation is flat from 30 to 70 iterations
+/// (2.2-2.7% on the palm at 8 m/s, 2.8-2.9% on the hand closing in 4 ms) and the mean shift
+/// stops shrinking after 30-45 (beyond that the lattice far from any solid slowly starts to
+/// drift). Each costs a neighbour search and a continuity pass, about half a step (0.02 s of a
+/// 2 s palm run).
 const PACKING_ITERATIONS: usize = 50;
 
 /// The stages of a step, timed separately.
