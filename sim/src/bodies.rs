@@ -2,7 +2,7 @@
 //! object and the hand, each particle remembering the body frame it is fixed in so that its
 //! position, velocity and acceleration follow the body's motion exactly.
 
-use crate::geometry::{box_sdf, lattice_box, sample_disc, Sample};
+use crate::geometry::{box_sdf, lattice_box, lattice_cell, sample_disc, Sample};
 use crate::hand::{link_frames, Hand, LinkState, LINK_COUNT};
 use crate::scene::{Object, Tank};
 use crate::units::{Frame, Real, Vec2};
@@ -153,8 +153,7 @@ fn hand_samples(hand: &Hand, dx: Real) -> Vec<(usize, Sample)> {
     };
     let mut out = Vec::new();
     for (k, (link, c, h)) in bars.iter().enumerate() {
-        let cell = |half: Real| 2.0 * half / (2.0 * half / dx).round().max(1.0);
-        let size = Vec2::new(cell(h.x), cell(h.y));
+        let size = lattice_cell(*h, dx);
         for s in lattice_box(*c, *h, dx) {
             let earlier = |local: Vec2| inside_bar(links[*link].position(local), k);
             if let Some(s) = outside_part(s, size, earlier) {

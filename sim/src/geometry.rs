@@ -273,9 +273,8 @@ impl Shape {
 /// A lattice exactly filling the box `center +- half` with about `dx` spacing: `round(2 half /
 /// dx)` (at least one) particles per axis, each standing for its share of the box's area.
 pub fn lattice_box(center: Vec2, half: Vec2, dx: Real) -> Vec<Sample> {
-    let nx = ((2.0 * half.x / dx).round() as usize).max(1);
-    let ny = ((2.0 * half.y / dx).round() as usize).max(1);
-    let (sx, sy) = (2.0 * half.x / nx as Real, 2.0 * half.y / ny as Real);
+    let (nx, ny) = lattice_counts(half, dx);
+    let Vec2 { x: sx, y: sy } = lattice_cell(half, dx);
     let mut out = Vec::with_capacity(nx * ny);
     for j in 0..ny {
         for i in 0..nx {
@@ -286,6 +285,18 @@ pub fn lattice_box(center: Vec2, half: Vec2, dx: Real) -> Vec<Sample> {
         }
     }
     out
+}
+
+/// Particles per axis of [`lattice_box`]: `round(2 half / dx)`, at least one.
+fn lattice_counts(half: Vec2, dx: Real) -> (usize, usize) {
+    let n = |h: Real| ((2.0 * h / dx).round() as usize).max(1);
+    (n(half.x), n(half.y))
+}
+
+/// The cell each particle of [`lattice_box`] stands for: the box divided by the counts.
+pub fn lattice_cell(half: Vec2, dx: Real) -> Vec2 {
+    let (nx, ny) = lattice_counts(half, dx);
+    Vec2::new(2.0 * half.x / nx as Real, 2.0 * half.y / ny as Real)
 }
 
 /// Concentric rings filling a disc to `depth` below its rim; an even count per ring keeps the

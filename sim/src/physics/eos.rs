@@ -15,6 +15,11 @@ const MIN_SOUND_SPEED: Real = 1.0;
 /// the highest water, so that the hydrostatic compression `g H / c0^2` stays under 0.5%.
 const FALL_SPEED_FACTOR: Real = 10.0;
 
+/// The free-fall speed from the highest water, `sqrt(2 g H)`; 0 for a full tank.
+fn fall_speed(scene: &Scene) -> Real {
+    (2.0 * crate::effects::G * scene.water.top()).sqrt()
+}
+
 /// The speed a body force `g` on the water (`fluid.body_force`) gives it across the water's
 /// extent along `g`, `sqrt(2 |g| L)`: its hydrostatic compression is `|g| L / c0^2`, so c0 ten
 /// times this speed keeps it under 0.5% (Morris, Fox & Zhu 1997: `c0^2 >= |a| L / delta`). A
@@ -72,9 +77,8 @@ pub struct Tait {
 /// the free fall from the highest water, a body force's speed and a free object's buoyant
 /// speed (m/s).
 pub fn driven_speed(scene: &Scene, body_speed: Real) -> Real {
-    let fall_speed = (2.0 * crate::effects::G * scene.water.top()).sqrt();
     body_speed
-        .max(fall_speed)
+        .max(fall_speed(scene))
         .max(body_force_speed(scene))
         .max(buoyant_speed(scene))
 }
@@ -90,10 +94,9 @@ impl Tait {
     pub fn for_scene(scene: &Scene, rho0: Real, body_speed: Real) -> Tait {
         let n = &scene.numerics;
         let free_surface = scene.water.has_free_surface();
-        let fall_speed = (2.0 * crate::effects::G * scene.water.top()).sqrt();
         let c0 = n.sound_speed.unwrap_or(
             (n.sound_speed_factor * body_speed)
-                .max(FALL_SPEED_FACTOR * fall_speed)
+                .max(FALL_SPEED_FACTOR * fall_speed(scene))
                 .max(FALL_SPEED_FACTOR * body_force_speed(scene))
                 .max(FALL_SPEED_FACTOR * buoyant_speed(scene))
                 .max(MIN_SOUND_SPEED),
