@@ -31,9 +31,15 @@
 //! projection's coefficient. At `dt = tau` it is zeroth-order BDIM (to rounding); as `dt -> 0` it
 //! converges to one semi-discrete equation, so refining the step at a fixed cell converges
 //! (measured: the same pinch within 0.8% from CFL 0.5 to 0.125, the plate within 0.1%). The
-//! solid's inside (`mu0 = 0`) stays exactly rigid at every step. Routes weighed and not taken:
-//! the first-order BDIM kernel (Maertens & Weymouth 2015) corrects the band's O(eps) offset but
-//! relaxes `u0 - V` once per step just as the zeroth-order one does; direct forcing at the
+//! solid's inside (`mu0 = 0`) stays exactly rigid at every step. Routes weighed and not taken: the
+//! first-order BDIM term `mu1 n . grad(u* - V)` (Maertens & Weymouth 2015), carried into the
+//! penalised blend as `(1 - w) / (1 - mu0)` of itself (so that it is BDIM's at `dt = tau` and
+//! converges as the step shrinks: measured within 0.9% from CFL 0.5 to 0.125 at 5 mm), helps the
+//! validation bodies (the accelerated circle's added mass 6.7% high at 5 mm against 9.0%;
+//! Schafer-Turek's surface-integral drag 0.7% low against 2.8%, its lift of the right sign) but not
+//! the product's moments: on the four study scenes the placements' means at 5 mm drop by 6-7% and
+//! at 1.8 mm by 2.5-3.2%, so 5 mm sits 11-16% from 1.8 mm against 7-14% (the moving-hand scenes),
+//! and the forcing's Schafer-Turek drag goes 4.4% low; direct forcing at the
 //! surface (Uhlmann 2005; Breugem 2012) needs Lagrangian markers spread and interpolated as the
 //! hand moves; keeping `mu0` as the projection's coefficient with the fixed-rate blend (the
 //! pressure seeing the unsmeared body) left 2% between CFL 0.5 and 0.125 on the pinch and the
