@@ -12,15 +12,21 @@
 //! factor on their range, `U = 1.25 (max - min)`: an oscillation whose amplitude decays keeps
 //! the converged value inside the envelope of its last three values.
 //!
-//! **The third direction: where the scene falls within a cell.** A fixed object's moment
-//! depends on its sub-cell position (the immersed boundary's band samples its outline at two
-//! faces; [`crate::grid`]): at every cell the study also runs the scene moved along the diagonal
-//! by the given shares of a cell (`offsets`, e.g. 1/4, 1/2, 3/4), at the ladder's largest CFL
-//! number. Each cell's time-converged value is then moved by the offsets' mean minus the
-//! unmoved run, `M_a(h) = M_t(h) + mean_k m(h, o_k) - m(h, 0)`, so that the extrapolation in
-//! space sees the scene's value averaged over its placement rather than one placement's luck;
-//! the finest cell's standard error of that mean is added to `U`, and a run's or a preset's
-//! error is the worst over the placements (what a user's scene, wherever it lies, can get).
+//! **The third direction: where the hand falls within a cell.** The grid centres a cell on the
+//! object (`grid::run`), so moving a whole scene within a cell no longer changes its run; until
+//! 0.4.2 it did, by up to +-16% at 5 mm, and the study moved the whole scene. What is left is
+//! where the hand falls relative to the cells: at every cell the study also runs the scene
+//! with the hand alone moved along the diagonal by the given shares of a cell (`offsets`, e.g.
+//! 1/4, 1/2, 3/4) and by a whole cell, at the ladder's largest CFL number. Moving the hand
+//! changes the flow itself, about linearly over a cell, so each placement's value less its
+//! share of the whole cell's change, `m(h, o) - o (m(h, 1) - m(h, 0))`, is the scene's value
+//! as another placement gives it (the physics' curvature over a cell stays in it, which
+//! overstates the placement error a little). Each cell's time-converged value is then moved by
+//! those values' mean minus the unmoved run, `M_a(h) = M_t(h) + mean_k m'(h, o_k) - m(h, 0)`,
+//! so that the extrapolation in space sees the scene's value averaged over its placement rather
+//! than one placement's luck; the finest cell's standard error of that mean is added to `U`,
+//! and a run's or a preset's error is the worst over the placements (what a user's scene,
+//! wherever it lies, can get).
 //! Without offsets the study is the two-way one. The extrapolation uses
 //! the observed order clamped to `[1, 2]` (the method is first order at the immersed boundary and second
 //! order in the bulk; an order outside that range is noise, not a rate). Every run's error, and
@@ -109,8 +115,11 @@ pub struct ConvergenceReport {
     pub scene: String,
     pub t_common: Real,
     pub rows: Vec<ConvergenceRow>,
-    /// The scene's sub-cell offsets (shares of a cell along the diagonal) besides 0.
+    /// The hand's sub-cell offsets (shares of a cell along the diagonal) besides 0.
     pub offsets: Vec<Real>,
+    /// Per cell size: how much moving the hand by a whole cell along the diagonal changes the
+    /// mean moment (N m/m), the trend taken off each placement in proportion.
+    pub hand_trend: Vec<(Real, Real)>,
     /// Per cell size (coarsest first): the extrapolation in time.
     pub in_time: Vec<(Real, Extrapolation)>,
     /// Per cell size: the mean moment over the placements.
@@ -197,11 +206,13 @@ pub fn two_way_study(
             ));
             runs.push((dx, cfl, 0.0, cells, r));
         }
-        for &o in offsets {
-            let moved = crate::study::translated(spec, [o * dx, o * dx]);
+        // The hand's placements, and its whole-cell move for the trend.
+        let whole = if offsets.is_empty() { None } else { Some(1.0) };
+        for &o in offsets.iter().chain(whole.iter()) {
+            let moved = crate::study::hand_translated(spec, [o * dx, o * dx]);
             let (cells, r) = crate::study::run_at(&moved, dx, cfls[0])?;
             progress(&format!(
-                "{name}: cell {dx} cfl {} moved by {o} of a cell: {} steps, {:.1} s wall",
+                "{name}: cell {dx} cfl {} hand moved by {o} of a cell: {} steps, {:.1} s wall",
                 cfls[0], r.steps, r.wall_time_s
             ));
             runs.push((dx, cfls[0], o, cells, r));
@@ -223,7 +234,24 @@ pub fn two_way_study(
             )
         })
         .collect();
-    let ends: Vec<Real> = runs.iter().map(|(_, _, _, _, r)| r.moment_z).collect();
+    let mut ends: Vec<Real> = runs.iter().map(|(_, _, _, _, r)| r.moment_z).collect();
+    let mut means = means;
+    let all: Vec<(Real, Real, Real)> = runs.iter().map(|(h, c, o, _, _)| (*h, *c, *o)).collect();
+    let hand_trend = detrend(&all, &mut means, &mut ends, cfls[0]);
+    // The whole-cell moves served the trend alone.
+    let kept: Vec<bool> = runs.iter().map(|(_, _, o, _, _)| *o < 1.0).collect();
+    let keep = |v: Vec<Real>| -> Vec<Real> {
+        v.into_iter()
+            .zip(&kept)
+            .filter(|(_, k)| **k)
+            .map(|(x, _)| x)
+            .collect()
+    };
+    let (means, ends) = (keep(means), keep(ends));
+    let runs: Vec<Run> = runs
+        .into_iter()
+        .filter(|(_, _, o, _, _)| *o < 1.0)
+        .collect();
     let keys: Vec<(Real, Real, Real)> = runs.iter().map(|(h, c, o, _, _)| (*h, *c, *o)).collect();
     let mean = extrapolate_all(&keys, &means, &spacings, &cfls);
     let end = extrapolate_all(&keys, &ends, &spacings, &cfls);
@@ -252,6 +280,7 @@ pub fn two_way_study(
         t_common,
         rows,
         offsets: offsets.to_vec(),
+        hand_trend,
         in_time: mean.in_time,
         alignment: mean.alignment,
         estimate,
@@ -259,6 +288,40 @@ pub fn two_way_study(
         end_alignment: end.alignment,
         end_estimate,
     })
+}
+
+/// Takes off each hand placement's value (at offset `o` of a cell, CFL `cfl`) the share `o` of
+/// what moving the hand by a whole cell does, `v(o) - o (v(1) - v(0))`, in `means` and `ends`
+/// (in the order of `runs`): what is left is the unmoved scene's value as another placement of
+/// the hand within a cell gives it. Returns, per cell, the whole-cell move's change of the mean
+/// moment.
+fn detrend(
+    runs: &[(Real, Real, Real)],
+    means: &mut [Real],
+    ends: &mut [Real],
+    cfl: Real,
+) -> Vec<(Real, Real)> {
+    let find = |dx: Real, o: Real| {
+        runs.iter()
+            .position(|(h, c, off)| *h == dx && *c == cfl && *off == o)
+    };
+    let mut trend = Vec::new();
+    let mut cells: Vec<Real> = runs.iter().map(|(h, _, _)| *h).collect();
+    cells.dedup();
+    for dx in cells {
+        let (Some(k0), Some(k1)) = (find(dx, 0.0), find(dx, 1.0)) else {
+            continue;
+        };
+        let (dm, de) = (means[k1] - means[k0], ends[k1] - ends[k0]);
+        trend.push((dx, dm));
+        for (k, (h, c, o)) in runs.iter().enumerate() {
+            if *h == dx && *c == cfl && *o > 0.0 && *o < 1.0 {
+                means[k] -= o * dm;
+                ends[k] -= o * de;
+            }
+        }
+    }
+    trend
 }
 
 /// The extrapolations of one quantity.
@@ -363,8 +426,10 @@ impl ConvergenceReport {
             self.t_common,
             if placed {
                 format!(
-                    " Placements: the scene also moved by {} of a cell along the diagonal at \
-                     CFL {}; their mean, half their range, and the worst placement's error.",
+                    " Placements: the hand also moved by {} of a cell along the diagonal (the \
+                     grid centres a cell on the object) at CFL {}, each less that share of what \
+                     a whole cell's move does (the move's own physics, in the last column's \
+                     brackets); their mean, half their range, and the worst placement's error.",
                     self.offsets
                         .iter()
                         .map(|o| o.to_string())
@@ -409,11 +474,17 @@ impl ConvergenceReport {
             );
             if placed {
                 let worst = self.error_at(*dx, cfls[0]).map_or(Real::NAN, |(e, _)| e);
+                let trend = self
+                    .hand_trend
+                    .iter()
+                    .find(|(h, _)| h == dx)
+                    .map_or(Real::NAN, |(_, t)| *t);
                 md += &format!(
-                    " {:.4} (+- {:.1}%, worst {:.1}%) |",
+                    " {:.4} (+- {:.1}%, worst {:.1}%; a whole cell {:+.4}) |",
                     a.mean,
                     100.0 * a.relative_spread(),
-                    100.0 * worst
+                    100.0 * worst,
+                    trend
                 );
             }
             md += "\n";
@@ -504,6 +575,39 @@ mod tests {
         let o = extrapolate([0.4, 0.2, 0.1], [1.0, 1.2, 0.9]);
         assert!(!o.monotone && o.observed_order.is_none());
         assert!((o.value - 31.0 / 30.0).abs() < 1e-12 && (o.uncertainty - 0.375).abs() < 1e-12);
+    }
+
+    /// Moving the hand changes the flow itself, linearly over a cell, besides where it falls in
+    /// one: taking off each placement's share of the whole-cell move leaves the unmoved value
+    /// plus the placement's own error, and the trend is reported per cell.
+    #[test]
+    fn the_hand_placements_lose_the_trend_of_the_move_itself() {
+        let placement_error = |o: Real| 0.01 * (2.0 * PI * o).sin();
+        let physics = |o: Real| 1.0 - 0.3 * o;
+        let keys = [
+            (0.01, 0.5, 0.0),
+            (0.01, 0.25, 0.0),
+            (0.01, 0.5, 0.25),
+            (0.01, 0.5, 0.5),
+            (0.01, 0.5, 1.0),
+        ];
+        let mut means: Vec<Real> = keys
+            .iter()
+            .map(|(_, _, o)| physics(*o) + placement_error(*o))
+            .collect();
+        let mut ends = means.iter().map(|m| 2.0 * m).collect::<Vec<_>>();
+        let trend = detrend(&keys, &mut means, &mut ends, 0.5);
+        assert_eq!(trend.len(), 1);
+        assert!((trend[0].1 + 0.3).abs() < 1e-12, "{trend:?}");
+        for (k, (_, c, o)) in keys.iter().enumerate() {
+            let want = if *o > 0.0 && *o < 1.0 {
+                1.0 + placement_error(*o)
+            } else {
+                physics(*o) + placement_error(*o)
+            };
+            assert!((means[k] - want).abs() < 1e-12, "{c} {o}: {}", means[k]);
+            assert!((ends[k] - 2.0 * want).abs() < 1e-12, "{c} {o}: {}", ends[k]);
+        }
     }
 
     /// A value with first-order errors in space and in time and a placement error that averages

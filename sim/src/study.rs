@@ -103,6 +103,17 @@ pub fn translated(spec: &SceneSpec, by: [Real; 2]) -> SceneSpec {
     s
 }
 
+/// `spec` with its hand (the palm, and so every link) moved by `by` (m); the object, the fluid
+/// and the tank stay.
+pub fn hand_translated(spec: &SceneSpec, by: [Real; 2]) -> SceneSpec {
+    let mut s = spec.clone();
+    if let Some(h) = s.hand.as_mut() {
+        h.palm.position[0] += by[0];
+        h.palm.position[1] += by[1];
+    }
+    s
+}
+
 /// Runs `spec` at every spacing of `spacings` (with its own CFL) and at every CFL of `cfls`
 /// (at `cfl_spacing`); `progress` hears about each run as it finishes.
 pub fn accuracy_study(

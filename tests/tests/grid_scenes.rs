@@ -31,12 +31,23 @@ fn mirror_cell(c: usize) -> usize {
     }
 }
 
+/// `fast`'s 1 cm cells, but 99 of them across the 1 m tank: the grid centres a cell on the
+/// object (at x = 0.5), and with an odd number of cells that cell is the tank's middle one, so
+/// the grid and its walls are mirror images of themselves about x = 0.5. (With 100 cells the
+/// grid moves by half a cell and the walls with it: measured 4.6e-5 of the gross cell moments
+/// on the symmetric pinch, 0.15% between the tilted pinch and its mirror image.)
+fn mirror_symmetric_grid(s: &mut SceneSpec) {
+    s.preset = None;
+    s.fluid.spacing = 1.0 / 99.0;
+    s.numerics.cfl = Some(0.5);
+}
+
 /// The symmetric pinch over the square gives no moment: the grid and the scene are mirror
 /// images of themselves about x = 0.5, so only the pressure solver's tolerance (1e-6) and
 /// rounding separate the halves. Measured: |M| / gross ~ 2e-7 (1e-9 with the solver at 1e-8).
 #[test]
 fn symmetric_pinch_gives_no_moment_on_the_grid() {
-    let r = run(grid(|_| {}));
+    let r = run(grid(mirror_symmetric_grid));
     assert_eq!(r.resolution.method, "grid");
     assert_eq!(r.end_reason, EndReason::Contact);
     let gross: f64 = r.cell_moments.iter().map(|m| m.abs()).sum();
@@ -74,10 +85,14 @@ fn mirrored(s: &mut SceneSpec) {
 /// change sign, the cells trade places, contact comes at the same instant (within 1 us).
 #[test]
 fn mirrored_scene_gives_the_opposite_moment_on_the_grid() {
-    let a = run(grid(tilted));
+    let a = run(grid(|s| {
+        tilted(s);
+        mirror_symmetric_grid(s);
+    }));
     let b = run(grid(|s| {
         tilted(s);
         mirrored(s);
+        mirror_symmetric_grid(s);
     }));
     let gross: f64 = a.cell_moments.iter().map(|m| m.abs()).sum();
     println!(
@@ -125,78 +140,66 @@ fn surface_and_forcing_moments_agree() {
 }
 
 /// A scene moved by a fraction of a cell is the same scene: its moment should not depend on
-/// where the outlines fall between grid points. An approach sample of the dataset (the study's
-/// `approach_sample_2`) at 5 mm, object and hand shifted together by 0, 1/4, 1/2 and 3/4 of a
-/// cell along the diagonal (the tank walls, 0.15 m away and more, stay): measured mean
-/// moments -0.1803, -0.1839, -0.1902 and -0.1863 N m/m from the forcing (the record), at most
-/// 2.7% from their mean, against -0.163, -0.245, -0.205 and -0.162 from the surface integral
-/// (up to 23%); at the end window -0.158, -0.169, -0.173 and -0.163 (4.7%) against -0.146,
-/// -0.192, -0.177 and -0.148 (16%). Required: the record's mean moment within 6% of the
-/// shifts' mean, and its end-window moment steadier than the surface integral's; and a whole
-/// cell's shift, which changes nothing but the distance to the walls, moving the record by less
-/// than a fifth of the quarter-cell spread, so that the sub-cell shifts measure where the
-/// outlines fall and not the walls, as the convergence study's placements assume (measured
-/// here -0.18007 against -0.18030, 0.13%; 0.01-0.13% on the study's four scenes at 5 and
-/// 3.5 mm).
+/// where the outlines fall between grid points. Until 0.4.2 it did: the band samples an
+/// axis-aligned face at one sub-cell offset along its whole length, so the square of the
+/// unequal-speed pinch acted as if moved by up to +-0.4 of a cell, and moving the whole scene by
+/// 1/4, 1/2 and 3/4 of a cell along the diagonal gave -0.0692, -0.0748, -0.0715 and -0.0530
+/// N m/m at 5 mm (+-16%). Since 0.4.3 the grid centres a cell on the object
+/// (`Layout::centred_on`), so those moves change only the distance to the walls (measured:
+/// all four -0.0715). What is left is where the hand falls relative to the cells: moved alone
+/// by 1/4, 1/2 and 3/4 of a cell, each less that share of what a whole cell's move does (the
+/// move's own physics, +0.047 N m/m here), it gives the unmoved run's value to within 1.4%
+/// (measured -0.0722, -0.0715, -0.0725 against -0.0715). Required: the whole scene's sub-cell
+/// moves within 0.5% of the unmoved run, and the hand's placements, so detrended, within 3%.
 #[test]
 fn a_sub_cell_shift_leaves_the_moment_of_record_alone() {
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
-    let text = std::fs::read_to_string(root.join("examples/scenes/study_approach_sample_2.json"))
-        .expect("study scene");
+    let text = std::fs::read_to_string(root.join("examples/scenes/unequal_finger_speeds.json"))
+        .expect("scene");
     let base = sim::scene::parse_spec(&text).expect("scene JSON");
     let h = 0.005;
-    let (mut record, mut end, mut surface) = (Vec::new(), Vec::new(), Vec::new());
-    let mut pressure = Vec::new();
-    let at = |shift: f64| {
-        let mut spec = sim::study::translated(&base, [shift, shift]);
+    let at = |spec: sim::scene::SceneSpec| {
+        let mut spec = spec;
         spec.fluid.spacing = h;
+        spec.numerics.method = sim::scene::spec::Method::Grid;
         spec.numerics.cfl = Some(0.5);
-        run(sim::Scene::check(&spec).expect("valid scene"))
+        run(sim::Scene::check(&spec).expect("valid scene")).mean_moment_z
     };
-    for quarter in 0..4 {
-        let r = at(0.25 * quarter as f64 * h);
-        record.push(r.mean_moment_z);
-        end.push(r.moment_z);
-        surface.push(r.diagnostics.reaction_moment_z);
-        pressure.push(
-            r.diagnostics
-                .pressure_mean_moment_z
-                .expect("a fixed object's"),
-        );
-    }
-    let spread = |v: &[f64]| {
-        let mean = v.iter().sum::<f64>() / v.len() as f64;
-        v.iter().map(|x| (x / mean - 1.0).abs()).fold(0.0, f64::max)
+    let unmoved = at(base.clone());
+    let scene: Vec<f64> = [0.25, 0.5]
+        .map(|q| at(sim::study::translated(&base, [q * h, q * h])))
+        .to_vec();
+    let hand: Vec<f64> = [0.25, 0.5, 0.75, 1.0]
+        .map(|q| at(sim::study::hand_translated(&base, [q * h, q * h])))
+        .to_vec();
+    let trend = hand[3] - unmoved;
+    let detrended: Vec<f64> = [0.25, 0.5, 0.75]
+        .iter()
+        .zip(&hand)
+        .map(|(q, m)| m - q * trend)
+        .collect();
+    let off = |v: &[f64]| {
+        v.iter()
+            .map(|m| (m / unmoved - 1.0).abs())
+            .fold(0.0, f64::max)
     };
-    let (a, e, b) = (spread(&record), spread(&end), spread(&surface));
-    let p = spread(&pressure);
     println!(
-        "shifted by quarter cells: mean moments {record:?} (spread {a:.4}); end window {end:?} \
-         ({e:.4}), surface integral's {surface:?} ({b:.4}); the pressure's mean {pressure:?} \
-         ({p:.4})"
+        "unmoved {unmoved:.5}; the scene moved by 1/4 and 1/2 of a cell {scene:?} ({:.4}); the \
+         hand alone by 1/4, 1/2, 3/4 and 1 {hand:?}, detrended {detrended:?} ({:.4})",
+        off(&scene),
+        off(&detrended)
     );
-    assert!(a <= 0.06, "mean moment spread {a}: {record:?}");
-    assert!(p <= 0.06, "pressure moment spread {p}: {pressure:?}");
-    assert!(e < b, "end-window spread {e} vs the surface integral's {b}");
-    let whole = at(h).mean_moment_z;
-    let walls = (whole / record[0] - 1.0).abs();
-    println!(
-        "moved by a whole cell: {whole} against {} ({walls:.4})",
-        record[0]
-    );
-    assert!(
-        walls <= 0.2 * a,
-        "{whole} vs {}: {walls} against {a}",
-        record[0]
-    );
+    assert!(off(&scene) <= 0.005, "{scene:?} against {unmoved}");
+    assert!(off(&detrended) <= 0.03, "{detrended:?} against {unmoved}");
 }
 
 /// The moment of record (the immersed-boundary forcing) carries the band's tangential pull on
 /// the water besides the pressure; `diagnostics.pressure_mean_moment_z` is the pressure's
 /// alone, a volume integral over the smoothed body. On a circle the pressure acts through the
-/// centre: a circle of the `preshape` dataset (its sample 3, at `standard`) gets 4.7e-3 N m/m
-/// from the forcing and 1.1e-4 from the pressure (the dataset's circles: a median 3.3e-3 from
-/// the forcing). On a square, the approach sample, the two are -0.1803 and -0.1779 (1.3%).
+/// centre: a circle of the `preshape` dataset (its sample 3, at `standard`) gets 5.4e-3 N m/m
+/// from the forcing and 1.0e-4 from the pressure since 0.4.3, the grid centred on the circle
+/// (4.7e-3 and 1.1e-4 before; the dataset's circles: a median 3.3e-3 from the forcing). On a
+/// square, the approach sample, the two are -0.1801 and -0.1764 (2.1%; -0.1803 and -0.1779).
 /// Required: on the circle the pressure's under 5% of the record's (and the record over
 /// 1e-3), on the square within 5% of it.
 #[test]
@@ -550,9 +553,10 @@ fn grid_twenty_second_run() {
 /// radius `R`, `C_a = (R^2 + r^2) / (R^2 - r^2)` (the square tank lies between its inscribed and
 /// circumscribed circles, so `C_a` is between 1.041 and 1.083 here), giving `|v(0.1 s)|` between
 /// 0.0845 and 0.0876 m/s. A coupling that missed the water's reaction would give ten times that
-/// (or blow up: the added mass is ten times the body's). Measured 0.0799 at 1 cm and 0.0826 at
-/// 5 mm (0.0778 and 0.0813 when the step was capped at 5 ms): first order from below (the
-/// smeared boundary), as BDIM's zeroth order form is.
+/// (or blow up: the added mass is ten times the body's). Measured 0.0801 at 1 cm and 0.0820 at
+/// 5 mm since 0.4.3, the grid centred on the circle (0.0799 and 0.0826 before; 0.0778 and
+/// 0.0813 when the step was capped at 5 ms): first order from below (the smeared boundary), as
+/// BDIM's zeroth order form is.
 #[test]
 fn light_free_circle_accelerates_with_its_added_mass() {
     let g = 1.0;

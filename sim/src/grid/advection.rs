@@ -186,6 +186,7 @@ mod tests {
             ny: 29,
             dx: 0.01,
             dy: 0.012,
+            origin: crate::units::Vec2::ZERO,
         };
         let bc = Boundaries {
             periodic_x: true,

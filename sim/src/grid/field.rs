@@ -99,13 +99,15 @@ impl Boundaries {
     }
 }
 
-/// The grid's shape: cell counts and sizes.
+/// The grid's shape: cell counts and sizes, and where its lower-left corner lies in the
+/// scene (its walls are the grid's edges).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Layout {
     pub nx: usize,
     pub ny: usize,
     pub dx: Real,
     pub dy: Real,
+    pub origin: Vec2,
 }
 
 impl Layout {
@@ -118,6 +120,20 @@ impl Layout {
             ny,
             dx: width / nx as Real,
             dy: height / ny as Real,
+            origin: Vec2::ZERO,
+        }
+    }
+
+    /// The same grid moved so that `point` is the centre of a cell: by less than half a cell
+    /// in each direction, towards the lower left.
+    pub fn centred_on(self, point: Vec2) -> Layout {
+        let offset = |x: Real, h: Real| {
+            let s = x / h;
+            (s - s.floor() - 0.5) * h
+        };
+        Layout {
+            origin: Vec2::new(offset(point.x, self.dx), offset(point.y, self.dy)),
+            ..self
         }
     }
 
@@ -126,15 +142,15 @@ impl Layout {
     }
 
     pub fn cell_centre(&self, i: usize, j: usize) -> Vec2 {
-        Vec2::new((i as Real + 0.5) * self.dx, (j as Real + 0.5) * self.dy)
+        self.origin + Vec2::new((i as Real + 0.5) * self.dx, (j as Real + 0.5) * self.dy)
     }
 
     pub fn u_face(&self, i: usize, j: usize) -> Vec2 {
-        Vec2::new(i as Real * self.dx, (j as Real + 0.5) * self.dy)
+        self.origin + Vec2::new(i as Real * self.dx, (j as Real + 0.5) * self.dy)
     }
 
     pub fn v_face(&self, i: usize, j: usize) -> Vec2 {
-        Vec2::new((i as Real + 0.5) * self.dx, j as Real * self.dy)
+        self.origin + Vec2::new((i as Real + 0.5) * self.dx, j as Real * self.dy)
     }
 
     pub fn cell_area(&self) -> Real {
@@ -193,6 +209,7 @@ impl Velocity {
 
     /// Bilinear interpolation of the velocity at a point (each component on its own lattice).
     pub fn sample(&self, l: &Layout, p: Vec2) -> Vec2 {
+        let p = p - l.origin;
         Vec2::new(
             bilinear(&self.u, p.x / l.dx, p.y / l.dy - 0.5),
             bilinear(&self.v, p.x / l.dx - 0.5, p.y / l.dy),
@@ -299,4 +316,34 @@ pub fn bilinear(a: &Array, fi: Real, fj: Real) -> Real {
     let (s, t) = (fi - i0 as Real, fj - j0 as Real);
     (1.0 - t) * ((1.0 - s) * a.at(i0, j0) + s * a.at(i1, j0))
         + t * ((1.0 - s) * a.at(i0, j1) + s * a.at(i1, j1))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Centring a cell on a point moves the grid by under half a cell, puts a cell centre on
+    /// the point, and leaves the cells' sizes and count alone.
+    #[test]
+    fn a_grid_centred_on_a_point_has_a_cell_centre_there() {
+        let l = Layout::of_box(1.0, 0.8, 0.0035);
+        for p in [
+            Vec2::new(0.5, 0.4),
+            Vec2::new(0.4767816, 0.3503517),
+            Vec2::new(0.00174, 0.79999),
+        ] {
+            let c = l.centred_on(p);
+            assert_eq!((c.nx, c.ny, c.dx, c.dy), (l.nx, l.ny, l.dx, l.dy));
+            assert!(c.origin.x.abs() <= 0.5 * l.dx && c.origin.y.abs() <= 0.5 * l.dy);
+            let i = ((p.x - c.origin.x) / c.dx - 0.5).round() as usize;
+            let j = ((p.y - c.origin.y) / c.dy - 0.5).round() as usize;
+            let centre = c.cell_centre(i, j);
+            assert!((centre - p).length() < 1e-12, "{centre} vs {p}");
+            // Faces and the velocity's sampling follow the origin.
+            assert!((c.u_face(i, j) - (centre - Vec2::new(0.5 * c.dx, 0.0))).length() < 1e-12);
+            let mut vel = Velocity::zeros(&c);
+            vel.u.set(i as isize, j as isize, 1.0);
+            assert!((vel.sample(&c, c.u_face(i, j)).x - 1.0).abs() < 1e-12);
+        }
+    }
 }

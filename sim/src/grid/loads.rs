@@ -78,14 +78,28 @@ impl ObjectSurface {
                 );
                 let normal = grad.normalize_or_zero();
                 let on_surface = x - normal * d;
-                band.push(BandCell {
-                    i,
-                    j,
-                    weight: surface_delta(d, eps) * l.cell_area(),
-                    normal,
-                    arm: on_surface - cog,
-                    cell: object.shape.surface_cell(object.to_local(on_surface)),
-                });
+                let weight = surface_delta(d, eps) * l.cell_area();
+                // A point on the border of two surface cells (the grid centres a cell on the
+                // object, so on a symmetric outline some fall there) is shared between them
+                // evenly, so that mirror images get mirrored cells.
+                let along = crate::units::perp(normal) * h;
+                let sides = [on_surface + along, on_surface - along]
+                    .map(|p| object.shape.surface_cell(object.to_local(p)));
+                let shares: &[(usize, Real)] = if sides[0] == sides[1] {
+                    &[(sides[0], 1.0)]
+                } else {
+                    &[(sides[0], 0.5), (sides[1], 0.5)]
+                };
+                for &(cell, share) in shares {
+                    band.push(BandCell {
+                        i,
+                        j,
+                        weight: share * weight,
+                        normal,
+                        arm: on_surface - cog,
+                        cell,
+                    });
+                }
             }
         }
         ObjectSurface {

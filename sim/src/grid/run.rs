@@ -38,6 +38,29 @@ pub const WATER_VISCOSITY: Real = 1.0e-6;
 /// and Schafer-Turek's drag 7% low. A linear (hat) kernel of the same width gave +-10.7%.
 pub const SMOOTHING_CELLS: Real = 1.0;
 
+/// The grid is moved (by under half a cell, its walls with it) so that the object's centre is
+/// the centre of a cell. The grid is point-symmetric about every cell centre, so a rectangle
+/// or a circle (any outline symmetric about its centre) is then sampled the same on opposite
+/// sides and cannot be seen displaced: before 0.4.3 where the scene fell within a cell moved
+/// the band's samples of an axis-aligned face together, and the object acted as if moved by up
+/// to +-0.4 of a cell (measured on the unequal-speed pinch at 5 mm: moving the object alone by
+/// 1/4, 1/2 and 3/4 of a cell in x gave -0.0160, -0.0065 and +0.0132 N m/m besides the move's
+/// own linear change, against a moment of -0.069, while moving the hand alone gave at most
+/// 0.0025). A scene moved within a cell is now the same run but for the walls' distance
+/// (0.01-0.13% of the moment per cell). Centring on a cell rather than on a grid line: at 5 mm
+/// on the study's four scenes the cell-centred runs are 5.1, 5.5, 1.2 and 1.5% from the
+/// converged estimates, the node-centred ones 8.2, 7.2, 6.4 and 1.0% (3.5 mm: 2.4, 4.2, 0.5,
+/// 1.4 against 1.4, 2.7, 3.0, 2.9%). A symmetric scene in the middle of the tank stays exactly
+/// symmetric when the tank is an odd number of cells wide; with an even number the walls are
+/// half a cell off its axis (measured 4.6e-5 of the gross cell moments at 1 cm).
+pub fn object_centred_layout(scene: &Scene) -> Layout {
+    let layout = Layout::of_box(scene.tank.width, scene.tank.height, scene.spacing);
+    match &scene.object {
+        Some(o) => layout.centred_on(o.position),
+        None => layout,
+    }
+}
+
 /// The immersed boundary's smoothing half-width `eps` (m) on `layout`.
 pub fn smoothing_half_width(layout: &Layout) -> Real {
     SMOOTHING_CELLS * layout.dx.max(layout.dy)
@@ -264,7 +287,7 @@ pub struct GridSimulation {
 impl GridSimulation {
     /// Lays the grid over the tank and places the solids at t = 0.
     pub fn new(scene: Scene) -> Result<GridSimulation, SimError> {
-        let layout = Layout::of_box(scene.tank.width, scene.tank.height, scene.spacing);
+        let layout = object_centred_layout(&scene);
         let bc = Boundaries {
             periodic_x: scene.tank.periodic_x,
             ..Boundaries::closed()
@@ -745,7 +768,11 @@ impl Solver for GridSimulation {
         writeln!(w, "preshape grid t={}", self.time)?;
         writeln!(w, "ASCII\nDATASET STRUCTURED_POINTS")?;
         writeln!(w, "DIMENSIONS {} {} 1", l.nx + 1, l.ny + 1)?;
-        writeln!(w, "ORIGIN 0 0 0\nSPACING {} {} 1", l.dx, l.dy)?;
+        writeln!(
+            w,
+            "ORIGIN {} {} 0\nSPACING {} {} 1",
+            l.origin.x, l.origin.y, l.dx, l.dy
+        )?;
         writeln!(w, "CELL_DATA {}", l.cells())?;
         writeln!(w, "VECTORS velocity double")?;
         for j in 0..l.ny {
