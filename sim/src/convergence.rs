@@ -21,7 +21,9 @@
 //! changes the flow itself, about linearly over a cell, so each placement's value less its
 //! share of the whole cell's change, `m(h, o) - o (m(h, 1) - m(h, 0))`, is the scene's value
 //! as another placement gives it (the physics' curvature over a cell stays in it, which
-//! overstates the placement error a little). Each cell's time-converged value is then moved by
+//! overstates the placement error a little). A moved hand reaches contact earlier or later, so
+//! its run is averaged up to the same time before its own contact as the unmoved run's
+//! interval ends before the unmoved contact. Each cell's time-converged value is then moved by
 //! those values' mean minus the unmoved run, `M_a(h) = M_t(h) + mean_k m'(h, o_k) - m(h, 0)`,
 //! so that the extrapolation in space sees the scene's value averaged over its placement rather
 //! than one placement's luck; the finest cell's standard error of that mean is added to `U`,
@@ -218,18 +220,28 @@ pub fn two_way_study(
             runs.push((dx, cfls[0], o, cells, r));
         }
     }
+    // The unmoved runs' common interval; a run with the hand moved (whose contact comes
+    // earlier or later) is averaged up to the same time before its own contact as the unmoved
+    // run at its cell and CFL number.
     let t_common = runs
         .iter()
+        .filter(|(_, _, o, _, _)| *o == 0.0)
         .map(|(_, _, _, _, r)| r.sim_time_s)
         .fold(Real::INFINITY, Real::min);
+    let unmoved_end = |dx: Real, cfl: Real| {
+        runs.iter()
+            .find(|(h, c, o, _, _)| *h == dx && *c == cfl && *o == 0.0)
+            .map_or(t_common, |(_, _, _, _, r)| r.sim_time_s)
+    };
     let means: Vec<Real> = runs
         .iter()
-        .map(|(_, _, _, _, r)| {
+        .map(|(dx, cfl, _, _, r)| {
+            let end = t_common + (r.sim_time_s - unmoved_end(*dx, *cfl));
             interval_average_of(
                 &r.series.t,
                 &r.series.moment_z,
                 0.0,
-                t_common,
+                end,
                 crate::study::sampling_of(r),
             )
         })
@@ -420,7 +432,8 @@ impl ConvergenceReport {
         cfls.dedup();
         let placed = !self.offsets.is_empty();
         let mut md = format!(
-            "### {}\n\nMean moment (N m/m) over [0, {:.4}] s, the interval every run covers; in \
+            "### {}\n\nMean moment (N m/m) over [0, {:.4}] s, the interval every unmoved run \
+             covers (a placement: up to the same time before its own contact); in \
              brackets the error against the estimate, then the wall time.{}\n\n| cell (m) |",
             self.scene,
             self.t_common,

@@ -640,8 +640,9 @@ fn very_light_free_square_stays_stable_on_the_grid() {
 /// numbers, not copies that drift from them, to the three decimals the constants keep: for the
 /// grid, the largest over the study's scenes (`docs/accuracy/convergence/`, every run against
 /// the Richardson estimate in space, time and placement) of the runs at the preset's cell and
-/// CFL, the scene where it was given and moved by 1/4, 1/2 and 3/4 of a cell, with the largest
-/// uncertainty of the estimates; for SPH, the larger over the two comparisons
+/// CFL, the scene as given and with its hand moved by 1/4, 1/2 and 3/4 of a cell (each less
+/// its share of a whole cell's move; since 0.4.3 the grid centres a cell on the object), with
+/// the largest uncertainty of the estimates; for SPH, the larger over the two comparisons
 /// (`docs/accuracy/both*/accuracy.json`, against the finest grid run) of the ladder's run at
 /// the preset's spacing. Rerunning a study and forgetting the constants fails here.
 #[test]

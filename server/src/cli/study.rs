@@ -27,10 +27,12 @@ pub struct ConvergenceArgs {
     /// CFL numbers, at least three. Default 0.5,0.25,0.125.
     #[arg(long, value_delimiter = ',')]
     cfls: Option<Vec<f64>>,
-    /// Sub-cell placements: at every cell the scene is also run moved along the diagonal by
-    /// these shares of a cell (each strictly between 0 and 1), at the largest CFL number; the
-    /// estimate averages over them and each preset's error is its worst placement's. Default
-    /// 0.25,0.5,0.75; `--offsets none` for the two-way study alone.
+    /// Sub-cell placements: at every cell the scene is also run with its hand moved along the
+    /// diagonal by these shares of a cell (each strictly between 0 and 1) and by a whole cell,
+    /// at the largest CFL number, each placement less its share of the whole cell's change
+    /// (the grid centres a cell on the object, so moving the whole scene changes nothing since
+    /// 0.4.3); the estimate averages over them and each preset's error is its worst
+    /// placement's. Default 0.25,0.5,0.75; `--offsets none` for the two-way study alone.
     #[arg(long, value_delimiter = ',', value_parser = parse_offset)]
     offsets: Option<Vec<Option<f64>>>,
     /// Directory for convergence.md, convergence.csv, convergence.json and one PNG per scene;

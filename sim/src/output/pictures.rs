@@ -588,7 +588,7 @@ pub fn draw_convergence(path: &Path, report: &crate::convergence::ConvergenceRep
                     .iter()
                     .map(|p| Cross::new(*p, 4, grey.stroke_width(1))),
             )?
-            .label("the scene moved within a cell")
+            .label("the hand moved within a cell (detrended)")
             .legend(move |(x, y)| Cross::new((x + 10, y), 4, grey.stroke_width(1)));
     }
     if band > floor {

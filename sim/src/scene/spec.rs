@@ -472,9 +472,9 @@ impl Preset {
                 source: GRID_STUDY.into(),
                 measured_against: "the Richardson estimate of the converged value in space, \
                                    time and placement (cells 3.5, 2.5 and 1.8 mm, each at CFL \
-                                   0.5, 0.25 and 0.125 and moved by 1/4, 1/2 and 3/4 of a \
-                                   cell), the largest error over four scenes and their \
-                                   placements within a cell"
+                                   0.5, 0.25 and 0.125 and with the hand moved by 1/4, 1/2 and \
+                                   3/4 of a cell on a grid centred on the object), the largest \
+                                   error over four scenes and their placements within a cell"
                     .into(),
                 reference_uncertainty: Some(GRID_REFERENCE_UNCERTAINTY),
             },
@@ -540,20 +540,22 @@ impl Preset {
 
 /// SPH: the larger of the two committed comparisons (`docs/accuracy/both/`, the unequal-speed
 /// pinch, and `docs/accuracy/both-tilted/`, the tilted pinch) against the finest grid run
-/// (1.8 mm cells, with the forcing's moment as the grid's record: its three finest runs give
-/// -0.0741, -0.0749, -0.0757 and -0.1325, -0.1345, -0.1415 N m/m, still rising from below: a
-/// reference a few per cent short of converged), as (mean moment, end-window moment), for the
-/// ladder's run at the preset's spacing. Re-run 2026-12-22 on 0.4.2 (the packed fill, the
-/// bounded shift and the filled hinges of `physics::shifting`): mean moment 38.4%, 19.0% and
-/// 31.7% (0.4.1: 25.0%, 27.4%, 35.4%), end window 48.2%, 111.2% and 66.0% (38.1%, 30.4%,
-/// 86.5%); the unequal pinch's SPH end-window moment is near zero at `standard` (0.014 against
-/// the grid's -0.123 N m/m).
+/// (1.8 mm cells, with the forcing's moment as the grid's record: since 0.4.3, the grid centred
+/// on the object, its three finest runs give -0.0733, -0.0756, -0.0756 and -0.1297, -0.1369,
+/// -0.1387 N m/m; on 0.4.2 -0.0741, -0.0749, -0.0757 and -0.1325, -0.1345, -0.1415), as (mean
+/// moment, end-window moment), for the ladder's run at the preset's spacing. Re-run 2026-12-22
+/// on 0.4.2 (the packed fill, the bounded shift and the filled hinges of `physics::shifting`):
+/// mean moment 38.4%, 19.0% and 31.7% (0.4.1: 25.0%, 27.4%, 35.4%), end window 48.2%, 111.2%
+/// and 66.0% (38.1%, 30.4%, 86.5%); the unequal pinch's SPH end-window moment is near zero at
+/// `standard` (0.014 against the grid's -0.123 N m/m). Re-run on 0.4.3 for the new grid
+/// reference (the SPH runs are the same): mean moment 37.2%, 17.7% and 31.8%, end window
+/// 48.2%, 111.2% and 66.0%.
 /// Before the grid existed they were measured against SPH's own finest run (`docs/accuracy/`,
 /// `docs/accuracy/tilted/`), which is not converged. The test
 /// `every_preset_reports_the_error_its_study_measured` reads them back from the studies.
-const SPH_FAST_ERR: (Real, Real) = (0.3844, 0.4823);
-const SPH_STANDARD_ERR: (Real, Real) = (0.1898, 1.1119);
-const SPH_ACCURATE_ERR: (Real, Real) = (0.3174, 0.6603);
+const SPH_FAST_ERR: (Real, Real) = (0.3716, 0.4821);
+const SPH_STANDARD_ERR: (Real, Real) = (0.1768, 1.1119);
+const SPH_ACCURATE_ERR: (Real, Real) = (0.3176, 0.6601);
 /// The free-surface study: `preshape study accuracy --scene
 /// examples/scenes/dipping_pinch_asymmetric.json --spacings 0.02,0.014,0.01,0.007,0.005 --cfls
 /// 0.15 --out docs/accuracy/dipping`.
@@ -575,21 +577,24 @@ const GRID_ACCURATE: (Real, Real) = (0.0035, 0.5);
 /// The grid presets' study: `preshape study convergence --out docs/accuracy/convergence`.
 pub const GRID_STUDY: &str = "docs/accuracy/convergence/convergence.md";
 /// The largest relative uncertainty of the study's estimates of the converged mean moment over
-/// its scenes (0.1792 before 0.3.5, when one placement's luck decided each cell's value).
-const GRID_REFERENCE_UNCERTAINTY: Real = 0.0778;
+/// its scenes (0.0778 in 0.3.5-0.4.2, 0.1792 before 0.3.5, when one placement's luck decided
+/// each cell's value).
+const GRID_REFERENCE_UNCERTAINTY: Real = 0.0728;
 /// Grid: measured by `preshape study convergence` (`docs/accuracy/convergence/`: four scenes,
 /// two of them dataset samples, at cells 10 to 1.8 mm and CFL 0.5, 0.25 and 0.125, and each
-/// cell at CFL 0.5 with the scene moved by 1/4, 1/2 and 3/4 of a cell along the diagonal), the
-/// largest over the scenes and their placements of the runs at the preset's cell and CFL
-/// against the Richardson estimate, as (mean moment, end-window moment), the forcing's moment
-/// being the record. Since 0.3.5 the placements are in: where a scene falls within a cell moves
-/// a fixed object's moment by up to +-16% at 5 mm (`grid::run::SMOOTHING_CELLS`), which one
-/// placement per cell hid (`standard` said 14.2%, `accurate` 4.8%, `fast` 29.9%). Until 0.3.2
-/// they were measured against the finest run of a ladder refined at a fixed CFL of 0.5, whose
-/// step-dependent band cancelled part of the error in space (`standard` said 1.8%).
-const GRID_FAST_ERR: (Real, Real) = (0.5972, 0.5798);
-const GRID_STANDARD_ERR: (Real, Real) = (0.3008, 0.2308);
-const GRID_ACCURATE_ERR: (Real, Real) = (0.1193, 0.0899);
+/// cell at CFL 0.5 with the hand moved by 1/4, 1/2 and 3/4 of a cell along the diagonal, each
+/// less its share of a whole cell's move), the largest over the scenes and their placements of
+/// the runs at the preset's cell and CFL against the Richardson estimate, as (mean moment,
+/// end-window moment), the forcing's moment being the record. Since 0.4.3 the grid centres a
+/// cell on the object (`grid::run::object_centred_layout`): until then where a scene fell
+/// within a cell moved a fixed axis-aligned square's moment by up to +-16% at 5 mm, and the
+/// presets measured (0.5972, 0.5798), (0.3008, 0.2308) and (0.1193, 0.0899) with the scene moved
+/// as a whole. Until 0.3.5 one placement per cell hid that (`standard` said 14.2%), and until
+/// 0.3.2 they were measured against the finest run of a ladder refined at a fixed CFL of 0.5,
+/// whose step-dependent band cancelled part of the error in space (`standard` said 1.8%).
+const GRID_FAST_ERR: (Real, Real) = (0.3078, 0.3533);
+const GRID_STANDARD_ERR: (Real, Real) = (0.0654, 0.1099);
+const GRID_ACCURATE_ERR: (Real, Real) = (0.0503, 0.1250);
 
 /// Numerical settings; every one has a physically chosen default.
 #[derive(Debug, Clone, Serialize, Deserialize, JsonSchema, PartialEq)]
