@@ -124,8 +124,8 @@ impl Layout {
         }
     }
 
-    /// The same grid moved so that `point` is the centre of a cell: by less than half a cell
-    /// in each direction, towards the lower left.
+    /// The same grid moved so that `point` is the centre of a cell: by at most half a cell in
+    /// each direction.
     pub fn centred_on(self, point: Vec2) -> Layout {
         let offset = |x: Real, h: Real| {
             let s = x / h;
