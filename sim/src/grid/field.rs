@@ -322,7 +322,7 @@ pub fn bilinear(a: &Array, fi: Real, fj: Real) -> Real {
 mod tests {
     use super::*;
 
-    /// Centring a cell on a point moves the grid by under half a cell, puts a cell centre on
+    /// Centring a cell on a point moves the grid by at most half a cell, puts a cell centre on
     /// the point, and leaves the cells' sizes and count alone.
     #[test]
     fn a_grid_centred_on_a_point_has_a_cell_centre_there() {

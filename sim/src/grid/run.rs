@@ -38,7 +38,7 @@ pub const WATER_VISCOSITY: Real = 1.0e-6;
 /// and Schafer-Turek's drag 7% low. A linear (hat) kernel of the same width gave +-10.7%.
 pub const SMOOTHING_CELLS: Real = 1.0;
 
-/// The grid is moved (by under half a cell, its walls with it) so that the object's centre is
+/// The grid is moved (by at most half a cell, its walls with it) so that the object's centre is
 /// the centre of a cell. The grid is point-symmetric about every cell centre, so a rectangle
 /// or a circle (any outline symmetric about its centre) is then sampled the same on opposite
 /// sides and cannot be seen displaced: before 0.4.3 where the scene fell within a cell moved
