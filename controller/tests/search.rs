@@ -181,6 +181,41 @@ fn analytic(spec: sim::scene::SceneSpec, _stop: Option<model::Stop>) -> Simulate
 /// Trains a small tandem through a small ensemble, and checks the tandem and search+refine
 /// modes: ranges, limits, reported moments, never worse than the search alone, and that the
 /// refinement lands within its tolerance on a smooth function in a few simulations.
+/// An ensemble directory is resumable, but only by the run that made it: members finished on
+/// other samples or with another configuration are refused, naming the member, and kept as
+/// they were.
+#[test]
+fn an_ensemble_is_not_resumed_from_members_of_other_samples_or_settings() {
+    let t = tempfile::tempdir().expect("tmp");
+    let ens = small_ensemble(t.path());
+    let out = t.path().join("sur");
+    let weights = std::fs::read(out.join("member-0").join("model.bpk")).expect("weights");
+    // The same command resumes: nothing is retrained, the same ensemble comes back.
+    let again =
+        model::train_ensemble(&data(), &out, 2, &small(), "test", &|_, _| {}).expect("resumes");
+    assert_eq!(again.meta, ens.meta);
+    let other_data = Path::new(env!("CARGO_MANIFEST_DIR")).join("../datasets/approach-fast-1500");
+    let e = model::train_ensemble(&other_data, &out, 2, &small(), "test", &|_, _| {})
+        .expect_err("members of other samples");
+    let text = e.to_string();
+    assert!(
+        text.contains("member-0") && text.contains("other samples"),
+        "{text}"
+    );
+    let wider = TrainConfig {
+        hidden: vec![24, 24],
+        ..small()
+    };
+    let e = model::train_ensemble(&data(), &out, 2, &wider, "test", &|_, _| {})
+        .expect_err("members of another configuration");
+    assert!(e.to_string().contains("another configuration"), "{e}");
+    assert_eq!(
+        std::fs::read(out.join("member-0").join("model.bpk")).expect("weights"),
+        weights,
+        "a refused run leaves the members as they were"
+    );
+}
+
 #[test]
 fn tandem_and_refinement() {
     let t = tempfile::tempdir().expect("tmp");

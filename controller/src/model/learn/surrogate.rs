@@ -8,7 +8,7 @@ use super::checkpoint::{read_json, write_json, Checkpoint};
 use super::config::TrainConfig;
 use super::schema::{FeatureSchema, Role, Target};
 use super::train::{train, EpochProgress, TrainOptions, TrainOutcome};
-use crate::dataset::MapKind;
+use crate::dataset::{Manifest, MapKind};
 use crate::model::error::ModelError;
 use burn::tensor::{Device, Tensor, TensorData};
 use serde::{Deserialize, Serialize};
@@ -33,7 +33,9 @@ pub struct Ensemble {
 
 /// Trains `members` forward surrogates (seeds `config.seed + k`) into `out/member-K`, all on
 /// the split of `config.seed` (the inverse model's, by default, so its held-out targets stay
-/// unseen); a member already finished is kept, so an interrupted run resumes.
+/// unseen); a member already finished on the same samples with the same configuration is kept,
+/// so an interrupted run resumes. A finished member made from other samples or another
+/// configuration is refused, naming it, rather than silently joined to the new ensemble.
 pub fn train_ensemble(
     data: &Path,
     out: &Path,
@@ -45,22 +47,25 @@ pub fn train_ensemble(
     if members == 0 || members > 32 {
         return Err(ModelError::invalid("members", "must lie in 1..=32"));
     }
+    let samples_sha256 = Manifest::read(data)?.samples_sha256;
     std::fs::create_dir_all(out).map_err(|e| ModelError::io(out, e))?;
     let mut names = Vec::new();
     let mut map_target = None;
     for k in 0..members {
         let name = format!("member-{k}");
         let dir = out.join(&name);
-        if !dir.join(super::checkpoint::META_FILE).exists() {
+        let member_config = TrainConfig {
+            role: Role::Forward,
+            seed: config.seed.wrapping_add(k as u64),
+            split_seed: Some(config.split_seed.unwrap_or(config.seed)),
+            ..config.clone()
+        };
+        let finished = dir.join(super::checkpoint::META_FILE).exists();
+        if !finished {
             let opts = TrainOptions {
                 data: data.to_path_buf(),
                 out: dir.clone(),
-                config: TrainConfig {
-                    role: Role::Forward,
-                    seed: config.seed.wrapping_add(k as u64),
-                    split_seed: Some(config.split_seed.unwrap_or(config.seed)),
-                    ..config.clone()
-                },
+                config: member_config.clone(),
                 command: command.to_string(),
                 stop_after_epochs: None,
                 cancel: None,
@@ -70,6 +75,9 @@ pub fn train_ensemble(
             }
         }
         let ck = Checkpoint::load(&dir)?;
+        if finished {
+            check_kept_member(&dir, &ck, &samples_sha256, &member_config)?;
+        }
         map_target = Some((ck.meta.schema.map, ck.meta.schema.target));
         names.push(name);
     }
@@ -82,6 +90,31 @@ pub fn train_ensemble(
     };
     write_json(&out.join(ENSEMBLE_FILE), &meta)?;
     Ensemble::load(out)
+}
+
+/// A member found finished in the output directory may join the ensemble only if it is the one
+/// this run would train: the same samples and the same configuration.
+fn check_kept_member(
+    dir: &Path,
+    ck: &Checkpoint,
+    samples_sha256: &str,
+    config: &TrainConfig,
+) -> Result<(), ModelError> {
+    let reason = if ck.meta.dataset.samples_sha256 != samples_sha256 {
+        format!(
+            "{} was trained on other samples (sha256 {}, not {samples_sha256}); choose another --out",
+            dir.display(),
+            ck.meta.dataset.samples_sha256
+        )
+    } else if ck.meta.train != *config {
+        format!(
+            "{} was trained with another configuration; choose another --out",
+            dir.display()
+        )
+    } else {
+        return Ok(());
+    };
+    Err(ModelError::invalid("out", reason))
 }
 
 impl Ensemble {
