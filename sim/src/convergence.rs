@@ -233,7 +233,7 @@ pub fn two_way_study(
             .find(|(h, c, o, _, _)| *h == dx && *c == cfl && *o == 0.0)
             .map_or(t_common, |(_, _, _, _, r)| r.sim_time_s)
     };
-    let means: Vec<Real> = runs
+    let mut means: Vec<Real> = runs
         .iter()
         .map(|(dx, cfl, _, _, r)| {
             let end = t_common + (r.sim_time_s - unmoved_end(*dx, *cfl));
@@ -247,7 +247,6 @@ pub fn two_way_study(
         })
         .collect();
     let mut ends: Vec<Real> = runs.iter().map(|(_, _, _, _, r)| r.moment_z).collect();
-    let mut means = means;
     let all: Vec<(Real, Real, Real)> = runs.iter().map(|(h, c, o, _, _)| (*h, *c, *o)).collect();
     let hand_trend = detrend(&all, &mut means, &mut ends, cfls[0]);
     // The whole-cell moves served the trend alone.

@@ -86,16 +86,9 @@ pub fn run_at(
 /// `spec` with its contents (the object, the hand and any fluid region) moved by `by` (m)
 /// inside the same tank: at a sub-cell `by` the same scene falls differently on the grid.
 pub fn translated(spec: &SceneSpec, by: [Real; 2]) -> SceneSpec {
-    let mut s = spec.clone();
-    let shift = |p: &mut [Real; 2]| {
-        p[0] += by[0];
-        p[1] += by[1];
-    };
+    let mut s = hand_translated(spec, by);
     if let Some(o) = s.object.as_mut() {
-        shift(&mut o.center);
-    }
-    if let Some(h) = s.hand.as_mut() {
-        shift(&mut h.palm.position);
+        shift(&mut o.center, by);
     }
     if let Some(r) = s.fluid.region.as_mut() {
         *r = [r[0] + by[0], r[1] + by[1], r[2] + by[0], r[3] + by[1]];
@@ -108,10 +101,15 @@ pub fn translated(spec: &SceneSpec, by: [Real; 2]) -> SceneSpec {
 pub fn hand_translated(spec: &SceneSpec, by: [Real; 2]) -> SceneSpec {
     let mut s = spec.clone();
     if let Some(h) = s.hand.as_mut() {
-        h.palm.position[0] += by[0];
-        h.palm.position[1] += by[1];
+        shift(&mut h.palm.position, by);
     }
     s
+}
+
+/// Moves a point by `by`.
+fn shift(p: &mut [Real; 2], by: [Real; 2]) {
+    p[0] += by[0];
+    p[1] += by[1];
 }
 
 /// Runs `spec` at every spacing of `spacings` (with its own CFL) and at every CFL of `cfls`
