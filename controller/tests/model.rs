@@ -290,6 +290,8 @@ fn corrupt_or_mismatched_checkpoints_are_refused() {
             k: 1,
             refine: Default::default(),
             truth: None,
+            correct: None,
+            correct: None,
         },
         &|_, _| {},
     )
@@ -316,6 +318,7 @@ fn fast_evaluation(dir: &Path, only: Vec<usize>, out: Option<PathBuf>) -> EvalOp
         k: 1,
         refine: Default::default(),
         truth: None,
+        correct: None,
     }
 }
 

@@ -8,6 +8,7 @@ use controller::model::{
     RefineConfig, SearchConfig, Settings, Simulated, Source, Tandem, TandemConfig, TrainConfig,
 };
 use sim::scene::Preset;
+use sim::units::Real;
 use std::path::{Path, PathBuf};
 
 fn data() -> PathBuf {
@@ -166,6 +167,30 @@ fn search_respects_ranges_and_recommendations_report_simulated_moments() {
 fn analytic(spec: sim::scene::SceneSpec, _stop: Option<model::Stop>) -> Simulated {
     let j = spec.hand.expect("a hand").joints_deg;
     let m = 0.004 * (j[0] + j[2]) + 0.0005 * (j[1] - j[3]) + 1e-5 * j[0] * j[0];
+    analytic_moment(m)
+}
+
+/// The stand-in's finer resolution, where every moment is [`FINER_OFFSET`] larger.
+const FINER: model::Resolution = model::Resolution {
+    spacing: 0.004,
+    cfl: 0.3,
+};
+const FINER_OFFSET: Real = 0.01;
+
+/// The stand-in at two resolutions: [`analytic`] at a preset, shifted by [`FINER_OFFSET`] at
+/// [`FINER`].
+fn analytic_two_levels(spec: sim::scene::SceneSpec, stop: Option<model::Stop>) -> Simulated {
+    let finer = spec.preset.is_none()
+        && spec.fluid.spacing == FINER.spacing
+        && spec.numerics.cfl == Some(FINER.cfl);
+    let mut s = analytic(spec, stop);
+    if finer {
+        s.moment_z = s.moment_z.map(|m| m + FINER_OFFSET);
+    }
+    s
+}
+
+fn analytic_moment(m: Real) -> Simulated {
     Simulated {
         moment_z: Some(m),
         end_window_moment_z: Some(m),
@@ -178,9 +203,6 @@ fn analytic(spec: sim::scene::SceneSpec, _stop: Option<model::Stop>) -> Simulate
     }
 }
 
-/// Trains a small tandem through a small ensemble, and checks the tandem and search+refine
-/// modes: ranges, limits, reported moments, never worse than the search alone, and that the
-/// refinement lands within its tolerance on a smooth function in a few simulations.
 /// An ensemble directory is resumable, but only by the run that made it: members finished on
 /// other samples or with another configuration are refused, naming the member, and kept as
 /// they were.
@@ -216,6 +238,9 @@ fn an_ensemble_is_not_resumed_from_members_of_other_samples_or_settings() {
     );
 }
 
+/// Trains a small tandem through a small ensemble, and checks the tandem and search+refine
+/// modes: ranges, limits, reported moments, never worse than the search alone, and that the
+/// refinement lands within its tolerance on a smooth function in a few simulations.
 #[test]
 fn tandem_and_refinement() {
     let t = tempfile::tempdir().expect("tmp");
@@ -399,7 +424,7 @@ fn tandem_and_refinement() {
     // A budget of zero runs no refinement simulation and says why.
     let zero = Settings {
         mode: Mode::SearchRefine,
-        search: search_cfg,
+        search: search_cfg.clone(),
         refine: RefineConfig {
             budget_s: Some(0.0),
             ..RefineConfig::default()
@@ -414,6 +439,53 @@ fn tandem_and_refinement() {
         "{}",
         report.stop_reason
     );
+
+    // Corrected by a finer resolution whose moments are the preset's plus an offset, each
+    // query asking for its own hand's moment there: the answer is proven at the finer
+    // resolution, on target there, never further off there than the preset's answer, and
+    // the offset is measured as it is.
+    let corrected = Settings {
+        mode: Mode::SearchRefine,
+        search: search_cfg,
+        refine: refine.clone(),
+        correct: Some(FINER),
+        ..Settings::new(Mode::SearchRefine, 2, Preset::Fast)
+    };
+    let mut retargeted = 0;
+    for q in &queries {
+        let q = q.with_desired(q.desired() + FINER_OFFSET);
+        let tolerance = refine.tolerance(q.desired());
+        let r = recommend(models, &q, &corrected, &analytic_two_levels).expect("corrected");
+        let c = r.correction.as_ref().expect("a correction report");
+        let best = r.best();
+        let answer = model::Answer {
+            outputs: best.candidate.outputs.clone(),
+            hand: best.candidate.hand.clone(),
+        };
+        let direct = analytic_two_levels(
+            FINER.apply(inverse.scene_for(&q, &answer, Preset::Fast)),
+            None,
+        );
+        assert_eq!(
+            best.simulated.moment_z, direct.moment_z,
+            "{}",
+            c.stop_reason
+        );
+        let err = best.abs_error.expect("simulated");
+        assert!(
+            err <= tolerance,
+            "miss {err} > {tolerance} at the finer resolution: {}",
+            c.stop_reason
+        );
+        assert!(err <= c.first.abs_error.expect("simulated"));
+        if let Some(offset) = c.offset {
+            assert!((offset - FINER_OFFSET).abs() < 1e-12, "offset {offset}");
+            retargeted += 1;
+        }
+        assert_eq!(r.simulator_calls, r.candidates.len() + c.simulations());
+        assert!(r.reason.contains("corrected at"), "{}", r.reason);
+    }
+    assert!(retargeted > 0, "no query needed the second refinement");
 }
 
 /// A small ensemble (in the returned directory), the default inverse and its first held-out query.

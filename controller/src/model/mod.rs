@@ -10,12 +10,14 @@ mod answer;
 mod error;
 mod learn;
 
+pub use answer::correct::CorrectionReport;
 pub use answer::evaluate::{
     evaluate, Comparison, EvalOptions, EvalRow, EvalSummary, Evaluation, Truth, TruthSummary,
 };
 pub use answer::predict::Prediction;
 pub use answer::proof::{
-    prove_scene, simulate_like_samples, Evaluated, Simulate, Simulated, Stop, MOMENT_FLOOR,
+    prove_scene, simulate_like_samples, Evaluated, Resolution, Simulate, Simulated, Stop,
+    MOMENT_FLOOR,
 };
 pub use answer::recommend::{recommend, Mode, Models, Recommendation, Settings};
 pub use answer::refine::{RefineConfig, RefineReport};

@@ -2,7 +2,7 @@
 //! answers for held-out targets and compare desired with actual moments.
 
 use anyhow::Result;
-use controller::model::{self, EvalOptions, Mode, RefineConfig, Truth};
+use controller::model::{self, EvalOptions, Mode, RefineConfig, Resolution, Truth};
 use indicatif::{ProgressBar, ProgressStyle};
 use sim::scene::Preset;
 use std::path::PathBuf;
@@ -61,6 +61,14 @@ pub struct Args {
     /// from there to 0.125 at 2.5 mm, docs/accuracy/convergence).
     #[arg(long, default_value_t = 0.5, requires = "truth_spacing")]
     truth_cfl: f64,
+    /// In search+refine, correct each answer by this finer cell or spacing (m): run the answer
+    /// there, aim a second refinement at the desired moment less the difference, and prove the
+    /// answer there (two finer runs at most; e.g. 0.0025)
+    #[arg(long)]
+    correct_spacing: Option<f64>,
+    /// The CFL number of the correction's runs.
+    #[arg(long, default_value_t = 0.5, requires = "correct_spacing")]
+    correct_cfl: f64,
 }
 
 fn parse_mode(s: &str) -> Result<Mode, String> {
@@ -89,6 +97,10 @@ pub fn run(a: Args) -> Result<()> {
         truth: a.truth_spacing.map(|spacing| Truth {
             spacing,
             cfl: a.truth_cfl,
+        }),
+        correct: a.correct_spacing.map(|spacing| Resolution {
+            spacing,
+            cfl: a.correct_cfl,
         }),
     };
     let bar = ProgressBar::new(0);

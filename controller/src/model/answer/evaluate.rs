@@ -44,18 +44,16 @@ pub struct EvalOptions {
     pub refine: RefineConfig,
     /// A finer resolution to measure the chosen answers against, besides their proof.
     pub truth: Option<Truth>,
+    /// A finer resolution to correct `search+refine`'s answers by and prove them at (see
+    /// `correct`).
+    pub correct: Option<super::proof::Resolution>,
 }
 
 /// The resolution of the finer truth an evaluation measures the answers against: each chosen
 /// answer is simulated once more there, and its moment there is compared with the desired one.
 /// A proof measures an answer at the resolution it was found at; the truth says how far that
 /// resolution's own error carries the answer from what a converged simulation would give.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct Truth {
-    /// Cell size or particle spacing (m).
-    pub spacing: Real,
-    pub cfl: Real,
-}
+pub type Truth = super::proof::Resolution;
 
 /// The answers against the finer truth.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -119,6 +117,10 @@ pub struct EvalRow {
     /// What the refinement did (`search+refine`).
     #[serde(default)]
     pub refine: Option<super::refine::RefineReport>,
+    /// What the correction by a finer resolution did (`--correct-spacing`); `actual` is then
+    /// its answer's run at that resolution.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub correction: Option<super::correct::CorrectionReport>,
     /// The chosen answer simulated at the evaluation's finer truth (`--truth-spacing`), when
     /// asked for and simulated.
     #[serde(default)]
@@ -322,16 +324,14 @@ pub fn evaluate(
             .map(|(sample, q)| {
                 let settings = Settings {
                     refine: opts.refine.clone(),
+                    correct: opts.correct,
                     ..Settings::new(*mode, opts.k.max(1), preset)
                 };
                 let r = recommend(models, q, &settings, &simulate);
                 let truth = match (&r, opts.truth) {
                     (Ok(r), Some(t)) => {
-                        let mut spec = ck.scene_for(q, &answer_of(&r.best().candidate), preset);
-                        spec.preset = None;
-                        spec.fluid.spacing = t.spacing;
-                        spec.numerics.cfl = Some(t.cfl);
-                        Some(simulate(spec, None))
+                        let spec = ck.scene_for(q, &answer_of(&r.best().candidate), preset);
+                        Some(simulate(t.apply(spec), None))
                     }
                     _ => None,
                 };
@@ -423,6 +423,7 @@ fn eval_row(
         tried: Vec::new(),
         tried_wall_s: Vec::new(),
         refine: None,
+        correction: None,
         truth_actual: None,
         truth_rel_error: None,
         truth_direction_agrees: None,
@@ -439,7 +440,11 @@ fn eval_row(
     row.simulator_calls = r.simulator_calls;
     row.time_s = r.search_time_s + r.simulation_time_s;
     row.search_time_s = r.search_time_s;
-    row.rounds = usize::from(r.simulator_calls > 0) + r.refine.as_ref().map_or(0, |f| f.rounds);
+    row.rounds = usize::from(r.simulator_calls > 0)
+        + r.refine.as_ref().map_or(0, |f| f.rounds)
+        + r.correction.as_ref().map_or(0, |c| {
+            1 + usize::from(c.second.is_some()) + c.refine.as_ref().map_or(0, |f| f.rounds)
+        });
     row.tried = r.candidates.iter().map(|c| c.simulated.moment_z).collect();
     row.tried_wall_s = r
         .candidates
@@ -447,6 +452,7 @@ fn eval_row(
         .map(|c| c.simulated.wall_time_s)
         .collect();
     row.refine = r.refine.clone();
+    row.correction = r.correction.clone();
     let best = r.best();
     row.source = best.candidate.source.to_string();
     row.params_model = best.candidate.outputs.clone();

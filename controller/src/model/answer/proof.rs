@@ -17,6 +17,25 @@ use std::time::Instant;
 /// absolute tolerance.
 pub const MOMENT_FLOOR: Real = 1e-3;
 
+/// A resolution finer than a proof's preset: an answer's scene run there instead (the preset
+/// dropped, its cell or spacing and CFL number set).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Resolution {
+    /// Cell size or particle spacing (m).
+    pub spacing: Real,
+    pub cfl: Real,
+}
+
+impl Resolution {
+    /// `spec` at this resolution.
+    pub fn apply(self, mut spec: SceneSpec) -> SceneSpec {
+        spec.preset = None;
+        spec.fluid.spacing = self.spacing;
+        spec.numerics.cfl = Some(self.cfl);
+        spec
+    }
+}
+
 /// What a simulation of a candidate gave.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Simulated {

@@ -6,7 +6,8 @@
 //!   candidates of a neural-adjoint search through the surrogate, `k` in all, simulated with
 //!   the real simulator; the one whose simulated moment is closest to the desired one wins.
 //! - `search+refine`: `search`, then root finding of the simulated moment from the best
-//!   candidates within a time budget (see `refine`).
+//!   candidates within a time budget (see `refine`); with `Settings::correct`, then corrected
+//!   by a finer resolution than the preset (see `correct`).
 //!
 //! The search modes prove only hands that can run like the training samples: the scene check
 //! passes and, by the hand's kinematics, no finger comes within the contact gap before
@@ -22,7 +23,8 @@
 //! Every moment reported as simulated comes from the simulator; surrogate values are labelled
 //! `predicted`.
 
-use super::proof::{choose, prove_ranked, Evaluated, RunLength, Simulate, Stop};
+use super::correct::{correct, Correction, CorrectionReport};
+use super::proof::{choose, prove_ranked, Evaluated, Resolution, RunLength, Simulate, Stop};
 use super::refine::{refine, RefineConfig, RefineReport};
 use super::search::{search, SearchConfig};
 use crate::model::error::ModelError;
@@ -82,11 +84,20 @@ pub struct Recommendation {
     pub simulation_time_s: f64,
     /// What the simulator-in-the-loop refinement did (`search+refine` only).
     pub refine: Option<RefineReport>,
+    /// What the correction by a finer resolution did (`search+refine` with
+    /// `Settings::correct`); its answer is then the recommendation's.
+    #[serde(default)]
+    pub correction: Option<CorrectionReport>,
 }
 
 impl Recommendation {
+    /// The answer and its proof: the chosen candidate, or the correction's run at the finer
+    /// resolution when there was a correction.
     pub fn best(&self) -> &Evaluated {
-        &self.candidates[self.chosen]
+        match &self.correction {
+            Some(c) => c.answer(),
+            None => &self.candidates[self.chosen],
+        }
     }
 }
 
@@ -108,6 +119,9 @@ pub struct Settings {
     pub preset: Preset,
     pub search: SearchConfig,
     pub refine: RefineConfig,
+    /// In `search+refine`, correct the answer by this finer resolution (two runs there at
+    /// most; see `correct`), and prove it there.
+    pub correct: Option<Resolution>,
 }
 
 impl Settings {
@@ -118,6 +132,7 @@ impl Settings {
             preset,
             search: SearchConfig::default(),
             refine: RefineConfig::default(),
+            correct: None,
         }
     }
 }
@@ -175,15 +190,18 @@ pub(super) fn answer_of(c: &Candidate) -> Answer {
     }
 }
 
+/// Proves `c` for `q` at `preset`, or at `finer` when given.
 fn prove(
     inverse: &Checkpoint,
     q: &Query,
     preset: Preset,
+    finer: Option<Resolution>,
     simulate: Simulate,
     stop: Option<Stop>,
     c: Candidate,
 ) -> Evaluated {
-    let simulated = simulate(inverse.scene_for(q, &answer_of(&c), preset), stop);
+    let spec = inverse.scene_for(q, &answer_of(&c), preset);
+    let simulated = simulate(finer.map_or(spec.clone(), |r| r.apply(spec)), stop);
     let abs_error = simulated
         .moment_z
         .filter(|_| simulated.stable == Some(true))
@@ -336,8 +354,9 @@ pub fn recommend(
     // In `search+refine` the best-ranked clean proof on target ends the round (the answer is
     // within the tolerance the refinement would stop at): lower-ranked runs are stopped and
     // left out. `search` proves all `k`.
-    let proof =
-        |c: Candidate, stop: Option<Stop>| prove(inverse, q, settings.preset, simulate, stop, c);
+    let proof = |c: Candidate, stop: Option<Stop>| {
+        prove(inverse, q, settings.preset, None, simulate, stop, c)
+    };
     let (mut evaluated, abandoned) = prove_ranked(candidates, early, tolerance, &proof);
     let searched = evaluated.len();
     let mut refine_report = None;
@@ -359,6 +378,37 @@ pub fn recommend(
         refine_report = Some(report);
     }
     let chosen = choose(&evaluated, tolerance);
+    let mut correction = None;
+    if let (Mode::SearchRefine, Some(resolution)) = (mode, settings.correct) {
+        let ens = models
+            .surrogate
+            .ok_or_else(|| ModelError::invalid("mode", "no surrogate"))?;
+        let at_preset = |query: &Query, c: Candidate, stop: Option<Stop>| {
+            prove(inverse, query, settings.preset, None, simulate, stop, c)
+        };
+        let at_finer = |c: Candidate| {
+            prove(
+                inverse,
+                q,
+                settings.preset,
+                Some(resolution),
+                simulate,
+                None,
+                c,
+            )
+        };
+        let how = Correction {
+            ens,
+            template: &inverse.meta.hand,
+            feasible: &provable,
+            run_length: &run_length,
+            refine: &settings.refine,
+            resolution,
+            at_preset: &at_preset,
+            at_finer: &at_finer,
+        };
+        correction = Some(correct(&how, q, &evaluated, chosen)?);
+    }
     match mode {
         Mode::Mlp | Mode::Tandem => {}
         Mode::Search | Mode::SearchRefine => {
@@ -373,6 +423,15 @@ pub fn recommend(
                     None => String::new(),
                 }
             );
+            if let Some(c) = &correction {
+                reason.push_str(&format!(
+                    "; corrected at {} m and CFL {}: {} ({} simulations)",
+                    c.resolution.spacing,
+                    c.resolution.cfl,
+                    c.stop_reason,
+                    c.simulations()
+                ));
+            }
             if abandoned > 0 {
                 reason.push_str(&format!(
                     "; {abandoned} lower-ranked candidate(s) of the first round left out once a better-ranked one (shorter run) was proven on target"
@@ -392,11 +451,12 @@ pub fn recommend(
         mode,
         chosen,
         reason,
-        simulator_calls: evaluated.len(),
+        simulator_calls: evaluated.len() + correction.as_ref().map_or(0, |c| c.simulations()),
         candidates: evaluated,
         search_time_s,
         simulation_time_s: t1.elapsed().as_secs_f64(),
         refine: refine_report,
+        correction,
     })
 }
 

@@ -362,6 +362,14 @@ impl Query {
             Query::Preshape { desired, .. } | Query::Approach { desired, .. } => *desired,
         }
     }
+    /// The same question for another moment.
+    pub fn with_desired(&self, moment: Real) -> Query {
+        let mut q = self.clone();
+        match &mut q {
+            Query::Preshape { desired, .. } | Query::Approach { desired, .. } => *desired = moment,
+        }
+        q
+    }
     pub fn object(&self) -> &ObjectSpec {
         match self {
             Query::Preshape { object, .. } | Query::Approach { object, .. } => object,
