@@ -291,7 +291,6 @@ fn corrupt_or_mismatched_checkpoints_are_refused() {
             refine: Default::default(),
             truth: None,
             correct: None,
-            correct: None,
         },
         &|_, _| {},
     )
