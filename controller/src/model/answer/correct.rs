@@ -88,11 +88,7 @@ pub(crate) struct Correction<'a> {
 /// `e` with its error measured against `desired` instead.
 fn against(e: &Evaluated, desired: Real) -> Evaluated {
     Evaluated {
-        abs_error: e
-            .simulated
-            .moment_z
-            .filter(|_| e.simulated.stable == Some(true))
-            .map(|m| (m - desired).abs()),
+        abs_error: e.simulated.stable_moment().map(|m| (m - desired).abs()),
         ..e.clone()
     }
 }
@@ -127,14 +123,8 @@ pub(crate) fn correct(
             "the answer is within the tolerance at the finer resolution",
         ));
     }
-    let preset_moment = answer
-        .simulated
-        .moment_z
-        .filter(|_| answer.simulated.stable == Some(true));
-    let fine_moment = first
-        .simulated
-        .moment_z
-        .filter(|_| first.simulated.stable == Some(true));
+    let preset_moment = answer.simulated.stable_moment();
+    let fine_moment = first.simulated.stable_moment();
     let (Some(coarse), Some(fine)) = (preset_moment, fine_moment) else {
         return Ok(report(
             first,

@@ -473,7 +473,7 @@ fn eval_row(
 /// Records the chosen answer's run at the finer truth in its row.
 fn add_truth(row: &mut EvalRow, truth: &super::proof::Simulated) {
     row.truth_wall_time_s = Some(truth.wall_time_s);
-    let Some(m) = truth.moment_z.filter(|_| truth.stable == Some(true)) else {
+    let Some(m) = truth.stable_moment() else {
         return;
     };
     row.truth_actual = Some(m);

@@ -62,6 +62,10 @@ impl Simulated {
     pub fn like_samples(&self) -> bool {
         self.note.is_none() && self.moment_z.is_some()
     }
+    /// The moment of a stable run: an unstable run proves nothing.
+    pub fn stable_moment(&self) -> Option<Real> {
+        self.moment_z.filter(|_| self.stable == Some(true))
+    }
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

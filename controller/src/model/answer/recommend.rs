@@ -202,10 +202,7 @@ fn prove(
 ) -> Evaluated {
     let spec = inverse.scene_for(q, &answer_of(&c), preset);
     let simulated = simulate(finer.map_or(spec.clone(), |r| r.apply(spec)), stop);
-    let abs_error = simulated
-        .moment_z
-        .filter(|_| simulated.stable == Some(true))
-        .map(|m| (m - q.desired()).abs());
+    let abs_error = simulated.stable_moment().map(|m| (m - q.desired()).abs());
     Evaluated {
         candidate: c,
         simulated,
