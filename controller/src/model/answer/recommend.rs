@@ -201,7 +201,11 @@ fn prove(
     c: Candidate,
 ) -> Evaluated {
     let spec = inverse.scene_for(q, &answer_of(&c), preset);
-    let simulated = simulate(finer.map_or(spec.clone(), |r| r.apply(spec)), stop);
+    let spec = match finer {
+        Some(r) => r.apply(spec),
+        None => spec,
+    };
+    let simulated = simulate(spec, stop);
     let abs_error = simulated.stable_moment().map(|m| (m - q.desired()).abs());
     Evaluated {
         candidate: c,
