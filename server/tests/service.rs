@@ -313,6 +313,72 @@ async fn tandem_and_refinement_modes() {
     );
 }
 
+/// `correct_spacing` (since 0.4.5): the `search+refine` answer at `fast` corrected by the 5 mm
+/// cell and proven there. The validation is the finer run, says the cell and CFL that ran and
+/// carries that cell's measured error; its scene, posted to `/v1/simulate`, reproduces the
+/// moment and reports the same error; the report adds up.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_corrected_answer_is_proven_at_the_finer_cell() {
+    let t = tempfile::tempdir().expect("tmp");
+    let app = service::router(AppState::open(config(t.path())).expect("opens"));
+    let mut body = preshape_request("fast");
+    body.as_object_mut().map(|o| o.remove("mode"));
+    body["correct_spacing"] = json!(0.005);
+    let (s, _, v) = call(&app, "POST", "/v1/preshape", Some(&body.to_string()), None).await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    let (val, search) = (&v["validation"], &v["search"]);
+    let c = &search["correction"];
+    assert_eq!(search["mode"], "search+refine", "{v}");
+    assert_eq!(c["spacing"].as_f64(), Some(0.005), "{c}");
+    assert_eq!(val["preset"], "fast");
+    assert_eq!(val["spacing"].as_f64(), Some(0.005));
+    assert_eq!(val["cfl"].as_f64(), Some(sim::scene::GRID_MEASURED_CFL));
+    assert_eq!(val["scene"]["preset"], Value::Null, "{}", val["scene"]);
+    assert_eq!(val["scene"]["fluid"]["spacing"].as_f64(), Some(0.005));
+    let standard = Preset::Standard.error(sim::scene::Method::Grid);
+    assert_eq!(
+        val["preset_error"]["mean_moment_rel_error"].as_f64(),
+        Some(standard.mean_moment_rel_error)
+    );
+    // The answer's moment is a finer run's: the second's when chosen, else the first's.
+    let finer = if c["second_chosen"] == json!(true) {
+        &c["second_moment_z"]
+    } else {
+        &c["first_moment_z"]
+    };
+    let moment = val["moment_z"].as_f64().expect("proven");
+    assert_eq!(finer.as_f64(), Some(moment), "{c}");
+    assert_eq!(val["abs_error"].as_f64(), Some((moment + 0.1).abs()));
+    let candidates = search["candidates"].as_array().expect("candidates");
+    assert_eq!(
+        search["simulator_calls"].as_u64(),
+        Some(candidates.len() as u64 + c["simulations"].as_u64().expect("simulations")),
+        "{search}"
+    );
+    // A second refinement ran exactly when the first finer run missed, aimed by the offset.
+    assert_eq!(c["offset"].is_null(), c["refine"].is_null(), "{c}");
+    if !c["offset"].is_null() {
+        let chosen = search["chosen"].as_u64().expect("chosen") as usize;
+        let at_preset = candidates[chosen]["simulated_moment_z"]
+            .as_f64()
+            .expect("run");
+        let first = c["first_moment_z"].as_f64().expect("run");
+        let offset = c["offset"].as_f64().expect("offset");
+        assert!((offset - (first - at_preset)).abs() <= 1e-12, "{c}");
+    }
+    let (s, _, r) = call(
+        &app,
+        "POST",
+        "/v1/simulate",
+        Some(&val["scene"].to_string()),
+        None,
+    )
+    .await;
+    assert_eq!(s, StatusCode::OK, "{r}");
+    assert_eq!(r["mean_moment_z"].as_f64(), Some(moment));
+    assert_eq!(r["resolution"]["preset_error"], val["preset_error"]);
+}
+
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn simulate_returns_what_the_simulator_returns() {
     let t = tempfile::tempdir().expect("tmp");
@@ -454,6 +520,36 @@ async fn bad_requests_get_problems_naming_the_field() {
             }),
             422,
             "refine_tolerance",
+        ),
+        (
+            "/v1/preshape",
+            "a correction outside search+refine",
+            with(&|v| {
+                v["mode"] = json!("search");
+                v["correct_spacing"] = json!(0.005);
+            }),
+            422,
+            "correct_spacing",
+        ),
+        (
+            "/v1/preshape",
+            "a correction at a cell no study measured",
+            with(&|v| {
+                v["mode"] = json!("search+refine");
+                v["correct_spacing"] = json!(0.004);
+            }),
+            422,
+            "correct_spacing",
+        ),
+        (
+            "/v1/preshape",
+            "a correction no finer than the preset",
+            with(&|v| {
+                v["mode"] = json!("search+refine");
+                v["correct_spacing"] = json!(0.01);
+            }),
+            422,
+            "correct_spacing",
         ),
         (
             "/v1/preshape",

@@ -260,7 +260,12 @@ fn serial_and_parallel_grid_runs_agree_bit_for_bit() {
 /// only that; the run ends at the physical contact gap, the same instant at every resolution.
 #[test]
 fn grid_result_keeps_the_contract_and_contact_is_physical() {
-    let coarse = run(grid(|_| {}));
+    // The example's resolution written out instead of named by its preset: the same run.
+    let coarse = run(grid(|s| {
+        s.preset = None;
+        s.fluid.spacing = 0.01;
+        s.numerics.cfl = None;
+    }));
     let fine = run(grid(|s| s.preset = Some(sim::scene::Preset::Standard)));
     for r in [&coarse, &fine] {
         assert!(r.all_finite());
@@ -275,6 +280,15 @@ fn grid_result_keeps_the_contract_and_contact_is_physical() {
         }
         assert!(r.effects.iter().any(|x| x == "pressure_projection"));
     }
+    // That 1 cm cell at the grid's CFL is `fast`'s (since 0.4.5 a run at a cell and CFL the
+    // study measured reports that error without a preset too).
+    let fast = sim::scene::Preset::Fast.error(Method::Grid);
+    assert_eq!(coarse.resolution.preset, None);
+    assert_eq!(coarse.resolution.preset_error.as_ref(), Some(&fast));
+    assert_eq!(
+        fine.resolution.preset_error,
+        Some(sim::scene::Preset::Standard.error(Method::Grid))
+    );
     let (a, b) = (
         coarse.contact_time_s.expect("contact"),
         fine.contact_time_s.expect("contact"),
@@ -728,6 +742,44 @@ fn every_preset_reports_the_error_its_study_measured() {
             }
             agrees(&format!("{} {}", m.name(), p.name()), &e, mean, end);
         }
+    }
+    // Every cell the study ran with its placements (since 0.4.5 a grid run at one of them
+    // without a preset reports its error too): the same largest error over scenes and
+    // placements; no other cell or CFL claims one.
+    let mut placed: Vec<f64> = Vec::new();
+    for r in scenes[0]["rows"].as_array().expect("rows") {
+        let (spacing, cfl) = (num(&r["spacing"]), num(&r["cfl"]));
+        if num(&r["offset"]) != 0.0 && !placed.iter().any(|s| (s - spacing).abs() < 1e-12) {
+            assert_eq!(
+                cfl,
+                sim::scene::GRID_MEASURED_CFL,
+                "placements at CFL {cfl}"
+            );
+            placed.push(spacing);
+        }
+    }
+    let claimed: Vec<f64> = sim::scene::grid_measured_cells().collect();
+    assert_eq!(
+        claimed.len(),
+        placed.len(),
+        "{claimed:?} vs the study's {placed:?}"
+    );
+    for spacing in placed {
+        let cfl = sim::scene::GRID_MEASURED_CFL;
+        let e = sim::scene::grid_measured_error(spacing, cfl)
+            .unwrap_or_else(|| panic!("the study's cell {spacing} m has no error"));
+        let (mut mean, mut end) = (0.0_f64, 0.0_f64);
+        for sc in scenes {
+            for r in sc["rows"].as_array().expect("rows") {
+                if (num(&r["spacing"]) - spacing).abs() < 1e-9 && num(&r["cfl"]) == cfl {
+                    mean = mean.max(num(&r["rel_error"]));
+                    end = end.max(num(&r["rel_error_end"]));
+                }
+            }
+        }
+        agrees(&format!("grid cell {spacing} m"), &e, mean, end);
+        assert!(sim::scene::grid_measured_error(spacing, 0.25).is_none());
+        assert!(sim::scene::grid_measured_error(spacing * 1.1, cfl).is_none());
     }
     // SPH with a free surface (since 0.4.1): the dipping study's ladder at the preset's
     // spacing against its finest run. The ladder's rows share the first row's CFL; the

@@ -7,13 +7,13 @@ use axum::extract::State;
 use axum::Json;
 use controller::dataset::MapKind;
 use controller::model::{
-    prove_scene, Mode, ModelError, Models, Query, RefineConfig, RefineReport, Settings, Simulated,
-    Source, Stop, MOMENT_FLOOR,
+    prove_scene, CorrectionReport, Evaluated, Mode, ModelError, Models, Query, RefineConfig,
+    RefineReport, Resolution, Settings, Simulated, Source, Stop, MOMENT_FLOOR,
 };
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 use sim::scene::spec::{HandSpec, ObjectSpec, PalmSpec, ShapeKind};
-use sim::scene::{Preset, SceneSpec};
+use sim::scene::{Method, Preset, SceneSpec};
 use sim::units::Real;
 
 /// Largest desired moment accepted (N m per metre); the datasets' moments are below 2.
@@ -72,6 +72,14 @@ pub struct PreshapeRequest {
     #[serde(default)]
     #[schemars(range(max = 0.5), extend("exclusiveMinimum" = 0))]
     pub refine_tolerance: Option<Real>,
+    /// Since 0.4.5: correct the `search+refine` answer by a finer cell (m) and prove it there
+    /// (grid models; a cell the grid's accuracy study measured, finer than the preset's:
+    /// 0.0035, 0.0025 or 0.0018 below `standard`). The answer is run at that cell; when it
+    /// misses there, the refinement runs again at the preset aimed at the desired moment less
+    /// the measured difference, and its answer is run at that cell too. `validation` is then
+    /// the finer run, with that cell's measured error. Two runs at the finer cell at most.
+    #[serde(default)]
+    pub correct_spacing: Option<Real>,
 }
 
 #[derive(Debug, Clone, Deserialize, JsonSchema)]
@@ -107,6 +115,9 @@ pub struct ApproachRequest {
     #[serde(default)]
     #[schemars(range(max = 0.5), extend("exclusiveMinimum" = 0))]
     pub refine_tolerance: Option<Real>,
+    /// As in a preshape request (since 0.4.5).
+    #[serde(default)]
+    pub correct_spacing: Option<Real>,
 }
 
 /// The re-simulation of an answer.
@@ -124,11 +135,19 @@ pub struct Validation {
     pub direction_agrees: Option<bool>,
     pub contact_time_s: Option<Real>,
     pub end_reason: Option<String>,
+    /// The preset the answer was searched and refined at; the proof ran at it unless the
+    /// request asked for `correct_spacing` (then at `spacing` and `cfl`, and `preset_error` is
+    /// that cell's).
     pub preset: String,
+    /// The cell size (m) and CFL number the proof ran at (since 0.4.5): the preset's, or the
+    /// correction's finer cell.
+    pub spacing: Real,
+    pub cfl: Real,
     /// The fluid method of the proof (the model's training samples' method).
     pub method: String,
-    /// How far this method at this preset was from the converged value in the committed
-    /// accuracy studies: what a proof at a coarse preset is worth.
+    /// How far this method at the proof's resolution was from the converged value in the
+    /// committed accuracy studies: what a proof at a coarse preset is worth (for a corrected
+    /// answer, since 0.4.5, the finer cell's error in the same study).
     pub preset_error: sim::result::PresetError,
     /// The exact scene the proof simulated: posted to `/v1/simulate`, it reproduces `moment_z`
     /// (as that result's `quantity` field) to the last digit.
@@ -291,6 +310,53 @@ pub struct SearchReport {
     pub simulation_time_s: f64,
     /// What the refinement with the simulator did (`search+refine`).
     pub refine: Option<RefineReport>,
+    /// What the correction by a finer cell did (`correct_spacing`, since 0.4.5); `chosen` and
+    /// `candidates` are then the search and refinement at the preset before it.
+    pub correction: Option<CorrectionView>,
+}
+
+/// What the correction by a finer cell did: the answer at the preset run at the finer cell,
+/// and, when it missed there, a second refinement at the preset aimed at the desired moment
+/// less the difference the finer run measured, whose answer was run at the finer cell too.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+pub struct CorrectionView {
+    /// The finer cell (m) and CFL number.
+    pub spacing: Real,
+    pub cfl: Real,
+    /// The preset's answer (`candidates[chosen]`) run at the finer cell.
+    pub first_moment_z: Option<Real>,
+    /// That finer run less the preset's run of the same hand (N m/m): how far the second
+    /// refinement's aim moved from the desired moment; null when no second refinement ran.
+    pub offset: Option<Real>,
+    /// The second refinement's runs at the preset; their `abs_error` is against its aim.
+    pub retargeted: Vec<CandidateReport>,
+    pub refine: Option<RefineReport>,
+    /// The second refinement's answer run at the finer cell, when it differs from the first.
+    pub second_moment_z: Option<Real>,
+    /// Whether the answer is the second (else the first).
+    pub second_chosen: bool,
+    /// Simulations the correction ran, at both resolutions.
+    pub simulations: usize,
+    pub stop_reason: String,
+    pub wall_time_s: f64,
+}
+
+impl CorrectionView {
+    fn of(c: &CorrectionReport) -> CorrectionView {
+        CorrectionView {
+            spacing: c.resolution.spacing,
+            cfl: c.resolution.cfl,
+            first_moment_z: c.first.simulated.moment_z,
+            offset: c.offset,
+            retargeted: c.retargeted.iter().map(CandidateReport::of).collect(),
+            refine: c.refine.clone(),
+            second_moment_z: c.second.as_ref().and_then(|e| e.simulated.moment_z),
+            second_chosen: c.second_chosen,
+            simulations: c.simulations(),
+            stop_reason: c.stop_reason.clone(),
+            wall_time_s: c.wall_time_s,
+        }
+    }
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
@@ -305,6 +371,66 @@ pub struct CandidateReport {
     pub simulated_moment_z: Option<Real>,
     pub abs_error: Option<Real>,
     pub note: Option<String>,
+}
+
+impl CandidateReport {
+    fn of(c: &Evaluated) -> CandidateReport {
+        CandidateReport {
+            source: c.candidate.source.clone(),
+            joints_deg: c.candidate.hand.joints_deg,
+            palm: PalmAnswer {
+                position: c.candidate.hand.palm.position,
+                approach_deg: c.candidate.hand.palm.approach_deg,
+            },
+            predicted_moment_z: finite(c.candidate.predicted),
+            predicted_std: finite(c.candidate.predicted_std),
+            simulated_moment_z: c.simulated.moment_z,
+            abs_error: c.abs_error,
+            note: c.simulated.note.clone(),
+        }
+    }
+}
+
+/// The finer resolution a request's `correct_spacing` asks for, checked: a grid model, the
+/// `search+refine` mode, and a cell the grid's study measured (so the proof reports a measured
+/// error) finer than the preset's.
+fn correction_of(
+    spacing: Option<Real>,
+    mode: Mode,
+    preset: Preset,
+    method: Method,
+) -> Result<Option<Resolution>, Problem> {
+    let Some(spacing) = spacing else {
+        return Ok(None);
+    };
+    let refuse = |reason: String| Err(Problem::unprocessable("correct_spacing", reason));
+    if method != Method::Grid {
+        return refuse(format!(
+            "a correction runs on the grid, and this model's answers are proven by {}",
+            method.name()
+        ));
+    }
+    if mode != Mode::SearchRefine {
+        return refuse(format!(
+            "corrects search+refine answers, and the mode asked for is {}",
+            mode.name()
+        ));
+    }
+    let (preset_spacing, _) = preset.settings_for(Method::Grid);
+    let finer: Vec<Real> = sim::scene::grid_measured_cells()
+        .filter(|c| *c < preset_spacing * (1.0 - 1e-9))
+        .collect();
+    let cfl = sim::scene::GRID_MEASURED_CFL;
+    let measured = spacing.is_finite() && sim::scene::grid_measured_error(spacing, cfl).is_some();
+    if !measured || spacing >= preset_spacing * (1.0 - 1e-9) {
+        let list: Vec<String> = finer.iter().map(|c| c.to_string()).collect();
+        return refuse(format!(
+            "{spacing} m is not a cell the grid's accuracy study measured finer than the {} preset's {preset_spacing} m; one of {}",
+            preset.name(),
+            list.join(", ")
+        ));
+    }
+    Ok(Some(Resolution { spacing, cfl }))
 }
 
 /// The mode asked for, else `search+refine` when a surrogate is loaded (the only mode several
@@ -343,6 +469,7 @@ struct Asked {
     k: Option<usize>,
     refine_budget_s: Option<f64>,
     refine_tolerance: Option<Real>,
+    correct_spacing: Option<Real>,
 }
 
 async fn recommend(
@@ -394,6 +521,7 @@ async fn recommend(
     };
     refine.check().map_err(model_problem)?;
     let ck = &model.checkpoint;
+    let correct = correction_of(asked.correct_spacing, mode, preset, ck.meta.dataset.method)?;
     ck.check_hand(&hand).map_err(model_problem)?;
     let prediction = ck.predict(&query).map_err(model_problem)?;
     let (m, q) = (model.clone(), query.clone());
@@ -411,6 +539,7 @@ async fn recommend(
             // 504 below), it never shortens the search into a worse answer.
             let settings = Settings {
                 refine,
+                correct,
                 ..Settings::new(mode, k, preset)
             };
             let models = Models {
@@ -428,19 +557,21 @@ async fn recommend(
         .inc_by(recommendation.simulator_calls as u64);
     // Any simulation cut short by the deadline makes the whole answer a 504: the search did not
     // finish, and the best of what it had may be worse than what it would have found.
-    if let Some(c) = recommendation
+    let correction = recommendation.correction.as_ref();
+    let runs: Vec<&Evaluated> = recommendation
         .candidates
         .iter()
-        .find(|c| c.simulated.stopped)
-    {
-        let done = recommendation
-            .candidates
-            .iter()
-            .filter(|c| !c.simulated.stopped)
-            .count();
+        .chain(correction.into_iter().flat_map(|c| {
+            std::iter::once(&c.first)
+                .chain(&c.retargeted)
+                .chain(c.second.as_ref())
+        }))
+        .collect();
+    if let Some(c) = runs.iter().find(|c| c.simulated.stopped) {
+        let done = runs.iter().filter(|c| !c.simulated.stopped).count();
         return Err(Problem::timeout(format!(
             "the request's time limit passed before the answer was proven ({done} of {} simulations finished): {}",
-            recommendation.candidates.len(),
+            runs.len(),
             c.simulated.note.clone().unwrap_or_default()
         )));
     }
@@ -472,7 +603,18 @@ async fn recommend(
         outputs: best.candidate.outputs.clone(),
         hand: best.candidate.hand.clone(),
     };
-    let scene = ck.scene_for(&query, &proven_answer, preset);
+    let at_preset = ck.scene_for(&query, &proven_answer, preset);
+    let (scene, preset_error) = match correction {
+        Some(c) => (
+            c.resolution.apply(at_preset),
+            sim::scene::grid_measured_error(c.resolution.spacing, c.resolution.cfl)
+                .ok_or_else(|| Problem::internal("a correction at an unmeasured cell"))?,
+        ),
+        None => {
+            let e = preset.error_for(ck.meta.dataset.method, at_preset.has_free_surface());
+            (at_preset, e)
+        }
+    };
     let validation = Validation {
         moment_z: s.moment_z,
         quantity: ck.meta.schema.target.name().into(),
@@ -485,38 +627,33 @@ async fn recommend(
         contact_time_s: s.contact_time_s,
         end_reason: s.end_reason.clone(),
         preset: preset.name().into(),
+        spacing: scene.fluid.spacing,
+        cfl: scene.numerics.cfl(),
         method: ck.meta.dataset.method.name().into(),
-        preset_error: preset.error_for(ck.meta.dataset.method, scene.has_free_surface()),
+        preset_error,
         scene,
         wall_time_s: recommendation.simulation_time_s,
         note: s.note.clone(),
     };
     if let Some(rel) = validation.rel_error {
+        // A corrected answer is counted under its preset and finer cell ("standard+0.0025").
+        let label = match correction {
+            Some(c) => format!("{}+{}", preset.name(), c.resolution.spacing),
+            None => preset.name().into(),
+        };
         state
             .metrics
             .resim_rel_error
             .get_or_create(&super::metrics::PresetLabels {
                 map: map.name().into(),
-                preset: preset.name().into(),
+                preset: label,
             })
             .observe(rel);
     }
     let candidates = recommendation
         .candidates
         .iter()
-        .map(|c| CandidateReport {
-            source: c.candidate.source.clone(),
-            joints_deg: c.candidate.hand.joints_deg,
-            palm: PalmAnswer {
-                position: c.candidate.hand.palm.position,
-                approach_deg: c.candidate.hand.palm.approach_deg,
-            },
-            predicted_moment_z: finite(c.candidate.predicted),
-            predicted_std: finite(c.candidate.predicted_std),
-            simulated_moment_z: c.simulated.moment_z,
-            abs_error: c.abs_error,
-            note: c.simulated.note.clone(),
-        })
+        .map(CandidateReport::of)
         .collect();
     let answer = controller::model::Answer {
         outputs: best.candidate.outputs.clone(),
@@ -544,6 +681,7 @@ async fn recommend(
             search_time_s: recommendation.search_time_s,
             simulation_time_s: recommendation.simulation_time_s,
             refine: recommendation.refine.clone(),
+            correction: correction.map(CorrectionView::of),
         },
     })
 }
@@ -580,6 +718,7 @@ pub async fn preshape(
         k: req.k,
         refine_budget_s: req.refine_budget_s,
         refine_tolerance: req.refine_tolerance,
+        correct_spacing: req.correct_spacing,
     };
     let p = recommend(&state, query, hand, asked).await?;
     Ok(Json(PreshapeAnswer {
@@ -623,6 +762,7 @@ pub async fn approach(
         k: req.k,
         refine_budget_s: req.refine_budget_s,
         refine_tolerance: req.refine_tolerance,
+        correct_spacing: req.correct_spacing,
     };
     let p = recommend(&state, query, hand, asked).await?;
     let h = &p.answer.hand;

@@ -9,7 +9,8 @@ pub use checked::{
 };
 pub use spec::Motion;
 pub use spec::{
-    Method, Preset, SceneSpec, DEFAULT_CONTACT_GAP_M, GRID_STUDY, SPH_FREE_SURFACE_STUDY,
+    grid_measured_cells, grid_measured_error, Method, Preset, SceneSpec, DEFAULT_CONTACT_GAP_M,
+    GRID_MEASURED_CFL, GRID_STUDY, SPH_FREE_SURFACE_STUDY,
 };
 
 use crate::error::SceneError;

@@ -455,39 +455,37 @@ impl Preset {
             (Method::Sph, Preset::Fast) => SPH_FAST_ERR,
             (Method::Sph, Preset::Standard) => SPH_STANDARD_ERR,
             (Method::Sph, Preset::Accurate) => SPH_ACCURATE_ERR,
-            (Method::Grid | Method::Auto, Preset::Fast) => GRID_FAST_ERR,
-            (Method::Grid | Method::Auto, Preset::Standard) => GRID_STANDARD_ERR,
-            (Method::Grid | Method::Auto, Preset::Accurate) => GRID_ACCURATE_ERR,
+            (Method::Grid | Method::Auto, p) => {
+                let (spacing, _) = p.settings_for(Method::Grid);
+                let e = grid_measured_error(spacing, GRID_MEASURED_CFL)
+                    .expect("every grid preset's cell is one the study measured");
+                (e.mean_moment_rel_error, e.moment_z_rel_error)
+            }
         }
     }
 
     /// The error this preset carried in its method's committed study, for a result: the grid's
     /// against the two-way study's converged estimate, SPH's against the finest grid run.
     pub fn error(self, method: Method) -> crate::result::PresetError {
-        let (mean, end) = self.measured_error_for(method);
         match method {
-            Method::Grid | Method::Auto => crate::result::PresetError {
-                mean_moment_rel_error: mean,
-                moment_z_rel_error: end,
-                source: GRID_STUDY.into(),
-                measured_against: "the Richardson estimate of the converged value in space, \
-                                   time and placement (cells 3.5, 2.5 and 1.8 mm, each at CFL \
-                                   0.5, 0.25 and 0.125 and with the hand moved by 1/4, 1/2 and \
-                                   3/4 of a cell on a grid centred on the object), the largest \
-                                   error over four scenes and their placements within a cell"
-                    .into(),
-                reference_uncertainty: Some(GRID_REFERENCE_UNCERTAINTY),
-            },
-            Method::Sph => crate::result::PresetError {
-                mean_moment_rel_error: mean,
-                moment_z_rel_error: end,
-                source: "docs/accuracy/both/accuracy.md, docs/accuracy/both-tilted/accuracy.md"
-                    .into(),
-                measured_against: "the finest grid run (1.8 mm cells at CFL 0.5), the larger \
-                                   error of two scenes"
-                    .into(),
-                reference_uncertainty: None,
-            },
+            Method::Grid | Method::Auto => {
+                let (spacing, cfl) = self.settings_for(Method::Grid);
+                grid_measured_error(spacing, cfl)
+                    .expect("every grid preset's cell and CFL are ones the study measured")
+            }
+            Method::Sph => {
+                let (mean, end) = self.measured_error_for(method);
+                crate::result::PresetError {
+                    mean_moment_rel_error: mean,
+                    moment_z_rel_error: end,
+                    source: "docs/accuracy/both/accuracy.md, docs/accuracy/both-tilted/accuracy.md"
+                        .into(),
+                    measured_against: "the finest grid run (1.8 mm cells at CFL 0.5), the larger \
+                                       error of two scenes"
+                        .into(),
+                    reference_uncertainty: None,
+                }
+            }
         }
     }
 
@@ -584,17 +582,60 @@ const GRID_REFERENCE_UNCERTAINTY: Real = 0.0728;
 /// two of them dataset samples, at cells 10 to 1.8 mm and CFL 0.5, 0.25 and 0.125, and each
 /// cell at CFL 0.5 with the hand moved by 1/4, 1/2 and 3/4 of a cell along the diagonal, each
 /// less its share of a whole cell's move), the largest over the scenes and their placements of
-/// the runs at the preset's cell and CFL against the Richardson estimate, as (mean moment,
-/// end-window moment), the forcing's moment being the record. Since 0.4.3 the grid centres a
-/// cell on the object (`grid::run::object_centred_layout`): until then where a scene fell
-/// within a cell moved a fixed axis-aligned square's moment by up to +-16% at 5 mm, and the
-/// presets measured (0.5972, 0.5798), (0.3008, 0.2308) and (0.1193, 0.0899) with the scene moved
-/// as a whole. Until 0.3.5 one placement per cell hid that (`standard` said 14.2%), and until
-/// 0.3.2 they were measured against the finest run of a ladder refined at a fixed CFL of 0.5,
-/// whose step-dependent band cancelled part of the error in space (`standard` said 1.8%).
-const GRID_FAST_ERR: (Real, Real) = (0.3078, 0.3533);
-const GRID_STANDARD_ERR: (Real, Real) = (0.0654, 0.1099);
-const GRID_ACCURATE_ERR: (Real, Real) = (0.0503, 0.1250);
+/// the runs at each cell and CFL 0.5 against the Richardson estimate, as (cell m, mean moment,
+/// end-window moment), the forcing's moment being the record. The presets are three of these
+/// cells (`fast` 10 mm, `standard` 5 mm, `accurate` 3.5 mm); since 0.4.5 a grid run at any
+/// of them without a preset reports its error too ([`grid_measured_error`]). The 1.8, 2.5 and
+/// 3.5 mm cells are also the ones the estimate is extrapolated from, so their distance from it
+/// is bounded below by its uncertainty ([`GRID_REFERENCE_UNCERTAINTY`]), not by zero. Since
+/// 0.4.3 the grid centres a cell on the object (`grid::run::object_centred_layout`): until then
+/// where a scene fell within a cell moved a fixed axis-aligned square's moment by up to +-16%
+/// at 5 mm, and the presets measured (0.5972, 0.5798), (0.3008, 0.2308) and (0.1193, 0.0899)
+/// with the scene moved as a whole. Until 0.3.5 one placement per cell hid that (`standard`
+/// said 14.2%), and until 0.3.2 they were measured against the finest run of a ladder refined
+/// at a fixed CFL of 0.5, whose step-dependent band cancelled part of the error in space
+/// (`standard` said 1.8%).
+const GRID_MEASURED_CELLS: [(Real, Real, Real); 6] = [
+    (0.01, 0.3078, 0.3533),
+    (0.007, 0.1695, 0.2584),
+    (0.005, 0.0654, 0.1099),
+    (0.0035, 0.0503, 0.1250),
+    (0.0025, 0.0280, 0.0547),
+    (0.0018, 0.0186, 0.0290),
+];
+/// The CFL number of the study's runs with placements, the grid's default
+/// ([`Method::default_cfl`]); its runs at 0.25 and 0.125 are of the unmoved scenes only.
+pub const GRID_MEASURED_CFL: Real = 0.5;
+
+/// The cells (m) at which the grid's error is measured ([`grid_measured_error`]), coarsest
+/// first.
+pub fn grid_measured_cells() -> impl Iterator<Item = Real> {
+    GRID_MEASURED_CELLS.iter().map(|c| c.0)
+}
+
+/// The grid's measured error for a run at `spacing` and `cfl`, when the committed study ran
+/// that cell at that CFL with its placements: the largest over its scenes and placements
+/// against the Richardson estimate of the converged value ([`GRID_STUDY`]). `None` for any
+/// other resolution: the study says nothing about it.
+pub fn grid_measured_error(spacing: Real, cfl: Real) -> Option<crate::result::PresetError> {
+    let same = |a: Real, b: Real| (a - b).abs() <= 1e-9 * b.abs();
+    if !same(cfl, GRID_MEASURED_CFL) {
+        return None;
+    }
+    let &(_, mean, end) = GRID_MEASURED_CELLS.iter().find(|c| same(spacing, c.0))?;
+    Some(crate::result::PresetError {
+        mean_moment_rel_error: mean,
+        moment_z_rel_error: end,
+        source: GRID_STUDY.into(),
+        measured_against: "the Richardson estimate of the converged value in space, time and \
+                           placement (cells 3.5, 2.5 and 1.8 mm, each at CFL 0.5, 0.25 and \
+                           0.125 and with the hand moved by 1/4, 1/2 and 3/4 of a cell on a grid \
+                           centred on the object), the largest error over four scenes and their \
+                           placements within a cell"
+            .into(),
+        reference_uncertainty: Some(GRID_REFERENCE_UNCERTAINTY),
+    })
+}
 
 /// Numerical settings; every one has a physically chosen default.
 #[derive(Debug, Clone, Serialize, Deserialize, JsonSchema, PartialEq)]

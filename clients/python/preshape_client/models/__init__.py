@@ -6,6 +6,7 @@ from .approach_request import ApproachRequest
 from .body_velocity import BodyVelocity
 from .candidate_report import CandidateReport
 from .compliance_spec import ComplianceSpec
+from .correction_view import CorrectionView
 from .deformation import Deformation
 from .desired import Desired
 from .diagnostics import Diagnostics
@@ -69,6 +70,7 @@ __all__ = (
     "BodyVelocity",
     "CandidateReport",
     "ComplianceSpec",
+    "CorrectionView",
     "Deformation",
     "Desired",
     "Diagnostics",

@@ -27,6 +27,7 @@ class ApproachRequest:
         object_ (ObjectSpec): The object. Which size fields apply depends on `shape`; a field of another shape is an
             error.
         preshape (Preshape):
+        correct_spacing (float | None | Unset): As in a preshape request (since 0.4.5).
         hand (HandGeometry | None | Unset):
         k (int | None | Unset): Candidates simulated in the search modes (default 2).
         mode (Mode | None | Unset): As in a preshape request.
@@ -41,6 +42,7 @@ class ApproachRequest:
     desired: Desired
     object_: ObjectSpec
     preshape: Preshape
+    correct_spacing: float | None | Unset = UNSET
     hand: HandGeometry | None | Unset = UNSET
     k: int | None | Unset = UNSET
     mode: Mode | None | Unset = UNSET
@@ -56,6 +58,12 @@ class ApproachRequest:
         object_ = self.object_.to_dict()
 
         preshape = self.preshape.to_dict()
+
+        correct_spacing: float | None | Unset
+        if isinstance(self.correct_spacing, Unset):
+            correct_spacing = UNSET
+        else:
+            correct_spacing = self.correct_spacing
 
         hand: dict[str, Any] | None | Unset
         if isinstance(self.hand, Unset):
@@ -108,6 +116,8 @@ class ApproachRequest:
                 "preshape": preshape,
             }
         )
+        if correct_spacing is not UNSET:
+            field_dict["correct_spacing"] = correct_spacing
         if hand is not UNSET:
             field_dict["hand"] = hand
         if k is not UNSET:
@@ -136,6 +146,15 @@ class ApproachRequest:
         object_ = ObjectSpec.from_dict(d.pop("object"))
 
         preshape = Preshape.from_dict(d.pop("preshape"))
+
+        def _parse_correct_spacing(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        correct_spacing = _parse_correct_spacing(d.pop("correct_spacing", UNSET))
 
         def _parse_hand(data: object) -> HandGeometry | None | Unset:
             if data is None:
@@ -219,6 +238,7 @@ class ApproachRequest:
             desired=desired,
             object_=object_,
             preshape=preshape,
+            correct_spacing=correct_spacing,
             hand=hand,
             k=k,
             mode=mode,

@@ -27,6 +27,11 @@ class PreshapeRequest:
         object_ (ObjectSpec): The object. Which size fields apply depends on `shape`; a field of another shape is an
             error.
         palm (PalmSpec): The palm: its wrist point, where it points and how fast it moves that way.
+        correct_spacing (float | None | Unset): Since 0.4.5: correct the `search+refine` answer by a finer cell (m) and
+            prove it there (grid models; a cell the grid's accuracy study measured, finer than the preset's: 0.0035, 0.0025
+            or 0.0018 below `standard`). The answer is run at that cell; when it misses there, the refinement runs again at
+            the preset aimed at the desired moment less the measured difference, and its answer is run at that cell too.
+            `validation` is then the finer run, with that cell's measured error. Two runs at the finer cell at most.
         hand (HandGeometry | None | Unset):
         k (int | None | Unset): Candidates simulated in the search modes (default 2).
         mode (Mode | None | Unset): `mlp`, `tandem`, `search` or `search+refine` (the default when a surrogate is
@@ -42,6 +47,7 @@ class PreshapeRequest:
     desired: Desired
     object_: ObjectSpec
     palm: PalmSpec
+    correct_spacing: float | None | Unset = UNSET
     hand: HandGeometry | None | Unset = UNSET
     k: int | None | Unset = UNSET
     mode: Mode | None | Unset = UNSET
@@ -57,6 +63,12 @@ class PreshapeRequest:
         object_ = self.object_.to_dict()
 
         palm = self.palm.to_dict()
+
+        correct_spacing: float | None | Unset
+        if isinstance(self.correct_spacing, Unset):
+            correct_spacing = UNSET
+        else:
+            correct_spacing = self.correct_spacing
 
         hand: dict[str, Any] | None | Unset
         if isinstance(self.hand, Unset):
@@ -109,6 +121,8 @@ class PreshapeRequest:
                 "palm": palm,
             }
         )
+        if correct_spacing is not UNSET:
+            field_dict["correct_spacing"] = correct_spacing
         if hand is not UNSET:
             field_dict["hand"] = hand
         if k is not UNSET:
@@ -137,6 +151,15 @@ class PreshapeRequest:
         object_ = ObjectSpec.from_dict(d.pop("object"))
 
         palm = PalmSpec.from_dict(d.pop("palm"))
+
+        def _parse_correct_spacing(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        correct_spacing = _parse_correct_spacing(d.pop("correct_spacing", UNSET))
 
         def _parse_hand(data: object) -> HandGeometry | None | Unset:
             if data is None:
@@ -220,6 +243,7 @@ class PreshapeRequest:
             desired=desired,
             object_=object_,
             palm=palm,
+            correct_spacing=correct_spacing,
             hand=hand,
             k=k,
             mode=mode,

@@ -10,6 +10,7 @@ from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
     from ..models.candidate_report import CandidateReport
+    from ..models.correction_view import CorrectionView
     from ..models.refine_report import RefineReport
 
 
@@ -28,6 +29,8 @@ class SearchReport:
         search_time_s (float):
         simulation_time_s (float):
         simulator_calls (int):
+        correction (CorrectionView | None | Unset): What the correction by a finer cell did (`correct_spacing`, since
+            0.4.5); `chosen` and `candidates` are then the search and refinement at the preset before it.
         refine (None | RefineReport | Unset): What the refinement with the simulator did (`search+refine`).
     """
 
@@ -38,10 +41,12 @@ class SearchReport:
     search_time_s: float
     simulation_time_s: float
     simulator_calls: int
+    correction: CorrectionView | None | Unset = UNSET
     refine: None | RefineReport | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
+        from ..models.correction_view import CorrectionView  # noqa: PLC0415
         from ..models.refine_report import RefineReport  # noqa: PLC0415
 
         candidates = []
@@ -60,6 +65,14 @@ class SearchReport:
         simulation_time_s = self.simulation_time_s
 
         simulator_calls = self.simulator_calls
+
+        correction: dict[str, Any] | None | Unset
+        if isinstance(self.correction, Unset):
+            correction = UNSET
+        elif isinstance(self.correction, CorrectionView):
+            correction = self.correction.to_dict()
+        else:
+            correction = self.correction
 
         refine: dict[str, Any] | None | Unset
         if isinstance(self.refine, Unset):
@@ -82,6 +95,8 @@ class SearchReport:
                 "simulator_calls": simulator_calls,
             }
         )
+        if correction is not UNSET:
+            field_dict["correction"] = correction
         if refine is not UNSET:
             field_dict["refine"] = refine
 
@@ -90,6 +105,7 @@ class SearchReport:
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.candidate_report import CandidateReport  # noqa: PLC0415
+        from ..models.correction_view import CorrectionView  # noqa: PLC0415
         from ..models.refine_report import RefineReport  # noqa: PLC0415
 
         d = dict(src_dict)
@@ -111,6 +127,23 @@ class SearchReport:
         simulation_time_s = d.pop("simulation_time_s")
 
         simulator_calls = d.pop("simulator_calls")
+
+        def _parse_correction(data: object) -> CorrectionView | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                correction_type_0 = CorrectionView.from_dict(data)
+
+                return correction_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(CorrectionView | None | Unset, data)
+
+        correction = _parse_correction(d.pop("correction", UNSET))
 
         def _parse_refine(data: object) -> None | RefineReport | Unset:
             if data is None:
@@ -137,6 +170,7 @@ class SearchReport:
             search_time_s=search_time_s,
             simulation_time_s=simulation_time_s,
             simulator_calls=simulator_calls,
+            correction=correction,
             refine=refine,
         )
 

@@ -21,11 +21,15 @@ class Validation:
     """The re-simulation of an answer.
 
     Attributes:
+        cfl (float):
         method (str): The fluid method of the proof (the model's training samples' method).
-        preset (str):
+        preset (str): The preset the answer was searched and refined at; the proof ran at it unless the request asked
+            for `correct_spacing` (then at `spacing` and `cfl`, and `preset_error` is that cell's).
         preset_error (PresetError): The error a preset carried in its method's committed study.
         quantity (str): Which simulated quantity `moment_z` and the desired moment are.
         scene (SceneSpec): A whole scene file.
+        spacing (float): The cell size (m) and CFL number the proof ran at (since 0.4.5): the preset's, or the
+            correction's finer cell.
         wall_time_s (float):
         abs_error (float | None | Unset):
         contact_time_s (float | None | Unset):
@@ -38,11 +42,13 @@ class Validation:
         rel_error (float | None | Unset):
     """
 
+    cfl: float
     method: str
     preset: str
     preset_error: PresetError
     quantity: str
     scene: SceneSpec
+    spacing: float
     wall_time_s: float
     abs_error: float | None | Unset = UNSET
     contact_time_s: float | None | Unset = UNSET
@@ -55,6 +61,8 @@ class Validation:
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
+        cfl = self.cfl
+
         method = self.method
 
         preset = self.preset
@@ -64,6 +72,8 @@ class Validation:
         quantity = self.quantity
 
         scene = self.scene.to_dict()
+
+        spacing = self.spacing
 
         wall_time_s = self.wall_time_s
 
@@ -119,11 +129,13 @@ class Validation:
         field_dict.update(self.additional_properties)
         field_dict.update(
             {
+                "cfl": cfl,
                 "method": method,
                 "preset": preset,
                 "preset_error": preset_error,
                 "quantity": quantity,
                 "scene": scene,
+                "spacing": spacing,
                 "wall_time_s": wall_time_s,
             }
         )
@@ -152,6 +164,8 @@ class Validation:
         from ..models.scene_spec import SceneSpec  # noqa: PLC0415
 
         d = dict(src_dict)
+        cfl = d.pop("cfl")
+
         method = d.pop("method")
 
         preset = d.pop("preset")
@@ -161,6 +175,8 @@ class Validation:
         quantity = d.pop("quantity")
 
         scene = SceneSpec.from_dict(d.pop("scene"))
+
+        spacing = d.pop("spacing")
 
         wall_time_s = d.pop("wall_time_s")
 
@@ -237,11 +253,13 @@ class Validation:
         rel_error = _parse_rel_error(d.pop("rel_error", UNSET))
 
         validation = cls(
+            cfl=cfl,
             method=method,
             preset=preset,
             preset_error=preset_error,
             quantity=quantity,
             scene=scene,
+            spacing=spacing,
             wall_time_s=wall_time_s,
             abs_error=abs_error,
             contact_time_s=contact_time_s,

@@ -212,6 +212,7 @@ function queryOfForm() {
   }
   if ($("preset").value) q.preset = $("preset").value;
   if ($("mode").value) q.mode = $("mode").value;
+  if ($("correct_spacing").value) q.correct_spacing = Number($("correct_spacing").value);
   return q;
 }
 
@@ -305,7 +306,8 @@ async function showAnswer(map, a) {
     ["contact at (s)", fmt(v.contact_time_s)],
     ["end reason", v.end_reason],
     ["method and preset", `${v.method} ${v.preset}`],
-    ["preset's measured error of the mean moment", (100 * v.preset_error.mean_moment_rel_error).toFixed(1) + "%" +
+    ["proven at", `${v.spacing} m, CFL ${v.cfl}` + (a.search.correction ? " (corrected by the finer cell)" : "")],
+    ["measured error of the mean moment at that resolution", (100 * v.preset_error.mean_moment_rel_error).toFixed(1) + "%" +
       (v.preset_error.reference_uncertainty == null ? "" : ` (reference +- ${(100 * v.preset_error.reference_uncertainty).toFixed(1)}%)`)],
     ["measured against", v.preset_error.measured_against || v.preset_error.source],
     ["proof's wall time (s)", fmt(v.wall_time_s, 2)],
