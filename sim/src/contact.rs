@@ -3,6 +3,7 @@
 //! different resolutions end at the same instant.
 
 use crate::hand::{Hand, LinkState, LINK_COUNT};
+use crate::result::EndReason;
 use crate::scene::Scene;
 use crate::units::{Real, Vec2};
 
@@ -19,6 +20,31 @@ pub fn gap(
     Some(Hand::outline_distance(outline, links, |p| {
         obj.distance_in(&frame, p)
     }))
+}
+
+/// What a run's state says about its end, the same rule for every method: a free object at a
+/// wall, then a finger within `contact_gap_m` of the object, then the fingers within it of each
+/// other, then `duration_s` reached; `None` while the run goes on. `gap` and `finger_gap` are
+/// the latest measured ones (m).
+pub fn end_reason(
+    scene: &Scene,
+    time: Real,
+    object_at_wall: bool,
+    gap: Option<Real>,
+    finger_gap: Option<Real>,
+) -> Option<EndReason> {
+    let within = |g: Option<Real>| g.is_some_and(|g| g <= scene.numerics.contact_gap_m);
+    if object_at_wall {
+        Some(EndReason::ObjectAtWall)
+    } else if within(gap) {
+        Some(EndReason::Contact)
+    } else if within(finger_gap) {
+        Some(EndReason::FingersMet)
+    } else if time >= scene.duration * (1.0 - 1e-12) {
+        Some(EndReason::MaxTime)
+    } else {
+        None
+    }
 }
 
 /// The gap between the hand, moved by its kinematics to time `t`, and the object as placed at

@@ -332,6 +332,30 @@ impl Hand {
     }
 }
 
+/// Signed distance from a world point to the hand whose links are at `links` (m).
+pub fn hand_sdf(hand: &Hand, links: &[LinkState; LINK_COUNT], p: Vec2) -> Real {
+    hand_sdf_link(hand, &link_frames(links), p).0
+}
+
+/// The signed distance to the hand and the link whose part (bar or fillet) is nearest, for the
+/// links' frames (`link_frames`, computed once per pose).
+pub fn hand_sdf_link(hand: &Hand, frames: &[Frame; LINK_COUNT], p: Vec2) -> (Real, usize) {
+    let mut best = (Real::INFINITY, 0);
+    for (link, c, h) in hand.bars() {
+        let d = box_sdf(frames[link].to_local(p), c, h);
+        if d < best.0 {
+            best = (d, link);
+        }
+    }
+    for (link, other) in Hand::fillets() {
+        let d = hand.fillet_sdf(frames, link, other, p);
+        if d < best.0 {
+            best = (d, link);
+        }
+    }
+    best
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -5,11 +5,15 @@
 //! [`start`] or run by [`run_spec`]): weakly compressible SPH and an incompressible grid solver
 //! with the solids immersed.
 //!
-//! The key design decision of the SPH method: fingers, object and tank walls are "solidified fluid" particles
-//! whose pressure is extrapolated from the fluid (Adami et al. 2012), and the force on the object
-//! is the exact reaction of the fluid-solid pair forces, summed per surface cell. Momentum is
-//! therefore exchanged between fluid and bodies, never created, and the moment on the object is
-//! the sum of `r x F` over its cells (thesis eqs. 4.7-4.8).
+//! Where things are:
+//! - [`scene`]: the scene file as users write it and its checked form;
+//! - `hand`, `geometry`, `contact`: the hand's kinematics and outline, the shapes, the contact
+//!   test, shared by both methods;
+//! - `sph`: the SPH method (particles, physics, neighbour search, optional effects, its loads);
+//! - `grid`: the grid method (staggered flow, immersed boundary, multigrid, its loads);
+//! - [`measure`], [`result`], `summary`: the loads, their history and the result both methods
+//!   return; [`output`]: pictures and ParaView files;
+//! - [`study`], [`convergence`]: what accuracy costs, and the grid's two-way convergence study.
 //!
 //! Flow: [`scene::parse_spec`] reads a JSON scene, [`Scene::check`] checks it, [`start`] builds
 //! the run of the method it names and [`Solver`] steps it to contact or `duration_s` and returns
@@ -17,7 +21,6 @@
 
 pub mod contact;
 pub mod convergence;
-pub mod effects;
 pub mod error;
 pub mod hand;
 pub mod measure;
@@ -42,16 +45,17 @@ macro_rules! internal_modules {
         )*
     };
 }
-internal_modules!(bodies, fluid, geometry, grid, kernel, neighbors, physics, simulation, summary);
+internal_modules!(geometry, grid, sph, summary);
 
 pub use error::{Instability, SceneError, SimError};
 pub use grid::GridSimulation;
-pub use kernel::KernelKind;
 pub use result::SimResult;
 pub use run::{run_spec, start};
 pub use scene::Scene;
-pub use simulation::Simulation;
 pub use solver::{Snapshot, Solver};
+pub use sph::effects;
+pub use sph::kernel::KernelKind;
+pub use sph::Simulation;
 
 /// Parses, checks and runs a scene with the method it names: the one call most users need.
 pub fn simulate_json(json: &str) -> Result<SimResult, SimError> {

@@ -1,20 +1,14 @@
 //! What the product measures: the force and moment of the fluid on the object, per surface cell
 //! and in total about its centre of gravity, and their history over the run.
 //!
-//! The load of record follows the thesis's definition (eqs. 4.7-4.8): each surface cell carries
-//! `F_i = -p_i A_i n_i` and `M = sum_i r_i x F_i`, with the pressure sampled at points along the
-//! outline by a Shepard-normalised kernel average of the fluid around each point. Summing the
-//! particle pair reactions instead gives the same mean but carries the particle-scale noise of
-//! the pair forces; it is kept as a cross-check (`Loads::of_reactions`).
+//! The loads follow the thesis's definition (eqs. 4.7-4.8): each surface cell carries
+//! `F_i = -p_i A_i n_i` and `M = sum_i r_i x F_i`. Each method fills them its own way: SPH from
+//! the pressure sampled along the outline, with the pair reactions as a cross-check
+//! (`sph::loads`); the grid from its immersed-boundary forcing and surface integral
+//! (`grid::loads`). Here: the loads of one instant, their history over the run and the
+//! averages taken of it.
 
-use crate::bodies::Solids;
-use crate::fluid::Fluid;
-use crate::geometry::SurfacePoint;
-use crate::neighbors::Grid;
-use crate::physics::{Params, CHUNK};
-use crate::scene::Object;
-use crate::units::{cross, rotate, Real, Vec2};
-use rayon::prelude::*;
+use crate::units::{cross, Real, Vec2};
 
 /// The loads on the object at one instant.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -45,60 +39,6 @@ impl Loads {
         self.force = self.cell_forces.iter().fold(Vec2::ZERO, |a, b| a + *b);
         self.moment = self.cell_moments.iter().sum();
         self
-    }
-
-    /// Sums the pair reaction forces on the object's particles into their surface cells.
-    pub fn of_reactions(solids: &Solids, cells: usize, center_of_gravity: Vec2) -> Loads {
-        let mut l = Loads::empty(cells);
-        for i in solids.object.clone() {
-            l.add(
-                solids.cell[i] as usize,
-                solids.pos[i] - center_of_gravity,
-                solids.force[i],
-            );
-        }
-        l.close()
-    }
-
-    /// Integrates the gauge pressure `p - p_b` over the object's outline (thesis eq. 4.8).
-    pub fn of_surface_pressure(
-        object: &Object,
-        points: &[SurfacePoint],
-        fluid: &Fluid,
-        grid: &Grid,
-        prm: &Params,
-    ) -> Loads {
-        let k = prm.kernel;
-        let support = k.support();
-        let pressures: Vec<Real> = points
-            .par_iter()
-            .with_min_len(CHUNK / 8)
-            .map(|pt| {
-                let x = object.to_world(pt.local);
-                let (mut sw, mut sp) = (0.0, 0.0);
-                grid.for_each_fluid(x, &fluid.pos, support, |f, xf, r| {
-                    let wv = k.w(r) * fluid.mass / fluid.rho[f];
-                    sw += wv;
-                    // Carried from the particle to the point along the hydrostatic gradient
-                    // (zero without gravity), as the solid boundary does (Adami et al. 2012).
-                    sp += wv * (fluid.pressure[f] + fluid.rho[f] * prm.gravity.dot(xf));
-                });
-                // A point the fluid has left (squeezed out of a closing gap) carries no load.
-                if sw > 1e-3 {
-                    sp / sw - prm.eos.background
-                } else {
-                    0.0
-                }
-            })
-            .collect();
-        let cog = object.center_of_gravity();
-        let mut l = Loads::empty(object.shape.cell_count());
-        for (pt, p) in points.iter().zip(pressures) {
-            let x = object.to_world(pt.local);
-            let f = -rotate(pt.normal, object.angle) * (p * pt.length);
-            l.add(pt.cell, x - cog, f);
-        }
-        l.close()
     }
 }
 

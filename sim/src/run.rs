@@ -5,8 +5,8 @@ use crate::error::SimError;
 use crate::grid::GridSimulation;
 use crate::result::SimResult;
 use crate::scene::{Method, Scene, SceneSpec};
-use crate::simulation::Simulation;
 use crate::solver::Solver;
+use crate::sph::Simulation;
 
 /// Builds the run of a checked scene with the method it names.
 pub fn start(scene: Scene) -> Result<Box<dyn Solver>, SimError> {

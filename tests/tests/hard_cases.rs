@@ -163,7 +163,7 @@ fn thin_fingers_keep_the_fluid_out() {
         .run(|s| {
             let links = hand.links_at(s.time());
             for p in &s.fluid().pos {
-                deepest = deepest.max(-sim::bodies::hand_sdf(&hand, &links, *p));
+                deepest = deepest.max(-sim::hand::hand_sdf(&hand, &links, *p));
             }
         })
         .expect("runs");

@@ -154,7 +154,7 @@ proptest! {
 /// particle shifting fed on its own speed and flung the fluid to 5x the palm's speed (7.4%;
 /// 0.6% without shifting; issue 33, item 3). Since 0.4.2 (the fill packed before the first
 /// step, each shift bounded by the particle's own motion, the hand's hinges filled:
-/// `sim::physics::shifting`) both end within the trusted regime, 3% density and Mach 0.2:
+/// `sim::sph::physics::shifting`) both end within the trusted regime, 3% density and Mach 0.2:
 /// measured 2.9% and 2.75%, and the palm at 5 m/s 2.1% (at 10 m/s it ends at 3.2%, still
 /// `stable: false`). They name SPH: since 0.4.0 a scene that names no method runs the grid.
 #[test]

@@ -6,7 +6,7 @@ use super::flow::Flow;
 use super::immersed::{FaceSolids, Owner, SolidSample, Solids};
 use super::loads::ObjectSurface;
 use super::rigid::FreeBody;
-use crate::bodies::hand_sdf_link;
+use crate::hand::hand_sdf_link;
 use crate::error::{Instability, SimError};
 use crate::hand::{link_frames, Hand, LinkState, LINK_COUNT};
 use crate::measure::{History, Loads};
@@ -627,23 +627,13 @@ impl Solver for GridSimulation {
     }
 
     fn end_reason(&self) -> Option<EndReason> {
-        if self.object_at_wall {
-            Some(EndReason::ObjectAtWall)
-        } else if self
-            .gap
-            .is_some_and(|g| g <= self.scene.numerics.contact_gap_m)
-        {
-            Some(EndReason::Contact)
-        } else if self
-            .finger_gap
-            .is_some_and(|g| g <= self.scene.numerics.contact_gap_m)
-        {
-            Some(EndReason::FingersMet)
-        } else if self.time >= self.scene.duration * (1.0 - 1e-12) {
-            Some(EndReason::MaxTime)
-        } else {
-            None
-        }
+        crate::contact::end_reason(
+            &self.scene,
+            self.time,
+            self.object_at_wall,
+            self.gap,
+            self.finger_gap,
+        )
     }
 
     fn scene(&self) -> &Scene {

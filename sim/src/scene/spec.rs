@@ -2,7 +2,7 @@
 //! documents the default of each omitted field; the defaults are the example scene (contract section 2).
 //! These types are checked into [`crate::scene::Scene`] before anything runs.
 
-use crate::kernel::KernelKind;
+use crate::sph::kernel::KernelKind;
 use crate::units::Real;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};

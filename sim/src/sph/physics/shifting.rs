@@ -10,7 +10,7 @@
 //!
 //! **The shift is bounded** (since 0.4.2): `|dr_i| <= max(0.5 |v_i|, 0.25 U_driven) dt`, with
 //! `U_driven` the fastest flow the scene's own drivers make (the hand's fastest point, the free
-//! fall, a body force, a buoyant object: [`crate::physics::driven_speed`]). The shift is not
+//! fall, a body force, a buoyant object: [`crate::sph::physics::driven_speed`]). The shift is not
 //! transport, so it never carries a particle more than half as far as the particle moves
 //! itself, or, in slow water, a quarter as far as the scene's fastest driven flow goes. Without
 //! the bound it fed on itself at high body speeds (issue 33, item 3): a palm driven at 5, 8
@@ -52,7 +52,7 @@
 //! a kernel's support of a free surface nothing is moved, so the water's outline stays where
 //! the scene put it. A scene with shifting off keeps the plain lattice.
 
-use crate::fluid::Fluid;
+use crate::sph::fluid::Fluid;
 use crate::units::{Real, Vec2};
 
 const R: Real = 0.2;
@@ -74,7 +74,7 @@ pub fn weight(w: Real, w_dx: Real) -> Real {
 
 /// Moves every fluid particle by its shift for a step of `dt` at largest speed `u_max`, each
 /// shift at most `max(0.5 |v_i|, 0.25 u_driven) dt` and a tenth of a spacing, `u_driven` the
-/// fastest flow the scene's own drivers make ([`crate::physics::driven_speed`]).
+/// fastest flow the scene's own drivers make ([`crate::sph::physics::driven_speed`]).
 pub fn shift(fluid: &mut Fluid, h: Real, spacing: Real, u_max: Real, u_driven: Real, dt: Real) {
     let d = 4.0 * h * u_max * dt;
     let cap = CAP * spacing;

@@ -3,18 +3,19 @@
 //!
 //! The step is kick-drift-kick velocity Verlet (symplectic, one force evaluation per step;
 //! Adami, Hu & Adams 2013) and reads top to bottom as its stages; the optional effects a scene
-//! asks for ([`crate::effects`]) run their hooks between them.
+//! asks for ([`crate::sph::effects`]) run their hooks between them.
 
-use crate::bodies::{hand_sdf, Solids};
-use crate::effects::{self, Effect, Gravity, World};
+use crate::hand::hand_sdf;
+use crate::sph::bodies::Solids;
+use crate::sph::effects::{self, Effect, Gravity, World};
 use crate::error::{Instability, SceneError, SimError};
-use crate::fluid::Fluid;
+use crate::sph::fluid::Fluid;
 use crate::geometry::SurfacePoint;
 use crate::hand::{Hand, LinkState, LINK_COUNT};
-use crate::kernel::Kernel;
+use crate::sph::kernel::Kernel;
 use crate::measure::{History, Loads};
-use crate::neighbors::{Grid, Pairs};
-use crate::physics::{self, Gauge, Params, Tait};
+use crate::sph::neighbors::{Grid, Pairs};
+use crate::sph::physics::{self, Gauge, Params, Tait};
 use crate::result::{Diagnostics, EndReason, ParticleCounts, Resolution, SimResult};
 use crate::scene::{Method, Motion, Scene};
 use crate::summary::{summarise, RunRecord};
@@ -101,7 +102,7 @@ pub struct Simulation {
     max_dt: Real,
     /// Names of the physics that runs: the core's and the optional effects'.
     effect_names: Vec<&'static str>,
-    /// The optional effects this scene asked for (see [`crate::effects`]).
+    /// The optional effects this scene asked for (see [`crate::sph::effects`]).
     effects: Vec<Box<dyn Effect>>,
     /// Every fluid particle's neighbours at the current positions.
     pairs: Pairs,
@@ -301,23 +302,13 @@ impl Simulation {
 
     /// Why the run is over, or `None` while it goes on.
     pub fn end_reason(&self) -> Option<EndReason> {
-        if self.object_at_wall {
-            Some(EndReason::ObjectAtWall)
-        } else if self
-            .gap
-            .is_some_and(|g| g <= self.scene.numerics.contact_gap_m)
-        {
-            Some(EndReason::Contact)
-        } else if self
-            .finger_gap
-            .is_some_and(|g| g <= self.scene.numerics.contact_gap_m)
-        {
-            Some(EndReason::FingersMet)
-        } else if self.time >= self.scene.duration * (1.0 - 1e-12) {
-            Some(EndReason::MaxTime)
-        } else {
-            None
-        }
+        crate::contact::end_reason(
+            &self.scene,
+            self.time,
+            self.object_at_wall,
+            self.gap,
+            self.finger_gap,
+        )
     }
 
     /// Steps until contact or `duration_s`, calling `observe` after every step; a run whose

@@ -11,7 +11,7 @@
 //! 1997, eq. 11), which [`LaminarViscosity::time_step_limit`] adds to the CFL limits.
 
 use super::{Effect, World};
-use crate::physics::{Params, CHUNK};
+use crate::sph::physics::{Params, CHUNK};
 use crate::units::{Real, Vec2};
 use rayon::prelude::*;
 

@@ -28,11 +28,11 @@ pub use laminar::LaminarViscosity;
 pub use rigid_body::RigidBody;
 pub use springs::{FlexibleFingers, SurfaceSprings};
 
-use crate::bodies::Solids;
-use crate::fluid::Fluid;
+use crate::sph::bodies::Solids;
+use crate::sph::fluid::Fluid;
 use crate::hand::{Hand, LinkState, LINK_COUNT};
-use crate::neighbors::Grid;
-use crate::physics::Params;
+use crate::sph::neighbors::Grid;
+use crate::sph::physics::Params;
 use crate::result::SimResult;
 use crate::scene::{Motion, Object, Scene};
 use crate::units::Real;

@@ -9,8 +9,8 @@
 //! A grid may be periodic in x (validation channels): its columns then tile `[0, W)` exactly,
 //! the neighbour block wraps around, and every pair vector is the nearest image.
 
-use crate::bodies::Solids;
-use crate::fluid::Fluid;
+use crate::sph::bodies::Solids;
+use crate::sph::fluid::Fluid;
 use crate::units::{Real, Vec2};
 use rayon::prelude::*;
 

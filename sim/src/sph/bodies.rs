@@ -5,7 +5,7 @@
 use crate::geometry::{box_sdf, lattice_box, lattice_cell, sample_disc, Sample};
 use crate::hand::{link_frames, Hand, LinkState, LINK_COUNT};
 use crate::scene::{Object, Tank};
-use crate::units::{Frame, Real, Vec2};
+use crate::units::{Real, Vec2};
 use std::ops::Range;
 
 /// Structure-of-arrays of every solid particle: walls first, then the object, then the hand.
@@ -111,30 +111,6 @@ impl Solids {
     }
 }
 
-/// Signed distance from a world point to the hand whose links are at `links` (m).
-pub fn hand_sdf(hand: &Hand, links: &[LinkState; LINK_COUNT], p: Vec2) -> Real {
-    hand_sdf_link(hand, &link_frames(links), p).0
-}
-
-/// The signed distance to the hand and the link whose part (bar or fillet) is nearest, for the
-/// links' frames (`link_frames`, computed once per pose).
-pub fn hand_sdf_link(hand: &Hand, frames: &[Frame; LINK_COUNT], p: Vec2) -> (Real, usize) {
-    let mut best = (Real::INFINITY, 0);
-    for (link, c, h) in hand.bars() {
-        let d = box_sdf(frames[link].to_local(p), c, h);
-        if d < best.0 {
-            best = (d, link);
-        }
-    }
-    for (link, other) in Hand::fillets() {
-        let d = hand.fillet_sdf(frames, link, other, p);
-        if d < best.0 {
-            best = (d, link);
-        }
-    }
-    best
-}
-
 /// The hand's particles as `(link, sample)`: each bar on its own lattice with layers across
 /// its thickness, then the hinge fillets, never placing a particle inside a part already
 /// filled. A bar's lattice cell that lies partly in the bars before it keeps a particle for
@@ -206,6 +182,7 @@ fn outside_part(s: Sample, size: Vec2, inside: impl Fn(Vec2) -> bool) -> Option<
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::hand::hand_sdf;
     use crate::scene::{parse_spec, Scene, EXAMPLE_SCENE_JSON};
 
     /// The hand of the example scene with fingers `thickness` thick, sampled at spacing `dx`:

@@ -18,10 +18,10 @@
 use super::continuity::Continuity;
 use super::momentum::{pair_term, solid_pair};
 use super::Params;
-use crate::bodies::Solids;
-use crate::fluid::Fluid;
-use crate::kernel::Kernel;
-use crate::neighbors::Pairs;
+use crate::sph::bodies::Solids;
+use crate::sph::fluid::Fluid;
+use crate::sph::kernel::Kernel;
+use crate::sph::neighbors::Pairs;
 use crate::units::{Real, Vec2};
 use rayon::prelude::*;
 

@@ -16,7 +16,7 @@ pub use interaction::{accelerations, density_rate};
 pub use momentum::{solid_forces, Gauge};
 pub use timestep::stable_time_step;
 
-use crate::kernel::Kernel;
+use crate::sph::kernel::Kernel;
 use crate::units::{Real, Vec2};
 
 /// Constants of one run's equations.

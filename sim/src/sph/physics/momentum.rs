@@ -2,7 +2,7 @@
 //! with Monaghan's (1992) artificial viscosity:
 //!
 //! `dv_i/dt = - sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2 + Pi_ij) grad_i W_ij`
-//! (gravity and laminar viscosity are added by their effects, `crate::effects`),
+//! (gravity and laminar viscosity are added by their effects, `crate::sph::effects`),
 //! `Pi_ij = -alpha c0 h (v_ij . x_ij) / (rho_ij (r^2 + eta^2))` when `v_ij . x_ij < 0`, else 0.
 //!
 //! Solid particles enter with mass `rho_w V_w` and the pressure of [`mirrored_state`]. The force the
@@ -12,9 +12,9 @@
 use super::boundary::mirrored_state;
 use super::interaction::Pair;
 use super::{Params, CHUNK};
-use crate::bodies::Solids;
-use crate::fluid::Fluid;
-use crate::neighbors::Grid;
+use crate::sph::bodies::Solids;
+use crate::sph::fluid::Fluid;
+use crate::sph::neighbors::Grid;
 use crate::units::{Real, Vec2};
 use rayon::prelude::*;
 

@@ -35,7 +35,7 @@ impl FreeSurface {
 }
 
 /// The density `rho` with `(p(rho) - p_b) / rho^2 = q` (Newton's method from `rho0`).
-fn balanced_density(eos: &crate::physics::Tait, q: Real) -> Real {
+fn balanced_density(eos: &crate::sph::physics::Tait, q: Real) -> Real {
     let mut rho = eos.rho0;
     for _ in 0..20 {
         let p = eos.pressure(rho) - eos.background;
@@ -56,7 +56,7 @@ fn balanced_density(eos: &crate::physics::Tait, q: Real) -> Real {
 /// gives on a square lattice of the initial spacing instead of 1 (0.974 for the Wendland C2
 /// kernel at `h = 1.3 dx`). It is the method's zeroth-order (lattice) error, independent of
 /// the resolution at a fixed `h / dx`.
-pub fn lattice_gradient_factor(prm: &crate::physics::Params) -> Real {
+pub fn lattice_gradient_factor(prm: &crate::sph::physics::Params) -> Real {
     let (k, dx) = (prm.kernel, prm.spacing);
     let n = (k.support() / dx).ceil() as i64;
     let mut sum = 0.0;

@@ -17,7 +17,7 @@ const FALL_SPEED_FACTOR: Real = 10.0;
 
 /// The free-fall speed from the highest water, `sqrt(2 g H)`; 0 for a full tank.
 fn fall_speed(scene: &Scene) -> Real {
-    (2.0 * crate::effects::G * scene.water.top()).sqrt()
+    (2.0 * crate::sph::effects::G * scene.water.top()).sqrt()
 }
 
 /// The speed a body force `g` on the water (`fluid.body_force`) gives it across the water's
@@ -48,7 +48,7 @@ fn body_force_speed(scene: &Scene) -> Real {
 fn buoyant_speed(scene: &Scene) -> Real {
     let g = match scene.body_force {
         Some(g) => g.length(),
-        None if scene.water.has_free_surface() => crate::effects::G,
+        None if scene.water.has_free_surface() => crate::sph::effects::G,
         None => 0.0,
     };
     scene
