@@ -1,6 +1,9 @@
 //! `preshape bench`: simulator speed on this machine, per method. Particle-steps (SPH) or
 //! cell-steps (grid) per second over a fixed number of steps of the example scene, then the
-//! example run to contact at each preset, with the pressure solver's share of the grid's time.
+//! example run to contact at each preset, with the pressure solver's share of the grid's time
+//! and the cost of one particle- or cell-step in nanoseconds of one thread (wall time times
+//! the threads, over the steps and the particles or cells: comparable with what other solvers
+//! report per cell and step on one thread, WaterLily.jl's 146-268 ns in 3D for one).
 //! Numbers are printed as a Markdown table (and JSON with `--json`); nothing is asserted.
 
 use anyhow::Result;
@@ -67,6 +70,7 @@ pub fn run(a: Args) -> Result<()> {
         throughputs.push(serde_json::json!({
             "method": method.name(), "size": size, "steps": done, "seconds": secs,
             "steps_per_s": size as f64 * done as f64 / secs,
+            "thread_ns_per_step": thread_ns(secs, threads, size as f64 * done as f64),
         }));
         for p in &a.presets {
             let mut s = spec.clone();
@@ -85,6 +89,7 @@ pub fn run(a: Args) -> Result<()> {
                 "sim_time_s": r.sim_time_s,
                 "wall_time_s": r.wall_time_s,
                 "steps_per_s": size as f64 * r.steps as f64 / r.wall_time_s,
+                "thread_ns_per_step": thread_ns(r.wall_time_s, threads, size as f64 * r.steps as f64),
                 "poisson_share": r.timings.get("poisson").map_or(0.0, |t| t / total.max(1e-12)),
                 "moment_z": r.moment_z,
                 "timings": r.timings,
@@ -105,7 +110,7 @@ pub fn run(a: Args) -> Result<()> {
     println!("threads: {threads}");
     for t in &throughputs {
         println!(
-            "throughput ({} at standard, {} {}, {} steps): {:.3e} {}-steps/s",
+            "throughput ({} at standard, {} {}, {} steps): {:.3e} {}-steps/s, {:.0} thread-ns each",
             t["method"].as_str().unwrap_or(""),
             t["size"],
             if t["method"] == "grid" {
@@ -120,13 +125,14 @@ pub fn run(a: Args) -> Result<()> {
             } else {
                 "particle"
             },
+            t["thread_ns_per_step"].as_f64().unwrap_or(0.0),
         );
     }
-    println!("\n| method | preset | spacing (m) | particles or cells | steps | simulated (s) | wall (s) | particle- or cell-steps/s | Poisson share | moment_z (N m/m) |");
-    println!("|---|---|---|---|---|---|---|---|---|---|");
+    println!("\n| method | preset | spacing (m) | particles or cells | steps | simulated (s) | wall (s) | particle- or cell-steps/s | thread-ns per particle- or cell-step | Poisson share | moment_z (N m/m) |");
+    println!("|---|---|---|---|---|---|---|---|---|---|---|");
     for r in rows {
         println!(
-            "| {} | {} | {} | {} | {} | {:.3} | {:.2} | {:.3e} | {:.0}% | {:.4} |",
+            "| {} | {} | {} | {} | {} | {:.3} | {:.2} | {:.3e} | {:.0} | {:.0}% | {:.4} |",
             r["method"].as_str().unwrap_or(""),
             r["preset"].as_str().unwrap_or(""),
             r["spacing"],
@@ -135,9 +141,16 @@ pub fn run(a: Args) -> Result<()> {
             r["sim_time_s"].as_f64().unwrap_or(0.0),
             r["wall_time_s"].as_f64().unwrap_or(0.0),
             r["steps_per_s"].as_f64().unwrap_or(0.0),
+            r["thread_ns_per_step"].as_f64().unwrap_or(0.0),
             100.0 * r["poisson_share"].as_f64().unwrap_or(0.0),
             r["moment_z"].as_f64().unwrap_or(0.0),
         );
     }
     Ok(())
+}
+
+/// Nanoseconds of one thread per step of one particle or cell: `seconds` of wall time on
+/// `threads` threads over `work` particle- or cell-steps.
+fn thread_ns(seconds: f64, threads: usize, work: f64) -> f64 {
+    seconds * threads as f64 * 1e9 / work.max(1.0)
 }
