@@ -637,6 +637,28 @@ async fn bad_requests_get_problems_naming_the_field() {
             "gravity",
         ),
         (
+            "/v1/simulate",
+            "a 3D scene, checked but not simulated yet",
+            std::fs::read_to_string(repo().join("examples/scenes/cube_pinch_3d.json"))
+                .expect("example"),
+            422,
+            "dimension",
+        ),
+        (
+            "/v1/simulate",
+            "a bad 3D scene",
+            {
+                let text =
+                    std::fs::read_to_string(repo().join("examples/scenes/cube_pinch_3d.json"))
+                        .expect("example");
+                let mut v: Value = serde_json::from_str(&text).expect("json");
+                v["object"]["radius"] = json!(0.1);
+                v.to_string()
+            },
+            422,
+            "object.radius",
+        ),
+        (
             "/v1/jobs/abc",
             "job id not a number",
             String::new(),

@@ -94,7 +94,7 @@ pub fn link_frames(links: &[LinkState; LINK_COUNT]) -> [Frame; LINK_COUNT] {
 
 /// The start ramp: speed factor `s(t)` rising from 0 to 1 as `(1 - cos(pi t / T)) / 2`, its
 /// integral `S(t)` (the distance factor) and its derivative.
-fn ramp(t: Real, duration: Real) -> (Real, Real, Real) {
+pub(crate) fn ramp(t: Real, duration: Real) -> (Real, Real, Real) {
     use std::f64::consts::PI;
     if duration <= 0.0 {
         return (1.0, t, 0.0);

@@ -1,10 +1,22 @@
-//! The one scalar type and the 2D vector type used everywhere, SI units throughout.
+//! The one scalar type and the vector types used everywhere, SI units throughout.
 
 /// Every physical quantity is a `Real` in SI units (m, s, kg, Pa).
 pub type Real = f64;
 
 /// A 2D vector in metres (positions), m/s (velocities) or m/s^2 (accelerations).
 pub type Vec2 = glam::DVec2;
+
+/// A 3D vector, as [`Vec2`] (3D scenes, issue 34).
+pub type Vec3 = glam::DVec3;
+
+/// A 3D rotation matrix.
+pub type Mat3 = glam::DMat3;
+
+/// The rotation of `[roll, pitch, yaw]` (radians) about the fixed x, y and z axes in that
+/// order, `Rz(yaw) Ry(pitch) Rx(roll)` (ROS's RPY convention).
+pub fn rotation_rpy([roll, pitch, yaw]: [Real; 3]) -> Mat3 {
+    Mat3::from_rotation_z(yaw) * Mat3::from_rotation_y(pitch) * Mat3::from_rotation_x(roll)
+}
 
 /// The z component of the 2D cross product `a x b` (a moment arm times a force gives N*m/m).
 #[inline]

@@ -3,6 +3,15 @@
 
 use std::path::{Path, PathBuf};
 
+/// Parses and checks a scene file of either dimension (3D since 0.4.6: checked, not simulated).
+fn check(json: &str) -> Result<(), sim::SceneError> {
+    if sim::scene::dimension_of(json) == Some(3) {
+        sim::scene::Scene3d::check(&sim::scene::parse_spec3d(json)?).map(|_| ())
+    } else {
+        sim::scene::parse(json).map(|_| ())
+    }
+}
+
 fn files(dir: &str) -> Vec<PathBuf> {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join(dir);
     let mut v: Vec<PathBuf> = std::fs::read_dir(&root)
@@ -22,7 +31,7 @@ fn good_scenes_are_accepted() {
         .chain(files("../examples/scenes"))
     {
         let json = std::fs::read_to_string(&p).expect("readable");
-        if let Err(e) = sim::scene::parse(&json) {
+        if let Err(e) = check(&json) {
             panic!("{} was refused: {e}", p.display());
         }
     }
@@ -35,8 +44,8 @@ fn bad_scenes_are_refused_with_their_stated_error() {
         let expected = std::fs::read_to_string(p.with_extension("err"))
             .unwrap_or_else(|_| panic!("{} has no .err file", p.display()));
         let expected = expected.trim();
-        match sim::scene::parse(&json) {
-            Ok(_) => panic!("{} was accepted; expected `{expected}`", p.display()),
+        match check(&json) {
+            Ok(()) => panic!("{} was accepted; expected `{expected}`", p.display()),
             Err(e) => assert!(
                 e.to_string().contains(expected),
                 "{}: error `{e}` does not contain `{expected}`",

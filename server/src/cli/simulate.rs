@@ -42,6 +42,10 @@ pub fn run(a: Args) -> Result<()> {
             .with_context(|| format!("--scene: cannot read {}", p.display()))?,
         None => scene::EXAMPLE_SCENE_JSON.to_string(),
     };
+    if scene::dimension_of(&json) == Some(3) {
+        let checked = sim::scene::Scene3d::check(&scene::parse_spec3d(&json)?)?;
+        anyhow::bail!("dimension: {}", checked.not_yet_simulated());
+    }
     let mut spec = scene::parse_spec(&json)?;
     if a.preset.is_some() {
         spec.preset = a.preset;

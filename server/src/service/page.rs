@@ -8,7 +8,6 @@ use axum::http::header;
 use axum::response::IntoResponse;
 use axum::Json;
 use sim::output::{scene_outline, SceneOutline};
-use sim::scene::SceneSpec;
 
 const INDEX: &str = include_str!("page/index.html");
 const APP_JS: &str = include_str!("page/app.js");
@@ -39,7 +38,10 @@ pub async fn example() -> Result<Json<serde_json::Value>, Problem> {
 /// `POST /v1/outline`: the scene checked as `/v1/simulate` would check it, then its tank,
 /// object and hand (at the start) as polygons; a scene that cannot run is a problem naming the
 /// field, as it would be there.
-pub async fn outline(ApiJson(spec): ApiJson<SceneSpec>) -> Result<Json<SceneOutline>, Problem> {
+pub async fn outline(
+    ApiJson(body): ApiJson<serde_json::Value>,
+) -> Result<Json<SceneOutline>, Problem> {
+    let spec = super::simulate::scene_of(body)?;
     let scene = sim::Scene::check(&spec).map_err(|e| Problem::unprocessable(e.field, e.reason))?;
     Ok(Json(scene_outline(&scene, 0.0)))
 }

@@ -74,12 +74,29 @@ pub enum Picture {
     Pressure,
 }
 
+/// A scene body: a 2D scene, or a 3D one (`"dimension": 3`, since 0.4.6), which is checked
+/// and then refused naming `dimension` until a method simulates 3D scenes (issue 34): its own
+/// errors name their fields, as a 2D scene's do.
+pub fn scene_of(body: serde_json::Value) -> Result<SceneSpec, Problem> {
+    if body.get("dimension").and_then(serde_json::Value::as_u64) == Some(3) {
+        let spec: sim::scene::Scene3dSpec = super::problem::parse_value(body)?;
+        let scene = sim::scene::Scene3d::check(&spec)
+            .map_err(|e| Problem::unprocessable(e.field, e.reason))?;
+        return Err(Problem::unprocessable(
+            "dimension",
+            scene.not_yet_simulated(),
+        ));
+    }
+    super::problem::parse_value(body)
+}
+
 /// `POST /v1/simulate`: a scene in, its result out.
 pub async fn simulate(
     axum::extract::State(state): axum::extract::State<AppState>,
     query: Result<axum::extract::Query<SimulateOptions>, axum::extract::rejection::QueryRejection>,
-    super::problem::ApiJson(spec): super::problem::ApiJson<SceneSpec>,
+    super::problem::ApiJson(body): super::problem::ApiJson<serde_json::Value>,
 ) -> Result<axum::Json<super::views::Simulated>, Problem> {
+    let spec = scene_of(body)?;
     let options = query
         .map_err(|e| Problem::bad_request("picture", e.body_text()))?
         .0;

@@ -181,7 +181,13 @@ fn err(field: &str, reason: impl Into<String>) -> SceneError {
 }
 
 /// Checks that `value` is finite and within `[lo, hi]`.
-fn in_range(field: &str, value: Real, lo: Real, hi: Real, unit: &str) -> Result<Real, SceneError> {
+pub(super) fn in_range(
+    field: &str,
+    value: Real,
+    lo: Real,
+    hi: Real,
+    unit: &str,
+) -> Result<Real, SceneError> {
     if !value.is_finite() {
         return Err(err(field, format!("must be a finite number, got {value}")));
     }
@@ -194,7 +200,7 @@ fn in_range(field: &str, value: Real, lo: Real, hi: Real, unit: &str) -> Result<
     Ok(value)
 }
 
-fn positive(field: &str, value: Real, hi: Real, unit: &str) -> Result<Real, SceneError> {
+pub(super) fn positive(field: &str, value: Real, hi: Real, unit: &str) -> Result<Real, SceneError> {
     in_range(field, value, 0.0, hi, unit)?;
     if value <= 0.0 {
         return Err(err(field, format!("must be positive, got {value} {unit}")));
@@ -208,10 +214,10 @@ impl Scene {
         if spec.dimension != 2 {
             return Err(err(
                 "dimension",
-                format!(
-                    "{} is not supported yet; only 2D scenes run (3D is planned)",
-                    spec.dimension
-                ),
+                match spec.dimension {
+                    3 => "a 3D scene is checked by Scene3d::check (scene::parse_spec3d), and no method simulates it yet".to_string(),
+                    d => format!("{d} is not a dimension preshape knows: 2 (simulated) or 3 (checked, not simulated yet)"),
+                },
             ));
         }
         let tank = Tank {

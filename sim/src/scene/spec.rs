@@ -11,7 +11,8 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Clone, Serialize, Deserialize, JsonSchema, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct SceneSpec {
-    /// Spatial dimension; only `2` runs today (default 2). 3D scenes are planned.
+    /// Spatial dimension, default 2. A 3D scene (`"dimension": 3`) is a [`super::Scene3dSpec`]
+    /// (since 0.4.6), checked but not simulated yet.
     #[serde(default = "default_dimension")]
     pub dimension: u32,
     #[serde(default)]

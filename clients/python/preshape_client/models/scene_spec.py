@@ -24,7 +24,8 @@ class SceneSpec:
     """A whole scene file.
 
     Attributes:
-        dimension (int | Unset): Spatial dimension; only `2` runs today (default 2). 3D scenes are planned. Default: 2.
+        dimension (int | Unset): Spatial dimension, default 2. A 3D scene (`"dimension": 3`) is a `super::Scene3dSpec`
+            (since 0.4.6), checked but not simulated yet. Default: 2.
         duration_s (float | Unset): Longest simulated time (s), default 2.0. The run ends earlier at contact. Default:
             2.0.
         fluid (FluidSpec | Unset): The water.

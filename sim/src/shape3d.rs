@@ -1,0 +1,158 @@
+//! The 3D bodies' shapes as signed distances (negative inside): boxes, spheres and cylinders in
+//! their own frames, placed by a rigid pose (issue 34).
+
+use crate::units::{Mat3, Real, Vec3};
+
+/// A rigid pose: `to_world(p) = origin + rotation p`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Pose3d {
+    pub origin: Vec3,
+    pub rotation: Mat3,
+}
+
+impl Pose3d {
+    #[inline]
+    pub fn to_world(&self, local: Vec3) -> Vec3 {
+        self.origin + self.rotation * local
+    }
+
+    /// World point `p` in the frame (the rotation's inverse is its transpose).
+    #[inline]
+    pub fn to_local(&self, p: Vec3) -> Vec3 {
+        self.rotation.transpose() * (p - self.origin)
+    }
+}
+
+/// Signed distance to the box of half extents `half` about `center` (its own axes).
+pub fn box_sdf(p: Vec3, center: Vec3, half: Vec3) -> Real {
+    let q = (p - center).abs() - half;
+    q.max(Vec3::ZERO).length() + q.max_element().min(0.0)
+}
+
+/// A convex shape in its own frame, centred on its origin.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Shape3d {
+    /// Half extents along x, y, z.
+    Box {
+        half: Vec3,
+    },
+    Sphere {
+        radius: Real,
+    },
+    /// Along its own z: `radius` and half the length.
+    Cylinder {
+        radius: Real,
+        half_length: Real,
+    },
+}
+
+impl Shape3d {
+    /// Signed distance from the shape's own-frame point `p`.
+    pub fn sdf(&self, p: Vec3) -> Real {
+        match *self {
+            Shape3d::Box { half } => box_sdf(p, Vec3::ZERO, half),
+            Shape3d::Sphere { radius } => p.length() - radius,
+            Shape3d::Cylinder {
+                radius,
+                half_length,
+            } => {
+                let d = glam::DVec2::new(p.truncate().length() - radius, p.z.abs() - half_length);
+                d.max(glam::DVec2::ZERO).length() + d.max_element().min(0.0)
+            }
+        }
+    }
+
+    /// Half extents of the box around the shape in its own frame.
+    pub fn half_extents(&self) -> Vec3 {
+        match *self {
+            Shape3d::Box { half } => half,
+            Shape3d::Sphere { radius } => Vec3::splat(radius),
+            Shape3d::Cylinder {
+                radius,
+                half_length,
+            } => Vec3::new(radius, radius, half_length),
+        }
+    }
+
+    /// The corners of that box, in the shape's frame.
+    pub fn bounding_corners(&self) -> [Vec3; 8] {
+        let h = self.half_extents();
+        std::array::from_fn(|k| {
+            let s = |bit: usize| if k >> bit & 1 == 1 { 1.0 } else { -1.0 };
+            Vec3::new(s(0) * h.x, s(1) * h.y, s(2) * h.z)
+        })
+    }
+
+    /// The smallest thickness of the shape (m).
+    pub fn thinnest(&self) -> Real {
+        2.0 * self.half_extents().min_element()
+    }
+}
+
+/// Points on the surface of the box of half extents `half` about `center`, about `step` apart
+/// (every face's grid of points, edges included), for measuring gaps.
+pub fn box_surface_points(center: Vec3, half: Vec3, step: Real) -> Vec<Vec3> {
+    let mut out = Vec::new();
+    for axis in 0..3 {
+        let (u, v) = ((axis + 1) % 3, (axis + 2) % 3);
+        let count = |a: usize| ((2.0 * half[a] / step).ceil() as usize).max(1);
+        let (nu, nv) = (count(u), count(v));
+        for side in [-1.0, 1.0] {
+            for a in 0..=nu {
+                for b in 0..=nv {
+                    let mut p = Vec3::ZERO;
+                    p[axis] = side * half[axis];
+                    p[u] = -half[u] + 2.0 * half[u] * a as Real / nu as Real;
+                    p[v] = -half[v] + 2.0 * half[v] * b as Real / nv as Real;
+                    out.push(center + p);
+                }
+            }
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::units::rotation_rpy;
+
+    #[test]
+    fn distances_are_exact_on_the_axes_and_zero_on_the_surface() {
+        let b = Shape3d::Box {
+            half: Vec3::new(0.1, 0.2, 0.3),
+        };
+        assert!((b.sdf(Vec3::new(0.3, 0.0, 0.0)) - 0.2).abs() < 1e-15);
+        assert!((b.sdf(Vec3::ZERO) + 0.1).abs() < 1e-15);
+        // Outside a corner: the distance to the corner.
+        let c = Vec3::new(0.1, 0.2, 0.3);
+        assert!((b.sdf(c + Vec3::splat(0.01)) - 0.01 * 3f64.sqrt()).abs() < 1e-12);
+        let s = Shape3d::Sphere { radius: 0.1 };
+        assert!((s.sdf(Vec3::new(0.0, 0.3, 0.0)) - 0.2).abs() < 1e-15);
+        let cy = Shape3d::Cylinder {
+            radius: 0.1,
+            half_length: 0.2,
+        };
+        assert!((cy.sdf(Vec3::new(0.0, 0.0, 0.25)) - 0.05).abs() < 1e-15);
+        assert!((cy.sdf(Vec3::new(0.15, 0.0, 0.0)) - 0.05).abs() < 1e-15);
+        assert!((cy.sdf(Vec3::ZERO) + 0.1).abs() < 1e-15);
+        for p in box_surface_points(Vec3::ZERO, Vec3::new(0.1, 0.2, 0.3), 0.02) {
+            assert!(b.sdf(p).abs() < 1e-12, "{p}");
+        }
+    }
+
+    #[test]
+    fn a_pose_maps_there_and_back_and_rpy_turns_about_fixed_axes() {
+        let pose = Pose3d {
+            origin: Vec3::new(0.1, 0.2, 0.3),
+            rotation: rotation_rpy([0.3, -0.7, 1.9]),
+        };
+        let p = Vec3::new(-0.4, 0.5, 0.25);
+        assert!((pose.to_world(pose.to_local(p)) - p).length() < 1e-15);
+        // A yaw of 90 degrees turns x into y; a pitch of 90 degrees turns x into -z.
+        let yaw = rotation_rpy([0.0, 0.0, std::f64::consts::FRAC_PI_2]);
+        assert!((yaw * Vec3::X - Vec3::Y).length() < 1e-15);
+        let pitch = rotation_rpy([0.0, std::f64::consts::FRAC_PI_2, 0.0]);
+        assert!((pitch * Vec3::X + Vec3::Z).length() < 1e-15);
+    }
+}
