@@ -186,6 +186,70 @@ fn bad_scene_fails_naming_the_field() {
     assert!(out.stdout.is_empty());
 }
 
+/// `preshape scene` (since 0.4.6) checks a scene without running it: a 3D scene's summary and
+/// its bodies as VTK surfaces, the 2D example's summary, and a bad 3D scene's field; and
+/// `simulate` refuses a 3D scene naming `dimension` after saying what it is.
+#[test]
+fn scene_checks_2d_and_3d_scenes_without_running_them() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let pinch = root.join("examples/scenes/cube_pinch_3d.json");
+    let out = preshape()
+        .args(["scene", "--frames", "2", "--scene"])
+        .arg(&pinch)
+        .arg("--out")
+        .arg(dir.path())
+        .output()
+        .expect("runs");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
+    assert_eq!(v["dimension"], 3);
+    assert_eq!(v["simulated"], false);
+    assert_eq!(
+        v["hand"]["fingers"],
+        serde_json::json!(["index", "middle", "thumb"])
+    );
+    let contact = v["predicted_contact_s"].as_f64().expect("contact");
+    assert!(contact > 0.0 && contact < 1.0, "{v}");
+    assert!(v["gap_start_m"].as_f64().expect("gap") > 0.02, "{v}");
+    for k in 0..2 {
+        let vtk = std::fs::read_to_string(dir.path().join(format!("bodies_{k:04}.vtk")))
+            .expect("frame written");
+        assert!(vtk.starts_with("# vtk DataFile Version 3.0"));
+        assert!(vtk.contains("POLYGONS 48 240"), "six faces of eight boxes");
+    }
+    let out = preshape().arg("scene").output().expect("runs");
+    assert!(out.status.success());
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
+    assert_eq!(
+        (v["dimension"].as_u64(), v["method"].as_str()),
+        (Some(2), Some("grid"))
+    );
+    let bad = root.join("tests/scenes/bad/thin_finger_3d.json");
+    let out = preshape()
+        .args(["scene", "--scene"])
+        .arg(&bad)
+        .output()
+        .expect("runs");
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("hand.fingers[0].thickness"));
+    let out = preshape()
+        .args(["simulate", "--scene"])
+        .arg(&pinch)
+        .output()
+        .expect("runs");
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("dimension") && err.contains("3 fingers"),
+        "{err}"
+    );
+}
+
 #[test]
 fn bad_flag_fails_naming_the_flag() {
     let out = preshape()

@@ -10,6 +10,7 @@ mod evaluate;
 mod generate;
 mod loopback;
 mod openapi;
+mod scene;
 mod serve;
 mod simulate;
 mod study;
@@ -33,6 +34,9 @@ struct Cli {
 enum Command {
     /// Simulate a scene and print its result JSON (the example scene when no scene is given).
     Simulate(simulate::Args),
+    /// Check a 2D or 3D scene without running it: what it is, or the field at fault; a 3D
+    /// scene's bodies as ParaView surfaces with --out.
+    Scene(scene::Args),
     /// Generate a dataset of simulated samples for one inverse map.
     Generate(generate::Args),
     /// Merge, inspect or export datasets.
@@ -65,6 +69,7 @@ pub fn main() -> ExitCode {
     let cli = Cli::parse();
     let r = match cli.command {
         Command::Simulate(a) => simulate::run(a),
+        Command::Scene(a) => scene::run(a),
         Command::Bench(a) => bench::run(a),
         Command::Study(s) => study::run(s),
         Command::Generate(a) => generate::run(a),
