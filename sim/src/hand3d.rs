@@ -217,15 +217,39 @@ impl Hand3d {
         }
     }
 
-    /// The signed distance from the tank point `p` to the hand in `state` (the bars'; the
-    /// hinges' wedges are not filled in 3D yet).
+    /// The signed distance from the tank point `p` to the hand in `state`: its bars and the
+    /// hinge fillets that close the wedge a bent joint opens on a finger's outer side.
     pub fn sdf(&self, state: &Hand3dState, p: Vec3) -> Real {
-        self.bars()
+        let bars = self
+            .bars()
             .into_iter()
             .map(|(finger, link, c, h)| {
                 box_sdf(Self::link_of(state, finger, link).pose.to_local(p), c, h)
             })
-            .fold(Real::INFINITY, Real::min)
+            .fold(Real::INFINITY, Real::min);
+        (0..self.fingers.len())
+            .flat_map(|k| [0, 1].map(|link| self.fillet_sdf(state, k, link, p)))
+            .fold(bars, Real::min)
+    }
+
+    /// The fillet at finger `k`'s joint `link` (0 its base, 1 between its links), as the 2D
+    /// hand's ([`crate::hand::Hand::fillet_sdf`]) extruded across the finger's plane by its
+    /// thickness: the part of the cylinder of radius `thickness` about the joint's axis on the
+    /// outer side of the link's line and of the link before it (at the base: in front of the
+    /// palm). A signed distance exact outside the cylinder's round face, a bound elsewhere.
+    pub fn fillet_sdf(&self, state: &Hand3dState, k: usize, link: usize, p: Vec3) -> Real {
+        let f = &self.fingers[k];
+        let side = f.outer_side();
+        let own = state.fingers[k][link].pose.to_local(p);
+        let disc = own.truncate().length() - f.thickness;
+        let behind_own = -side * own.y;
+        let beside_other = if link == 0 {
+            -(state.palm.pose.to_local(p).x - f.base.x)
+        } else {
+            -side * state.fingers[k][0].pose.to_local(p).y
+        };
+        let across = own.z.abs() - 0.5 * f.thickness;
+        disc.max(behind_own).max(beside_other).max(across)
     }
 
     /// Points on every bar's surface about `step` apart, as `(bar index, local point)`, to
@@ -372,6 +396,38 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// In the palm's plane a planar 3D hand is the 2D hand: the same signed distance at every
+    /// point outside it, fillets included, and inside it wherever the 2D hand is.
+    #[test]
+    fn a_planar_3d_hand_has_the_2d_hands_shape_in_its_plane() {
+        let spec = crate::scene::parse_spec(crate::scene::EXAMPLE_SCENE_JSON).expect("example");
+        let scene = crate::Scene::check(&spec).expect("checks");
+        let h2 = scene.hand.as_ref().expect("hand");
+        let h3 = planar(h2);
+        let (mut outside, mut inside) = (0, 0);
+        for t in [0.0, 0.1, 0.3] {
+            let (links, state) = (h2.links_at(t), h3.state_at(t));
+            for a in 0..120 {
+                for b in 0..120 {
+                    let p = glam::DVec2::new(
+                        0.3 + 0.4 * a as Real / 119.0,
+                        0.3 + 0.45 * b as Real / 119.0,
+                    );
+                    let d2 = crate::hand::hand_sdf(h2, &links, p);
+                    let d3 = h3.sdf(&state, p.extend(0.0));
+                    if d2 > 0.0 {
+                        outside += 1;
+                        assert!((d2 - d3).abs() < 1e-12, "t {t} at {p}: 2D {d2}, 3D {d3}");
+                    } else {
+                        inside += 1;
+                        assert!(d3 <= 1e-12, "t {t} at {p}: 2D {d2}, 3D {d3}");
+                    }
+                }
+            }
+        }
+        assert!(inside > 100 && outside > 1000, "{inside} {outside}");
     }
 
     /// Velocities and accelerations are the time derivatives of the positions, for fingers in
