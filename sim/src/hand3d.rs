@@ -210,7 +210,7 @@ impl Hand3d {
     }
 
     /// The link that carries a bar at an instant.
-    fn link_of<'a>(state: &'a Hand3dState, finger: Option<usize>, link: usize) -> &'a Link3d {
+    fn link_of(state: &Hand3dState, finger: Option<usize>, link: usize) -> &Link3d {
         match finger {
             None => &state.palm,
             Some(k) => &state.fingers[k][link],

@@ -545,7 +545,8 @@ mod tests {
     #[test]
     fn bad_3d_scenes_name_their_field() {
         let base = example("cube_pinch_3d.json");
-        let cases: Vec<(&str, Box<dyn Fn(&mut Scene3dSpec)>)> = vec![
+        type Change = Box<dyn Fn(&mut Scene3dSpec)>;
+        let cases: Vec<(&str, Change)> = vec![
             ("dimension", Box::new(|s| s.dimension = 2)),
             ("tank.depth", Box::new(|s| s.tank.depth = -1.0)),
             ("fluid.spacing", Box::new(|s| s.fluid.spacing = 0.0)),
@@ -553,51 +554,51 @@ mod tests {
             ("duration_s", Box::new(|s| s.duration_s = f64::NAN)),
             (
                 "object.radius",
-                Box::new(|s| s.object.as_mut().unwrap().radius = Some(0.1)),
+                Box::new(|s| s.object.as_mut().expect("object").radius = Some(0.1)),
             ),
             (
                 "object.radius",
                 Box::new(|s| {
-                    let o = s.object.as_mut().unwrap();
+                    let o = s.object.as_mut().expect("object");
                     o.shape = super::super::spec3d::Shape3dKind::Sphere;
                     o.size = None;
                 }),
             ),
             (
                 "object.size[2]",
-                Box::new(|s| s.object.as_mut().unwrap().size = Some([0.2, 0.2, 0.0])),
+                Box::new(|s| s.object.as_mut().expect("object").size = Some([0.2, 0.2, 0.0])),
             ),
             (
                 "object.center",
-                Box::new(|s| s.object.as_mut().unwrap().center = [0.05, 0.25, 0.3]),
+                Box::new(|s| s.object.as_mut().expect("object").center = [0.05, 0.25, 0.3]),
             ),
             (
                 "object.orientation_deg[1]",
-                Box::new(|s| s.object.as_mut().unwrap().orientation_deg[1] = f64::INFINITY),
+                Box::new(|s| s.object.as_mut().expect("object").orientation_deg[1] = f64::INFINITY),
             ),
             (
                 "object.density",
-                Box::new(|s| s.object.as_mut().unwrap().density = Some(900.0)),
+                Box::new(|s| s.object.as_mut().expect("object").density = Some(900.0)),
             ),
             (
                 "object.cells_per_edge",
-                Box::new(|s| s.object.as_mut().unwrap().cells_per_edge = 0),
+                Box::new(|s| s.object.as_mut().expect("object").cells_per_edge = 0),
             ),
             (
                 "hand.palm.position",
-                Box::new(|s| s.hand.as_mut().unwrap().palm.position = [0.3, 0.7, 0.3]),
+                Box::new(|s| s.hand.as_mut().expect("hand").palm.position = [0.3, 0.7, 0.3]),
             ),
             (
                 "hand.fingers",
                 Box::new(|s| {
-                    let h = s.hand.as_mut().unwrap();
+                    let h = s.hand.as_mut().expect("hand");
                     h.fingers = Some(builtin_fingers(super::super::spec3d::BuiltinHand::Pinch));
                 }),
             ),
             (
                 "hand.fingers",
                 Box::new(|s| {
-                    let h = s.hand.as_mut().unwrap();
+                    let h = s.hand.as_mut().expect("hand");
                     h.builtin = None;
                 }),
             ),
@@ -637,15 +638,15 @@ mod tests {
             // Fingers that start on the cube, and a palm whose fingers leave the tank.
             (
                 "hand",
-                Box::new(|s| s.hand.as_mut().unwrap().palm.position = [0.38, 0.45, 0.3]),
+                Box::new(|s| s.hand.as_mut().expect("hand").palm.position = [0.38, 0.45, 0.3]),
             ),
             (
                 "hand",
-                Box::new(|s| s.hand.as_mut().unwrap().palm.position = [0.3, 0.53, 0.55]),
+                Box::new(|s| s.hand.as_mut().expect("hand").palm.position = [0.3, 0.53, 0.55]),
             ),
             (
                 "hand.start_ramp_s",
-                Box::new(|s| s.hand.as_mut().unwrap().start_ramp_s = -0.1),
+                Box::new(|s| s.hand.as_mut().expect("hand").start_ramp_s = -0.1),
             ),
         ];
         for (field, mutate) in cases {

@@ -1,0 +1,410 @@
+//! The pressure Poisson equation `div(c grad phi) = b` on a box of cells in any dimension,
+//! written once over `D` (issue 34 item 2, after WaterLily.jl's kernels over
+//! `CartesianIndex{N}`): conjugate gradients preconditioned by one geometric multigrid V-cycle,
+//! as the 2D solver of this module's parent does. The same choices: cells coarsened 2 per axis
+//! by aggregation (an odd count keeps one fine cell in the last coarse one), each coarse face
+//! coefficient half the sum of the `2^(D-1)` fine faces it covers (the rediscretised operator),
+//! red-black Gauss-Seidel by the parity of the cell's index sum, red then black going down and
+//! black then red coming up (a symmetric preconditioner), the flexible (Polak-Ribiere) CG.
+//!
+//! Not yet used by the 2D grid. That solver keeps its colour-split single-precision V-cycle,
+//! tuned over many sessions (`docs/benchmarks.md`), until this one is as fast in 2D. This one
+//! computes in double precision on one thread, in a fixed order, so its results do not depend
+//! on the machine. It is tested against the 2D solver on the same coefficients, and in 3D.
+
+/// A level this small is solved by sweeps alone.
+const COARSEST_CELLS: usize = 64;
+/// Sweeps on the coarsest level, each way.
+const COARSEST_SWEEPS: usize = 10;
+
+/// Cell counts along each axis, x fastest in memory.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Cells<const D: usize> {
+    pub n: [usize; D],
+}
+
+impl<const D: usize> Cells<D> {
+    fn len(&self) -> usize {
+        self.n.iter().product()
+    }
+
+    /// Distance in memory between a cell and its neighbour along each axis.
+    pub fn strides(&self) -> [usize; D] {
+        let mut s = [1; D];
+        for a in 1..D {
+            s[a] = s[a - 1] * self.n[a - 1];
+        }
+        s
+    }
+
+    /// The index of cell `k` along each axis.
+    pub fn index(&self, mut k: usize) -> [usize; D] {
+        self.n.map(|n| {
+            let i = k % n;
+            k /= n;
+            i
+        })
+    }
+
+    /// The cell at index `i`.
+    pub fn cell(&self, i: [usize; D]) -> usize {
+        let s = self.strides();
+        (0..D).map(|a| i[a] * s[a]).sum()
+    }
+}
+
+/// One level: for each cell and axis, the coefficient of the face below it along that axis (0
+/// at the box's lower wall); the face above a cell is its upper neighbour's lower face (0 at
+/// the upper wall).
+#[derive(Debug, Clone)]
+struct Level<const D: usize> {
+    cells: Cells<D>,
+    lower: [Vec<f64>; D],
+    diag: Vec<f64>,
+    /// Cells of colour 0 and 1.
+    colour: [Vec<usize>; 2],
+}
+
+impl<const D: usize> Level<D> {
+    fn new(cells: Cells<D>, lower: [Vec<f64>; D]) -> Level<D> {
+        let (n, s) = (cells.len(), cells.strides());
+        let mut diag = vec![0.0; n];
+        let mut colour = [Vec::new(), Vec::new()];
+        for (k, d) in diag.iter_mut().enumerate() {
+            let i = cells.index(k);
+            for a in 0..D {
+                *d += lower[a][k];
+                if i[a] + 1 < cells.n[a] {
+                    *d += lower[a][k + s[a]];
+                }
+            }
+            colour[i.iter().sum::<usize>() % 2].push(k);
+        }
+        Level {
+            cells,
+            lower,
+            diag,
+            colour,
+        }
+    }
+
+    /// `sum over neighbours of c x_neighbour` at cell `k`.
+    #[inline]
+    fn neighbours(&self, x: &[f64], k: usize, i: &[usize; D], s: &[usize; D]) -> f64 {
+        let mut sum = 0.0;
+        for a in 0..D {
+            if i[a] > 0 {
+                sum += self.lower[a][k] * x[k - s[a]];
+            }
+            if i[a] + 1 < self.cells.n[a] {
+                sum += self.lower[a][k + s[a]] * x[k + s[a]];
+            }
+        }
+        sum
+    }
+
+    fn apply(&self, x: &[f64], y: &mut [f64]) {
+        let s = self.cells.strides();
+        for (k, out) in y.iter_mut().enumerate() {
+            let i = self.cells.index(k);
+            *out = self.diag[k] * x[k] - self.neighbours(x, k, &i, &s);
+        }
+    }
+
+    /// One Gauss-Seidel sweep over the cells of colour `c` (each reads only the other colour).
+    fn sweep(&self, x: &mut [f64], b: &[f64], c: usize) {
+        let s = self.cells.strides();
+        for &k in &self.colour[c] {
+            if self.diag[k] > 0.0 {
+                let i = self.cells.index(k);
+                x[k] = (b[k] + self.neighbours(x, k, &i, &s)) / self.diag[k];
+            }
+        }
+    }
+
+    /// The coarse cells (`ceil(n / 2)` per axis) and, for a fine cell, its coarse cell.
+    fn coarse_cells(&self) -> Cells<D> {
+        Cells {
+            n: self.cells.n.map(|n| n.div_ceil(2)),
+        }
+    }
+
+    fn coarse_of(&self, coarse: &Cells<D>, k: usize) -> usize {
+        coarse.cell(self.cells.index(k).map(|i| i / 2))
+    }
+
+    /// The next coarser level, or `None` when this one is the coarsest.
+    fn coarsen(&self) -> Option<Level<D>> {
+        if self.cells.len() <= COARSEST_CELLS || self.cells.n.iter().any(|n| *n < 4) {
+            return None;
+        }
+        let coarse = self.coarse_cells();
+        let mut lower: [Vec<f64>; D] = std::array::from_fn(|_| vec![0.0; coarse.len()]);
+        for k in 0..self.cells.len() {
+            let i = self.cells.index(k);
+            let kc = self.coarse_of(&coarse, k);
+            for a in 0..D {
+                // The fine faces at even positions along `a` are the coarse cell's lower face.
+                if i[a].is_multiple_of(2) {
+                    lower[a][kc] += 0.5 * self.lower[a][k];
+                }
+            }
+        }
+        Some(Level::new(coarse, lower))
+    }
+}
+
+/// The hierarchy for one set of face coefficients.
+#[derive(Debug, Clone)]
+pub struct Poisson<const D: usize> {
+    levels: Vec<Level<D>>,
+}
+
+/// How a solve went.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Solve {
+    pub iterations: usize,
+    /// Final `|b - A x| / |b|`.
+    pub relative_residual: f64,
+    pub converged: bool,
+}
+
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+impl<const D: usize> Poisson<D> {
+    /// The hierarchy from the finest level's lower-face coefficients per axis (already scaled
+    /// by face area over distance; 0 on the box's lower walls, which are not read).
+    pub fn new(cells: Cells<D>, mut lower: [Vec<f64>; D]) -> Poisson<D> {
+        for (a, c) in lower.iter_mut().enumerate() {
+            assert_eq!(c.len(), cells.len(), "axis {a}: one lower face per cell");
+            let stride = cells.strides()[a];
+            for (k, v) in c.iter_mut().enumerate() {
+                if (k / stride).is_multiple_of(cells.n[a]) {
+                    *v = 0.0;
+                }
+            }
+        }
+        let mut levels = vec![Level::new(cells, lower)];
+        while let Some(c) = levels.last().and_then(Level::coarsen) {
+            levels.push(c);
+        }
+        Poisson { levels }
+    }
+
+    /// Levels of the hierarchy, finest first.
+    pub fn depth(&self) -> usize {
+        self.levels.len()
+    }
+
+    /// `y = A x` on the finest level (`A = -div(c grad)`, positive semi-definite).
+    pub fn apply(&self, x: &[f64], y: &mut [f64]) {
+        self.levels[0].apply(x, y);
+    }
+
+    /// One V-cycle from zero for `A z = r` on `levels[0]`.
+    fn v_cycle(levels: &[Level<D>], r: &[f64], z: &mut [f64]) {
+        let l = &levels[0];
+        z.fill(0.0);
+        let Some(c) = levels.get(1) else {
+            for _ in 0..COARSEST_SWEEPS {
+                l.sweep(z, r, 0);
+                l.sweep(z, r, 1);
+            }
+            for _ in 0..COARSEST_SWEEPS {
+                l.sweep(z, r, 1);
+                l.sweep(z, r, 0);
+            }
+            return;
+        };
+        l.sweep(z, r, 0);
+        l.sweep(z, r, 1);
+        let mut res = vec![0.0; r.len()];
+        l.apply(z, &mut res);
+        let mut rc = vec![0.0; c.cells.len()];
+        for k in 0..r.len() {
+            rc[l.coarse_of(&c.cells, k)] += r[k] - res[k];
+        }
+        let mut ec = vec![0.0; c.cells.len()];
+        Self::v_cycle(&levels[1..], &rc, &mut ec);
+        for (k, zk) in z.iter_mut().enumerate() {
+            *zk += ec[l.coarse_of(&c.cells, k)];
+        }
+        l.sweep(z, r, 1);
+        l.sweep(z, r, 0);
+    }
+
+    /// Solves `A x = b` from the start `x` to `|r| <= tol |b|` or `max_iterations`. `b` is made
+    /// compatible first (its mean over the active cells removed), and `x` comes back with zero
+    /// mean over them.
+    pub fn solve(&self, b: &mut [f64], x: &mut [f64], tol: f64, max_iterations: usize) -> Solve {
+        let l = &self.levels[0];
+        let active: Vec<bool> = l.diag.iter().map(|d| *d > 0.0).collect();
+        let count = active.iter().filter(|a| **a).count().max(1) as f64;
+        let remove_mean = |v: &mut [f64]| {
+            let mean = v.iter().zip(&active).filter(|(_, a)| **a).map(|(x, _)| *x).sum::<f64>()
+                / count;
+            v.iter_mut()
+                .zip(&active)
+                .for_each(|(x, a)| *x = if *a { *x - mean } else { 0.0 });
+        };
+        remove_mean(b);
+        let b_norm = dot(b, b).sqrt();
+        let mut report = Solve::default();
+        if b_norm == 0.0 {
+            x.fill(0.0);
+            report.converged = true;
+            return report;
+        }
+        let n = b.len();
+        let mut r = vec![0.0; n];
+        self.apply(x, &mut r);
+        r.iter_mut().zip(b.iter()).for_each(|(r, b)| *r = b - *r);
+        let mut z = vec![0.0; n];
+        Self::v_cycle(&self.levels, &r, &mut z);
+        let mut p = z.clone();
+        let mut rz = dot(&r, &z);
+        let mut ap = vec![0.0; n];
+        for it in 1..=max_iterations {
+            report.relative_residual = dot(&r, &r).sqrt() / b_norm;
+            if report.relative_residual <= tol {
+                report.converged = true;
+                break;
+            }
+            report.iterations = it;
+            self.apply(&p, &mut ap);
+            let pap = dot(&p, &ap);
+            if pap <= 0.0 || !pap.is_finite() {
+                break;
+            }
+            let alpha = rz / pap;
+            x.iter_mut().zip(&p).for_each(|(x, p)| *x += alpha * p);
+            r.iter_mut().zip(&ap).for_each(|(r, a)| *r -= alpha * a);
+            Self::v_cycle(&self.levels, &r, &mut z);
+            let rz_new = dot(&r, &z);
+            let beta = -alpha * dot(&z, &ap) / rz;
+            rz = rz_new;
+            p.iter_mut().zip(&z).for_each(|(p, z)| *p = z + beta * *p);
+        }
+        if !report.converged {
+            report.relative_residual = dot(&r, &r).sqrt() / b_norm;
+            report.converged = report.relative_residual <= tol;
+        }
+        remove_mean(x);
+        report
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Face coefficients of a box of cells with a body inside: 1 in the water, `inside` within
+    /// radius `radius` (in cells) of the middle.
+    fn with_body<const D: usize>(cells: Cells<D>, radius: f64, inside: f64) -> [Vec<f64>; D] {
+        std::array::from_fn(|a| {
+            (0..cells.len())
+                .map(|k| {
+                    let i = cells.index(k);
+                    // The face below cell `i` along `a`, at i[a] - 1/2.
+                    let r2: f64 = (0..D)
+                        .map(|b| {
+                            let x = i[b] as f64 + if b == a { 0.0 } else { 0.5 };
+                            (x - 0.5 * cells.n[b] as f64).powi(2)
+                        })
+                        .sum();
+                    if r2.sqrt() < radius {
+                        inside
+                    } else {
+                        1.0
+                    }
+                })
+                .collect()
+        })
+    }
+
+    /// `b = A x_true` for a smooth `x_true`; the solve recovers `x_true` (less its mean).
+    fn recovers<const D: usize>(n: [usize; D], radius: f64, inside: f64) -> Solve {
+        let cells = Cells { n };
+        let p = Poisson::new(cells, with_body(cells, radius, inside));
+        let truth: Vec<f64> = (0..cells.len())
+            .map(|k| {
+                let i = cells.index(k);
+                (0..D)
+                    .map(|a| (std::f64::consts::PI * (i[a] as f64 + 0.5) / n[a] as f64 * (a + 1) as f64).cos())
+                    .sum()
+            })
+            .collect();
+        let mut b = vec![0.0; cells.len()];
+        p.apply(&truth, &mut b);
+        let mut x = vec![0.0; cells.len()];
+        let report = p.solve(&mut b, &mut x, 1e-10, 200);
+        assert!(report.converged, "{n:?}: {report:?}");
+        let mean = truth.iter().sum::<f64>() / truth.len() as f64;
+        let worst = x
+            .iter()
+            .zip(&truth)
+            .map(|(x, t)| (x - (t - mean)).abs())
+            .fold(0.0, f64::max);
+        assert!(worst < 1e-6, "{n:?}: worst {worst}");
+        report
+    }
+
+    /// In 2D and in 3D, with and without a body a thousand times less permeable than the
+    /// water (the solids' coefficients), the solve recovers a known field, and the iterations
+    /// stay few as the grid is refined (the multigrid's point).
+    #[test]
+    fn solves_in_two_and_three_dimensions_in_iterations_that_do_not_grow() {
+        let levels = Poisson::new(Cells { n: [128, 128] }, with_body(Cells { n: [128, 128] }, 0.0, 1.0));
+        assert_eq!(levels.depth(), 5, "128, 64, 32, 16 and 8 cells a side");
+        let plain2 = [recovers([32, 32], 0.0, 1.0), recovers([128, 128], 0.0, 1.0)];
+        let body2 = [recovers([32, 32], 8.0, 1e-3), recovers([128, 128], 32.0, 1e-3)];
+        let plain3 = [recovers([16, 16, 16], 0.0, 1.0), recovers([32, 32, 32], 0.0, 1.0)];
+        let body3 = [recovers([16, 16, 16], 4.0, 1e-3), recovers([32, 32, 32], 8.0, 1e-3)];
+        // Odd counts and unequal sides coarsen too.
+        recovers([37, 23], 5.0, 1e-3);
+        recovers([19, 12, 27], 4.0, 1e-3);
+        for (what, pair) in [("2D", plain2), ("2D body", body2), ("3D", plain3), ("3D body", body3)] {
+            println!("{what}: {} and {} iterations", pair[0].iterations, pair[1].iterations);
+            assert!(pair[1].iterations <= pair[0].iterations + 6, "{what}: {pair:?}");
+            assert!(pair[1].iterations <= 40, "{what}: {pair:?}");
+        }
+    }
+
+    /// On the same 2D coefficients, this solver and the 2D grid's give the same field to the
+    /// solves' tolerance.
+    #[test]
+    fn agrees_with_the_2d_solver_on_its_coefficients() {
+        let (nx, ny) = (48, 40);
+        let cells = Cells { n: [nx, ny] };
+        let lower = with_body(cells, 9.0, 1e-3);
+        // The 2D solver's faces: x faces (nx + 1) x ny, y faces nx x (ny + 1), walls 0.
+        let mut cx = vec![0.0; (nx + 1) * ny];
+        let mut cy = vec![0.0; nx * (ny + 1)];
+        for j in 0..ny {
+            for i in 1..nx {
+                cx[j * (nx + 1) + i] = lower[0][cells.cell([i, j])];
+            }
+        }
+        for j in 1..ny {
+            for i in 0..nx {
+                cy[j * nx + i] = lower[1][cells.cell([i, j])];
+            }
+        }
+        let mut old = super::super::Poisson::new(nx, ny, (false, false), cx, cy);
+        let new = Poisson::new(cells, lower);
+        let rhs: Vec<f64> = (0..nx * ny)
+            .map(|k| ((k * 7919) % 101) as f64 / 101.0 - 0.5)
+            .collect();
+        let (mut b1, mut b2) = (rhs.clone(), rhs);
+        let (mut x1, mut x2) = (vec![0.0; nx * ny], vec![0.0; nx * ny]);
+        let r1 = old.solve(&mut b1, &mut x1, 1e-10, 500);
+        let r2 = new.solve(&mut b2, &mut x2, 1e-10, 500);
+        assert!(r1.converged && r2.converged, "{r1:?} {r2:?}");
+        let scale = x1.iter().map(|v| v.abs()).fold(0.0, f64::max);
+        let worst = x1.iter().zip(&x2).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+        assert!(worst <= 1e-7 * scale, "worst {worst} of {scale}");
+        println!("iterations: 2D solver {}, any-dimension {}", r1.iterations, r2.iterations);
+    }
+}
