@@ -50,6 +50,7 @@ macro_rules! internal_modules {
 internal_modules!(geometry, grid, sph, summary);
 
 pub use error::{Instability, SceneError, SimError};
+pub use grid::poisson::timing::{pressure_solves, SolveTiming};
 pub use grid::GridSimulation;
 pub use result::SimResult;
 pub use run::{run_spec, start};

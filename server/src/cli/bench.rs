@@ -39,6 +39,9 @@ enum What {
     Effects(super::bench_effects::Args),
     /// SPH throughput and its stages on a 2D dam break (20,000 fluid particles).
     Sph(super::bench_sph::Args),
+    /// The pressure solvers on one system: the 2D grid's and the one over the dimension, in 2D
+    /// and 3D.
+    Poisson(super::bench_poisson::Args),
 }
 
 pub fn run(a: Args) -> Result<()> {
@@ -47,6 +50,7 @@ pub fn run(a: Args) -> Result<()> {
         Some(What::Service(s)) => return super::bench_service::run(s),
         Some(What::Effects(e)) => return super::bench_effects::run(e),
         Some(What::Sph(s)) => return super::bench_sph::run(s),
+        Some(What::Poisson(p)) => return super::bench_poisson::run(p),
         None => {}
     }
     let threads = rayon::current_num_threads();

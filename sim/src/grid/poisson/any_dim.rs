@@ -7,7 +7,7 @@
 //! red-black Gauss-Seidel by the parity of the cell's index sum, red then black going down and
 //! black then red coming up (a symmetric preconditioner), the flexible (Polak-Ribiere) CG.
 //!
-//! Not yet used by the 2D grid. That solver keeps its colour-split single-precision V-cycle,
+//! Not yet used by the 2D grid (`preshape bench poisson` times the two side by side). That solver keeps its colour-split single-precision V-cycle,
 //! tuned over many sessions (`docs/benchmarks.md`), until this one is as fast in 2D. This one
 //! computes in double precision on one thread, in a fixed order, so its results do not depend
 //! on the machine. It is tested against the 2D solver on the same coefficients, and in 3D.
@@ -61,42 +61,86 @@ struct Level<const D: usize> {
     cells: Cells<D>,
     lower: [Vec<f64>; D],
     diag: Vec<f64>,
-    /// Cells of colour 0 and 1.
-    colour: [Vec<usize>; 2],
+}
+
+/// One row of cells along x: its first cell, whether it has neighbours below and above along
+/// each axis (index 0, x, unused: a row's own ends), and the parity of its index sum.
+struct Row<const D: usize> {
+    start: usize,
+    /// The row's index along each axis (0 along x).
+    index: [usize; D],
+    below: [bool; D],
+    above: [bool; D],
+    parity: usize,
 }
 
 impl<const D: usize> Level<D> {
     fn new(cells: Cells<D>, lower: [Vec<f64>; D]) -> Level<D> {
-        let (n, s) = (cells.len(), cells.strides());
-        let mut diag = vec![0.0; n];
-        let mut colour = [Vec::new(), Vec::new()];
-        for (k, d) in diag.iter_mut().enumerate() {
-            let i = cells.index(k);
-            for a in 0..D {
-                *d += lower[a][k];
-                if i[a] + 1 < cells.n[a] {
-                    *d += lower[a][k + s[a]];
-                }
-            }
-            colour[i.iter().sum::<usize>() % 2].push(k);
-        }
-        Level {
+        let mut level = Level {
             cells,
             lower,
-            diag,
-            colour,
+            diag: vec![0.0; cells.len()],
+        };
+        let mut diag = vec![0.0; cells.len()];
+        let (s, nx) = (cells.strides(), cells.n[0]);
+        level.for_each_row(|row| {
+            for i in 0..nx {
+                let k = row.start + i;
+                let mut d = level.lower[0][k];
+                if i + 1 < nx {
+                    d += level.lower[0][k + 1];
+                }
+                for a in 1..D {
+                    d += level.lower[a][k];
+                    if row.above[a] {
+                        d += level.lower[a][k + s[a]];
+                    }
+                }
+                diag[k] = d;
+            }
+        });
+        level.diag = diag;
+        level
+    }
+
+    /// Calls `f` for every row along x, in memory order.
+    fn for_each_row(&self, mut f: impl FnMut(&Row<D>)) {
+        let n = self.cells.n;
+        let rows: usize = n[1..].iter().product();
+        let mut r = [0usize; D];
+        for q in 0..rows {
+            let mut rest = q;
+            for a in 1..D {
+                r[a] = rest % n[a];
+                rest /= n[a];
+            }
+            let row = Row {
+                start: q * n[0],
+                index: r,
+                below: std::array::from_fn(|a| a > 0 && r[a] > 0),
+                above: std::array::from_fn(|a| a > 0 && r[a] + 1 < n[a]),
+                parity: r[1..].iter().sum::<usize>() % 2,
+            };
+            f(&row);
         }
     }
 
-    /// `sum over neighbours of c x_neighbour` at cell `k`.
+    /// `sum over neighbours of c x_neighbour` at cell `k`, column `i` of `row`.
     #[inline]
-    fn neighbours(&self, x: &[f64], k: usize, i: &[usize; D], s: &[usize; D]) -> f64 {
+    fn neighbours(&self, x: &[f64], row: &Row<D>, i: usize, s: &[usize; D]) -> f64 {
+        let k = row.start + i;
         let mut sum = 0.0;
-        for a in 0..D {
-            if i[a] > 0 {
+        if i > 0 {
+            sum += self.lower[0][k] * x[k - 1];
+        }
+        if i + 1 < self.cells.n[0] {
+            sum += self.lower[0][k + 1] * x[k + 1];
+        }
+        for a in 1..D {
+            if row.below[a] {
                 sum += self.lower[a][k] * x[k - s[a]];
             }
-            if i[a] + 1 < self.cells.n[a] {
+            if row.above[a] {
                 sum += self.lower[a][k + s[a]] * x[k + s[a]];
             }
         }
@@ -104,22 +148,26 @@ impl<const D: usize> Level<D> {
     }
 
     fn apply(&self, x: &[f64], y: &mut [f64]) {
-        let s = self.cells.strides();
-        for (k, out) in y.iter_mut().enumerate() {
-            let i = self.cells.index(k);
-            *out = self.diag[k] * x[k] - self.neighbours(x, k, &i, &s);
-        }
+        let (s, nx) = (self.cells.strides(), self.cells.n[0]);
+        self.for_each_row(|row| {
+            for i in 0..nx {
+                let k = row.start + i;
+                y[k] = self.diag[k] * x[k] - self.neighbours(x, row, i, &s);
+            }
+        });
     }
 
     /// One Gauss-Seidel sweep over the cells of colour `c` (each reads only the other colour).
     fn sweep(&self, x: &mut [f64], b: &[f64], c: usize) {
-        let s = self.cells.strides();
-        for &k in &self.colour[c] {
-            if self.diag[k] > 0.0 {
-                let i = self.cells.index(k);
-                x[k] = (b[k] + self.neighbours(x, k, &i, &s)) / self.diag[k];
+        let (s, nx) = (self.cells.strides(), self.cells.n[0]);
+        self.for_each_row(|row| {
+            for i in ((c + row.parity) % 2..nx).step_by(2) {
+                let k = row.start + i;
+                if self.diag[k] > 0.0 {
+                    x[k] = (b[k] + self.neighbours(x, row, i, &s)) / self.diag[k];
+                }
             }
-        }
+        });
     }
 
     /// The coarse cells (`ceil(n / 2)` per axis) and, for a fine cell, its coarse cell.
@@ -129,8 +177,27 @@ impl<const D: usize> Level<D> {
         }
     }
 
-    fn coarse_of(&self, coarse: &Cells<D>, k: usize) -> usize {
-        coarse.cell(self.cells.index(k).map(|i| i / 2))
+    /// `rc[coarse cell] = sum of r over the fine cells it covers`.
+    fn restrict(&self, coarse: &Cells<D>, r: &[f64], rc: &mut [f64]) {
+        rc.fill(0.0);
+        let nx = self.cells.n[0];
+        self.for_each_row(|row| {
+            let base = coarse.cell(row.index.map(|i| i / 2));
+            for i in 0..nx {
+                rc[base + i / 2] += r[row.start + i];
+            }
+        });
+    }
+
+    /// `x[fine cell] += ec[its coarse cell]`.
+    fn prolong(&self, coarse: &Cells<D>, ec: &[f64], x: &mut [f64]) {
+        let nx = self.cells.n[0];
+        self.for_each_row(|row| {
+            let base = coarse.cell(row.index.map(|i| i / 2));
+            for i in 0..nx {
+                x[row.start + i] += ec[base + i / 2];
+            }
+        });
     }
 
     /// The next coarser level, or `None` when this one is the coarsest.
@@ -142,7 +209,7 @@ impl<const D: usize> Level<D> {
         let mut lower: [Vec<f64>; D] = std::array::from_fn(|_| vec![0.0; coarse.len()]);
         for k in 0..self.cells.len() {
             let i = self.cells.index(k);
-            let kc = self.coarse_of(&coarse, k);
+            let kc = coarse.cell(i.map(|i| i / 2));
             for a in 0..D {
                 // The fine faces at even positions along `a` are the coarse cell's lower face.
                 if i[a].is_multiple_of(2) {
@@ -154,10 +221,19 @@ impl<const D: usize> Level<D> {
     }
 }
 
-/// The hierarchy for one set of face coefficients.
+/// The hierarchy for one set of face coefficients, with each level's work vectors.
 #[derive(Debug, Clone)]
 pub struct Poisson<const D: usize> {
     levels: Vec<Level<D>>,
+    work: Vec<Work>,
+}
+
+/// A level's work vectors, allocated once: its correction, right-hand side and residual.
+#[derive(Debug, Clone)]
+struct Work {
+    z: Vec<f64>,
+    r: Vec<f64>,
+    residual: Vec<f64>,
 }
 
 /// How a solve went.
@@ -190,10 +266,19 @@ impl<const D: usize> Poisson<D> {
         while let Some(c) = levels.last().and_then(Level::coarsen) {
             levels.push(c);
         }
-        Poisson { levels }
+        let work = levels
+            .iter()
+            .map(|l| Work {
+                z: vec![0.0; l.cells.len()],
+                r: vec![0.0; l.cells.len()],
+                residual: vec![0.0; l.cells.len()],
+            })
+            .collect();
+        Poisson { levels, work }
     }
 
     /// Levels of the hierarchy, finest first.
+    #[cfg(test)]
     pub fn depth(&self) -> usize {
         self.levels.len()
     }
@@ -203,9 +288,14 @@ impl<const D: usize> Poisson<D> {
         self.levels[0].apply(x, y);
     }
 
-    /// One V-cycle from zero for `A z = r` on `levels[0]`.
-    fn v_cycle(levels: &[Level<D>], r: &[f64], z: &mut [f64]) {
+    /// One V-cycle from zero for `A z = r` on `levels[0]`, with `work[0].r` the right-hand side
+    /// and `work[0].z` the result.
+    fn v_cycle(levels: &[Level<D>], work: &mut [Work]) {
         let l = &levels[0];
+        let Some((w, deeper)) = work.split_first_mut() else {
+            return;
+        };
+        let (z, r) = (&mut w.z, &w.r);
         z.fill(0.0);
         let Some(c) = levels.get(1) else {
             for _ in 0..COARSEST_SWEEPS {
@@ -220,27 +310,27 @@ impl<const D: usize> Poisson<D> {
         };
         l.sweep(z, r, 0);
         l.sweep(z, r, 1);
-        let mut res = vec![0.0; r.len()];
-        l.apply(z, &mut res);
-        let mut rc = vec![0.0; c.cells.len()];
-        for k in 0..r.len() {
-            rc[l.coarse_of(&c.cells, k)] += r[k] - res[k];
-        }
-        let mut ec = vec![0.0; c.cells.len()];
-        Self::v_cycle(&levels[1..], &rc, &mut ec);
-        for (k, zk) in z.iter_mut().enumerate() {
-            *zk += ec[l.coarse_of(&c.cells, k)];
-        }
+        l.apply(z, &mut w.residual);
+        w.residual.iter_mut().zip(r).for_each(|(res, r)| *res = r - *res);
+        l.restrict(&c.cells, &w.residual, &mut deeper[0].r);
+        Self::v_cycle(&levels[1..], deeper);
+        l.prolong(&c.cells, &deeper[0].z, z);
         l.sweep(z, r, 1);
         l.sweep(z, r, 0);
+    }
+
+    /// `z = M r`: one V-cycle from zero.
+    fn precondition(&mut self, r: &[f64], z: &mut [f64]) {
+        self.work[0].r.copy_from_slice(r);
+        Self::v_cycle(&self.levels, &mut self.work);
+        z.copy_from_slice(&self.work[0].z);
     }
 
     /// Solves `A x = b` from the start `x` to `|r| <= tol |b|` or `max_iterations`. `b` is made
     /// compatible first (its mean over the active cells removed), and `x` comes back with zero
     /// mean over them.
-    pub fn solve(&self, b: &mut [f64], x: &mut [f64], tol: f64, max_iterations: usize) -> Solve {
-        let l = &self.levels[0];
-        let active: Vec<bool> = l.diag.iter().map(|d| *d > 0.0).collect();
+    pub fn solve(&mut self, b: &mut [f64], x: &mut [f64], tol: f64, max_iterations: usize) -> Solve {
+        let active: Vec<bool> = self.levels[0].diag.iter().map(|d| *d > 0.0).collect();
         let count = active.iter().filter(|a| **a).count().max(1) as f64;
         let remove_mean = |v: &mut [f64]| {
             let mean = v.iter().zip(&active).filter(|(_, a)| **a).map(|(x, _)| *x).sum::<f64>()
@@ -262,7 +352,7 @@ impl<const D: usize> Poisson<D> {
         self.apply(x, &mut r);
         r.iter_mut().zip(b.iter()).for_each(|(r, b)| *r = b - *r);
         let mut z = vec![0.0; n];
-        Self::v_cycle(&self.levels, &r, &mut z);
+        self.precondition(&r, &mut z);
         let mut p = z.clone();
         let mut rz = dot(&r, &z);
         let mut ap = vec![0.0; n];
@@ -281,7 +371,7 @@ impl<const D: usize> Poisson<D> {
             let alpha = rz / pap;
             x.iter_mut().zip(&p).for_each(|(x, p)| *x += alpha * p);
             r.iter_mut().zip(&ap).for_each(|(r, a)| *r -= alpha * a);
-            Self::v_cycle(&self.levels, &r, &mut z);
+            self.precondition(&r, &mut z);
             let rz_new = dot(&r, &z);
             let beta = -alpha * dot(&z, &ap) / rz;
             rz = rz_new;
@@ -327,7 +417,7 @@ mod tests {
     /// `b = A x_true` for a smooth `x_true`; the solve recovers `x_true` (less its mean).
     fn recovers<const D: usize>(n: [usize; D], radius: f64, inside: f64) -> Solve {
         let cells = Cells { n };
-        let p = Poisson::new(cells, with_body(cells, radius, inside));
+        let mut p = Poisson::new(cells, with_body(cells, radius, inside));
         let truth: Vec<f64> = (0..cells.len())
             .map(|k| {
                 let i = cells.index(k);
@@ -393,7 +483,7 @@ mod tests {
             }
         }
         let mut old = super::super::Poisson::new(nx, ny, (false, false), cx, cy);
-        let new = Poisson::new(cells, lower);
+        let mut new = Poisson::new(cells, lower);
         let rhs: Vec<f64> = (0..nx * ny)
             .map(|k| ((k * 7919) % 101) as f64 / 101.0 - 0.5)
             .collect();

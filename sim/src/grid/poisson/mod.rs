@@ -18,9 +18,9 @@
 //! and the dot products run in parallel on large levels but each value or fixed chunk is summed
 //! in a fixed order, so serial and parallel runs agree to the last bit.
 
-// Not used by the 2D grid yet (issue 34 item 2): only its tests call it so far.
-#[cfg_attr(not(test), allow(dead_code))]
+// Not used by the 2D grid yet (issue 34 item 2): its tests and `preshape bench poisson` call it.
 pub mod any_dim;
+pub mod timing;
 mod colours;
 
 use colours::{Colours, Four, Low, Split};
