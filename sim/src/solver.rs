@@ -70,7 +70,7 @@ impl dyn Solver + '_ {
         Ok(self.result(start.elapsed()))
     }
 
-    /// Like [`run`](Self::run), but asks `stop` before every step and ends with
+    /// Like `run`, but asks `stop` before every step and ends with
     /// [`SimError::Stopped`] when it gives a reason (a deadline passed, a job was cancelled).
     pub fn run_or_stop(
         &mut self,

@@ -37,7 +37,7 @@ pub struct Scene {
     pub duration: Real,
     /// The preset that set the resolution, if any.
     pub preset: Option<super::Preset>,
-    /// The numerical settings, checked (their ranges are those of [`check_numerics`]);
+    /// The numerical settings, checked (their ranges are those the scene check enforces);
     /// `numerics.method` is the method that runs, `sph` or `grid`, never `auto`.
     pub numerics: NumericsSpec,
     /// Why that method runs ([`SceneSpec::resolved_method`]), as `resolution.method_reason`
