@@ -97,6 +97,10 @@ impl Link3d {
     }
 }
 
+/// One solid bar of the hand: `(finger, or None for the palm; link 0 or 1; local box centre;
+/// half extents)`.
+pub type Bar = (Option<usize>, usize, Vec3, Vec3);
+
 /// The checked 3D hand.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Hand3d {
@@ -183,9 +187,14 @@ impl Hand3d {
     /// Each solid as `(finger or None for the palm, link 0 or 1, local box centre, half
     /// extents)`: the palm behind the wrist plane, each link lying on its outer side of its
     /// line and centred on the finger's plane.
-    pub fn bars(&self) -> Vec<(Option<usize>, usize, Vec3, Vec3)> {
+    pub fn bars(&self) -> Vec<Bar> {
+        self.each_bar().collect()
+    }
+
+    /// The bars of [`Hand3d::bars`] one by one, without collecting them (for per-point work).
+    pub fn each_bar(&self) -> impl Iterator<Item = Bar> + '_ {
         let t = self.palm_thickness();
-        let mut out = vec![(
+        let palm = (
             None,
             0,
             Vec3::new(-0.5 * t, 0.0, 0.0),
@@ -194,19 +203,19 @@ impl Hand3d {
                 0.5 * self.palm_size[0] + t,
                 0.5 * self.palm_size[1] + t,
             ),
-        )];
-        for (k, f) in self.fingers.iter().enumerate() {
-            for (link, len) in f.links.iter().enumerate() {
-                let h = 0.5 * f.thickness;
-                out.push((
+        );
+        let links = self.fingers.iter().enumerate().flat_map(|(k, f)| {
+            let h = 0.5 * f.thickness;
+            f.links.iter().enumerate().map(move |(link, len)| {
+                (
                     Some(k),
                     link,
                     Vec3::new(0.5 * len, h * f.outer_side(), 0.0),
                     Vec3::new(0.5 * len, h, h),
-                ));
-            }
-        }
-        out
+                )
+            })
+        });
+        std::iter::once(palm).chain(links)
     }
 
     /// The link that carries a bar at an instant.
@@ -221,8 +230,7 @@ impl Hand3d {
     /// hinge fillets that close the wedge a bent joint opens on a finger's outer side.
     pub fn sdf(&self, state: &Hand3dState, p: Vec3) -> Real {
         let bars = self
-            .bars()
-            .into_iter()
+            .each_bar()
             .map(|(finger, link, c, h)| {
                 box_sdf(Self::link_of(state, finger, link).pose.to_local(p), c, h)
             })

@@ -1,8 +1,9 @@
 //! `preshape bench poisson`: the pressure solvers on one system (issue 34 items 2 and 5), the
 //! 2D grid's colour-split solver and the one written over the dimension side by side on the
 //! same 2D coefficients, and the latter in 3D: iterations, time per solve and nanoseconds per
-//! cell and CG iteration. The one over the dimension runs on one thread; the 2D grid's applies
-//! its operator and dot products on every thread above 131,072 cells, as in a run
+//! cell and CG iteration. Both run the same conjugate gradients, whose dot products use every
+//! thread above 131,072 cells; the 2D grid's solver applies its operator that way too, as in a
+//! run, and the one over the dimension applies it and its V-cycle on one thread
 //! (`RAYON_NUM_THREADS=1` compares one thread with one). Nothing is asserted.
 
 use anyhow::Result;

@@ -23,33 +23,29 @@ pub struct Args {
 }
 
 pub fn run(a: Args) -> Result<()> {
-    let json = match &a.scene {
-        Some(p) => std::fs::read_to_string(p)
-            .with_context(|| format!("--scene: cannot read {}", p.display()))?,
-        None => scene::EXAMPLE_SCENE_JSON.to_string(),
-    };
+    let json = super::simulate::read_scene(&a.scene)?;
     let summary = if scene::dimension_of(&json) == Some(3) {
         let s = scene::Scene3d::check(&scene::parse_spec3d(&json)?)?;
-        let contact = s.predicted_contact_time();
+        let summary = s.summary();
         if let Some(dir) = &a.out {
-            write_bodies(&s, contact.unwrap_or(s.duration), a.frames, dir)?;
+            let end = summary.predicted_contact_s.unwrap_or(s.duration);
+            write_bodies(&s, end, a.frames, dir)?;
         }
-        let cells = (s.tank / s.spacing).round();
         let hand = s.hand.as_ref().map(|h| {
             json!({
-                "fingers": h.fingers.iter().map(|f| f.name.clone()).collect::<Vec<_>>(),
+                "fingers": summary.fingers,
                 "tips_start": h.tips_at(0.0).iter().map(|p| p.to_array()).collect::<Vec<_>>(),
             })
         });
         json!({
             "dimension": 3,
-            "spacing": s.spacing,
-            "cells": [cells.x, cells.y, cells.z],
+            "spacing": summary.spacing,
+            "cells": summary.cells,
             "hand": hand,
-            "gap_start_m": s.gap_at(0.0),
-            "predicted_contact_s": contact,
+            "gap_start_m": summary.gap_start_m,
+            "predicted_contact_s": summary.predicted_contact_s,
             "simulated": false,
-            "note": s.not_yet_simulated(),
+            "note": summary.not_yet_simulated(),
         })
     } else {
         if a.out.is_some() {

@@ -33,18 +33,23 @@ pub fn parse_preset(s: &str) -> Result<Preset, String> {
         .ok_or_else(|| format!("unknown preset '{s}'; expected fast, standard or accurate"))
 }
 
+/// The JSON of the `--scene` file, or the example scene when none is given.
+pub fn read_scene(path: &Option<PathBuf>) -> Result<String> {
+    match path {
+        Some(p) => std::fs::read_to_string(p)
+            .with_context(|| format!("--scene: cannot read {}", p.display())),
+        None => Ok(scene::EXAMPLE_SCENE_JSON.to_string()),
+    }
+}
+
 pub fn run(a: Args) -> Result<()> {
     if a.frames > 0 && a.out.is_none() {
         anyhow::bail!("--frames: needs --out DIR to write the frames into");
     }
-    let json = match &a.scene {
-        Some(p) => std::fs::read_to_string(p)
-            .with_context(|| format!("--scene: cannot read {}", p.display()))?,
-        None => scene::EXAMPLE_SCENE_JSON.to_string(),
-    };
+    let json = read_scene(&a.scene)?;
     if scene::dimension_of(&json) == Some(3) {
         let checked = sim::scene::Scene3d::check(&scene::parse_spec3d(&json)?)?;
-        anyhow::bail!("dimension: {}", checked.not_yet_simulated());
+        anyhow::bail!("dimension: {}", checked.summary().not_yet_simulated());
     }
     let mut spec = scene::parse_spec(&json)?;
     if a.preset.is_some() {

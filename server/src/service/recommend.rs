@@ -376,7 +376,7 @@ pub struct CandidateReport {
 impl CandidateReport {
     fn of(c: &Evaluated) -> CandidateReport {
         CandidateReport {
-            source: c.candidate.source.clone(),
+            source: c.candidate.source,
             joints_deg: c.candidate.hand.joints_deg,
             palm: PalmAnswer {
                 position: c.candidate.hand.palm.position,
@@ -421,8 +421,7 @@ fn correction_of(
         .filter(|c| *c < preset_spacing * (1.0 - 1e-9))
         .collect();
     let cfl = sim::scene::GRID_MEASURED_CFL;
-    let measured = spacing.is_finite() && sim::scene::grid_measured_error(spacing, cfl).is_some();
-    if !measured || spacing >= preset_spacing * (1.0 - 1e-9) {
+    if !finer.iter().any(|c| (spacing - c).abs() <= 1e-9 * c) {
         let list: Vec<String> = finer.iter().map(|c| c.to_string()).collect();
         return refuse(format!(
             "{spacing} m is not a cell the grid's accuracy study measured finer than the {} preset's {preset_spacing} m; one of {}",

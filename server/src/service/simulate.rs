@@ -84,7 +84,7 @@ pub fn scene_of(body: serde_json::Value) -> Result<SceneSpec, Problem> {
             .map_err(|e| Problem::unprocessable(e.field, e.reason))?;
         return Err(Problem::unprocessable(
             "dimension",
-            scene.not_yet_simulated(),
+            scene.summary().not_yet_simulated(),
         ));
     }
     super::problem::parse_value(body)

@@ -694,13 +694,12 @@ impl Solver for GridSimulation {
                 kernel: "bdim".into(),
                 cfl: self.scene.numerics.cfl(),
                 moment_window_s: 0.0,
-                // A preset's error, or since 0.4.5 that of any cell and CFL the study measured.
-                preset_error: self.scene.preset.map(|p| p.error(Method::Grid)).or_else(|| {
-                    crate::scene::grid_measured_error(
-                        self.scene.spacing,
-                        self.scene.numerics.cfl(),
-                    )
-                }),
+                // The study's error at the cell and CFL that ran: a preset's are among them, and
+                // since 0.4.5 a run without a preset at any of them reports it too.
+                preset_error: crate::scene::grid_measured_error(
+                    self.scene.spacing,
+                    self.scene.numerics.cfl(),
+                ),
             },
             timings: self
                 .timings

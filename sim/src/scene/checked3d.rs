@@ -129,11 +129,23 @@ impl Scene3d {
 
     /// The gap between the hand's surface at time `t` and the object (m); `None` without both.
     pub fn gap_at(&self, t: Real) -> Option<Real> {
+        self.gap_of(&self.hand_surface(), t)
+    }
+
+    /// Points on the hand's bars, as [`Hand3d::surface`], half a cell apart; empty without a
+    /// hand.
+    fn hand_surface(&self) -> Vec<(usize, Vec3)> {
+        self.hand
+            .as_ref()
+            .map_or_else(Vec::new, |h| h.surface(0.5 * self.spacing))
+    }
+
+    /// [`Scene3d::gap_at`] measured from the points `surface` of [`Scene3d::hand_surface`].
+    fn gap_of(&self, surface: &[(usize, Vec3)], t: Real) -> Option<Real> {
         let (hand, object) = (self.hand.as_ref()?, self.object.as_ref()?);
         let state = hand.state_at(t);
-        let surface = hand.surface(0.5 * self.spacing);
         Some(
-            hand.surface_in(&state, &surface)
+            hand.surface_in(&state, surface)
                 .into_iter()
                 .map(|p| object.sdf(p))
                 .fold(Real::INFINITY, Real::min),
@@ -144,7 +156,15 @@ impl Scene3d {
     /// gap of the object, to a thousandth of the run (the instants of the motion check, then
     /// bisection); `None` without both or when it does not within `duration_s`.
     pub fn predicted_contact_time(&self) -> Option<Real> {
-        let touches = |t: Real| self.gap_at(t).is_some_and(|g| g <= self.contact_gap);
+        self.contact_time_of(&self.hand_surface())
+    }
+
+    /// [`Scene3d::predicted_contact_time`] measured from the points `surface`.
+    fn contact_time_of(&self, surface: &[(usize, Vec3)]) -> Option<Real> {
+        let touches = |t: Real| {
+            self.gap_of(surface, t)
+                .is_some_and(|g| g <= self.contact_gap)
+        };
         let step = self.duration / (MOTION_SAMPLES - 1) as Real;
         let k = (0..MOTION_SAMPLES).find(|k| touches(step * *k as Real))?;
         if k == 0 {
@@ -162,18 +182,48 @@ impl Scene3d {
         Some(hi)
     }
 
-    /// What a checked 3D scene is, and that nothing runs it yet: the answer to a request to
-    /// simulate one until a method does (issue 34).
+    /// What a checked 3D scene is, each quantity computed once.
+    pub fn summary(&self) -> Scene3dSummary {
+        let surface = self.hand_surface();
+        Scene3dSummary {
+            spacing: self.spacing,
+            cells: (self.tank / self.spacing).round().to_array(),
+            fingers: self.hand.as_ref().map_or_else(Vec::new, |h| {
+                h.fingers.iter().map(|f| f.name.clone()).collect()
+            }),
+            gap_start_m: self.gap_of(&surface, 0.0),
+            predicted_contact_s: self.contact_time_of(&surface),
+        }
+    }
+}
+
+/// What a checked 3D scene is ([`Scene3d::summary`]).
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Scene3dSummary {
+    pub spacing: Real,
+    /// Cells along x, y and z.
+    pub cells: [Real; 3],
+    /// The hand's fingers by name; empty without a hand.
+    pub fingers: Vec<String>,
+    pub gap_start_m: Option<Real>,
+    pub predicted_contact_s: Option<Real>,
+}
+
+impl Scene3dSummary {
+    /// The summary, and that nothing runs the scene yet: the answer to a request to simulate
+    /// one until a method does (issue 34).
     pub fn not_yet_simulated(&self) -> String {
-        let cells = (self.tank / self.spacing).round();
-        let hand = match &self.hand {
-            Some(h) => {
-                let names: Vec<&str> = h.fingers.iter().map(|f| f.name.as_str()).collect();
-                format!("a hand of {} fingers ({})", names.len(), names.join(", "))
-            }
-            None => "no hand".into(),
+        let [nx, ny, nz] = self.cells;
+        let hand = if self.fingers.is_empty() {
+            "no hand".to_string()
+        } else {
+            format!(
+                "a hand of {} fingers ({})",
+                self.fingers.len(),
+                self.fingers.join(", ")
+            )
         };
-        let contact = match (self.gap_at(0.0), self.predicted_contact_time()) {
+        let contact = match (self.gap_start_m, self.predicted_contact_s) {
             (Some(g), Some(t)) => {
                 format!(", {g:.4} m from the object at the start and in contact at about {t:.3} s")
             }
@@ -183,18 +233,20 @@ impl Scene3d {
             _ => String::new(),
         };
         format!(
-            "the 3D scene checks ({} x {} x {} cells of {} m, {hand}{contact}), but no method simulates 3D scenes yet (issue 34)",
-            cells.x, cells.y, cells.z, self.spacing
+            "the 3D scene checks ({nx} x {ny} x {nz} cells of {} m, {hand}{contact}), but no method simulates 3D scenes yet (issue 34)",
+            self.spacing
         )
     }
+}
 
+impl Scene3d {
     /// The fingers clear of each other and of the object at the start, and the hand inside the
     /// tank (a cell from its walls) at every checked instant up to contact.
     fn check_motion(&self) -> Result<(), SceneError> {
         let Some(hand) = &self.hand else {
             return Ok(());
         };
-        let surface = hand.surface(0.5 * self.spacing);
+        let surface = self.hand_surface();
         let bars = hand.bars();
         let start = hand.state_at(0.0);
         let placed = hand.surface_in(&start, &surface);
@@ -212,7 +264,7 @@ impl Scene3d {
                 }
             }
         }
-        if let Some(gap) = self.gap_at(0.0) {
+        if let Some(gap) = self.gap_of(&surface, 0.0) {
             if gap <= self.contact_gap {
                 return Err(err(
                     "hand",
@@ -252,8 +304,7 @@ impl Scene3d {
 
 /// Signed distance from `p` to finger `k`'s two bars at `state`.
 fn finger_sdf(hand: &Hand3d, state: &crate::hand3d::Hand3dState, k: usize, p: Vec3) -> Real {
-    hand.bars()
-        .into_iter()
+    hand.each_bar()
         .filter(|(f, ..)| *f == Some(k))
         .map(|(_, link, c, h)| {
             crate::shape3d::box_sdf(state.fingers[k][link].pose.to_local(p), c, h)
@@ -535,7 +586,10 @@ mod tests {
             assert!(
                 scene.gap_at(t).expect("gap") <= scene.contact_gap && before > scene.contact_gap
             );
-            assert!(scene
+            let summary = scene.summary();
+            assert_eq!(summary.predicted_contact_s, Some(t));
+            assert_eq!(summary.fingers.len(), fingers);
+            assert!(summary
                 .not_yet_simulated()
                 .contains("no method simulates 3D scenes yet"));
         }

@@ -9,7 +9,7 @@ pub mod spec3d;
 pub use checked::{
     Compliance, Object, Scene, Tank, Water, MAX_CELLS, MAX_PARTICLES, MAX_STIFFNESS,
 };
-pub use checked3d::{Object3d, Scene3d, MAX_FINGERS};
+pub use checked3d::{Object3d, Scene3d, Scene3dSummary, MAX_FINGERS};
 pub use spec::Motion;
 pub use spec::{
     grid_measured_cells, grid_measured_error, Method, Preset, SceneSpec, DEFAULT_CONTACT_GAP_M,

@@ -9,13 +9,17 @@
 //!
 //! Not yet used by the 2D grid (`preshape bench poisson` times the two side by side). That solver keeps its colour-split single-precision V-cycle,
 //! tuned over many sessions (`docs/benchmarks.md`), until this one is as fast in 2D. This one
-//! computes in double precision on one thread, in a fixed order, so its results do not depend
-//! on the machine. It is tested against the 2D solver on the same coefficients, and in 3D.
+//! computes in double precision, in a fixed order, so its results do not depend on the machine;
+//! its conjugate gradients are the 2D solver's (`cg.rs`, their dot products on every thread
+//! above 131,072 cells). It is tested against the 2D solver on the same coefficients, and in 3D.
+
+use super::SolveReport;
 
 /// A level this small is solved by sweeps alone.
 const COARSEST_CELLS: usize = 64;
 /// Sweeps on the coarsest level, each way.
 const COARSEST_SWEEPS: usize = 10;
+
 
 /// Cell counts along each axis, x fastest in memory.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -236,19 +240,6 @@ struct Work {
     residual: Vec<f64>,
 }
 
-/// How a solve went.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct Solve {
-    pub iterations: usize,
-    /// Final `|b - A x| / |b|`.
-    pub relative_residual: f64,
-    pub converged: bool,
-}
-
-fn dot(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| x * y).sum()
-}
-
 impl<const D: usize> Poisson<D> {
     /// The hierarchy from the finest level's lower-face coefficients per axis (already scaled
     /// by face area over distance; 0 on the box's lower walls, which are not read).
@@ -319,105 +310,88 @@ impl<const D: usize> Poisson<D> {
         l.sweep(z, r, 0);
     }
 
-    /// `z = M r`: one V-cycle from zero.
+    /// Solves `A x = b` from the start `x` to `|r| <= tol |b|` or `max_iterations`, by the
+    /// 2D solver's conjugate gradients ([`super::cg::solve`]).
+    pub fn solve(
+        &mut self,
+        b: &mut [f64],
+        x: &mut [f64],
+        tol: f64,
+        max_iterations: usize,
+    ) -> SolveReport {
+        super::cg::solve(self, b, x, tol, max_iterations)
+    }
+}
+
+impl<const D: usize> super::cg::Preconditioned for Poisson<D> {
+    fn active(&self, k: usize) -> bool {
+        self.levels[0].diag[k] > 0.0
+    }
+
+    fn apply(&self, x: &[f64], y: &mut [f64]) {
+        self.levels[0].apply(x, y);
+    }
+
     fn precondition(&mut self, r: &[f64], z: &mut [f64]) {
         self.work[0].r.copy_from_slice(r);
         Self::v_cycle(&self.levels, &mut self.work);
         z.copy_from_slice(&self.work[0].z);
     }
+}
 
-    /// Solves `A x = b` from the start `x` to `|r| <= tol |b|` or `max_iterations`. `b` is made
-    /// compatible first (its mean over the active cells removed), and `x` comes back with zero
-    /// mean over them.
-    pub fn solve(&mut self, b: &mut [f64], x: &mut [f64], tol: f64, max_iterations: usize) -> Solve {
-        let active: Vec<bool> = self.levels[0].diag.iter().map(|d| *d > 0.0).collect();
-        let count = active.iter().filter(|a| **a).count().max(1) as f64;
-        let remove_mean = |v: &mut [f64]| {
-            let mean = v.iter().zip(&active).filter(|(_, a)| **a).map(|(x, _)| *x).sum::<f64>()
-                / count;
-            v.iter_mut()
-                .zip(&active)
-                .for_each(|(x, a)| *x = if *a { *x - mean } else { 0.0 });
-        };
-        remove_mean(b);
-        let b_norm = dot(b, b).sqrt();
-        let mut report = Solve::default();
-        if b_norm == 0.0 {
-            x.fill(0.0);
-            report.converged = true;
-            return report;
-        }
-        let n = b.len();
-        let mut r = vec![0.0; n];
-        self.apply(x, &mut r);
-        r.iter_mut().zip(b.iter()).for_each(|(r, b)| *r = b - *r);
-        let mut z = vec![0.0; n];
-        self.precondition(&r, &mut z);
-        let mut p = z.clone();
-        let mut rz = dot(&r, &z);
-        let mut ap = vec![0.0; n];
-        for it in 1..=max_iterations {
-            report.relative_residual = dot(&r, &r).sqrt() / b_norm;
-            if report.relative_residual <= tol {
-                report.converged = true;
-                break;
+/// Lower-face coefficients of a box of cells holding a ball: 1 in the water, `inside` on the
+/// faces within `radius` (in cells) of the box's middle (a body's faces carry 1e-3 of the
+/// water's). For the tests and `preshape bench poisson`.
+pub(crate) fn ball<const D: usize>(cells: Cells<D>, radius: f64, inside: f64) -> [Vec<f64>; D] {
+    std::array::from_fn(|a| {
+        (0..cells.len())
+            .map(|k| {
+                let i = cells.index(k);
+                // The face below cell `i` along `a`, at i[a] - 1/2.
+                let r2: f64 = (0..D)
+                    .map(|b| {
+                        let x = i[b] as f64 + if b == a { 0.0 } else { 0.5 };
+                        (x - 0.5 * cells.n[b] as f64).powi(2)
+                    })
+                    .sum();
+                if r2.sqrt() < radius {
+                    inside
+                } else {
+                    1.0
+                }
+            })
+            .collect()
+    })
+}
+
+/// 2D lower-face coefficients as the 2D grid's solver takes them: x faces `(nx + 1) x ny`, y
+/// faces `nx x (ny + 1)`, the walls 0.
+pub(crate) fn grid_faces(cells: Cells<2>, lower: &[Vec<f64>; 2]) -> (Vec<f64>, Vec<f64>) {
+    let [nx, ny] = cells.n;
+    let mut cx = vec![0.0; (nx + 1) * ny];
+    let mut cy = vec![0.0; nx * (ny + 1)];
+    for j in 0..ny {
+        for i in 0..nx {
+            let k = cells.cell([i, j]);
+            if i > 0 {
+                cx[j * (nx + 1) + i] = lower[0][k];
             }
-            report.iterations = it;
-            self.apply(&p, &mut ap);
-            let pap = dot(&p, &ap);
-            if pap <= 0.0 || !pap.is_finite() {
-                break;
+            if j > 0 {
+                cy[j * nx + i] = lower[1][k];
             }
-            let alpha = rz / pap;
-            x.iter_mut().zip(&p).for_each(|(x, p)| *x += alpha * p);
-            r.iter_mut().zip(&ap).for_each(|(r, a)| *r -= alpha * a);
-            self.precondition(&r, &mut z);
-            let rz_new = dot(&r, &z);
-            let beta = -alpha * dot(&z, &ap) / rz;
-            rz = rz_new;
-            p.iter_mut().zip(&z).for_each(|(p, z)| *p = z + beta * *p);
         }
-        if !report.converged {
-            report.relative_residual = dot(&r, &r).sqrt() / b_norm;
-            report.converged = report.relative_residual <= tol;
-        }
-        remove_mean(x);
-        report
     }
+    (cx, cy)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    /// Face coefficients of a box of cells with a body inside: 1 in the water, `inside` within
-    /// radius `radius` (in cells) of the middle.
-    fn with_body<const D: usize>(cells: Cells<D>, radius: f64, inside: f64) -> [Vec<f64>; D] {
-        std::array::from_fn(|a| {
-            (0..cells.len())
-                .map(|k| {
-                    let i = cells.index(k);
-                    // The face below cell `i` along `a`, at i[a] - 1/2.
-                    let r2: f64 = (0..D)
-                        .map(|b| {
-                            let x = i[b] as f64 + if b == a { 0.0 } else { 0.5 };
-                            (x - 0.5 * cells.n[b] as f64).powi(2)
-                        })
-                        .sum();
-                    if r2.sqrt() < radius {
-                        inside
-                    } else {
-                        1.0
-                    }
-                })
-                .collect()
-        })
-    }
-
     /// `b = A x_true` for a smooth `x_true`; the solve recovers `x_true` (less its mean).
-    fn recovers<const D: usize>(n: [usize; D], radius: f64, inside: f64) -> Solve {
+    fn recovers<const D: usize>(n: [usize; D], radius: f64, inside: f64) -> SolveReport {
         let cells = Cells { n };
-        let mut p = Poisson::new(cells, with_body(cells, radius, inside));
+        let mut p = Poisson::new(cells, ball(cells, radius, inside));
         let truth: Vec<f64> = (0..cells.len())
             .map(|k| {
                 let i = cells.index(k);
@@ -446,7 +420,7 @@ mod tests {
     /// stay few as the grid is refined (the multigrid's point).
     #[test]
     fn solves_in_two_and_three_dimensions_in_iterations_that_do_not_grow() {
-        let levels = Poisson::new(Cells { n: [128, 128] }, with_body(Cells { n: [128, 128] }, 0.0, 1.0));
+        let levels = Poisson::new(Cells { n: [128, 128] }, ball(Cells { n: [128, 128] }, 0.0, 1.0));
         assert_eq!(levels.depth(), 5, "128, 64, 32, 16 and 8 cells a side");
         let plain2 = [recovers([32, 32], 0.0, 1.0), recovers([128, 128], 0.0, 1.0)];
         let body2 = [recovers([32, 32], 8.0, 1e-3), recovers([128, 128], 32.0, 1e-3)];
@@ -468,20 +442,8 @@ mod tests {
     fn agrees_with_the_2d_solver_on_its_coefficients() {
         let (nx, ny) = (48, 40);
         let cells = Cells { n: [nx, ny] };
-        let lower = with_body(cells, 9.0, 1e-3);
-        // The 2D solver's faces: x faces (nx + 1) x ny, y faces nx x (ny + 1), walls 0.
-        let mut cx = vec![0.0; (nx + 1) * ny];
-        let mut cy = vec![0.0; nx * (ny + 1)];
-        for j in 0..ny {
-            for i in 1..nx {
-                cx[j * (nx + 1) + i] = lower[0][cells.cell([i, j])];
-            }
-        }
-        for j in 1..ny {
-            for i in 0..nx {
-                cy[j * nx + i] = lower[1][cells.cell([i, j])];
-            }
-        }
+        let lower = ball(cells, 9.0, 1e-3);
+        let (cx, cy) = grid_faces(cells, &lower);
         let mut old = super::super::Poisson::new(nx, ny, (false, false), cx, cy);
         let mut new = Poisson::new(cells, lower);
         let rhs: Vec<f64> = (0..nx * ny)

@@ -20,8 +20,9 @@
 
 // Not used by the 2D grid yet (issue 34 item 2): its tests and `preshape bench poisson` call it.
 pub mod any_dim;
-pub mod timing;
+mod cg;
 mod colours;
+pub mod timing;
 
 use colours::{Colours, Four, Low, Split};
 use crate::units::Real;
@@ -610,9 +611,8 @@ impl Poisson {
         fine.join(&self.work[0].x, z);
     }
 
-    /// Solves `A x = b` from the start `x` to `|r| <= tol |b|` or `max_iterations`. `b` is made
-    /// compatible with the null space first (its mean over the active cells removed), and `x`
-    /// comes back with zero mean over them (the pressure's gauge).
+    /// Solves `A x = b` from the start `x` to `|r| <= tol |b|` or `max_iterations` (see
+    /// [`cg::solve`]).
     pub fn solve(
         &mut self,
         b: &mut [Real],
@@ -620,74 +620,21 @@ impl Poisson {
         tol: Real,
         max_iterations: usize,
     ) -> SolveReport {
-        let n = b.len();
-        let active: Vec<bool> = (0..n).map(|k| self.active(k)).collect();
-        let count = active.iter().filter(|a| **a).count().max(1);
-        let remove_mean = |v: &mut [Real]| {
-            let mean = v
-                .iter()
-                .zip(&active)
-                .filter(|(_, a)| **a)
-                .map(|(x, _)| *x)
-                .sum::<Real>()
-                / count as Real;
-            v.iter_mut().zip(&active).for_each(|(x, a)| {
-                *x = if *a { *x - mean } else { 0.0 };
-            });
-        };
-        remove_mean(b);
-        x.iter_mut()
-            .zip(&active)
-            .for_each(|(x, a)| *x = if *a { *x } else { 0.0 });
-        let b_norm = dot(b, b).sqrt();
-        if b_norm == 0.0 {
-            x.iter_mut().for_each(|x| *x = 0.0);
-            return SolveReport {
-                iterations: 0,
-                relative_residual: 0.0,
-                converged: true,
-            };
-        }
-        let mut r = vec![0.0; n];
-        self.apply(x, &mut r);
-        r.iter_mut().zip(b.iter()).for_each(|(r, b)| *r = b - *r);
-        let mut z = vec![0.0; n];
-        self.precondition(&r, &mut z);
-        let mut p = z.clone();
-        let mut rz = dot(&r, &z);
-        let mut ap = vec![0.0; n];
-        let mut report = SolveReport::default();
-        for it in 1..=max_iterations {
-            let res = dot(&r, &r).sqrt() / b_norm;
-            report.relative_residual = res;
-            if res <= tol {
-                report.converged = true;
-                break;
-            }
-            report.iterations = it;
-            self.apply(&p, &mut ap);
-            let pap = dot(&p, &ap);
-            if pap <= 0.0 || !pap.is_finite() {
-                break;
-            }
-            let alpha = rz / pap;
-            x.iter_mut().zip(&p).for_each(|(x, p)| *x += alpha * p);
-            r.iter_mut().zip(&ap).for_each(|(r, a)| *r -= alpha * a);
-            self.precondition(&r, &mut z);
-            // Polak-Ribiere's beta, z_new . (r_new - r_old) / rz_old with r_new - r_old =
-            // -alpha A p: the flexible form, which stays robust when the preconditioner is not
-            // exactly one symmetric linear operator (single-precision rounding makes it not).
-            let rz_new = dot(&r, &z);
-            let beta = -alpha * dot(&z, &ap) / rz;
-            rz = rz_new;
-            p.iter_mut().zip(&z).for_each(|(p, z)| *p = z + beta * *p);
-        }
-        if !report.converged {
-            report.relative_residual = dot(&r, &r).sqrt() / b_norm;
-            report.converged = report.relative_residual <= tol;
-        }
-        remove_mean(x);
-        report
+        cg::solve(self, b, x, tol, max_iterations)
+    }
+}
+
+impl cg::Preconditioned for Poisson {
+    fn active(&self, k: usize) -> bool {
+        Poisson::active(self, k)
+    }
+
+    fn apply(&self, x: &[Real], y: &mut [Real]) {
+        Poisson::apply(self, x, y);
+    }
+
+    fn precondition(&mut self, r: &[Real], z: &mut [Real]) {
+        Poisson::precondition(self, r, z);
     }
 }
 

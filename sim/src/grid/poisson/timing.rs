@@ -20,27 +20,10 @@ pub struct SolveTiming {
     pub ns_per_cell_iteration: f64,
 }
 
-/// Lower-face coefficients of `cells` with a ball of radius a quarter of the smallest side.
+/// The ball of a quarter of the smallest side, its faces at 1e-3 of the water's.
 fn ball<const D: usize>(cells: any_dim::Cells<D>) -> [Vec<f64>; D] {
     let radius = 0.25 * *cells.n.iter().min().unwrap_or(&0) as f64;
-    std::array::from_fn(|a| {
-        (0..cells.n.iter().product::<usize>())
-            .map(|k| {
-                let i = cells.index(k);
-                let r2: f64 = (0..D)
-                    .map(|b| {
-                        let x = i[b] as f64 + if b == a { 0.0 } else { 0.5 };
-                        (x - 0.5 * cells.n[b] as f64).powi(2)
-                    })
-                    .sum();
-                if r2.sqrt() < radius {
-                    1e-3
-                } else {
-                    1.0
-                }
-            })
-            .collect()
-    })
+    any_dim::ball(cells, radius, 1e-3)
 }
 
 fn rhs(len: usize) -> Vec<f64> {
@@ -75,19 +58,7 @@ fn timed(
 pub fn pressure_solves(n: usize, m: usize, repeats: usize) -> Vec<SolveTiming> {
     let cells = any_dim::Cells { n: [n, n] };
     let lower = ball(cells);
-    let mut cx = vec![0.0; (n + 1) * n];
-    let mut cy = vec![0.0; n * (n + 1)];
-    for j in 0..n {
-        for i in 0..n {
-            let k = cells.cell([i, j]);
-            if i > 0 {
-                cx[j * (n + 1) + i] = lower[0][k];
-            }
-            if j > 0 {
-                cy[j * n + i] = lower[1][k];
-            }
-        }
-    }
+    let (cx, cy) = any_dim::grid_faces(cells, &lower);
     let mut grid2d = super::Poisson::new(n, n, (false, false), cx, cy);
     let mut any2d = any_dim::Poisson::new(cells, lower);
     let cubes = any_dim::Cells { n: [m, m, m] };
