@@ -12,8 +12,7 @@ fn taylor_green_error(n: usize) -> Real {
     let nu = 0.01;
     let l = Layout::of_box(1.0, 1.0, 1.0 / n as Real);
     let bc = Boundaries {
-        periodic_x: true,
-        periodic_y: true,
+        periodic: [true, true],
         ..Boundaries::closed()
     };
     let mut f = Flow::new(l, bc, nu, 1000.0);
@@ -25,16 +24,16 @@ fn taylor_green_error(n: usize) -> Real {
             (k * x).sin() * (k * y).cos() * d,
         )
     };
-    for j in 0..l.ny {
-        for i in 0..=l.nx {
+    for j in 0..l.ny() {
+        for i in 0..=l.nx() {
             let p = l.u_face(i, j);
-            f.vel.u.set(i as isize, j as isize, exact(p.x, p.y, 0.0).0);
+            f.vel.c[0].set(i as isize, j as isize, exact(p.x, p.y, 0.0).0);
         }
     }
-    for j in 0..=l.ny {
-        for i in 0..l.nx {
+    for j in 0..=l.ny() {
+        for i in 0..l.nx() {
             let p = l.v_face(i, j);
-            f.vel.v.set(i as isize, j as isize, exact(p.x, p.y, 0.0).1);
+            f.vel.c[1].set(i as isize, j as isize, exact(p.x, p.y, 0.0).1);
         }
     }
     // The same dt for every grid, so the error measured is the spatial one.
@@ -46,10 +45,10 @@ fn taylor_green_error(n: usize) -> Real {
     }
     let t = steps as Real * dt;
     let mut err: Real = 0.0;
-    for j in 0..l.ny {
-        for i in 0..l.nx {
+    for j in 0..l.ny() {
+        for i in 0..l.nx() {
             let p = l.u_face(i, j);
-            let e = (f.vel.u.at(i as isize, j as isize) - exact(p.x, p.y, t).0).abs();
+            let e = (f.vel.c[0].at(i as isize, j as isize) - exact(p.x, p.y, t).0).abs();
             assert!(e.is_finite());
             err = err.max(e);
         }
@@ -106,12 +105,10 @@ fn lid_driven_cavity_matches_ghia_ghia_shin_at_re_100() {
         let before = f.vel.clone();
         f.step(dt);
         t += dt;
-        change = f
-            .vel
-            .u
+        change = f.vel.c[0]
             .data
             .iter()
-            .zip(&before.u.data)
+            .zip(&before.c[0].data)
             .map(|(a, b)| (a - b).abs())
             .fold(0.0, Real::max)
             / dt;
@@ -141,10 +138,11 @@ fn lid_driven_cavity_matches_ghia_ghia_shin_at_re_100() {
 struct Cylinder(sim::scene::Object);
 
 impl sim::grid::Solids for Cylinder {
-    fn sample(&self, x: sim::units::Vec2) -> sim::grid::SolidSample {
+    fn sample(&self, x: [Real; 2]) -> sim::grid::SolidSample {
+        let x = sim::units::Vec2::from_array(x);
         sim::grid::SolidSample {
             distance: self.0.sdf(x),
-            velocity: sim::units::Vec2::ZERO,
+            velocity: [0.0; 2],
             owner: sim::grid::Owner::Object,
         }
     }
@@ -174,9 +172,9 @@ fn cylinder_in_a_channel_matches_schafer_turek_2d1() {
     let (length, height, d) = (2.2, 0.41, 0.1);
     let l = Layout::of_box(length, height, d / 16.0);
     let u_max = 0.3;
-    let inflow: Vec<Real> = (0..l.ny)
+    let inflow: Vec<Real> = (0..l.ny())
         .map(|j| {
-            let y = (j as Real + 0.5) * l.dy;
+            let y = (j as Real + 0.5) * l.dy();
             4.0 * u_max * y * (height - y) / (height * height)
         })
         .collect();
@@ -185,11 +183,11 @@ fn cylinder_in_a_channel_matches_schafer_turek_2d1() {
         ..Boundaries::closed()
     };
     let mut f = Flow::new(l, bc, 1e-3, 1.0);
-    f.relaxation_time = Some(sim::grid::relaxation_time(l.dx, u_max));
+    f.relaxation_time = Some(sim::grid::relaxation_time(l.dx(), u_max));
     // Start from the inflow profile everywhere (the cylinder's blend takes it out there).
     for (j, u) in inflow.iter().enumerate() {
-        for i in 0..=l.nx {
-            f.vel.u.set(i as isize, j as isize, *u);
+        for i in 0..=l.nx() {
+            f.vel.c[0].set(i as isize, j as isize, *u);
         }
     }
     let cylinder = sim::scene::Object {
@@ -207,7 +205,7 @@ fn cylinder_in_a_channel_matches_schafer_turek_2d1() {
     f.solids = sim::grid::FaceSolids::sample(&l, &Cylinder(cylinder.clone()), eps);
     let surface = sim::grid::loads::ObjectSurface::new(&l, &cylinder, eps);
     // The grid method's own step rule at CFL 0.5: advective and viscous limits.
-    let dt = (0.5 * l.dx / (1.5 * u_max)).min(0.5 * 0.25 * l.dx * l.dx / 1e-3);
+    let dt = (0.5 * l.dx() / (1.5 * u_max)).min(0.5 * 0.25 * l.dx() * l.dx() / 1e-3);
     let mut t = 0.0;
     let mut last = (0.0, 0.0);
     let mut change = Real::INFINITY;
@@ -246,10 +244,11 @@ struct Turning {
 }
 
 impl sim::grid::Solids for Turning {
-    fn sample(&self, x: sim::units::Vec2) -> sim::grid::SolidSample {
+    fn sample(&self, x: [Real; 2]) -> sim::grid::SolidSample {
+        let x = sim::units::Vec2::from_array(x);
         sim::grid::SolidSample {
             distance: self.body.sdf(x),
-            velocity: sim::units::perp(x - self.body.position) * self.omega,
+            velocity: (sim::units::perp(x - self.body.position) * self.omega).to_array(),
             owner: sim::grid::Owner::Object,
         }
     }
@@ -335,10 +334,11 @@ struct Accelerating {
 }
 
 impl sim::grid::Solids for Accelerating {
-    fn sample(&self, x: sim::units::Vec2) -> sim::grid::SolidSample {
+    fn sample(&self, x: [Real; 2]) -> sim::grid::SolidSample {
+        let x = sim::units::Vec2::from_array(x);
         sim::grid::SolidSample {
             distance: (x - self.centre).length() - self.radius,
-            velocity: sim::units::Vec2::new(self.speed, 0.0),
+            velocity: [self.speed, 0.0],
             owner: sim::grid::Owner::Object,
         }
     }

@@ -47,10 +47,11 @@
 //! limit (measured before the loads were held over their step).
 
 use super::advection::{self, Unknowns};
-use super::field::{Array, Boundaries, Layout, Velocity};
+use super::field::{for_each_index, for_each_row, shifted, Array, Boundaries, Layout, Velocity};
 use super::immersed::FaceSolids;
-use super::poisson::{Poisson, SolveReport};
-use crate::units::{Real, Vec2};
+use super::poisson::{any_dim, Poisson, PressureSolver, SolveReport};
+use crate::units::Real;
+use std::marker::PhantomData;
 use std::time::{Duration, Instant};
 
 /// Relative residual of the corrector's pressure solve, whose field is the step's result.
@@ -114,23 +115,23 @@ pub struct FlowTimings {
     pub blend: Duration,
 }
 
-/// The state of the flow.
+/// The state of the flow on `D`-dimensional cells, its pressure solved by `P`.
 #[derive(Debug, Clone)]
-pub struct Flow {
-    pub layout: Layout,
-    pub bc: Boundaries,
+pub struct GridFlow<const D: usize, P> {
+    pub layout: Layout<D>,
+    pub bc: Boundaries<D>,
     /// Kinematic viscosity (m^2/s).
     pub nu: Real,
     pub rho: Real,
     /// A uniform acceleration of the fluid (m/s^2).
-    pub body_force: Vec2,
-    pub vel: Velocity,
+    pub body_force: [Real; D],
+    pub vel: Velocity<D>,
     /// The solids on the faces at the end of the step being taken.
-    pub solids: FaceSolids,
-    /// Gauge pressure at the cell centres over the last step (Pa), row-major.
+    pub solids: FaceSolids<D>,
+    /// Gauge pressure at the cell centres over the last step (Pa), row-major (axis 0 fastest).
     pub pressure: Vec<Real>,
     /// The solids' forcing of the last step (velocity change on each face, m/s).
-    pub forcing: Velocity,
+    pub forcing: Velocity<D>,
     phi: [Vec<Real>; 2],
     pub timings: FlowTimings,
     /// The band's relaxation time `tau` (s): the penalisation's strength per unit time, the
@@ -139,19 +140,25 @@ pub struct Flow {
     pub relaxation_time: Option<Real>,
     /// The blend weight `w` of the last step on every face (the fluid fraction `mu0` when
     /// `relaxation_time` is `None`).
-    pub weight: Velocity,
+    pub weight: Velocity<D>,
+    solver: PhantomData<P>,
 }
 
-impl Flow {
+/// The 2D flow, with the 2D grid's own pressure solver.
+pub type Flow = GridFlow<2, Poisson>;
+/// The 3D flow, with the pressure solver written over the dimension.
+pub type Flow3 = GridFlow<3, any_dim::Poisson<3>>;
+
+impl<const D: usize, P: PressureSolver<D>> GridFlow<D, P> {
     /// A fluid at rest with no solids.
-    pub fn new(layout: Layout, bc: Boundaries, nu: Real, rho: Real) -> Flow {
+    pub fn new(layout: Layout<D>, bc: Boundaries<D>, nu: Real, rho: Real) -> GridFlow<D, P> {
         let n = layout.cells();
-        Flow {
+        GridFlow {
             layout,
             bc,
             nu,
             rho,
-            body_force: Vec2::ZERO,
+            body_force: [0.0; D],
             vel: Velocity::zeros(&layout),
             solids: FaceSolids::none(&layout),
             pressure: vec![0.0; n],
@@ -160,41 +167,58 @@ impl Flow {
             timings: FlowTimings::default(),
             relaxation_time: None,
             weight: FaceSolids::none(&layout).mu,
+            solver: PhantomData,
         }
     }
 
-    fn unknowns(&self) -> (Unknowns, Unknowns) {
-        let (nx, ny) = (self.layout.nx, self.layout.ny);
-        let ui = if self.bc.periodic_x { (0, nx) } else { (1, nx) };
-        let vj = if self.bc.periodic_y { (0, ny) } else { (1, ny) };
-        (
-            Unknowns { i: ui, j: (0, ny) },
-            Unknowns { i: (0, nx), j: vj },
-        )
+    /// The unknown faces of each component: all but the walls normal to its own axis.
+    fn unknowns(&self) -> [Unknowns<D>; D] {
+        let n = self.layout.n;
+        std::array::from_fn(|c| {
+            let mut lo = [0; D];
+            if !self.bc.periodic[c] {
+                lo[c] = 1;
+            }
+            Unknowns { lo, hi: n }
+        })
     }
 
-    /// The convective outflow at the right side of a channel, `du/dt + U du/dx = 0` with `U`
-    /// the mean inflow, corrected to carry exactly the inflow's volume.
-    fn outflow(&self, u0: &Array, dt: Real) -> Option<Vec<Real>> {
+    /// Calls `f(p, len)` on every row of unknown faces of component `c` along axis 0.
+    fn each_unknown_row(&self, c: usize, f: impl FnMut([isize; D], usize)) {
+        let k = self.unknowns()[c];
+        for_each_row(k.lo.map(|x| x as isize), k.hi.map(|x| x as isize), f);
+    }
+
+    /// The convective outflow at the upper x side of a channel, `du/dt + U du/dx = 0` with `U`
+    /// the mean inflow, corrected to carry exactly the inflow's volume; one value per row
+    /// across it, as the inflow's profile.
+    fn outflow(&self, u0: &Array<D>, dt: Real) -> Option<Vec<Real>> {
         let inflow = self.bc.inflow.as_ref()?;
-        let (nx, ny) = (self.layout.nx as isize, self.layout.ny);
-        let mean_in = inflow.iter().sum::<Real>() / ny as Real;
-        let c = (mean_in * dt / self.layout.dx).clamp(0.0, 1.0);
-        let mut out: Vec<Real> = (0..ny as isize)
-            .map(|j| u0.at(nx, j) - c * (u0.at(nx, j) - u0.at(nx - 1, j)))
-            .collect();
+        let l = self.layout;
+        let nx = l.n[0] as isize;
+        let rows = inflow.len() as Real;
+        let mean_in = inflow.iter().sum::<Real>() / rows;
+        let c = (mean_in * dt / l.h[0]).clamp(0.0, 1.0);
+        let mut hi = l.n.map(|n| n as isize);
+        let mut lo = [0; D];
+        lo[0] = nx;
+        hi[0] = nx + 1;
+        let mut out = Vec::with_capacity(inflow.len());
+        for_each_index(lo, hi, |p| {
+            out.push(u0.get(p) - c * (u0.get(p) - u0.get(shifted(p, 0, -1))))
+        });
         // The same volume out as in: a uniform correction of the outflow profile.
-        let excess = (inflow.iter().sum::<Real>() - out.iter().sum::<Real>()) / ny as Real;
+        let excess = (inflow.iter().sum::<Real>() - out.iter().sum::<Real>()) / rows;
         out.iter_mut().for_each(|u| *u += excess);
         Some(out)
     }
 
     /// The blend weight `w = mu0 / (mu0 + (1 - mu0) dt / tau)` of a step `dt` on every face.
-    fn blend_weight(&self, dt: Real) -> Velocity {
+    fn blend_weight(&self, dt: Real) -> Velocity<D> {
         let mut w = self.solids.mu.clone();
         if let Some(tau) = self.relaxation_time {
             let r = dt / tau;
-            for a in [&mut w.u, &mut w.v] {
+            for a in w.c.iter_mut() {
                 a.data.iter_mut().for_each(|m| *m = penalised_weight(*m, r));
             }
         }
@@ -202,119 +226,136 @@ impl Flow {
     }
 
     /// `w (fluid) + (1 - w) V` on the unknown faces, the outflow set, ghosts filled.
-    fn blend(&self, fluid: &mut Velocity, outflow: &Option<Vec<Real>>) {
+    fn blend(&self, fluid: &mut Velocity<D>, outflow: &Option<Vec<Real>>) {
         let s = &self.solids;
         let w = &self.weight;
-        for (a, (m, v)) in [
-            (&mut fluid.u, (&w.u, &s.velocity.u)),
-            (&mut fluid.v, (&w.v, &s.velocity.v)),
-        ] {
+        for (c, a) in fluid.c.iter_mut().enumerate() {
             a.data
                 .iter_mut()
-                .zip(m.data.iter().zip(&v.data))
+                .zip(w.c[c].data.iter().zip(&s.velocity.c[c].data))
                 .for_each(|(x, (m, v))| *x = m * *x + (1.0 - m) * v);
         }
         if let Some(out) = outflow {
-            let nx = self.layout.nx as isize;
-            for (j, u) in out.iter().enumerate() {
-                fluid.u.set(nx, j as isize, *u);
-            }
+            let l = self.layout;
+            let mut hi = l.n.map(|n| n as isize);
+            let mut lo = [0; D];
+            lo[0] = l.n[0] as isize;
+            hi[0] = lo[0] + 1;
+            let mut values = out.iter();
+            let u = &mut fluid.c[0];
+            for_each_index(lo, hi, |p| u.put(p, *values.next().unwrap_or(&0.0)));
         }
         fluid.apply_boundaries(&self.layout, &self.bc);
     }
 
     /// The pressure operator `div(w grad .)` of the step's weights, with the coefficient floor.
-    fn pressure_operator(&self) -> Poisson {
+    fn pressure_operator(&self) -> P {
         let l = self.layout;
-        let (nx, ny) = (l.nx, l.ny);
-        let mu = &self.weight;
-        let cx: Vec<Real> = (0..(nx + 1) * ny)
-            .map(|k| {
-                coefficient(mu.u.at((k % (nx + 1)) as isize, (k / (nx + 1)) as isize)) * l.dy / l.dx
-            })
-            .collect();
-        let cy: Vec<Real> = (0..nx * (ny + 1))
-            .map(|k| coefficient(mu.v.at((k % nx) as isize, (k / nx) as isize)) * l.dx / l.dy)
-            .collect();
-        Poisson::new(nx, ny, (self.bc.periodic_x, self.bc.periodic_y), cx, cy)
+        let faces = std::array::from_fn(|a| {
+            let scale = l.face_area(a);
+            let mut out = Vec::with_capacity(l.faces(a).iter().product());
+            let w = &self.weight.c[a];
+            for_each_row([0; D], l.faces(a).map(|n| n as isize), |p, len| {
+                out.extend(w.from(p)[..len].iter().map(|w| coefficient(*w) * scale / l.h[a]))
+            });
+            out
+        });
+        P::build(l.n, self.bc.periodic, faces)
+    }
+
+    /// `-div u` integrated over each cell: `-sum_a (u_a(p + e_a) - u_a(p)) A_a`, `A_a` the face
+    /// area.
+    fn divergence_source(&self, vel: &Velocity<D>) -> Vec<Real> {
+        let l = self.layout;
+        let area: [Real; D] = std::array::from_fn(|a| l.face_area(a));
+        let mut b = Vec::with_capacity(l.cells());
+        for_each_row([0; D], l.n.map(|n| n as isize), |p, len| {
+            let lower: [&[Real]; D] = std::array::from_fn(|a| &vel.c[a].from(p)[..len]);
+            let upper: [&[Real]; D] =
+                std::array::from_fn(|a| &vel.c[a].from(shifted(p, a, 1))[..len]);
+            b.extend((0..len).map(|m| {
+                let mut sum = (upper[0][m] - lower[0][m]) * area[0];
+                for a in 1..D {
+                    sum = sum + (upper[a][m] - lower[a][m]) * area[a];
+                }
+                -sum
+            }));
+        });
+        b
     }
 
     /// Projects `vel` onto a divergence-free field: solves `div(mu grad phi) = div u` (warm
     /// started from `phi`), then `u -= mu grad phi`; returns how the solve went and `grad phi`.
     fn project(
         &mut self,
-        poisson: &mut Poisson,
-        vel: &mut Velocity,
+        poisson: &mut P,
+        vel: &mut Velocity<D>,
         which: usize,
         tol: Real,
-    ) -> (SolveReport, Velocity) {
+    ) -> (SolveReport, Velocity<D>) {
         let l = self.layout;
-        let (nx, ny) = (l.nx, l.ny);
-        let mut b: Vec<Real> = (0..nx * ny)
-            .map(|k| {
-                let (i, j) = ((k % nx) as isize, (k / nx) as isize);
-                -((vel.u.at(i + 1, j) - vel.u.at(i, j)) * l.dy
-                    + (vel.v.at(i, j + 1) - vel.v.at(i, j)) * l.dx)
-            })
-            .collect();
+        let mut b = self.divergence_source(vel);
         let phi = &mut self.phi[which];
-        let report = poisson.solve(&mut b, phi, tol, POISSON_MAX_ITERATIONS);
         // A solves -div(mu grad phi) = -div u, i.e. div(mu grad phi) = div u.
+        let report = poisson.solve_to(&mut b, phi, tol, POISSON_MAX_ITERATIONS);
         let g = self.gradient(&self.phi[which]);
         let mu = &self.weight;
-        for (u, (g, m)) in [(&mut vel.u, (&g.u, &mu.u)), (&mut vel.v, (&g.v, &mu.v))] {
+        for (c, u) in vel.c.iter_mut().enumerate() {
             // The gradient is zero off the unknown faces, so they alone change.
             u.data
                 .iter_mut()
-                .zip(g.data.iter().zip(&m.data))
+                .zip(g.c[c].data.iter().zip(&mu.c[c].data))
                 .for_each(|(u, (g, m))| *u -= coefficient(*m) * g);
         }
         vel.apply_boundaries(&l, &self.bc);
         (report, g)
     }
 
-    /// `grad phi` on the unknown faces of both components (zero elsewhere).
-    fn gradient(&self, phi: &[Real]) -> Velocity {
+    /// `grad phi` on the unknown faces of every component (zero elsewhere).
+    fn gradient(&self, phi: &[Real]) -> Velocity<D> {
         let l = self.layout;
-        let (nx, ny) = (l.nx, l.ny);
-        let at = |i: isize, j: isize| -> Real {
-            phi[(j.rem_euclid(ny as isize) as usize) * nx + i.rem_euclid(nx as isize) as usize]
-        };
+        // The cell index of `p`, wrapped into the box (periodic sides).
+        let cell = |p: [isize; D]| l.cell_index(std::array::from_fn(|a| p[a].rem_euclid(l.n[a] as isize) as usize));
+        let nx = l.n[0];
         let mut g = Velocity::zeros(&l);
-        let (uk, vk) = self.unknowns();
-        for j in uk.j.0..uk.j.1 {
-            for i in uk.i.0..uk.i.1 {
-                let (i, j) = (i as isize, j as isize);
-                g.u.set(i, j, (at(i, j) - at(i - 1, j)) / l.dx);
-            }
-        }
-        for j in vk.j.0..vk.j.1 {
-            for i in vk.i.0..vk.i.1 {
-                let (i, j) = (i as isize, j as isize);
-                g.v.set(i, j, (at(i, j) - at(i, j - 1)) / l.dy);
-            }
+        for c in 0..D {
+            let gc = &mut g.c[c];
+            let h = l.h[c];
+            self.each_unknown_row(c, |p, len| {
+                let row = gc.row_mut(p, len);
+                let here = cell(p);
+                if c == 0 {
+                    // Along the row: the cell below is the previous one (the last across x).
+                    let start = here - p[0] as usize;
+                    for (m, g) in row.iter_mut().enumerate() {
+                        let i = p[0] as usize + m;
+                        let below = if i == 0 { nx - 1 } else { i - 1 };
+                        *g = (phi[start + i] - phi[start + below]) / h;
+                    }
+                } else {
+                    let below = cell(shifted(p, c, -1));
+                    let (a, b) = (&phi[here..here + len], &phi[below..below + len]);
+                    for m in 0..len {
+                        row[m] = (a[m] - b[m]) / h;
+                    }
+                }
+            });
         }
         g
     }
 
     /// `base + w dt (R + g)` on the unknown faces; other faces keep `base`'s values.
-    fn explicit(&self, base: &Velocity, r: &Velocity, w: Real, dt: Real) -> Velocity {
+    fn explicit(&self, base: &Velocity<D>, r: &Velocity<D>, w: Real, dt: Real) -> Velocity<D> {
         let mut out = base.clone();
-        let (uk, vk) = self.unknowns();
         let g = self.body_force;
-        for j in uk.j.0..uk.j.1 {
-            for i in uk.i.0..uk.i.1 {
-                let (i, j) = (i as isize, j as isize);
-                out.u
-                    .set(i, j, base.u.at(i, j) + w * dt * (r.u.at(i, j) + g.x));
-            }
-        }
-        for j in vk.j.0..vk.j.1 {
-            for i in vk.i.0..vk.i.1 {
-                let (i, j) = (i as isize, j as isize);
-                out.v
-                    .set(i, j, base.v.at(i, j) + w * dt * (r.v.at(i, j) + g.y));
-            }
+        for c in 0..D {
+            let (o, b, r) = (&mut out.c[c], &base.c[c], &r.c[c]);
+            self.each_unknown_row(c, |p, len| {
+                let (b, r) = (&b.from(p)[..len], &r.from(p)[..len]);
+                for (m, o) in o.row_mut(p, len).iter_mut().enumerate() {
+                    *o = b[m] + w * dt * (r[m] + g[c]);
+                }
+            });
         }
         out
     }
@@ -323,13 +364,13 @@ impl Flow {
     pub fn step(&mut self, dt: Real) -> StepReport {
         let l = self.layout;
         self.weight = self.blend_weight(dt);
-        let (uk, vk) = self.unknowns();
+        let k = self.unknowns();
         self.vel.apply_boundaries(&l, &self.bc);
         let u0 = self.vel.clone();
-        let outflow = self.outflow(&u0.u, dt);
+        let outflow = self.outflow(&u0.c[0], dt);
         let t = Instant::now();
         let mut r0 = Velocity::zeros(&l);
-        advection::rhs(&l, &u0, self.nu, uk, vk, &mut r0);
+        advection::rhs(&l, &u0, self.nu, k, &mut r0);
         self.timings.convection += t.elapsed();
         // Predictor.
         let t = Instant::now();
@@ -343,11 +384,11 @@ impl Flow {
         // Corrector.
         let t = Instant::now();
         let mut r1 = Velocity::zeros(&l);
-        advection::rhs(&l, &u1, self.nu, uk, vk, &mut r1);
+        advection::rhs(&l, &u1, self.nu, k, &mut r1);
         self.timings.convection += t.elapsed();
         let t = Instant::now();
         let mut mean = u0.clone();
-        for (m, a) in [(&mut mean.u, &u1.u), (&mut mean.v, &u1.v)] {
+        for (m, a) in mean.c.iter_mut().zip(&u1.c) {
             m.data
                 .iter_mut()
                 .zip(&a.data)
@@ -369,21 +410,14 @@ impl Flow {
             .collect();
         let g = self.body_force;
         let mut forcing = Velocity::zeros(&l);
-        for (f, (new, (old, (ra, (rb, (ga, (gb, gc))))))) in [
-            (
-                &mut forcing.u,
-                (&u2.u, (&u0.u, (&r0.u, (&r1.u, (&g1.u, (&g2.u, g.x)))))),
-            ),
-            (
-                &mut forcing.v,
-                (&u2.v, (&u0.v, (&r0.v, (&r1.v, (&g1.v, (&g2.v, g.y)))))),
-            ),
-        ] {
+        for (c, f) in forcing.c.iter_mut().enumerate() {
+            let (new, old, ra, rb, ga, gb) =
+                (&u2.c[c], &u0.c[c], &r0.c[c], &r1.c[c], &g1.c[c], &g2.c[c]);
             for k in 0..f.data.len() {
-                f.data[k] =
-                    new.data[k] - old.data[k] - 0.5 * dt * (ra.data[k] + rb.data[k]) - dt * gc
-                        + 0.5 * ga.data[k]
-                        + gb.data[k];
+                f.data[k] = new.data[k] - old.data[k] - 0.5 * dt * (ra.data[k] + rb.data[k])
+                    - dt * g[c]
+                    + 0.5 * ga.data[k]
+                    + gb.data[k];
             }
         }
         self.forcing = forcing;
@@ -399,19 +433,22 @@ impl Flow {
     /// Largest `|div u|` over the cells open to the fluid (1/s).
     pub fn max_divergence(&self) -> Real {
         let l = self.layout;
-        let (u, v) = (&self.vel.u, &self.vel.v);
-        let mu = &self.solids.mu;
+        let (vel, mu) = (&self.vel, &self.solids.mu);
         let mut m: Real = 0.0;
-        for j in 0..l.ny as isize {
-            for i in 0..l.nx as isize {
-                let open = mu.u.at(i, j) + mu.u.at(i + 1, j) + mu.v.at(i, j) + mu.v.at(i, j + 1);
-                if open > 0.0 {
-                    let d =
-                        (u.at(i + 1, j) - u.at(i, j)) / l.dx + (v.at(i, j + 1) - v.at(i, j)) / l.dy;
-                    m = m.max(d.abs());
-                }
+        for_each_index([0; D], l.n.map(|n| n as isize), |p| {
+            let mut open = 0.0;
+            for a in 0..D {
+                open = open + mu.c[a].get(p) + mu.c[a].get(shifted(p, a, 1));
             }
-        }
+            if open > 0.0 {
+                let rate = |a: usize| (vel.c[a].get(shifted(p, a, 1)) - vel.c[a].get(p)) / l.h[a];
+                let mut d = rate(0);
+                for a in 1..D {
+                    d = d + rate(a);
+                }
+                m = m.max(d.abs());
+            }
+        });
         m
     }
 }

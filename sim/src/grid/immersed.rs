@@ -4,16 +4,16 @@
 //! update with the solid's rigid velocity, `u = mu0 u_fluid + (1 - mu0) V`, before a projection
 //! whose Poisson coefficients are `mu0` (see [`super::poisson`]).
 
-use super::field::{Layout, Velocity};
-use crate::units::{Real, Vec2};
+use super::field::{for_each_row, unflatten, Layout, Velocity};
+use crate::units::Real;
 use rayon::prelude::*;
 
 /// What a point sees of the solids: the signed distance to the nearest one (negative inside),
 /// that solid's velocity at the point, and which solid it is.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct SolidSample {
+pub struct SolidSample<const D: usize = 2> {
     pub distance: Real,
-    pub velocity: Vec2,
+    pub velocity: [Real; D],
     pub owner: Owner,
 }
 
@@ -27,10 +27,10 @@ pub enum Owner {
 }
 
 /// The solids of a run at one instant.
-pub trait Solids: Sync {
+pub trait Solids<const D: usize = 2>: Sync {
     /// The nearest solid at world point `x`; `Owner::Fluid` with an infinite distance when
     /// there is none.
-    fn sample(&self, x: Vec2) -> SolidSample;
+    fn sample(&self, x: [Real; D]) -> SolidSample<D>;
 }
 
 /// No solids: a plain box (validation flows).
@@ -38,11 +38,11 @@ pub trait Solids: Sync {
 pub struct NoSolids;
 
 #[cfg(feature = "internals")]
-impl Solids for NoSolids {
-    fn sample(&self, _: Vec2) -> SolidSample {
+impl<const D: usize> Solids<D> for NoSolids {
+    fn sample(&self, _: [Real; D]) -> SolidSample<D> {
         SolidSample {
             distance: Real::INFINITY,
-            velocity: Vec2::ZERO,
+            velocity: [0.0; D],
             owner: Owner::Fluid,
         }
     }
@@ -72,54 +72,52 @@ pub fn surface_delta(d: Real, eps: Real) -> Real {
     }
 }
 
-/// Fluid fraction, solid velocity and owner on every face of one component.
+/// Fluid fraction, solid velocity and owner on every face of every component.
 #[derive(Debug, Clone)]
-pub struct FaceSolids {
-    /// Fluid fraction on the u faces (in `mu.u`) and v faces (in `mu.v`).
-    pub mu: Velocity,
+pub struct FaceSolids<const D: usize = 2> {
+    /// Fluid fraction on each component's faces.
+    pub mu: Velocity<D>,
     /// Velocity of the nearest solid, same faces.
-    pub velocity: Velocity,
-    /// Owner of each face, `u` faces then `v` faces, row-major over the interior.
-    pub owner_u: Vec<Owner>,
-    pub owner_v: Vec<Owner>,
+    pub velocity: Velocity<D>,
+    /// Owner of each face of each component, row-major (axis 0 fastest) over its interior.
+    pub owner: [Vec<Owner>; D],
 }
 
-impl FaceSolids {
+impl<const D: usize> FaceSolids<D> {
     /// All fluid.
-    pub fn none(l: &Layout) -> FaceSolids {
+    pub fn none(l: &Layout<D>) -> FaceSolids<D> {
         let mut mu = Velocity::zeros(l);
-        mu.u.fill(1.0);
-        mu.v.fill(1.0);
+        mu.c.iter_mut().for_each(|a| a.fill(1.0));
         FaceSolids {
             mu,
             velocity: Velocity::zeros(l),
-            owner_u: vec![Owner::Fluid; (l.nx + 1) * l.ny],
-            owner_v: vec![Owner::Fluid; l.nx * (l.ny + 1)],
+            owner: std::array::from_fn(|c| vec![Owner::Fluid; l.faces(c).iter().product()]),
         }
     }
 
     /// Samples `solids` on every face with smoothing half-width `eps`.
-    pub fn sample(l: &Layout, solids: &dyn Solids, eps: Real) -> FaceSolids {
+    pub fn sample(l: &Layout<D>, solids: &dyn Solids<D>, eps: Real) -> FaceSolids<D> {
         let mut out = FaceSolids::none(l);
-        let u: Vec<SolidSample> = (0..(l.nx + 1) * l.ny)
-            .into_par_iter()
-            .map(|k| solids.sample(l.u_face(k % (l.nx + 1), k / (l.nx + 1))))
-            .collect();
-        let v: Vec<SolidSample> = (0..l.nx * (l.ny + 1))
-            .into_par_iter()
-            .map(|k| solids.sample(l.v_face(k % l.nx, k / l.nx)))
-            .collect();
-        for (k, s) in u.iter().enumerate() {
-            let (i, j) = ((k % (l.nx + 1)) as isize, (k / (l.nx + 1)) as isize);
-            out.mu.u.set(i, j, fluid_fraction(s.distance, eps));
-            out.velocity.u.set(i, j, s.velocity.x);
-            out.owner_u[k] = s.owner;
-        }
-        for (k, s) in v.iter().enumerate() {
-            let (i, j) = ((k % l.nx) as isize, (k / l.nx) as isize);
-            out.mu.v.set(i, j, fluid_fraction(s.distance, eps));
-            out.velocity.v.set(i, j, s.velocity.y);
-            out.owner_v[k] = s.owner;
+        for c in 0..D {
+            let ext = l.faces(c);
+            let samples: Vec<SolidSample<D>> = (0..ext.iter().product())
+                .into_par_iter()
+                .map(|k| solids.sample(l.face(c, unflatten(k, ext))))
+                .collect();
+            let mut k = 0;
+            for_each_row([0; D], ext.map(|n| n as isize), |p, len| {
+                let here = &samples[k..k + len];
+                for (m, s) in out.mu.c[c].row_mut(p, len).iter_mut().zip(here) {
+                    *m = fluid_fraction(s.distance, eps);
+                }
+                for (v, s) in out.velocity.c[c].row_mut(p, len).iter_mut().zip(here) {
+                    *v = s.velocity[c];
+                }
+                for (o, s) in out.owner[c][k..k + len].iter_mut().zip(here) {
+                    *o = s.owner;
+                }
+                k += len;
+            });
         }
         out
     }

@@ -65,8 +65,8 @@ impl ObjectSurface {
         let cog = object.center_of_gravity();
         let h = 1e-6 * object.shape.area().sqrt();
         let mut band = Vec::new();
-        for j in 0..l.ny {
-            for i in 0..l.nx {
+        for j in 0..l.ny() {
+            for i in 0..l.nx() {
                 let x = l.cell_centre(i, j);
                 let d = object.sdf(x);
                 if d.abs() >= eps {
@@ -115,7 +115,7 @@ impl ObjectSurface {
         let l = flow.layout;
         let mu_visc = flow.rho * flow.nu;
         let mut loads = Loads::empty(self.cells);
-        let h = l.dx.max(l.dy);
+        let h = l.dx().max(l.dy());
         let (d1, d2) = (self.eps + h, self.eps + 2.0 * h);
         // The outline integral of a constant pressure is zero, but the band's quadrature of it
         // is not (measured on a tilted dataset square: 1 Pa everywhere gave 5e-5 to 9e-4 N m/m of
@@ -125,12 +125,12 @@ impl ObjectSurface {
         // preshape sample at 3.5 mm: 0.069 -> 0.105 N m/m beside 0.112 and 0.117 at 5 and
         // 2.5 mm; an approach sample at 7 mm: -0.287 -> -0.215).
         let (sw, sp) = self.band.iter().fold((0.0, 0.0), |(sw, sp), b| {
-            (sw + b.weight, sp + b.weight * flow.pressure[b.j * l.nx + b.i])
+            (sw + b.weight, sp + b.weight * flow.pressure[b.j * l.nx() + b.i])
         });
         let gauge = if sw > 0.0 { sp / sw } else { 0.0 };
         for b in &self.band {
             let xs = self.cog + b.arm;
-            let p = flow.pressure[b.j * l.nx + b.i] - gauge;
+            let p = flow.pressure[b.j * l.nx() + b.i] - gauge;
             let mut f = -b.normal * p;
             if mu_visc > 0.0 {
                 // Wall shear from two probes off the smoothed band, fitting
@@ -174,33 +174,33 @@ pub fn forcing_load(
         total.0 += f;
         total.1 += cross(x - cog, f);
     };
-    for j in 0..l.ny {
-        for i in 0..=l.nx {
-            let m = w.u.at(i as isize, j as isize);
-            if s.owner_u[j * (l.nx + 1) + i] == owner && m < 1.0 {
+    for j in 0..l.ny() {
+        for i in 0..=l.nx() {
+            let m = w.c[0].at(i as isize, j as isize);
+            if s.owner[0][j * (l.nx() + 1) + i] == owner && m < 1.0 {
                 let x = l.u_face(i, j);
                 let held = flow.rho * (1.0 - m) * interior(x).x * area;
                 add(
                     x,
                     Vec2::new(
-                        scale * flow.forcing.u.at(i as isize, j as isize) + held,
+                        scale * flow.forcing.c[0].at(i as isize, j as isize) + held,
                         0.0,
                     ),
                 );
             }
         }
     }
-    for j in 0..=l.ny {
-        for i in 0..l.nx {
-            let m = w.v.at(i as isize, j as isize);
-            if s.owner_v[j * l.nx + i] == owner && m < 1.0 {
+    for j in 0..=l.ny() {
+        for i in 0..l.nx() {
+            let m = w.c[1].at(i as isize, j as isize);
+            if s.owner[1][j * l.nx() + i] == owner && m < 1.0 {
                 let x = l.v_face(i, j);
                 let held = flow.rho * (1.0 - m) * interior(x).y * area;
                 add(
                     x,
                     Vec2::new(
                         0.0,
-                        scale * flow.forcing.v.at(i as isize, j as isize) + held,
+                        scale * flow.forcing.c[1].at(i as isize, j as isize) + held,
                     ),
                 );
             }
@@ -221,7 +221,7 @@ pub fn object_forcing_load(
 ) -> (Vec2, Real) {
     let cog = object.center_of_gravity();
     let (a, alpha, omega) = rigid.unwrap_or((Vec2::ZERO, 0.0, 0.0));
-    let g = flow.body_force;
+    let g = Vec2::from_array(flow.body_force);
     forcing_load(flow, Owner::Object, cog, dt, |x| {
         let r = x - cog;
         a + crate::units::perp(r) * alpha - r * (omega * omega) - g
@@ -235,7 +235,7 @@ pub fn object_forcing_load(
 /// no traction: on a circle `r x n = 0` and it gives no moment.
 pub fn pressure_volume_moment(flow: &Flow, object: &Object) -> Real {
     let l = flow.layout;
-    let (nx, ny) = (l.nx, l.ny);
+    let (nx, ny) = (l.nx(), l.ny());
     let area = l.cell_area();
     let cog = object.center_of_gravity();
     let s = &flow.solids;
@@ -243,18 +243,18 @@ pub fn pressure_volume_moment(flow: &Flow, object: &Object) -> Real {
     let mut moment = 0.0;
     for j in 0..ny {
         for i in 1..nx {
-            if s.owner_u[j * (nx + 1) + i] == Owner::Object {
-                let chi = 1.0 - s.mu.u.at(i as isize, j as isize);
-                let fx = -chi * (p(i, j) - p(i - 1, j)) / l.dx * area;
+            if s.owner[0][j * (nx + 1) + i] == Owner::Object {
+                let chi = 1.0 - s.mu.c[0].at(i as isize, j as isize);
+                let fx = -chi * (p(i, j) - p(i - 1, j)) / l.dx() * area;
                 moment += cross(l.u_face(i, j) - cog, Vec2::new(fx, 0.0));
             }
         }
     }
     for j in 1..ny {
         for i in 0..nx {
-            if s.owner_v[j * nx + i] == Owner::Object {
-                let chi = 1.0 - s.mu.v.at(i as isize, j as isize);
-                let fy = -chi * (p(i, j) - p(i, j - 1)) / l.dy * area;
+            if s.owner[1][j * nx + i] == Owner::Object {
+                let chi = 1.0 - s.mu.c[1].at(i as isize, j as isize);
+                let fy = -chi * (p(i, j) - p(i, j - 1)) / l.dy() * area;
                 moment += cross(l.v_face(i, j) - cog, Vec2::new(0.0, fy));
             }
         }

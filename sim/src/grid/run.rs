@@ -63,7 +63,7 @@ pub fn object_centred_layout(scene: &Scene) -> Layout {
 
 /// The immersed boundary's smoothing half-width `eps` (m) on `layout`.
 pub fn smoothing_half_width(layout: &Layout) -> Real {
-    SMOOTHING_CELLS * layout.dx.max(layout.dy)
+    SMOOTHING_CELLS * layout.dx().max(layout.dy())
 }
 /// The shortest step, as a share of the CFL step, that approaching contact may ask for.
 const CONTACT_STEP_FLOOR: Real = 0.25;
@@ -168,17 +168,18 @@ impl<'a> SceneSolids<'a> {
 }
 
 impl Solids for SceneSolids<'_> {
-    fn sample(&self, x: Vec2) -> SolidSample {
+    fn sample(&self, x: [Real; 2]) -> SolidSample {
+        let x = Vec2::from_array(x);
         let mut best = SolidSample {
             distance: Real::INFINITY,
-            velocity: Vec2::ZERO,
+            velocity: [0.0; 2],
             owner: Owner::Fluid,
         };
         if let Some((o, frame, disc)) = &self.object {
             if !disc.clear_of(x, self.band) {
                 best = SolidSample {
                     distance: o.distance_in(frame, x),
-                    velocity: self.free.map_or(Vec2::ZERO, |b| b.velocity_at(o, x)),
+                    velocity: self.free.map_or(Vec2::ZERO, |b| b.velocity_at(o, x)).to_array(),
                     owner: Owner::Object,
                 };
             }
@@ -192,7 +193,7 @@ impl Solids for SceneSolids<'_> {
                 let l = &pose.links[link];
                 best = SolidSample {
                     distance: d,
-                    velocity: l.velocity + perp(x - l.origin) * l.omega,
+                    velocity: (l.velocity + perp(x - l.origin) * l.omega).to_array(),
                     owner: Owner::Hand,
                 };
             }
@@ -289,7 +290,7 @@ impl GridSimulation {
     pub fn new(scene: Scene) -> Result<GridSimulation, SimError> {
         let layout = object_centred_layout(&scene);
         let bc = Boundaries {
-            periodic_x: scene.tank.periodic_x,
+            periodic: [scene.tank.periodic_x, false],
             ..Boundaries::closed()
         };
         let nu = if scene.viscosity > 0.0 {
@@ -298,13 +299,13 @@ impl GridSimulation {
             WATER_VISCOSITY
         };
         let mut flow = Flow::new(layout, bc, nu, scene.density);
-        flow.body_force = scene.body_force.unwrap_or(Vec2::ZERO);
+        flow.body_force = scene.body_force.unwrap_or(Vec2::ZERO).to_array();
         let eps = smoothing_half_width(&layout);
         let body_speed = scene
             .hand
             .as_ref()
             .map_or(0.0, |h| h.max_point_speed(scene.duration));
-        let h = layout.dx.min(layout.dy);
+        let h = layout.dx().min(layout.dy());
         flow.relaxation_time = Some(relaxation_time(h, velocity_scale(&scene, body_speed)));
         let cfl = scene.numerics.cfl();
         // The step follows the CFL number, the viscous limit and the hand's accelerations
@@ -444,8 +445,8 @@ impl GridSimulation {
         let l = self.flow.layout;
         let mut vmax: Real = 0.0;
         let mut worst = Vec2::ZERO;
-        for j in 0..l.ny {
-            for i in 0..l.nx {
+        for j in 0..l.ny() {
+            for i in 0..l.nx() {
                 let v = self.flow.vel.at_centre(i, j);
                 if !v.is_finite() {
                     return Err(
@@ -466,7 +467,7 @@ impl GridSimulation {
             .find(|(_, p)| !p.is_finite())
         {
             return Err(self.instability(
-                l.cell_centre(k % l.nx, k / l.nx),
+                l.cell_centre(k % l.nx(), k / l.nx()),
                 "a non-finite pressure".to_string(),
             ));
         }
@@ -480,7 +481,7 @@ impl GridSimulation {
                 ),
             ));
         }
-        let h = l.dx.min(l.dy);
+        let h = l.dx().min(l.dy());
         self.max_speed = self.max_speed.max(vmax);
         self.max_cfl = self.max_cfl.max(vmax.max(self.body_speed) * dt / h);
         let speed = vmax.max(self.body_speed).max(1e-9);
@@ -516,7 +517,7 @@ impl Solver for GridSimulation {
             dt
         }
         .max(1e-12);
-        let h = self.flow.layout.dx.min(self.flow.layout.dy);
+        let h = self.flow.layout.dx().min(self.flow.layout.dy());
         // The step is picked from the last step's speeds; when the flow speeds up within a step
         // (a jet squeezed out as fingers meet) so much that the Courant number passes 1, the
         // step is taken again, shorter, from the saved state.
@@ -730,16 +731,16 @@ impl Solver for GridSimulation {
         let kinds = self.cell_kinds();
         let mut s = Snapshot {
             time: self.time,
-            spacing: l.dx.max(l.dy),
+            spacing: l.dx().max(l.dy()),
             cells: true,
             position: Vec::with_capacity(l.cells()),
             velocity: Vec::with_capacity(l.cells()),
             pressure: Vec::with_capacity(l.cells()),
             kind: kinds.clone(),
         };
-        for j in 0..l.ny {
-            for i in 0..l.nx {
-                let fluid = kinds[j * l.nx + i] == PointKind::Fluid;
+        for j in 0..l.ny() {
+            for i in 0..l.nx() {
+                let fluid = kinds[j * l.nx() + i] == PointKind::Fluid;
                 s.position.push(l.cell_centre(i, j));
                 s.velocity.push(if fluid {
                     self.flow.vel.at_centre(i, j)
@@ -747,7 +748,7 @@ impl Solver for GridSimulation {
                     Vec2::ZERO
                 });
                 s.pressure.push(if fluid {
-                    self.flow.pressure[j * l.nx + i]
+                    self.flow.pressure[j * l.nx() + i]
                 } else {
                     0.0
                 });
@@ -762,16 +763,16 @@ impl Solver for GridSimulation {
         writeln!(w, "# vtk DataFile Version 3.0")?;
         writeln!(w, "preshape grid t={}", self.time)?;
         writeln!(w, "ASCII\nDATASET STRUCTURED_POINTS")?;
-        writeln!(w, "DIMENSIONS {} {} 1", l.nx + 1, l.ny + 1)?;
+        writeln!(w, "DIMENSIONS {} {} 1", l.nx() + 1, l.ny() + 1)?;
         writeln!(
             w,
             "ORIGIN {} {} 0\nSPACING {} {} 1",
-            l.origin.x, l.origin.y, l.dx, l.dy
+            l.origin[0], l.origin[1], l.dx(), l.dy()
         )?;
         writeln!(w, "CELL_DATA {}", l.cells())?;
         writeln!(w, "VECTORS velocity double")?;
-        for j in 0..l.ny {
-            for i in 0..l.nx {
+        for j in 0..l.ny() {
+            for i in 0..l.nx() {
                 let v = self.flow.vel.at_centre(i, j);
                 writeln!(w, "{} {} 0", v.x, v.y)?;
             }
@@ -810,7 +811,7 @@ impl GridSimulation {
         );
         (0..l.cells())
             .map(|k| {
-                let s = solids.sample(l.cell_centre(k % l.nx, k / l.nx));
+                let s = solids.sample(l.centre([k % l.nx(), k / l.nx()]));
                 match (s.distance < 0.0, s.owner) {
                     (true, Owner::Object) => PointKind::Object,
                     (true, Owner::Hand) => PointKind::Hand,
@@ -846,7 +847,7 @@ mod tests {
             for j in 0..=200 {
                 for i in 0..=200 {
                     let x = Vec2::new(i as Real, j as Real) * (scene.tank.width / 200.0);
-                    let (b, e) = (banded.sample(x), exact.sample(x));
+                    let (b, e) = (banded.sample(x.to_array()), exact.sample(x.to_array()));
                     assert_eq!(
                         fluid_fraction(b.distance, eps),
                         fluid_fraction(e.distance, eps),

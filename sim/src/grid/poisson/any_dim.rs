@@ -63,41 +63,45 @@ impl<const D: usize> Cells<D> {
 #[derive(Debug, Clone)]
 struct Level<const D: usize> {
     cells: Cells<D>,
+    /// Periodic along each axis: the lower face of a cell at index 0 joins it to the last.
+    periodic: [bool; D],
     lower: [Vec<f64>; D],
     diag: Vec<f64>,
 }
 
-/// One row of cells along x: its first cell, whether it has neighbours below and above along
-/// each axis (index 0, x, unused: a row's own ends), and the parity of its index sum.
+/// One row of cells along x: its first cell, the offsets in memory to its neighbours below and
+/// above along each axis where it has them (across a periodic side, the far end; index 0, x,
+/// unused: a row's own ends), and the parity of its index sum.
 struct Row<const D: usize> {
     start: usize,
     /// The row's index along each axis (0 along x).
     index: [usize; D],
-    below: [bool; D],
-    above: [bool; D],
+    below: [Option<isize>; D],
+    above: [Option<isize>; D],
     parity: usize,
 }
 
 impl<const D: usize> Level<D> {
-    fn new(cells: Cells<D>, lower: [Vec<f64>; D]) -> Level<D> {
+    fn new(cells: Cells<D>, periodic: [bool; D], lower: [Vec<f64>; D]) -> Level<D> {
         let mut level = Level {
             cells,
+            periodic,
             lower,
             diag: vec![0.0; cells.len()],
         };
         let mut diag = vec![0.0; cells.len()];
-        let (s, nx) = (cells.strides(), cells.n[0]);
+        let nx = cells.n[0];
         level.for_each_row(|row| {
             for i in 0..nx {
                 let k = row.start + i;
                 let mut d = level.lower[0][k];
-                if i + 1 < nx {
-                    d += level.lower[0][k + 1];
+                if let Some(up) = level.east(row, i) {
+                    d += level.lower[0][up];
                 }
                 for a in 1..D {
                     d += level.lower[a][k];
-                    if row.above[a] {
-                        d += level.lower[a][k + s[a]];
+                    if let Some(up) = row.above[a] {
+                        d += level.lower[a][(k as isize + up) as usize];
                     }
                 }
                 diag[k] = d;
@@ -118,57 +122,96 @@ impl<const D: usize> Level<D> {
                 r[a] = rest % n[a];
                 rest /= n[a];
             }
+            let s = self.cells.strides().map(|s| s as isize);
+            let wrap = |a: usize| (n[a] as isize - 1) * s[a];
             let row = Row {
                 start: q * n[0],
                 index: r,
-                below: std::array::from_fn(|a| a > 0 && r[a] > 0),
-                above: std::array::from_fn(|a| a > 0 && r[a] + 1 < n[a]),
+                below: std::array::from_fn(|a| match a {
+                    0 => None,
+                    _ if r[a] > 0 => Some(-s[a]),
+                    _ if self.periodic[a] && n[a] > 1 => Some(wrap(a)),
+                    _ => None,
+                }),
+                above: std::array::from_fn(|a| match a {
+                    0 => None,
+                    _ if r[a] + 1 < n[a] => Some(s[a]),
+                    _ if self.periodic[a] && n[a] > 1 => Some(-wrap(a)),
+                    _ => None,
+                }),
                 parity: r[1..].iter().sum::<usize>() % 2,
             };
             f(&row);
         }
     }
 
+    /// The cell west of column `i` of `row` (across a periodic side, the row's last).
+    #[inline]
+    fn west(&self, row: &Row<D>, i: usize) -> Option<usize> {
+        let nx = self.cells.n[0];
+        if i > 0 {
+            Some(row.start + i - 1)
+        } else if self.periodic[0] && nx > 1 {
+            Some(row.start + nx - 1)
+        } else {
+            None
+        }
+    }
+
+    /// The cell east of column `i` of `row` (across a periodic side, the row's first).
+    #[inline]
+    fn east(&self, row: &Row<D>, i: usize) -> Option<usize> {
+        let nx = self.cells.n[0];
+        if i + 1 < nx {
+            Some(row.start + i + 1)
+        } else if self.periodic[0] && nx > 1 {
+            Some(row.start)
+        } else {
+            None
+        }
+    }
+
     /// `sum over neighbours of c x_neighbour` at cell `k`, column `i` of `row`.
     #[inline]
-    fn neighbours(&self, x: &[f64], row: &Row<D>, i: usize, s: &[usize; D]) -> f64 {
+    fn neighbours(&self, x: &[f64], row: &Row<D>, i: usize) -> f64 {
         let k = row.start + i;
         let mut sum = 0.0;
-        if i > 0 {
-            sum += self.lower[0][k] * x[k - 1];
+        if let Some(w) = self.west(row, i) {
+            sum += self.lower[0][k] * x[w];
         }
-        if i + 1 < self.cells.n[0] {
-            sum += self.lower[0][k + 1] * x[k + 1];
+        if let Some(e) = self.east(row, i) {
+            sum += self.lower[0][e] * x[e];
         }
         for a in 1..D {
-            if row.below[a] {
-                sum += self.lower[a][k] * x[k - s[a]];
+            if let Some(down) = row.below[a] {
+                sum += self.lower[a][k] * x[(k as isize + down) as usize];
             }
-            if row.above[a] {
-                sum += self.lower[a][k + s[a]] * x[k + s[a]];
+            if let Some(up) = row.above[a] {
+                let m = (k as isize + up) as usize;
+                sum += self.lower[a][m] * x[m];
             }
         }
         sum
     }
 
     fn apply(&self, x: &[f64], y: &mut [f64]) {
-        let (s, nx) = (self.cells.strides(), self.cells.n[0]);
+        let nx = self.cells.n[0];
         self.for_each_row(|row| {
             for i in 0..nx {
                 let k = row.start + i;
-                y[k] = self.diag[k] * x[k] - self.neighbours(x, row, i, &s);
+                y[k] = self.diag[k] * x[k] - self.neighbours(x, row, i);
             }
         });
     }
 
     /// One Gauss-Seidel sweep over the cells of colour `c` (each reads only the other colour).
     fn sweep(&self, x: &mut [f64], b: &[f64], c: usize) {
-        let (s, nx) = (self.cells.strides(), self.cells.n[0]);
+        let nx = self.cells.n[0];
         self.for_each_row(|row| {
             for i in ((c + row.parity) % 2..nx).step_by(2) {
                 let k = row.start + i;
                 if self.diag[k] > 0.0 {
-                    x[k] = (b[k] + self.neighbours(x, row, i, &s)) / self.diag[k];
+                    x[k] = (b[k] + self.neighbours(x, row, i)) / self.diag[k];
                 }
             }
         });
@@ -221,7 +264,7 @@ impl<const D: usize> Level<D> {
                 }
             }
         }
-        Some(Level::new(coarse, lower))
+        Some(Level::new(coarse, self.periodic, lower))
     }
 }
 
@@ -242,10 +285,20 @@ struct Work {
 
 impl<const D: usize> Poisson<D> {
     /// The hierarchy from the finest level's lower-face coefficients per axis (already scaled
-    /// by face area over distance; 0 on the box's lower walls, which are not read).
-    pub fn new(cells: Cells<D>, mut lower: [Vec<f64>; D]) -> Poisson<D> {
+    /// by face area over distance; 0 on the box's lower walls, which are not read), in a closed
+    /// box.
+    pub fn new(cells: Cells<D>, lower: [Vec<f64>; D]) -> Poisson<D> {
+        Self::with_periodic(cells, [false; D], lower)
+    }
+
+    /// The same, periodic along the axes `periodic` names: there the lower face of the first
+    /// cell is the face it shares with the last.
+    pub fn with_periodic(cells: Cells<D>, periodic: [bool; D], mut lower: [Vec<f64>; D]) -> Poisson<D> {
         for (a, c) in lower.iter_mut().enumerate() {
             assert_eq!(c.len(), cells.len(), "axis {a}: one lower face per cell");
+            if periodic[a] {
+                continue;
+            }
             let stride = cells.strides()[a];
             for (k, v) in c.iter_mut().enumerate() {
                 if (k / stride).is_multiple_of(cells.n[a]) {
@@ -253,7 +306,7 @@ impl<const D: usize> Poisson<D> {
                 }
             }
         }
-        let mut levels = vec![Level::new(cells, lower)];
+        let mut levels = vec![Level::new(cells, periodic, lower)];
         while let Some(c) = levels.last().and_then(Level::coarsen) {
             levels.push(c);
         }

@@ -638,6 +638,56 @@ impl cg::Preconditioned for Poisson {
     }
 }
 
+/// The pressure solve as the flow needs it, over the dimension: an operator `-div(c grad)` built
+/// from each axis's face coefficients, then solved to a tolerance from a warm start.
+pub trait PressureSolver<const D: usize>: Sized {
+    /// The operator on `n` cells from `faces[a]`, the coefficients of the faces normal to axis
+    /// `a` (`n + e_a` of them, axis 0 fastest), already scaled by face area over distance.
+    fn build(n: [usize; D], periodic: [bool; D], faces: [Vec<Real>; D]) -> Self;
+
+    /// Solves `A x = b` from the start `x` to `|r| <= tol |b|` or `max_iterations`.
+    fn solve_to(&mut self, b: &mut [Real], x: &mut [Real], tol: Real, max_iterations: usize) -> SolveReport;
+}
+
+/// The 2D grid's own solver (single-precision, colour-split V-cycle).
+impl PressureSolver<2> for Poisson {
+    fn build(n: [usize; 2], periodic: [bool; 2], [cx, cy]: [Vec<Real>; 2]) -> Self {
+        Poisson::new(n[0], n[1], (periodic[0], periodic[1]), cx, cy)
+    }
+
+    fn solve_to(&mut self, b: &mut [Real], x: &mut [Real], tol: Real, max_iterations: usize) -> SolveReport {
+        self.solve(b, x, tol, max_iterations)
+    }
+}
+
+/// The solver written over the dimension, from each cell's lower faces.
+impl<const D: usize> PressureSolver<D> for any_dim::Poisson<D> {
+    fn build(n: [usize; D], periodic: [bool; D], faces: [Vec<Real>; D]) -> Self {
+        let cells = any_dim::Cells { n };
+        let count: usize = n.iter().product();
+        let lower = std::array::from_fn(|a| {
+            let mut ext = n;
+            ext[a] += 1;
+            (0..count)
+                .map(|k| {
+                    let p = cells.index(k);
+                    let (mut f, mut stride) = (0, 1);
+                    for b in 0..D {
+                        f += p[b] * stride;
+                        stride *= ext[b];
+                    }
+                    faces[a][f]
+                })
+                .collect()
+        });
+        any_dim::Poisson::with_periodic(cells, periodic, lower)
+    }
+
+    fn solve_to(&mut self, b: &mut [Real], x: &mut [Real], tol: Real, max_iterations: usize) -> SolveReport {
+        self.solve(b, x, tol, max_iterations)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
