@@ -51,6 +51,7 @@ internal_modules!(geometry, grid, sph, summary);
 
 pub use error::{Instability, SceneError, SimError};
 pub use grid::poisson::timing::{pressure_solves, SolveTiming};
+pub use grid::timing::{flow_steps, FlowTiming};
 pub use grid::GridSimulation;
 pub use result::SimResult;
 pub use run::{run_spec, start};

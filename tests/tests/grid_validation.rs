@@ -394,18 +394,35 @@ fn accelerated_circle_feels_its_added_mass() {
                 compliance: None,
             };
             let surface = sim::grid::loads::ObjectSurface::new(&l, &object, eps);
-            forces.push(surface.surface_loads(&f).force.x);
+            let (forcing, _) =
+                sim::grid::loads::forcing_load(&f, sim::grid::Owner::Object, centre, dt, |_| {
+                    sim::units::Vec2::new(accel, 0.0)
+                });
+            forces.push((surface.surface_loads(&f).force.x, forcing.x));
         }
-        forces[steps / 2..].iter().sum::<Real>() / (steps - steps / 2) as Real / ideal
+        let mean = |pick: fn(&(Real, Real)) -> Real| {
+            forces[steps / 2..].iter().map(pick).sum::<Real>() / (steps - steps / 2) as Real / ideal
+        };
+        (mean(|f| f.0), mean(|f| f.1))
     };
-    let (coarse, fine) = (force_at(0.01, 0.002), force_at(0.005, 0.002));
-    let (long, short) = (force_at(0.005, 0.004), force_at(0.005, 0.001));
-    let finest = force_at(0.0025, 0.002);
+    let ((coarse, _), (fine, _)) = (force_at(0.01, 0.002), force_at(0.005, 0.002));
+    let ((long, forcing_long), (short, forcing_short)) =
+        (force_at(0.005, 0.004), force_at(0.005, 0.001));
+    let (finest, _) = force_at(0.0025, 0.002);
     let msg = format!(
         "accelerated circle, force / confined added-mass force: {coarse:.4} (1 cm), {fine:.4} \
-         (5 mm; {long:.4} and {short:.4} with 4 and 1 ms steps), {finest:.4} (2.5 mm)"
+         (5 mm; {long:.4} and {short:.4} with 4 and 1 ms steps), {finest:.4} (2.5 mm); the \
+         forcing's {forcing_long:.4} and {forcing_short:.4} (5 mm, 4 and 1 ms)"
     );
     println!("{msg}");
+    // The forcing's cross-check holds the water inside the body by its fluid fraction, which
+    // does not depend on the step (by the penalised weight it moved by 4.9% from 4 to 1 ms at
+    // 1 cm); it reads high on an accelerating body (measured 1.19 at 5 mm), the reason a moving
+    // object's load of record is the surface integral.
+    assert!(
+        ((forcing_long - forcing_short) / forcing_short).abs() <= 0.01,
+        "{msg}"
+    );
     assert!((fine - 1.0).abs() <= 0.10, "{msg}");
     assert!((fine - 1.0).abs() < (coarse - 1.0).abs(), "{msg}");
     assert!((finest - 1.0).abs() < (fine - 1.0).abs(), "{msg}");

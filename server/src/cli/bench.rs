@@ -42,6 +42,8 @@ enum What {
     /// The pressure solvers on one system: the 2D grid's and the one over the dimension, in 2D
     /// and 3D.
     Poisson(super::bench_poisson::Args),
+    /// The grid's flow step per cell in 2D and 3D (one code over the dimension) on a towed ball.
+    Flow(super::bench_flow::Args),
 }
 
 pub fn run(a: Args) -> Result<()> {
@@ -51,6 +53,7 @@ pub fn run(a: Args) -> Result<()> {
         Some(What::Effects(e)) => return super::bench_effects::run(e),
         Some(What::Sph(s)) => return super::bench_sph::run(s),
         Some(What::Poisson(p)) => return super::bench_poisson::run(p),
+        Some(What::Flow(f)) => return super::bench_flow::run(f),
         None => {}
     }
     let threads = rayon::current_num_threads();

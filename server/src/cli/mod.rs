@@ -3,6 +3,7 @@
 mod bench;
 mod bench_controller;
 mod bench_effects;
+mod bench_flow;
 mod bench_poisson;
 mod bench_service;
 mod bench_sph;

@@ -7,10 +7,15 @@
 //! itself: it needs no surface, no normal and no pressure interpolation. It is the record of a
 //! fixed object's force and moment because it is the estimate that depends least on where the
 //! outline falls between grid points. A free object is still moved by (and reports) the surface
-//! integral: the forcing's share for the water held inside it weighs that water by `1 - w`,
-//! which follows the band's stiffness, so its buoyancy came out a few per cent light (a light
-//! free circle under a body force: 0.0799 m/s at 5 mm after 0.1 s, under the confined ideal's
-//! 0.0845-0.0876, where the surface integral gives 0.0826). Measured on a dataset approach scene at
+//! integral: the forcing misreads an accelerating body. Until 0.4.7 it weighed the water held
+//! inside the body by `1 - w`, which follows the band's stiffness and so the step (a light free
+//! circle under a body force: 0.0799 m/s at 5 mm after 0.1 s, under the confined ideal's
+//! 0.0845-0.0876, where the surface integral gives 0.0826; the accelerated circle's force moved
+//! by 4.9% from 4 to 1 ms steps at 1 cm). It now weighs it by the fluid fraction, `1 - mu0`,
+//! which does not depend on the step (0.1% over the same steps), and still reads high: the
+//! accelerated circle's added mass is 1.19 of the confined ideal at 5 mm by the forcing, 1.09
+//! by the surface integral and by the pressure's volume integral ([`pressure_on_faces`]), the
+//! sphere's 1.14 by the latter. Measured on a dataset approach scene at
 //! 5 mm cells, the scene shifted by 0, 1/4, 1/2 and 3/4 of a cell along the diagonal: mean
 //! moment -0.180, -0.184, -0.190, -0.186 N m/m from the forcing against -0.163, -0.245, -0.205,
 //! -0.162 from the surface integral; the forcing's ladder from 7 to 1.8 mm stays within 2.4% of
@@ -30,11 +35,12 @@
 //! and on the grid they sum to the cross-check, not to the totals of record.
 
 use super::field::Layout;
-use super::flow::Flow;
+use super::field::{for_each_index, unsigned};
+use super::flow::{Flow, Flow3, GridFlow};
 use super::immersed::{surface_delta, Owner};
 use crate::measure::Loads;
 use crate::scene::Object;
-use crate::units::{cross, Real, Vec2};
+use crate::units::{cross, Real, Vec2, Vec3};
 
 /// A grid cell within the smoothing half-width of the object's outline.
 #[derive(Debug, Clone, Copy)]
@@ -152,11 +158,40 @@ impl ObjectSurface {
     }
 }
 
+/// The fluid's force on the solid `owner` over the last step from the immersed-boundary
+/// forcing, face by face, in any dimension: `visit(x, c, f)` for each face it owns where the
+/// blend acts (`w < 1`), at `x`, with `f` the force along axis `c` (a face of component `c`
+/// carries that component alone). The force on the solid is `-rho dV forcing / dt`; the grid
+/// keeps water inside a solid, moving with it, and the forcing that gives that water the
+/// acceleration `interior(x)` is not load: `rho (1 - mu0) interior(x) dV` is added back on each
+/// face, `mu0` its fluid fraction.
+pub fn forcing_on_faces<const D: usize, P>(
+    flow: &GridFlow<D, P>,
+    owner: Owner,
+    dt: Real,
+    interior: impl Fn([Real; D]) -> [Real; D],
+    mut visit: impl FnMut([Real; D], usize, Real),
+) {
+    let l = flow.layout;
+    let volume = l.cell_volume();
+    let scale = -flow.rho * volume / dt;
+    let (s, w) = (&flow.solids, &flow.weight);
+    for c in 0..D {
+        let mut k = 0;
+        for_each_index([0; D], l.faces(c).map(|n| n as isize), |p| {
+            let m = w.c[c].get(p);
+            if s.owner[c][k] == owner && m < 1.0 {
+                let x = l.face(c, unsigned(p));
+                let held = flow.rho * (1.0 - s.mu.c[c].get(p)) * interior(x)[c] * volume;
+                visit(x, c, scale * flow.forcing.c[c].get(p) + held);
+            }
+            k += 1;
+        });
+    }
+}
+
 /// The fluid's force and moment (about `cog`) on the solid `owner` over the last step, from the
-/// immersed-boundary forcing on the faces it owns where the blend acts (`w < 1`): the force on
-/// the solid is `-rho dA forcing / dt`. The grid keeps water inside a solid, moving with it; the
-/// forcing that gives that water the acceleration `interior(x)` is not load, and
-/// `rho (1 - w) interior(x) dA` is added back on each face.
+/// immersed-boundary forcing ([`forcing_on_faces`]) in 2D.
 pub fn forcing_load(
     flow: &Flow,
     owner: Owner,
@@ -164,48 +199,36 @@ pub fn forcing_load(
     dt: Real,
     interior: impl Fn(Vec2) -> Vec2,
 ) -> (Vec2, Real) {
-    let l = flow.layout;
-    let area = l.cell_area();
-    let scale = -flow.rho * area / dt;
-    let s = &flow.solids;
-    let w = &flow.weight;
     let mut total = (Vec2::ZERO, 0.0);
-    let mut add = |x: Vec2, f: Vec2| {
+    let interior = |x: [Real; 2]| interior(Vec2::from_array(x)).to_array();
+    forcing_on_faces(flow, owner, dt, interior, |x, c, f| {
+        let mut force = [0.0; 2];
+        force[c] = f;
+        let (x, f) = (Vec2::from_array(x), Vec2::from_array(force));
         total.0 += f;
         total.1 += cross(x - cog, f);
-    };
-    for j in 0..l.ny() {
-        for i in 0..=l.nx() {
-            let m = w.c[0].at(i as isize, j as isize);
-            if s.owner[0][j * (l.nx() + 1) + i] == owner && m < 1.0 {
-                let x = l.u_face(i, j);
-                let held = flow.rho * (1.0 - m) * interior(x).x * area;
-                add(
-                    x,
-                    Vec2::new(
-                        scale * flow.forcing.c[0].at(i as isize, j as isize) + held,
-                        0.0,
-                    ),
-                );
-            }
-        }
-    }
-    for j in 0..=l.ny() {
-        for i in 0..l.nx() {
-            let m = w.c[1].at(i as isize, j as isize);
-            if s.owner[1][j * l.nx() + i] == owner && m < 1.0 {
-                let x = l.v_face(i, j);
-                let held = flow.rho * (1.0 - m) * interior(x).y * area;
-                add(
-                    x,
-                    Vec2::new(
-                        0.0,
-                        scale * flow.forcing.c[1].at(i as isize, j as isize) + held,
-                    ),
-                );
-            }
-        }
-    }
+    });
+    total
+}
+
+/// The fluid's force and moment vectors (about `cog`) on the solid `owner` over the last step,
+/// from the immersed-boundary forcing ([`forcing_on_faces`]) in 3D.
+pub fn forcing_load_3d(
+    flow: &Flow3,
+    owner: Owner,
+    cog: Vec3,
+    dt: Real,
+    interior: impl Fn(Vec3) -> Vec3,
+) -> (Vec3, Vec3) {
+    let mut total = (Vec3::ZERO, Vec3::ZERO);
+    let interior = |x: [Real; 3]| interior(Vec3::from_array(x)).to_array();
+    forcing_on_faces(flow, owner, dt, interior, |x, c, f| {
+        let mut force = [0.0; 3];
+        force[c] = f;
+        let (x, f) = (Vec3::from_array(x), Vec3::from_array(force));
+        total.0 += f;
+        total.1 += (x - cog).cross(f);
+    });
     total
 }
 
@@ -234,30 +257,46 @@ pub fn object_forcing_load(
 /// this is `-oint p (r x n) ds` over BDIM's smoothed surface, so it is the pressure alone, with
 /// no traction: on a circle `r x n = 0` and it gives no moment.
 pub fn pressure_volume_moment(flow: &Flow, object: &Object) -> Real {
-    let l = flow.layout;
-    let (nx, ny) = (l.nx(), l.ny());
-    let area = l.cell_area();
     let cog = object.center_of_gravity();
-    let s = &flow.solids;
-    let p = |i: usize, j: usize| flow.pressure[j * nx + i];
     let mut moment = 0.0;
-    for j in 0..ny {
-        for i in 1..nx {
-            if s.owner[0][j * (nx + 1) + i] == Owner::Object {
-                let chi = 1.0 - s.mu.c[0].at(i as isize, j as isize);
-                let fx = -chi * (p(i, j) - p(i - 1, j)) / l.dx() * area;
-                moment += cross(l.u_face(i, j) - cog, Vec2::new(fx, 0.0));
-            }
-        }
-    }
-    for j in 1..ny {
-        for i in 0..nx {
-            if s.owner[1][j * nx + i] == Owner::Object {
-                let chi = 1.0 - s.mu.c[1].at(i as isize, j as isize);
-                let fy = -chi * (p(i, j) - p(i, j - 1)) / l.dy() * area;
-                moment += cross(l.v_face(i, j) - cog, Vec2::new(0.0, fy));
-            }
-        }
-    }
+    pressure_on_faces(flow, Owner::Object, |x, c, f| {
+        let mut force = [0.0; 2];
+        force[c] = f;
+        moment += cross(Vec2::from_array(x) - cog, Vec2::from_array(force));
+    });
     moment
+}
+
+/// The pressure's force on the solid `owner` as a volume integral over its smoothed inside, face
+/// by face in any dimension: `visit(x, c, f)` with `f = -chi dp/dx_c dV` on each interior face
+/// it owns, `chi = 1 - mu0`, and `dp/dx_c` the step's pressure differenced onto the face. Summed
+/// by parts it is `-oint p n ds` over BDIM's smoothed surface.
+pub fn pressure_on_faces<const D: usize, P>(
+    flow: &GridFlow<D, P>,
+    owner: Owner,
+    mut visit: impl FnMut([Real; D], usize, Real),
+) {
+    let l = flow.layout;
+    let volume = l.cell_volume();
+    let s = &flow.solids;
+    for c in 0..D {
+        let faces = l.faces(c);
+        let mut lo = [0; D];
+        lo[c] = 1;
+        for_each_index(lo, l.n.map(|n| n as isize), |p| {
+            let q = unsigned(p);
+            let (mut k, mut stride) = (0, 1);
+            for a in 0..D {
+                k += q[a] * stride;
+                stride *= faces[a];
+            }
+            if s.owner[c][k] == owner {
+                let mut below = q;
+                below[c] -= 1;
+                let chi = 1.0 - s.mu.c[c].get(p);
+                let dp = flow.pressure[l.cell_index(q)] - flow.pressure[l.cell_index(below)];
+                visit(l.face(c, q), c, -chi * dp / l.h[c] * volume);
+            }
+        });
+    }
 }

@@ -33,13 +33,15 @@ pub mod loads;
 pub mod poisson;
 pub mod rigid;
 mod run;
+pub mod timing;
 
 pub use run::GridSimulation;
 // The parts the validation tests assemble flows from (the `internals` feature).
 #[cfg(feature = "internals")]
 pub use {
-    field::{Boundaries, Layout, Velocity},
-    flow::{Flow, StepReport},
+    field::{for_each_index, Boundaries, Layout, Velocity},
+    flow::{Flow, Flow3, GridFlow, StepReport},
+    poisson::PressureSolver,
     immersed::{FaceSolids, NoSolids, Owner, SolidSample, Solids},
     run::{relaxation_time, smoothing_half_width, WATER_VISCOSITY},
 };

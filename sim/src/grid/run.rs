@@ -62,8 +62,8 @@ pub fn object_centred_layout(scene: &Scene) -> Layout {
 }
 
 /// The immersed boundary's smoothing half-width `eps` (m) on `layout`.
-pub fn smoothing_half_width(layout: &Layout) -> Real {
-    SMOOTHING_CELLS * layout.dx().max(layout.dy())
+pub fn smoothing_half_width<const D: usize>(layout: &Layout<D>) -> Real {
+    SMOOTHING_CELLS * layout.h.iter().fold(layout.h[0], |m, h| m.max(*h))
 }
 /// The shortest step, as a share of the CFL step, that approaching contact may ask for.
 const CONTACT_STEP_FLOOR: Real = 0.25;

@@ -1,0 +1,285 @@
+//! The grid method in 3D (issue 34, item 4) against exact and classical solutions: the same
+//! solver as the 2D grid's, written once over the dimension. Each test names its source and
+//! states the measured value next to its tolerance (run with `--nocapture` to see them).
+
+use sim::grid::{for_each_index, Boundaries, Flow, Flow3, Layout};
+use sim::units::Real;
+use std::f64::consts::PI;
+
+/// A periodic box of `n` cells with unit period along each axis.
+fn periodic_box(n: [usize; 3]) -> (Layout<3>, Boundaries<3>) {
+    let l = Layout {
+        n,
+        h: n.map(|n| 1.0 / n as Real),
+        origin: [0.0; 3],
+    };
+    let bc = Boundaries {
+        periodic: [true; 3],
+        ..Boundaries::closed()
+    };
+    (l, bc)
+}
+
+/// Sets every face of `f` from `exact(x)` (component by component).
+fn set_velocity(f: &mut Flow3, exact: &impl Fn([Real; 3]) -> [Real; 3]) {
+    let l = f.layout;
+    for c in 0..3 {
+        let a = &mut f.vel.c[c];
+        for_each_index([0; 3], l.faces(c).map(|n| n as isize), |p| {
+            a.put(p, exact(l.face(c, p.map(|i| i as usize)))[c])
+        });
+    }
+}
+
+/// Largest error of any component against `exact`, over the interior faces.
+fn velocity_error(f: &Flow3, exact: &impl Fn([Real; 3]) -> [Real; 3]) -> Real {
+    let l = f.layout;
+    let mut err: Real = 0.0;
+    for c in 0..3 {
+        for_each_index([0; 3], l.n.map(|n| n as isize), |p| {
+            let e = (f.vel.c[c].get(p) - exact(l.face(c, p.map(|i| i as usize)))[c]).abs();
+            assert!(e.is_finite(), "component {c} at {p:?}");
+            err = err.max(e);
+        });
+    }
+    err
+}
+
+/// Runs `f` to `t_end` with steps `dt`, every pressure solve converged.
+fn run(f: &mut Flow3, dt: Real, t_end: Real) -> Real {
+    let steps = (t_end / dt).round() as usize;
+    for _ in 0..steps {
+        let r = f.step(dt);
+        assert!(r.poisson.iter().all(|p| p.converged), "{r:?}");
+    }
+    steps as Real * dt
+}
+
+/// The Taylor-Green vortex (Taylor & Green 1937) in the plane of axes `(a, b)` of a 3D
+/// periodic box, uniform along the third: `u_a = -cos(k x_a) sin(k x_b) E`, `u_b = sin(k x_a)
+/// cos(k x_b) E`, `E = e^{-2 nu k^2 t}`, an exact solution of the Navier-Stokes equations at
+/// Re = 1/(nu k) ~ 16, the 2D test's. `n` cells across the plane, 4 along the third axis.
+/// Returns the largest velocity error at t = 0.5, and the flow.
+fn taylor_green_in_plane(n: usize, a: usize, b: usize) -> (Real, Flow3) {
+    let nu = 0.01;
+    let k = 2.0 * PI;
+    let mut cells = [4; 3];
+    cells[a] = n;
+    cells[b] = n;
+    let (l, bc) = periodic_box(cells);
+    let mut f = Flow3::new(l, bc, nu, 1000.0);
+    let exact = |t: Real| {
+        move |x: [Real; 3]| {
+            let d = (-2.0 * nu * k * k * t).exp();
+            let mut v = [0.0; 3];
+            v[a] = -(k * x[a]).cos() * (k * x[b]).sin() * d;
+            v[b] = (k * x[a]).sin() * (k * x[b]).cos() * d;
+            v
+        }
+    };
+    set_velocity(&mut f, &exact(0.0));
+    // The same dt for every grid, so the error measured is the spatial one.
+    let t = run(&mut f, 0.2 / 64.0, 0.5);
+    (velocity_error(&f, &exact(t)), f)
+}
+
+/// In each of the three planes of a 3D box the vortex decays as the exact solution, the error
+/// falling at second order or better as the cells are halved (the 2D test measured 3.3 and 4.0
+/// at these grids: the limiter only clips at the vortex extrema). Measured here: the same
+/// errors in the three planes. And the (x, y) plane at 32 cells gives the 2D grid's field to
+/// the pressure solves' tolerance: the 3D code is the 2D code with one more axis.
+#[test]
+fn taylor_green_vortex_decays_at_second_order_in_every_plane() {
+    for (a, b) in [(0, 1), (1, 2), (2, 0)] {
+        let e: Vec<Real> = [16, 32, 64]
+            .iter()
+            .map(|n| taylor_green_in_plane(*n, a, b).0)
+            .collect();
+        let orders: Vec<Real> = e.windows(2).map(|w| (w[0] / w[1]).log2()).collect();
+        println!(
+            "Taylor-Green in plane ({a}, {b}): max error at 16, 32, 64 cells {e:?}; orders \
+             {orders:.2?}"
+        );
+        assert!(orders.iter().all(|p| *p >= 1.8), "orders {orders:?}");
+        // The amplitude decays to e^{-2 nu k^2 t} = 0.67; at 64 cells the error is under 0.1%
+        // of it.
+        assert!(e[2] < 1e-3 * 0.67, "error {}", e[2]);
+    }
+    // Against the 2D grid on the same cells.
+    let n = 32;
+    let (_, three) = taylor_green_in_plane(n, 0, 1);
+    let l2 = Layout::of_box(1.0, 1.0, 1.0 / n as Real);
+    let bc2 = Boundaries {
+        periodic: [true, true],
+        ..Boundaries::closed()
+    };
+    let mut two = Flow::new(l2, bc2, 0.01, 1000.0);
+    for c in 0..2 {
+        for_each_index([0; 2], l2.faces(c).map(|n| n as isize), |p| {
+            let x = l2.face(c, p.map(|i| i as usize));
+            let (k, s) = (2.0 * PI, [x[0], x[1]]);
+            let v = [
+                -(k * s[0]).cos() * (k * s[1]).sin(),
+                (k * s[0]).sin() * (k * s[1]).cos(),
+            ];
+            two.vel.c[c].put(p, v[c]);
+        });
+    }
+    let dt: Real = 0.2 / 64.0;
+    for _ in 0..(0.5 / dt).round() as usize {
+        two.step(dt);
+    }
+    let mut worst: Real = 0.0;
+    for c in 0..2 {
+        for_each_index([0; 2], l2.n.map(|n| n as isize), |p| {
+            for z in 0..4 {
+                let d = two.vel.c[c].get(p) - three.vel.c[c].get([p[0], p[1], z]);
+                worst = worst.max(d.abs());
+            }
+        });
+    }
+    let third = three.vel.c[2].max_abs();
+    println!(
+        "3D (x, y) plane against the 2D grid at 32 cells: largest difference {worst:.2e}; the \
+         third component's largest {third:.2e}"
+    );
+    // Both within the pressure solves' tolerance (1e-6 of the residual) of the amplitude.
+    assert!(worst < 1e-6, "{worst}");
+    assert!(third < 1e-6, "the third component stays zero: {third}");
+}
+
+/// A genuinely three-dimensional Stokes mode in a periodic box, `u = A sin(kx) cos(ky)
+/// cos(kz)`, `v = -A cos(kx) sin(ky) cos(kz)`, `w = 0` (the Taylor-Green vortex's initial
+/// field, 1937): divergence-free and an eigenfunction of the Laplacian, so at an amplitude
+/// small enough that convection does not matter (Re = A / (nu k) = 1.6e-3 here) it decays as
+/// `e^{-3 nu k^2 t}`. This tests the 3D viscous operator and projection together, every axis
+/// coupled. Measured: error 9.5e-3, 2.7e-3, 7.0e-4 of the amplitude at 8, 16, 32 cells.
+#[test]
+fn a_three_dimensional_stokes_mode_decays_at_the_viscous_rate() {
+    let (nu, amplitude, k) = (0.01, 1e-4, 2.0 * PI);
+    let error_at = |n: usize| {
+        let (l, bc) = periodic_box([n; 3]);
+        let mut f = Flow3::new(l, bc, nu, 1000.0);
+        let exact = |t: Real| {
+            move |x: [Real; 3]| {
+                let d = amplitude * (-3.0 * nu * k * k * t).exp();
+                let (s, c) = (x.map(|x| (k * x).sin()), x.map(|x| (k * x).cos()));
+                [s[0] * c[1] * c[2] * d, -c[0] * s[1] * c[2] * d, 0.0]
+            }
+        };
+        set_velocity(&mut f, &exact(0.0));
+        let t = run(&mut f, 0.1 / 32.0, 0.25);
+        velocity_error(&f, &exact(t)) / amplitude
+    };
+    let e = [error_at(8), error_at(16), error_at(32)];
+    let orders: Vec<Real> = e.windows(2).map(|w| (w[0] / w[1]).log2()).collect();
+    println!("3D Stokes mode: max error / amplitude at 8, 16, 32 cells {e:?}; orders {orders:.2?}");
+    // Second order once the mode has a few cells per wavelength (measured 1.81, then 1.95).
+    assert!(orders[0] >= 1.7 && orders[1] >= 1.9, "orders {orders:?}");
+    // The decay over the run is e^{-0.30} = 0.74; at 32 cells the error is under 1% of the
+    // amplitude.
+    assert!(e[2] < 1e-2, "error {}", e[2]);
+}
+
+/// The pressure's force along x on an accelerated body (radius 5 cm, 1 m/s^2 from rest, over the
+/// second half of 0.1 s) as a share of `ideal`, in a closed box of `side` at `spacing` and step
+/// `dt`, in `D` dimensions: a circle in 2D, a sphere in 3D.
+fn accelerated_body_force<const D: usize, P: sim::grid::PressureSolver<D>>(
+    side: Real,
+    spacing: Real,
+    dt: Real,
+    ideal: Real,
+) -> Real {
+    let (r, accel, rho) = (0.05, 1.0, 1000.0);
+    let l = Layout::<D>::over([side; D], spacing);
+    let mut f = sim::grid::GridFlow::<D, P>::new(l, Boundaries::closed(), 1e-6, rho);
+    f.relaxation_time = Some(sim::grid::relaxation_time(spacing, accel * 0.1));
+    let eps = sim::grid::smoothing_half_width(&l);
+    let steps = (0.1 / dt).round() as usize;
+    let mut forces = Vec::new();
+    for k in 1..=steps {
+        let t = k as Real * dt;
+        let mut centre = [0.5 * side; D];
+        centre[0] += 0.5 * accel * t * t;
+        let body = Accelerating {
+            centre,
+            radius: r,
+            speed: accel * t,
+        };
+        f.solids = sim::grid::FaceSolids::sample(&l, &body, eps);
+        let rep = f.step(dt);
+        assert!(rep.poisson.iter().all(|p| p.converged), "{rep:?}");
+        let mut force = [0.0; D];
+        sim::grid::loads::pressure_on_faces(&f, sim::grid::Owner::Object, |_, c, v| force[c] += v);
+        let across: Real = force[1..].iter().map(|f| f.abs()).sum();
+        assert!(across < 1e-3 * force[0].abs(), "{force:?}");
+        forces.push(force[0]);
+    }
+    forces[steps / 2..].iter().sum::<Real>() / (steps - steps / 2) as Real / ideal
+}
+
+/// A circle or sphere moving with prescribed velocity `(a t, 0, ...)`.
+struct Accelerating<const D: usize> {
+    centre: [Real; D],
+    radius: Real,
+    speed: Real,
+}
+
+impl<const D: usize> sim::grid::Solids<D> for Accelerating<D> {
+    fn sample(&self, x: [Real; D]) -> sim::grid::SolidSample<D> {
+        let d2: Real = (0..D).map(|a| (x[a] - self.centre[a]).powi(2)).sum();
+        let mut velocity = [0.0; D];
+        velocity[0] = self.speed;
+        sim::grid::SolidSample {
+            distance: d2.sqrt() - self.radius,
+            velocity,
+            owner: sim::grid::Owner::Object,
+        }
+    }
+}
+
+/// A sphere (radius 5 cm) accelerated from rest along a line at 1 m/s^2 in the still water of a
+/// closed 0.3 m cube: in ideal flow the water pushes back with its added mass, `F = -m_a a`,
+/// `m_a = C_a rho V` with `C_a = 1/2` unconfined (Lamb, Hydrodynamics, art. 92), times the
+/// confinement of a concentric spherical envelope of radius `R`, `(R^3 + 2 r^3) / (R^3 - r^3)`
+/// (ibid.; the cube taken as the sphere of its volume, R = 0.186 m: +5.9%). It holds while the
+/// sphere has moved a fraction of its radius (5 mm in 0.1 s). The load is the pressure's,
+/// integrated over the smoothed inside (`loads::pressure_on_faces`; on the 2D circle it gives
+/// the surface integral's added mass to 0.2%): the flow is nearly inviscid. The band's
+/// relaxation time follows the product's rule (the final speed, 0.1 m/s).
+///
+/// Measured: 1.156 at 1 cm, 1.139 at 5 mm (1.154 and 1.156 with 4 and 1 ms steps at 1 cm). The
+/// smoothed body acts as a larger one, as the 2D circle does (its test: 1.09 at 5 mm). An added
+/// mass goes as the radius squared in 2D and cubed in 3D, so the two give an effective radius:
+/// 4.4% too large at 5 mm in both, 0.44 cells. Required: the sphere's effective radius within
+/// 5% of the true one at 5 mm and within 0.5% of the circle's on the same cells, the error
+/// shrinking with the cell, and the force within 1% of itself from 4 ms to 1 ms steps.
+#[test]
+fn accelerated_sphere_feels_its_added_mass() {
+    type Sphere = sim::grid::poisson::any_dim::Poisson<3>;
+    let (r, rho, side) = (0.05, 1000.0, 0.3);
+    let big = side * (3.0 / (4.0 * PI)).cbrt();
+    let (r3, b3) = (r * r * r, big * big * big);
+    let ideal = -0.5 * rho * 4.0 / 3.0 * PI * r3 * (b3 + 2.0 * r3) / (b3 - r3);
+    let sphere = |spacing, dt| accelerated_body_force::<3, Sphere>(side, spacing, dt, ideal);
+    let (coarse, fine) = (sphere(0.01, 0.002), sphere(0.005, 0.002));
+    let (long, short) = (sphere(0.01, 0.004), sphere(0.01, 0.001));
+    // The 2D circle in the 1 m tank (its own test's setting and confinement).
+    let big2 = 1.0 / PI.sqrt();
+    let ideal2 = -rho * PI * r * r * (big2 * big2 + r * r) / (big2 * big2 - r * r);
+    let circle =
+        accelerated_body_force::<2, sim::grid::poisson::Poisson>(1.0, 0.005, 0.002, ideal2);
+    let (radius3, radius2) = (fine.cbrt() - 1.0, circle.sqrt() - 1.0);
+    let msg = format!(
+        "accelerated sphere, force / confined added-mass force: {coarse:.4} (1 cm; {long:.4} and \
+         {short:.4} with 4 and 1 ms steps), {fine:.4} (5 mm); effective radius {:.2}% too large \
+         at 5 mm against the circle's {:.2}%",
+        100.0 * radius3,
+        100.0 * radius2
+    );
+    println!("{msg}");
+    assert!((fine - 1.0).abs() < (coarse - 1.0).abs(), "{msg}");
+    assert!(radius3.abs() <= 0.05, "{msg}");
+    assert!((radius3 - radius2).abs() <= 0.005, "{msg}");
+    assert!(((long - short) / short).abs() <= 0.01, "{msg}");
+}
