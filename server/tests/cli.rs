@@ -188,7 +188,7 @@ fn bad_scene_fails_naming_the_field() {
 
 /// `preshape scene` (since 0.4.6) checks a scene without running it: a 3D scene's summary and
 /// its bodies as VTK surfaces, the 2D example's summary, and a bad 3D scene's field; and
-/// `simulate` refuses a 3D scene naming `dimension` after saying what it is.
+/// `simulate` runs a 3D scene (since 0.4.7).
 #[test]
 fn scene_checks_2d_and_3d_scenes_without_running_them() {
     let dir = tempfile::tempdir().expect("tempdir");
@@ -237,17 +237,43 @@ fn scene_checks_2d_and_3d_scenes_without_running_them() {
         .expect("runs");
     assert!(!out.status.success());
     assert!(String::from_utf8_lossy(&out.stderr).contains("hand.fingers[0].thickness"));
+    // `simulate` runs a 3D scene on the grid (since 0.4.7), says what it is first, and refuses
+    // what it cannot do in 3D naming the flag.
+    let two = root.join("tests/scenes/good/two_finger_3d.json");
     let out = preshape()
         .args(["simulate", "--scene"])
+        .arg(&two)
+        .arg("--out")
+        .arg(dir.path())
+        .output()
+        .expect("runs");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{err}");
+    assert!(err.contains("2 fingers (index, thumb)"), "{err}");
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
+    assert_eq!(
+        (v["dimension"].as_u64(), v["method"].as_str()),
+        (Some(3), Some("grid"))
+    );
+    assert_eq!(v["end_reason"], "contact");
+    assert_eq!(v["cells"], serde_json::json!([41, 60, 41]));
+    assert!(
+        v["mean_force"][1].as_f64().expect("force") < 0.0,
+        "pushed along the approach: {v}"
+    );
+    assert!(v["preset_error"].is_null() && v["error_note"].as_str().is_some());
+    let written: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(dir.path().join("result.json")).expect("result written"),
+    )
+    .expect("JSON");
+    assert_eq!(written, v);
+    let out = preshape()
+        .args(["simulate", "--preset", "fast", "--scene"])
         .arg(&pinch)
         .output()
         .expect("runs");
     assert!(!out.status.success());
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert!(
-        err.contains("dimension") && err.contains("3 fingers"),
-        "{err}"
-    );
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--preset"));
 }
 
 #[test]

@@ -638,7 +638,7 @@ async fn bad_requests_get_problems_naming_the_field() {
         ),
         (
             "/v1/simulate",
-            "a 3D scene, checked but not simulated yet",
+            "a 3D scene, checked but not run by the service yet",
             std::fs::read_to_string(repo().join("examples/scenes/cube_pinch_3d.json"))
                 .expect("example"),
             422,

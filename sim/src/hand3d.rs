@@ -260,6 +260,39 @@ impl Hand3d {
         disc.max(behind_own).max(beside_other).max(across)
     }
 
+    /// The hand's solids at one instant, placed once, for sampling many points
+    /// ([`PlacedHand3d::sample`]).
+    pub fn placed(&self, state: Hand3dState) -> PlacedHand3d<'_> {
+        let mut solids = Vec::new();
+        for (finger, link, c, h) in self.each_bar() {
+            let l = Self::link_of(&state, finger, link);
+            solids.push(PlacedSolid {
+                centre: l.position(c),
+                radius: h.length(),
+                finger,
+                link,
+                bar: Some((c, h)),
+            });
+        }
+        for (k, f) in self.fingers.iter().enumerate() {
+            for link in 0..2 {
+                let l = &state.fingers[k][link];
+                solids.push(PlacedSolid {
+                    centre: l.pose.origin,
+                    radius: f.thickness * (1.25 as Real).sqrt(),
+                    finger: Some(k),
+                    link,
+                    bar: None,
+                });
+            }
+        }
+        PlacedHand3d {
+            hand: self,
+            state,
+            solids,
+        }
+    }
+
     /// Points on every bar's surface about `step` apart, as `(bar index, local point)`, to
     /// measure gaps with.
     pub fn surface(&self, step: Real) -> Vec<(usize, Vec3)> {
@@ -506,5 +539,54 @@ mod tests {
                 }
             }
         }
+    }
+}
+
+/// One of the hand's solids placed in the tank: a bar or a hinge fillet, within `radius` of
+/// `centre`.
+#[derive(Debug, Clone)]
+struct PlacedSolid {
+    centre: Vec3,
+    radius: Real,
+    finger: Option<usize>,
+    link: usize,
+    /// A bar's local box (centre, half extents); `None` for the fillet at the link's joint.
+    bar: Option<(Vec3, Vec3)>,
+}
+
+/// The hand at one instant with each solid's bounding sphere ([`Hand3d::placed`]).
+#[derive(Debug, Clone)]
+pub struct PlacedHand3d<'a> {
+    hand: &'a Hand3d,
+    pub state: Hand3dState,
+    solids: Vec<PlacedSolid>,
+}
+
+impl PlacedHand3d<'_> {
+    /// The signed distance from the tank point `p` to the hand, as [`Hand3d::sdf`], and the
+    /// velocity there of the link nearest it; solids farther than `band` from `p` by their
+    /// bounding spheres are skipped (their distance is then a lower bound: beyond `band`).
+    pub fn sample(&self, p: Vec3, band: Real) -> (Real, Vec3) {
+        let (mut nearest, mut bound) = ((Real::INFINITY, None), Real::INFINITY);
+        for s in &self.solids {
+            let lower = (p - s.centre).length() - s.radius;
+            if lower > band {
+                bound = bound.min(lower);
+                continue;
+            }
+            let link = Hand3d::link_of(&self.state, s.finger, s.link);
+            let d = match (s.bar, s.finger) {
+                (Some((c, h)), _) => box_sdf(link.pose.to_local(p), c, h),
+                (None, Some(k)) => self.hand.fillet_sdf(&self.state, k, s.link, p),
+                (None, None) => Real::INFINITY,
+            };
+            if d < nearest.0 {
+                nearest = (d, Some(link));
+            }
+        }
+        let velocity = nearest
+            .1
+            .map_or(Vec3::ZERO, |l| l.velocity_at(l.pose.to_local(p)));
+        (nearest.0.min(bound), velocity)
     }
 }

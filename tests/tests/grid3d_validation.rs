@@ -283,3 +283,79 @@ fn accelerated_sphere_feels_its_added_mass() {
     assert!((radius3 - radius2).abs() <= 0.005, "{msg}");
     assert!(((long - short) / short).abs() <= 0.01, "{msg}");
 }
+
+/// The two-finger 3D scene of `tests/scenes/good` with its fingers' speeds changed by `edit`.
+fn two_finger_scene(edit: impl Fn(&mut serde_json::Value)) -> sim::scene::Scene3d {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(root.join("scenes/good/two_finger_3d.json")).expect("scene");
+    let mut v: serde_json::Value = serde_json::from_str(&text).expect("JSON");
+    edit(&mut v);
+    let spec = sim::scene::parse_spec3d(&v.to_string()).expect("parses");
+    sim::scene::Scene3d::check(&spec).expect("checks")
+}
+
+/// The 3D hand closing on a held cube (issue 34 item 4). Two opposed fingers in one plane
+/// through the cube's centre, mirror images of each other across a second plane through it:
+/// by both mirrors the moment vector on the cube vanishes (a reflection reverses an axial
+/// vector's components along its plane), and the force lies along the approach. With the thumb
+/// closing at half the index's speed the scene has one mirror left (the fingers' plane): the
+/// moment lies along its normal (z), and the mirrored hand (index and thumb swapped across x)
+/// gets the mirrored moment, `(M_x, -M_y, -M_z)`. The tank is 41 cells wide and deep with the
+/// cube in the middle cell, so that the grid, its walls and its red-black ordering are mirror
+/// symmetric too (a 40-cell tank puts the walls half a cell off the mirror, which alone left
+/// 1.4% of the asymmetric moment on the symmetric pinch). Zero here means small against the
+/// asymmetric scene's moment: the pressure solves stop at a tolerance. Measured at 1 cm: the
+/// symmetric pinch's mean moment 3.4e-8 N m against the asymmetric one's 1.34e-4 (2.5e-4 of
+/// it), the mirrored hand's within 3.2e-8 of the mirror image, the sideways force 1.7e-4 of the
+/// approach's; required: 1e-3 of the asymmetric moment (of the approach's force).
+#[test]
+fn a_symmetric_pinch_gives_no_moment_and_a_mirrored_hand_the_mirrored_one() {
+    let run = |scene: sim::scene::Scene3d| {
+        let r = sim::simulate_3d(&scene).expect("runs");
+        assert_eq!(
+            r.end_reason,
+            sim::result::EndReason::Contact,
+            "{:?}",
+            r.end_reason
+        );
+        assert!(
+            r.max_volume_error < 1e-5 && r.unconverged_solves == 0,
+            "{r:?}"
+        );
+        r
+    };
+    let symmetric = run(two_finger_scene(|_| {}));
+    let thumb_slower = |v: &mut serde_json::Value| {
+        v["hand"]["fingers"][1]["joint_speeds_rad_s"] = serde_json::json!([0.2, 0.0]);
+    };
+    let asymmetric = run(two_finger_scene(thumb_slower));
+    let mirrored = run(two_finger_scene(|v| {
+        thumb_slower(v);
+        // Across the plane x = 0.205 (the palm's y): the fingers swap sides and speeds.
+        let fingers = v["hand"]["fingers"].as_array_mut().expect("fingers");
+        for f in fingers.iter_mut() {
+            f["base"][1] = serde_json::json!(-f["base"][1].as_f64().unwrap());
+            for key in ["joints_deg", "joint_speeds_rad_s"] {
+                let a: Vec<f64> = serde_json::from_value(f[key].clone()).unwrap();
+                f[key] = serde_json::json!([-a[0], -a[1]]);
+            }
+        }
+    }));
+    let norm = |m: [Real; 3]| m.iter().map(|x| x * x).sum::<Real>().sqrt();
+    let scale = norm(asymmetric.mean_moment);
+    let m = symmetric.mean_moment;
+    let (a, b) = (asymmetric.mean_moment, mirrored.mean_moment);
+    let mirror_miss = norm([a[0] - b[0], a[1] + b[1], a[2] + b[2]]);
+    let msg = format!(
+        "symmetric pinch: mean moment {m:?} N m, force {:?} N; asymmetric {a:?}, \
+         mirrored {b:?} (miss {mirror_miss:.2e} of {scale:.2e})",
+        symmetric.mean_force
+    );
+    println!("{msg}");
+    assert!(scale > 1e-5, "the asymmetric pinch turns the cube: {msg}");
+    assert!(norm(m) <= 1e-3 * scale, "{msg}");
+    assert!(a[0].abs().max(a[1].abs()) <= 1e-3 * scale, "{msg}");
+    assert!(mirror_miss <= 1e-3 * scale, "{msg}");
+    let f = symmetric.mean_force;
+    assert!(f[0].abs().max(f[2].abs()) <= 1e-3 * f[1].abs(), "{msg}");
+}

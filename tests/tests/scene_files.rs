@@ -3,7 +3,7 @@
 
 use std::path::{Path, PathBuf};
 
-/// Parses and checks a scene file of either dimension (3D since 0.4.6: checked, not simulated).
+/// Parses and checks a scene file of either dimension (3D since 0.4.6; simulated on the grid by the command line since 0.4.7).
 fn check(json: &str) -> Result<(), sim::SceneError> {
     if sim::scene::dimension_of(json) == Some(3) {
         sim::scene::Scene3d::check(&sim::scene::parse_spec3d(json)?).map(|_| ())

@@ -45,7 +45,7 @@ pub fn run(a: Args) -> Result<()> {
             "gap_start_m": summary.gap_start_m,
             "predicted_contact_s": summary.predicted_contact_s,
             "simulated": false,
-            "note": summary.not_yet_simulated(),
+            "note": format!("{}; `preshape simulate --scene` runs it on the grid", summary.describe()),
         })
     } else {
         if a.out.is_some() {

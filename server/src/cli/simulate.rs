@@ -42,14 +42,39 @@ pub fn read_scene(path: &Option<PathBuf>) -> Result<String> {
     }
 }
 
+/// A 3D scene: on the grid alone, at its own spacing (no 3D preset's error is measured yet).
+fn run_3d(a: &Args, json: &str) -> Result<()> {
+    if a.preset.is_some() {
+        anyhow::bail!("--preset: no 3D preset yet (none has a measured error); set fluid.spacing");
+    }
+    if a.method == Some(Method::Sph) {
+        anyhow::bail!("--method: 3D scenes run on the grid only");
+    }
+    if a.frames > 0 {
+        anyhow::bail!(
+            "--frames: not written for 3D runs yet; `preshape scene --out` writes the bodies"
+        );
+    }
+    let checked = sim::scene::Scene3d::check(&scene::parse_spec3d(json)?)?;
+    eprintln!("{}", checked.summary().describe());
+    let result = sim::simulate_3d(&checked)?;
+    let text = serde_json::to_string_pretty(&result)?;
+    if let Some(dir) = &a.out {
+        std::fs::create_dir_all(dir)
+            .with_context(|| format!("--out: cannot create {}", dir.display()))?;
+        std::fs::write(dir.join("result.json"), &text)?;
+    }
+    println!("{text}");
+    Ok(())
+}
+
 pub fn run(a: Args) -> Result<()> {
     if a.frames > 0 && a.out.is_none() {
         anyhow::bail!("--frames: needs --out DIR to write the frames into");
     }
     let json = read_scene(&a.scene)?;
     if scene::dimension_of(&json) == Some(3) {
-        let checked = sim::scene::Scene3d::check(&scene::parse_spec3d(&json)?)?;
-        anyhow::bail!("dimension: {}", checked.summary().not_yet_simulated());
+        return run_3d(&a, &json);
     }
     let mut spec = scene::parse_spec(&json)?;
     if a.preset.is_some() {

@@ -75,8 +75,9 @@ pub enum Picture {
 }
 
 /// A scene body: a 2D scene, or a 3D one (`"dimension": 3`, since 0.4.6), which is checked
-/// and then refused naming `dimension` until a method simulates 3D scenes (issue 34): its own
-/// errors name their fields, as a 2D scene's do.
+/// and then refused naming `dimension` until the service runs 3D scenes (issue 34 item 7; the
+/// command line's `simulate` runs them since 0.4.7): its own errors name their fields, as a 2D
+/// scene's do.
 pub fn scene_of(body: serde_json::Value) -> Result<SceneSpec, Problem> {
     if body.get("dimension").and_then(serde_json::Value::as_u64) == Some(3) {
         let spec: sim::scene::Scene3dSpec = super::problem::parse_value(body)?;

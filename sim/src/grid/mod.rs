@@ -33,9 +33,11 @@ pub mod loads;
 pub mod poisson;
 pub mod rigid;
 mod run;
+mod run3d;
 pub mod timing;
 
 pub use run::GridSimulation;
+pub use run3d::{simulate_3d, Grid3dResult, Loads3dSample, Tendency3d, CFL_3D};
 // The parts the validation tests assemble flows from (the `internals` feature).
 #[cfg(feature = "internals")]
 pub use {

@@ -74,7 +74,7 @@ const MAX_STEP_RETRIES: usize = 4;
 /// distance from ever deciding it.
 const FAR_BAND: Real = 2.0;
 /// The step may grow by at most this factor from one step to the next.
-const DT_GROWTH: Real = 1.2;
+pub(super) const DT_GROWTH: Real = 1.2;
 /// Speeds over this many times the hand's fastest point (plus 10 m/s) mean the run broke down.
 const SPEED_LIMIT_FACTOR: Real = 50.0;
 
@@ -236,7 +236,7 @@ fn velocity_scale(scene: &Scene, hand_speed: Real) -> Real {
 /// advective CFL alone gave it 3 at 5 mm). Measured on the asymmetric pinch at 5 mm: with
 /// 0.2 the mean moment is within 0.2% from CFL 0.5 to 0.125 (27 steps at CFL 0.5), with 0.4
 /// within 1.2% (21 steps), without the limit 3.5% (19 steps).
-const ACCEL_STEP_SHARE: Real = 0.2;
+pub(super) const ACCEL_STEP_SHARE: Real = 0.2;
 
 /// `dt` shortened, if need be, so that no point of the hand changes its velocity over the step
 /// from `t` by more than `cfl * ACCEL_STEP_SHARE * top_speed`.

@@ -215,8 +215,8 @@ impl Scene {
             return Err(err(
                 "dimension",
                 match spec.dimension {
-                    3 => "a 3D scene is checked by Scene3d::check (scene::parse_spec3d), and no method simulates it yet".to_string(),
-                    d => format!("{d} is not a dimension preshape knows: 2 (simulated) or 3 (checked, not simulated yet)"),
+                    3 => "a 3D scene is checked by Scene3d::check (scene::parse_spec3d) and simulated on the grid by sim::simulate_3d".to_string(),
+                    d => format!("{d} is not a dimension preshape knows: 2 or 3"),
                 },
             ));
         }

@@ -210,9 +210,8 @@ pub struct Scene3dSummary {
 }
 
 impl Scene3dSummary {
-    /// The summary, and that nothing runs the scene yet: the answer to a request to simulate
-    /// one until a method does (issue 34).
-    pub fn not_yet_simulated(&self) -> String {
+    /// What the scene is, in a sentence.
+    pub fn describe(&self) -> String {
         let [nx, ny, nz] = self.cells;
         let hand = if self.fingers.is_empty() {
             "no hand".to_string()
@@ -233,8 +232,18 @@ impl Scene3dSummary {
             _ => String::new(),
         };
         format!(
-            "the 3D scene checks ({nx} x {ny} x {nz} cells of {} m, {hand}{contact}), but no method simulates 3D scenes yet (issue 34)",
+            "the 3D scene checks ({nx} x {ny} x {nz} cells of {} m, {hand}{contact})",
             self.spacing
+        )
+    }
+
+    /// The answer to a request the service cannot run in 3D yet: what the scene is, and where
+    /// it runs (issue 34).
+    pub fn not_yet_simulated(&self) -> String {
+        format!(
+            "{}, but the service does not simulate 3D scenes yet: `preshape simulate --scene` \
+             runs them on the grid (issue 34)",
+            self.describe()
         )
     }
 }
@@ -591,7 +600,7 @@ mod tests {
             assert_eq!(summary.fingers.len(), fingers);
             assert!(summary
                 .not_yet_simulated()
-                .contains("no method simulates 3D scenes yet"));
+                .contains("the service does not simulate 3D scenes yet"));
         }
     }
 

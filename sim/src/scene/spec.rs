@@ -12,7 +12,7 @@ use serde::{Deserialize, Serialize};
 #[serde(deny_unknown_fields)]
 pub struct SceneSpec {
     /// Spatial dimension, default 2. A 3D scene (`"dimension": 3`) is a [`super::Scene3dSpec`]
-    /// (since 0.4.6), checked but not simulated yet.
+    /// (since 0.4.6), checked, and simulated on the grid by the command line (since 0.4.7).
     #[serde(default = "default_dimension")]
     pub dimension: u32,
     #[serde(default)]

@@ -25,7 +25,7 @@ class SceneSpec:
 
     Attributes:
         dimension (int | Unset): Spatial dimension, default 2. A 3D scene (`"dimension": 3`) is a `super::Scene3dSpec`
-            (since 0.4.6), checked but not simulated yet. Default: 2.
+            (since 0.4.6), checked, and simulated on the grid by the command line (since 0.4.7). Default: 2.
         duration_s (float | Unset): Longest simulated time (s), default 2.0. The run ends earlier at contact. Default:
             2.0.
         fluid (FluidSpec | Unset): The water.

@@ -1,0 +1,328 @@
+//! A 3D scene on the grid (issue 34): the hand closing on a held object in a closed box of
+//! water, the same flow step as the 2D grid's ([`super::flow::GridFlow`] over three axes), the
+//! solids sampled anew every step, and the loads on the object from the immersed-boundary
+//! forcing: the force and the moment vector about its centre of gravity, step by step and
+//! averaged over the approach.
+//!
+//! What it does not do yet, and refuses rather than fakes: a free object (6-DOF coupling),
+//! presets (no 3D resolution's error is measured yet), the surface integral per face cell. The
+//! time step follows the 2D grid's rules in their simplest form: CFL 0.5 of the faster of the
+//! flow and the hand's fastest point, the viscous limit, a step taken again shorter when the
+//! Courant number passes 1, no point of the hand changing its velocity by more than a tenth of
+//! its top speed in a step, each step at most 1.2 times the last, at least ten steps a run, the
+//! last step landing on contact or on the run's end.
+
+use super::field::{Boundaries, Layout};
+use super::flow::Flow3;
+use super::immersed::{FaceSolids, Owner, SolidSample, Solids};
+use super::loads::forcing_load_3d;
+use super::run::{
+    relaxation_time, smoothing_half_width, ACCEL_STEP_SHARE, DT_GROWTH, WATER_VISCOSITY,
+};
+use crate::hand3d::Hand3d;
+use crate::error::{Instability, SceneError, SimError};
+use crate::hand3d::PlacedHand3d;
+use crate::result::EndReason;
+use crate::scene::{Object3d, Scene3d};
+use crate::scene::spec3d::Motion3d;
+use crate::units::{Real, Vec2, Vec3};
+use std::time::Instant;
+
+/// The CFL number of every 3D run (the 2D grid's default).
+pub const CFL_3D: Real = 0.5;
+/// Solids farther than this many smoothing half-widths from a face are not evaluated exactly
+/// there (their bounding spheres say they are beyond the band).
+const FAR_BAND: Real = 2.0;
+/// The shortest step, as a share of the planned one, that landing on contact may take.
+const CONTACT_STEP_FLOOR: Real = 0.25;
+/// Steps taken again shorter, at most, when the Courant number passes 1.
+const MAX_STEP_RETRIES: usize = 3;
+/// Instants sampled to find the hand's fastest point over the run.
+const SPEED_SAMPLES: usize = 41;
+
+/// The loads on the object over one step.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct Loads3dSample {
+    pub time_s: Real,
+    pub force: [Real; 3],
+    pub moment: [Real; 3],
+}
+
+/// Which way the object tends to move: the mean moment's axis (unit, right-handed: the sense
+/// of rotation) and the mean force's direction.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Tendency3d {
+    pub rotation_axis: Option<[Real; 3]>,
+    pub translation: Option<[Real; 3]>,
+}
+
+/// What a 3D grid run produced.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Grid3dResult {
+    pub dimension: u32,
+    pub method: &'static str,
+    pub end_reason: EndReason,
+    pub sim_time_s: Real,
+    pub steps: usize,
+    /// Cells along x, y and z, and their size (m).
+    pub cells: [usize; 3],
+    pub spacing: Real,
+    pub cfl: Real,
+    /// The fluid's force (N) and moment about the object's centre of gravity (N m) over the
+    /// last step, from the immersed-boundary forcing.
+    pub force: [Real; 3],
+    pub moment: [Real; 3],
+    /// Their time averages over the run.
+    pub mean_force: [Real; 3],
+    pub mean_moment: [Real; 3],
+    pub tendency: Tendency3d,
+    /// The loads step by step.
+    pub history: Vec<Loads3dSample>,
+    /// Largest `|div u| dt` after any step.
+    pub max_volume_error: Real,
+    pub max_poisson_iterations: usize,
+    pub unconverged_solves: usize,
+    pub rejected_steps: usize,
+    pub wall_time_s: Real,
+    /// How far this resolution is from converged: not measured yet in 3D (issue 34 item 5),
+    /// said rather than left out.
+    pub preset_error: Option<Real>,
+    pub error_note: &'static str,
+}
+
+/// The object and the hand at one instant, as the faces see them.
+struct Scene3dSolids<'a> {
+    object: Option<&'a Object3d>,
+    hand: Option<PlacedHand3d<'a>>,
+    band: Real,
+}
+
+impl Solids<3> for Scene3dSolids<'_> {
+    fn sample(&self, x: [Real; 3]) -> SolidSample<3> {
+        let p = Vec3::from_array(x);
+        let mut best = SolidSample {
+            distance: Real::INFINITY,
+            velocity: [0.0; 3],
+            owner: Owner::Fluid,
+        };
+        if let Some(o) = self.object {
+            best = SolidSample {
+                distance: o.sdf(p),
+                velocity: [0.0; 3],
+                owner: Owner::Object,
+            };
+        }
+        if let Some(h) = &self.hand {
+            let (d, v) = h.sample(p, self.band);
+            if d < best.distance {
+                best = SolidSample {
+                    distance: d,
+                    velocity: v.to_array(),
+                    owner: Owner::Hand,
+                };
+            }
+        }
+        best
+    }
+}
+
+/// The fastest speed of any fingertip or of the palm over the run (m/s), at least 1 mm/s.
+fn fastest_point_speed(scene: &Scene3d) -> Real {
+    let Some(hand) = &scene.hand else {
+        return 1e-3;
+    };
+    let mut fastest: Real = 1e-3;
+    for k in 0..SPEED_SAMPLES {
+        let t = scene.duration * k as Real / (SPEED_SAMPLES - 1) as Real;
+        let state = hand.state_at(t);
+        fastest = fastest.max(state.palm.velocity.length());
+        for (f, [_, distal]) in hand.fingers.iter().zip(&state.fingers) {
+            let tip = Vec3::new(f.links[1], 0.0, 0.0);
+            fastest = fastest.max(distal.velocity_at(tip).length());
+        }
+    }
+    fastest
+}
+
+/// The largest acceleration of any fingertip or of the palm over `[t0, t1]`, at `samples`
+/// instants.
+fn fastest_acceleration(hand: &Hand3d, t0: Real, t1: Real, samples: usize) -> Real {
+    let mut fastest: Real = 0.0;
+    for k in 0..samples {
+        let t = t0 + (t1 - t0) * k as Real / (samples - 1).max(1) as Real;
+        let state = hand.state_at(t);
+        fastest = fastest.max(state.palm.acceleration.length());
+        for (f, [_, distal]) in hand.fingers.iter().zip(&state.fingers) {
+            let tip = Vec3::new(f.links[1], 0.0, 0.0);
+            fastest = fastest.max(distal.acceleration_at(tip).length());
+        }
+    }
+    fastest
+}
+
+fn to_array(v: Vec3) -> [Real; 3] {
+    v.to_array()
+}
+
+fn unit(v: Vec3) -> Option<[Real; 3]> {
+    (v.length() > 0.0 && v.is_finite()).then(|| v.normalize().to_array())
+}
+
+/// Simulates `scene` on the grid to contact or to its duration.
+pub fn simulate_3d(scene: &Scene3d) -> Result<Grid3dResult, SimError> {
+    let started = Instant::now();
+    if let Some(o) = &scene.object {
+        if o.motion == Motion3d::Free {
+            return Err(SimError::Scene(SceneError::new(
+                "object.motion",
+                "a free object is not simulated in 3D yet (the 6-DOF coupling is issue 34's \
+                 next step): hold it (\"fixed\")",
+            )));
+        }
+    }
+    let size = scene.tank.to_array();
+    let mut layout = Layout::<3>::over(size, scene.spacing);
+    if let Some(o) = &scene.object {
+        layout = layout.centred_on_point(o.pose.origin.to_array());
+    }
+    let nu = if scene.viscosity > 0.0 {
+        scene.viscosity
+    } else {
+        WATER_VISCOSITY
+    };
+    let mut flow = Flow3::new(layout, Boundaries::closed(), nu, scene.density);
+    let h = layout.h.iter().fold(layout.h[0], |m, h| m.min(*h));
+    let body_speed = fastest_point_speed(scene);
+    flow.relaxation_time = Some(relaxation_time(h, body_speed));
+    let eps = smoothing_half_width(&layout);
+    let dt_max = (CFL_3D * h * h / (6.0 * nu)).min(scene.duration / 10.0);
+    let mut growth_base = Real::INFINITY;
+    let solids_at = |t: Real| {
+        let solids = Scene3dSolids {
+            object: scene.object.as_ref(),
+            hand: scene.hand.as_ref().map(|hd| hd.placed(hd.state_at(t))),
+            band: FAR_BAND * eps,
+        };
+        FaceSolids::sample(&layout, &solids, eps)
+    };
+    let cog = scene.object.as_ref().map_or(Vec3::ZERO, |o| o.pose.origin);
+    let mut time = 0.0;
+    let mut history = Vec::new();
+    let (mut max_volume_error, mut max_iterations, mut unconverged, mut rejected) =
+        (0.0 as Real, 0, 0, 0);
+    let mut flow_speed: Real = 0.0;
+    let end_reason = loop {
+        let gap = scene.gap_at(time);
+        if gap.is_some_and(|g| g <= scene.contact_gap) {
+            break EndReason::Contact;
+        }
+        if time >= scene.duration * (1.0 - 1e-12) {
+            break EndReason::MaxTime;
+        }
+        let mut planned = (CFL_3D * h / flow_speed.max(body_speed))
+            .min(dt_max)
+            .min(DT_GROWTH * growth_base);
+        if let Some(hand) = &scene.hand {
+            let allowed = CFL_3D * ACCEL_STEP_SHARE * body_speed;
+            let a = fastest_acceleration(hand, time, time + planned, 5);
+            if a * planned > allowed {
+                planned = (allowed / a).max(1e-3 * planned);
+            }
+        }
+        growth_base = planned;
+        let mut dt = planned;
+        if let Some(g) = gap {
+            let room = g - scene.contact_gap;
+            dt = dt.min((room / body_speed).max(CONTACT_STEP_FLOOR * planned));
+        }
+        let left = scene.duration - time;
+        if left <= (1.0 + CONTACT_STEP_FLOOR) * dt {
+            dt = left;
+        }
+        let dt = dt.max(1e-12);
+        let saved = flow.clone();
+        let mut dt_taken = dt;
+        let mut report;
+        let mut retries = 0;
+        loop {
+            flow.solids = solids_at(time + dt_taken);
+            report = flow.step(dt_taken);
+            let vmax = flow.vel.max_centre_speed(&layout);
+            let courant = vmax.max(body_speed) * dt_taken / h;
+            if !vmax.is_finite() {
+                return Err(SimError::Unstable(Instability {
+                    step: history.len() as u64,
+                    time_s: time,
+                    position: Vec2::ZERO,
+                    what: "the 3D flow's velocity is not finite".into(),
+                }));
+            }
+            if courant <= 1.0 || retries == MAX_STEP_RETRIES {
+                flow_speed = vmax;
+                break;
+            }
+            retries += 1;
+            rejected += 1;
+            let timings = flow.timings;
+            flow = saved.clone();
+            flow.timings = timings;
+            dt_taken = CFL_3D * h / vmax;
+        }
+        time += dt_taken;
+        max_volume_error = max_volume_error.max(report.volume_error);
+        for r in &report.poisson {
+            max_iterations = max_iterations.max(r.iterations);
+            unconverged += usize::from(!r.converged);
+        }
+        let (force, moment) = if scene.object.is_some() {
+            forcing_load_3d(&flow, Owner::Object, cog, dt_taken, |_| Vec3::ZERO)
+        } else {
+            (Vec3::ZERO, Vec3::ZERO)
+        };
+        history.push(Loads3dSample {
+            time_s: time,
+            force: to_array(force),
+            moment: to_array(moment),
+        });
+    };
+    // Time averages: each step's loads held over that step.
+    let (mut mean_force, mut mean_moment, mut before) = (Vec3::ZERO, Vec3::ZERO, 0.0);
+    for s in &history {
+        let dt = s.time_s - before;
+        mean_force += Vec3::from_array(s.force) * dt;
+        mean_moment += Vec3::from_array(s.moment) * dt;
+        before = s.time_s;
+    }
+    if time > 0.0 {
+        mean_force /= time;
+        mean_moment /= time;
+    }
+    let last = history.last().copied();
+    Ok(Grid3dResult {
+        dimension: 3,
+        method: "grid",
+        end_reason,
+        sim_time_s: time,
+        steps: history.len(),
+        cells: layout.n,
+        spacing: h,
+        cfl: CFL_3D,
+        force: last.map_or([0.0; 3], |s| s.force),
+        moment: last.map_or([0.0; 3], |s| s.moment),
+        mean_force: to_array(mean_force),
+        mean_moment: to_array(mean_moment),
+        tendency: Tendency3d {
+            rotation_axis: unit(mean_moment),
+            translation: unit(mean_force),
+        },
+        history,
+        max_volume_error,
+        max_poisson_iterations: max_iterations,
+        unconverged_solves: unconverged,
+        rejected_steps: rejected,
+        wall_time_s: started.elapsed().as_secs_f64(),
+        preset_error: None,
+        error_note: "not measured yet: no 3D resolution's distance from converged has been \
+                     studied (issue 34 item 5)",
+    })
+}
