@@ -37,7 +37,7 @@ mod run3d;
 pub mod timing;
 
 pub use run::GridSimulation;
-pub use run3d::{simulate_3d, Grid3dResult, Loads3dSample, Tendency3d, CFL_3D};
+pub use run3d::{simulate_3d, Grid3dResult, Loads3dSample, Tendency3d};
 // The parts the validation tests assemble flows from (the `internals` feature).
 #[cfg(feature = "internals")]
 pub use {

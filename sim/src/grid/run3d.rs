@@ -6,11 +6,12 @@
 //!
 //! What it does not do yet, and refuses rather than fakes: a free object (6-DOF coupling),
 //! presets (no 3D resolution's error is measured yet), the surface integral per face cell. The
-//! time step follows the 2D grid's rules in their simplest form: CFL 0.5 of the faster of the
-//! flow and the hand's fastest point, the viscous limit, a step taken again shorter when the
-//! Courant number passes 1, no point of the hand changing its velocity by more than a tenth of
-//! its top speed in a step, each step at most 1.2 times the last, at least ten steps a run, the
-//! last step landing on contact or on the run's end.
+//! time step follows the 2D grid's rules in their simplest form: the CFL number
+//! (`numerics.cfl`, default 0.5) of the faster of the flow and the hand's fastest point, the
+//! viscous limit, a step taken again shorter when the Courant number passes 1, no point of the
+//! hand changing its velocity by more than a tenth of its top speed in a step (at CFL 0.5),
+//! each step at most 1.2 times the last, at least ten steps a run, the last step landing on
+//! contact or on the run's end.
 
 use super::field::{Boundaries, Layout};
 use super::flow::Flow3;
@@ -19,7 +20,7 @@ use super::loads::forcing_load_3d;
 use super::run::{
     relaxation_time, smoothing_half_width, ACCEL_STEP_SHARE, DT_GROWTH, WATER_VISCOSITY,
 };
-use crate::hand3d::Hand3d;
+use crate::hand3d::{Hand3d, Link3d};
 use crate::error::{Instability, SceneError, SimError};
 use crate::hand3d::PlacedHand3d;
 use crate::result::EndReason;
@@ -28,8 +29,6 @@ use crate::scene::spec3d::Motion3d;
 use crate::units::{Real, Vec2, Vec3};
 use std::time::Instant;
 
-/// The CFL number of every 3D run (the 2D grid's default).
-pub const CFL_3D: Real = 0.5;
 /// Solids farther than this many smoothing half-widths from a face are not evaluated exactly
 /// there (their bounding spheres say they are beyond the band).
 const FAR_BAND: Real = 2.0;
@@ -126,38 +125,27 @@ impl Solids<3> for Scene3dSolids<'_> {
     }
 }
 
-/// The fastest speed of any fingertip or of the palm over the run (m/s), at least 1 mm/s.
-fn fastest_point_speed(scene: &Scene3d) -> Real {
-    let Some(hand) = &scene.hand else {
-        return 1e-3;
-    };
-    let mut fastest: Real = 1e-3;
-    for k in 0..SPEED_SAMPLES {
-        let t = scene.duration * k as Real / (SPEED_SAMPLES - 1) as Real;
+/// The largest `|of(link, local point)|` of the palm (at its origin) and of every fingertip over
+/// `[t0, t1]`, at `samples` instants: a speed or an acceleration.
+fn fastest(hand: &Hand3d, t0: Real, t1: Real, samples: usize, of: fn(&Link3d, Vec3) -> Vec3) -> Real {
+    let mut fastest: Real = 0.0;
+    for k in 0..samples {
+        let t = t0 + (t1 - t0) * k as Real / (samples - 1).max(1) as Real;
         let state = hand.state_at(t);
-        fastest = fastest.max(state.palm.velocity.length());
+        fastest = fastest.max(of(&state.palm, Vec3::ZERO).length());
         for (f, [_, distal]) in hand.fingers.iter().zip(&state.fingers) {
-            let tip = Vec3::new(f.links[1], 0.0, 0.0);
-            fastest = fastest.max(distal.velocity_at(tip).length());
+            fastest = fastest.max(of(distal, Vec3::new(f.links[1], 0.0, 0.0)).length());
         }
     }
     fastest
 }
 
-/// The largest acceleration of any fingertip or of the palm over `[t0, t1]`, at `samples`
-/// instants.
-fn fastest_acceleration(hand: &Hand3d, t0: Real, t1: Real, samples: usize) -> Real {
-    let mut fastest: Real = 0.0;
-    for k in 0..samples {
-        let t = t0 + (t1 - t0) * k as Real / (samples - 1).max(1) as Real;
-        let state = hand.state_at(t);
-        fastest = fastest.max(state.palm.acceleration.length());
-        for (f, [_, distal]) in hand.fingers.iter().zip(&state.fingers) {
-            let tip = Vec3::new(f.links[1], 0.0, 0.0);
-            fastest = fastest.max(distal.acceleration_at(tip).length());
-        }
-    }
-    fastest
+/// The fastest speed of any fingertip or of the palm over the run (m/s), at least 1 mm/s.
+fn fastest_point_speed(scene: &Scene3d) -> Real {
+    scene.hand.as_ref().map_or(0.0, |hand| {
+        fastest(hand, 0.0, scene.duration, SPEED_SAMPLES, Link3d::velocity_at)
+    })
+    .max(1e-3)
 }
 
 fn to_array(v: Vec3) -> [Real; 3] {
@@ -180,6 +168,7 @@ pub fn simulate_3d(scene: &Scene3d) -> Result<Grid3dResult, SimError> {
             )));
         }
     }
+    let cfl = scene.cfl;
     let size = scene.tank.to_array();
     let mut layout = Layout::<3>::over(size, scene.spacing);
     if let Some(o) = &scene.object {
@@ -195,7 +184,7 @@ pub fn simulate_3d(scene: &Scene3d) -> Result<Grid3dResult, SimError> {
     let body_speed = fastest_point_speed(scene);
     flow.relaxation_time = Some(relaxation_time(h, body_speed));
     let eps = smoothing_half_width(&layout);
-    let dt_max = (CFL_3D * h * h / (6.0 * nu)).min(scene.duration / 10.0);
+    let dt_max = (cfl * h * h / (6.0 * nu)).min(scene.duration / 10.0);
     let mut growth_base = Real::INFINITY;
     let solids_at = |t: Real| {
         let solids = Scene3dSolids {
@@ -219,12 +208,12 @@ pub fn simulate_3d(scene: &Scene3d) -> Result<Grid3dResult, SimError> {
         if time >= scene.duration * (1.0 - 1e-12) {
             break EndReason::MaxTime;
         }
-        let mut planned = (CFL_3D * h / flow_speed.max(body_speed))
+        let mut planned = (cfl * h / flow_speed.max(body_speed))
             .min(dt_max)
             .min(DT_GROWTH * growth_base);
         if let Some(hand) = &scene.hand {
-            let allowed = CFL_3D * ACCEL_STEP_SHARE * body_speed;
-            let a = fastest_acceleration(hand, time, time + planned, 5);
+            let allowed = cfl * ACCEL_STEP_SHARE * body_speed;
+            let a = fastest(hand, time, time + planned, 5, Link3d::acceleration_at);
             if a * planned > allowed {
                 planned = (allowed / a).max(1e-3 * planned);
             }
@@ -266,7 +255,7 @@ pub fn simulate_3d(scene: &Scene3d) -> Result<Grid3dResult, SimError> {
             let timings = flow.timings;
             flow = saved.clone();
             flow.timings = timings;
-            dt_taken = CFL_3D * h / vmax;
+            dt_taken = cfl * h / vmax;
         }
         time += dt_taken;
         max_volume_error = max_volume_error.max(report.volume_error);
@@ -306,7 +295,7 @@ pub fn simulate_3d(scene: &Scene3d) -> Result<Grid3dResult, SimError> {
         steps: history.len(),
         cells: layout.n,
         spacing: h,
-        cfl: CFL_3D,
+        cfl,
         force: last.map_or([0.0; 3], |s| s.force),
         moment: last.map_or([0.0; 3], |s| s.moment),
         mean_force: to_array(mean_force),

@@ -24,6 +24,8 @@ pub struct Scene3d {
     pub hand: Option<Hand3d>,
     pub duration: Real,
     pub contact_gap: Real,
+    /// The time step's CFL number.
+    pub cfl: Real,
 }
 
 /// The checked object.
@@ -103,6 +105,7 @@ impl Scene3d {
         }
         let duration = positive("duration_s", spec.duration_s, 60.0, "s")?;
         let contact_gap = positive("contact_gap_m", spec.contact_gap_m, 0.2, "m")?;
+        let cfl = positive("numerics.cfl", spec.numerics.cfl.unwrap_or(0.5), 0.5, "")?;
         let object = spec
             .object
             .as_ref()
@@ -122,6 +125,7 @@ impl Scene3d {
             hand,
             duration,
             contact_gap,
+            cfl,
         };
         scene.check_motion()?;
         Ok(scene)

@@ -38,6 +38,18 @@ pub struct Scene3dSpec {
     /// is refused.
     #[serde(default = "default_contact_gap")]
     pub contact_gap_m: Real,
+    /// The time step's CFL number (since 0.4.7), default 0.5 as in 2D: a study refines the
+    /// step at a fixed cell with it.
+    #[serde(default)]
+    pub numerics: Numerics3dSpec,
+}
+
+/// How a 3D scene is stepped.
+#[derive(Debug, Clone, Serialize, Deserialize, JsonSchema, PartialEq, Default)]
+#[serde(deny_unknown_fields, default)]
+pub struct Numerics3dSpec {
+    /// The CFL number, in (0, 0.5] as in 2D; absent: 0.5.
+    pub cfl: Option<Real>,
 }
 
 fn default_duration() -> Real {

@@ -146,7 +146,7 @@ impl<const D: usize> Level<D> {
     }
 
     /// The cell west of column `i` of `row` (across a periodic side, the row's last).
-    #[inline]
+    #[inline(always)]
     fn west(&self, row: &Row<D>, i: usize) -> Option<usize> {
         let nx = self.cells.n[0];
         if i > 0 {
@@ -159,7 +159,7 @@ impl<const D: usize> Level<D> {
     }
 
     /// The cell east of column `i` of `row` (across a periodic side, the row's first).
-    #[inline]
+    #[inline(always)]
     fn east(&self, row: &Row<D>, i: usize) -> Option<usize> {
         let nx = self.cells.n[0];
         if i + 1 < nx {
@@ -172,7 +172,7 @@ impl<const D: usize> Level<D> {
     }
 
     /// `sum over neighbours of c x_neighbour` at cell `k`, column `i` of `row`.
-    #[inline]
+    #[inline(always)]
     fn neighbours(&self, x: &[f64], row: &Row<D>, i: usize) -> f64 {
         let k = row.start + i;
         let mut sum = 0.0;
