@@ -359,3 +359,28 @@ fn a_symmetric_pinch_gives_no_moment_and_a_mirrored_hand_the_mirrored_one() {
     let f = symmetric.mean_force;
     assert!(f[0].abs().max(f[2].abs()) <= 1e-3 * f[1].abs(), "{msg}");
 }
+
+/// Serial and parallel 3D runs give the same numbers bit for bit (issue 34 item 2). The pinch
+/// example's 216,000 cells take the conjugate gradients' parallel dot products (above 131,072
+/// cells) as well as the parallel convection and sampling.
+#[test]
+fn serial_and_parallel_3d_runs_agree_bit_for_bit() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let text = std::fs::read_to_string(root.join("examples/scenes/cube_pinch_3d.json"))
+        .expect("example");
+    let mut v: serde_json::Value = serde_json::from_str(&text).expect("JSON");
+    v["duration_s"] = serde_json::json!(0.04);
+    let spec = sim::scene::parse_spec3d(&v.to_string()).expect("parses");
+    let scene = sim::scene::Scene3d::check(&spec).expect("checks");
+    let go = |threads: usize| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .expect("pool")
+            .install(|| sim::simulate_3d(&scene).expect("runs"))
+    };
+    let (a, b) = (go(1), go(2));
+    assert!(a.steps >= 4, "{} steps", a.steps);
+    assert_eq!(a.history, b.history);
+    assert_eq!(a.mean_moment, b.mean_moment);
+}
