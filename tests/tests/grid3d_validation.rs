@@ -384,3 +384,80 @@ fn serial_and_parallel_3d_runs_agree_bit_for_bit() {
     assert_eq!(a.history, b.history);
     assert_eq!(a.mean_moment, b.mean_moment);
 }
+
+/// A fixed sphere in a 3D channel (a study, not run by the suite: `cargo test --release --test
+/// grid3d_validation -- --ignored --nocapture`): uniform inflow `U` along x through a box of
+/// no-slip side walls, Re = U D / nu = 100. Johnson & Patel (1999) give C_D = 1.087 unbounded.
+/// Prints the drag coefficient from the forcing, averaged over the last quarter of the run,
+/// with the blockage (the sphere's frontal area over the channel's).
+#[test]
+#[ignore]
+fn study_sphere_drag_at_re_100() {
+    let (d, u, rho) = (0.1, 0.1, 1000.0);
+    let nu = u * d / 100.0;
+    let cells_per_diameter: usize = std::env::var("SPHERE_CELLS")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(16);
+    let h = d / cells_per_diameter as Real;
+    let size = [1.0, 0.5, 0.5];
+    let l = Layout::<3>::over(size, h);
+    let inflow = vec![u; l.n[1] * l.n[2]];
+    let bc = Boundaries {
+        inflow: Some(inflow),
+        ..Boundaries::closed()
+    };
+    let mut f = Flow3::new(l, bc, nu, rho);
+    f.relaxation_time = Some(sim::grid::relaxation_time(h, u));
+    for_each_index([0; 3], l.faces(0).map(|n| n as isize), |p| f.vel.c[0].put(p, u));
+    let centre = [0.3, 0.25, 0.25];
+    struct Fixed([Real; 3], Real);
+    impl sim::grid::Solids<3> for Fixed {
+        fn sample(&self, x: [Real; 3]) -> sim::grid::SolidSample<3> {
+            let d2: Real = (0..3).map(|a| (x[a] - self.0[a]).powi(2)).sum();
+            sim::grid::SolidSample {
+                distance: d2.sqrt() - self.1,
+                velocity: [0.0; 3],
+                owner: sim::grid::Owner::Object,
+            }
+        }
+    }
+    let eps = sim::grid::smoothing_half_width(&l);
+    f.solids = sim::grid::FaceSolids::sample(&l, &Fixed(centre, 0.5 * d), eps);
+    let t_end: Real = std::env::var("SPHERE_TIME")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(15.0);
+    let dt = 0.5 * h / u;
+    let steps = (t_end / dt).round() as usize;
+    let q = 0.5 * rho * u * u * PI * 0.25 * d * d;
+    let mut drag = Vec::new();
+    let started = std::time::Instant::now();
+    for k in 0..steps {
+        let rep = f.step(dt);
+        assert!(rep.poisson.iter().all(|p| p.converged), "{rep:?}");
+        let c = sim::units::Vec3::from_array(centre);
+        let (force, _) = sim::grid::loads::forcing_load_3d(
+            &f,
+            sim::grid::Owner::Object,
+            c,
+            dt,
+            |_| sim::units::Vec3::ZERO,
+        );
+        drag.push(force.x / q);
+        if k % 50 == 0 {
+            println!("t = {:.2} s: C_D {:.4}", (k + 1) as Real * dt, force.x / q);
+        }
+    }
+    let tail = &drag[3 * steps / 4..];
+    let cd = tail.iter().sum::<Real>() / tail.len() as Real;
+    let blockage = PI * 0.25 * d * d / (size[1] * size[2]);
+    println!(
+        "sphere at Re 100, {cells_per_diameter} cells per diameter, {:?} cells, {steps} steps to \
+         {t_end} s in {:.0} s: C_D {cd:.4} (Johnson & Patel 1.087), blockage {:.1}%",
+        l.n,
+        started.elapsed().as_secs_f64(),
+        100.0 * blockage
+    );
+    assert!(cd.is_finite());
+}
