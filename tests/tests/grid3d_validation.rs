@@ -386,10 +386,12 @@ fn serial_and_parallel_3d_runs_agree_bit_for_bit() {
 }
 
 /// A fixed sphere in a 3D channel (a study, not run by the suite: `cargo test --release --test
-/// grid3d_validation -- --ignored --nocapture`): uniform inflow `U` along x through a box of
-/// no-slip side walls, Re = U D / nu = 100. Johnson & Patel (1999) give C_D = 1.087 unbounded.
-/// Prints the drag coefficient from the forcing, averaged over the last quarter of the run,
-/// with the blockage (the sphere's frontal area over the channel's).
+/// grid3d_validation -- --ignored --nocapture`): uniform inflow `U` along x, a convective
+/// outflow, the sides periodic (a square array of spheres: with no-slip side walls the walls'
+/// boundary layers sped the core up and C_D came out 1.63 at 12 cells per diameter), Re = U D /
+/// nu = 100. Johnson & Patel (1999) give C_D = 1.087 unbounded. Prints the drag coefficient from
+/// the forcing, averaged over the last quarter of the run, with the blockage (the sphere's
+/// frontal area over the array's cell).
 #[test]
 #[ignore]
 fn study_sphere_drag_at_re_100() {
@@ -405,6 +407,7 @@ fn study_sphere_drag_at_re_100() {
     let inflow = vec![u; l.n[1] * l.n[2]];
     let bc = Boundaries {
         inflow: Some(inflow),
+        periodic: [false, true, true],
         ..Boundaries::closed()
     };
     let mut f = Flow3::new(l, bc, nu, rho);
@@ -428,13 +431,15 @@ fn study_sphere_drag_at_re_100() {
         .ok()
         .and_then(|s| s.parse().ok())
         .unwrap_or(15.0);
-    let dt = 0.5 * h / u;
-    let steps = (t_end / dt).round() as usize;
+    let (mut t, mut k) = (0.0, 0);
     let q = 0.5 * rho * u * u * PI * 0.25 * d * d;
     let mut drag = Vec::new();
     let started = std::time::Instant::now();
-    for k in 0..steps {
+    while t < t_end {
+        let dt = 0.5 * h / f.vel.max_centre_speed(&l).max(u);
         let rep = f.step(dt);
+        t += dt;
+        k += 1;
         assert!(rep.poisson.iter().all(|p| p.converged), "{rep:?}");
         let c = sim::units::Vec3::from_array(centre);
         let (force, _) = sim::grid::loads::forcing_load_3d(
@@ -446,9 +451,10 @@ fn study_sphere_drag_at_re_100() {
         );
         drag.push(force.x / q);
         if k % 50 == 0 {
-            println!("t = {:.2} s: C_D {:.4}", (k + 1) as Real * dt, force.x / q);
+            println!("t = {t:.2} s: C_D {:.4}", force.x / q);
         }
     }
+    let steps = drag.len();
     let tail = &drag[3 * steps / 4..];
     let cd = tail.iter().sum::<Real>() / tail.len() as Real;
     let blockage = PI * 0.25 * d * d / (size[1] * size[2]);
