@@ -366,8 +366,8 @@ fn a_symmetric_pinch_gives_no_moment_and_a_mirrored_hand_the_mirrored_one() {
 #[test]
 fn serial_and_parallel_3d_runs_agree_bit_for_bit() {
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
-    let text = std::fs::read_to_string(root.join("examples/scenes/cube_pinch_3d.json"))
-        .expect("example");
+    let text =
+        std::fs::read_to_string(root.join("examples/scenes/cube_pinch_3d.json")).expect("example");
     let mut v: serde_json::Value = serde_json::from_str(&text).expect("JSON");
     v["duration_s"] = serde_json::json!(0.04);
     let spec = sim::scene::parse_spec3d(&v.to_string()).expect("parses");
@@ -412,7 +412,9 @@ fn study_sphere_drag_at_re_100() {
     };
     let mut f = Flow3::new(l, bc, nu, rho);
     f.relaxation_time = Some(sim::grid::relaxation_time(h, u));
-    for_each_index([0; 3], l.faces(0).map(|n| n as isize), |p| f.vel.c[0].put(p, u));
+    for_each_index([0; 3], l.faces(0).map(|n| n as isize), |p| {
+        f.vel.c[0].put(p, u)
+    });
     let centre = [0.3, 0.25, 0.25];
     struct Fixed([Real; 3], Real);
     impl sim::grid::Solids<3> for Fixed {
@@ -442,13 +444,10 @@ fn study_sphere_drag_at_re_100() {
         k += 1;
         assert!(rep.poisson.iter().all(|p| p.converged), "{rep:?}");
         let c = sim::units::Vec3::from_array(centre);
-        let (force, _) = sim::grid::loads::forcing_load_3d(
-            &f,
-            sim::grid::Owner::Object,
-            c,
-            dt,
-            |_| sim::units::Vec3::ZERO,
-        );
+        let (force, _) =
+            sim::grid::loads::forcing_load_3d(&f, sim::grid::Owner::Object, c, dt, |_| {
+                sim::units::Vec3::ZERO
+            });
         drag.push(force.x / q);
         if k % 50 == 0 {
             println!("t = {t:.2} s: C_D {:.4}", force.x / q);

@@ -360,6 +360,18 @@ impl<const D: usize, P: PressureSolver<D>> GridFlow<D, P> {
         out
     }
 
+    /// What a step starts from and [`GridFlow::restore`] takes back: the velocity and the two
+    /// pressure fields the solves start from. Everything else a step computes anew.
+    pub fn saved_state(&self) -> (Velocity<D>, [Vec<Real>; 2]) {
+        (self.vel.clone(), self.phi.clone())
+    }
+
+    /// Back to a [`GridFlow::saved_state`], to take the step again (a shorter one).
+    pub fn restore(&mut self, (vel, phi): (Velocity<D>, [Vec<Real>; 2])) {
+        self.vel = vel;
+        self.phi = phi;
+    }
+
     /// Advances the flow by `dt`; `self.solids` must already hold the solids at the step's end.
     pub fn step(&mut self, dt: Real) -> StepReport {
         let l = self.layout;

@@ -229,7 +229,7 @@ pub fn simulate_3d(scene: &Scene3d) -> Result<Grid3dResult, SimError> {
             dt = left;
         }
         let dt = dt.max(1e-12);
-        let saved = flow.clone();
+        let saved = flow.saved_state();
         let mut dt_taken = dt;
         let mut report;
         let mut retries = 0;
@@ -252,9 +252,7 @@ pub fn simulate_3d(scene: &Scene3d) -> Result<Grid3dResult, SimError> {
             }
             retries += 1;
             rejected += 1;
-            let timings = flow.timings;
-            flow = saved.clone();
-            flow.timings = timings;
+            flow.restore(saved.clone());
             dt_taken = cfl * h / vmax;
         }
         time += dt_taken;
