@@ -158,16 +158,11 @@ impl<const D: usize> Array<D> {
         self.data.iter_mut().for_each(|x| *x = value);
     }
 
-    /// Interior values in index order (axis 0 fastest).
-    pub fn interior(&self) -> impl Iterator<Item = Real> + '_ {
-        let mut points = Vec::with_capacity(self.n.iter().product());
-        for_each_index([0; D], self.n.map(|n| n as isize), |p| points.push(p));
-        points.into_iter().map(|p| self.get(p))
-    }
-
     /// Largest absolute interior value.
     pub fn max_abs(&self) -> Real {
-        self.interior().map(Real::abs).fold(0.0, Real::max)
+        let mut m: Real = 0.0;
+        for_each_index([0; D], self.n.map(|n| n as isize), |p| m = m.max(self.get(p).abs()));
+        m
     }
 }
 
@@ -308,10 +303,6 @@ impl<const D: usize> Layout<D> {
         let mut n = self.n;
         n[c] += 1;
         n
-    }
-
-    pub fn scalar_array(&self) -> Array<D> {
-        Array::zeros_n(self.n)
     }
 
     pub fn component(&self, c: usize) -> Array<D> {

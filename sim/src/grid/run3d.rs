@@ -195,13 +195,15 @@ pub fn simulate_3d(scene: &Scene3d) -> Result<Grid3dResult, SimError> {
         FaceSolids::sample(&layout, &solids, eps)
     };
     let cog = scene.object.as_ref().map_or(Vec3::ZERO, |o| o.pose.origin);
+    // The hand's surface points, built once: each step places them to measure the gap.
+    let surface = scene.hand_surface();
     let mut time = 0.0;
     let mut history = Vec::new();
     let (mut max_volume_error, mut max_iterations, mut unconverged, mut rejected) =
         (0.0 as Real, 0, 0, 0);
     let mut flow_speed: Real = 0.0;
     let end_reason = loop {
-        let gap = scene.gap_at(time);
+        let gap = scene.gap_of(&surface, time);
         if gap.is_some_and(|g| g <= scene.contact_gap) {
             break EndReason::Contact;
         }

@@ -138,14 +138,14 @@ impl Scene3d {
 
     /// Points on the hand's bars, as [`Hand3d::surface`], half a cell apart; empty without a
     /// hand.
-    fn hand_surface(&self) -> Vec<(usize, Vec3)> {
+    pub(crate) fn hand_surface(&self) -> Vec<(usize, Vec3)> {
         self.hand
             .as_ref()
             .map_or_else(Vec::new, |h| h.surface(0.5 * self.spacing))
     }
 
     /// [`Scene3d::gap_at`] measured from the points `surface` of [`Scene3d::hand_surface`].
-    fn gap_of(&self, surface: &[(usize, Vec3)], t: Real) -> Option<Real> {
+    pub(crate) fn gap_of(&self, surface: &[(usize, Vec3)], t: Real) -> Option<Real> {
         let (hand, object) = (self.hand.as_ref()?, self.object.as_ref()?);
         let state = hand.state_at(t);
         Some(
