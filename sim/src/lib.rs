@@ -52,7 +52,7 @@ internal_modules!(geometry, grid, sph, summary);
 pub use error::{Instability, SceneError, SimError};
 pub use grid::poisson::timing::{pressure_solves, SolveTiming};
 pub use grid::timing::{flow_steps, FlowTiming};
-pub use grid::{simulate_3d, Grid3dResult, GridSimulation};
+pub use grid::{simulate_3d, Grid3dResult, GridSimulation, Loads3dSample, Tendency3d};
 pub use result::SimResult;
 pub use run::{run_spec, start};
 pub use scene::Scene;

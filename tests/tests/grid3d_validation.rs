@@ -184,7 +184,7 @@ fn a_three_dimensional_stokes_mode_decays_at_the_viscous_rate() {
 /// The pressure's force along x on an accelerated body (radius 5 cm, 1 m/s^2 from rest, over the
 /// second half of 0.1 s) as a share of `ideal`, in a closed box of `side` at `spacing` and step
 /// `dt`, in `D` dimensions: a circle in 2D, a sphere in 3D.
-fn accelerated_body_force<const D: usize, P: sim::grid::PressureSolver<D>>(
+fn accelerated_body_force<const D: usize>(
     side: Real,
     spacing: Real,
     dt: Real,
@@ -192,7 +192,7 @@ fn accelerated_body_force<const D: usize, P: sim::grid::PressureSolver<D>>(
 ) -> Real {
     let (r, accel, rho) = (0.05, 1.0, 1000.0);
     let l = Layout::<D>::over([side; D], spacing);
-    let mut f = sim::grid::GridFlow::<D, P>::new(l, Boundaries::closed(), 1e-6, rho);
+    let mut f = sim::grid::GridFlow::<D>::new(l, Boundaries::closed(), 1e-6, rho);
     f.relaxation_time = Some(sim::grid::relaxation_time(spacing, accel * 0.1));
     let eps = sim::grid::smoothing_half_width(&l);
     let steps = (0.1 / dt).round() as usize;
@@ -256,19 +256,17 @@ impl<const D: usize> sim::grid::Solids<D> for Accelerating<D> {
 /// shrinking with the cell, and the force within 1% of itself from 4 ms to 1 ms steps.
 #[test]
 fn accelerated_sphere_feels_its_added_mass() {
-    type Sphere = sim::grid::poisson::any_dim::Poisson<3>;
     let (r, rho, side) = (0.05, 1000.0, 0.3);
     let big = side * (3.0 / (4.0 * PI)).cbrt();
     let (r3, b3) = (r * r * r, big * big * big);
     let ideal = -0.5 * rho * 4.0 / 3.0 * PI * r3 * (b3 + 2.0 * r3) / (b3 - r3);
-    let sphere = |spacing, dt| accelerated_body_force::<3, Sphere>(side, spacing, dt, ideal);
+    let sphere = |spacing, dt| accelerated_body_force::<3>(side, spacing, dt, ideal);
     let (coarse, fine) = (sphere(0.01, 0.002), sphere(0.005, 0.002));
     let (long, short) = (sphere(0.01, 0.004), sphere(0.01, 0.001));
     // The 2D circle in the 1 m tank (its own test's setting and confinement).
     let big2 = 1.0 / PI.sqrt();
     let ideal2 = -rho * PI * r * r * (big2 * big2 + r * r) / (big2 * big2 - r * r);
-    let circle =
-        accelerated_body_force::<2, sim::grid::poisson::Poisson>(1.0, 0.005, 0.002, ideal2);
+    let circle = accelerated_body_force::<2>(1.0, 0.005, 0.002, ideal2);
     let (radius3, radius2) = (fine.cbrt() - 1.0, circle.sqrt() - 1.0);
     let msg = format!(
         "accelerated sphere, force / confined added-mass force: {coarse:.4} (1 cm; {long:.4} and \

@@ -1,10 +1,7 @@
-//! `preshape bench poisson`: the pressure solvers on one system (issue 34 items 2 and 5), the
-//! 2D grid's colour-split solver and the one written over the dimension side by side on the
-//! same 2D coefficients, and the latter in 3D: iterations, time per solve and nanoseconds per
-//! cell and CG iteration. Both run the same conjugate gradients, whose dot products use every
-//! thread above 131,072 cells; the 2D grid's solver applies its operator that way too, as in a
-//! run, and the one over the dimension applies it and its V-cycle on one thread
-//! (`RAYON_NUM_THREADS=1` compares one thread with one). Nothing is asserted.
+//! `preshape bench poisson`: the pressure solve on one system (issue 34 items 2 and 5), the one
+//! code over the dimension in 2D and 3D: iterations, time per solve and nanoseconds per cell
+//! and CG iteration. Its loops use every thread on levels of 131,072 cells and more, as in a
+//! run (`RAYON_NUM_THREADS=1` times one thread). Nothing is asserted.
 
 use anyhow::Result;
 

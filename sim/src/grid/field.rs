@@ -17,14 +17,6 @@ use crate::units::{Real, Vec2};
 /// Ghost layers on every side: the limited upwind stencils reach two faces away.
 pub const GHOST: usize = 2;
 
-/// The unit step along axis `a`.
-#[inline]
-pub fn unit<const D: usize>(a: usize) -> [isize; D] {
-    let mut e = [0; D];
-    e[a] = 1;
-    e
-}
-
 /// `p + s e_a`.
 #[inline]
 pub fn shifted<const D: usize>(mut p: [isize; D], a: usize, s: isize) -> [isize; D] {

@@ -49,9 +49,8 @@
 use super::advection::{self, Unknowns};
 use super::field::{for_each_index, for_each_row, shifted, Array, Boundaries, Layout, Velocity};
 use super::immersed::FaceSolids;
-use super::poisson::{any_dim, Poisson, PressureSolver, SolveReport};
+use super::poisson::{Poisson, SolveReport};
 use crate::units::Real;
-use std::marker::PhantomData;
 use std::time::{Duration, Instant};
 
 /// Relative residual of the corrector's pressure solve, whose field is the step's result.
@@ -117,7 +116,7 @@ pub struct FlowTimings {
 
 /// The state of the flow on `D`-dimensional cells, its pressure solved by `P`.
 #[derive(Debug, Clone)]
-pub struct GridFlow<const D: usize, P> {
+pub struct GridFlow<const D: usize> {
     pub layout: Layout<D>,
     pub bc: Boundaries<D>,
     /// Kinematic viscosity (m^2/s).
@@ -141,17 +140,16 @@ pub struct GridFlow<const D: usize, P> {
     /// The blend weight `w` of the last step on every face (the fluid fraction `mu0` when
     /// `relaxation_time` is `None`).
     pub weight: Velocity<D>,
-    solver: PhantomData<P>,
 }
 
-/// The 2D flow, with the 2D grid's own pressure solver.
-pub type Flow = GridFlow<2, Poisson>;
-/// The 3D flow, with the pressure solver written over the dimension.
-pub type Flow3 = GridFlow<3, any_dim::Poisson<3>>;
+/// The 2D flow.
+pub type Flow = GridFlow<2>;
+/// The 3D flow.
+pub type Flow3 = GridFlow<3>;
 
-impl<const D: usize, P: PressureSolver<D>> GridFlow<D, P> {
+impl<const D: usize> GridFlow<D> {
     /// A fluid at rest with no solids.
-    pub fn new(layout: Layout<D>, bc: Boundaries<D>, nu: Real, rho: Real) -> GridFlow<D, P> {
+    pub fn new(layout: Layout<D>, bc: Boundaries<D>, nu: Real, rho: Real) -> GridFlow<D> {
         let n = layout.cells();
         GridFlow {
             layout,
@@ -167,7 +165,6 @@ impl<const D: usize, P: PressureSolver<D>> GridFlow<D, P> {
             timings: FlowTimings::default(),
             relaxation_time: None,
             weight: FaceSolids::none(&layout).mu,
-            solver: PhantomData,
         }
     }
 
@@ -249,7 +246,7 @@ impl<const D: usize, P: PressureSolver<D>> GridFlow<D, P> {
     }
 
     /// The pressure operator `div(w grad .)` of the step's weights, with the coefficient floor.
-    fn pressure_operator(&self) -> P {
+    fn pressure_operator(&self) -> Poisson<D> {
         let l = self.layout;
         let faces = std::array::from_fn(|a| {
             let scale = l.face_area(a);
@@ -260,7 +257,7 @@ impl<const D: usize, P: PressureSolver<D>> GridFlow<D, P> {
             });
             out
         });
-        P::build(l.n, self.bc.periodic, faces)
+        Poisson::from_faces(l.n, self.bc.periodic, faces)
     }
 
     /// `-div u` integrated over each cell: `-sum_a (u_a(p + e_a) - u_a(p)) A_a`, `A_a` the face
@@ -288,7 +285,7 @@ impl<const D: usize, P: PressureSolver<D>> GridFlow<D, P> {
     /// started from `phi`), then `u -= mu grad phi`; returns how the solve went and `grad phi`.
     fn project(
         &mut self,
-        poisson: &mut P,
+        poisson: &mut Poisson<D>,
         vel: &mut Velocity<D>,
         which: usize,
         tol: Real,
@@ -297,7 +294,7 @@ impl<const D: usize, P: PressureSolver<D>> GridFlow<D, P> {
         let mut b = self.divergence_source(vel);
         let phi = &mut self.phi[which];
         // A solves -div(mu grad phi) = -div u, i.e. div(mu grad phi) = div u.
-        let report = poisson.solve_to(&mut b, phi, tol, POISSON_MAX_ITERATIONS);
+        let report = poisson.solve(&mut b, phi, tol, POISSON_MAX_ITERATIONS);
         let g = self.gradient(&self.phi[which]);
         let mu = &self.weight;
         for (c, u) in vel.c.iter_mut().enumerate() {

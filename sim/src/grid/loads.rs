@@ -165,8 +165,8 @@ impl ObjectSurface {
 /// keeps water inside a solid, moving with it, and the forcing that gives that water the
 /// acceleration `interior(x)` is not load: `rho (1 - mu0) interior(x) dV` is added back on each
 /// face, `mu0` its fluid fraction.
-pub fn forcing_on_faces<const D: usize, P>(
-    flow: &GridFlow<D, P>,
+pub fn forcing_on_faces<const D: usize>(
+    flow: &GridFlow<D>,
     owner: Owner,
     dt: Real,
     interior: impl Fn([Real; D]) -> [Real; D],
@@ -271,8 +271,8 @@ pub fn pressure_volume_moment(flow: &Flow, object: &Object) -> Real {
 /// by face in any dimension: `visit(x, c, f)` with `f = -chi dp/dx_c dV` on each interior face
 /// it owns, `chi = 1 - mu0`, and `dp/dx_c` the step's pressure differenced onto the face. Summed
 /// by parts it is `-oint p n ds` over BDIM's smoothed surface.
-pub fn pressure_on_faces<const D: usize, P>(
-    flow: &GridFlow<D, P>,
+pub fn pressure_on_faces<const D: usize>(
+    flow: &GridFlow<D>,
     owner: Owner,
     mut visit: impl FnMut([Real; D], usize, Real),
 ) {

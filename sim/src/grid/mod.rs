@@ -43,7 +43,6 @@ pub use run3d::{simulate_3d, Grid3dResult, Loads3dSample, Tendency3d};
 pub use {
     field::{for_each_index, Boundaries, Layout, Velocity},
     flow::{Flow, Flow3, GridFlow, StepReport},
-    poisson::PressureSolver,
     immersed::{FaceSolids, NoSolids, Owner, SolidSample, Solids},
     run::{relaxation_time, smoothing_half_width, WATER_VISCOSITY},
 };

@@ -8,7 +8,6 @@
 use super::field::{Boundaries, Layout};
 use super::flow::GridFlow;
 use super::immersed::{FaceSolids, Owner, SolidSample, Solids};
-use super::poisson::PressureSolver;
 use super::run::{relaxation_time, smoothing_half_width, WATER_VISCOSITY};
 use crate::units::Real;
 use std::time::{Duration, Instant};
@@ -64,13 +63,13 @@ fn status_bytes(field: &str) -> Option<f64> {
 }
 
 /// The towed ball on `n` cells a side in `D` dimensions over `steps` steps.
-pub fn towed_ball<const D: usize, P: PressureSolver<D>>(n: usize, steps: usize) -> FlowTiming {
+pub fn towed_ball<const D: usize>(n: usize, steps: usize) -> FlowTiming {
     // Peak memory from here on: Linux resets the high-water mark on writing 5 to clear_refs.
     let reset = std::fs::write("/proc/self/clear_refs", "5").is_ok();
     let before = status_bytes("VmRSS:");
     let speed = 0.1;
     let l = Layout::<D>::over([1.0; D], 1.0 / n as Real);
-    let mut flow = GridFlow::<D, P>::new(l, Boundaries::closed(), WATER_VISCOSITY, 1000.0);
+    let mut flow = GridFlow::<D>::new(l, Boundaries::closed(), WATER_VISCOSITY, 1000.0);
     let h = l.h[0];
     flow.relaxation_time = Some(relaxation_time(h, speed));
     let eps = smoothing_half_width(&l);
@@ -117,7 +116,7 @@ pub fn towed_ball<const D: usize, P: PressureSolver<D>>(n: usize, steps: usize) 
 /// The towed circle on `n2` cells a side and the towed sphere on `n3`, `steps` steps each.
 pub fn flow_steps(n2: usize, n3: usize, steps: usize) -> Vec<FlowTiming> {
     vec![
-        towed_ball::<2, super::poisson::Poisson>(n2, steps),
-        towed_ball::<3, super::poisson::any_dim::Poisson<3>>(n3, steps),
+        towed_ball::<2>(n2, steps),
+        towed_ball::<3>(n3, steps),
     ]
 }

@@ -2,8 +2,20 @@
 //! dimension): preconditioned by one multigrid V-cycle, in their flexible (Polak-Ribiere) form,
 //! on the pressure's null space.
 
-use super::{dot, SolveReport};
+use super::{dot, SolveReport, DOT_CHUNK, PARALLEL_CELLS};
 use crate::units::Real;
+use rayon::prelude::*;
+
+/// `f(a_k, b_k)` for every element, in parallel on a large level (each element on its own, so
+/// the values do not depend on the threads).
+fn each(a: &mut [Real], b: &[Real], f: impl Fn(&mut Real, Real) + Sync) {
+    let run = |(a, b): (&mut [Real], &[Real])| a.iter_mut().zip(b).for_each(|(a, b)| f(a, *b));
+    if a.len() < PARALLEL_CELLS {
+        run((a, b));
+    } else {
+        a.par_chunks_mut(DOT_CHUNK).zip(b.par_chunks(DOT_CHUNK)).for_each(run);
+    }
+}
 
 /// What the conjugate gradients need of a solver: its operator, its preconditioner and which
 /// cells take part (some face open to the fluid).
@@ -76,8 +88,8 @@ pub(super) fn solve(
             break;
         }
         let alpha = rz / pap;
-        x.iter_mut().zip(&p).for_each(|(x, p)| *x += alpha * p);
-        r.iter_mut().zip(&ap).for_each(|(r, a)| *r -= alpha * a);
+        each(x, &p, |x, p| *x += alpha * p);
+        each(&mut r, &ap, |r, a| *r -= alpha * a);
         op.precondition(&r, &mut z);
         // Polak-Ribiere's beta, z_new . (r_new - r_old) / rz_old with r_new - r_old =
         // -alpha A p: the flexible form, which stays robust when the preconditioner is not
@@ -85,7 +97,7 @@ pub(super) fn solve(
         let rz_new = dot(&r, &z);
         let beta = -alpha * dot(&z, &ap) / rz;
         rz = rz_new;
-        p.iter_mut().zip(&z).for_each(|(p, z)| *p = z + beta * *p);
+        each(&mut p, &z, |p, z| *p = z + beta * *p);
     }
     if !report.converged {
         report.relative_residual = dot(&r, &r).sqrt() / b_norm;

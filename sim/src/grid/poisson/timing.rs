@@ -1,10 +1,10 @@
-//! Timing the pressure solvers on one system, for `preshape bench poisson` (issue 34 items 2
-//! and 5): the 2D grid's colour-split solver and the solver written over the dimension, on the
-//! same 2D coefficients, and the latter in 3D. A box of cells holding a ball whose faces carry
+//! Timing the pressure solve on one system in 2D and 3D, for `preshape bench poisson` (issue 34
+//! items 2 and 5). A box of cells holding a ball whose faces carry
 //! 1e-3 of the water's coefficient (the solids' floor), a right-hand side of mixed modes, each
 //! solve from zero to 1e-6. Nothing is asserted; what is measured is returned.
 
-use super::any_dim;
+use super::multigrid::ball as ball_of;
+use super::{Cells, Poisson};
 use std::time::Instant;
 
 /// One solver's timing on one system.
@@ -21,9 +21,9 @@ pub struct SolveTiming {
 }
 
 /// The ball of a quarter of the smallest side, its faces at 1e-3 of the water's.
-fn ball<const D: usize>(cells: any_dim::Cells<D>) -> [Vec<f64>; D] {
+fn ball<const D: usize>(cells: Cells<D>) -> [Vec<f64>; D] {
     let radius = 0.25 * *cells.n.iter().min().unwrap_or(&0) as f64;
-    any_dim::ball(cells, radius, 1e-3)
+    ball_of(cells, radius, 1e-3)
 }
 
 fn rhs(len: usize) -> Vec<f64> {
@@ -54,26 +54,19 @@ fn timed(
     }
 }
 
-/// Both solvers on an `n x n` box, and the one over the dimension on an `m x m x m` box.
+/// The solver on an `n x n` box and on an `m x m x m` box.
 pub fn pressure_solves(n: usize, m: usize, repeats: usize) -> Vec<SolveTiming> {
-    let cells = any_dim::Cells { n: [n, n] };
-    let lower = ball(cells);
-    let (cx, cy) = any_dim::grid_faces(cells, &lower);
-    let mut grid2d = super::Poisson::new(n, n, (false, false), cx, cy);
-    let mut any2d = any_dim::Poisson::new(cells, lower);
-    let cubes = any_dim::Cells { n: [m, m, m] };
-    let mut any3d = any_dim::Poisson::new(cubes, ball(cubes));
+    let squares = Cells { n: [n, n] };
+    let mut two = Poisson::new(squares, ball(squares));
+    let cubes = Cells { n: [m, m, m] };
+    let mut three = Poisson::new(cubes, ball(cubes));
     vec![
-        timed("2D grid (colour-split, f32 V-cycle)", vec![n, n], repeats, |b, x| {
-            let r = grid2d.solve(b, x, 1e-6, 500);
+        timed("2D", vec![n, n], repeats, |b, x| {
+            let r = two.solve(b, x, 1e-6, 500);
             (r.iterations, r.relative_residual)
         }),
-        timed("any dimension, in 2D", vec![n, n], repeats, |b, x| {
-            let r = any2d.solve(b, x, 1e-6, 500);
-            (r.iterations, r.relative_residual)
-        }),
-        timed("any dimension, in 3D", vec![m, m, m], repeats, |b, x| {
-            let r = any3d.solve(b, x, 1e-6, 500);
+        timed("3D", vec![m, m, m], repeats, |b, x| {
+            let r = three.solve(b, x, 1e-6, 500);
             (r.iterations, r.relative_residual)
         }),
     ]
