@@ -437,3 +437,73 @@ fn a_refused_study_says_why_once() {
     assert_eq!(stderr.matches("hand.thickness").count(), 1, "{stderr}");
     assert!(stderr.contains("refine fluid.spacing"), "{stderr}");
 }
+
+/// `preshape study convergence` takes a 3D scene (since 0.4.8): the two-way study of its mean
+/// moment's largest component, in mN m, every run's error finite; with `--runs` each run is
+/// kept as it ends, and the same study started again reads them all and gives the same report.
+#[test]
+fn the_two_way_study_runs_a_3d_scene_and_resumes_from_its_kept_runs() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    // The two-finger pinch with the thumb at half speed: it turns the cube about z.
+    let json =
+        std::fs::read_to_string(root.join("tests/scenes/good/two_finger_3d.json")).expect("scene");
+    let mut scene: serde_json::Value = serde_json::from_str(&json).expect("JSON");
+    scene["hand"]["fingers"][1]["joint_speeds_rad_s"][0] = serde_json::json!(0.2);
+    let file = dir.path().join("asymmetric_3d.json");
+    std::fs::write(&file, scene.to_string()).expect("written");
+    let (runs, out_a, out_b) = (
+        dir.path().join("runs"),
+        dir.path().join("a"),
+        dir.path().join("b"),
+    );
+    let study = |out: &std::path::Path| {
+        let out = preshape()
+            .args(["study", "convergence", "--spacings", "0.01,0.0095,0.009"])
+            .args(["--cfls", "0.5,0.4,0.3", "--offsets", "none", "--scenes"])
+            .arg(&file)
+            .arg("--runs")
+            .arg(&runs)
+            .arg("--out")
+            .arg(out)
+            .output()
+            .expect("runs");
+        let err = String::from_utf8_lossy(&out.stderr).into_owned();
+        assert!(out.status.success(), "{err}");
+        err
+    };
+    let first = study(&out_a);
+    assert_eq!(
+        first.matches("read from").count(),
+        1,
+        "only the axis's run read back: {first}"
+    );
+    assert_eq!(
+        std::fs::read_dir(&runs).expect("kept").count(),
+        9,
+        "one file per run"
+    );
+    let again = study(&out_b);
+    assert_eq!(
+        again.matches("read from").count(),
+        10,
+        "every run read back: {again}"
+    );
+    let report =
+        |d: &std::path::Path| std::fs::read_to_string(d.join("convergence.json")).expect("report");
+    assert_eq!(report(&out_a), report(&out_b));
+    let v: serde_json::Value = serde_json::from_str(&report(&out_a)).expect("JSON");
+    let r = &v[0];
+    assert_eq!(r["scene"], "asymmetric_3d (M_z)");
+    assert_eq!(r["unit"], "mN m");
+    let rows = r["rows"].as_array().expect("rows");
+    assert_eq!(rows.len(), 9);
+    for row in rows {
+        let e = row["rel_error"].as_f64().expect("error");
+        assert!(e.is_finite() && e < 1.0, "{row}");
+        assert!(
+            row["mean_moment"].as_f64().expect("moment") < 0.0,
+            "turns about -z: {row}"
+        );
+    }
+}

@@ -34,7 +34,7 @@
 //! order in the bulk; an order outside that range is noise, not a rate). Every run's error, and
 //! every preset's, is measured against `M_0`, with `U` beside it.
 
-use crate::measure::interval_average_of;
+use crate::measure::{interval_average_of, Sampling};
 use crate::scene::SceneSpec;
 use crate::units::Real;
 use crate::SimError;
@@ -115,6 +115,8 @@ impl Alignment {
 #[derive(Debug, Clone, Serialize)]
 pub struct ConvergenceReport {
     pub scene: String,
+    /// The unit of every moment in the report: N m/m in 2D, mN m in 3D.
+    pub unit: &'static str,
     pub t_common: Real,
     pub rows: Vec<ConvergenceRow>,
     /// The hand's sub-cell offsets (shares of a cell along the diagonal) besides 0.
@@ -135,8 +137,40 @@ pub struct ConvergenceReport {
     pub end_estimate: Extrapolation,
 }
 
-/// One run: cell, CFL number, offset, cells, result.
-type Run = (Real, Real, Real, usize, crate::SimResult);
+/// What the study reads of one run: its size and cost, and the studied moment's history.
+#[derive(Debug, Clone, Serialize, serde::Deserialize)]
+pub struct StudyRun {
+    /// Cells (or particles).
+    pub cells: usize,
+    pub steps: u64,
+    pub wall_time_s: Real,
+    pub sim_time_s: Real,
+    /// The moment's samples and their times, and what a sample stands for.
+    pub t: Vec<Real>,
+    pub moment: Vec<Real>,
+    pub sampling: Sampling,
+    /// The moment the result reports at the end (its end window).
+    pub moment_end: Real,
+}
+
+impl StudyRun {
+    /// A 2D run's `moment_z`.
+    pub fn of_2d(cells: usize, r: &crate::SimResult) -> StudyRun {
+        StudyRun {
+            cells,
+            steps: r.steps,
+            wall_time_s: r.wall_time_s,
+            sim_time_s: r.sim_time_s,
+            t: r.series.t.clone(),
+            moment: r.series.moment_z.clone(),
+            sampling: crate::study::sampling_of(r),
+            moment_end: r.moment_z,
+        }
+    }
+}
+
+/// One run: cell, CFL number, offset, and what it gave.
+type Run = (Real, Real, Real, StudyRun);
 
 /// Richardson extrapolation of three values `f1, f2, f3` at parameters `h1 > h2 > h3` (a
 /// constant ratio is not needed: the mean ratio is used).
@@ -175,6 +209,31 @@ pub fn two_way_study(
     spacings: &[Real],
     cfls: &[Real],
     offsets: &[Real],
+    progress: impl FnMut(&str),
+) -> Result<ConvergenceReport, SimError> {
+    let run = |dx: Real, cfl: Real, offset: Real| {
+        let moved;
+        let scene = if offset == 0.0 {
+            spec
+        } else {
+            moved = crate::study::hand_translated(spec, [offset * dx, offset * dx]);
+            &moved
+        };
+        let (cells, r) = crate::study::run_at(scene, dx, cfl)?;
+        Ok(StudyRun::of_2d(cells, &r))
+    };
+    two_way_study_of(name, "N m/m", spacings, cfls, offsets, run, progress)
+}
+
+/// The same study of any scene, `run(cell, cfl, offset)` running it at a cell and CFL number
+/// with its hand moved along the diagonal by `offset` of a cell, its moments in `unit`.
+pub fn two_way_study_of(
+    name: &str,
+    unit: &'static str,
+    spacings: &[Real],
+    cfls: &[Real],
+    offsets: &[Real],
+    mut run: impl FnMut(Real, Real, Real) -> Result<StudyRun, SimError>,
     mut progress: impl FnMut(&str),
 ) -> Result<ConvergenceReport, SimError> {
     let ladder = |field: &str, values: &[Real]| {
@@ -201,23 +260,22 @@ pub fn two_way_study(
     let mut runs: Vec<Run> = Vec::new();
     for &dx in &spacings {
         for &cfl in &cfls {
-            let (cells, r) = crate::study::run_at(spec, dx, cfl)?;
+            let r = run(dx, cfl, 0.0)?;
             progress(&format!(
                 "{name}: cell {dx} cfl {cfl}: {} steps, {:.1} s wall",
                 r.steps, r.wall_time_s
             ));
-            runs.push((dx, cfl, 0.0, cells, r));
+            runs.push((dx, cfl, 0.0, r));
         }
         // The hand's placements, and its whole-cell move for the trend.
         let whole = if offsets.is_empty() { None } else { Some(1.0) };
         for &o in offsets.iter().chain(whole.iter()) {
-            let moved = crate::study::hand_translated(spec, [o * dx, o * dx]);
-            let (cells, r) = crate::study::run_at(&moved, dx, cfls[0])?;
+            let r = run(dx, cfls[0], o)?;
             progress(&format!(
                 "{name}: cell {dx} cfl {} hand moved by {o} of a cell: {} steps, {:.1} s wall",
                 cfls[0], r.steps, r.wall_time_s
             ));
-            runs.push((dx, cfls[0], o, cells, r));
+            runs.push((dx, cfls[0], o, r));
         }
     }
     // The unmoved runs' common interval; a run with the hand moved (whose contact comes
@@ -225,32 +283,26 @@ pub fn two_way_study(
     // run at its cell and CFL number.
     let t_common = runs
         .iter()
-        .filter(|(_, _, o, _, _)| *o == 0.0)
-        .map(|(_, _, _, _, r)| r.sim_time_s)
+        .filter(|(_, _, o, _)| *o == 0.0)
+        .map(|(_, _, _, r)| r.sim_time_s)
         .fold(Real::INFINITY, Real::min);
     let unmoved_end = |dx: Real, cfl: Real| {
         runs.iter()
-            .find(|(h, c, o, _, _)| *h == dx && *c == cfl && *o == 0.0)
-            .map_or(t_common, |(_, _, _, _, r)| r.sim_time_s)
+            .find(|(h, c, o, _)| *h == dx && *c == cfl && *o == 0.0)
+            .map_or(t_common, |(_, _, _, r)| r.sim_time_s)
     };
     let mut means: Vec<Real> = runs
         .iter()
-        .map(|(dx, cfl, _, _, r)| {
+        .map(|(dx, cfl, _, r)| {
             let end = t_common + (r.sim_time_s - unmoved_end(*dx, *cfl));
-            interval_average_of(
-                &r.series.t,
-                &r.series.moment_z,
-                0.0,
-                end,
-                crate::study::sampling_of(r),
-            )
+            interval_average_of(&r.t, &r.moment, 0.0, end, r.sampling)
         })
         .collect();
-    let mut ends: Vec<Real> = runs.iter().map(|(_, _, _, _, r)| r.moment_z).collect();
-    let all: Vec<(Real, Real, Real)> = runs.iter().map(|(h, c, o, _, _)| (*h, *c, *o)).collect();
+    let mut ends: Vec<Real> = runs.iter().map(|(_, _, _, r)| r.moment_end).collect();
+    let all: Vec<(Real, Real, Real)> = runs.iter().map(|(h, c, o, _)| (*h, *c, *o)).collect();
     let hand_trend = detrend(&all, &mut means, &mut ends, cfls[0]);
     // The whole-cell moves served the trend alone.
-    let kept: Vec<bool> = runs.iter().map(|(_, _, o, _, _)| *o < 1.0).collect();
+    let kept: Vec<bool> = runs.iter().map(|(_, _, o, _)| *o < 1.0).collect();
     let keep = |v: Vec<Real>| -> Vec<Real> {
         v.into_iter()
             .zip(&kept)
@@ -259,11 +311,8 @@ pub fn two_way_study(
             .collect()
     };
     let (means, ends) = (keep(means), keep(ends));
-    let runs: Vec<Run> = runs
-        .into_iter()
-        .filter(|(_, _, o, _, _)| *o < 1.0)
-        .collect();
-    let keys: Vec<(Real, Real, Real)> = runs.iter().map(|(h, c, o, _, _)| (*h, *c, *o)).collect();
+    let runs: Vec<Run> = runs.into_iter().filter(|(_, _, o, _)| *o < 1.0).collect();
+    let keys: Vec<(Real, Real, Real)> = runs.iter().map(|(h, c, o, _)| (*h, *c, *o)).collect();
     let mean = extrapolate_all(&keys, &means, &spacings, &cfls);
     let end = extrapolate_all(&keys, &ends, &spacings, &cfls);
     let rel = |m: Real, e: &Extrapolation| (m - e.value).abs() / e.value.abs().max(1e-300);
@@ -272,11 +321,11 @@ pub fn two_way_study(
     let rows = runs
         .iter()
         .zip(means.iter().zip(&ends))
-        .map(|((dx, cfl, offset, cells, r), (m, end))| ConvergenceRow {
+        .map(|((dx, cfl, offset, r), (m, end))| ConvergenceRow {
             spacing: *dx,
             cfl: *cfl,
             offset: *offset,
-            cells: *cells,
+            cells: r.cells,
             steps: r.steps,
             wall_time_s: r.wall_time_s,
             sim_time_s: r.sim_time_s,
@@ -288,6 +337,7 @@ pub fn two_way_study(
         .collect();
     Ok(ConvergenceReport {
         scene: name.to_string(),
+        unit,
         t_common,
         rows,
         offsets: offsets.to_vec(),
@@ -431,10 +481,11 @@ impl ConvergenceReport {
         cfls.dedup();
         let placed = !self.offsets.is_empty();
         let mut md = format!(
-            "### {}\n\nMean moment (N m/m) over [0, {:.4}] s, the interval every unmoved run \
+            "### {}\n\nMean moment ({}) over [0, {:.4}] s, the interval every unmoved run \
              covers (a placement: up to the same time before its own contact); in \
              brackets the error against the estimate, then the wall time.{}\n\n| cell (m) |",
             self.scene,
+            self.unit,
             self.t_common,
             if placed {
                 format!(
@@ -503,10 +554,11 @@ impl ConvergenceReport {
         }
         let e = &self.estimate;
         md += &format!(
-            "\nEstimate of the converged mean moment: **{:.4} +- {:.4} N m/m** ({:.1}%), {} over \
+            "\nEstimate of the converged mean moment: **{:.4} +- {:.4} {}** ({:.1}%), {} over \
              the three finest cells' dt -> 0 values{}; observed order in space {}.\n",
             e.value,
             e.uncertainty,
+            self.unit,
             100.0 * e.uncertainty / e.value.abs().max(1e-300),
             if e.monotone {
                 "Richardson extrapolation (uncertainty 1.25 x the extrapolated distance, plus the finest cell's in time)"
@@ -522,10 +574,11 @@ impl ConvergenceReport {
         );
         let e = &self.end_estimate;
         md += &format!(
-            "The end-window `moment_z`, extrapolated the same way: {:.4} +- {:.4} N m/m ({:.1}%), \
+            "The end-window moment, extrapolated the same way: {:.4} +- {:.4} {} ({:.1}%), \
              observed order in space {}.\n",
             e.value,
             e.uncertainty,
+            self.unit,
             100.0 * relative_uncertainty(e),
             order(e.observed_order)
         );

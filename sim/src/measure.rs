@@ -43,7 +43,7 @@ impl Loads {
 }
 
 /// What a history's sample at `t_k` stands for, which decides how it is integrated in time.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum Sampling {
     /// The load at the instant `t_k` (SPH's pressure at the particles): trapezoid rule.
     #[default]

@@ -83,6 +83,47 @@ pub fn run_at(
     Ok((size, sim.run(|_| {})?))
 }
 
+/// Runs the 3D scene `spec` on the grid at cell `dx` and CFL number `cfl`, its hand (the palm,
+/// and so every finger) moved by `hand_offset` of a cell along the diagonal (1, 1, 1).
+pub fn run_3d_at(
+    spec: &crate::scene::Scene3dSpec,
+    dx: Real,
+    cfl: Real,
+    hand_offset: Real,
+) -> Result<crate::Grid3dResult, SimError> {
+    let mut s = spec.clone();
+    s.fluid.spacing = dx;
+    s.numerics.cfl = Some(cfl);
+    if let Some(h) = s.hand.as_mut() {
+        h.palm.position = h.palm.position.map(|p| p + hand_offset * dx);
+    }
+    crate::simulate_3d(&crate::scene::Scene3d::check(&s)?)
+}
+
+/// What the two-way study reads of a 3D run: the moment's component about `axis` (0, 1, 2 for
+/// x, y, z) in mN m, step by step (each step's value held over it, as in 2D), its end the last
+/// step's.
+pub fn study_run_of_3d(r: &crate::Grid3dResult, axis: usize) -> crate::convergence::StudyRun {
+    let t = std::iter::once(0.0)
+        .chain(r.history.iter().map(|s| s.time_s))
+        .collect();
+    let milli = |s: &crate::Loads3dSample| 1e3 * s.moment[axis];
+    let first = r.history.first().map_or(0.0, milli);
+    let moment = std::iter::once(first)
+        .chain(r.history.iter().map(milli))
+        .collect();
+    crate::convergence::StudyRun {
+        cells: r.cells.iter().product(),
+        steps: r.steps as u64,
+        wall_time_s: r.wall_time_s,
+        sim_time_s: r.sim_time_s,
+        t,
+        moment,
+        sampling: Sampling::StepAverages,
+        moment_end: 1e3 * r.moment[axis],
+    }
+}
+
 /// `spec` with its contents (the object, the hand and any fluid region) moved by `by` (m)
 /// inside the same tank: at a sub-cell `by` the same scene falls differently on the grid.
 pub fn translated(spec: &SceneSpec, by: [Real; 2]) -> SceneSpec {

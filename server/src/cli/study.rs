@@ -17,11 +17,13 @@ pub enum Study {
 
 #[derive(clap::Args)]
 pub struct ConvergenceArgs {
-    /// Scene JSON files, comma separated (run with the grid method). Default: the four study
-    /// scenes of `examples/scenes/` (two dataset samples and two asymmetric pinches).
+    /// Scene JSON files, comma separated (run with the grid method; a 3D scene is studied on its
+    /// mean moment's largest component, in mN m). Default: the four study scenes of
+    /// `examples/scenes/` (two dataset samples and two asymmetric pinches).
     #[arg(long, value_delimiter = ',')]
     scenes: Option<Vec<PathBuf>>,
-    /// Cell sizes (m), at least three. Default 0.01,0.007,0.005,0.0035,0.0025,0.0018.
+    /// Cell sizes (m), at least three. Default 0.01,0.007,0.005,0.0035,0.0025,0.0018 for a 2D
+    /// scene, 0.01,0.0075,0.006,0.005,0.004 for a 3D one.
     #[arg(long, value_delimiter = ',')]
     spacings: Option<Vec<f64>>,
     /// CFL numbers, at least three. Default 0.5,0.25,0.125.
@@ -39,6 +41,11 @@ pub struct ConvergenceArgs {
     /// without it the tables are printed.
     #[arg(long)]
     out: Option<PathBuf>,
+    /// Directory that keeps each 3D run's moment history as it ends
+    /// (`<scene>_<cell>_<cfl>_<offset>.json`): a study started again reads the runs it finds
+    /// there instead of running them, so an interrupted study resumes.
+    #[arg(long)]
+    runs: Option<PathBuf>,
 }
 
 /// The two-way study's default scenes: `(name, JSON)`.
@@ -76,10 +83,11 @@ fn convergence(a: ConvergenceArgs) -> Result<()> {
             .map(|(n, j)| (n.to_string(), j.to_string()))
             .collect(),
     };
-    let spacings = a
+    let spacings_2d = a
         .spacings
         .clone()
         .unwrap_or_else(|| vec![0.01, 0.007, 0.005, 0.0035, 0.0025, 0.0018]);
+    let spacings_3d = a.spacings.clone().unwrap_or_else(|| SPACINGS_3D.to_vec());
     let cfls = a.cfls.clone().unwrap_or_else(|| vec![0.5, 0.25, 0.125]);
     let offsets: Vec<f64> = match &a.offsets {
         Some(list) => list.iter().flatten().copied().collect(),
@@ -87,12 +95,17 @@ fn convergence(a: ConvergenceArgs) -> Result<()> {
     };
     let mut reports = Vec::new();
     for (name, json) in &scenes {
+        if scene::dimension_of(json) == Some(3) {
+            let ladders = (&spacings_3d[..], &cfls[..], &offsets[..]);
+            reports.push(convergence_3d(name, json, ladders, a.runs.as_deref())?);
+            continue;
+        }
         let mut spec = scene::parse_spec(json).with_context(|| format!("scene {name}"))?;
         spec.numerics.method = Method::Grid;
         reports.push(sim::convergence::two_way_study(
             name,
             &spec,
-            &spacings,
+            &spacings_2d,
             &cfls,
             &offsets,
             |msg| eprintln!("{msg}"),
@@ -129,6 +142,90 @@ fn convergence(a: ConvergenceArgs) -> Result<()> {
     Ok(())
 }
 
+/// A 3D scene's default cells (m): 60 to 150 across the examples' 0.6 m tank.
+const SPACINGS_3D: [f64; 5] = [0.01, 0.0075, 0.006, 0.005, 0.004];
+
+/// A 3D run as the study keeps it: its mean moment (N m), and what the study reads of each of
+/// its three components.
+#[derive(serde::Serialize, serde::Deserialize)]
+struct Kept3dRun {
+    mean_moment: [f64; 3],
+    components: Vec<sim::convergence::StudyRun>,
+}
+
+/// Runs `spec` at a cell, CFL number and hand offset, or reads the run from `dir` when an
+/// earlier study kept it there (and keeps it there when it runs; a file that cannot be written
+/// is said and the study goes on).
+fn run_3d(
+    name: &str,
+    spec: &scene::Scene3dSpec,
+    (dx, cfl, offset): (f64, f64, f64),
+    dir: Option<&std::path::Path>,
+) -> std::result::Result<Kept3dRun, sim::SimError> {
+    let file = dir.map(|d| d.join(format!("{name}_{dx}_{cfl}_{offset}.json")));
+    if let Some(json) = file.as_ref().and_then(|f| std::fs::read_to_string(f).ok()) {
+        if let Ok(kept) = serde_json::from_str(&json) {
+            eprintln!(
+                "{name}: cell {dx} cfl {cfl} offset {offset}: read from {}",
+                file.as_ref()
+                    .map_or(String::new(), |f| f.display().to_string())
+            );
+            return Ok(kept);
+        }
+    }
+    let r = sim::study::run_3d_at(spec, dx, cfl, offset)?;
+    let kept = Kept3dRun {
+        mean_moment: r.mean_moment,
+        components: (0..3)
+            .map(|axis| sim::study::study_run_of_3d(&r, axis))
+            .collect(),
+    };
+    if let (Some(dir), Some(file)) = (dir, &file) {
+        let written = std::fs::create_dir_all(dir)
+            .and_then(|_| std::fs::write(file, serde_json::to_string(&kept).unwrap_or_default()));
+        if let Err(e) = written {
+            eprintln!(
+                "--runs: cannot keep {}: {e}; the study goes on",
+                file.display()
+            );
+        }
+    }
+    Ok(kept)
+}
+
+/// The two-way study of a 3D scene on the grid, of the mean moment's largest component (the
+/// one the coarsest run at the largest CFL number gives), in mN m.
+fn convergence_3d(
+    name: &str,
+    json: &str,
+    (spacings, cfls, offsets): (&[f64], &[f64], &[f64]),
+    dir: Option<&std::path::Path>,
+) -> Result<sim::convergence::ConvergenceReport> {
+    let spec = scene::parse_spec3d(json).with_context(|| format!("scene {name}"))?;
+    let (coarsest, largest) = (
+        spacings.iter().copied().fold(f64::NAN, f64::max),
+        cfls.iter().copied().fold(f64::NAN, f64::max),
+    );
+    let m = run_3d(name, &spec, (coarsest, largest, 0.0), dir)?.mean_moment;
+    let axis = (0..3)
+        .max_by(|a, b| m[*a].abs().total_cmp(&m[*b].abs()))
+        .unwrap_or(2);
+    let run = |dx: f64, cfl: f64, offset: f64| {
+        let mut kept = run_3d(name, &spec, (dx, cfl, offset), dir)?;
+        Ok(kept.components.swap_remove(axis))
+    };
+    let label = format!("{name} (M_{})", ["x", "y", "z"][axis]);
+    Ok(sim::convergence::two_way_study_of(
+        &label,
+        "mN m",
+        spacings,
+        cfls,
+        offsets,
+        run,
+        |msg| eprintln!("{msg}"),
+    )?)
+}
+
 /// One `--offsets` value: a share of a cell, or `none`.
 fn parse_offset(v: &str) -> std::result::Result<Option<f64>, String> {
     if v == "none" {
@@ -148,7 +245,7 @@ fn convergence_markdown(reports: &[sim::convergence::ConvergenceReport]) -> Stri
          over the placements, then to h -> 0 over the three finest cells \
          (sim/src/convergence.rs says how the uncertainty is made). Each cell: the mean \
          moment's error against the estimate, the worst over the placements (the estimate's \
-         uncertainty), then the end-window `moment_z`'s.\n\n| preset | cell (m) | CFL |",
+         uncertainty), then the end-window moment's.\n\n| preset | cell (m) | CFL |",
     );
     for r in reports {
         md += &format!(" {} |", r.scene);
@@ -156,9 +253,30 @@ fn convergence_markdown(reports: &[sim::convergence::ConvergenceReport]) -> Stri
     md += " largest |\n|---|---|---|";
     md += &"---|".repeat(reports.len() + 1);
     md += "\n";
-    for p in Preset::ALL {
-        let (dx, cfl) = p.settings_for(Method::Grid);
-        md += &format!("| `{}` | {dx} | {cfl} |", p.name());
+    // The 2D presets, or (3D scenes have none yet) every studied cell at the largest CFL.
+    let lines: Vec<(String, f64, f64)> = if reports.iter().all(|r| r.unit == "N m/m") {
+        Preset::ALL
+            .iter()
+            .map(|p| {
+                let (dx, cfl) = p.settings_for(Method::Grid);
+                (format!("`{}`", p.name()), dx, cfl)
+            })
+            .collect()
+    } else {
+        let mut cells: Vec<(f64, f64)> = Vec::new();
+        for row in reports.iter().flat_map(|r| &r.rows) {
+            match cells.iter_mut().find(|(dx, _)| *dx == row.spacing) {
+                Some(c) => c.1 = c.1.max(row.cfl),
+                None => cells.push((row.spacing, row.cfl)),
+            }
+        }
+        cells
+            .into_iter()
+            .map(|(dx, cfl)| ("(3D: no presets yet)".to_string(), dx, cfl))
+            .collect()
+    };
+    for (name, dx, cfl) in lines {
+        md += &format!("| {name} | {dx} | {cfl} |");
         let mut worst: Option<(f64, f64)> = None;
         for r in reports {
             match (r.error_at(dx, cfl), r.end_error_at(dx, cfl)) {
