@@ -261,19 +261,68 @@ fn scene_checks_2d_and_3d_scenes_without_running_them() {
         v["mean_force"][1].as_f64().expect("force") < 0.0,
         "pushed along the approach: {v}"
     );
-    assert!(v["preset_error"].is_null() && v["error_note"].as_str().is_some());
+    // At 1 cm and CFL 0.5 the 3D study measured the error (since 0.4.8), on the pinch.
+    let e = &v["preset_error"];
+    assert_eq!(e["source"], sim::scene::measured3d::GRID_3D_STUDY, "{v}");
+    let measured =
+        sim::scene::measured3d::grid_3d_measured_error(0.01, 0.5).expect("1 cm measured");
+    assert_eq!(
+        e["mean_moment_rel_error"].as_f64(),
+        Some(measured.mean_moment_rel_error)
+    );
+    assert!(
+        v["error_note"]
+            .as_str()
+            .expect("note")
+            .contains("one scene"),
+        "{v}"
+    );
     let written: serde_json::Value = serde_json::from_str(
         &std::fs::read_to_string(dir.path().join("result.json")).expect("result written"),
     )
     .expect("JSON");
     assert_eq!(written, v);
-    let out = preshape()
-        .args(["simulate", "--preset", "fast", "--scene"])
-        .arg(&pinch)
-        .output()
-        .expect("runs");
-    assert!(!out.status.success());
-    assert!(String::from_utf8_lossy(&out.stderr).contains("--preset"));
+    flow_file_holds_the_run(&dir.path().join("flow_end.vtk"), [41, 60, 41]);
+    let bodies =
+        std::fs::read_to_string(dir.path().join("bodies_end.vtk")).expect("bodies written");
+    assert!(bodies.starts_with("# vtk DataFile Version 3.0"));
+    // A 3D preset sets the cell (since 0.4.8): the scene at 9 mm runs at `fast`'s 1 cm, and a
+    // cell the study did not run has no error bar and says why.
+    let json = std::fs::read_to_string(&two).expect("scene");
+    let mut scene: serde_json::Value = serde_json::from_str(&json).expect("JSON");
+    scene["fluid"]["spacing"] = serde_json::json!(0.009);
+    let file = dir.path().join("nine_mm.json");
+    std::fs::write(&file, scene.to_string()).expect("written");
+    let run = |extra: &[&str]| -> serde_json::Value {
+        let out = preshape()
+            .arg("simulate")
+            .args(extra)
+            .arg("--scene")
+            .arg(&file)
+            .output()
+            .expect("runs");
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        serde_json::from_slice(&out.stdout).expect("JSON")
+    };
+    let fast = run(&["--preset", "fast"]);
+    assert_eq!(
+        (fast["spacing"].as_f64(), fast["cfl"].as_f64()),
+        (Some(0.01), Some(0.5))
+    );
+    assert_eq!(fast["preset_error"], v["preset_error"]);
+    let own = run(&[]);
+    // The tank's whole number of cells: 46 cells of 8.9 mm across 0.41 m.
+    let own_cell = own["spacing"].as_f64().expect("cell");
+    assert!((own_cell - 0.009).abs() < 0.02 * 0.009, "{own_cell}");
+    assert!(own["preset_error"].is_null(), "{own}");
+    assert!(own["error_note"]
+        .as_str()
+        .expect("note")
+        .contains("not measured at this resolution"));
 }
 
 #[test]
@@ -506,4 +555,59 @@ fn the_two_way_study_runs_a_3d_scene_and_resumes_from_its_kept_runs() {
             "turns about -z: {row}"
         );
     }
+}
+
+/// A 3D run's `flow_end.vtk` (since 0.4.8): ParaView image data of `cells`, each with a
+/// velocity, a pressure and the distance to the nearest solid, all finite; the cube's centre
+/// cell is inside a solid and the tank's corner cell is not, and the water moves.
+fn flow_file_holds_the_run(path: &std::path::Path, cells: [usize; 3]) {
+    let bytes = std::fs::read(path).expect("flow written");
+    let n = cells.iter().product::<usize>();
+    let find = |key: &str| -> usize {
+        bytes
+            .windows(key.len())
+            .position(|w| w == key.as_bytes())
+            .unwrap_or_else(|| panic!("{key:?} not in the file"))
+    };
+    find(&format!(
+        "DIMENSIONS {} {} {}\n",
+        cells[0] + 1,
+        cells[1] + 1,
+        cells[2] + 1
+    ));
+    find(&format!("CELL_DATA {n}\n"));
+    // Each block: its header, then 4-byte big-endian floats.
+    let block = |header: &str, width: usize| -> Vec<f32> {
+        let start = find(header) + header.len();
+        bytes[start..start + 4 * width * n]
+            .chunks_exact(4)
+            .map(|c| f32::from_be_bytes([c[0], c[1], c[2], c[3]]))
+            .collect()
+    };
+    let velocity = block("VECTORS velocity float\n", 3);
+    let scalar = |name: &str| {
+        block(
+            &format!("SCALARS {name} float 1\nLOOKUP_TABLE default\n"),
+            1,
+        )
+    };
+    let (pressure, distance) = (scalar("pressure"), scalar("solid_distance"));
+    assert!(velocity
+        .iter()
+        .chain(&pressure)
+        .chain(&distance)
+        .all(|v| v.is_finite()));
+    let fastest = velocity.iter().fold(0.0_f32, |m, v| m.max(v.abs()));
+    assert!(
+        fastest > 1e-3 && fastest < 1.0,
+        "fastest water {fastest} m/s"
+    );
+    // The cube (0.2 m across, centred at 0.25 m up) holds cell (20, 25, 20).
+    let centre = (20 * cells[1] + 25) * cells[0] + 20;
+    assert!(
+        distance[centre] < 0.0,
+        "the cube's centre is inside: {}",
+        distance[centre]
+    );
+    assert!(distance[0] > 0.0, "the corner is water");
 }

@@ -464,3 +464,70 @@ fn study_sphere_drag_at_re_100() {
     );
     assert!(cd.is_finite());
 }
+
+/// The error a 3D result reports (`preset_error`, since 0.4.8) is the committed 3D study's, not
+/// a copy that drifts from it: at each cell the study ran at CFL 0.5 with its placements, the
+/// largest error over the scene as given and its three placements (the mean moment's and the
+/// last step's) against the study's estimate, to the constants' four decimals, with the
+/// estimate's uncertainty; every preset's cell is one of them, and a cell or CFL number the
+/// study did not run has no error. Rerunning the study and forgetting the constants fails here.
+#[test]
+fn every_3d_error_is_the_one_its_study_measured() {
+    use sim::scene::measured3d::{
+        grid_3d_measured_cells, grid_3d_measured_error, preset_spacing_3d, GRID_3D_MEASURED_CFL,
+        GRID_3D_STUDY,
+    };
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let study = root.join(GRID_3D_STUDY);
+    assert!(study.exists(), "{} committed", study.display());
+    let json =
+        std::fs::read_to_string(study.with_file_name("convergence.json")).expect("study JSON");
+    let reports: serde_json::Value = serde_json::from_str(&json).expect("JSON");
+    let report = reports
+        .as_array()
+        .expect("reports")
+        .iter()
+        .find(|r| r["scene"] == "cube_pinch_3d (M_z)")
+        .expect("the pinch's study");
+    let num = |v: &serde_json::Value| v.as_f64().expect("number");
+    let estimate = &report["estimate"];
+    let uncertainty = num(&estimate["uncertainty"]) / num(&estimate["value"]).abs();
+    let cells: Vec<f64> = grid_3d_measured_cells().collect();
+    assert!(cells.len() >= 3);
+    for &cell in &cells {
+        let rows: Vec<&serde_json::Value> = report["rows"]
+            .as_array()
+            .expect("rows")
+            .iter()
+            .filter(|r| {
+                (num(&r["spacing"]) - cell).abs() < 1e-9 && (num(&r["cfl"]) - 0.5).abs() < 1e-9
+            })
+            .collect();
+        assert_eq!(rows.len(), 4, "cell {cell}: the scene and three placements");
+        let worst = |key: &str| rows.iter().map(|r| num(&r[key])).fold(0.0, f64::max);
+        let e = grid_3d_measured_error(cell, GRID_3D_MEASURED_CFL).expect("measured");
+        println!(
+            "{cell}: study {:.4} / {:.4}, reported {} / {}",
+            worst("rel_error"),
+            worst("rel_error_end"),
+            e.mean_moment_rel_error,
+            e.moment_z_rel_error
+        );
+        assert!(
+            (e.mean_moment_rel_error - worst("rel_error")).abs() <= 5e-5,
+            "{cell}"
+        );
+        assert!(
+            (e.moment_z_rel_error - worst("rel_error_end")).abs() <= 5e-5,
+            "{cell}"
+        );
+        let u = e.reference_uncertainty.expect("an uncertainty");
+        assert!((u - uncertainty).abs() <= 5e-5, "{u} against {uncertainty}");
+        assert_eq!(e.source, GRID_3D_STUDY);
+    }
+    for p in sim::scene::Preset::ALL {
+        assert!(cells.contains(&preset_spacing_3d(p)), "{p:?}");
+    }
+    assert!(grid_3d_measured_error(0.009, 0.5).is_none());
+    assert!(grid_3d_measured_error(0.01, 0.25).is_none());
+}

@@ -42,11 +42,9 @@ pub fn read_scene(path: &Option<PathBuf>) -> Result<String> {
     }
 }
 
-/// A 3D scene: on the grid alone, at its own spacing (no 3D preset's error is measured yet).
+/// A 3D scene: on the grid alone, at its own spacing or a 3D preset's cell (since 0.4.8, each
+/// one the 3D study measured, at its CFL number).
 fn run_3d(a: &Args, json: &str) -> Result<()> {
-    if a.preset.is_some() {
-        anyhow::bail!("--preset: no 3D preset yet (none has a measured error); set fluid.spacing");
-    }
     if a.method == Some(Method::Sph) {
         anyhow::bail!("--method: 3D scenes run on the grid only");
     }
@@ -55,14 +53,25 @@ fn run_3d(a: &Args, json: &str) -> Result<()> {
             "--frames: not written for 3D runs yet; `preshape scene --out` writes the bodies"
         );
     }
-    let checked = sim::scene::Scene3d::check(&scene::parse_spec3d(json)?)?;
+    let mut spec = scene::parse_spec3d(json)?;
+    if let Some(p) = a.preset {
+        spec.fluid.spacing = sim::scene::measured3d::preset_spacing_3d(p);
+        spec.numerics.cfl = Some(sim::scene::measured3d::GRID_3D_MEASURED_CFL);
+    }
+    let checked = sim::scene::Scene3d::check(&spec)?;
     eprintln!("{}", checked.summary().describe());
-    let result = sim::simulate_3d(&checked)?;
+    let (result, flow) = sim::simulate_3d_with_flow(&checked)?;
     let text = serde_json::to_string_pretty(&result)?;
     if let Some(dir) = &a.out {
         std::fs::create_dir_all(dir)
             .with_context(|| format!("--out: cannot create {}", dir.display()))?;
         std::fs::write(dir.join("result.json"), &text)?;
+        // What ParaView opens: the flow at the end and the bodies where they are then.
+        let mut vtk = std::io::BufWriter::new(std::fs::File::create(dir.join("flow_end.vtk"))?);
+        sim::output::flow3d::write_flow_vtk(&mut vtk, &flow)?;
+        let mut bodies =
+            std::io::BufWriter::new(std::fs::File::create(dir.join("bodies_end.vtk"))?);
+        sim::output::geometry3d::write_vtk(&mut bodies, &checked, result.sim_time_s)?;
     }
     println!("{text}");
     Ok(())

@@ -24,7 +24,7 @@ use crate::hand3d::{Hand3d, Link3d};
 use crate::error::{Instability, SceneError, SimError};
 use crate::hand3d::PlacedHand3d;
 use crate::result::EndReason;
-use crate::scene::{Object3d, Scene3d};
+use crate::scene::{measured3d, Object3d, Scene3d};
 use crate::scene::spec3d::Motion3d;
 use crate::units::{Real, Vec2, Vec3};
 use std::time::Instant;
@@ -83,10 +83,11 @@ pub struct Grid3dResult {
     pub unconverged_solves: usize,
     pub rejected_steps: usize,
     pub wall_time_s: Real,
-    /// How far this resolution is from converged: not measured yet in 3D (issue 34 item 5),
-    /// said rather than left out.
-    pub preset_error: Option<Real>,
-    pub error_note: &'static str,
+    /// How far this resolution is from converged, as the committed 3D study measured it
+    /// (since 0.4.8; null before): `None` at a cell or CFL number the study did not run.
+    pub preset_error: Option<crate::result::PresetError>,
+    /// What `preset_error` covers, or why it is null.
+    pub error_note: String,
 }
 
 /// The object and the hand at one instant, as the faces see them.
@@ -156,8 +157,30 @@ fn unit(v: Vec3) -> Option<[Real; 3]> {
     (v.length() > 0.0 && v.is_finite()).then(|| v.normalize().to_array())
 }
 
+/// The flow at the end of a 3D run, cell by cell (x fastest), for ParaView
+/// ([`crate::output::flow3d`]).
+#[derive(Debug, Clone)]
+pub struct Flow3dSnapshot {
+    pub cells: [usize; 3],
+    /// The first cell's corner and the cells' size (m).
+    pub origin: [Real; 3],
+    pub spacing: [Real; 3],
+    pub time_s: Real,
+    /// The velocity at each cell's centre (m/s, the mean of its faces').
+    pub velocity: Vec<[Real; 3]>,
+    /// The pressure (Pa, less its mean).
+    pub pressure: Vec<Real>,
+    /// The signed distance to the nearest solid, object or hand (m, negative inside).
+    pub solid_distance: Vec<Real>,
+}
+
 /// Simulates `scene` on the grid to contact or to its duration.
 pub fn simulate_3d(scene: &Scene3d) -> Result<Grid3dResult, SimError> {
+    simulate_3d_with_flow(scene).map(|(r, _)| r)
+}
+
+/// The same, with the flow at the end.
+pub fn simulate_3d_with_flow(scene: &Scene3d) -> Result<(Grid3dResult, Flow3dSnapshot), SimError> {
     let started = Instant::now();
     if let Some(o) = &scene.object {
         if o.motion == Motion3d::Free {
@@ -287,7 +310,8 @@ pub fn simulate_3d(scene: &Scene3d) -> Result<Grid3dResult, SimError> {
         mean_moment /= time;
     }
     let last = history.last().copied();
-    Ok(Grid3dResult {
+    let snapshot = snapshot(scene, &flow, time);
+    let result = Grid3dResult {
         dimension: 3,
         method: "grid",
         end_reason,
@@ -310,8 +334,57 @@ pub fn simulate_3d(scene: &Scene3d) -> Result<Grid3dResult, SimError> {
         unconverged_solves: unconverged,
         rejected_steps: rejected,
         wall_time_s: started.elapsed().as_secs_f64(),
-        preset_error: None,
-        error_note: "not measured yet: no 3D resolution's distance from converged has been \
-                     studied (issue 34 item 5)",
-    })
+        // The cell the scene asked for (the study's ladder), which the tank's whole number of
+        // cells may adjust by a fraction of a cell's share (`spacing` reports the one run).
+        preset_error: measured3d::grid_3d_measured_error(scene.spacing, cfl),
+        error_note: error_note(scene.spacing, cfl),
+    };
+    Ok((result, snapshot))
+}
+
+/// The flow's cell-centred fields at `time`, with the solids where they are then.
+fn snapshot(scene: &Scene3d, flow: &Flow3, time: Real) -> Flow3dSnapshot {
+    let l = flow.layout;
+    let hand = scene.hand.as_ref().map(|hd| hd.placed(hd.state_at(time)));
+    let cells: usize = l.n.iter().product();
+    let (mut velocity, mut solid_distance) = (Vec::with_capacity(cells), Vec::with_capacity(cells));
+    for k in 0..l.n[2] {
+        for j in 0..l.n[1] {
+            for i in 0..l.n[0] {
+                velocity.push(flow.vel.centre([i, j, k]));
+                let x = Vec3::from_array(l.centre([i, j, k]));
+                let object = scene.object.as_ref().map_or(Real::INFINITY, |o| o.sdf(x));
+                let fingers = hand.as_ref().map_or(Real::INFINITY, |h| h.sample(x, Real::INFINITY).0);
+                solid_distance.push(object.min(fingers));
+            }
+        }
+    }
+    Flow3dSnapshot {
+        cells: l.n,
+        origin: l.origin,
+        spacing: l.h,
+        time_s: time,
+        velocity,
+        pressure: flow.pressure.clone(),
+        solid_distance,
+    }
+}
+
+/// What a 3D run's `preset_error` covers, or why it has none.
+fn error_note(spacing: Real, cfl: Real) -> String {
+    let cells: Vec<String> = measured3d::grid_3d_measured_cells().map(|c| format!("{} mm", 1e3 * c)).collect();
+    if measured3d::grid_3d_measured_error(spacing, cfl).is_some() {
+        format!(
+            "measured by the 3D study ({}) on one scene, the pinch over the cube: another \
+             scene's error may differ",
+            measured3d::GRID_3D_STUDY
+        )
+    } else {
+        format!(
+            "not measured at this resolution: the 3D study ({}) ran cells of {} at CFL {}",
+            measured3d::GRID_3D_STUDY,
+            cells.join(", "),
+            measured3d::GRID_3D_MEASURED_CFL
+        )
+    }
 }

@@ -1,8 +1,10 @@
 //! What people look at: pictures (particles coloured by speed, the moment over time, the
 //! per-cell moments), ParaView-readable VTK particle frames, and the scene's outline as
-//! polygons for drawing it elsewhere; a 3D scene's bodies as ParaView surfaces ([`geometry3d`]).
+//! polygons for drawing it elsewhere; a 3D scene's bodies as ParaView surfaces ([`geometry3d`])
+//! and its flow as image data ([`flow3d`]).
 
 mod axes;
+pub mod flow3d;
 mod frames;
 pub mod geometry3d;
 mod outline;

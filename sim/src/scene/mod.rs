@@ -3,6 +3,7 @@
 
 mod checked;
 mod checked3d;
+pub mod measured3d;
 pub mod spec;
 pub mod spec3d;
 
