@@ -87,6 +87,41 @@ impl Shape3d {
     pub fn thinnest(&self) -> Real {
         2.0 * self.half_extents().min_element()
     }
+
+    /// How many surface cells the shape's surface is split into, `n` along each edge of each
+    /// face of a box (`6 n^2`); a sphere or a cylinder is one cell.
+    pub fn surface_cells(&self, n: usize) -> usize {
+        match self {
+            Shape3d::Box { .. } => 6 * n * n,
+            Shape3d::Sphere { .. } | Shape3d::Cylinder { .. } => 1,
+        }
+    }
+
+    /// The surface cell of the own-frame point `p` (on or near the surface), the 3D form of
+    /// thesis table 4.1's numbering. A box's faces come in the order -x, +x, -y, +y, -z, +z
+    /// (face `2 a + side`); on the face normal to axis `a` the other two axes, `u < v`, split
+    /// it into `n x n` cells, numbered `n * row + column` with the column along `u` and the row
+    /// along `v`, each from its negative end. A point belongs to the face whose axis its own
+    /// coordinates reach furthest along, relative to the half extent (the first such axis at a
+    /// tie, so an edge or corner goes to the lower axis's face).
+    pub fn surface_cell(&self, p: Vec3, n: usize) -> usize {
+        let Shape3d::Box { half } = *self else {
+            return 0;
+        };
+        let reach = |a: usize| p[a].abs() / half[a];
+        let a = (0..3).fold(0, |best, a| if reach(a) > reach(best) { a } else { best });
+        let side = usize::from(p[a] > 0.0);
+        let (u, v) = match a {
+            0 => (1, 2),
+            1 => (0, 2),
+            _ => (0, 1),
+        };
+        let along = |b: usize| {
+            let t = (p[b] + half[b]) / (2.0 * half[b]);
+            ((t * n as Real).floor().max(0.0) as usize).min(n - 1)
+        };
+        (2 * a + side) * n * n + n * along(v) + along(u)
+    }
 }
 
 /// Points on the surface of the box of half extents `half` about `center`, about `step` apart
@@ -116,6 +151,34 @@ pub fn box_surface_points(center: Vec3, half: Vec3, step: Real) -> Vec<Vec3> {
 mod tests {
     use super::*;
     use crate::units::rotation_rpy;
+
+    /// Every cell of a box's surface is some face point's, in the documented order, and the
+    /// mirror image of a point across a face's mid-plane lands in the mirrored cell.
+    #[test]
+    fn a_boxs_surface_cells_follow_the_documented_order() {
+        let (half, n) = (Vec3::new(0.1, 0.2, 0.3), 4);
+        let b = Shape3d::Box { half };
+        assert_eq!(b.surface_cells(n), 96);
+        let mut hit = vec![0; 96];
+        for p in box_surface_points(Vec3::ZERO, half, 0.01) {
+            // Off the edges, where the order's tie rule decides.
+            let inside = (0..3).filter(|a| p[*a].abs() < half[*a] - 1e-9).count();
+            if inside == 2 {
+                hit[b.surface_cell(p, n)] += 1;
+            }
+        }
+        assert!(hit.iter().all(|h| *h > 0), "{hit:?}");
+        // The +y face is face 3; on it u = x, v = z. A point near (-x, +y, +z) is in its row
+        // n - 1, column 0; the -x face's (face 0; u = y, v = z) first cell is at (-y, -z).
+        let c = b.surface_cell(Vec3::new(-0.09, 0.2, 0.29), n);
+        assert_eq!(c, 3 * 16 + 4 * 3);
+        assert_eq!(b.surface_cell(Vec3::new(-0.1, -0.19, -0.29), n), 0);
+        // Mirroring z on the +x face mirrors the row.
+        let (p, q) = (Vec3::new(0.1, 0.05, 0.21), Vec3::new(0.1, 0.05, -0.21));
+        let (cp, cq) = (b.surface_cell(p, n) - 16, b.surface_cell(q, n) - 16);
+        assert_eq!((cp % 4, cp / 4), (cq % 4, 3 - cq / 4));
+        assert_eq!(Shape3d::Sphere { radius: 0.1 }.surface_cell(Vec3::X, n), 0);
+    }
 
     #[test]
     fn distances_are_exact_on_the_axes_and_zero_on_the_surface() {

@@ -253,7 +253,7 @@ fn convergence_markdown(reports: &[sim::convergence::ConvergenceReport]) -> Stri
     md += " largest |\n|---|---|---|";
     md += &"---|".repeat(reports.len() + 1);
     md += "\n";
-    // The 2D presets, or (3D scenes have none yet) every studied cell at the largest CFL.
+    // The 2D presets, or every studied 3D cell at the largest CFL.
     let lines: Vec<(String, f64, f64)> = if reports.iter().all(|r| r.unit == "N m/m") {
         Preset::ALL
             .iter()
@@ -270,9 +270,16 @@ fn convergence_markdown(reports: &[sim::convergence::ConvergenceReport]) -> Stri
                 None => cells.push((row.spacing, row.cfl)),
             }
         }
+        // Each 3D cell named by the 3D preset set at it (since 0.4.8), if one is.
+        let name = |dx: f64| {
+            Preset::ALL
+                .iter()
+                .find(|p| (scene::measured3d::preset_spacing_3d(**p) - dx).abs() < 1e-12)
+                .map_or("(3D)".to_string(), |p| format!("`{}` (3D)", p.name()))
+        };
         cells
             .into_iter()
-            .map(|(dx, cfl)| ("(3D: no presets yet)".to_string(), dx, cfl))
+            .map(|(dx, cfl)| (name(dx), dx, cfl))
             .collect()
     };
     for (name, dx, cfl) in lines {
