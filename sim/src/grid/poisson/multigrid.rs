@@ -434,8 +434,8 @@ impl<const D: usize> Level<D> {
                 // A fine row holds columns 2 ic and 2 ic + 1 at position ic, the even ones in
                 // the array of its parity; a missing row or column is padding, 0.
                 for (o, f) in Self::covered_rows(plan).enumerate() {
-                    let (k, p) = (fine.row(f), row_parity(f));
-                    let (even, odd) = (&r[p][k..k + n], &r[1 - p][k..k + n]);
+                    let (k, parity) = (fine.row(f), row_parity(f));
+                    let (even, odd) = (&r[parity][k..k + n], &r[1 - parity][k..k + n]);
                     let pairs = row.iter_mut().zip(even.iter().zip(odd));
                     if o == 0 {
                         pairs.for_each(|(v, (e, d))| *v = e + d);
