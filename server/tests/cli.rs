@@ -261,7 +261,24 @@ fn scene_checks_2d_and_3d_scenes_without_running_them() {
         v["mean_force"][1].as_f64().expect("force") < 0.0,
         "pushed along the approach: {v}"
     );
-    // At 1 cm and CFL 0.5 the 3D study measured the error (since 0.4.8), on the pinch.
+    // The face cells' loads (since 0.4.9): a box's 6 x 4 x 4 cells, summing to the surface
+    // integral's mean moment, which cross-checks the forcing's.
+    let cells = v["cell_moments"].as_array().expect("cell moments");
+    assert_eq!(cells.len(), 96, "{v}");
+    assert_eq!(v["cell_forces"].as_array().map(Vec::len), Some(96));
+    let num = |x: &serde_json::Value| x.as_f64().expect("number");
+    let surface = &v["surface_mean_moment"];
+    let scale = (0..3).map(|k| num(&surface[k]).abs()).fold(0.0, f64::max);
+    for k in 0..3 {
+        let summed: f64 = cells.iter().map(|c| num(&c[k])).sum();
+        assert!(
+            (summed - num(&surface[k])).abs() <= 1e-9 * scale,
+            "{k}: {summed} vs {surface}"
+        );
+    }
+    let history = v["history"].as_array().expect("history");
+    assert!(history.iter().all(|s| s["surface_moment"].is_array()));
+    // At 1 cm and CFL 0.5 the 3D study measured the error (since 0.4.8), on two scenes (0.4.9).
     let e = &v["preset_error"];
     assert_eq!(e["source"], sim::scene::measured3d::GRID_3D_STUDY, "{v}");
     let measured =
@@ -274,7 +291,7 @@ fn scene_checks_2d_and_3d_scenes_without_running_them() {
         v["error_note"]
             .as_str()
             .expect("note")
-            .contains("one scene"),
+            .contains("two scenes"),
         "{v}"
     );
     let written: serde_json::Value = serde_json::from_str(

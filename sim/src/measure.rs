@@ -8,7 +8,7 @@
 //! (`grid::loads`). Here: the loads of one instant, their history over the run and the
 //! averages taken of it.
 
-use crate::units::{cross, Real, Vec2};
+use crate::units::{cross, Real, Vec2, Vec3};
 
 /// The loads on the object at one instant.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -37,6 +37,37 @@ impl Loads {
 
     pub fn close(mut self) -> Loads {
         self.force = self.cell_forces.iter().fold(Vec2::ZERO, |a, b| a + *b);
+        self.moment = self.cell_moments.iter().sum();
+        self
+    }
+}
+
+/// The loads on a 3D object at one instant: the force (N) and the moment vector about its
+/// centre of gravity (N m) of each surface cell, and their sums.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Loads3d {
+    pub cell_forces: Vec<Vec3>,
+    pub cell_moments: Vec<Vec3>,
+    pub force: Vec3,
+    pub moment: Vec3,
+}
+
+impl Loads3d {
+    pub fn empty(cells: usize) -> Loads3d {
+        Loads3d {
+            cell_forces: vec![Vec3::ZERO; cells],
+            cell_moments: vec![Vec3::ZERO; cells],
+            ..Loads3d::default()
+        }
+    }
+
+    pub fn add(&mut self, cell: usize, arm: Vec3, f: Vec3) {
+        self.cell_forces[cell] += f;
+        self.cell_moments[cell] += arm.cross(f);
+    }
+
+    pub fn close(mut self) -> Loads3d {
+        self.force = self.cell_forces.iter().sum();
         self.moment = self.cell_moments.iter().sum();
         self
     }

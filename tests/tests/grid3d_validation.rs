@@ -356,6 +356,58 @@ fn a_symmetric_pinch_gives_no_moment_and_a_mirrored_hand_the_mirrored_one() {
     assert!(mirror_miss <= 1e-3 * scale, "{msg}");
     let f = symmetric.mean_force;
     assert!(f[0].abs().max(f[2].abs()) <= 1e-3 * f[1].abs(), "{msg}");
+
+    // The surface integral, cell by cell, obeys the same mirrors: the symmetric pinch's moment
+    // vanishes, and each cell of the mirrored hand's run carries the mirror image of its
+    // mirrored cell's moment. Across x = 0.205 a -x face cell and the +x face's same cell swap;
+    // on the faces normal to y and z the column (along x) runs backwards. Measured at 1 cm:
+    // symmetric 1.3e-9 of the asymmetric moment's 6.0e-5 N m... (printed below); required as
+    // above, 1e-3 of the asymmetric scene's.
+    let surface_scale = norm(asymmetric.surface_mean_moment);
+    let n = (asymmetric.cell_moments.len() as f64 / 6.0).sqrt().round() as usize;
+    assert_eq!(6 * n * n, asymmetric.cell_moments.len());
+    let mirror_cell = |c: usize| {
+        let (face, row, col) = (c / (n * n), c % (n * n) / n, c % n);
+        match face / 2 {
+            0 => (face ^ 1) * n * n + n * row + col,
+            _ => face * n * n + n * row + (n - 1 - col),
+        }
+    };
+    let cell_scale = asymmetric
+        .cell_moments
+        .iter()
+        .map(|m| norm(*m))
+        .fold(0.0, f64::max);
+    let cell_miss = (0..6 * n * n)
+        .map(|c| {
+            let (a, b) = (
+                asymmetric.cell_moments[c],
+                mirrored.cell_moments[mirror_cell(c)],
+            );
+            norm([a[0] - b[0], a[1] + b[1], a[2] + b[2]])
+        })
+        .fold(0.0, f64::max);
+    let summed = (0..3).map(|k| asymmetric.cell_moments.iter().map(|m| m[k]).sum::<Real>());
+    let summed: Vec<Real> = summed.collect();
+    let surface_msg = format!(
+        "surface integral: symmetric {:?}, asymmetric {:?} (forcing {a:?}), mirrored {:?}; \
+         largest cell {cell_scale:.2e}, worst mirrored cell miss {cell_miss:.2e}; cells sum to \
+         {summed:?}",
+        symmetric.surface_mean_moment, asymmetric.surface_mean_moment, mirrored.surface_mean_moment
+    );
+    println!("{surface_msg}");
+    assert!(surface_scale > 1e-5, "{surface_msg}");
+    assert!(
+        norm(symmetric.surface_mean_moment) <= 1e-3 * surface_scale,
+        "{surface_msg}"
+    );
+    assert!(cell_miss <= 1e-3 * cell_scale, "{surface_msg}");
+    let sum_miss = norm([
+        summed[0] - asymmetric.surface_mean_moment[0],
+        summed[1] - asymmetric.surface_mean_moment[1],
+        summed[2] - asymmetric.surface_mean_moment[2],
+    ]);
+    assert!(sum_miss <= 1e-9 * cell_scale, "{surface_msg}");
 }
 
 /// Serial and parallel 3D runs give the same numbers bit for bit (issue 34 item 2). The pinch
@@ -467,9 +519,9 @@ fn study_sphere_drag_at_re_100() {
 
 /// The error a 3D result reports (`preset_error`, since 0.4.8) is the committed 3D study's, not
 /// a copy that drifts from it: at each cell the study ran at CFL 0.5 with its placements, the
-/// largest error over the scene as given and its three placements (the mean moment's and the
-/// last step's) against the study's estimate, to the constants' four decimals, with the
-/// estimate's uncertainty; every preset's cell is one of them, and a cell or CFL number the
+/// largest error over both scenes (the pinch and the five-finger hand), each as given and with
+/// its three placements (the mean moment's and the last step's), against its scene's estimate,
+/// to the constants' four decimals, with the larger estimate's uncertainty; every preset's cell is one of them, and a cell or CFL number the
 /// study did not run has no error. Rerunning the study and forgetting the constants fails here.
 #[test]
 fn every_3d_error_is_the_one_its_study_measured() {
@@ -483,27 +535,38 @@ fn every_3d_error_is_the_one_its_study_measured() {
     let json =
         std::fs::read_to_string(study.with_file_name("convergence.json")).expect("study JSON");
     let reports: serde_json::Value = serde_json::from_str(&json).expect("JSON");
-    let report = reports
-        .as_array()
-        .expect("reports")
+    let scenes = ["cube_pinch_3d (M_z)", "cube_five_finger_3d (M_z)"];
+    let reports: Vec<&serde_json::Value> = scenes
         .iter()
-        .find(|r| r["scene"] == "cube_pinch_3d (M_z)")
-        .expect("the pinch's study");
+        .map(|name| {
+            reports
+                .as_array()
+                .expect("reports")
+                .iter()
+                .find(|r| r["scene"] == *name)
+                .unwrap_or_else(|| panic!("{name}'s study"))
+        })
+        .collect();
     let num = |v: &serde_json::Value| v.as_f64().expect("number");
-    let estimate = &report["estimate"];
-    let uncertainty = num(&estimate["uncertainty"]) / num(&estimate["value"]).abs();
+    let uncertainty = reports
+        .iter()
+        .map(|r| num(&r["estimate"]["uncertainty"]) / num(&r["estimate"]["value"]).abs())
+        .fold(0.0, f64::max);
     let cells: Vec<f64> = grid_3d_measured_cells().collect();
     assert!(cells.len() >= 3);
     for &cell in &cells {
-        let rows: Vec<&serde_json::Value> = report["rows"]
-            .as_array()
-            .expect("rows")
+        let rows: Vec<&serde_json::Value> = reports
             .iter()
+            .flat_map(|report| report["rows"].as_array().expect("rows"))
             .filter(|r| {
                 (num(&r["spacing"]) - cell).abs() < 1e-9 && (num(&r["cfl"]) - 0.5).abs() < 1e-9
             })
             .collect();
-        assert_eq!(rows.len(), 4, "cell {cell}: the scene and three placements");
+        assert_eq!(
+            rows.len(),
+            8,
+            "cell {cell}: each scene and its three placements"
+        );
         let worst = |key: &str| rows.iter().map(|r| num(&r[key])).fold(0.0, f64::max);
         let e = grid_3d_measured_error(cell, GRID_3D_MEASURED_CFL).expect("measured");
         println!(

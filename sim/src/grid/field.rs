@@ -381,6 +381,21 @@ impl<const D: usize> Velocity<D> {
         v
     }
 
+    /// Multilinear interpolation of the velocity at the point `x`, each component on its own
+    /// lattice of faces (bilinear in 2D, trilinear in 3D), clamped to the faces inside the box.
+    pub fn sample_at(&self, l: &Layout<D>, x: [Real; D]) -> [Real; D] {
+        let mut v = [0.0; D];
+        for c in 0..D {
+            let mut at = [0.0; D];
+            for a in 0..D {
+                let shift = if a == c { 0.0 } else { 0.5 };
+                at[a] = (x[a] - l.origin[a]) / l.h[a] - shift;
+            }
+            v[c] = multilinear(&self.c[c], at);
+        }
+        v
+    }
+
     /// The largest speed at a cell centre (NaN if any velocity is not finite).
     pub fn max_centre_speed(&self, l: &Layout<D>) -> Real {
         let mut m: Real = 0.0;
@@ -485,28 +500,60 @@ impl Velocity<2> {
         Vec2::from_array(self.centre([i, j]))
     }
 
-    /// Bilinear interpolation of the velocity at a point (each component on its own lattice).
+    /// Bilinear interpolation of the velocity at a point ([`Velocity::sample_at`]).
     pub fn sample(&self, l: &Layout<2>, p: Vec2) -> Vec2 {
-        let p = p - Vec2::from_array(l.origin);
-        Vec2::new(
-            bilinear(&self.c[0], p.x / l.dx(), p.y / l.dy() - 0.5),
-            bilinear(&self.c[1], p.x / l.dx() - 0.5, p.y / l.dy()),
-        )
+        Vec2::from_array(self.sample_at(l, p.to_array()))
     }
 }
 
-/// Bilinear interpolation of `a` at fractional index `(fi, fj)`, clamped to the interior.
-pub fn bilinear(a: &Array<2>, fi: Real, fj: Real) -> Real {
-    let fi = fi.clamp(0.0, (a.n[0] - 1) as Real);
-    let fj = fj.clamp(0.0, (a.n[1] - 1) as Real);
-    let (i0, j0) = (fi.floor() as isize, fj.floor() as isize);
-    let (i1, j1) = (
-        (i0 + 1).min(a.n[0] as isize - 1),
-        (j0 + 1).min(a.n[1] as isize - 1),
-    );
-    let (s, t) = (fi - i0 as Real, fj - j0 as Real);
-    (1.0 - t) * ((1.0 - s) * a.at(i0, j0) + s * a.at(i1, j0))
-        + t * ((1.0 - s) * a.at(i0, j1) + s * a.at(i1, j1))
+/// Multilinear interpolation of `a` at the fractional index `at`, clamped to the interior:
+/// the corners of the cell around it are blended along axis 0 first, then axis 1, and so on
+/// (in 2D `(1 - t)((1 - s) a00 + s a10) + t((1 - s) a01 + s a11)`).
+pub fn multilinear<const D: usize>(a: &Array<D>, at: [Real; D]) -> Real {
+    multilinear_of(a.n, |p| a.get(p), at)
+}
+
+/// Multilinear interpolation of a cell-centred field (`values` in [`Layout::cell_index`]
+/// order) at the point `x`, clamped to the cells' centres.
+pub fn sample_cells<const D: usize>(l: &Layout<D>, values: &[Real], x: [Real; D]) -> Real {
+    let mut at = [0.0; D];
+    for a in 0..D {
+        at[a] = (x[a] - l.origin[a]) / l.h[a] - 0.5;
+    }
+    multilinear_of(l.n, |p| values[l.cell_index(unsigned(p))], at)
+}
+
+/// [`multilinear`] over any lattice of extent `n`, its values read by `get`.
+fn multilinear_of<const D: usize>(n: [usize; D], get: impl Fn([isize; D]) -> Real, at: [Real; D]) -> Real {
+    let (mut lower, mut upper, mut frac) = ([0isize; D], [0isize; D], [0.0; D]);
+    for d in 0..D {
+        let top = n[d] as isize - 1;
+        let f = at[d].clamp(0.0, top as Real);
+        lower[d] = f.floor() as isize;
+        upper[d] = (lower[d] + 1).min(top);
+        frac[d] = f - lower[d] as Real;
+    }
+    // The 2^D corners, bit d of k choosing the upper index along axis d (at most 3D here).
+    debug_assert!(D <= 3, "multilinear interpolation is written for at most 3 axes");
+    let mut corners = [0.0; 8];
+    let count = 1usize << D;
+    for (k, value) in corners.iter_mut().enumerate().take(count) {
+        let mut p = lower;
+        for d in 0..D {
+            if k >> d & 1 == 1 {
+                p[d] = upper[d];
+            }
+        }
+        *value = get(p);
+    }
+    let mut live = count;
+    for f in frac {
+        live /= 2;
+        for k in 0..live {
+            corners[k] = (1.0 - f) * corners[2 * k] + f * corners[2 * k + 1];
+        }
+    }
+    corners[0]
 }
 
 #[cfg(test)]
@@ -535,6 +582,66 @@ mod tests {
             let mut vel = Velocity::zeros(&c);
             vel.c[0].set(i as isize, j as isize, 1.0);
             assert!((vel.sample(&c, c.u_face(i, j)).x - 1.0).abs() < 1e-12);
+        }
+    }
+
+    /// The written-out bilinear form the 2D grid used before 0.4.9.
+    fn bilinear(a: &Array<2>, fi: Real, fj: Real) -> Real {
+        let fi = fi.clamp(0.0, (a.n[0] - 1) as Real);
+        let fj = fj.clamp(0.0, (a.n[1] - 1) as Real);
+        let (i0, j0) = (fi.floor() as isize, fj.floor() as isize);
+        let (i1, j1) = (
+            (i0 + 1).min(a.n[0] as isize - 1),
+            (j0 + 1).min(a.n[1] as isize - 1),
+        );
+        let (s, t) = (fi - i0 as Real, fj - j0 as Real);
+        (1.0 - t) * ((1.0 - s) * a.at(i0, j0) + s * a.at(i1, j0))
+            + t * ((1.0 - s) * a.at(i0, j1) + s * a.at(i1, j1))
+    }
+
+    /// The interpolation written over the dimension gives the 2D bilinear form's values to the
+    /// bit (inside, on faces and clamped outside), and in 3D reproduces a linear field exactly
+    /// on every component's lattice.
+    #[test]
+    fn multilinear_sampling_is_the_bilinear_form_in_2d_and_exact_for_linear_fields_in_3d() {
+        let l = Layout::of_box(0.3, 0.2, 0.013).centred_on(Vec2::new(0.111, 0.07));
+        let mut vel = Velocity::zeros(&l);
+        for (c, a) in vel.c.iter_mut().enumerate() {
+            for_each_index([0; 2], l.faces(c).map(|n| n as isize), |p| {
+                a.put(p, ((p[0] * 37 + p[1] * 91 + c as isize * 5) % 17) as Real * 0.173 - 1.0)
+            });
+        }
+        for k in 0..500 {
+            let x = Vec2::new(
+                -0.02 + 0.34 * ((k * 7919) % 1000) as Real / 1000.0,
+                -0.02 + 0.24 * ((k * 104729) % 997) as Real / 997.0,
+            );
+            let p = x - Vec2::from_array(l.origin);
+            let want = Vec2::new(
+                bilinear(&vel.c[0], p.x / l.dx(), p.y / l.dy() - 0.5),
+                bilinear(&vel.c[1], p.x / l.dx() - 0.5, p.y / l.dy()),
+            );
+            let got = vel.sample(&l, x);
+            assert_eq!(got.to_array().map(Real::to_bits), want.to_array().map(Real::to_bits));
+        }
+        let l3 = Layout::<3>::over([0.2, 0.15, 0.1], 0.01).centred_on_point([0.103, 0.07, 0.05]);
+        let linear = |c: usize, x: [Real; 3]| 0.3 + c as Real + 2.0 * x[0] - 1.5 * x[1] + 0.7 * x[2];
+        let mut v3 = Velocity::zeros(&l3);
+        for (c, a) in v3.c.iter_mut().enumerate() {
+            for_each_index([0; 3], l3.faces(c).map(|n| n as isize), |p| {
+                a.put(p, linear(c, l3.face(c, unsigned(p))))
+            });
+        }
+        for k in 0..200 {
+            let x = [
+                0.02 + 0.16 * ((k * 31) % 97) as Real / 97.0,
+                0.02 + 0.11 * ((k * 17) % 89) as Real / 89.0,
+                0.02 + 0.06 * ((k * 13) % 83) as Real / 83.0,
+            ];
+            let got = v3.sample_at(&l3, x);
+            for c in 0..3 {
+                assert!((got[c] - linear(c, x)).abs() < 1e-12, "{c} {x:?}: {}", got[c]);
+            }
         }
     }
 

@@ -4,7 +4,7 @@
 use super::field::{Boundaries, Layout};
 use super::flow::Flow;
 use super::immersed::{FaceSolids, Owner, SolidSample, Solids};
-use super::loads::ObjectSurface;
+use super::loads::{ObjectSurface, Quadrature};
 use super::rigid::FreeBody;
 use crate::hand::hand_sdf_link;
 use crate::error::{Instability, SimError};
@@ -335,7 +335,7 @@ impl GridSimulation {
         let surface = scene
             .object
             .as_ref()
-            .map(|o| ObjectSurface::new(&layout, o, eps));
+            .map(|o| ObjectSurface::new(&layout, o, eps, Quadrature::AtCells));
         let mut sim = GridSimulation {
             scene,
             flow,
@@ -577,7 +577,7 @@ impl Solver for GridSimulation {
         self.timed("measure", |s| {
             if s.free.is_some() {
                 if let Some(o) = &s.scene.object {
-                    s.surface = Some(ObjectSurface::new(&s.flow.layout, o, s.eps));
+                    s.surface = Some(ObjectSurface::new(&s.flow.layout, o, s.eps, Quadrature::AtCells));
                 }
             }
             let rigid = s.free.as_ref().map(|b| b.rigid_motion());

@@ -1,11 +1,12 @@
 //! A 3D scene on the grid (issue 34): the hand closing on a held object in a closed box of
 //! water, the same flow step as the 2D grid's ([`super::flow::GridFlow`] over three axes), the
-//! solids sampled anew every step, and the loads on the object from the immersed-boundary
-//! forcing: the force and the moment vector about its centre of gravity, step by step and
-//! averaged over the approach.
+//! solids sampled anew every step, and the loads on the object two ways: of record from the
+//! immersed-boundary forcing (the force and the moment vector about its centre of gravity, step
+//! by step and averaged over the approach), and as the cross-check and the surface cells'
+//! shares from the surface integral of pressure and traction ([`super::loads::ObjectSurface`],
+//! the same code as 2D's).
 //!
-//! What it does not do yet, and refuses rather than fakes: a free object (6-DOF coupling),
-//! presets (no 3D resolution's error is measured yet), the surface integral per face cell. The
+//! What it does not do yet, and refuses rather than fakes: a free object (6-DOF coupling). The
 //! time step follows the 2D grid's rules in their simplest form: the CFL number
 //! (`numerics.cfl`, default 0.5) of the faster of the flow and the hand's fastest point, the
 //! viscous limit, a step taken again shorter when the Courant number passes 1, no point of the
@@ -16,7 +17,7 @@
 use super::field::{Boundaries, Layout};
 use super::flow::Flow3;
 use super::immersed::{FaceSolids, Owner, SolidSample, Solids};
-use super::loads::forcing_load_3d;
+use super::loads::{forcing_load_3d, ObjectSurface, Quadrature};
 use super::run::{
     relaxation_time, smoothing_half_width, ACCEL_STEP_SHARE, DT_GROWTH, WATER_VISCOSITY,
 };
@@ -39,12 +40,15 @@ const MAX_STEP_RETRIES: usize = 3;
 /// Instants sampled to find the hand's fastest point over the run.
 const SPEED_SAMPLES: usize = 41;
 
-/// The loads on the object over one step.
+/// The loads on the object over one step: the immersed-boundary forcing's (of record) and the
+/// surface integral's (the cross-check).
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct Loads3dSample {
     pub time_s: Real,
     pub force: [Real; 3],
     pub moment: [Real; 3],
+    pub surface_force: [Real; 3],
+    pub surface_moment: [Real; 3],
 }
 
 /// Which way the object tends to move: the mean moment's axis (unit, right-handed: the sense
@@ -74,6 +78,16 @@ pub struct Grid3dResult {
     /// Their time averages over the run.
     pub mean_force: [Real; 3],
     pub mean_moment: [Real; 3],
+    /// The cross-check (since 0.4.9): the mean force and moment from the surface integral of
+    /// pressure and viscous traction, which the forcing does not use.
+    pub surface_mean_force: [Real; 3],
+    pub surface_mean_moment: [Real; 3],
+    /// Each surface cell's mean force (N) and moment about the centre of gravity (N m) over
+    /// the run, from the surface integral (since 0.4.9; the order of
+    /// [`crate::shape3d::Shape3d::surface_cell`]); they sum to the `surface_` means. Empty
+    /// without an object.
+    pub cell_forces: Vec<[Real; 3]>,
+    pub cell_moments: Vec<[Real; 3]>,
     pub tendency: Tendency3d,
     /// The loads step by step.
     pub history: Vec<Loads3dSample>,
@@ -218,15 +232,20 @@ pub fn simulate_3d_with_flow(scene: &Scene3d) -> Result<(Grid3dResult, Flow3dSna
         FaceSolids::sample(&layout, &solids, eps)
     };
     let cog = scene.object.as_ref().map_or(Vec3::ZERO, |o| o.pose.origin);
+    // The object is held: its surface band is found once.
+    let surface = scene.object.as_ref().map(|o| ObjectSurface::<3>::new(&layout, o, eps, Quadrature::AtSurface));
+    let cells = surface.as_ref().map_or(0, ObjectSurface::cells);
+    let (mut cell_force_integral, mut cell_moment_integral) =
+        (vec![Vec3::ZERO; cells], vec![Vec3::ZERO; cells]);
     // The hand's surface points, built once: each step places them to measure the gap.
-    let surface = scene.hand_surface();
+    let hand_points = scene.hand_surface();
     let mut time = 0.0;
     let mut history = Vec::new();
     let (mut max_volume_error, mut max_iterations, mut unconverged, mut rejected) =
         (0.0 as Real, 0, 0, 0);
     let mut flow_speed: Real = 0.0;
     let end_reason = loop {
-        let gap = scene.gap_of(&surface, time);
+        let gap = scene.gap_of(&hand_points, time);
         if gap.is_some_and(|g| g <= scene.contact_gap) {
             break EndReason::Contact;
         }
@@ -291,24 +310,42 @@ pub fn simulate_3d_with_flow(scene: &Scene3d) -> Result<(Grid3dResult, Flow3dSna
         } else {
             (Vec3::ZERO, Vec3::ZERO)
         };
+        let on_surface = surface.as_ref().map(|s| s.surface_loads(&flow)).unwrap_or_default();
+        for (sum, f) in cell_force_integral.iter_mut().zip(&on_surface.cell_forces) {
+            *sum += *f * dt_taken;
+        }
+        for (sum, m) in cell_moment_integral.iter_mut().zip(&on_surface.cell_moments) {
+            *sum += *m * dt_taken;
+        }
         history.push(Loads3dSample {
             time_s: time,
             force: to_array(force),
             moment: to_array(moment),
+            surface_force: to_array(on_surface.force),
+            surface_moment: to_array(on_surface.moment),
         });
     };
     // Time averages: each step's loads held over that step.
-    let (mut mean_force, mut mean_moment, mut before) = (Vec3::ZERO, Vec3::ZERO, 0.0);
-    for s in &history {
-        let dt = s.time_s - before;
-        mean_force += Vec3::from_array(s.force) * dt;
-        mean_moment += Vec3::from_array(s.moment) * dt;
-        before = s.time_s;
-    }
-    if time > 0.0 {
-        mean_force /= time;
-        mean_moment /= time;
-    }
+    let mean_of = |of: fn(&Loads3dSample) -> [Real; 3]| {
+        let (mut sum, mut before) = (Vec3::ZERO, 0.0);
+        for s in &history {
+            sum += Vec3::from_array(of(s)) * (s.time_s - before);
+            before = s.time_s;
+        }
+        if time > 0.0 {
+            sum / time
+        } else {
+            sum
+        }
+    };
+    let (mean_force, mean_moment) = (mean_of(|s| s.force), mean_of(|s| s.moment));
+    let (surface_mean_force, surface_mean_moment) =
+        (mean_of(|s| s.surface_force), mean_of(|s| s.surface_moment));
+    let per_time = |v: Vec<Vec3>| -> Vec<[Real; 3]> {
+        v.into_iter()
+            .map(|x| to_array(if time > 0.0 { x / time } else { x }))
+            .collect()
+    };
     let last = history.last().copied();
     let snapshot = snapshot(scene, &flow, time);
     let result = Grid3dResult {
@@ -324,6 +361,10 @@ pub fn simulate_3d_with_flow(scene: &Scene3d) -> Result<(Grid3dResult, Flow3dSna
         moment: last.map_or([0.0; 3], |s| s.moment),
         mean_force: to_array(mean_force),
         mean_moment: to_array(mean_moment),
+        surface_mean_force: to_array(surface_mean_force),
+        surface_mean_moment: to_array(surface_mean_moment),
+        cell_forces: per_time(cell_force_integral),
+        cell_moments: per_time(cell_moment_integral),
         tendency: Tendency3d {
             rotation_axis: unit(mean_moment),
             translation: unit(mean_force),
@@ -375,8 +416,8 @@ fn error_note(spacing: Real, cfl: Real) -> String {
     let cells: Vec<String> = measured3d::grid_3d_measured_cells().map(|c| format!("{} mm", 1e3 * c)).collect();
     if measured3d::grid_3d_measured_error(spacing, cfl).is_some() {
         format!(
-            "measured by the 3D study ({}) on one scene, the pinch over the cube: another \
-             scene's error may differ",
+            "measured by the 3D study ({}) on two scenes, the pinch and the five-finger hand \
+             over the cube, the worse of the two: another scene's error may differ",
             measured3d::GRID_3D_STUDY
         )
     } else {
