@@ -300,6 +300,11 @@ fn scene_checks_2d_and_3d_scenes_without_running_them() {
     .expect("JSON");
     assert_eq!(written, v);
     flow_file_holds_the_run(&dir.path().join("flow_end.vtk"), [41, 60, 41]);
+    // The pictures (since 0.4.9): the speed on two slices, the face cells' moments.
+    for png in ["speed_slices.png", "cell_moments.png"] {
+        let bytes = std::fs::read(dir.path().join(png)).expect(png);
+        assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n", "{png} is not a PNG");
+    }
     let bodies =
         std::fs::read_to_string(dir.path().join("bodies_end.vtk")).expect("bodies written");
     assert!(bodies.starts_with("# vtk DataFile Version 3.0"));
@@ -627,4 +632,73 @@ fn flow_file_holds_the_run(path: &std::path::Path, cells: [usize; 3]) {
         distance[centre]
     );
     assert!(distance[0] > 0.0, "the corner is water");
+}
+
+/// `preshape study tank` (since 0.4.9): a 3D scene in three tanks, the object and the hand
+/// moved with the tank's centre; every tank's moment finite and of the scene's sign, the
+/// unbounded estimate finite, the report written; a 2D scene is refused naming `--scenes`.
+#[test]
+fn the_tank_study_runs_a_3d_scene_in_growing_tanks() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let json =
+        std::fs::read_to_string(root.join("tests/scenes/good/two_finger_3d.json")).expect("scene");
+    let mut scene: serde_json::Value = serde_json::from_str(&json).expect("JSON");
+    scene["hand"]["fingers"][1]["joint_speeds_rad_s"][0] = serde_json::json!(0.2);
+    let file = dir.path().join("asymmetric_3d.json");
+    std::fs::write(&file, scene.to_string()).expect("written");
+    let out = preshape()
+        .args([
+            "study",
+            "tank",
+            "--spacing",
+            "0.01",
+            "--margins",
+            "0,0.04,0.08",
+        ])
+        .arg("--scenes")
+        .arg(&file)
+        .arg("--out")
+        .arg(dir.path())
+        .output()
+        .expect("runs");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(dir.path().join("tank.json")).expect("report"),
+    )
+    .expect("JSON");
+    let r = &v[0];
+    assert_eq!(r["scene"], "asymmetric_3d (M_z)");
+    let runs = r["runs"].as_array().expect("runs");
+    assert_eq!(runs.len(), 3);
+    let tanks: Vec<f64> = runs
+        .iter()
+        .map(|t| t["tank"][0].as_f64().expect("tank"))
+        .collect();
+    assert!(
+        (tanks[0] - 0.41).abs() < 1e-9 && (tanks[2] - 0.57).abs() < 1e-9,
+        "{tanks:?}"
+    );
+    for t in runs {
+        let m = t["moment"].as_f64().expect("moment");
+        assert!(m.is_finite() && m < 0.0, "turns about -z: {t}");
+    }
+    assert!(r["unbounded"]["value"]
+        .as_f64()
+        .expect("estimate")
+        .is_finite());
+    assert!(std::fs::read_to_string(dir.path().join("tank.md"))
+        .expect("markdown")
+        .contains("Unbounded tank"));
+    let flat = preshape()
+        .args(["study", "tank", "--scenes"])
+        .arg(root.join("examples/scenes/unequal_finger_speeds.json"))
+        .output()
+        .expect("runs");
+    assert!(!flat.status.success());
+    assert!(String::from_utf8_lossy(&flat.stderr).contains("--scenes"));
 }

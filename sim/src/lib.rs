@@ -32,6 +32,7 @@ pub mod scene;
 pub mod shape3d;
 pub mod solver;
 pub mod study;
+pub mod tank_study;
 pub mod units;
 
 /// The methods' insides: public only with the `internals` feature, for the cross-crate physics

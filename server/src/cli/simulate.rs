@@ -72,8 +72,35 @@ fn run_3d(a: &Args, json: &str) -> Result<()> {
         let mut bodies =
             std::io::BufWriter::new(std::fs::File::create(dir.join("bodies_end.vtk"))?);
         sim::output::geometry3d::write_vtk(&mut bodies, &checked, result.sim_time_s)?;
+        write_pictures_3d(dir, &checked, &result, &flow)?;
     }
     println!("{text}");
+    Ok(())
+}
+
+/// The 3D run's pictures (thesis figures 5.7-5.8): `speed_slices.png`, the speed on two planes
+/// through the object, and with a box `cell_moments.png`, its face cells' moments about the
+/// mean moment's largest axis.
+fn write_pictures_3d(
+    dir: &std::path::Path,
+    scene: &sim::scene::Scene3d,
+    result: &sim::Grid3dResult,
+    flow: &sim::Flow3dSnapshot,
+) -> Result<()> {
+    use sim::output::pictures3d::{draw_face_cell_moments, draw_speed_slices};
+    let centre = scene
+        .object
+        .as_ref()
+        .map_or(scene.tank * 0.5, |o| o.pose.origin)
+        .to_array();
+    draw_speed_slices(&dir.join("speed_slices.png"), flow, centre)
+        .map_err(|e| anyhow::anyhow!("speed_slices.png: {e}"))?;
+    if result.cell_moments.len() > 1 {
+        let m = result.mean_moment;
+        let axis = (0..3).fold(0, |a, k| if m[k].abs() > m[a].abs() { k } else { a });
+        draw_face_cell_moments(&dir.join("cell_moments.png"), result, axis)
+            .map_err(|e| anyhow::anyhow!("cell_moments.png: {e}"))?;
+    }
     Ok(())
 }
 

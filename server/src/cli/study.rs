@@ -13,6 +13,162 @@ pub enum Study {
     /// space and in time, a Richardson estimate of the converged mean moment with its
     /// uncertainty, and every run's and preset's error against it.
     Convergence(ConvergenceArgs),
+    /// Run 3D scenes in tanks grown by margins on every side (the object and the hand moved
+    /// with the tank's centre): how much the walls move the mean moment, extrapolated to an
+    /// unbounded tank, and the smallest tank within a tolerance of it.
+    Tank(TankArgs),
+}
+
+#[derive(clap::Args)]
+pub struct TankArgs {
+    /// 3D scene JSON files, comma separated. Default: the two examples over the cube.
+    #[arg(long, value_delimiter = ',')]
+    scenes: Option<Vec<PathBuf>>,
+    /// Margins (m) added on every side of each scene's tank, at least three; negative shrinks
+    /// it. Default -0.04,0,0.1,0.2,0.3 (tanks of 0.52 to 1.2 m around the examples' cube).
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    margins: Option<Vec<f64>>,
+    /// The cell (m). Default 0.01.
+    #[arg(long, default_value_t = 0.01)]
+    spacing: f64,
+    /// The CFL number. Default 0.5.
+    #[arg(long, default_value_t = 0.5)]
+    cfl: f64,
+    /// The tolerance (relative) a tank's moment must be within of the unbounded tank's, with
+    /// the estimate's uncertainty added, to be named the smallest sufficient tank.
+    #[arg(long, default_value_t = 0.02)]
+    tolerance: f64,
+    /// Directory for tank.md and tank.json; without it the tables are printed.
+    #[arg(long)]
+    out: Option<PathBuf>,
+    /// Directory that keeps each run as it ends (as `study convergence --runs` does), so that
+    /// an interrupted study resumes.
+    #[arg(long)]
+    runs: Option<PathBuf>,
+}
+
+/// The examples over the cube, the tank study's default scenes.
+const TANK_SCENES: [(&str, &str); 2] = [
+    (
+        "cube_pinch_3d",
+        include_str!("../../../examples/scenes/cube_pinch_3d.json"),
+    ),
+    (
+        "cube_five_finger_3d",
+        include_str!("../../../examples/scenes/cube_five_finger_3d.json"),
+    ),
+];
+
+fn tank(a: TankArgs) -> Result<()> {
+    let scenes = match &a.scenes {
+        Some(paths) => read_scenes(paths)?,
+        None => TANK_SCENES
+            .iter()
+            .map(|(n, j)| (n.to_string(), j.to_string()))
+            .collect(),
+    };
+    let margins = a
+        .margins
+        .clone()
+        .unwrap_or_else(|| vec![-0.04, 0.0, 0.1, 0.2, 0.3]);
+    if margins.len() < 3 {
+        anyhow::bail!("--margins: needs at least three margins");
+    }
+    if !(a.spacing.is_finite() && a.spacing > 0.0) {
+        anyhow::bail!("--spacing: {} is not a positive number", a.spacing);
+    }
+    let mut reports = Vec::new();
+    for (name, json) in &scenes {
+        if scene::dimension_of(json) != Some(3) {
+            anyhow::bail!("--scenes: {name} is not a 3D scene; the tank study is for 3D scenes");
+        }
+        let spec = scene::parse_spec3d(json).with_context(|| format!("scene {name}"))?;
+        let mut runs = Vec::new();
+        let mut axis = None;
+        for &m in &margins {
+            let grown = sim::tank_study::with_margin(&spec, m);
+            let label = format!("{name}_margin{m}");
+            let kept = run_3d(&label, &grown, (a.spacing, a.cfl, 0.0), a.runs.as_deref())
+                .with_context(|| format!("{name} with a margin of {m} m"))?;
+            // The component studied: the largest of the first tank's mean moment.
+            let mm = kept.mean_moment;
+            let k = *axis.get_or_insert_with(|| {
+                (0..3)
+                    .max_by(|p, q| mm[*p].abs().total_cmp(&mm[*q].abs()))
+                    .unwrap_or(2)
+            });
+            let c = &kept.components[k];
+            eprintln!(
+                "{name}: margin {m} m, {} cells: {:.4} mN m, {:.1} s wall",
+                c.cells,
+                1e3 * mm[k],
+                c.wall_time_s
+            );
+            runs.push(sim::tank_study::TankRun {
+                margin: m,
+                tank: [grown.tank.width, grown.tank.height, grown.tank.depth],
+                cells: c.cells as u64,
+                moment: 1e3 * mm[k],
+                wall_time_s: c.wall_time_s,
+            });
+        }
+        let label = format!("{name} (M_{})", ["x", "y", "z"][axis.unwrap_or(2)]);
+        reports.push(
+            sim::tank_study::TankReport::new(&label, "mN m", a.spacing, a.cfl, runs)
+                .context("--margins: needs at least three margins")?,
+        );
+    }
+    let mut md = String::from(
+        "## The tank's walls on the moment\n\n`preshape study tank`: each scene in tanks grown \
+         by a margin on every side, the object and the hand moved with the tank's centre, so \
+         that only the walls move (the grid centres a cell on the object). \
+         sim/src/tank_study.rs says how the unbounded tank's value is estimated.\n\n",
+    );
+    for r in &reports {
+        md += &r.to_markdown();
+        md += &match r.smallest_within(a.tolerance) {
+            Some(t) => format!(
+                "Smallest tank within {:.0}% (with the estimate's uncertainty): {:.2} x {:.2} x \
+                 {:.2} m (margin {} m).\n\n",
+                100.0 * a.tolerance,
+                t.tank[0],
+                t.tank[1],
+                t.tank[2],
+                t.margin
+            ),
+            None => format!(
+                "No tank run is within {:.0}% of the unbounded tank's with the estimate's \
+                 uncertainty.\n\n",
+                100.0 * a.tolerance
+            ),
+        };
+    }
+    if let Some(dir) = &a.out {
+        std::fs::create_dir_all(dir)
+            .with_context(|| format!("--out: cannot create {}", dir.display()))?;
+        std::fs::write(dir.join("tank.md"), &md)?;
+        std::fs::write(
+            dir.join("tank.json"),
+            serde_json::to_string_pretty(&reports)?,
+        )?;
+    }
+    println!("{md}");
+    Ok(())
+}
+
+/// Reads `--scenes` files as `(file stem, JSON)`.
+fn read_scenes(paths: &[PathBuf]) -> Result<Vec<(String, String)>> {
+    paths
+        .iter()
+        .map(|p| {
+            let name = p
+                .file_stem()
+                .map_or("scene".to_string(), |s| s.to_string_lossy().into_owned());
+            std::fs::read_to_string(p)
+                .with_context(|| format!("--scenes: cannot read {}", p.display()))
+                .map(|json| (name, json))
+        })
+        .collect()
 }
 
 #[derive(clap::Args)]
@@ -67,17 +223,7 @@ const CONVERGENCE_SCENES: [(&str, &str); 4] = [
 
 fn convergence(a: ConvergenceArgs) -> Result<()> {
     let scenes: Vec<(String, String)> = match &a.scenes {
-        Some(paths) => paths
-            .iter()
-            .map(|p| {
-                let name = p
-                    .file_stem()
-                    .map_or("scene".to_string(), |s| s.to_string_lossy().into_owned());
-                std::fs::read_to_string(p)
-                    .with_context(|| format!("--scenes: cannot read {}", p.display()))
-                    .map(|json| (name, json))
-            })
-            .collect::<Result<_>>()?,
+        Some(paths) => read_scenes(paths)?,
         None => CONVERGENCE_SCENES
             .iter()
             .map(|(n, j)| (n.to_string(), j.to_string()))
@@ -360,6 +506,7 @@ pub fn run(s: Study) -> Result<()> {
     let a = match s {
         Study::Accuracy(a) => a,
         Study::Convergence(c) => return convergence(c),
+        Study::Tank(t) => return tank(t),
     };
     let json = match &a.scene {
         Some(p) => std::fs::read_to_string(p)

@@ -1,7 +1,7 @@
 //! What people look at: pictures (particles coloured by speed, the moment over time, the
 //! per-cell moments), ParaView-readable VTK particle frames, and the scene's outline as
 //! polygons for drawing it elsewhere; a 3D scene's bodies as ParaView surfaces ([`geometry3d`])
-//! and its flow as image data ([`flow3d`]).
+//! and its flow as image data ([`flow3d`]), and its pictures ([`pictures3d`]).
 
 mod axes;
 pub mod flow3d;
@@ -9,6 +9,7 @@ mod frames;
 pub mod geometry3d;
 mod outline;
 mod pictures;
+pub mod pictures3d;
 
 pub use frames::{write_vtk, FrameWriter};
 pub use outline::{scene_outline, SceneOutline};

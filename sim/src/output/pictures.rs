@@ -57,13 +57,13 @@ pub enum Field {
 }
 
 /// Blue (0) through cyan, green and yellow to red (1), like the thesis's contour plots.
-fn jet(x: Real) -> RGBColor {
+pub(super) fn jet(x: Real) -> RGBColor {
     let x = x.clamp(0.0, 1.0);
     let f = |c: Real| ((1.5 - (4.0 * x - c).abs()).clamp(0.0, 1.0) * 255.0) as u8;
     RGBColor(f(3.0), f(2.0), f(1.0))
 }
 
-type DrawResult = Result<(), Box<dyn std::error::Error>>;
+pub(super) type DrawResult = Result<(), Box<dyn std::error::Error>>;
 
 /// Draws the particles (or grid cells) of a snapshot inside the box `lo..hi` (m): the fluid
 /// coloured by `field`, walls grey, the object black and the hand red.
@@ -150,9 +150,20 @@ pub fn draw_particles_in(
             Circle::new((p.x, p.y), radius, colour(k, v).filled())
         }))?;
     }
-    // Colour bar.
     let unit = if field == Field::Speed { "m/s" } else { "Pa" };
-    let mut cb = ChartBuilder::on(&bar)
+    colour_bar(&bar, unit, (lo, hi), jet)?;
+    root.present()?;
+    Ok(())
+}
+
+/// A vertical colour bar over `lo..hi` in `area`, labelled with `unit`, `colour` mapping 0..1.
+pub(super) fn colour_bar(
+    area: &DrawingArea<BitMapBackend<'_>, plotters::coord::Shift>,
+    unit: &str,
+    (lo, hi): (Real, Real),
+    colour: fn(Real) -> RGBColor,
+) -> DrawResult {
+    let mut cb = ChartBuilder::on(area)
         .margin_top(40)
         .margin_bottom(40)
         .margin_right(10)
@@ -172,10 +183,9 @@ pub fn draw_particles_in(
         let b = lo + (hi - lo) * (k + 1) as Real / n as Real;
         Rectangle::new(
             [(0.0, a), (1.0, b)],
-            jet((k as Real + 0.5) / n as Real).filled(),
+            colour((k as Real + 0.5) / n as Real).filled(),
         )
     }))?;
-    root.present()?;
     Ok(())
 }
 
