@@ -7,6 +7,7 @@
 use axum::body::Body;
 use axum::http::{header, Request, StatusCode};
 use axum::Router;
+use base64::prelude::{Engine, BASE64_STANDARD};
 use controller::model::{Checkpoint, Query, RefineConfig};
 use http_body_util::BodyExt;
 use serde_json::{json, Value};
@@ -637,8 +638,8 @@ async fn bad_requests_get_problems_naming_the_field() {
             "gravity",
         ),
         (
-            "/v1/simulate",
-            "a 3D scene, checked but not run by the service yet",
+            "/v1/outline",
+            "a 3D scene, which the outline does not draw",
             std::fs::read_to_string(repo().join("examples/scenes/cube_pinch_3d.json"))
                 .expect("example"),
             422,
@@ -726,6 +727,75 @@ async fn bad_requests_get_problems_naming_the_field() {
             .contains("mlp: refused: "),
         "{v}"
     );
+}
+
+/// `POST /v1/simulate` runs a 3D scene on the grid (since 0.4.9) and answers with the 3D result
+/// (contract section 3a): the two-finger pinch over the cube with the thumb at half speed
+/// reaches contact and turns the cube about -z, its face cells' moments summing to the
+/// surface integral's; `?picture=speed` adds the slices as a PNG, `?picture=pressure` is
+/// refused naming `picture`; a 3D run past the request's time limit is stopped and answered
+/// 504, as a 2D one is.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_3d_scene_is_simulated_and_answered_with_the_3d_result() {
+    let t = tempfile::tempdir().expect("tmp");
+    let app = service::router(AppState::open(config(t.path())).expect("opens"));
+    let text = std::fs::read_to_string(repo().join("tests/scenes/good/two_finger_3d.json"))
+        .expect("scene");
+    let mut scene: Value = serde_json::from_str(&text).expect("json");
+    scene["hand"]["fingers"][1]["joint_speeds_rad_s"][0] = json!(0.2);
+    let body = scene.to_string();
+    let (s, _, v) = call(
+        &app,
+        "POST",
+        "/v1/simulate?picture=speed",
+        Some(&body),
+        None,
+    )
+    .await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    assert_eq!(
+        (v["dimension"].as_u64(), v["method"].as_str()),
+        (Some(3), Some("grid"))
+    );
+    assert_eq!(v["end_reason"], "contact", "{v}");
+    let m = v["mean_moment"][2].as_f64().expect("M_z");
+    assert!(m < 0.0, "turns about -z: {m}");
+    let cells = v["cell_moments"].as_array().expect("cells");
+    assert_eq!(cells.len(), 96);
+    let summed: f64 = cells.iter().map(|c| c[2].as_f64().expect("cell")).sum();
+    let surface = v["surface_mean_moment"][2].as_f64().expect("surface");
+    assert!(
+        (summed - surface).abs() <= 1e-9 * surface.abs(),
+        "{summed} vs {surface}"
+    );
+    let png = BASE64_STANDARD
+        .decode(v["picture_png"].as_str().expect("picture"))
+        .expect("base64");
+    assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n");
+    let (s, _, v) = call(
+        &app,
+        "POST",
+        "/v1/simulate?picture=pressure",
+        Some(&body),
+        None,
+    )
+    .await;
+    assert_eq!(s.as_u16(), 422, "{v}");
+    assert_eq!(v["field"], "picture");
+
+    let mut c = config(t.path());
+    c.request_timeout = Duration::from_millis(300);
+    let slow = service::router(AppState::open(c).expect("opens"));
+    scene["fluid"]["spacing"] = json!(0.005);
+    let (s, _, v) = call(
+        &slow,
+        "POST",
+        "/v1/simulate",
+        Some(&scene.to_string()),
+        None,
+    )
+    .await;
+    assert_eq!(s, StatusCode::GATEWAY_TIMEOUT, "{v}");
 }
 
 /// A request that outlives its time limit is stopped between two steps and answered 504.

@@ -54,8 +54,8 @@ pub use error::{Instability, SceneError, SimError};
 pub use grid::poisson::timing::{pressure_solves, SolveTiming};
 pub use grid::timing::{flow_steps, FlowTiming};
 pub use grid::{
-    simulate_3d, simulate_3d_with_flow, Flow3dSnapshot, Grid3dResult, GridSimulation,
-    Loads3dSample, Tendency3d,
+    simulate_3d, simulate_3d_until, simulate_3d_with_flow, Flow3dSnapshot, Grid3dResult,
+    GridSimulation, Loads3dSample, Tendency3d,
 };
 pub use result::SimResult;
 pub use run::{run_spec, start};

@@ -93,7 +93,7 @@ impl Document {
         let preshape_r = self.with_problems(r);
         let r = json!({ "200": self.ok::<ApproachAnswer>(proven), "422": self.unproven() });
         let approach_r = self.with_problems(r);
-        let r = json!({ "200": self.ok::<views::Simulated>("the simulation result") });
+        let r = json!({ "200": self.ok::<views::SimulateAnswer>("the simulation result: a 2D scene's (contract section 3) or a 3D scene's (section 3a, dimension 3)") });
         let simulate_r = self.with_problems(r);
         let r = json!({ "200": self.ok::<SceneOutline>("the scene's polygons") });
         let outline_r = self.with_problems(r);
@@ -111,7 +111,7 @@ impl Document {
                 "requestBody": self.body::<ApproachRequest>(),
                 "responses": approach_r } },
             "/v1/simulate": { "post": { "operationId": "simulate",
-                "summary": "Simulate a scene (contract section 2) and return its result (section 3)",
+                "summary": "Simulate a scene (contract section 2, or 2a in 3D) and return its result (section 3, or 3a)",
                 "parameters": [{ "name": "picture", "in": "query", "required": false, "schema": self.schema::<Picture>(),
                     "description": "adds picture_png: the state at the end, coloured by this field, as a base64 PNG" }],
                 "requestBody": self.body::<SceneSpec>(),

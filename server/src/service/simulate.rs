@@ -74,10 +74,9 @@ pub enum Picture {
     Pressure,
 }
 
-/// A scene body: a 2D scene, or a 3D one (`"dimension": 3`, since 0.4.6), which is checked
-/// and then refused naming `dimension` until the service runs 3D scenes (issue 34 item 7; the
-/// command line's `simulate` runs them since 0.4.7): its own errors name their fields, as a 2D
-/// scene's do.
+/// A 2D scene body, for the endpoints that take 2D scenes only (`/v1/outline`): a 3D one
+/// (`"dimension": 3`, since 0.4.6) is checked and then refused naming `dimension`, its own
+/// errors naming their fields as a 2D scene's do.
 pub fn scene_of(body: serde_json::Value) -> Result<SceneSpec, Problem> {
     if body.get("dimension").and_then(serde_json::Value::as_u64) == Some(3) {
         let spec: sim::scene::Scene3dSpec = super::problem::parse_value(body)?;
@@ -91,34 +90,101 @@ pub fn scene_of(body: serde_json::Value) -> Result<SceneSpec, Problem> {
     super::problem::parse_value(body)
 }
 
-/// `POST /v1/simulate`: a scene in, its result out.
+/// Checks a 3D scene body, the field at fault named.
+fn scene_3d_of(body: serde_json::Value) -> Result<sim::scene::Scene3d, Problem> {
+    let spec: sim::scene::Scene3dSpec = super::problem::parse_value(body)?;
+    sim::scene::Scene3d::check(&spec).map_err(|e| Problem::unprocessable(e.field, e.reason))
+}
+
+/// Runs a checked 3D scene on the pool, stopped at the request's deadline (between two steps),
+/// and with `picture` (speed only) draws the speed on two slices through the object.
+async fn run_3d_on_pool(
+    state: &AppState,
+    scene: sim::scene::Scene3d,
+    picture: Option<Picture>,
+) -> Result<Result<(sim::Grid3dResult, Option<Vec<u8>>), SimError>, Problem> {
+    let timeout = state.config.request_timeout;
+    let out = state
+        .pool
+        .run(timeout, move |deadline| {
+            let stop = deadline_stop(deadline, timeout.as_secs_f64());
+            let (result, flow) = sim::simulate_3d_until(&scene, &stop)?;
+            let png = picture.map(|_| {
+                let centre = scene
+                    .object
+                    .as_ref()
+                    .map_or(scene.tank * 0.5, |o| o.pose.origin)
+                    .to_array();
+                png_of(|path| {
+                    sim::output::pictures3d::draw_speed_slices(path, &flow, centre)
+                        .map_err(|e| std::io::Error::other(e.to_string()))
+                })
+            });
+            Ok((result, png))
+        })
+        .await?;
+    state.metrics.simulations.inc();
+    Ok(out)
+}
+
+/// `POST /v1/simulate`: a scene in, its result out; a 3D scene (since 0.4.9) runs on the grid
+/// and answers with the 3D result (contract section 3a).
 pub async fn simulate(
     axum::extract::State(state): axum::extract::State<AppState>,
     query: Result<axum::extract::Query<SimulateOptions>, axum::extract::rejection::QueryRejection>,
     super::problem::ApiJson(body): super::problem::ApiJson<serde_json::Value>,
-) -> Result<axum::Json<super::views::Simulated>, Problem> {
-    let spec = scene_of(body)?;
+) -> Result<axum::Json<super::views::SimulateAnswer>, Problem> {
+    let three_d = body.get("dimension").and_then(serde_json::Value::as_u64) == Some(3);
     let options = query
         .map_err(|e| Problem::bad_request("picture", e.body_text()))?
         .0;
+    let encode = |png: Option<Vec<u8>>| png.map(|png| BASE64_STANDARD.encode(png));
+    if three_d {
+        let scene = scene_3d_of(body)?;
+        if let Some(Picture::Pressure) = options.picture {
+            return Err(Problem::unprocessable(
+                "picture",
+                "a 3D run draws the speed only (`?picture=speed`); `flow_end.vtk` from `preshape \
+                 simulate --out` holds its pressure",
+            ));
+        }
+        let (result, png) = match run_3d_on_pool(&state, scene, options.picture).await? {
+            Ok(out) => out,
+            Err(e) => return Err(problem_of(e)),
+        };
+        return Ok(axum::Json(super::views::SimulateAnswer::Volumetric(
+            super::views::Simulated3d {
+                result,
+                picture_png: encode(png),
+            },
+        )));
+    }
+    let spec: SceneSpec = super::problem::parse_value(body)?;
     let (result, png) = match run_scene_on_pool(&state, spec, options.picture).await? {
         Ok(out) => out,
         Err(e) => return Err(problem_of(e)),
     };
-    Ok(axum::Json(super::views::Simulated {
-        result,
-        picture_png: png.map(|png| BASE64_STANDARD.encode(png)),
-    }))
+    Ok(axum::Json(super::views::SimulateAnswer::Planar(
+        super::views::Simulated {
+            result,
+            picture_png: encode(png),
+        },
+    )))
 }
 
 /// The end state drawn to a PNG in memory (through a private temporary file, which plotters'
 /// bitmap encoder needs); empty when it cannot be drawn.
 fn picture_bytes(run: &dyn sim::Solver, field: sim::output::Field) -> Vec<u8> {
+    png_of(|path| sim::output::draw_state(path, run, field))
+}
+
+/// What `draw` writes to a private temporary file, read back; empty when it cannot be drawn.
+fn png_of(draw: impl FnOnce(&std::path::Path) -> std::io::Result<()>) -> Vec<u8> {
     static SERIAL: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
     let n = SERIAL.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
     let path =
         std::env::temp_dir().join(format!("preshape-picture-{}-{n}.png", std::process::id()));
-    let bytes = sim::output::draw_state(&path, run, field)
+    let bytes = draw(&path)
         .and_then(|_| std::fs::read(&path))
         .unwrap_or_default();
     let _ = std::fs::remove_file(&path);

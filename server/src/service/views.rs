@@ -112,6 +112,27 @@ pub struct Readiness {
     pub models_loaded: Vec<String>,
 }
 
+/// `POST /v1/simulate`'s answer: a 2D scene's result (contract section 3) or, since 0.4.9, a 3D
+/// scene's (section 3a, `"dimension": 3`).
+#[derive(Debug, Clone, Serialize, JsonSchema)]
+#[serde(untagged)]
+pub enum SimulateAnswer {
+    Planar(Simulated),
+    Volumetric(Simulated3d),
+}
+
+/// `POST /v1/simulate` on a 3D scene: its result (contract section 3a), with the speed on two
+/// slices through the object when `?picture=speed` asked for it.
+#[derive(Debug, Clone, Serialize, JsonSchema)]
+pub struct Simulated3d {
+    #[serde(flatten)]
+    pub result: sim::Grid3dResult,
+    /// The speed at the end on the planes through the object normal to z and to x, a base64
+    /// PNG.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub picture_png: Option<String>,
+}
+
 /// `POST /v1/simulate`: the result (contract section 3), with the picture when one was asked.
 #[derive(Debug, Clone, Serialize, JsonSchema)]
 pub struct Simulated {

@@ -303,6 +303,59 @@ struct BandCell<const D: usize> {
     patch: Option<Patch<D>>,
 }
 
+/// The part of a band cell that one surface cell (and, at the surface, one patch) takes.
+struct Share<const D: usize> {
+    cell: usize,
+    share: Real,
+    normal: [Real; D],
+    patch: Option<Patch<D>>,
+}
+
+/// How the band cell whose closest surface point is `on_surface` is shared. A point on the
+/// border of surface cells (the grid centres a cell on the object, so on a symmetric surface
+/// some fall there) is shared between them evenly, so that mirror images get mirrored cells:
+/// the cells of the points a step `h` away along every combination of the tangents' senses,
+/// each taking its share, and at the surface the exact normal and the patch there.
+fn shares_at<const D: usize>(
+    body: &impl SurfaceBody<D>,
+    on_surface: [Real; D],
+    gradient_normal: [Real; D],
+    h: Real,
+    quadrature: Quadrature,
+    width: Real,
+) -> Vec<Share<D>> {
+    let mut points = vec![on_surface];
+    for t in tangents(gradient_normal) {
+        points = points
+            .iter()
+            .flat_map(|&x| [along(x, t, h), along(x, t, -h)])
+            .collect();
+    }
+    let each = 1.0 / points.len() as Real;
+    let mut shares: Vec<Share<D>> = Vec::new();
+    for x in points {
+        let cell = body.surface_cell(x);
+        let (normal, patch) = match quadrature {
+            Quadrature::AtCells => (gradient_normal, None),
+            Quadrature::AtSurface => (
+                body.normal_at(x).unwrap_or(gradient_normal),
+                body.patch(x, width),
+            ),
+        };
+        let same = |s: &&mut Share<D>| s.cell == cell && s.patch.map(|p| p.id) == patch.map(|p| p.id);
+        match shares.iter_mut().find(same) {
+            Some(s) => s.share += each,
+            None => shares.push(Share {
+                cell,
+                share: each,
+                normal,
+                patch,
+            }),
+        }
+    }
+    shares
+}
+
 /// The object's surface as the grid sees it, in any dimension.
 #[derive(Debug, Clone)]
 pub struct ObjectSurface<const D: usize = 2> {
@@ -351,50 +404,20 @@ impl<const D: usize> ObjectSurface<D> {
                     weight *= stretch;
                 }
             }
-            // A point on the border of surface cells (the grid centres a cell on the object,
-            // so on a symmetric surface some fall there) is shared between them evenly, so
-            // that mirror images get mirrored cells: the cells of the points a step `h` away
-            // along every combination of the tangents' senses, each taking its share (and, at
-            // the surface, the exact normal there).
-            let mut points = vec![on_surface];
-            for t in tangents(gradient_normal) {
-                points = points
-                    .iter()
-                    .flat_map(|&x| [along(x, t, h), along(x, t, -h)])
-                    .collect();
-            }
             let width = PATCH_CELLS * l.h.iter().fold(0.0, |m: Real, h| m.max(*h));
-            let mut shares: Vec<(usize, Real, [Real; D], Option<Patch<D>>)> = Vec::new();
-            let each = 1.0 / points.len() as Real;
-            for x in points {
-                let cell = body.surface_cell(x);
-                let (normal, patch) = match quadrature {
-                    Quadrature::AtCells => (gradient_normal, None),
-                    Quadrature::AtSurface => (
-                        body.normal_at(x).unwrap_or(gradient_normal),
-                        body.patch(x, width),
-                    ),
-                };
-                let same = |&(c, _, _, p): &(usize, Real, [Real; D], Option<Patch<D>>)| {
-                    c == cell && p.map(|p| p.id) == patch.map(|p| p.id)
-                };
-                match shares.iter_mut().find(|s| same(s)) {
-                    Some((_, share, ..)) => *share += each,
-                    None => shares.push((cell, each, normal, patch)),
-                }
-            }
+            let shares = shares_at(body, on_surface, gradient_normal, h, quadrature, width);
             let mut arm = on_surface;
             for a in 0..D {
                 arm[a] = on_surface[a] - cog[a];
             }
-            for (cell, share, normal, patch) in shares {
+            for share in shares {
                 band.push(BandCell {
                     index: l.cell_index(q),
-                    weight: share * weight,
-                    normal,
+                    weight: share.share * weight,
+                    normal: share.normal,
                     arm,
-                    cell,
-                    patch,
+                    cell: share.cell,
+                    patch: share.patch,
                 });
             }
         });

@@ -38,7 +38,8 @@ pub mod timing;
 
 pub use run::GridSimulation;
 pub use run3d::{
-    simulate_3d, simulate_3d_with_flow, Flow3dSnapshot, Grid3dResult, Loads3dSample, Tendency3d,
+    simulate_3d, simulate_3d_until, simulate_3d_with_flow, Flow3dSnapshot, Grid3dResult,
+    Loads3dSample, Tendency3d,
 };
 // The parts the validation tests assemble flows from (the `internals` feature).
 #[cfg(feature = "internals")]

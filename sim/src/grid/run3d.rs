@@ -42,7 +42,7 @@ const SPEED_SAMPLES: usize = 41;
 
 /// The loads on the object over one step: the immersed-boundary forcing's (of record) and the
 /// surface integral's (the cross-check).
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, schemars::JsonSchema)]
 pub struct Loads3dSample {
     pub time_s: Real,
     pub force: [Real; 3],
@@ -53,14 +53,14 @@ pub struct Loads3dSample {
 
 /// Which way the object tends to move: the mean moment's axis (unit, right-handed: the sense
 /// of rotation) and the mean force's direction.
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, schemars::JsonSchema)]
 pub struct Tendency3d {
     pub rotation_axis: Option<[Real; 3]>,
     pub translation: Option<[Real; 3]>,
 }
 
 /// What a 3D grid run produced.
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, schemars::JsonSchema)]
 pub struct Grid3dResult {
     pub dimension: u32,
     pub method: &'static str,
@@ -195,6 +195,15 @@ pub fn simulate_3d(scene: &Scene3d) -> Result<Grid3dResult, SimError> {
 
 /// The same, with the flow at the end.
 pub fn simulate_3d_with_flow(scene: &Scene3d) -> Result<(Grid3dResult, Flow3dSnapshot), SimError> {
+    simulate_3d_until(scene, &|| None)
+}
+
+/// The same, asking `stop` before every step: a reason ends the run with
+/// [`SimError::Stopped`] at the time reached (the service's request deadline).
+pub fn simulate_3d_until(
+    scene: &Scene3d,
+    stop: &(dyn Fn() -> Option<String> + Sync),
+) -> Result<(Grid3dResult, Flow3dSnapshot), SimError> {
     let started = Instant::now();
     if let Some(o) = &scene.object {
         if o.motion == Motion3d::Free {
@@ -251,6 +260,12 @@ pub fn simulate_3d_with_flow(scene: &Scene3d) -> Result<(Grid3dResult, Flow3dSna
         }
         if time >= scene.duration * (1.0 - 1e-12) {
             break EndReason::MaxTime;
+        }
+        if let Some(reason) = stop() {
+            return Err(SimError::Stopped {
+                time_s: time,
+                reason,
+            });
         }
         let mut planned = (cfl * h / flow_speed.max(body_speed))
             .min(dt_max)

@@ -22,6 +22,7 @@ from .job_list import JobList
 from .job_state import JobState
 from .job_view import JobView
 from .kernel_kind import KernelKind
+from .loads_3d_sample import Loads3DSample
 from .map_kind import MapKind
 from .method import Method
 from .mode import Mode
@@ -54,9 +55,11 @@ from .search_report import SearchReport
 from .series import Series
 from .shape_kind import ShapeKind
 from .simulated import Simulated
+from .simulated_3d import Simulated3D
 from .simulated_timings import SimulatedTimings
 from .tank_spec import TankSpec
 from .tendency import Tendency
+from .tendency_3d import Tendency3D
 from .test_metrics import TestMetrics
 from .test_metrics_r2 import TestMetricsR2
 from .test_metrics_rmse import TestMetricsRmse
@@ -86,6 +89,7 @@ __all__ = (
     "JobState",
     "JobView",
     "KernelKind",
+    "Loads3DSample",
     "MapKind",
     "Method",
     "Mode",
@@ -118,9 +122,11 @@ __all__ = (
     "Series",
     "ShapeKind",
     "Simulated",
+    "Simulated3D",
     "SimulatedTimings",
     "TankSpec",
     "Tendency",
+    "Tendency3D",
     "TestMetrics",
     "TestMetricsR2",
     "TestMetricsRmse",

@@ -9,6 +9,7 @@ from ...models.picture import Picture
 from ...models.problem import Problem
 from ...models.scene_spec import SceneSpec
 from ...models.simulated import Simulated
+from ...models.simulated_3d import Simulated3D
 from ...types import UNSET, Response, Unset
 
 
@@ -43,9 +44,27 @@ def _get_kwargs(
     return _kwargs
 
 
-def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Problem | Simulated | None:
+def _parse_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> Problem | Simulated | Simulated3D | None:
     if response.status_code == 200:
-        response_200 = Simulated.from_dict(response.json())
+
+        def _parse_response_200(data: object) -> Simulated | Simulated3D:
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_simulate_answer_type_0 = Simulated.from_dict(data)
+
+                return componentsschemas_simulate_answer_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            if not isinstance(data, dict):
+                raise TypeError()
+            componentsschemas_simulate_answer_type_1 = Simulated3D.from_dict(data)
+
+            return componentsschemas_simulate_answer_type_1
+
+        response_200 = _parse_response_200(response.json())
 
         return response_200
 
@@ -85,7 +104,9 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
         return None
 
 
-def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Response[Problem | Simulated]:
+def _build_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> Response[Problem | Simulated | Simulated3D]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -99,8 +120,8 @@ def sync_detailed(
     client: AuthenticatedClient | Client,
     body: SceneSpec,
     picture: Picture | Unset = UNSET,
-) -> Response[Problem | Simulated]:
-    """Simulate a scene (contract section 2) and return its result (section 3)
+) -> Response[Problem | Simulated | Simulated3D]:
+    """Simulate a scene (contract section 2, or 2a in 3D) and return its result (section 3, or 3a)
 
     Args:
         picture (Picture | Unset):
@@ -111,7 +132,7 @@ def sync_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Problem | Simulated]
+        Response[Problem | Simulated | Simulated3D]
     """
 
     kwargs = _get_kwargs(
@@ -131,8 +152,8 @@ def sync(
     client: AuthenticatedClient | Client,
     body: SceneSpec,
     picture: Picture | Unset = UNSET,
-) -> Problem | Simulated | None:
-    """Simulate a scene (contract section 2) and return its result (section 3)
+) -> Problem | Simulated | Simulated3D | None:
+    """Simulate a scene (contract section 2, or 2a in 3D) and return its result (section 3, or 3a)
 
     Args:
         picture (Picture | Unset):
@@ -143,7 +164,7 @@ def sync(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Problem | Simulated
+        Problem | Simulated | Simulated3D
     """
 
     return sync_detailed(
@@ -158,8 +179,8 @@ async def asyncio_detailed(
     client: AuthenticatedClient | Client,
     body: SceneSpec,
     picture: Picture | Unset = UNSET,
-) -> Response[Problem | Simulated]:
-    """Simulate a scene (contract section 2) and return its result (section 3)
+) -> Response[Problem | Simulated | Simulated3D]:
+    """Simulate a scene (contract section 2, or 2a in 3D) and return its result (section 3, or 3a)
 
     Args:
         picture (Picture | Unset):
@@ -170,7 +191,7 @@ async def asyncio_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Problem | Simulated]
+        Response[Problem | Simulated | Simulated3D]
     """
 
     kwargs = _get_kwargs(
@@ -188,8 +209,8 @@ async def asyncio(
     client: AuthenticatedClient | Client,
     body: SceneSpec,
     picture: Picture | Unset = UNSET,
-) -> Problem | Simulated | None:
-    """Simulate a scene (contract section 2) and return its result (section 3)
+) -> Problem | Simulated | Simulated3D | None:
+    """Simulate a scene (contract section 2, or 2a in 3D) and return its result (section 3, or 3a)
 
     Args:
         picture (Picture | Unset):
@@ -200,7 +221,7 @@ async def asyncio(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Problem | Simulated
+        Problem | Simulated | Simulated3D
     """
 
     return (
