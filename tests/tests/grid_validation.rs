@@ -203,11 +203,11 @@ fn cylinder_in_a_channel_matches_schafer_turek_2d1() {
     };
     let eps = sim::grid::smoothing_half_width(&l);
     f.solids = sim::grid::FaceSolids::sample(&l, &Cylinder(cylinder.clone()), eps);
-    let surface = sim::grid::loads::ObjectSurface::new(
+    let surface = sim::grid::surface::ObjectSurface::new(
         &l,
         &cylinder,
         eps,
-        sim::grid::loads::Quadrature::AtCells,
+        sim::grid::surface::Quadrature::AtCells,
     );
     // The grid method's own step rule at CFL 0.5: advective and viscous limits.
     let dt = (0.5 * l.dx() / (1.5 * u_max)).min(0.5 * 0.25 * l.dx() * l.dx() / 1e-3);
@@ -311,11 +311,11 @@ fn turning_plate_feels_its_added_moment_of_inertia() {
             f.solids = sim::grid::FaceSolids::sample(&l, &turning, eps);
             let r = f.step(dt);
             assert!(r.poisson.iter().all(|p| p.converged), "{r:?}");
-            let surface = sim::grid::loads::ObjectSurface::new(
+            let surface = sim::grid::surface::ObjectSurface::new(
                 &l,
                 &body,
                 eps,
-                sim::grid::loads::Quadrature::AtCells,
+                sim::grid::surface::Quadrature::AtCells,
             );
             moments.push(surface.surface_loads(&f).moment);
         }
@@ -403,11 +403,11 @@ fn accelerated_circle_feels_its_added_mass() {
                 density: rho,
                 compliance: None,
             };
-            let surface = sim::grid::loads::ObjectSurface::new(
+            let surface = sim::grid::surface::ObjectSurface::new(
                 &l,
                 &object,
                 eps,
-                sim::grid::loads::Quadrature::AtCells,
+                sim::grid::surface::Quadrature::AtCells,
             );
             let (forcing, _) =
                 sim::grid::loads::forcing_load(&f, sim::grid::Owner::Object, centre, dt, |_| {

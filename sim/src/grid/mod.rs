@@ -21,9 +21,10 @@
 //!   conjugate gradients: robust to the near-zero coefficients inside solids.
 //! - **Convection by a TVD scheme** ([`advection`]): the Koren-limited third-order upwind
 //!   reconstruction stays bounded at cell Reynolds numbers of 10^3.
-//! - **Loads** ([`loads`]): the thesis's surface integral of pressure and viscous traction per
-//!   surface cell (eqs. 4.7-4.8) through BDIM's smoothed surface delta, cross-checked by the sum
-//!   of the immersed-boundary forcing on the faces the object owns.
+//! - **Loads**: the sum of the immersed-boundary forcing on the faces the object owns ([`loads`],
+//!   the totals of record for a held object), and the thesis's surface integral of pressure and
+//!   viscous traction per surface cell (eqs. 4.7-4.8) through BDIM's smoothed surface delta
+//!   ([`surface`], the cells' shares and the cross-check), in 2D and 3D.
 
 pub mod advection;
 pub mod field;
@@ -32,6 +33,7 @@ pub mod immersed;
 pub mod loads;
 pub mod poisson;
 pub mod rigid;
+pub mod surface;
 mod run;
 mod run3d;
 pub mod timing;

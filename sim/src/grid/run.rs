@@ -4,7 +4,7 @@
 use super::field::{Boundaries, Layout};
 use super::flow::Flow;
 use super::immersed::{FaceSolids, Owner, SolidSample, Solids};
-use super::loads::{ObjectSurface, Quadrature};
+use super::surface::{ObjectSurface, Quadrature};
 use super::rigid::FreeBody;
 use crate::hand::hand_sdf_link;
 use crate::error::{Instability, SimError};

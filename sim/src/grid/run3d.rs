@@ -3,7 +3,7 @@
 //! solids sampled anew every step, and the loads on the object two ways: of record from the
 //! immersed-boundary forcing (the force and the moment vector about its centre of gravity, step
 //! by step and averaged over the approach), and as the cross-check and the surface cells'
-//! shares from the surface integral of pressure and traction ([`super::loads::ObjectSurface`],
+//! shares from the surface integral of pressure and traction ([`super::surface::ObjectSurface`],
 //! the same code as 2D's).
 //!
 //! What it does not do yet, and refuses rather than fakes: a free object (6-DOF coupling). The
@@ -17,7 +17,8 @@
 use super::field::{Boundaries, Layout};
 use super::flow::Flow3;
 use super::immersed::{FaceSolids, Owner, SolidSample, Solids};
-use super::loads::{forcing_load_3d, ObjectSurface, Quadrature};
+use super::loads::forcing_load_3d;
+use super::surface::{ObjectSurface, Quadrature};
 use super::run::{
     relaxation_time, smoothing_half_width, ACCEL_STEP_SHARE, DT_GROWTH, WATER_VISCOSITY,
 };
