@@ -509,20 +509,26 @@ fn a_refused_study_says_why_once() {
     assert!(stderr.contains("refine fluid.spacing"), "{stderr}");
 }
 
+/// The two-finger pinch of `tests/scenes/good` with the thumb at half speed (it turns the cube
+/// about -z), written to `dir/asymmetric_3d.json`.
+fn asymmetric_two_finger_scene(dir: &std::path::Path) -> std::path::PathBuf {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let json =
+        std::fs::read_to_string(root.join("tests/scenes/good/two_finger_3d.json")).expect("scene");
+    let mut scene: serde_json::Value = serde_json::from_str(&json).expect("JSON");
+    scene["hand"]["fingers"][1]["joint_speeds_rad_s"][0] = serde_json::json!(0.2);
+    let file = dir.join("asymmetric_3d.json");
+    std::fs::write(&file, scene.to_string()).expect("written");
+    file
+}
+
 /// `preshape study convergence` takes a 3D scene (since 0.4.8): the two-way study of its mean
 /// moment's largest component, in mN m, every run's error finite; with `--runs` each run is
 /// kept as it ends, and the same study started again reads them all and gives the same report.
 #[test]
 fn the_two_way_study_runs_a_3d_scene_and_resumes_from_its_kept_runs() {
     let dir = tempfile::tempdir().expect("tempdir");
-    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
-    // The two-finger pinch with the thumb at half speed: it turns the cube about z.
-    let json =
-        std::fs::read_to_string(root.join("tests/scenes/good/two_finger_3d.json")).expect("scene");
-    let mut scene: serde_json::Value = serde_json::from_str(&json).expect("JSON");
-    scene["hand"]["fingers"][1]["joint_speeds_rad_s"][0] = serde_json::json!(0.2);
-    let file = dir.path().join("asymmetric_3d.json");
-    std::fs::write(&file, scene.to_string()).expect("written");
+    let file = asymmetric_two_finger_scene(dir.path());
     let (runs, out_a, out_b) = (
         dir.path().join("runs"),
         dir.path().join("a"),
@@ -641,12 +647,7 @@ fn flow_file_holds_the_run(path: &std::path::Path, cells: [usize; 3]) {
 fn the_tank_study_runs_a_3d_scene_in_growing_tanks() {
     let dir = tempfile::tempdir().expect("tempdir");
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
-    let json =
-        std::fs::read_to_string(root.join("tests/scenes/good/two_finger_3d.json")).expect("scene");
-    let mut scene: serde_json::Value = serde_json::from_str(&json).expect("JSON");
-    scene["hand"]["fingers"][1]["joint_speeds_rad_s"][0] = serde_json::json!(0.2);
-    let file = dir.path().join("asymmetric_3d.json");
-    std::fs::write(&file, scene.to_string()).expect("written");
+    let file = asymmetric_two_finger_scene(dir.path());
     let out = preshape()
         .args([
             "study",
