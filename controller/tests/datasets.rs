@@ -20,6 +20,7 @@ fn design(map: MapKind, seed: u64, samples: usize) -> Design {
             min_contact_time_s: 0.0,
             ..Ranges::default()
         },
+        ranges_3d: None,
     }
 }
 
@@ -231,4 +232,151 @@ fn an_unstable_run_is_an_unusable_sample() {
         s.reason
     );
     assert_eq!(dataset::Counts::of(&[s]).unstable, 1);
+}
+
+/// A 3D design (issue 34 item 6): the five-finger hand over the cube at the fast 3D preset.
+fn design_3d(map: MapKind, seed: u64, samples: usize) -> Design {
+    Design {
+        map,
+        samples,
+        seed,
+        method: Method::Grid,
+        preset: Preset::Fast,
+        ranges: Ranges::default(),
+        ranges_3d: Some(dataset::Ranges3d::default()),
+    }
+}
+
+/// Every point of a 3D design is a scene the simulator accepts, or says why it has none: the
+/// hand starts clear of the cube by the clearance and, by its kinematics, reaches it no
+/// sooner than 1.2 `min_contact_time_s` and within the run; the preshape map varies every
+/// finger's two joints inside their ranges, the approach map shares one family's angles.
+#[test]
+fn a_3d_design_places_every_hand_clear_of_the_cube() {
+    for map in [MapKind::Preshape, MapKind::Approach] {
+        let d = design_3d(map, 11, 60);
+        let r = d.ranges_3d.clone().expect("3D");
+        let mut placed = 0;
+        for u in d.unit_points() {
+            let spec = match d.scene_3d(&r, &u) {
+                Ok(s) => s,
+                Err(why) => {
+                    assert!(
+                        map == MapKind::Approach && why.contains("aperture"),
+                        "{why}"
+                    );
+                    continue;
+                }
+            };
+            let scene = sim::scene::Scene3d::check(&spec).expect("a placed scene checks");
+            let gap = scene.gap_at(0.0).expect("hand and cube");
+            assert!(
+                gap >= spec.contact_gap_m + r.start_clearance_m,
+                "{map:?}: starts {gap} m away"
+            );
+            // A hand whose fingers pass beside the cube is a sample without contact, which
+            // the generator labels as such; most close onto it.
+            let Some(contact) = scene.predicted_contact_time() else {
+                eprintln!(
+                    "{map:?}: no contact {:?}",
+                    spec.hand.as_ref().map(|h| &h.palm)
+                );
+                continue;
+            };
+            assert!(
+                contact >= 1.2 * r.min_contact_time_s,
+                "{map:?}: contact at {contact} s"
+            );
+            let hand = scene.hand.as_ref().expect("hand");
+            let proximal: Vec<f64> = hand
+                .fingers
+                .iter()
+                .map(|f| f.joints[0].to_degrees().abs())
+                .collect();
+            let distal: Vec<f64> = hand
+                .fingers
+                .iter()
+                .map(|f| f.joints[1].to_degrees().abs())
+                .collect();
+            match map {
+                MapKind::Preshape => {
+                    for (p, q) in proximal.iter().zip(&distal) {
+                        assert!((r.proximal_deg[0]..=r.proximal_deg[1]).contains(p), "{p}");
+                        assert!((r.distal_deg[0]..=r.distal_deg[1]).contains(q), "{q}");
+                    }
+                }
+                MapKind::Approach => {
+                    assert!(proximal.iter().all(|p| (p - proximal[0]).abs() < 1e-9));
+                    assert!(r
+                        .distal_bends_deg
+                        .iter()
+                        .any(|b| (b - distal[0]).abs() < 1e-9));
+                }
+            }
+            placed += 1;
+        }
+        // The design is not mostly refusals.
+        assert!(placed >= 45, "{map:?}: {placed} of 60 placed");
+    }
+}
+
+/// A 3D dataset is a dataset like a 2D one: interrupted and resumed it is the uninterrupted
+/// file byte for byte, it reads back with its checksum, its samples carry the 3D scene and
+/// result (finite moment vectors, the face cells' moments summing to the cross-check), and a
+/// sample's scene rerun alone gives its result.
+#[test]
+fn a_3d_dataset_resumes_reads_back_and_reruns() {
+    let t = tempfile::tempdir().expect("tmp");
+    let (whole, resumed) = (t.path().join("whole"), t.path().join("resumed"));
+    let d = design_3d(MapKind::Preshape, 4, 3);
+    let m = gen(d.clone(), &whole, None);
+    assert!(m.complete && m.ranges_3d.is_some());
+    assert_eq!(m.spacing, 0.01);
+    dataset::generate(&opts(d.clone(), &resumed, None, Some(1)), &|_, _| {}).expect("part");
+    dataset::generate(&opts(d, &resumed, None, None), &|_, _| {}).expect("resumes");
+    assert!(
+        samples_bytes(&whole) == samples_bytes(&resumed),
+        "resumed file differs"
+    );
+    let (_, samples) = dataset::read_dataset(&whole).expect("reads back");
+    let usable: Vec<_> = samples.iter().filter(|s| s.usable).collect();
+    assert!(
+        !usable.is_empty(),
+        "{:?}",
+        samples.iter().map(|s| &s.reason).collect::<Vec<_>>()
+    );
+    for s in &usable {
+        let r = s.result_3d.as_ref().expect("3D result");
+        assert!(s.scene.is_none() && s.result.is_none());
+        assert!(r.mean_moment.iter().all(|m| m.is_finite()) && r.mean_moment != [0.0; 3]);
+        let cells: [f64; 3] = std::array::from_fn(|k| r.cell_moments.iter().map(|c| c[k]).sum());
+        for k in 0..3 {
+            assert!(
+                (cells[k] - r.surface_mean_moment[k]).abs()
+                    <= 1e-9 * (1.0 + r.surface_mean_moment[k].abs())
+            );
+        }
+        for key in [
+            "cube_edge",
+            "palm_dx",
+            "palm_roll_deg",
+            "thumb_distal_deg",
+            "aperture",
+        ] {
+            assert!(s.features.contains_key(key), "{key}");
+        }
+    }
+    let first = usable[0];
+    let again = dataset::simulate_spec_3d(first.index, first.scene_3d.clone().expect("scene"), 0.1);
+    assert_eq!(
+        again.result_3d, first.result_3d,
+        "a sample's scene reruns to its result"
+    );
+    let info = dataset::info(&whole, None).expect("info");
+    assert!(info.moment_ranges.contains_key("mean_moment_norm"));
+    let csv = dataset::export_csv(&whole).expect("csv");
+    assert!(csv
+        .lines()
+        .next()
+        .is_some_and(|h| h.ends_with("mean_force_z")));
 }

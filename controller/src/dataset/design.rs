@@ -118,10 +118,15 @@ pub struct Design {
     pub method: Method,
     pub preset: Preset,
     pub ranges: Ranges,
+    /// A 3D design's ranges (since 0.4.10): when present, every sample is a 3D scene on the
+    /// grid and `ranges` is not read.
+    pub ranges_3d: Option<super::design3d::Ranges3d>,
 }
 
-/// Number of design dimensions (enough for both maps).
-const DIMS: usize = 13;
+/// Number of design dimensions: enough for both maps in 2D (13) and in 3D (10 for the cube and
+/// the palm, two per finger of the five-finger hand). A dimension's values do not depend on
+/// how many there are, so the 2D designs made with 13 are unchanged.
+pub(crate) const DIMS: usize = 20;
 
 impl Design {
     /// The unit-cube point of every sample: a Latin hypercube, each dimension an independent
@@ -368,6 +373,7 @@ mod tests {
             method: Method::Sph,
             preset: Preset::Fast,
             ranges: Ranges::default(),
+            ranges_3d: None,
         }
     }
 

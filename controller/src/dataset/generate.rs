@@ -2,16 +2,17 @@
 //! so that an interrupted run resumes where it stopped and ends with exactly the file an
 //! uninterrupted run writes; `--shard I/N` computes every N-th sample from the I-th.
 
-use super::design::Design;
+use super::design::{Design, DIMS};
 use super::error::DatasetError;
 use super::manifest::{sha256_hex, Counts, Manifest, Timing, SCHEMA_VERSION};
 use super::sample::{features, Sample, SampleResult};
+use super::sample3d::{features_3d, Sample3dResult};
 use super::shard::Shard;
 use rayon::prelude::*;
 use sim::result::EndReason;
-use sim::scene::SceneSpec;
+use sim::scene::{Scene3dSpec, SceneSpec};
 use sim::units::Real;
-use sim::{SimError, SimResult};
+use sim::{Grid3dResult, SimError, SimResult};
 
 /// How often a running generation records its time so far in the manifest.
 const TIMING_CHECKPOINT: std::time::Duration = std::time::Duration::from_secs(5);
@@ -38,21 +39,87 @@ pub struct GenerateOptions {
 pub type Progress<'a> = &'a (dyn Fn(usize, usize) + Sync);
 
 /// Simulates one design point into a sample; never fails: what goes wrong is its `reason`.
-fn simulate(design: &Design, index: usize, u: &[f64; 13]) -> Sample {
-    let spec = match design.scene(u) {
-        Ok(s) => s,
-        Err(reason) => {
-            return Sample {
-                index,
-                features: Default::default(),
-                scene: None,
-                usable: false,
-                reason: Some(format!("unreachable: {reason}")),
-                result: None,
-            }
-        }
+fn simulate(design: &Design, index: usize, u: &[Real; DIMS]) -> Sample {
+    let unreachable = |reason: String| Sample {
+        index,
+        features: Default::default(),
+        scene: None,
+        usable: false,
+        reason: Some(format!("unreachable: {reason}")),
+        result: None,
+        scene_3d: None,
+        result_3d: None,
     };
-    simulate_spec(index, spec, design.ranges.min_contact_time_s)
+    if let Some(r) = &design.ranges_3d {
+        return match design.scene_3d(r, u) {
+            Ok(spec) => simulate_spec_3d(index, spec, r.min_contact_time_s),
+            Err(reason) => unreachable(reason),
+        };
+    }
+    match design.scene(u) {
+        Ok(spec) => simulate_spec(index, spec, design.ranges.min_contact_time_s),
+        Err(reason) => unreachable(reason),
+    }
+}
+
+/// Simulates one 3D scene on the grid into a sample, labelled as [`label`] labels a 2D one.
+pub fn simulate_spec_3d(index: usize, spec: Scene3dSpec, min_contact_time_s: Real) -> Sample {
+    let outcome = sim::scene::Scene3d::check(&spec)
+        .map_err(SimError::Scene)
+        .and_then(|scene| sim::simulate_3d(&scene));
+    label_3d(index, spec, outcome, min_contact_time_s)
+}
+
+/// Labels a 3D run: usable when the hand touched the cube, not sooner than
+/// `min_contact_time_s`; a run with unconverged pressure solves is kept and not learned from.
+pub fn label_3d(
+    index: usize,
+    spec: Scene3dSpec,
+    outcome: Result<Grid3dResult, SimError>,
+    min_contact_time_s: Real,
+) -> Sample {
+    let features = features_3d(&spec);
+    let kept = |r: &Grid3dResult| Some(Sample3dResult::from_result(r));
+    let (usable, reason, result) = match outcome {
+        Ok(r) if r.unconverged_solves > 0 => (
+            false,
+            Some(format!(
+                "unstable: {} pressure solves did not converge",
+                r.unconverged_solves
+            )),
+            kept(&r),
+        ),
+        Ok(r) if r.end_reason == EndReason::Contact && r.sim_time_s < min_contact_time_s => (
+            false,
+            Some(format!(
+                "early contact at {:.3} s, before min_contact_time_s = {} s",
+                r.sim_time_s, min_contact_time_s
+            )),
+            kept(&r),
+        ),
+        Ok(r) if r.end_reason == EndReason::Contact => (true, None, kept(&r)),
+        Ok(r) => (
+            false,
+            Some(format!(
+                "no contact within duration_s = {} s",
+                spec.duration_s
+            )),
+            kept(&r),
+        ),
+        Err(SimError::Scene(e)) => (false, Some(format!("refused: {e}")), None),
+        Err(SimError::Unstable(e)) => (false, Some(format!("unstable: {e}")), None),
+        Err(e @ SimError::Stopped { .. }) => (false, Some(e.to_string()), None),
+    };
+    Sample {
+        index,
+        features,
+        scene: None,
+        usable,
+        reason,
+        result: None,
+        scene_3d: Some(spec),
+        result_3d: result,
+    }
 }
 
 /// Simulates one scene into a sample labelled as the generator labels it: usable when the
@@ -121,6 +188,8 @@ pub fn label(
         usable,
         reason,
         result,
+        scene_3d: None,
+        result_3d: None,
     }
 }
 
@@ -179,9 +248,13 @@ pub fn generate(opts: &GenerateOptions, progress: Progress) -> Result<Manifest, 
         seed: d.seed,
         method: d.method,
         preset: d.preset,
-        spacing: d.preset.settings_for(d.method).0,
+        spacing: match d.ranges_3d {
+            Some(_) => sim::scene::measured3d::preset_spacing_3d(d.preset),
+            None => d.preset.settings_for(d.method).0,
+        },
         design_samples: d.samples,
         ranges: d.ranges.clone(),
+        ranges_3d: d.ranges_3d.clone(),
         shard: opts.shard,
         sample_count: 0,
         complete: false,

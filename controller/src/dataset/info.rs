@@ -16,9 +16,12 @@ pub struct Info {
     pub counts: Counts,
     /// `[min, max]` of every feature over the usable samples.
     pub feature_ranges: BTreeMap<String, [Real; 2]>,
-    /// `[min, max]` of `moment_z`, `mean_moment_z` and `angular_impulse_z` over usable samples.
+    /// `[min, max]` over usable samples of `moment_z`, `mean_moment_z` and `angular_impulse_z`
+    /// (2D), or of the mean moment's components and norm (3D: `mean_moment_x`, ..,
+    /// `mean_moment_norm`).
     pub moment_ranges: BTreeMap<String, [Real; 2]>,
-    /// Usable samples per rotation tendency.
+    /// Usable samples per rotation tendency (3D: the mean moment's largest component's axis
+    /// and sign, `+x`, `-z`, ..).
     pub tendencies: BTreeMap<String, usize>,
 }
 
@@ -58,6 +61,23 @@ pub fn info(dir: &Path, plot: Option<&Path>) -> Result<Info, DatasetError> {
                 .entry(format!("{:?}", r.tendency.rotation).to_lowercase())
                 .or_default() += 1;
         }
+        if let Some(r) = &s.result_3d {
+            for (k, axis) in ["x", "y", "z"].iter().enumerate() {
+                widen(
+                    &mut i.moment_ranges,
+                    &format!("mean_moment_{axis}"),
+                    r.mean_moment[k],
+                );
+            }
+            widen(
+                &mut i.moment_ranges,
+                "mean_moment_norm",
+                norm(r.mean_moment),
+            );
+            *i.tendencies
+                .entry(dominant_axis(r.mean_moment))
+                .or_default() += 1;
+        }
     }
     if let Some(p) = plot {
         draw(p, &m, &samples).map_err(|e| DatasetError::invalid("plot", e.to_string()))?;
@@ -65,23 +85,60 @@ pub fn info(dir: &Path, plot: Option<&Path>) -> Result<Info, DatasetError> {
     Ok(i)
 }
 
+fn norm(v: [Real; 3]) -> Real {
+    v.iter().map(|c| c * c).sum::<Real>().sqrt()
+}
+
+/// A 3D moment's tendency as its largest component's axis and sign: `+x`, `-z`, ...
+fn dominant_axis(m: [Real; 3]) -> String {
+    let k = (0..3).fold(0, |a, k| if m[k].abs() > m[a].abs() { k } else { a });
+    format!(
+        "{}{}",
+        if m[k] < 0.0 { '-' } else { '+' },
+        ["x", "y", "z"][k]
+    )
+}
+
+/// What the plot draws of a sample: a 2D sample's mean moment, a 3D sample's mean moment's
+/// norm.
+fn plotted_moment(s: &Sample) -> Option<Real> {
+    match (&s.result, &s.result_3d) {
+        (Some(r), _) => Some(r.mean_moment_z),
+        (None, Some(r)) => Some(norm(r.mean_moment)),
+        (None, None) => None,
+    }
+}
+
 fn draw(path: &Path, m: &Manifest, samples: &[Sample]) -> Result<(), Box<dyn std::error::Error>> {
     sim::output::register_font();
-    let keys: [&str; 4] = match m.map {
-        super::MapKind::Preshape => ["t1_deg", "t3_deg", "palm_x", "approach_deg"],
-        super::MapKind::Approach => ["aperture", "palm_x", "palm_y", "approach_deg"],
+    let volumetric = m.ranges_3d.is_some();
+    let keys: [&str; 4] = match (m.map, volumetric) {
+        (super::MapKind::Preshape, false) => ["t1_deg", "t3_deg", "palm_x", "approach_deg"],
+        (super::MapKind::Approach, false) => ["aperture", "palm_x", "palm_y", "approach_deg"],
+        (super::MapKind::Preshape, true) => [
+            "index_proximal_deg",
+            "thumb_proximal_deg",
+            "palm_dx",
+            "palm_roll_deg",
+        ],
+        (super::MapKind::Approach, true) => ["aperture", "palm_dx", "palm_dz", "palm_roll_deg"],
+    };
+    let (what, unit) = if volumetric {
+        ("|mean moment|", "N m")
+    } else {
+        ("mean moment", "N m / m")
     };
     let root = BitMapBackend::new(path, (1200, 900)).into_drawing_area();
     root.fill(&WHITE)?;
     let panels = root.split_evenly((2, 2));
     let usable: Vec<&Sample> = samples
         .iter()
-        .filter(|s| s.usable && s.result.is_some())
+        .filter(|s| s.usable && plotted_moment(s).is_some())
         .collect();
     for (panel, key) in panels.iter().zip(keys) {
         let pts: Vec<(Real, Real)> = usable
             .iter()
-            .filter_map(|s| Some((*s.features.get(key)?, s.result.as_ref()?.mean_moment_z)))
+            .filter_map(|s| Some((*s.features.get(key)?, plotted_moment(s)?)))
             .collect();
         let (x0, x1) = pts
             .iter()
@@ -93,16 +150,12 @@ fn draw(path: &Path, m: &Manifest, samples: &[Sample]) -> Result<(), Box<dyn std
             continue;
         }
         let mut chart = ChartBuilder::on(panel)
-            .caption(format!("mean moment vs {key}"), ("sans-serif", 18))
+            .caption(format!("{what} vs {key}"), ("sans-serif", 18))
             .margin(10)
             .x_label_area_size(35)
             .y_label_area_size(60)
             .build_cartesian_2d(x0..x1, y0..y1)?;
-        chart
-            .configure_mesh()
-            .x_desc(key)
-            .y_desc("N m / m")
-            .draw()?;
+        chart.configure_mesh().x_desc(key).y_desc(unit).draw()?;
         chart.draw_series(
             pts.iter()
                 .map(|p| Circle::new(*p, 2, BLUE.mix(0.6).filled())),
@@ -126,7 +179,12 @@ pub fn export_csv(dir: &Path) -> Result<String, DatasetError> {
         out.push(',');
         out.push_str(k);
     }
-    out.push_str(",end_reason,contact_time_s,moment_z,mean_moment_z,angular_impulse_z,force_x,force_y,rotation\n");
+    let volumetric = samples.iter().any(|s| s.scene_3d.is_some());
+    out.push_str(if volumetric {
+        ",end_reason,sim_time_s,mean_moment_x,mean_moment_y,mean_moment_z,mean_force_x,mean_force_y,mean_force_z\n"
+    } else {
+        ",end_reason,contact_time_s,moment_z,mean_moment_z,angular_impulse_z,force_x,force_y,rotation\n"
+    });
     for s in &samples {
         let reason = s
             .reason
@@ -139,6 +197,23 @@ pub fn export_csv(dir: &Path) -> Result<String, DatasetError> {
             if let Some(v) = s.features.get(k) {
                 out.push_str(&v.to_string());
             }
+        }
+        if volumetric {
+            match &s.result_3d {
+                Some(r) => out.push_str(&format!(
+                    ",{:?},{},{},{},{},{},{},{}\n",
+                    r.end_reason,
+                    r.sim_time_s,
+                    r.mean_moment[0],
+                    r.mean_moment[1],
+                    r.mean_moment[2],
+                    r.mean_force[0],
+                    r.mean_force[1],
+                    r.mean_force[2]
+                )),
+                None => out.push_str(",,,,,,,,\n"),
+            }
+            continue;
         }
         match &s.result {
             Some(r) => out.push_str(&format!(

@@ -2,6 +2,7 @@
 //! reading a dataset back with every line checked, and merging shards.
 
 use super::design::{Design, MapKind, Ranges};
+use super::design3d::Ranges3d;
 use super::error::DatasetError;
 use super::sample::Sample;
 use super::shard::Shard;
@@ -96,6 +97,10 @@ pub struct Manifest {
     /// Size of the design; a shard holds a share of it.
     pub design_samples: usize,
     pub ranges: Ranges,
+    /// A 3D dataset's ranges (since 0.4.10; absent in 2D datasets): its samples carry
+    /// `scene_3d` and `result_3d` in place of `scene` and `result`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ranges_3d: Option<Ranges3d>,
     pub shard: Option<Shard>,
     /// Samples in this directory's `samples.jsonl`.
     pub sample_count: usize,
@@ -117,6 +122,7 @@ impl Manifest {
             method: self.method,
             preset: self.preset,
             ranges: self.ranges.clone(),
+            ranges_3d: self.ranges_3d.clone(),
         }
     }
 

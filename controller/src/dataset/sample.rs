@@ -37,6 +37,12 @@ pub struct Sample {
     /// Why not, when it is not.
     pub reason: Option<String>,
     pub result: Option<SampleResult>,
+    /// A 3D sample's scene (since 0.4.10; absent in 2D samples, whose `scene` it replaces).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub scene_3d: Option<sim::scene::Scene3dSpec>,
+    /// A 3D sample's result, in place of `result`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub result_3d: Option<super::sample3d::Sample3dResult>,
 }
 
 /// The parts of a [`SimResult`] a dataset keeps.

@@ -1,10 +1,11 @@
 //! `preshape generate --map preshape|approach --samples N --seed S [--method grid|sph] --preset P --out DIR
-//! [--shard I/N]`.
+//! [--shard I/N] [--dimension 3 [--hand five_finger|pinch]]`.
 
 use anyhow::Result;
-use controller::dataset::{self, Design, GenerateOptions, MapKind, Ranges, Shard};
+use controller::dataset::{self, Design, GenerateOptions, MapKind, Ranges, Ranges3d, Shard};
 use indicatif::{ProgressBar, ProgressStyle};
 use sim::scene::spec::Method;
+use sim::scene::spec3d::BuiltinHand;
 use sim::scene::Preset;
 use std::path::PathBuf;
 
@@ -31,6 +32,21 @@ pub struct Args {
     /// Compute only share I of N (0-based): samples k with k mod N = I.
     #[arg(long)]
     shard: Option<String>,
+    /// 2 (the default) or 3: a 3D design (since 0.4.10) samples a cube and a built-in hand
+    /// above it (docs/3d.md), on the grid at the 3D preset's cell.
+    #[arg(long, default_value_t = 2)]
+    dimension: u32,
+    /// A 3D design's hand: five_finger (the default) or pinch.
+    #[arg(long, value_parser = parse_hand)]
+    hand: Option<BuiltinHand>,
+}
+
+fn parse_hand(s: &str) -> Result<BuiltinHand, String> {
+    match s {
+        "five_finger" => Ok(BuiltinHand::FiveFinger),
+        "pinch" => Ok(BuiltinHand::Pinch),
+        _ => Err(format!("unknown hand '{s}'; expected five_finger or pinch")),
+    }
 }
 
 fn parse_map(s: &str) -> Result<MapKind, String> {
@@ -42,6 +58,18 @@ pub fn run(a: Args) -> Result<()> {
     if a.samples == 0 {
         anyhow::bail!("--samples: must be at least 1");
     }
+    let ranges_3d = match a.dimension {
+        2 if a.hand.is_some() => {
+            anyhow::bail!("--hand: only a 3D design (--dimension 3) names a hand")
+        }
+        2 => None,
+        3 if a.method != Method::Grid => anyhow::bail!("--method: 3D designs run on the grid only"),
+        3 => Some(Ranges3d {
+            hand: a.hand.unwrap_or(BuiltinHand::FiveFinger),
+            ..Ranges3d::default()
+        }),
+        d => anyhow::bail!("--dimension: 2 or 3, got {d}"),
+    };
     let command = std::env::args().collect::<Vec<_>>().join(" ");
     let opts = GenerateOptions {
         design: Design {
@@ -51,6 +79,7 @@ pub fn run(a: Args) -> Result<()> {
             method: a.method,
             preset: a.preset,
             ranges: Ranges::default(),
+            ranges_3d,
         },
         shard,
         out: a.out.clone(),

@@ -288,6 +288,7 @@ impl Jobs {
                         method: g.method,
                         preset: g.preset,
                         ranges: Ranges::default(),
+                        ranges_3d: None,
                     },
                     shard: None,
                     out,
