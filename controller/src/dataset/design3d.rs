@@ -157,36 +157,25 @@ impl Design {
         let wrist = center - along_approach * (support + reach - lerp(r.tip_depth, u[9]))
             + across * lerp(r.offset_across, u[7])
             + along_row * lerp(r.offset_along, u[8]);
-        let mut spec = Scene3dSpec {
-            dimension: 3,
-            tank: Tank3dSpec::default(),
-            fluid: Fluid3dSpec {
-                spacing: preset_spacing_3d(self.preset),
-                ..Fluid3dSpec::default()
-            },
-            object: Some(Object3dSpec {
-                shape: Shape3dKind::Box,
-                size: Some([edge; 3]),
-                center: r.cube_center,
-                orientation_deg: cube_deg,
-                ..Object3dSpec::default()
-            }),
-            hand: Some(Hand3dSpec {
-                builtin: None,
-                palm: Palm3dSpec {
-                    position: wrist.to_array(),
-                    orientation_deg: palm_deg,
-                    ..Palm3dSpec::default()
-                },
-                fingers: Some(fingers),
-                start_ramp_s: 0.05,
-            }),
-            duration_s: r.duration_s,
-            contact_gap_m: sim::scene::DEFAULT_CONTACT_GAP_M,
-            numerics: Numerics3dSpec {
-                cfl: Some(GRID_3D_MEASURED_CFL),
-            },
+        let object = Object3dSpec {
+            shape: Shape3dKind::Box,
+            size: Some([edge; 3]),
+            center: r.cube_center,
+            orientation_deg: cube_deg,
+            ..Object3dSpec::default()
         };
+        let palm = Palm3dSpec {
+            position: wrist.to_array(),
+            orientation_deg: palm_deg,
+            ..Palm3dSpec::default()
+        };
+        let mut spec = scene_of(
+            object,
+            palm,
+            fingers,
+            preset_spacing_3d(self.preset),
+            r.duration_s,
+        );
         place_clear_of_contact(
             &mut spec,
             along_approach,
@@ -194,6 +183,37 @@ impl Design {
             1.2 * r.min_contact_time_s,
         );
         Ok(spec)
+    }
+}
+
+/// The 3D scene a design point or a 3D answer runs: the default tank, `object` held, the hand
+/// of `fingers` at `palm`, on the grid at `spacing` and the 3D study's CFL number.
+pub fn scene_of(
+    object: Object3dSpec,
+    palm: Palm3dSpec,
+    fingers: Vec<Finger3dSpec>,
+    spacing: Real,
+    duration_s: Real,
+) -> Scene3dSpec {
+    Scene3dSpec {
+        dimension: 3,
+        tank: Tank3dSpec::default(),
+        fluid: Fluid3dSpec {
+            spacing,
+            ..Fluid3dSpec::default()
+        },
+        object: Some(object),
+        hand: Some(Hand3dSpec {
+            builtin: None,
+            palm,
+            fingers: Some(fingers),
+            start_ramp_s: 0.05,
+        }),
+        duration_s,
+        contact_gap_m: sim::scene::DEFAULT_CONTACT_GAP_M,
+        numerics: Numerics3dSpec {
+            cfl: Some(GRID_3D_MEASURED_CFL),
+        },
     }
 }
 

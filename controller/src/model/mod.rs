@@ -14,6 +14,7 @@ pub use answer::correct::CorrectionReport;
 pub use answer::evaluate::{
     evaluate, Comparison, EvalOptions, EvalRow, EvalSummary, Evaluation, Truth, TruthSummary,
 };
+pub use answer::evaluate3d::{evaluate_3d, Eval3dRow, Evaluation3d, Miss3dSummary};
 pub use answer::predict::Prediction;
 pub use answer::proof::{
     prove_scene, simulate_like_samples, Evaluated, Resolution, Simulate, Simulated, Stop,
@@ -22,6 +23,10 @@ pub use answer::proof::{
 pub use answer::recommend::{recommend, Mode, Models, Recommendation, Settings};
 pub use answer::refine::{RefineConfig, RefineReport};
 pub use answer::search::{search, Feasible, SearchConfig};
+pub use answer::volumetric::{
+    answer_3d, search_3d, Answer3d, Candidate3d, Miss3d, Proof3d, Prove3dConfig, Query3d,
+    MOMENT_FLOOR_3D,
+};
 pub use error::ModelError;
 pub use learn::checkpoint::{
     Checkpoint, DatasetRef, Meta, Split, TestMetrics, META_FILE, WEIGHTS_FILE,

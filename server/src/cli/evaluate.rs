@@ -76,7 +76,42 @@ fn parse_mode(s: &str) -> Result<Mode, String> {
         .ok_or_else(|| format!("unknown mode '{s}'; expected mlp, tandem, search or search+refine"))
 }
 
+/// A 3D dataset (since 0.4.10): `--model` is the 3D surrogate ensemble, the answers are
+/// searched and proven in 3D, `--truth-spacing` checks them at a finer cell.
+fn run_3d(a: Args) -> Result<()> {
+    let e = model::evaluate_3d(
+        &a.model,
+        &a.data,
+        a.limit,
+        a.truth_spacing,
+        &model::SearchConfig::default(),
+    )?;
+    if let Some(dir) = &a.out {
+        std::fs::create_dir_all(dir)?;
+        std::fs::write(
+            dir.join("evaluation.json"),
+            serde_json::to_string_pretty(&e)?,
+        )?;
+    }
+    let brief = serde_json::json!({
+        "targets": e.targets,
+        "proof_spacing": e.proof_spacing,
+        "proof": e.proof,
+        "truth_spacing": e.truth_spacing,
+        "truth": e.truth,
+        "median_wall_time_s": e.median_wall_time_s,
+    });
+    println!("{}", serde_json::to_string_pretty(&brief)?);
+    Ok(())
+}
+
 pub fn run(a: Args) -> Result<()> {
+    let volumetric = controller::dataset::Manifest::read(&a.data)
+        .map(|m| m.ranges_3d.is_some())
+        .unwrap_or(false);
+    if volumetric {
+        return run_3d(a);
+    }
     let opts = EvalOptions {
         model: a.model,
         data: a.data,

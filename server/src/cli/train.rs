@@ -20,9 +20,11 @@ pub struct Args {
     /// relu, gelu, silu or tanh.
     #[arg(long, default_value = "tanh", value_parser = parse_activation)]
     activation: Activation,
-    /// What the desired moment means: mean_moment_z, moment_z or angular_impulse_z.
-    #[arg(long, default_value = "mean_moment_z", value_parser = parse_target)]
-    target: Target,
+    /// What the desired moment means: mean_moment_z (the default), moment_z or
+    /// angular_impulse_z; a 3D dataset's surrogate learns mean_moment, the mean moment vector,
+    /// its default.
+    #[arg(long, value_parser = parse_target)]
+    target: Option<Target>,
     #[arg(long, default_value_t = TrainConfig::default().learning_rate)]
     learning_rate: f64,
     #[arg(long, default_value_t = TrainConfig::default().batch_size)]
@@ -66,7 +68,7 @@ fn parse_activation(s: &str) -> Result<Activation, String> {
 
 fn parse_target(s: &str) -> Result<Target, String> {
     Target::parse(s).ok_or_else(|| {
-        format!("unknown target '{s}'; expected mean_moment_z, moment_z or angular_impulse_z")
+        format!("unknown target '{s}'; expected mean_moment_z, moment_z, angular_impulse_z or mean_moment (3D)")
     })
 }
 
@@ -80,7 +82,15 @@ pub fn run(a: Args) -> Result<()> {
         patience: a.patience,
         weight_decay: a.weight_decay,
         seed: a.seed,
-        target: a.target,
+        target: a.target.unwrap_or_else(|| {
+            let volumetric =
+                controller::dataset::Manifest::read(&a.data).is_ok_and(|m| m.ranges_3d.is_some());
+            if volumetric {
+                Target::MeanMoment
+            } else {
+                Target::MeanMomentZ
+            }
+        }),
         train_share: a.train_share,
         ..TrainConfig::default()
     };

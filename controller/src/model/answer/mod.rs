@@ -5,8 +5,10 @@
 
 pub(crate) mod correct;
 pub(crate) mod evaluate;
+pub(crate) mod evaluate3d;
 pub(crate) mod predict;
 pub(crate) mod proof;
 pub(crate) mod recommend;
 pub(crate) mod refine;
 pub(crate) mod search;
+pub(crate) mod volumetric;

@@ -79,8 +79,12 @@ pub struct Meta {
     /// an extrapolation.
     pub input_ranges: BTreeMap<String, [Real; 2]>,
     /// The hand the model was trained for: geometry, joint speeds and ramp; its pose is the
-    /// answer's to set.
+    /// answer's to set. A 3D model's is the 2D default, unused: its hand is `fingers_3d`.
     pub hand: HandSpec,
+    /// A 3D model's fingers (since 0.4.10): geometry and joint speeds; the joints are the
+    /// answer's to set.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fingers_3d: Option<Vec<sim::scene::spec3d::Finger3dSpec>>,
     /// Simulated time limit and early-contact threshold of the samples, reused to
     /// re-simulate answers the way the samples were simulated.
     pub duration_s: Real,
@@ -183,8 +187,13 @@ impl Meta {
                 ),
             ));
         }
-        let expected =
-            FeatureSchema::for_role(meta.schema.role, meta.schema.map, meta.schema.target);
+        let expected = match &meta.fingers_3d {
+            Some(fingers) => {
+                let names: Vec<String> = fingers.iter().map(|f| f.name.clone()).collect();
+                FeatureSchema::forward_3d(meta.schema.map, &names)
+            }
+            None => FeatureSchema::for_role(meta.schema.role, meta.schema.map, meta.schema.target),
+        };
         if meta.schema != expected {
             return Err(ModelError::mismatch(
                 "schema",

@@ -10,6 +10,7 @@ pub(crate) mod free;
 pub(crate) mod mlp;
 pub(crate) mod normalise;
 pub(crate) mod objective;
+pub(crate) mod objective3d;
 pub(crate) mod schema;
 pub(crate) mod surrogate;
 pub(crate) mod tandem;

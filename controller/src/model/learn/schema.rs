@@ -21,6 +21,9 @@ pub enum Target {
     MomentZ,
     /// Time integral of the moment over the approach (N m s per metre).
     AngularImpulseZ,
+    /// (since 0.4.10) The mean moment *vector* on the object over the approach (N m), the
+    /// quantity 3D datasets learn; of a 2D sample it is its z component.
+    MeanMoment,
 }
 
 impl Target {
@@ -29,6 +32,7 @@ impl Target {
             "mean_moment_z" => Some(Target::MeanMomentZ),
             "moment_z" => Some(Target::MomentZ),
             "angular_impulse_z" => Some(Target::AngularImpulseZ),
+            "mean_moment" => Some(Target::MeanMoment),
             _ => None,
         }
     }
@@ -37,12 +41,13 @@ impl Target {
             Target::MeanMomentZ => "mean_moment_z",
             Target::MomentZ => "moment_z",
             Target::AngularImpulseZ => "angular_impulse_z",
+            Target::MeanMoment => "mean_moment",
         }
     }
     /// The quantity in a simulated result.
     pub fn of(self, r: &SampleResult) -> Real {
         match self {
-            Target::MeanMomentZ => r.mean_moment_z,
+            Target::MeanMomentZ | Target::MeanMoment => r.mean_moment_z,
             Target::MomentZ => r.moment_z,
             Target::AngularImpulseZ => r.angular_impulse_z,
         }
@@ -134,7 +139,51 @@ pub const FORWARD_INPUTS: [&str; 13] = [
     "t4_deg",
 ];
 
+/// The 3D forward surrogate's inputs before the fingers' joints (the features of
+/// [`crate::dataset::features_3d`]): the cube, the wrist relative to its centre, the palm's
+/// orientation.
+pub const FORWARD_INPUTS_3D: [&str; 10] = [
+    "cube_edge",
+    "cube_roll_deg",
+    "cube_pitch_deg",
+    "cube_yaw_deg",
+    "palm_dx",
+    "palm_dy",
+    "palm_dz",
+    "palm_roll_deg",
+    "palm_pitch_deg",
+    "palm_yaw_deg",
+];
+
+/// The 3D forward surrogate's outputs: the mean moment vector's components (N m).
+pub const MOMENT_COLUMNS_3D: [&str; 3] = ["mean_moment_x", "mean_moment_y", "mean_moment_z"];
+
 impl FeatureSchema {
+    /// The 3D forward surrogate (since 0.4.10): everything a 3D sample varies, each finger's
+    /// proximal and distal angle by its name, to the mean moment vector. The angles vary over
+    /// a few tens of degrees, so they are linear columns.
+    pub fn forward_3d(map: MapKind, fingers: &[String]) -> Self {
+        let mut inputs: Vec<Column> = FORWARD_INPUTS_3D
+            .iter()
+            .map(|c| col(c, Encoding::Linear))
+            .collect();
+        for f in fingers {
+            inputs.push(col(&format!("{f}_proximal_deg"), Encoding::Linear));
+            inputs.push(col(&format!("{f}_distal_deg"), Encoding::Linear));
+        }
+        FeatureSchema {
+            version: SCHEMA_VERSION,
+            role: Role::Forward,
+            map,
+            target: Target::MeanMoment,
+            inputs,
+            outputs: MOMENT_COLUMNS_3D
+                .iter()
+                .map(|c| col(c, Encoding::Linear))
+                .collect(),
+        }
+    }
+
     pub fn for_role(role: Role, map: MapKind, target: Target) -> Self {
         match role {
             Role::Inverse => Self::for_map(map, target),
@@ -172,6 +221,15 @@ impl FeatureSchema {
             Role::Inverse => {
                 let q = self.query_of(s)?;
                 Some((self.input_values(&q).ok()?, self.output_values(s)?))
+            }
+            Role::Forward if self.target == Target::MeanMoment => {
+                let r = s.result_3d.as_ref()?;
+                let inputs = self
+                    .inputs
+                    .iter()
+                    .map(|c| s.features.get(&c.name).copied())
+                    .collect::<Option<Vec<Real>>>()?;
+                Some((inputs, r.mean_moment.to_vec()))
             }
             Role::Forward => {
                 let r = s.result.as_ref()?;

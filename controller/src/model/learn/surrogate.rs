@@ -155,13 +155,24 @@ impl Ensemble {
         self.members[0].meta.output_norm.std[0] as Real
     }
 
-    /// Predicted moment per physical input row: the members' mean and standard deviation.
+    /// Predicted moment per physical input row: the members' mean and standard deviation of
+    /// the first output (the moment of a 2D surrogate; use [`Ensemble::predict_outputs`] for a
+    /// 3D one's vector).
     pub fn predict(&self, rows: &[Vec<Real>]) -> Vec<(Real, Real)> {
+        self.predict_outputs(rows)
+            .into_iter()
+            .map(|outputs| outputs[0])
+            .collect()
+    }
+
+    /// Every physical output per input row, each as the members' mean and standard deviation.
+    pub fn predict_outputs(&self, rows: &[Vec<Real>]) -> Vec<Vec<(Real, Real)>> {
         if rows.is_empty() {
             return Vec::new();
         }
         let device = Device::flex();
-        let per_member: Vec<Vec<Real>> = self
+        // Per member, per row, per output.
+        let per_member: Vec<Vec<Vec<Real>>> = self
             .members
             .iter()
             .map(|m| {
@@ -179,21 +190,27 @@ impl Ensemble {
                 let wo = meta.schema.output_width();
                 (0..rows.len())
                     .map(|i| {
-                        (out[i * wo] * meta.output_norm.std[0] + meta.output_norm.mean[0]) as Real
+                        let physical = meta.output_norm.invert(&out[i * wo..(i + 1) * wo]);
+                        FeatureSchema::decode(&meta.schema.outputs, &physical)
                     })
                     .collect()
             })
             .collect();
         let k = per_member.len() as Real;
+        let outputs = per_member[0][0].len();
         (0..rows.len())
             .map(|i| {
-                let mean = per_member.iter().map(|m| m[i]).sum::<Real>() / k;
-                let var = per_member
-                    .iter()
-                    .map(|m| (m[i] - mean).powi(2))
-                    .sum::<Real>()
-                    / k;
-                (mean, var.sqrt())
+                (0..outputs)
+                    .map(|j| {
+                        let mean = per_member.iter().map(|m| m[i][j]).sum::<Real>() / k;
+                        let var = per_member
+                            .iter()
+                            .map(|m| (m[i][j] - mean).powi(2))
+                            .sum::<Real>()
+                            / k;
+                        (mean, var.sqrt())
+                    })
+                    .collect()
             })
             .collect()
     }

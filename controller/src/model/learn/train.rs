@@ -14,7 +14,7 @@ use super::checkpoint::{
 use super::config::{EpochRecord, TrainConfig};
 use super::mlp::{Mlp, MlpConfig};
 use super::normalise::Standardiser;
-use super::schema::{Encoding, FeatureSchema};
+use super::schema::{Encoding, FeatureSchema, Role, Target};
 use crate::dataset::{read_dataset, Manifest, Sample};
 use crate::model::error::ModelError;
 use burn::module::Module;
@@ -97,6 +97,44 @@ impl Rows {
             positions.iter().map(|&p| self.y[p].clone()).collect(),
         )
     }
+}
+
+/// The fingers every sample of a 3D dataset shares, joints cleared; an error if they differ,
+/// or if the configuration asks for what 3D models do not learn yet.
+fn dataset_fingers_3d(
+    cfg: &TrainConfig,
+    samples: &[Sample],
+) -> Result<Vec<sim::scene::spec3d::Finger3dSpec>, ModelError> {
+    if cfg.role != Role::Forward {
+        return Err(ModelError::invalid(
+            "role",
+            "a 3D dataset trains the forward surrogate (--surrogate); 3D inverse models are not built yet",
+        ));
+    }
+    if cfg.target != Target::MeanMoment {
+        return Err(ModelError::invalid(
+            "target",
+            "a 3D dataset trains the mean moment vector: --target mean_moment",
+        ));
+    }
+    let cleared = |s: &Sample| {
+        let mut f = s.scene_3d.as_ref()?.hand.as_ref()?.fingers.clone()?;
+        for finger in f.iter_mut() {
+            finger.joints_deg = [0.0; 2];
+        }
+        Some(f)
+    };
+    let mut hands = samples.iter().filter(|s| s.usable).filter_map(cleared);
+    let first = hands
+        .next()
+        .ok_or_else(|| ModelError::invalid("data", "the dataset has no usable sample"))?;
+    if !hands.all(|h| h == first) {
+        return Err(ModelError::mismatch(
+            "data",
+            "the samples use more than one hand geometry; a model is trained for one hand",
+        ));
+    }
+    Ok(first)
 }
 
 /// The hand every sample of a dataset shares, pose cleared; an error if they differ.
@@ -230,7 +268,23 @@ pub fn train(opts: &TrainOptions, progress: EpochProgress) -> Result<TrainOutcom
         ));
     }
     let (manifest, samples) = read_dataset(&opts.data)?;
-    let schema = FeatureSchema::for_role(cfg.role, manifest.map, cfg.target);
+    let fingers_3d = match manifest.ranges_3d {
+        Some(_) => Some(dataset_fingers_3d(cfg, &samples)?),
+        None if cfg.target == Target::MeanMoment => {
+            return Err(ModelError::invalid(
+                "target",
+                "mean_moment is the 3D datasets' moment vector; a 2D dataset trains mean_moment_z, moment_z or angular_impulse_z",
+            ))
+        }
+        None => None,
+    };
+    let schema = match &fingers_3d {
+        Some(fingers) => {
+            let names: Vec<String> = fingers.iter().map(|f| f.name.clone()).collect();
+            FeatureSchema::forward_3d(manifest.map, &names)
+        }
+        None => FeatureSchema::for_role(cfg.role, manifest.map, cfg.target),
+    };
     let rows = Rows::of(&schema, &samples);
     if rows.x.len() < 20 {
         return Err(ModelError::invalid(
@@ -241,7 +295,10 @@ pub fn train(opts: &TrainOptions, progress: EpochProgress) -> Result<TrainOutcom
             ),
         ));
     }
-    let hand = dataset_hand(&samples)?;
+    let hand = match fingers_3d {
+        Some(_) => HandSpec::default(),
+        None => dataset_hand(&samples)?,
+    };
     let (train_pos, val_pos, test_pos) = split(rows.x.len(), cfg);
     let (train_x, train_y) = rows.pick(&train_pos);
     let input_norm = Standardiser::fit(&train_x);
@@ -423,7 +480,13 @@ pub fn train(opts: &TrainOptions, progress: EpochProgress) -> Result<TrainOutcom
             e[1] = e[1].max(*v);
         }
     }
-    let ranges = manifest.design().ranges;
+    let (duration_s, min_contact_time_s) = match &manifest.ranges_3d {
+        Some(r) => (r.duration_s, r.min_contact_time_s),
+        None => {
+            let r = manifest.design().ranges;
+            (r.duration_s, r.min_contact_time_s)
+        }
+    };
     let indices = |pos: &[usize]| pos.iter().map(|&p| rows.index[p]).collect::<Vec<_>>();
     let mut meta = Meta {
         checkpoint_version: CHECKPOINT_VERSION,
@@ -442,8 +505,9 @@ pub fn train(opts: &TrainOptions, progress: EpochProgress) -> Result<TrainOutcom
         output_norm,
         input_ranges,
         hand,
-        duration_s: ranges.duration_s,
-        min_contact_time_s: ranges.min_contact_time_s,
+        fingers_3d,
+        duration_s,
+        min_contact_time_s,
         dataset: dataset_ref(&opts.data, &manifest, rows.x.len()),
         split: Split {
             train: indices(&train_pos),

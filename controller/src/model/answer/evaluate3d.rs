@@ -1,0 +1,187 @@
+//! `preshape evaluate` on a 3D dataset (issue 34 item 7): the 3D preshape question asked for
+//! the surrogate's held-out samples (their simulated mean moment vectors as the desired ones,
+//! their cube and palm as given), answered by search and 3D proof, and, when a finer cell is
+//! named, each answer simulated there too: the miss against a truth finer than the proof.
+
+use super::search::SearchConfig;
+use super::volumetric::{answer_3d, Miss3d, Prove3dConfig, Query3d};
+use crate::dataset::{label_3d, read_dataset};
+use crate::model::error::ModelError;
+use crate::model::learn::surrogate::Ensemble;
+use serde::{Deserialize, Serialize};
+use sim::scene::Scene3d;
+use sim::units::Real;
+use std::path::Path;
+use std::time::Instant;
+
+/// One held-out target and how its answer did.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Eval3dRow {
+    /// The sample whose moment vector is the target.
+    pub index: usize,
+    pub desired: [Real; 3],
+    /// The answer's joints, `[proximal, distal]` per finger (degrees); `None` without one.
+    pub joints_deg: Option<Vec<[Real; 2]>>,
+    /// The answer's proven mean moment (N m) and its miss.
+    pub proven: Option<[Real; 3]>,
+    pub miss: Option<Miss3d>,
+    /// The same answer simulated at the finer cell, when one was named.
+    pub truth: Option<[Real; 3]>,
+    pub truth_miss: Option<Miss3d>,
+    /// Simulations the answer took, and its wall time (search and proofs; s).
+    pub proofs: usize,
+    /// Each proof's source, relative miss (`None`: not a usable run) and why a run is not
+    /// usable, in order.
+    pub path: Vec<(String, Option<Real>, Option<String>)>,
+    pub wall_time_s: f64,
+}
+
+/// Medians and shares over the rows with an answer.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Miss3dSummary {
+    pub answered: usize,
+    pub median_relative_norm: Option<Real>,
+    pub p90_relative_norm: Option<Real>,
+    pub median_angle_deg: Option<Real>,
+    /// Share of the targets (all of them, unanswered counting as outside) within 10 degrees.
+    pub within_10_deg: Real,
+    /// Share within a relative norm of 5%.
+    pub within_5_percent: Real,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Evaluation3d {
+    pub surrogate: String,
+    pub data: String,
+    pub targets: usize,
+    pub proof_spacing: Real,
+    pub truth_spacing: Option<Real>,
+    pub proof: Miss3dSummary,
+    pub truth: Option<Miss3dSummary>,
+    pub median_wall_time_s: Option<f64>,
+    pub rows: Vec<Eval3dRow>,
+}
+
+fn quantile(mut v: Vec<Real>, q: Real) -> Option<Real> {
+    if v.is_empty() {
+        return None;
+    }
+    v.sort_by(Real::total_cmp);
+    let at = q * (v.len() - 1) as Real;
+    let (lo, hi) = (at.floor() as usize, at.ceil() as usize);
+    Some(v[lo] + (v[hi] - v[lo]) * (at - lo as Real))
+}
+
+fn summary(misses: &[Option<Miss3d>]) -> Miss3dSummary {
+    let got: Vec<Miss3d> = misses.iter().flatten().copied().collect();
+    let n = misses.len().max(1) as Real;
+    Miss3dSummary {
+        answered: got.len(),
+        median_relative_norm: quantile(got.iter().map(|m| m.relative_norm).collect(), 0.5),
+        p90_relative_norm: quantile(got.iter().map(|m| m.relative_norm).collect(), 0.9),
+        median_angle_deg: quantile(got.iter().map(|m| m.angle_deg).collect(), 0.5),
+        within_10_deg: got.iter().filter(|m| m.angle_deg <= 10.0).count() as Real / n,
+        within_5_percent: got.iter().filter(|m| m.relative_norm <= 0.05).count() as Real / n,
+    }
+}
+
+/// Evaluates the 3D surrogate in `surrogate` on its held-out samples of `data` (the first
+/// `limit`), proving at the dataset's cell and, with `truth_spacing`, checking at that one.
+pub fn evaluate_3d(
+    surrogate: &Path,
+    data: &Path,
+    limit: Option<usize>,
+    truth_spacing: Option<Real>,
+    search: &SearchConfig,
+) -> Result<Evaluation3d, ModelError> {
+    let ens = Ensemble::load(surrogate)?;
+    let meta = &ens.members[0].meta;
+    let fingers = meta.fingers_3d.clone().ok_or_else(|| {
+        ModelError::invalid("model", "not a 3D surrogate (it names no 3D fingers)")
+    })?;
+    let (manifest, samples) = read_dataset(data)?;
+    if manifest.ranges_3d.is_none() {
+        return Err(ModelError::invalid("data", "not a 3D dataset"));
+    }
+    let held_out: Vec<usize> = if manifest.samples_sha256 == meta.dataset.samples_sha256 {
+        meta.split.test.clone()
+    } else {
+        samples
+            .iter()
+            .filter(|s| s.usable)
+            .map(|s| s.index)
+            .collect()
+    };
+    let prove = Prove3dConfig::at(manifest.spacing, meta.duration_s, meta.min_contact_time_s);
+    let mut rows = Vec::new();
+    for index in held_out.into_iter().take(limit.unwrap_or(usize::MAX)) {
+        let Some(s) = samples.iter().find(|s| s.index == index) else {
+            continue;
+        };
+        let (Some(scene), Some(result)) = (&s.scene_3d, &s.result_3d) else {
+            continue;
+        };
+        let (Some(object), Some(hand)) = (&scene.object, &scene.hand) else {
+            continue;
+        };
+        let q = Query3d {
+            desired: result.mean_moment,
+            object: object.clone(),
+            palm: hand.palm.clone(),
+        };
+        let t0 = Instant::now();
+        let a = answer_3d(&ens, &fingers, &q, search, &prove)?;
+        let wall_time_s = t0.elapsed().as_secs_f64();
+        let answer = a.answer();
+        let proven = answer.and_then(|p| p.sample.result_3d.as_ref().map(|r| r.mean_moment));
+        let (truth, truth_miss) = match (truth_spacing, answer) {
+            (Some(h), Some(p)) => {
+                let mut spec = p.sample.scene_3d.clone().expect("a proof has its scene");
+                spec.fluid.spacing = h;
+                let outcome = Scene3d::check(&spec)
+                    .map_err(sim::SimError::Scene)
+                    .and_then(|scene| sim::simulate_3d(&scene));
+                let fine = label_3d(index, spec, outcome, prove.min_contact_time_s);
+                let m = fine.result_3d.as_ref().map(|r| r.mean_moment);
+                (m, m.and_then(|m| Miss3d::of(m, q.desired)))
+            }
+            _ => (None, None),
+        };
+        rows.push(Eval3dRow {
+            index,
+            desired: q.desired,
+            joints_deg: answer.map(|p| p.candidate.joints_deg.clone()),
+            proven,
+            miss: answer.and_then(|p| p.miss),
+            truth,
+            truth_miss,
+            proofs: a.proofs.len(),
+            path: a
+                .proofs
+                .iter()
+                .map(|p| {
+                    (
+                        p.source.clone(),
+                        p.miss.map(|m| m.relative_norm),
+                        p.sample.reason.clone(),
+                    )
+                })
+                .collect(),
+            wall_time_s,
+        });
+    }
+    let proof = summary(&rows.iter().map(|r| r.miss).collect::<Vec<_>>());
+    let truth =
+        truth_spacing.map(|_| summary(&rows.iter().map(|r| r.truth_miss).collect::<Vec<_>>()));
+    Ok(Evaluation3d {
+        surrogate: surrogate.display().to_string(),
+        data: data.display().to_string(),
+        targets: rows.len(),
+        proof_spacing: manifest.spacing,
+        truth_spacing,
+        proof,
+        truth,
+        median_wall_time_s: quantile(rows.iter().map(|r| r.wall_time_s).collect(), 0.5),
+        rows,
+    })
+}

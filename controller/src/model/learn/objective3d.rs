@@ -1,0 +1,180 @@
+//! The 3D forward surrogate's differentiable objective (issue 34 item 7): the squared relative
+//! miss of the ensemble's mean moment *vector* to the desired one, the members' variance in
+//! the same units and the squared distance outside the training ranges, as burn tensors over
+//! the free variables in the unit cube. The 3D search descends it.
+//!
+//! Every 3D input column is linear, so the network input is `X = C + (lo + u span) M`: the
+//! query's fixed columns `C`, and each free variable placed by `M` into the columns it sets
+//! (one finger joint's column, or for a shared angle several).
+
+use super::mlp::Mlp;
+use super::surrogate::Ensemble;
+use crate::model::error::ModelError;
+use burn::module::Module;
+use burn::tensor::{activation, Device, Tensor, TensorData};
+use sim::units::Real;
+
+/// The free variables: for each, its range and the input columns it sets.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Free3d {
+    pub names: Vec<String>,
+    pub lo: Vec<Real>,
+    pub hi: Vec<Real>,
+    pub columns: Vec<Vec<usize>>,
+}
+
+impl Free3d {
+    pub fn len(&self) -> usize {
+        self.names.len()
+    }
+    pub fn is_empty(&self) -> bool {
+        self.names.is_empty()
+    }
+    /// The physical values at unit-cube point `u`.
+    pub fn values(&self, u: &[Real]) -> Vec<Real> {
+        (0..self.len())
+            .map(|k| self.lo[k] + u[k] * (self.hi[k] - self.lo[k]))
+            .collect()
+    }
+}
+
+/// The moment a relative miss is measured against when the desired moment is near zero: this
+/// share of the training data's moment scale.
+pub const SCALE_FLOOR_SHARE: Real = 0.05;
+
+pub(crate) struct Objective3d {
+    members: Vec<Mlp>,
+    /// Per member: input mean, 1/std, output mean and std (rows of one).
+    norms: Vec<[Tensor<2>; 4]>,
+    fixed: Tensor<2>,
+    placing: Tensor<2>,
+    lo: Tensor<2>,
+    span: Tensor<2>,
+    desired: Tensor<2>,
+    inverse_scale_squared: f32,
+    disagreement_weight: f32,
+    range_weight: f32,
+}
+
+/// The objective per row, with the ensemble's mean and variance of each moment component.
+pub(crate) struct Scored3d {
+    pub objective: Tensor<2>,
+    pub mean: Tensor<2>,
+    pub var: Tensor<2>,
+}
+
+fn row(values: &[f32], device: &Device) -> Tensor<2> {
+    Tensor::from_data(TensorData::new(values.to_vec(), [1, values.len()]), device)
+}
+
+impl Objective3d {
+    /// `fixed` holds the query's physical input row (free columns ignored), `desired` the
+    /// moment vector (N m); `rows` is how many points are scored at once.
+    pub fn new(
+        ens: &Ensemble,
+        fixed: &[Real],
+        free: &Free3d,
+        desired: [Real; 3],
+        (disagreement_weight, range_weight): (Real, Real),
+        rows: usize,
+        device: &Device,
+    ) -> Result<Objective3d, ModelError> {
+        let w = ens.schema().input_width();
+        if fixed.len() != w || free.is_empty() {
+            return Err(ModelError::invalid(
+                "query",
+                format!("{} inputs for a surrogate of {w}", fixed.len()),
+            ));
+        }
+        let mut c: Vec<f32> = fixed.iter().map(|v| *v as f32).collect();
+        let mut m = vec![0.0f32; free.len() * w];
+        for (k, cols) in free.columns.iter().enumerate() {
+            for col in cols {
+                c[*col] = 0.0;
+                m[k * w + col] = 1.0;
+            }
+        }
+        let fixed_rows: Vec<f32> = (0..rows).flat_map(|_| c.iter().copied()).collect();
+        let norms = ens
+            .members
+            .iter()
+            .map(|mb| {
+                let n = &mb.meta;
+                let inv: Vec<f32> = n.input_norm.std.iter().map(|s| 1.0 / s).collect();
+                [
+                    row(&n.input_norm.mean, device),
+                    row(&inv, device),
+                    row(&n.output_norm.mean, device),
+                    row(&n.output_norm.std, device),
+                ]
+            })
+            .collect();
+        let norm = desired.iter().map(|d| d * d).sum::<Real>().sqrt();
+        let scale = norm.max(SCALE_FLOOR_SHARE * ens.moment_scale()).max(1e-12);
+        let f32s = |v: &[Real]| v.iter().map(|x| *x as f32).collect::<Vec<f32>>();
+        let span: Vec<Real> = free.lo.iter().zip(&free.hi).map(|(l, h)| h - l).collect();
+        Ok(Objective3d {
+            members: ens
+                .members
+                .iter()
+                .map(|mb| mb.model.clone().to_device(device).no_grad())
+                .collect(),
+            norms,
+            fixed: Tensor::from_data(TensorData::new(fixed_rows, [rows, w]), device),
+            placing: Tensor::from_data(TensorData::new(m, [free.len(), w]), device),
+            lo: row(&f32s(&free.lo), device),
+            span: row(&f32s(&span), device),
+            desired: row(&f32s(&desired), device),
+            inverse_scale_squared: (1.0 / (scale * scale)) as f32,
+            disagreement_weight: disagreement_weight as f32,
+            range_weight: range_weight as f32,
+        })
+    }
+
+    /// Scores `u` (`[rows, free]`, unit cube).
+    pub fn score(&self, u: Tensor<2>) -> Scored3d {
+        let x = u.clone() * self.span.clone() + self.lo.clone();
+        let input = self.fixed.clone() + x.matmul(self.placing.clone());
+        let moments: Vec<Tensor<2>> = self
+            .members
+            .iter()
+            .zip(&self.norms)
+            .map(|(mb, [mean, inv, om, os])| {
+                let z = (input.clone() - mean.clone()) * inv.clone();
+                mb.forward(z) * os.clone() + om.clone()
+            })
+            .collect();
+        let k = moments.len() as f32;
+        let mean = moments
+            .iter()
+            .skip(1)
+            .fold(moments[0].clone(), |a, b| a + b.clone())
+            .div_scalar(k);
+        let var = moments
+            .iter()
+            .map(|mk| {
+                let d = mk.clone() - mean.clone();
+                d.clone() * d
+            })
+            .reduce(|a, b| a + b)
+            .map(|v| v.div_scalar(k))
+            .unwrap_or_else(|| mean.clone().mul_scalar(0.0));
+        let miss = mean.clone() - self.desired.clone();
+        let below = activation::relu(u.clone().neg());
+        let above = activation::relu(u.sub_scalar(1.0));
+        let out_of_range = (below.clone() * below + above.clone() * above).sum_dim(1);
+        let objective = (miss.clone() * miss)
+            .sum_dim(1)
+            .mul_scalar(self.inverse_scale_squared)
+            + var
+                .clone()
+                .sum_dim(1)
+                .mul_scalar(self.inverse_scale_squared * self.disagreement_weight)
+            + out_of_range.mul_scalar(self.range_weight);
+        Scored3d {
+            objective,
+            mean,
+            var,
+        }
+    }
+}
