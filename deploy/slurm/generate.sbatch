@@ -21,8 +21,17 @@ METHOD=${METHOD:-grid}
 PRESET=${PRESET:-standard}
 SAMPLES=${SAMPLES:-4400}
 SEED=${SEED:-2026}
+# DIMENSION=3 makes a 3D design (a cube and a built-in HAND above it: five_finger or pinch).
+DIMENSION=${DIMENSION:-2}
+HAND=${HAND:-five_finger}
 SHARDS=${SHARDS:?set SHARDS to the number of shards of the design (the array task ids are the shard indices)}
-DATA=${DATA:-$PWD/datasets/$MAP-$METHOD-$PRESET-$SAMPLES}
+if [ "$DIMENSION" = 3 ]; then
+  DATA=${DATA:-$PWD/datasets/${MAP}3d-${HAND//_/-}-$PRESET-$SAMPLES}
+  volumetric=(--dimension 3 --hand "$HAND")
+else
+  DATA=${DATA:-$PWD/datasets/$MAP-$METHOD-$PRESET-$SAMPLES}
+  volumetric=()
+fi
 SHARD=${SLURM_ARRAY_TASK_ID:?run as an array job: sbatch --array=I or I-J}
 PRESHAPE=${PRESHAPE:-preshape}
 
@@ -32,4 +41,4 @@ if [ "$SHARD" -ge "$SHARDS" ]; then
 fi
 export RAYON_NUM_THREADS=${SLURM_CPUS_PER_TASK:-1}
 "$PRESHAPE" generate --map "$MAP" --samples "$SAMPLES" --seed "$SEED" --method "$METHOD" \
-  --preset "$PRESET" --shard "$SHARD/$SHARDS" --out "$DATA/shards/$SHARD"
+  --preset "$PRESET" --shard "$SHARD/$SHARDS" --out "$DATA/shards/$SHARD" "${volumetric[@]}"

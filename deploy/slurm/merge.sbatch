@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Joins the shards of deploy/slurm/generate.sbatch (same MAP, METHOD, PRESET, SAMPLES, DATA).
+# Joins the shards of deploy/slurm/generate.sbatch (same MAP, METHOD, PRESET, SAMPLES, DIMENSION,
+# HAND, DATA).
 # Submit it with --dependency=afterany on the array (deploy/slurm/submit.sh does): it runs once
 # every shard has ended, however they ended, and the merge itself refuses shards that do not
 # cover the design exactly once, naming the first missing sample. (afterok never fires after a
@@ -14,7 +15,13 @@ MAP=${MAP:-preshape}
 METHOD=${METHOD:-grid}
 PRESET=${PRESET:-standard}
 SAMPLES=${SAMPLES:-4400}
-DATA=${DATA:-$PWD/datasets/$MAP-$METHOD-$PRESET-$SAMPLES}
+DIMENSION=${DIMENSION:-2}
+HAND=${HAND:-five_finger}
+if [ "$DIMENSION" = 3 ]; then
+  DATA=${DATA:-$PWD/datasets/${MAP}3d-${HAND//_/-}-$PRESET-$SAMPLES}
+else
+  DATA=${DATA:-$PWD/datasets/$MAP-$METHOD-$PRESET-$SAMPLES}
+fi
 PRESHAPE=${PRESHAPE:-preshape}
 
 "$PRESHAPE" dataset merge "$DATA"/shards/* --out "$DATA"

@@ -5,15 +5,22 @@
 #   deploy/slurm/submit.sh                                # the preshape map, grid standard, 4400
 #   MAP=approach SEED=2027 deploy/slurm/submit.sh         # the approach map's design
 #   deploy/slurm/submit.sh --array=3                      # shard 3 again (and the merge again)
+#   DIMENSION=3 PRESET=fast SAMPLES=1800 SEED=2027 deploy/slurm/submit.sh   # the 3D preshape map
 #
 # Settings (environment): MAP (preshape), METHOD (grid), PRESET (standard), SAMPLES (4400), SEED
-# (2026), SHARDS (8), CPUS per shard (2), DATA, PRESHAPE (the binary, `preshape` on PATH), and
+# (2026), SHARDS (8), CPUS per shard (2), DIMENSION (2; 3 for a 3D design) and HAND (five_finger
+# or pinch, 3D only), DATA, PRESHAPE (the binary, `preshape` on PATH), and
 # any sbatch options after the script's name (--partition=..., --array=...). Logs go to ./logs.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 export MAP=${MAP:-preshape} METHOD=${METHOD:-grid} PRESET=${PRESET:-standard}
 export SAMPLES=${SAMPLES:-4400} SEED=${SEED:-2026} SHARDS=${SHARDS:-8}
-export DATA=${DATA:-$PWD/datasets/$MAP-$METHOD-$PRESET-$SAMPLES}
+export DIMENSION=${DIMENSION:-2} HAND=${HAND:-five_finger}
+if [ "$DIMENSION" = 3 ]; then
+  export DATA=${DATA:-$PWD/datasets/${MAP}3d-${HAND//_/-}-$PRESET-$SAMPLES}
+else
+  export DATA=${DATA:-$PWD/datasets/$MAP-$METHOD-$PRESET-$SAMPLES}
+fi
 CPUS=${CPUS:-2}
 array="--array=0-$((SHARDS - 1))"
 extra=()
