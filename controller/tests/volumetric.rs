@@ -39,7 +39,10 @@ fn a_3d_surrogate_learns_the_moment_vector_and_its_answers_are_proven_in_3d() {
     let ens = model::train_ensemble(&data_3d(), &dir, 2, &surrogate_config(), "test", &|_, _| {})
         .expect("trains");
     let meta = &ens.members[0].meta;
-    let fingers = meta.fingers_3d.clone().expect("a 3D surrogate names its fingers");
+    let fingers = meta
+        .fingers_3d
+        .clone()
+        .expect("a 3D surrogate names its fingers");
     assert_eq!(fingers.len(), 5);
     assert_eq!(meta.schema.inputs.len(), 20);
     for (component, r2) in &meta.test_metrics.r2 {
@@ -86,11 +89,22 @@ fn a_3d_surrogate_learns_the_moment_vector_and_its_answers_are_proven_in_3d() {
     }
     let chosen = a.answer().expect("an answer");
     let m = chosen.miss.expect("a usable proof").relative_norm;
-    assert!(a.proofs.iter().all(|p| p.miss.is_none_or(|x| x.relative_norm >= m)));
+    assert!(a
+        .proofs
+        .iter()
+        .all(|p| p.miss.is_none_or(|x| x.relative_norm >= m)));
     // The saved ensemble reloads to the same predictions.
     let again = Ensemble::load(&dir).expect("reloads");
-    let row: Vec<f64> = meta.schema.inputs.iter().map(|c| target.features[&c.name]).collect();
-    assert_eq!(again.predict_outputs(std::slice::from_ref(&row)), ens.predict_outputs(&[row]));
+    let row: Vec<f64> = meta
+        .schema
+        .inputs
+        .iter()
+        .map(|c| target.features[&c.name])
+        .collect();
+    assert_eq!(
+        again.predict_outputs(std::slice::from_ref(&row)),
+        ens.predict_outputs(&[row])
+    );
 }
 
 /// What 3D models do not do yet, and a 3D target on 2D data, are refused naming the setting.

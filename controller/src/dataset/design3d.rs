@@ -147,10 +147,7 @@ impl Design {
                             "aperture {aperture:.3} m is out of reach with distal bend {b:.1} deg"
                         )
                     })?;
-                for f in fingers.iter_mut() {
-                    let s = f.base[1].signum();
-                    f.joints_deg = [s * a, -s * b];
-                }
+                fingers = symmetric_preshape(&fingers, a, b);
             }
         }
         let reach = mean_tip_reach(&fingers, palm_deg)?;
@@ -285,6 +282,21 @@ pub fn aperture_3d(hand: &sim::hand3d::Hand3d) -> Real {
     mean(true) - mean(false)
 }
 
+/// `fingers` in the preshape of proximal angle `a` and distal bend `b` (degrees), each finger
+/// at `[s a, -s b]` with `s` its side's sign (the thumb's side mirrored).
+pub fn symmetric_preshape(fingers: &[Finger3dSpec], a: Real, b: Real) -> Vec<Finger3dSpec> {
+    fingers
+        .iter()
+        .map(|f| {
+            let s = f.base[1].signum();
+            Finger3dSpec {
+                joints_deg: [s * a, -s * b],
+                ..f.clone()
+            }
+        })
+        .collect()
+}
+
 /// The proximal angle `a` in [0, 90] deg at which every finger at `[s a, -s b]` opens the hand
 /// to `aperture`, by bisection (the aperture grows with `a` over that range) from the smallest
 /// angle, in steps of 5 degrees, at which the fingers do not overlap.
@@ -295,17 +307,7 @@ fn proximal_for_aperture(
     aperture: Real,
 ) -> Option<Real> {
     let at = |a: Real| {
-        let f: Vec<Finger3dSpec> = fingers
-            .iter()
-            .map(|f| {
-                let s = f.base[1].signum();
-                Finger3dSpec {
-                    joints_deg: [s * a, -s * b],
-                    ..f.clone()
-                }
-            })
-            .collect();
-        hand_alone(&f, palm_deg)
+        hand_alone(&symmetric_preshape(fingers, a, b), palm_deg)
             .ok()
             .map(|h| aperture_3d(&h) - aperture)
     };
@@ -369,19 +371,6 @@ mod tests {
 
     const DOWN: [Real; 3] = [0.0, 0.0, -90.0];
 
-    fn with_joints(fingers: &[Finger3dSpec], a: Real, b: Real) -> Vec<Finger3dSpec> {
-        fingers
-            .iter()
-            .map(|f| {
-                let s = f.base[1].signum();
-                Finger3dSpec {
-                    joints_deg: [s * a, -s * b],
-                    ..f.clone()
-                }
-            })
-            .collect()
-    }
-
     /// The aperture solve inverts the kinematics: the built-in hands' own preshape (55, 55)
     /// has its own aperture, turned palms included; an aperture no angle reaches has none.
     #[test]
@@ -389,7 +378,8 @@ mod tests {
         for hand in [BuiltinHand::FiveFinger, BuiltinHand::Pinch] {
             let fingers = builtin_fingers(hand);
             for palm in [DOWN, [15.0, -8.0, -95.0]] {
-                let h = hand_alone(&with_joints(&fingers, 55.0, 55.0), palm).expect("checks");
+                let h =
+                    hand_alone(&symmetric_preshape(&fingers, 55.0, 55.0), palm).expect("checks");
                 let target = aperture_3d(&h);
                 let a = proximal_for_aperture(&fingers, palm, 55.0, target).expect("reachable");
                 assert!((a - 55.0).abs() < 1e-9, "{hand:?} {palm:?}: {a}");

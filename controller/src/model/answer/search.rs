@@ -11,11 +11,12 @@
 use crate::model::error::ModelError;
 use crate::model::learn::free::{outputs_of, Free};
 use crate::model::learn::objective::{
-    objective_for, Candidate, Objective, Source, DISAGREEMENT_WEIGHT, RANGE_WEIGHT,
+    descend_in_unit_cube, objective_for, Candidate, Objective, Source, DISAGREEMENT_WEIGHT,
+    RANGE_WEIGHT,
 };
 use crate::model::learn::schema::{Answer, Query};
 use crate::model::learn::surrogate::Ensemble;
-use burn::tensor::{Device, Tensor, TensorData};
+use burn::tensor::Device;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
@@ -215,30 +216,14 @@ fn descend(
         cfg.range_weight,
         &device,
     )?;
-    // Adam on u, by hand: the variables are few and the state is plain numbers.
-    let mut u: Vec<f32> = starts
+    let u: Vec<f32> = starts
         .iter()
         .flat_map(|r| r.iter().map(|v| *v as f32))
         .collect();
-    let (mut m1, mut m2) = (vec![0.0f32; u.len()], vec![0.0f32; u.len()]);
-    let (b1, b2, lr) = (0.9f32, 0.999f32, cfg.learning_rate as f32);
-    for step in 1..=cfg.steps {
-        let ut = Tensor::<2>::from_data(TensorData::new(u.clone(), [n, 4]), &device).require_grad();
+    let u = descend_in_unit_cube(u, [n, 4], cfg.steps, cfg.learning_rate, &device, |ut| {
+        let ut = ut.require_grad();
         let grads = objective.score(ut.clone()).objective.sum().backward();
-        let Some(g) = ut.grad(&grads) else { break };
-        let g: Vec<f32> = g.into_data().iter::<f32>().collect();
-        for i in 0..u.len() {
-            if !g[i].is_finite() {
-                continue;
-            }
-            m1[i] = b1 * m1[i] + (1.0 - b1) * g[i];
-            m2[i] = b2 * m2[i] + (1.0 - b2) * g[i] * g[i];
-            let mh = m1[i] / (1.0 - b1.powi(step as i32));
-            let vh = m2[i] / (1.0 - b2.powi(step as i32));
-            u[i] -= lr * mh / (vh.sqrt() + 1e-8);
-            // Never leave the training ranges: the surrogate knows nothing outside them.
-            u[i] = u[i].clamp(0.0, 1.0);
-        }
-    }
+        Some(ut.grad(&grads)?.into_data().iter::<f32>().collect())
+    });
     Ok(u)
 }

@@ -9,6 +9,7 @@
 use super::search::SearchConfig;
 use crate::dataset::{label_3d, scene_3d_of, Sample};
 use crate::model::error::ModelError;
+use crate::model::learn::objective::descend_in_unit_cube;
 use crate::model::learn::objective3d::{Free3d, Objective3d};
 use crate::model::learn::surrogate::Ensemble;
 use burn::tensor::{Device, Tensor, TensorData};
@@ -426,28 +427,15 @@ fn descend(
     let (n, w) = (starts.len(), free.len());
     let device = Device::flex().autodiff();
     let objective = Objective3d::new(ens, fixed, free, desired, weights, n, &device)?;
-    let mut u: Vec<f32> = starts
+    let u: Vec<f32> = starts
         .iter()
         .flat_map(|r| r.iter().map(|v| *v as f32))
         .collect();
-    let (mut m1, mut m2) = (vec![0.0f32; u.len()], vec![0.0f32; u.len()]);
-    let (b1, b2, lr) = (0.9f32, 0.999f32, cfg.learning_rate as f32);
-    for step in 1..=cfg.steps {
-        let ut = Tensor::<2>::from_data(TensorData::new(u.clone(), [n, w]), &device).require_grad();
+    let u = descend_in_unit_cube(u, [n, w], cfg.steps, cfg.learning_rate, &device, |ut| {
+        let ut = ut.require_grad();
         let grads = objective.score(ut.clone()).objective.sum().backward();
-        let Some(g) = ut.grad(&grads) else { break };
-        let g: Vec<f32> = g.into_data().iter::<f32>().collect();
-        for i in 0..u.len() {
-            if !g[i].is_finite() {
-                continue;
-            }
-            m1[i] = b1 * m1[i] + (1.0 - b1) * g[i];
-            m2[i] = b2 * m2[i] + (1.0 - b2) * g[i] * g[i];
-            let mh = m1[i] / (1.0 - b1.powi(step as i32));
-            let vh = m2[i] / (1.0 - b2.powi(step as i32));
-            u[i] = (u[i] - lr * mh / (vh.sqrt() + 1e-8)).clamp(0.0, 1.0);
-        }
-    }
+        Some(ut.grad(&grads)?.into_data().iter::<f32>().collect())
+    });
     Ok(u.chunks(w)
         .map(|r| r.iter().map(|v| *v as Real).collect())
         .collect())

@@ -279,21 +279,7 @@ impl Objective {
                     .add_scalar(*om)
             })
             .collect();
-        let k = moments.len() as f32;
-        let mean = moments
-            .iter()
-            .skip(1)
-            .fold(moments[0].clone(), |a, b| a + b.clone())
-            .div_scalar(k);
-        let var = moments
-            .iter()
-            .map(|mk| {
-                let d = mk.clone() - mean.clone();
-                d.clone() * d
-            })
-            .reduce(|a, b| a + b)
-            .map(|v| v.div_scalar(k))
-            .unwrap_or_else(|| mean.clone().mul_scalar(0.0));
+        let (mean, var) = members_mean_var(&moments);
         let miss = (mean.clone() - self.desired_t.clone()).div_scalar(self.scale);
         let below = activation::relu(u.clone().neg());
         let above = activation::relu(u.sub_scalar(1.0));
@@ -310,6 +296,57 @@ impl Objective {
             var,
         }
     }
+}
+
+/// The members' mean and (population) variance, element by element.
+pub(crate) fn members_mean_var(moments: &[Tensor<2>]) -> (Tensor<2>, Tensor<2>) {
+    let k = moments.len() as f32;
+    let mean = moments
+        .iter()
+        .skip(1)
+        .fold(moments[0].clone(), |a, b| a + b.clone())
+        .div_scalar(k);
+    let var = moments
+        .iter()
+        .map(|mk| {
+            let d = mk.clone() - mean.clone();
+            d.clone() * d
+        })
+        .reduce(|a, b| a + b)
+        .map(|v| v.div_scalar(k))
+        .unwrap_or_else(|| mean.clone().mul_scalar(0.0));
+    (mean, var)
+}
+
+/// Adam on unit-cube points, by hand (the variables are few and the state is plain numbers):
+/// `u` holds `rows` points of `width` variables row-major; `gradient` gives the objective's
+/// gradient at a tensor of them (`None` ends the descent). Every step is clamped to the unit
+/// cube: the surrogate knows nothing outside its training ranges.
+pub(crate) fn descend_in_unit_cube(
+    mut u: Vec<f32>,
+    [rows, width]: [usize; 2],
+    steps: usize,
+    learning_rate: f64,
+    device: &Device,
+    gradient: impl Fn(Tensor<2>) -> Option<Vec<f32>>,
+) -> Vec<f32> {
+    let (mut m1, mut m2) = (vec![0.0f32; u.len()], vec![0.0f32; u.len()]);
+    let (b1, b2, lr) = (0.9f32, 0.999f32, learning_rate as f32);
+    for step in 1..=steps {
+        let ut = Tensor::<2>::from_data(TensorData::new(u.clone(), [rows, width]), device);
+        let Some(g) = gradient(ut) else { break };
+        for i in 0..u.len() {
+            if !g[i].is_finite() {
+                continue;
+            }
+            m1[i] = b1 * m1[i] + (1.0 - b1) * g[i];
+            m2[i] = b2 * m2[i] + (1.0 - b2) * g[i] * g[i];
+            let mh = m1[i] / (1.0 - b1.powi(step as i32));
+            let vh = m2[i] / (1.0 - b2.powi(step as i32));
+            u[i] = (u[i] - lr * mh / (vh.sqrt() + 1e-8)).clamp(0.0, 1.0);
+        }
+    }
+    u
 }
 
 fn unit_tensor(u: &[[f64; 4]], device: &Device) -> Tensor<2> {

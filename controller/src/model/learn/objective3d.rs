@@ -8,6 +8,7 @@
 //! (one finger joint's column, or for a shared angle several).
 
 use super::mlp::Mlp;
+use super::objective::members_mean_var;
 use super::surrogate::Ensemble;
 use crate::model::error::ModelError;
 use burn::module::Module;
@@ -144,21 +145,7 @@ impl Objective3d {
                 mb.forward(z) * os.clone() + om.clone()
             })
             .collect();
-        let k = moments.len() as f32;
-        let mean = moments
-            .iter()
-            .skip(1)
-            .fold(moments[0].clone(), |a, b| a + b.clone())
-            .div_scalar(k);
-        let var = moments
-            .iter()
-            .map(|mk| {
-                let d = mk.clone() - mean.clone();
-                d.clone() * d
-            })
-            .reduce(|a, b| a + b)
-            .map(|v| v.div_scalar(k))
-            .unwrap_or_else(|| mean.clone().mul_scalar(0.0));
+        let (mean, var) = members_mean_var(&moments);
         let miss = mean.clone() - self.desired.clone();
         let below = activation::relu(u.clone().neg());
         let above = activation::relu(u.sub_scalar(1.0));
