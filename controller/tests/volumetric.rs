@@ -46,7 +46,8 @@ fn a_3d_surrogate_learns_the_moment_vector_and_its_answers_are_proven_in_3d() {
     assert_eq!(fingers.len(), 5);
     assert_eq!(meta.schema.inputs.len(), 20);
     for (component, r2) in &meta.test_metrics.r2 {
-        // Measured 0.80 (x), 0.38 (y), 0.62 (z) with the default configuration.
+        // The committed ensemble's five members (default configuration, 600 epochs at most):
+        // x 0.84-0.85, y 0.40-0.52, z 0.71-0.75; the bound only says something was learned.
         assert!(*r2 > 0.2, "{component}: R2 {r2}");
     }
     let (_, samples) = read_dataset(&data_3d()).expect("reads");

@@ -147,18 +147,23 @@ pub fn run(a: Args) -> Result<()> {
         })?;
         eprintln!();
         for (name, m) in e.meta.members.iter().zip(&e.members) {
+            let t = &m.meta.test_metrics;
+            // A 2D surrogate's moment RMSE; a 3D one's R2 per component of the moment vector.
+            let fit = match t.rmse.get("moment") {
+                Some(rmse) => format!("moment RMSE {rmse:.4} N m/m"),
+                None => {
+                    t.r2.iter()
+                        .map(|(c, r2)| format!("{c} R2 {r2:.3}"))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                }
+            };
             eprintln!(
-                "{}/{name}: {} epochs, best {}, test loss {:.4}, moment RMSE {:.4} N m/m",
+                "{}/{name}: {} epochs, best {}, test loss {:.4}, {fit}",
                 a.out.display(),
                 m.meta.curve.len(),
                 m.meta.best_epoch,
-                m.meta.test_metrics.loss,
-                m.meta
-                    .test_metrics
-                    .rmse
-                    .get("moment")
-                    .copied()
-                    .unwrap_or(f64::NAN)
+                t.loss,
             );
         }
         return Ok(());

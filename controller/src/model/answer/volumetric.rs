@@ -1,10 +1,11 @@
 //! The 3D preshape question (thesis section 5.1 case 1 in 3D, issue 34 item 7): which joint
 //! angles of every finger give the cube a desired mean moment *vector* from a given palm pose.
 //! Answered as in 2D: a neural-adjoint search of the 3D forward surrogate (Ren, Padilla and
-//! Malof 2020) from many starts inside the training ranges, then the best candidates that
-//! start clear of the cube proven by 3D simulations; the answer is the proven one closest
-//! to the desired vector. Its miss is the relative norm of the difference and the angle
-//! between desired and achieved.
+//! Malof 2020) from many starts inside the training ranges among hands that start clear of the
+//! cube, the best candidates proven by 3D simulations, then a refinement by simulations in the
+//! three joint combinations that move the moment; the answer is the proven one closest to the
+//! desired vector. Its miss is the relative norm of the difference and the angle between
+//! desired and achieved.
 
 use super::search::SearchConfig;
 use crate::dataset::{label_3d, scene_3d_of, Sample};
@@ -211,6 +212,15 @@ impl Problem<'_> {
                 .is_some_and(|g| g > spec.contact_gap_m + margin)
         };
         clear(0.0, START_CLEARANCE) && clear(self.prove.min_contact_time_s, 0.0)
+    }
+
+    /// Whether the hand at `u` reaches the cube within the run by its kinematics (a hand
+    /// whose fingers pass beside the cube gives no moment to prove).
+    fn closes(&self, u: &[Real]) -> bool {
+        Scene3d::check(&self.spec_at(u))
+            .ok()
+            .and_then(|scene| scene.predicted_contact_time())
+            .is_some()
     }
 
     /// The last feasible point on the segment from a feasible `start` to `end`, by bisection.
@@ -470,11 +480,9 @@ impl Prove3dConfig {
     }
 }
 
-/// Searches and proves the answer to `q`: the best search candidates simulated, then the best
-/// of them refined by simulations, each step the damped least-norm step of the surrogate's
-/// Jacobian towards the desired moment from the simulated one (the Jacobian updated by
-/// Broyden's rule from each simulation, the step bounded by a trust radius that grows on
-/// success and shrinks on failure); the answer is the proof with the smallest miss.
+/// Searches and proves the answer to `q`: the best search candidates whose hands close onto the
+/// cube by their kinematics are simulated, then the best of those proofs is refined by
+/// simulations ([`refine`]); the answer is the proof with the smallest miss.
 pub fn answer_3d(
     ens: &Ensemble,
     fingers: &[Finger3dSpec],
@@ -500,7 +508,11 @@ pub fn answer_3d(
             .is_some_and(|m| m.relative_norm <= prove.tolerance)
     };
     let mut proofs: Vec<Proof3d> = Vec::new();
-    for c in candidates.iter().take(prove.proofs) {
+    for c in candidates
+        .iter()
+        .filter(|c| p.closes(&c.unit))
+        .take(prove.proofs)
+    {
         proofs.push(p.simulate(&c.unit.clone(), c.clone(), "search".into()));
         if proofs.last().is_some_and(on_target) {
             break;
