@@ -83,6 +83,7 @@ fn run_3d(a: Args) -> Result<()> {
         &a.model,
         &a.data,
         a.limit,
+        &a.only,
         a.truth_spacing,
         &model::SearchConfig::default(),
     )?;

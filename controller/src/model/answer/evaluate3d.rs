@@ -86,11 +86,13 @@ fn summary(misses: &[Option<Miss3d>]) -> Miss3dSummary {
 }
 
 /// Evaluates the 3D surrogate in `surrogate` on its held-out samples of `data` (the first
-/// `limit`), proving at the dataset's cell and, with `truth_spacing`, checking at that one.
+/// `limit`, then only those in `only` when it is not empty), proving at the dataset's cell
+/// and, with `truth_spacing`, checking at that one.
 pub fn evaluate_3d(
     surrogate: &Path,
     data: &Path,
     limit: Option<usize>,
+    only: &[usize],
     truth_spacing: Option<Real>,
     search: &SearchConfig,
 ) -> Result<Evaluation3d, ModelError> {
@@ -114,7 +116,11 @@ pub fn evaluate_3d(
     };
     let prove = Prove3dConfig::at(manifest.spacing, meta.duration_s, meta.min_contact_time_s);
     let mut rows = Vec::new();
-    for index in held_out.into_iter().take(limit.unwrap_or(usize::MAX)) {
+    let chosen = held_out
+        .into_iter()
+        .take(limit.unwrap_or(usize::MAX))
+        .filter(|k| only.is_empty() || only.contains(k));
+    for index in chosen {
         let Some(s) = samples.iter().find(|s| s.index == index) else {
             continue;
         };

@@ -544,7 +544,8 @@ const DIFFERENCE_STEP: Real = 0.05;
 /// The refinement of [`answer_3d`], appending its proofs. The surrogate's Jacobian chooses
 /// three directions (its rows, orthonormalised: the joints' combinations that move the moment
 /// at all); three simulations a small step along each measure the simulator's own 3x3
-/// Jacobian there; then Newton steps in that subspace, each simulated, the Jacobian updated by
+/// Jacobian there (the surrogate's column where no such step keeps the hand clear of the cube
+/// or its run is not usable); then Newton steps in that subspace, each simulated, the Jacobian updated by
 /// Broyden's rule from each, the step bounded by a trust radius that grows on success and
 /// shrinks on failure.
 fn refine(p: &Problem, proofs: &mut Vec<Proof3d>, on_target: impl Fn(&Proof3d) -> bool) {
@@ -560,10 +561,16 @@ fn refine(p: &Problem, proofs: &mut Vec<Proof3d>, on_target: impl Fn(&Proof3d) -
     let mut miss = proofs[start]
         .miss
         .map_or(Real::INFINITY, |m| m.relative_norm);
-    let directions = orthonormal_rows(&p.jacobian(&x));
+    let surrogate = p.jacobian(&x);
+    let directions = orthonormal_rows(&surrogate);
     if directions.len() < 3 {
         return;
     }
+    // The surrogate's derivative along a direction: the column used where the simulator's
+    // cannot be measured.
+    let along = |v: &[Real]| -> [Real; 3] {
+        std::array::from_fn(|j| (0..v.len()).map(|i| surrogate[i][j] * v[i]).sum())
+    };
     let budget = p.prove.refine_simulations;
     let mut used = 0;
     let candidate_at = |u: &[Real]| Candidate3d {
@@ -597,19 +604,21 @@ fn refine(p: &Problem, proofs: &mut Vec<Proof3d>, on_target: impl Fn(&Proof3d) -
             }
             h *= 0.5;
         }
+        // No step keeps the hand clear of the cube along this direction: the surrogate's
+        // column stands in (the Newton steps' runs then correct it by Broyden's update).
         let Some((point, signed_step)) = found else {
-            return;
+            let column = along(v);
+            (0..3).for_each(|j| a[j][k] = column[j]);
+            continue;
         };
         used += 1;
         let proof = p.simulate(&point, candidate_at(&point), format!("refine {used}"));
         let done = on_target(&proof);
-        let Some(mk) = moment(&proof).filter(|_| proof.sample.usable) else {
-            proofs.push(proof);
-            return;
+        let column = match moment(&proof).filter(|_| proof.sample.usable) {
+            Some(mk) => std::array::from_fn(|j| (mk[j] - m[j]) / signed_step),
+            None => along(v),
         };
-        for j in 0..3 {
-            a[j][k] = (mk[j] - m[j]) / signed_step;
-        }
+        (0..3).for_each(|j| a[j][k] = column[j]);
         proofs.push(proof);
         if done {
             return;
