@@ -53,7 +53,6 @@ pub struct Candidate3d {
 pub struct Proof3d {
     /// `search` or `refine N` (the refinement's N-th simulation).
     pub source: String,
-    pub unit: Vec<Real>,
     pub candidate: Candidate3d,
     pub sample: Sample,
     pub miss: Option<Miss3d>,
@@ -289,9 +288,9 @@ impl Problem<'_> {
             .collect()
     }
 
-    /// Simulates unit-cube point `u`.
-    fn simulate(&self, u: &[Real], candidate: Candidate3d, source: String) -> Proof3d {
-        let spec = self.spec_at(u);
+    /// Simulates a candidate at its unit-cube point.
+    fn simulate(&self, candidate: Candidate3d, source: String) -> Proof3d {
+        let spec = self.spec_at(&candidate.unit);
         let t = Instant::now();
         let outcome = Scene3d::check(&spec)
             .map_err(sim::SimError::Scene)
@@ -304,7 +303,6 @@ impl Problem<'_> {
             .and_then(|r| Miss3d::of(r.mean_moment, self.q.desired));
         Proof3d {
             source,
-            unit: u.to_vec(),
             candidate,
             sample,
             miss,
@@ -513,7 +511,7 @@ pub fn answer_3d(
         .filter(|c| p.closes(&c.unit))
         .take(prove.proofs)
     {
-        proofs.push(p.simulate(&c.unit.clone(), c.clone(), "search".into()));
+        proofs.push(p.simulate(c.clone(), "search".into()));
         if proofs.last().is_some_and(on_target) {
             break;
         }
@@ -557,7 +555,7 @@ fn refine(p: &Problem, proofs: &mut Vec<Proof3d>, on_target: impl Fn(&Proof3d) -
     let Some(mut m) = moment(&proofs[start]) else {
         return;
     };
-    let mut x = proofs[start].unit.clone();
+    let mut x = proofs[start].candidate.unit.clone();
     let mut miss = proofs[start]
         .miss
         .map_or(Real::INFINITY, |m| m.relative_norm);
@@ -612,7 +610,7 @@ fn refine(p: &Problem, proofs: &mut Vec<Proof3d>, on_target: impl Fn(&Proof3d) -
             continue;
         };
         used += 1;
-        let proof = p.simulate(&point, candidate_at(&point), format!("refine {used}"));
+        let proof = p.simulate(candidate_at(&point), format!("refine {used}"));
         let done = on_target(&proof);
         let column = match moment(&proof).filter(|_| proof.sample.usable) {
             Some(mk) => std::array::from_fn(|j| (mk[j] - m[j]) / signed_step),
@@ -628,7 +626,7 @@ fn refine(p: &Problem, proofs: &mut Vec<Proof3d>, on_target: impl Fn(&Proof3d) -
     if let Some(b) = best(proofs) {
         if let (Some(mb), Some(mi)) = (moment(&proofs[b]), proofs[b].miss) {
             if mi.relative_norm < miss {
-                (x, m, miss) = (proofs[b].unit.clone(), mb, mi.relative_norm);
+                (x, m, miss) = (proofs[b].candidate.unit.clone(), mb, mi.relative_norm);
             }
         }
     }
@@ -655,7 +653,7 @@ fn refine(p: &Problem, proofs: &mut Vec<Proof3d>, on_target: impl Fn(&Proof3d) -
             return;
         }
         used += 1;
-        let proof = p.simulate(&next, candidate_at(&next), format!("refine {used}"));
+        let proof = p.simulate(candidate_at(&next), format!("refine {used}"));
         let done = on_target(&proof);
         match (moment(&proof), proof.miss) {
             (Some(m_new), Some(new_miss)) => {
