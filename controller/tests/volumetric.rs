@@ -31,7 +31,9 @@ fn surrogate_config() -> TrainConfig {
 /// Trained on the committed samples, the 3D surrogate explains a share of every component's
 /// variance on its held-out rows (a constant explains none), and a held-out target's answer
 /// is proven in 3D: every proof's hand is the question's palm over the question's cube, it
-/// starts clear of the cube, its miss is its own run's, and the chosen proof is the closest.
+/// starts clear of the cube, its miss is its own run's; proven at a finer cell, the finer
+/// runs start from the coarse refinement's best hand and the chosen proof is the closest of
+/// them; a "finer" cell that is not is refused naming the setting.
 #[test]
 fn a_3d_surrogate_learns_the_moment_vector_and_its_answers_are_proven_in_3d() {
     let t = tempfile::tempdir().expect("tmp");
@@ -66,12 +68,23 @@ fn a_3d_surrogate_learns_the_moment_vector_and_its_answers_are_proven_in_3d() {
         steps: 40,
         ..SearchConfig::default()
     };
+    // Proven at a finer cell than the search's: the refinement goes on there.
     let prove = Prove3dConfig {
         proofs: 1,
         refine_simulations: 4,
+        finer_simulations: 2,
         ..Prove3dConfig::at(0.01, meta.duration_s, meta.min_contact_time_s)
+    }
+    .proven_at(0.0075);
+    let coarse = Prove3dConfig {
+        finer_spacing: Some(0.01),
+        ..prove
     };
+    let e = answer_3d(&ens, &fingers, &q, &search, &coarse).expect_err("not finer");
+    assert!(e.to_string().contains("finer_spacing"), "{e}");
     let a = answer_3d(&ens, &fingers, &q, &search, &prove).expect("answers");
+    assert_eq!(a.proof_spacing, 0.0075);
+    assert!(!a.stop_reason.is_empty());
     assert!(!a.proofs.is_empty(), "nothing was proven");
     for p in &a.proofs {
         let spec = p.sample.scene_3d.as_ref().expect("scene");
@@ -88,11 +101,33 @@ fn a_3d_surrogate_learns_the_moment_vector_and_its_answers_are_proven_in_3d() {
             .and_then(|r| Miss3d::of(r.mean_moment, q.desired));
         assert_eq!(p.miss, own);
     }
+    let spacing = |p: &model::Proof3d| p.sample.scene_3d.as_ref().expect("scene").fluid.spacing;
+    // The first run at the finer cell is the coarse refinement's best hand; the answer is the
+    // closest of the finer runs.
+    let coarse_best = a
+        .proofs
+        .iter()
+        .filter(|p| spacing(p) == 0.01 && p.miss.is_some())
+        .min_by(|x, y| {
+            let m = |p: &model::Proof3d| p.miss.expect("usable").relative_norm;
+            m(x).total_cmp(&m(y))
+        })
+        .expect("a usable coarse proof");
+    let first_finer = a
+        .proofs
+        .iter()
+        .find(|p| spacing(p) == 0.0075)
+        .expect("a run at the finer cell");
+    assert_eq!(first_finer.source, "finer 1");
+    assert_eq!(first_finer.candidate.unit, coarse_best.candidate.unit);
+    assert!(a.proofs.iter().filter(|p| spacing(p) == 0.0075).count() <= 2);
     let chosen = a.answer().expect("an answer");
+    assert_eq!(spacing(chosen), 0.0075);
     let m = chosen.miss.expect("a usable proof").relative_norm;
     assert!(a
         .proofs
         .iter()
+        .filter(|p| spacing(p) == 0.0075)
         .all(|p| p.miss.is_none_or(|x| x.relative_norm >= m)));
     // The saved ensemble reloads to the same predictions.
     let again = Ensemble::load(&dir).expect("reloads");

@@ -798,6 +798,175 @@ async fn a_3d_scene_is_simulated_and_answered_with_the_3d_result() {
     assert_eq!(s, StatusCode::GATEWAY_TIMEOUT, "{v}");
 }
 
+/// A held-out sample of the committed 3D preshape dataset, as a 3D question: its moment vector,
+/// its cube, its palm.
+fn preshape_3d_request() -> Value {
+    let data = repo().join("datasets/preshape3d-five-finger-fast-1800");
+    let (_, samples) = controller::dataset::read_dataset(&data).expect("reads");
+    let ens = controller::model::Ensemble::load(&repo().join("models/preshape3d-surrogate"))
+        .expect("loads");
+    let held_out = ens.members[0].meta.split.test[0];
+    let sample = samples
+        .iter()
+        .find(|s| s.index == held_out)
+        .expect("held out");
+    let scene = sample.scene_3d.as_ref().expect("3D");
+    json!({
+        "dimension": 3,
+        "desired": { "moment": sample.result_3d.as_ref().expect("ran").mean_moment },
+        "object": scene.object,
+        "palm": scene.hand.as_ref().expect("hand").palm,
+    })
+}
+
+/// A 3D preshape question (since 0.4.11) is answered by the 3D surrogate and proven by a 3D
+/// run: every finger named, the proof's miss its own run's against the desired vector, the
+/// chosen proof the closest at the proof's cell, and the scene of record, posted to
+/// `/v1/simulate`, reproduces the proven moment to the last digit. Proven at the dataset's
+/// 1 cm with a loose tolerance, so that the suite can afford it.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_3d_preshape_question_is_answered_and_proven_in_3d() {
+    let t = tempfile::tempdir().expect("tmp");
+    let app = service::router(AppState::open(config(t.path())).expect("opens"));
+    let mut body = preshape_3d_request();
+    body["proof_spacing"] = json!(0.01);
+    body["refine_tolerance"] = json!(0.3);
+    let (s, _, v) = call(&app, "POST", "/v1/preshape", Some(&body.to_string()), None).await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    assert_eq!(v["dimension"], 3);
+    let names: Vec<&str> = v["fingers"]
+        .as_array()
+        .expect("fingers")
+        .iter()
+        .map(|f| f["name"].as_str().expect("name"))
+        .collect();
+    assert_eq!(names, ["index", "middle", "ring", "little", "thumb"]);
+    let val = &v["validation"];
+    assert_eq!(val["spacing"].as_f64(), Some(0.01), "{val}");
+    assert_eq!(val["method"], "grid");
+    assert!(val["preset_error"]["mean_moment_rel_error"]
+        .as_f64()
+        .is_some());
+    let moment: Vec<f64> = serde_json::from_value(val["mean_moment"].clone()).expect("vector");
+    let desired: Vec<f64> = serde_json::from_value(body["desired"]["moment"].clone()).expect("d");
+    let miss = controller::model::Miss3d::of(
+        [moment[0], moment[1], moment[2]],
+        [desired[0], desired[1], desired[2]],
+    )
+    .expect("defined");
+    assert_eq!(
+        val["miss"]["relative_norm"].as_f64(),
+        Some(miss.relative_norm)
+    );
+    let search = &v["search"];
+    let proofs = search["proofs"].as_array().expect("proofs");
+    let chosen = search["chosen"].as_u64().expect("chosen") as usize;
+    assert_eq!(proofs[chosen]["mean_moment"], val["mean_moment"]);
+    assert!(proofs
+        .iter()
+        .filter_map(|p| p["miss"]["relative_norm"].as_f64())
+        .all(|m| m >= miss.relative_norm));
+    assert_eq!(
+        search["simulator_calls"].as_u64(),
+        Some(proofs.len() as u64)
+    );
+    // The scene of record reproduces the proven moment.
+    let (s, _, r) = call(
+        &app,
+        "POST",
+        "/v1/simulate",
+        Some(&val["scene"].to_string()),
+        None,
+    )
+    .await;
+    assert_eq!(s, StatusCode::OK, "{r}");
+    assert_eq!(r["mean_moment"], val["mean_moment"]);
+}
+
+/// Bad 3D questions get a 422 naming the field, before any model or simulation runs.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn bad_3d_questions_get_problems_naming_the_field() {
+    let t = tempfile::tempdir().expect("tmp");
+    let app = service::router(AppState::open(config(t.path())).expect("opens"));
+    let good = preshape_3d_request();
+    let with = |f: &dyn Fn(&mut Value)| {
+        let mut v = good.clone();
+        f(&mut v);
+        v.to_string()
+    };
+    let cases: Vec<(&str, String, &str)> = vec![
+        (
+            "a moment of two components",
+            with(&|v| v["desired"]["moment"] = json!([1e-4, 2e-4])),
+            "desired.moment",
+        ),
+        (
+            "a zero moment",
+            with(&|v| v["desired"]["moment"] = json!([0.0, 0.0, 0.0])),
+            "desired.moment",
+        ),
+        (
+            "a moment of 10 N m",
+            with(&|v| v["desired"]["moment"] = json!([10.0, 0.0, 0.0])),
+            "desired.moment",
+        ),
+        (
+            "a sphere",
+            with(&|v| {
+                v["object"] = json!({ "shape": "sphere", "radius": 0.1, "center": [0.3, 0.2, 0.3] })
+            }),
+            "object.shape",
+        ),
+        (
+            "a box that is not a cube",
+            with(&|v| v["object"]["size"] = json!([0.2, 0.1, 0.2])),
+            "object.size",
+        ),
+        (
+            "a free cube",
+            with(&|v| {
+                v["object"]["motion"] = json!("free");
+                v["object"]["density"] = json!(1200.0);
+            }),
+            "object.motion",
+        ),
+        (
+            "a wrist outside the tank",
+            with(&|v| v["palm"]["position"][1] = json!(0.9)),
+            "palm.position[1]",
+        ),
+        (
+            "a proof cell the study did not run",
+            with(&|v| v["proof_spacing"] = json!(0.003)),
+            "proof_spacing",
+        ),
+        (
+            "a proof cell coarser than the search's",
+            with(&|v| v["proof_spacing"] = json!(0.02)),
+            "proof_spacing",
+        ),
+        (
+            "a tolerance of 90%",
+            with(&|v| v["refine_tolerance"] = json!(0.9)),
+            "refine_tolerance",
+        ),
+        (
+            "an unknown field",
+            with(&|v| v["mode"] = json!("mlp")),
+            "mode",
+        ),
+    ];
+    for (what, body, field) in cases {
+        let (s, _, v) = call(&app, "POST", "/v1/preshape", Some(&body), None).await;
+        assert_eq!(s.as_u16(), 422, "{what}: {v}");
+        assert!(
+            v["field"].as_str().is_some_and(|f| f.starts_with(field)),
+            "{what}: field {} (wanted {field}): {v}",
+            v["field"]
+        );
+    }
+}
+
 /// A request that outlives its time limit is stopped between two steps and answered 504.
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_slow_simulation_is_stopped_at_the_request_time_limit() {

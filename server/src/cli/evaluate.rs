@@ -77,13 +77,16 @@ fn parse_mode(s: &str) -> Result<Mode, String> {
 }
 
 /// A 3D dataset (since 0.4.10): `--model` is the 3D surrogate ensemble, the answers are
-/// searched and proven in 3D, `--truth-spacing` checks them at a finer cell.
+/// searched and proven in 3D, `--correct-spacing` proves them at a finer cell (the
+/// refinement continued there from the dataset's cell's Jacobian), `--truth-spacing` checks
+/// them at a cell finer than the proof's.
 fn run_3d(a: Args) -> Result<()> {
     let e = model::evaluate_3d(
         &a.model,
         &a.data,
         a.limit,
         &a.only,
+        a.correct_spacing,
         a.truth_spacing,
         &model::SearchConfig::default(),
     )?;
@@ -96,6 +99,7 @@ fn run_3d(a: Args) -> Result<()> {
     }
     let brief = serde_json::json!({
         "targets": e.targets,
+        "search_spacing": e.search_spacing,
         "proof_spacing": e.proof_spacing,
         "proof": e.proof,
         "truth_spacing": e.truth_spacing,

@@ -25,6 +25,10 @@ pub struct Args {
     /// Time limit of one request (s).
     #[arg(long, default_value_t = 120)]
     request_timeout_s: u64,
+    /// Time limit of one 3D question (s; since 0.4.11): a 3D answer searches at the
+    /// surrogate's 1 cm and is proven at 5 mm, 2-6 minutes on 2 cores.
+    #[arg(long, default_value_t = 900)]
+    request_timeout_3d_s: u64,
 }
 
 pub fn run(a: Args) -> Result<()> {
@@ -34,6 +38,7 @@ pub fn run(a: Args) -> Result<()> {
     config.workers = a.workers;
     config.queue = a.queue;
     config.request_timeout = std::time::Duration::from_secs(a.request_timeout_s.max(1));
+    config.request_timeout_3d = std::time::Duration::from_secs(a.request_timeout_3d_s.max(1));
     let rt = tokio::runtime::Builder::new_multi_thread()
         .enable_all()
         .build()?;

@@ -16,6 +16,7 @@ mod page;
 mod pool;
 mod problem;
 mod recommend;
+mod recommend3d;
 mod registry;
 mod simulate;
 mod views;
@@ -53,6 +54,8 @@ pub struct Config {
     pub workers: usize,
     pub queue: usize,
     pub request_timeout: Duration,
+    /// Time limit of one 3D question (since 0.4.11): its search, refinement and proofs.
+    pub request_timeout_3d: Duration,
     pub max_body_bytes: usize,
     /// Committed default checkpoints, copied into the data directory at the first start.
     pub default_models: Option<PathBuf>,
@@ -72,6 +75,7 @@ impl Config {
             workers: 2,
             queue: 8,
             request_timeout: Duration::from_secs(120),
+            request_timeout_3d: Duration::from_secs(900),
             max_body_bytes: 1 << 20,
             default_models: Some(repo.join("models")),
             committed_datasets: Some(repo.join("datasets")),

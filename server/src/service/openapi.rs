@@ -7,7 +7,7 @@
 
 use super::job_types::JobRequest;
 use super::problem::Problem;
-use super::recommend::{ApproachAnswer, ApproachRequest, PreshapeAnswer, PreshapeRequest};
+use super::recommend::{ApproachAnswer, ApproachRequest, PreshapeBody, PreshapeResponse};
 use super::simulate::Picture;
 use super::views;
 use axum::Json;
@@ -89,7 +89,7 @@ impl Document {
         let unauthorised = self.problem("missing or wrong bearer token");
         let no_job = self.problem("no such job");
         let proven = "a proven recommendation: its re-simulation ran to a stable result";
-        let r = json!({ "200": self.ok::<PreshapeAnswer>(proven), "422": self.unproven() });
+        let r = json!({ "200": self.ok::<PreshapeResponse>("a proven recommendation: its re-simulation ran to a stable result (a 2D question's answer, or a 3D one's with dimension 3)"), "422": self.unproven() });
         let preshape_r = self.with_problems(r);
         let r = json!({ "200": self.ok::<ApproachAnswer>(proven), "422": self.unproven() });
         let approach_r = self.with_problems(r);
@@ -103,8 +103,8 @@ impl Document {
         let create_job_r = self.with_problems(r);
         json!({
             "/v1/preshape": { "post": { "operationId": "preshape",
-                "summary": "Joint angles that give the desired moment from a palm pose, re-simulated",
-                "requestBody": self.body::<PreshapeRequest>(),
+                "summary": "Joint angles that give the desired moment (2D) or moment vector (3D, dimension 3) from a palm pose, re-simulated",
+                "requestBody": self.body::<PreshapeBody>(),
                 "responses": preshape_r } },
             "/v1/approach": { "post": { "operationId": "approach",
                 "summary": "Palm position, approach angle and aperture for a preshape, re-simulated",

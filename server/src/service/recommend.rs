@@ -696,10 +696,34 @@ fn trained_hand(state: &AppState, map: MapKind) -> Result<HandSpec, Problem> {
         })
 }
 
+/// `POST /v1/preshape`'s answer: a 2D question's, or (since 0.4.11) a 3D one's.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(untagged)]
+pub enum PreshapeResponse {
+    Planar(PreshapeAnswer),
+    Volumetric(super::recommend3d::PreshapeAnswer3d),
+}
+
+/// `POST /v1/preshape`'s body: a 2D question, or (since 0.4.11) a 3D one (`"dimension": 3`).
+/// The OpenAPI document's schema only: the handler tells them apart by `dimension` and parses
+/// each as its own type, so that an error names the field of the question that was meant.
+#[derive(JsonSchema)]
+#[schemars(untagged)]
+#[allow(dead_code)]
+pub enum PreshapeBody {
+    Planar(PreshapeRequest),
+    Volumetric(super::recommend3d::PreshapeRequest3d),
+}
+
 pub async fn preshape(
     State(state): State<AppState>,
-    ApiJson(req): ApiJson<PreshapeRequest>,
-) -> Result<Json<PreshapeAnswer>, Problem> {
+    ApiJson(body): ApiJson<serde_json::Value>,
+) -> Result<Json<PreshapeResponse>, Problem> {
+    if body.get("dimension").and_then(serde_json::Value::as_u64) == Some(3) {
+        let answer = super::recommend3d::preshape_3d(&state, body).await?;
+        return Ok(Json(PreshapeResponse::Volumetric(answer)));
+    }
+    let req: PreshapeRequest = super::problem::parse_value(body)?;
     check_desired(&req.desired)?;
     check_object(&req.object)?;
     check_reachable(&req.object, &req.desired)?;
@@ -720,14 +744,14 @@ pub async fn preshape(
         correct_spacing: req.correct_spacing,
     };
     let p = recommend(&state, query, hand, asked).await?;
-    Ok(Json(PreshapeAnswer {
+    Ok(Json(PreshapeResponse::Planar(PreshapeAnswer {
         joints_deg: p.answer.hand.joints_deg,
         extrapolation: !p.extrapolated.is_empty(),
         extrapolated: p.extrapolated,
         validation: p.validation,
         model: p.model,
         search: p.search,
-    }))
+    })))
 }
 
 pub async fn approach(

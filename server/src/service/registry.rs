@@ -27,6 +27,9 @@ pub struct Registry {
     /// Every forward surrogate ensemble found, for candidate search; a model uses the one
     /// trained on its own samples.
     surrogates: RwLock<Vec<Arc<Ensemble>>>,
+    /// Every 3D forward surrogate found (its members name 3D fingers), with its directory's
+    /// name: the 3D questions' model (since 0.4.11).
+    surrogates_3d: RwLock<Vec<(String, Arc<Ensemble>)>>,
     /// Every tandem inverse found, for the `tandem` mode; likewise paired by samples.
     tandems: RwLock<Vec<Arc<Tandem>>>,
 }
@@ -75,6 +78,7 @@ impl Registry {
             dir,
             active: RwLock::new(BTreeMap::new()),
             surrogates: RwLock::new(Vec::new()),
+            surrogates_3d: RwLock::new(Vec::new()),
             tandems: RwLock::new(Vec::new()),
         }
     }
@@ -125,6 +129,11 @@ impl Registry {
         for e in entries.flatten() {
             if e.path().join(ENSEMBLE_FILE).exists() {
                 match Ensemble::load(&e.path()) {
+                    Ok(ens) if ens.members[0].meta.fingers_3d.is_some() => self
+                        .surrogates_3d
+                        .write()
+                        .unwrap_or_else(|p| p.into_inner())
+                        .push((e.file_name().to_string_lossy().into_owned(), Arc::new(ens))),
                     Ok(ens) => self
                         .surrogates
                         .write()
@@ -226,6 +235,17 @@ impl Registry {
                         .iter()
                         .all(|m| m.meta.dataset.samples_sha256 == meta.dataset.samples_sha256)
             })
+            .cloned()
+    }
+
+    /// The 3D surrogate of `map`, with its name: the first found in name order.
+    pub fn surrogate_3d(&self, map: MapKind) -> Option<(String, Arc<Ensemble>)> {
+        self.surrogates_3d
+            .read()
+            .unwrap_or_else(|p| p.into_inner())
+            .iter()
+            .filter(|(_, e)| e.meta.map == map)
+            .min_by(|a, b| a.0.cmp(&b.0))
             .cloned()
     }
 

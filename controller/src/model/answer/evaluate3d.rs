@@ -33,6 +33,9 @@ pub struct Eval3dRow {
     /// Each proof's source, relative miss (`None`: not a usable run) and why a run is not
     /// usable, in order.
     pub path: Vec<(String, Option<Real>, Option<String>)>,
+    /// Why the answer's last refinement stopped.
+    #[serde(default)]
+    pub stop_reason: String,
     pub wall_time_s: f64,
 }
 
@@ -54,6 +57,10 @@ pub struct Evaluation3d {
     pub surrogate: String,
     pub data: String,
     pub targets: usize,
+    /// The cell of the search and the first refinement (the dataset's).
+    #[serde(default)]
+    pub search_spacing: Real,
+    /// The cell of the runs that answer (the search's, or `--correct-spacing`).
     pub proof_spacing: Real,
     pub truth_spacing: Option<Real>,
     pub proof: Miss3dSummary,
@@ -86,13 +93,15 @@ fn summary(misses: &[Option<Miss3d>]) -> Miss3dSummary {
 }
 
 /// Evaluates the 3D surrogate in `surrogate` on its held-out samples of `data` (the first
-/// `limit`, then only those in `only` when it is not empty), proving at the dataset's cell
-/// and, with `truth_spacing`, checking at that one.
+/// `limit`, then only those in `only` when it is not empty), searching at the dataset's cell,
+/// proving there or, with `proof_spacing`, at that finer one, and, with `truth_spacing`,
+/// checking at a cell finer than the proof's.
 pub fn evaluate_3d(
     surrogate: &Path,
     data: &Path,
     limit: Option<usize>,
     only: &[usize],
+    proof_spacing: Option<Real>,
     truth_spacing: Option<Real>,
     search: &SearchConfig,
 ) -> Result<Evaluation3d, ModelError> {
@@ -114,7 +123,21 @@ pub fn evaluate_3d(
             .map(|s| s.index)
             .collect()
     };
-    let prove = Prove3dConfig::at(manifest.spacing, meta.duration_s, meta.min_contact_time_s);
+    let mut prove = Prove3dConfig::at(manifest.spacing, meta.duration_s, meta.min_contact_time_s);
+    if let Some(h) = proof_spacing {
+        prove = prove.proven_at(h);
+    }
+    if let Some(h) = truth_spacing {
+        if !(h.is_finite() && h > 0.0 && h < prove.proof_spacing()) {
+            return Err(ModelError::invalid(
+                "truth_spacing",
+                &format!(
+                    "must be finer than the proof's cell {} m, got {h}",
+                    prove.proof_spacing()
+                ),
+            ));
+        }
+    }
     let mut rows = Vec::new();
     let chosen = held_out
         .into_iter()
@@ -173,6 +196,7 @@ pub fn evaluate_3d(
                     )
                 })
                 .collect(),
+            stop_reason: a.stop_reason.clone(),
             wall_time_s,
         });
     }
@@ -183,7 +207,8 @@ pub fn evaluate_3d(
         surrogate: surrogate.display().to_string(),
         data: data.display().to_string(),
         targets: rows.len(),
-        proof_spacing: manifest.spacing,
+        search_spacing: manifest.spacing,
+        proof_spacing: prove.proof_spacing(),
         truth_spacing,
         proof,
         truth,

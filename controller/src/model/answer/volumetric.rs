@@ -56,11 +56,14 @@ pub struct Proof3d {
     pub candidate: Candidate3d,
     pub sample: Sample,
     pub miss: Option<Miss3d>,
+    /// Whether the run was stopped before its end (a service's deadline).
+    #[serde(default)]
+    pub stopped: bool,
     pub wall_time_s: f64,
 }
 
 /// How far a moment vector lies from the desired one.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct Miss3d {
     /// `|achieved - desired| / |desired|`.
     pub relative_norm: Real,
@@ -89,8 +92,15 @@ impl Miss3d {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Answer3d {
     pub proofs: Vec<Proof3d>,
-    /// Index into `proofs` of the answer: the usable run with the smallest relative miss.
+    /// Index into `proofs` of the answer: the usable run at `proof_spacing` with the smallest
+    /// relative miss.
     pub chosen: Option<usize>,
+    /// The cell of the runs that answer (the search's, or the finer one that proves).
+    #[serde(default)]
+    pub proof_spacing: Real,
+    /// Why the last refinement stopped.
+    #[serde(default)]
+    pub stop_reason: String,
     pub candidates_searched: usize,
     pub search_wall_time_s: f64,
     pub wall_time_s: f64,
@@ -151,6 +161,27 @@ fn inputs_of(ens: &Ensemble, q: &Query3d) -> Result<(Vec<Real>, Free3d), ModelEr
     Ok((fixed, free))
 }
 
+/// The question's given inputs (the cube's and the palm's columns) outside the surrogate's
+/// training ranges, by column name: an answer there is the surrogate's extrapolation, which
+/// the proof then tests.
+pub fn extrapolated_3d(ens: &Ensemble, q: &Query3d) -> Result<Vec<String>, ModelError> {
+    let (fixed, free) = inputs_of(ens, q)?;
+    let ranges = &ens.members[0].meta.input_ranges;
+    Ok(ens
+        .schema()
+        .inputs
+        .iter()
+        .zip(&fixed)
+        .filter(|(c, _)| !free.names.contains(&c.name))
+        .filter(|(c, v)| {
+            ranges
+                .get(&c.name)
+                .is_some_and(|[lo, hi]| **v < *lo || **v > *hi)
+        })
+        .map(|(c, _)| c.name.clone())
+        .collect())
+}
+
 /// The fingers at the searched joints: `fingers` in order, each joint column by its name.
 fn fingers_at(fingers: &[Finger3dSpec], free: &Free3d, values: &[Real]) -> Vec<Finger3dSpec> {
     let get = |name: String| {
@@ -180,22 +211,44 @@ struct Problem<'a> {
     fixed: Vec<Real>,
     free: Free3d,
     prove: &'a Prove3dConfig,
+    /// Asked before every step of every run: a reason stops the run (a service's deadline).
+    stop: &'a (dyn Fn() -> Option<String> + Sync),
 }
 
 /// How far beyond the contact gap a candidate's hand must start (m).
 const START_CLEARANCE: Real = 1e-3;
 
 impl Problem<'_> {
-    /// The scene of unit-cube point `u`.
+    /// The scene of unit-cube point `u` at the search's cell.
     fn spec_at(&self, u: &[Real]) -> Scene3dSpec {
+        self.spec_at_cell(u, self.prove.spacing)
+    }
+
+    /// The scene of unit-cube point `u` at cell `spacing`.
+    fn spec_at_cell(&self, u: &[Real], spacing: Real) -> Scene3dSpec {
         let joints = fingers_at(self.fingers, &self.free, &self.free.values(u));
         scene_3d_of(
             self.q.object.clone(),
             self.q.palm.clone(),
             joints,
-            self.prove.spacing,
+            spacing,
             self.prove.duration_s,
         )
+    }
+
+    /// The candidate at unit-cube point `u` (found by a refinement, not the search: no
+    /// objective).
+    fn candidate_at(&self, u: &[Real]) -> Candidate3d {
+        Candidate3d {
+            unit: u.to_vec(),
+            joints_deg: fingers_at(self.fingers, &self.free, &self.free.values(u))
+                .iter()
+                .map(|f| f.joints_deg)
+                .collect(),
+            predicted: self.predict(&[u.to_vec()])[0],
+            predicted_std: [0.0; 3],
+            objective: Real::NAN,
+        }
     }
 
     /// Whether the hand at `u` checks, starts clear of the cube and has not reached the contact
@@ -288,13 +341,14 @@ impl Problem<'_> {
             .collect()
     }
 
-    /// Simulates a candidate at its unit-cube point.
-    fn simulate(&self, candidate: Candidate3d, source: String) -> Proof3d {
-        let spec = self.spec_at(&candidate.unit);
+    /// Simulates a candidate at its unit-cube point, at cell `spacing`.
+    fn simulate(&self, candidate: Candidate3d, source: String, spacing: Real) -> Proof3d {
+        let spec = self.spec_at_cell(&candidate.unit, spacing);
         let t = Instant::now();
         let outcome = Scene3d::check(&spec)
             .map_err(sim::SimError::Scene)
-            .and_then(|scene| sim::simulate_3d(&scene));
+            .and_then(|scene| sim::simulate_3d_until(&scene, self.stop).map(|(r, _)| r));
+        let stopped = matches!(outcome, Err(sim::SimError::Stopped { .. }));
         let sample = label_3d(0, spec, outcome, self.prove.min_contact_time_s);
         let miss = sample
             .result_3d
@@ -306,6 +360,7 @@ impl Problem<'_> {
             candidate,
             sample,
             miss,
+            stopped,
             wall_time_s: t.elapsed().as_secs_f64(),
         }
     }
@@ -329,6 +384,7 @@ pub fn search_3d(
         fixed,
         free,
         prove,
+        stop: &|| None,
     };
     search_problem(&problem, cfg)
 }
@@ -452,6 +508,7 @@ fn descend(
 /// How an answer is proven: at which cell, with which run length, how many simulations.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Prove3dConfig {
+    /// The search's and the first refinement's cell (the surrogate's dataset's).
     pub spacing: Real,
     pub duration_s: Real,
     pub min_contact_time_s: Real,
@@ -461,11 +518,23 @@ pub struct Prove3dConfig {
     pub refine_simulations: usize,
     /// A proof within this relative miss ends the answer.
     pub tolerance: Real,
+    /// A finer cell that proves the answer (`None`: the answer is proven at `spacing`): the
+    /// refinement's answer is run there, then Newton steps there start from the Jacobian the
+    /// first refinement measured ([`refine_finer`]).
+    #[serde(default)]
+    pub finer_spacing: Option<Real>,
+    /// Most runs at `finer_spacing`.
+    #[serde(default = "default_finer_simulations")]
+    pub finer_simulations: usize,
+}
+
+fn default_finer_simulations() -> usize {
+    4
 }
 
 impl Prove3dConfig {
     /// At a dataset's cell and run length: two search candidates, up to eight refinement
-    /// simulations (three measure the Jacobian), 2% tolerance.
+    /// simulations (three measure the Jacobian), 2% tolerance, no finer cell.
     pub fn at(spacing: Real, duration_s: Real, min_contact_time_s: Real) -> Self {
         Prove3dConfig {
             spacing,
@@ -474,13 +543,29 @@ impl Prove3dConfig {
             proofs: 2,
             refine_simulations: 8,
             tolerance: 0.02,
+            finer_spacing: None,
+            finer_simulations: default_finer_simulations(),
         }
+    }
+
+    /// The same, proven at the finer cell `spacing`.
+    pub fn proven_at(self, spacing: Real) -> Self {
+        Prove3dConfig {
+            finer_spacing: Some(spacing),
+            ..self
+        }
+    }
+
+    /// The cell whose runs answer.
+    pub fn proof_spacing(&self) -> Real {
+        self.finer_spacing.unwrap_or(self.spacing)
     }
 }
 
 /// Searches and proves the answer to `q`: the best search candidates whose hands close onto the
 /// cube by their kinematics are simulated, then the best of those proofs is refined by
-/// simulations ([`refine`]); the answer is the proof with the smallest miss.
+/// simulations ([`refine`]), and, with a finer cell, refined again there ([`refine_finer`]);
+/// the answer is the proof at the proving cell with the smallest miss.
 pub fn answer_3d(
     ens: &Ensemble,
     fingers: &[Finger3dSpec],
@@ -488,7 +573,31 @@ pub fn answer_3d(
     search: &SearchConfig,
     prove: &Prove3dConfig,
 ) -> Result<Answer3d, ModelError> {
+    answer_3d_until(ens, fingers, q, search, prove, &|| None)
+}
+
+/// [`answer_3d`] with every run asking `stop` before each step: a reason stops that run (its
+/// proof `stopped`, not usable) and every later one.
+pub fn answer_3d_until(
+    ens: &Ensemble,
+    fingers: &[Finger3dSpec],
+    q: &Query3d,
+    search: &SearchConfig,
+    prove: &Prove3dConfig,
+    stop: &(dyn Fn() -> Option<String> + Sync),
+) -> Result<Answer3d, ModelError> {
     let t0 = Instant::now();
+    if let Some(h) = prove.finer_spacing {
+        if !(h.is_finite() && h > 0.0 && h < prove.spacing) {
+            return Err(ModelError::invalid(
+                "finer_spacing",
+                &format!(
+                    "must be a cell finer than the search's {} m, got {h}",
+                    prove.spacing
+                ),
+            ));
+        }
+    }
     let (fixed, free) = inputs_of(ens, q)?;
     let p = Problem {
         ens,
@@ -497,6 +606,7 @@ pub fn answer_3d(
         fixed,
         free,
         prove,
+        stop,
     };
     let candidates = search_problem(&p, search)?;
     let search_wall_time_s = t0.elapsed().as_secs_f64();
@@ -511,27 +621,46 @@ pub fn answer_3d(
         .filter(|c| p.closes(&c.unit))
         .take(prove.proofs)
     {
-        proofs.push(p.simulate(c.clone(), "search".into()));
+        proofs.push(p.simulate(c.clone(), "search".into(), prove.spacing));
         if proofs.last().is_some_and(on_target) {
             break;
         }
     }
-    refine(&p, &mut proofs, on_target);
-    let chosen = best(&proofs);
+    let (newton, mut stop) = refine(&p, &mut proofs, &on_target);
+    if let Some(h) = prove.finer_spacing {
+        match newton {
+            Some(newton) => stop = refine_finer(&p, newton, h, &mut proofs, &on_target),
+            // No subspace to refine in: the best coarse proof is still proven at the finer cell.
+            None => {
+                if let Some(b) = best_at(&proofs, prove.spacing) {
+                    let c = proofs[b].candidate.clone();
+                    proofs.push(p.simulate(c, "finer 1".into(), h));
+                }
+            }
+        }
+    }
+    let chosen = best_at(&proofs, prove.proof_spacing());
     Ok(Answer3d {
         proofs,
         chosen,
+        proof_spacing: prove.proof_spacing(),
+        stop_reason: stop.to_string(),
         candidates_searched: search.starts,
         search_wall_time_s,
         wall_time_s: t0.elapsed().as_secs_f64(),
     })
 }
 
-/// The proof with the smallest relative miss.
-fn best(proofs: &[Proof3d]) -> Option<usize> {
+/// The cell a proof ran at.
+fn spacing_of(proof: &Proof3d) -> Option<Real> {
+    proof.sample.scene_3d.as_ref().map(|s| s.fluid.spacing)
+}
+
+/// The proof at cell `spacing` with the smallest relative miss.
+fn best_at(proofs: &[Proof3d], spacing: Real) -> Option<usize> {
     let m = |k: usize| proofs[k].miss.map_or(Real::INFINITY, |m| m.relative_norm);
     (0..proofs.len())
-        .filter(|k| proofs[*k].miss.is_some())
+        .filter(|k| proofs[*k].miss.is_some() && spacing_of(&proofs[*k]) == Some(spacing))
         .min_by(|a, b| m(*a).total_cmp(&m(*b)))
 }
 
@@ -539,60 +668,119 @@ fn best(proofs: &[Proof3d]) -> Option<usize> {
 /// (about 1.5 degrees of a joint's range).
 const DIFFERENCE_STEP: Real = 0.05;
 
-/// The refinement of [`answer_3d`], appending its proofs. The surrogate's Jacobian chooses
-/// three directions (its rows, orthonormalised: the joints' combinations that move the moment
-/// at all); three simulations a small step along each measure the simulator's own 3x3
-/// Jacobian there (the surrogate's column where no such step keeps the hand clear of the cube
-/// or its run is not usable); then Newton steps in that subspace, each simulated, the Jacobian updated by
-/// Broyden's rule from each, the step bounded by a trust radius that grows on success and
-/// shrinks on failure.
-fn refine(p: &Problem, proofs: &mut Vec<Proof3d>, on_target: impl Fn(&Proof3d) -> bool) {
-    let Some(start) = best(proofs) else { return };
-    if on_target(&proofs[start]) {
-        return;
+/// The refinement's state: its three directions in the unit cube (orthonormal), the
+/// simulator's Jacobian in their coordinates (column k for direction k), the best point so far
+/// with its moment and miss, and the trust radius.
+struct Newton {
+    directions: Vec<Vec<Real>>,
+    a: [[Real; 3]; 3],
+    x: Vec<Real>,
+    m: [Real; 3],
+    miss: Real,
+    radius: Real,
+}
+
+/// Why a refinement stopped.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Stop {
+    OnTarget,
+    Budget,
+    NoUsableRun,
+    NoDirections,
+    Singular,
+    NoFeasibleStep,
+    TrustRegion,
+}
+
+impl std::fmt::Display for Stop {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Stop::OnTarget => "within the tolerance",
+            Stop::Budget => "its simulations were spent",
+            Stop::NoUsableRun => "no usable run to start from",
+            Stop::NoDirections => "the surrogate's Jacobian has fewer than three independent rows",
+            Stop::Singular => "no step in the subspace improves the linear model",
+            Stop::NoFeasibleStep => "no step keeps the hand clear of the cube",
+            Stop::TrustRegion => "the trust radius shrank below 0.005 without progress",
+        })
     }
-    let moment = |proof: &Proof3d| proof.sample.result_3d.as_ref().map(|r| r.mean_moment);
-    let Some(mut m) = moment(&proofs[start]) else {
-        return;
+}
+
+fn moment_of(proof: &Proof3d) -> Option<[Real; 3]> {
+    proof
+        .sample
+        .result_3d
+        .as_ref()
+        .filter(|_| proof.sample.usable)
+        .map(|r| r.mean_moment)
+}
+
+/// The refinement of [`answer_3d`] at the search's cell, appending its proofs. The surrogate's
+/// Jacobian chooses three directions (its rows, orthonormalised: the joints' combinations that
+/// move the moment at all); three simulations a small step along each measure the simulator's
+/// own 3x3 Jacobian there (the surrogate's column where no such step keeps the hand clear of
+/// the cube or its run is not usable); then Newton steps in that subspace ([`newton_steps`]).
+/// Returns the state it ended in (for [`refine_finer`]) and why it stopped. A search proof
+/// already on target keeps the surrogate's Jacobian.
+fn refine(
+    p: &Problem,
+    proofs: &mut Vec<Proof3d>,
+    on_target: &impl Fn(&Proof3d) -> bool,
+) -> (Option<Newton>, Stop) {
+    let Some(start) = best_at(proofs, p.prove.spacing) else {
+        return (None, Stop::NoUsableRun);
     };
-    let mut x = proofs[start].candidate.unit.clone();
-    let mut miss = proofs[start]
+    let Some(m) = moment_of(&proofs[start]) else {
+        return (None, Stop::NoUsableRun);
+    };
+    let x = proofs[start].candidate.unit.clone();
+    let miss = proofs[start]
         .miss
         .map_or(Real::INFINITY, |m| m.relative_norm);
     let surrogate = p.jacobian(&x);
     let directions = orthonormal_rows(&surrogate);
     if directions.len() < 3 {
-        return;
+        return (None, Stop::NoDirections);
     }
     // The surrogate's derivative along a direction: the column used where the simulator's
     // cannot be measured.
     let along = |v: &[Real]| -> [Real; 3] {
         std::array::from_fn(|j| (0..v.len()).map(|i| surrogate[i][j] * v[i]).sum())
     };
-    let budget = p.prove.refine_simulations;
-    let mut used = 0;
-    let candidate_at = |u: &[Real]| Candidate3d {
-        unit: u.to_vec(),
-        joints_deg: fingers_at(p.fingers, &p.free, &p.free.values(u))
-            .iter()
-            .map(|f| f.joints_deg)
-            .collect(),
-        predicted: p.predict(&[u.to_vec()])[0],
-        predicted_std: [0.0; 3],
-        objective: Real::NAN,
-    };
-    // The simulator's Jacobian in the subspace, column k for direction k.
     let mut a = [[0.0; 3]; 3];
     for (k, v) in directions.iter().enumerate() {
+        let column = along(v);
+        (0..3).for_each(|j| a[j][k] = column[j]);
+    }
+    let mut newton = Newton {
+        directions,
+        a,
+        x,
+        m,
+        miss,
+        radius: 0.15,
+    };
+    if on_target(&proofs[start]) {
+        return (Some(newton), Stop::OnTarget);
+    }
+    let budget = p.prove.refine_simulations;
+    let mut used = 0;
+    for k in 0..3 {
         if used >= budget {
-            return;
+            return (Some(newton), Stop::Budget);
         }
+        let v = newton.directions[k].clone();
         // A step along the direction or against it, halved until the hand starts clear.
         let mut found = None;
         let mut h = DIFFERENCE_STEP;
         for _ in 0..3 {
             for sign in [1.0, -1.0] {
-                let point: Vec<Real> = x.iter().zip(v).map(|(a, b)| a + sign * h * b).collect();
+                let point: Vec<Real> = newton
+                    .x
+                    .iter()
+                    .zip(&v)
+                    .map(|(a, b)| a + sign * h * b)
+                    .collect();
                 if found.is_none() && inside(&point) && p.feasible(&point) {
                     found = Some((point, sign * h));
                 }
@@ -603,82 +791,156 @@ fn refine(p: &Problem, proofs: &mut Vec<Proof3d>, on_target: impl Fn(&Proof3d) -
             h *= 0.5;
         }
         // No step keeps the hand clear of the cube along this direction: the surrogate's
-        // column stands in (the Newton steps' runs then correct it by Broyden's update).
+        // column stays (the Newton steps' runs then correct it by Broyden's update).
         let Some((point, signed_step)) = found else {
-            let column = along(v);
-            (0..3).for_each(|j| a[j][k] = column[j]);
             continue;
         };
         used += 1;
-        let proof = p.simulate(candidate_at(&point), format!("refine {used}"));
+        let proof = p.simulate(
+            p.candidate_at(&point),
+            format!("refine {used}"),
+            p.prove.spacing,
+        );
         let done = on_target(&proof);
-        let column = match moment(&proof).filter(|_| proof.sample.usable) {
-            Some(mk) => std::array::from_fn(|j| (mk[j] - m[j]) / signed_step),
-            None => along(v),
-        };
-        (0..3).for_each(|j| a[j][k] = column[j]);
+        if let Some(mk) = moment_of(&proof) {
+            (0..3).for_each(|j| newton.a[j][k] = (mk[j] - m[j]) / signed_step);
+        }
         proofs.push(proof);
         if done {
-            return;
+            break;
         }
     }
     // Newton from the best point so far.
-    if let Some(b) = best(proofs) {
-        if let (Some(mb), Some(mi)) = (moment(&proofs[b]), proofs[b].miss) {
-            if mi.relative_norm < miss {
-                (x, m, miss) = (proofs[b].candidate.unit.clone(), mb, mi.relative_norm);
+    if let Some(b) = best_at(proofs, p.prove.spacing) {
+        if let (Some(mb), Some(mi)) = (moment_of(&proofs[b]), proofs[b].miss) {
+            if mi.relative_norm < newton.miss {
+                newton.x = proofs[b].candidate.unit.clone();
+                (newton.m, newton.miss) = (mb, mi.relative_norm);
             }
         }
     }
-    let mut radius = 0.15;
-    while used < budget {
-        let residual: [Real; 3] = std::array::from_fn(|k| p.q.desired[k] - m[k]);
-        let Some(c) = solve3(a, residual) else { return };
-        let norm = c.iter().map(|v| v * v).sum::<Real>().sqrt();
-        let scale = if norm > radius { radius / norm } else { 1.0 };
-        let c: [Real; 3] = c.map(|v| v * scale);
-        let target: Vec<Real> = (0..x.len())
-            .map(|i| (x[i] + (0..3).map(|k| c[k] * directions[k][i]).sum::<Real>()).clamp(0.0, 1.0))
-            .collect();
-        let Some(next) = p.pull_back(&x, &target) else {
-            return;
+    if proofs.last().is_some_and(on_target) {
+        return (Some(newton), Stop::OnTarget);
+    }
+    let stop = newton_steps(
+        p,
+        &mut newton,
+        (&mut used, budget),
+        p.prove.spacing,
+        "refine",
+        proofs,
+        on_target,
+    );
+    (Some(newton), stop)
+}
+
+/// The refinement at the finer cell `spacing` (a space mapping with the coarse cell's Jacobian
+/// as the first model of the fine one's: Bandler et al. 1994, IEEE Trans. Microw. Theory
+/// Tech. 42(12)): the first refinement's answer is run there; unless within the tolerance,
+/// Newton steps start there from the Jacobian the first refinement measured (in the same
+/// three directions), each step simulated at the finer cell and the Jacobian updated by
+/// Broyden's rule. Where the cells' moments differ mostly by an offset that changes slowly
+/// with the joints, the first step removes it.
+fn refine_finer(
+    p: &Problem,
+    mut newton: Newton,
+    spacing: Real,
+    proofs: &mut Vec<Proof3d>,
+    on_target: &impl Fn(&Proof3d) -> bool,
+) -> Stop {
+    let budget = p.prove.finer_simulations;
+    if budget == 0 {
+        return Stop::Budget;
+    }
+    let first = p.simulate(p.candidate_at(&newton.x), "finer 1".into(), spacing);
+    let start = (moment_of(&first), first.miss);
+    let done = on_target(&first);
+    proofs.push(first);
+    if done {
+        return Stop::OnTarget;
+    }
+    let (Some(m), Some(miss)) = start else {
+        return Stop::NoUsableRun;
+    };
+    (newton.m, newton.miss, newton.radius) = (m, miss.relative_norm, 0.15);
+    let mut used = 1;
+    newton_steps(
+        p,
+        &mut newton,
+        (&mut used, budget),
+        spacing,
+        "finer",
+        proofs,
+        on_target,
+    )
+}
+
+/// Newton steps in the refinement's subspace at cell `spacing`, each simulated, until `used`
+/// reaches the budget: the Jacobian updated by Broyden's rule from each, the step bounded by a
+/// trust radius that grows on success and shrinks on failure, pulled back to hands that start
+/// clear of the cube. The proofs are named `label N`, N counting `used`.
+fn newton_steps(
+    p: &Problem,
+    n: &mut Newton,
+    (used, budget): (&mut usize, usize),
+    spacing: Real,
+    label: &str,
+    proofs: &mut Vec<Proof3d>,
+    on_target: &impl Fn(&Proof3d) -> bool,
+) -> Stop {
+    while *used < budget {
+        let residual: [Real; 3] = std::array::from_fn(|k| p.q.desired[k] - n.m[k]);
+        let Some(c) = trust_region_step(n.a, residual, n.radius) else {
+            return Stop::Singular;
         };
-        let step: Vec<Real> = next.iter().zip(&x).map(|(a, b)| a - b).collect();
+        let target: Vec<Real> = (0..n.x.len())
+            .map(|i| {
+                (n.x[i] + (0..3).map(|k| c[k] * n.directions[k][i]).sum::<Real>()).clamp(0.0, 1.0)
+            })
+            .collect();
+        let Some(next) = p.pull_back(&n.x, &target) else {
+            return Stop::NoFeasibleStep;
+        };
+        let step: Vec<Real> = next.iter().zip(&n.x).map(|(a, b)| a - b).collect();
         // The step taken, in the subspace's coordinates (clamping and pulling back leave it
         // there only approximately).
         let taken: [Real; 3] =
-            std::array::from_fn(|k| (0..step.len()).map(|i| step[i] * directions[k][i]).sum());
+            std::array::from_fn(|k| (0..step.len()).map(|i| step[i] * n.directions[k][i]).sum());
         let taken_norm2: Real = taken.iter().map(|v| v * v).sum();
         if taken_norm2 < 1e-12 {
-            return;
+            return Stop::NoFeasibleStep;
         }
-        used += 1;
-        let proof = p.simulate(candidate_at(&next), format!("refine {used}"));
+        *used += 1;
+        let proof = p.simulate(p.candidate_at(&next), format!("{label} {used}"), spacing);
         let done = on_target(&proof);
-        match (moment(&proof), proof.miss) {
+        match (moment_of(&proof), proof.miss) {
             (Some(m_new), Some(new_miss)) => {
                 let seen: [Real; 3] = std::array::from_fn(|j| {
-                    m_new[j] - m[j] - (0..3).map(|k| a[j][k] * taken[k]).sum::<Real>()
+                    m_new[j] - n.m[j] - (0..3).map(|k| n.a[j][k] * taken[k]).sum::<Real>()
                 });
                 for j in 0..3 {
                     for k in 0..3 {
-                        a[j][k] += seen[j] * taken[k] / taken_norm2;
+                        n.a[j][k] += seen[j] * taken[k] / taken_norm2;
                     }
                 }
-                if new_miss.relative_norm < miss {
-                    (x, m, miss) = (next, m_new, new_miss.relative_norm);
-                    radius = (radius * 1.5).min(0.5);
+                if new_miss.relative_norm < n.miss {
+                    (n.x, n.m, n.miss) = (next, m_new, new_miss.relative_norm);
+                    n.radius = (n.radius * 1.5).min(0.5);
                 } else {
-                    radius *= 0.5;
+                    n.radius *= 0.5;
                 }
             }
-            _ => radius *= 0.5,
+            _ => n.radius *= 0.5,
         }
         proofs.push(proof);
-        if done || radius < 0.005 {
-            return;
+        if done {
+            return Stop::OnTarget;
+        }
+        if n.radius < 0.005 {
+            return Stop::TrustRegion;
         }
     }
+    Stop::Budget
 }
 
 /// Whether a unit-cube point lies inside the training ranges.
@@ -702,6 +964,42 @@ fn orthonormal_rows(jacobian: &[[Real; 3]]) -> Vec<Vec<Real>> {
         }
     }
     out
+}
+
+/// The step `c` within `|c| <= radius` that minimises the linear model's residual
+/// `|r - a c|`: the Newton step when it lies inside, else the Levenberg-Marquardt step
+/// `(a^T a + lambda I)^-1 a^T r` whose length is the radius (Moré 1978, Lecture Notes in
+/// Mathematics 630), lambda found by bisection. Unlike the Newton step cut to the radius, it
+/// turns away from the directions the Jacobian barely moves, where a short model residual asks
+/// for a long step. `None` when `a^T r` vanishes (no direction improves the model).
+fn trust_region_step(a: [[Real; 3]; 3], r: [Real; 3], radius: Real) -> Option<[Real; 3]> {
+    let norm = |v: [Real; 3]| v.iter().map(|x| x * x).sum::<Real>().sqrt();
+    if let Some(c) = solve3(a, r) {
+        if norm(c) <= radius {
+            return Some(c);
+        }
+    }
+    let ata: [[Real; 3]; 3] =
+        std::array::from_fn(|i| std::array::from_fn(|j| (0..3).map(|k| a[k][i] * a[k][j]).sum()));
+    let atr: [Real; 3] = std::array::from_fn(|i| (0..3).map(|k| a[k][i] * r[k]).sum());
+    if norm(atr) == 0.0 || !(radius > 0.0) {
+        return None;
+    }
+    let step = |lambda: Real| {
+        let mut m = ata;
+        (0..3).for_each(|i| m[i][i] += lambda);
+        solve3(m, atr)
+    };
+    // |c(lambda)| falls with lambda; at |a^T r| / radius it is at most the radius.
+    let (mut lo, mut hi) = (0.0, norm(atr) / radius);
+    for _ in 0..100 {
+        let mid = 0.5 * (lo + hi);
+        match step(mid) {
+            Some(c) if norm(c) > radius => lo = mid,
+            _ => hi = mid,
+        }
+    }
+    step(hi)
 }
 
 /// Solves the 3x3 system `a x = b` by Gaussian elimination with partial pivoting.
@@ -768,6 +1066,36 @@ mod tests {
             [1.0; 3]
         )
         .is_none());
+    }
+
+    /// The trust-region step: the Newton step when it fits; otherwise a step of the radius's
+    /// length whose model residual is no larger than the cut Newton step's, and on a Jacobian
+    /// with one weak direction, much smaller; a singular Jacobian still gives a step.
+    #[test]
+    fn the_trust_region_step_minimises_the_model_within_the_radius() {
+        let norm = |v: [Real; 3]| v.iter().map(|x| x * x).sum::<Real>().sqrt();
+        let residual = |a: [[Real; 3]; 3], r: [Real; 3], c: [Real; 3]| {
+            norm(std::array::from_fn(|j| {
+                r[j] - (0..3).map(|k| a[j][k] * c[k]).sum::<Real>()
+            }))
+        };
+        let a = [[2.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1e-3]];
+        let small = [0.02, 0.01, 0.0];
+        let c = trust_region_step(a, small, 1.0).expect("step");
+        assert!((c[0] - 0.01).abs() < 1e-12 && (c[1] - 0.01).abs() < 1e-12 && c[2].abs() < 1e-12);
+        // A residual mostly along the weak direction: Newton asks for a step of 10.
+        let r = [0.2, 0.1, 0.01];
+        let radius = 0.5;
+        let c = trust_region_step(a, r, radius).expect("step");
+        assert!((norm(c) - radius).abs() < 1e-9, "{c:?}");
+        let newton = solve3(a, r).expect("regular");
+        let cut = newton.map(|v| v * radius / norm(newton));
+        let (tr, cut_r) = (residual(a, r, c), residual(a, r, cut));
+        assert!(tr < 0.5 * cut_r, "trust region {tr} vs cut Newton {cut_r}");
+        let singular = [[1.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]];
+        let c = trust_region_step(singular, [1.0, 1.0, 0.0], 0.1).expect("step");
+        assert!((c[0] - 0.1).abs() < 1e-6 && c[1].abs() < 1e-12, "{c:?}");
+        assert!(trust_region_step(singular, [0.0, 1.0, 0.0], 0.1).is_none());
     }
 
     /// The refinement's directions are orthonormal and span the Jacobian's rows; dependent

@@ -6,14 +6,16 @@ import httpx
 from ... import errors
 from ...client import AuthenticatedClient, Client
 from ...models.preshape_answer import PreshapeAnswer
+from ...models.preshape_answer_3d import PreshapeAnswer3D
 from ...models.preshape_request import PreshapeRequest
+from ...models.preshape_request_3d import PreshapeRequest3D
 from ...models.problem import Problem
 from ...types import Response
 
 
 def _get_kwargs(
     *,
-    body: PreshapeRequest,
+    body: PreshapeRequest | PreshapeRequest3D,
 ) -> dict[str, Any]:
     headers: dict[str, Any] = {}
 
@@ -22,7 +24,10 @@ def _get_kwargs(
         "url": "/v1/preshape",
     }
 
-    _kwargs["json"] = body.to_dict()
+    if isinstance(body, PreshapeRequest):
+        _kwargs["json"] = body.to_dict()
+    else:
+        _kwargs["json"] = body.to_dict()
 
     headers["Content-Type"] = "application/json"
 
@@ -32,9 +37,25 @@ def _get_kwargs(
 
 def _parse_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> PreshapeAnswer | Problem | None:
+) -> PreshapeAnswer | PreshapeAnswer3D | Problem | None:
     if response.status_code == 200:
-        response_200 = PreshapeAnswer.from_dict(response.json())
+
+        def _parse_response_200(data: object) -> PreshapeAnswer | PreshapeAnswer3D:
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_preshape_response_type_0 = PreshapeAnswer.from_dict(data)
+
+                return componentsschemas_preshape_response_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            if not isinstance(data, dict):
+                raise TypeError()
+            componentsschemas_preshape_response_type_1 = PreshapeAnswer3D.from_dict(data)
+
+            return componentsschemas_preshape_response_type_1
+
+        response_200 = _parse_response_200(response.json())
 
         return response_200
 
@@ -76,7 +97,7 @@ def _parse_response(
 
 def _build_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Response[PreshapeAnswer | Problem]:
+) -> Response[PreshapeAnswer | PreshapeAnswer3D | Problem]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -88,19 +109,23 @@ def _build_response(
 def sync_detailed(
     *,
     client: AuthenticatedClient | Client,
-    body: PreshapeRequest,
-) -> Response[PreshapeAnswer | Problem]:
-    """Joint angles that give the desired moment from a palm pose, re-simulated
+    body: PreshapeRequest | PreshapeRequest3D,
+) -> Response[PreshapeAnswer | PreshapeAnswer3D | Problem]:
+    """Joint angles that give the desired moment (2D) or moment vector (3D, dimension 3) from a palm pose,
+    re-simulated
 
     Args:
-        body (PreshapeRequest):
+        body (PreshapeRequest | PreshapeRequest3D): `POST /v1/preshape`'s body: a 2D question, or
+            (since 0.4.11) a 3D one (`"dimension": 3`). The OpenAPI document's schema only: the
+            handler tells them apart by `dimension` and parses each as its own type, so that an error
+            names the field of the question that was meant.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[PreshapeAnswer | Problem]
+        Response[PreshapeAnswer | PreshapeAnswer3D | Problem]
     """
 
     kwargs = _get_kwargs(
@@ -117,19 +142,23 @@ def sync_detailed(
 def sync(
     *,
     client: AuthenticatedClient | Client,
-    body: PreshapeRequest,
-) -> PreshapeAnswer | Problem | None:
-    """Joint angles that give the desired moment from a palm pose, re-simulated
+    body: PreshapeRequest | PreshapeRequest3D,
+) -> PreshapeAnswer | PreshapeAnswer3D | Problem | None:
+    """Joint angles that give the desired moment (2D) or moment vector (3D, dimension 3) from a palm pose,
+    re-simulated
 
     Args:
-        body (PreshapeRequest):
+        body (PreshapeRequest | PreshapeRequest3D): `POST /v1/preshape`'s body: a 2D question, or
+            (since 0.4.11) a 3D one (`"dimension": 3`). The OpenAPI document's schema only: the
+            handler tells them apart by `dimension` and parses each as its own type, so that an error
+            names the field of the question that was meant.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        PreshapeAnswer | Problem
+        PreshapeAnswer | PreshapeAnswer3D | Problem
     """
 
     return sync_detailed(
@@ -141,19 +170,23 @@ def sync(
 async def asyncio_detailed(
     *,
     client: AuthenticatedClient | Client,
-    body: PreshapeRequest,
-) -> Response[PreshapeAnswer | Problem]:
-    """Joint angles that give the desired moment from a palm pose, re-simulated
+    body: PreshapeRequest | PreshapeRequest3D,
+) -> Response[PreshapeAnswer | PreshapeAnswer3D | Problem]:
+    """Joint angles that give the desired moment (2D) or moment vector (3D, dimension 3) from a palm pose,
+    re-simulated
 
     Args:
-        body (PreshapeRequest):
+        body (PreshapeRequest | PreshapeRequest3D): `POST /v1/preshape`'s body: a 2D question, or
+            (since 0.4.11) a 3D one (`"dimension": 3`). The OpenAPI document's schema only: the
+            handler tells them apart by `dimension` and parses each as its own type, so that an error
+            names the field of the question that was meant.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[PreshapeAnswer | Problem]
+        Response[PreshapeAnswer | PreshapeAnswer3D | Problem]
     """
 
     kwargs = _get_kwargs(
@@ -168,19 +201,23 @@ async def asyncio_detailed(
 async def asyncio(
     *,
     client: AuthenticatedClient | Client,
-    body: PreshapeRequest,
-) -> PreshapeAnswer | Problem | None:
-    """Joint angles that give the desired moment from a palm pose, re-simulated
+    body: PreshapeRequest | PreshapeRequest3D,
+) -> PreshapeAnswer | PreshapeAnswer3D | Problem | None:
+    """Joint angles that give the desired moment (2D) or moment vector (3D, dimension 3) from a palm pose,
+    re-simulated
 
     Args:
-        body (PreshapeRequest):
+        body (PreshapeRequest | PreshapeRequest3D): `POST /v1/preshape`'s body: a 2D question, or
+            (since 0.4.11) a 3D one (`"dimension": 3`). The OpenAPI document's schema only: the
+            handler tells them apart by `dimension` and parses each as its own type, so that an error
+            names the field of the question that was meant.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        PreshapeAnswer | Problem
+        PreshapeAnswer | PreshapeAnswer3D | Problem
     """
 
     return (
