@@ -2,7 +2,7 @@
 
     python3 clients/python/tests/test_client.py --url http://127.0.0.1:PORT --token TOKEN
 
-Asks for a preshape and an approach, simulates a scene, runs a small generation job and a small
+Asks for a preshape and an approach, a 3D preshape (since 0.4.11), simulates a scene, runs a small generation job and a small
 training job to completion, lists the models and activates the new one, and gets a problem
 for a bad request. Every answer is parsed by the generated client and also checked, as raw
 JSON, against its schema in the service's own /openapi.json (JSON Schema 2020-12), so a field
@@ -46,10 +46,13 @@ from preshape_client.models import (
     Preset,
     Preshape,
     PreshapeAnswer,
+    PreshapeAnswer3D,
     PreshapeRequest,
+    PreshapeRequest3D,
     Problem,
     SceneSpec,
     Simulated,
+    Simulated3D,
     TrainJob,
 )
 
@@ -116,6 +119,35 @@ def ask_approach(client: Client, schemas: Schemas) -> None:
     check(a.validation.moment_z is not None and math.isfinite(a.validation.moment_z), "approach: finite proof")
     print(f"approach: palm {a.palm.position} at {a.palm.approach_deg:.1f} deg, aperture {a.aperture:.3f} m, "
           f"proven moment {a.validation.moment_z:.4f} N m/m")
+
+
+def ask_preshape_3d(client: Client, schemas: Schemas) -> None:
+    """A 3D question: the desired moment vector on a cube from a palm pose. Proven at the 3D
+    surrogate's own 1 cm with a loose tolerance, so that the test stays short (the default
+    proves at 5 mm, minutes on 2 cores)."""
+    request = PreshapeRequest3D.from_dict({
+        "dimension": 3,
+        "desired": {"moment": [-5.65e-4, 2.5e-5, -5.73e-4]},
+        "object": {"shape": "box", "size": [0.2, 0.2, 0.2], "center": [0.3, 0.2, 0.3]},
+        "palm": {"position": [0.3, 0.42, 0.3], "orientation_deg": [0.0, 0.0, -90.0]},
+        "proof_spacing": 0.01,
+        "refine_tolerance": 0.3,
+    })
+    r = preshape.sync_detailed(client=client, body=request)
+    check(r.status_code == 200, f"preshape 3D: status {r.status_code}: {r.content[:300]!r}")
+    schemas.validate("PreshapeAnswer3d", json.loads(r.content))
+    answer = r.parsed
+    check(isinstance(answer, PreshapeAnswer3D), "preshape 3D: parsed as a PreshapeAnswer3D")
+    check(len(answer.fingers) == 5, "preshape 3D: five fingers")
+    v = answer.validation
+    check(v.spacing == 0.01 and v.method == "grid", f"preshape 3D: proven on the grid at 1 cm, not {v.method} {v.spacing}")
+    again = simulate.sync_detailed(client=client, body=v.scene)
+    check(again.status_code == 200, f"re-simulating the 3D proof: status {again.status_code}")
+    check(isinstance(again.parsed, Simulated3D), "re-simulating the 3D proof: parsed as a 3D result")
+    moment = list(again.parsed.mean_moment)
+    check(moment == list(v.mean_moment), f"the 3D proof's scene reproduces its moment: {moment} against {v.mean_moment}")
+    print(f"preshape 3D: {[(f.name, f.joints_deg) for f in answer.fingers]}, proven {v.mean_moment} N m, "
+          f"miss {v.miss.relative_norm:.3f} and {v.miss.angle_deg:.1f} deg in {len(answer.search.proofs)} runs")
 
 
 def run_simulation(client: Client, schemas: Schemas) -> None:
@@ -214,6 +246,7 @@ def main() -> None:
     schemas = Schemas(httpx.get(f"{a.url}/openapi.json", timeout=30).json())
     ask_preshape(client, schemas)
     ask_approach(client, schemas)
+    ask_preshape_3d(client, schemas)
     run_simulation(client, schemas)
     name = run_jobs(authed, schemas)
     models_and_activation(a.url, client, authed, name, schemas)

@@ -114,7 +114,7 @@ impl Document {
                 "summary": "Simulate a scene (contract section 2, or 2a in 3D) and return its result (section 3, or 3a)",
                 "parameters": [{ "name": "picture", "in": "query", "required": false, "schema": self.schema::<Picture>(),
                     "description": "adds picture_png: the state at the end, coloured by this field, as a base64 PNG" }],
-                "requestBody": self.body::<SceneSpec>(),
+                "requestBody": self.body::<views::SimulateBody>(),
                 "responses": simulate_r } },
             "/v1/outline": { "post": { "operationId": "outline",
                 "summary": "A scene's tank, object and hand at the start as polygons (m), from the simulator's geometry, checked as /v1/simulate checks it",

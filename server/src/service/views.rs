@@ -112,6 +112,17 @@ pub struct Readiness {
     pub models_loaded: Vec<String>,
 }
 
+/// `POST /v1/simulate`'s body: a 2D scene (contract section 2) or, since 0.4.9, a 3D one
+/// (section 2a, `"dimension": 3`). The OpenAPI document's schema only (since 0.4.11; it named
+/// the 2D scene alone before): the handler tells them apart by `dimension`.
+#[derive(JsonSchema)]
+#[schemars(untagged)]
+#[allow(dead_code)]
+pub enum SimulateBody {
+    Planar(sim::scene::SceneSpec),
+    Volumetric(sim::scene::Scene3dSpec),
+}
+
 /// `POST /v1/simulate`'s answer: a 2D scene's result (contract section 3) or, since 0.4.9, a 3D
 /// scene's (section 3a, `"dimension": 3`).
 #[derive(Debug, Clone, Serialize, JsonSchema)]

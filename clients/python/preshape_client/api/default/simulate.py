@@ -7,6 +7,7 @@ from ... import errors
 from ...client import AuthenticatedClient, Client
 from ...models.picture import Picture
 from ...models.problem import Problem
+from ...models.scene_3d_spec import Scene3DSpec
 from ...models.scene_spec import SceneSpec
 from ...models.simulated import Simulated
 from ...models.simulated_3d import Simulated3D
@@ -15,7 +16,7 @@ from ...types import UNSET, Response, Unset
 
 def _get_kwargs(
     *,
-    body: SceneSpec,
+    body: Scene3DSpec | SceneSpec,
     picture: Picture | Unset = UNSET,
 ) -> dict[str, Any]:
     headers: dict[str, Any] = {}
@@ -36,7 +37,10 @@ def _get_kwargs(
         "params": params,
     }
 
-    _kwargs["json"] = body.to_dict()
+    if isinstance(body, SceneSpec):
+        _kwargs["json"] = body.to_dict()
+    else:
+        _kwargs["json"] = body.to_dict()
 
     headers["Content-Type"] = "application/json"
 
@@ -118,14 +122,17 @@ def _build_response(
 def sync_detailed(
     *,
     client: AuthenticatedClient | Client,
-    body: SceneSpec,
+    body: Scene3DSpec | SceneSpec,
     picture: Picture | Unset = UNSET,
 ) -> Response[Problem | Simulated | Simulated3D]:
     """Simulate a scene (contract section 2, or 2a in 3D) and return its result (section 3, or 3a)
 
     Args:
         picture (Picture | Unset):
-        body (SceneSpec): A whole scene file.
+        body (Scene3DSpec | SceneSpec): `POST /v1/simulate`'s body: a 2D scene (contract section
+            2) or, since 0.4.9, a 3D one (section 2a, `"dimension": 3`). The OpenAPI document's schema
+            only (since 0.4.11; it named the 2D scene alone before): the handler tells them apart by
+            `dimension`.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -150,14 +157,17 @@ def sync_detailed(
 def sync(
     *,
     client: AuthenticatedClient | Client,
-    body: SceneSpec,
+    body: Scene3DSpec | SceneSpec,
     picture: Picture | Unset = UNSET,
 ) -> Problem | Simulated | Simulated3D | None:
     """Simulate a scene (contract section 2, or 2a in 3D) and return its result (section 3, or 3a)
 
     Args:
         picture (Picture | Unset):
-        body (SceneSpec): A whole scene file.
+        body (Scene3DSpec | SceneSpec): `POST /v1/simulate`'s body: a 2D scene (contract section
+            2) or, since 0.4.9, a 3D one (section 2a, `"dimension": 3`). The OpenAPI document's schema
+            only (since 0.4.11; it named the 2D scene alone before): the handler tells them apart by
+            `dimension`.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -177,14 +187,17 @@ def sync(
 async def asyncio_detailed(
     *,
     client: AuthenticatedClient | Client,
-    body: SceneSpec,
+    body: Scene3DSpec | SceneSpec,
     picture: Picture | Unset = UNSET,
 ) -> Response[Problem | Simulated | Simulated3D]:
     """Simulate a scene (contract section 2, or 2a in 3D) and return its result (section 3, or 3a)
 
     Args:
         picture (Picture | Unset):
-        body (SceneSpec): A whole scene file.
+        body (Scene3DSpec | SceneSpec): `POST /v1/simulate`'s body: a 2D scene (contract section
+            2) or, since 0.4.9, a 3D one (section 2a, `"dimension": 3`). The OpenAPI document's schema
+            only (since 0.4.11; it named the 2D scene alone before): the handler tells them apart by
+            `dimension`.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -207,14 +220,17 @@ async def asyncio_detailed(
 async def asyncio(
     *,
     client: AuthenticatedClient | Client,
-    body: SceneSpec,
+    body: Scene3DSpec | SceneSpec,
     picture: Picture | Unset = UNSET,
 ) -> Problem | Simulated | Simulated3D | None:
     """Simulate a scene (contract section 2, or 2a in 3D) and return its result (section 3, or 3a)
 
     Args:
         picture (Picture | Unset):
-        body (SceneSpec): A whole scene file.
+        body (Scene3DSpec | SceneSpec): `POST /v1/simulate`'s body: a 2D scene (contract section
+            2) or, since 0.4.9, a 3D one (section 2a, `"dimension": 3`). The OpenAPI document's schema
+            only (since 0.4.11; it named the 2D scene alone before): the handler tells them apart by
+            `dimension`.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
