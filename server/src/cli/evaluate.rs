@@ -81,6 +81,24 @@ fn parse_mode(s: &str) -> Result<Mode, String> {
 /// refinement continued there from the dataset's cell's Jacobian), `--truth-spacing` checks
 /// them at a cell finer than the proof's.
 fn run_3d(a: Args) -> Result<()> {
+    // Each row is appended to DIR/rows.jsonl as it is done, so that a long evaluation that is
+    // stopped keeps what it measured (`--only` then runs the rest).
+    let rows_file = a.out.as_ref().map(|dir| dir.join("rows.jsonl"));
+    if let Some(dir) = &a.out {
+        std::fs::create_dir_all(dir)?;
+    }
+    let on_row = |row: &model::Eval3dRow| {
+        let Some(path) = &rows_file else { return };
+        let line = serde_json::to_string(row).unwrap_or_default();
+        let written = std::fs::OpenOptions::new()
+            .create(true)
+            .append(true)
+            .open(path)
+            .and_then(|mut f| std::io::Write::write_all(&mut f, format!("{line}\n").as_bytes()));
+        if let Err(e) = written {
+            eprintln!("{}: {e}", path.display());
+        }
+    };
     let e = model::evaluate_3d(
         &a.model,
         &a.data,
@@ -89,6 +107,7 @@ fn run_3d(a: Args) -> Result<()> {
         a.correct_spacing,
         a.truth_spacing,
         &model::SearchConfig::default(),
+        &on_row,
     )?;
     if let Some(dir) = &a.out {
         std::fs::create_dir_all(dir)?;

@@ -95,7 +95,8 @@ fn summary(misses: &[Option<Miss3d>]) -> Miss3dSummary {
 /// Evaluates the 3D surrogate in `surrogate` on its held-out samples of `data` (the first
 /// `limit`, then only those in `only` when it is not empty), searching at the dataset's cell,
 /// proving there or, with `proof_spacing`, at that finer one, and, with `truth_spacing`,
-/// checking at a cell finer than the proof's.
+/// checking at a cell finer than the proof's. `on_row` sees each row as it is done (a long
+/// evaluation's rows are kept as they come).
 pub fn evaluate_3d(
     surrogate: &Path,
     data: &Path,
@@ -104,6 +105,7 @@ pub fn evaluate_3d(
     proof_spacing: Option<Real>,
     truth_spacing: Option<Real>,
     search: &SearchConfig,
+    on_row: &dyn Fn(&Eval3dRow),
 ) -> Result<Evaluation3d, ModelError> {
     let ens = Ensemble::load(surrogate)?;
     let meta = &ens.members[0].meta;
@@ -199,6 +201,9 @@ pub fn evaluate_3d(
             stop_reason: a.stop_reason.clone(),
             wall_time_s,
         });
+        if let Some(row) = rows.last() {
+            on_row(row);
+        }
     }
     let proof = summary(&rows.iter().map(|r| r.miss).collect::<Vec<_>>());
     let truth =

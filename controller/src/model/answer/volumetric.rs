@@ -876,9 +876,11 @@ fn refine_finer(
 }
 
 /// Newton steps in the refinement's subspace at cell `spacing`, each simulated, until `used`
-/// reaches the budget: the Jacobian updated by Broyden's rule from each, the step bounded by a
-/// trust radius that grows on success and shrinks on failure, pulled back to hands that start
-/// clear of the cube. The proofs are named `label N`, N counting `used`.
+/// reaches the budget: the Jacobian updated by Broyden's rule from each, the step the linear
+/// model's best within a trust radius ([`trust_region_step`]) that halves when a run gives less
+/// than a quarter of what the model promised and doubles when it gives more than three
+/// quarters at the radius, pulled back to hands that start clear of the cube; the best point
+/// moves only to a run that misses less. The proofs are named `label N`, N counting `used`.
 fn newton_steps(
     p: &Problem,
     n: &mut Newton,
@@ -915,6 +917,21 @@ fn newton_steps(
         let done = on_target(&proof);
         match (moment_of(&proof), proof.miss) {
             (Some(m_new), Some(new_miss)) => {
+                // What the model promised for this step (before Broyden's update) against what
+                // the run gave: the trust region's ratio test (Nocedal & Wright 2006, Numerical
+                // Optimization, algorithm 4.1).
+                let norm3 = |v: [Real; 3]| v.iter().map(|x| x * x).sum::<Real>().sqrt();
+                let promised = norm3(residual)
+                    - norm3(std::array::from_fn(|j| {
+                        residual[j] - (0..3).map(|k| n.a[j][k] * taken[k]).sum::<Real>()
+                    }));
+                let gained =
+                    norm3(residual) - norm3(std::array::from_fn(|j| p.q.desired[j] - m_new[j]));
+                let ratio = if promised > 0.0 {
+                    gained / promised
+                } else {
+                    -1.0
+                };
                 let seen: [Real; 3] = std::array::from_fn(|j| {
                     m_new[j] - n.m[j] - (0..3).map(|k| n.a[j][k] * taken[k]).sum::<Real>()
                 });
@@ -923,11 +940,14 @@ fn newton_steps(
                         n.a[j][k] += seen[j] * taken[k] / taken_norm2;
                     }
                 }
+                let at_edge = taken_norm2.sqrt() >= 0.9 * n.radius;
+                if ratio < 0.25 {
+                    n.radius *= 0.5;
+                } else if ratio > 0.75 && at_edge {
+                    n.radius = (2.0 * n.radius).min(0.5);
+                }
                 if new_miss.relative_norm < n.miss {
                     (n.x, n.m, n.miss) = (next, m_new, new_miss.relative_norm);
-                    n.radius = (n.radius * 1.5).min(0.5);
-                } else {
-                    n.radius *= 0.5;
                 }
             }
             _ => n.radius *= 0.5,
