@@ -281,6 +281,33 @@ async fn the_page_asks_proves_and_shows_errors_beside_their_field() {
             "{err}"
         );
         b.screenshot("error");
+        // A 3D question (since 0.4.11): the cube and the five-finger hand drawn face by face
+        // from the simulator's geometry, the view turned, the answer proven at 1 cm.
+        b.script("const m = document.getElementById('map'); m.value = 'preshape3d'; m.dispatchEvent(new Event('input')); return true");
+        b.wait_for(
+            "the 3D scene drawing",
+            "return document.querySelectorAll('#scene polygon.hand').length === 66 && document.querySelectorAll('#scene polygon.object').length === 6",
+            Duration::from_secs(30),
+        );
+        let before = b.script("return document.querySelector('#scene polygon.object').getAttribute('points')");
+        b.script("const y = document.getElementById('view-yaw'); y.value = '-60'; y.dispatchEvent(new Event('input')); return true");
+        let after = b.script("return document.querySelector('#scene polygon.object').getAttribute('points')");
+        assert_ne!(before, after, "turning the view redraws the scene");
+        b.script("document.getElementById('d3.proof_spacing').value = '0.01'; return true");
+        b.click("#ask");
+        let moment = b.wait_for(
+            "the proven 3D answer",
+            "const e = document.getElementById('answer-moment'); return e && !document.getElementById('answer').hidden && e.textContent.includes(',') && e.textContent",
+            Duration::from_secs(300),
+        );
+        let parts: Vec<f64> = moment
+            .as_str()
+            .map(|s| s.split(',').filter_map(|p| p.trim().parse().ok()).collect())
+            .unwrap_or_default();
+        assert_eq!(parts.len(), 3, "a moment vector: {moment}");
+        let proofs = b.script("return document.querySelectorAll('#candidates tr').length");
+        assert!(proofs.as_u64() >= Some(2), "a header and the simulations: {proofs}");
+        b.screenshot("answer3d");
         // The simulate view: the built-in example, its plots and the picture at the end.
         b.click("button[data-view='simulate']");
         b.click("#run-scene");

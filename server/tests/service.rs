@@ -639,11 +639,17 @@ async fn bad_requests_get_problems_naming_the_field() {
         ),
         (
             "/v1/outline",
-            "a 3D scene, which the outline does not draw",
-            std::fs::read_to_string(repo().join("examples/scenes/cube_pinch_3d.json"))
-                .expect("example"),
+            "a bad 3D scene to draw",
+            {
+                let text =
+                    std::fs::read_to_string(repo().join("examples/scenes/cube_pinch_3d.json"))
+                        .expect("example");
+                let mut v: Value = serde_json::from_str(&text).expect("json");
+                v["hand"]["palm"]["size"] = json!([0.06, -0.1]);
+                v.to_string()
+            },
             422,
-            "dimension",
+            "hand.palm.size",
         ),
         (
             "/v1/simulate",
@@ -782,6 +788,13 @@ async fn a_3d_scene_is_simulated_and_answered_with_the_3d_result() {
     .await;
     assert_eq!(s.as_u16(), 422, "{v}");
     assert_eq!(v["field"], "picture");
+    // Since 0.4.11 the outline draws a 3D scene: the bodies' faces, six per box.
+    let (s, _, v) = call(&app, "POST", "/v1/outline", Some(&body), None).await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    assert_eq!(v["dimension"], 3);
+    let faces = v["faces"].as_array().expect("faces");
+    let fingers = v["fingers"].as_array().expect("fingers").len();
+    assert_eq!(faces.len(), 6 * (2 + 2 * fingers), "{v}");
 
     let mut c = config(t.path());
     c.request_timeout = Duration::from_millis(300);

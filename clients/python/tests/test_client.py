@@ -128,8 +128,10 @@ def ask_preshape_3d(client: Client, schemas: Schemas) -> None:
     request = PreshapeRequest3D.from_dict({
         "dimension": 3,
         "desired": {"moment": [-5.65e-4, 2.5e-5, -5.73e-4]},
-        "object": {"shape": "box", "size": [0.2, 0.2, 0.2], "center": [0.3, 0.2, 0.3]},
-        "palm": {"position": [0.3, 0.42, 0.3], "orientation_deg": [0.0, 0.0, -90.0]},
+        # A held-out sample of the committed 3D dataset (index 731), rounded.
+        "object": {"shape": "box", "size": [0.215, 0.215, 0.215], "center": [0.3, 0.2, 0.3],
+                   "orientation_deg": [7.18, -1.96, -3.64]},
+        "palm": {"position": [0.2873, 0.4964, 0.2937], "orientation_deg": [9.52, 2.33, -82.30]},
         "proof_spacing": 0.01,
         "refine_tolerance": 0.3,
     })

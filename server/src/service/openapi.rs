@@ -15,7 +15,6 @@ use schemars::generate::{SchemaGenerator, SchemaSettings};
 use schemars::transform::RecursiveTransform;
 use schemars::{JsonSchema, Schema};
 use serde_json::{json, Map, Value};
-use sim::output::SceneOutline;
 use sim::scene::SceneSpec;
 
 /// The document under construction: the paths, and the generator that collects every type
@@ -95,7 +94,7 @@ impl Document {
         let approach_r = self.with_problems(r);
         let r = json!({ "200": self.ok::<views::SimulateAnswer>("the simulation result: a 2D scene's (contract section 3) or a 3D scene's (section 3a, dimension 3)") });
         let simulate_r = self.with_problems(r);
-        let r = json!({ "200": self.ok::<SceneOutline>("the scene's polygons") });
+        let r = json!({ "200": self.ok::<super::page::OutlineAnswer>("the scene's polygons, or a 3D scene's faces (dimension 3)") });
         let outline_r = self.with_problems(r);
         let r = json!({ "202": self.ok::<views::JobView>("the job, queued; Location names it"),
                         "401": unauthorised.clone(),
@@ -117,8 +116,8 @@ impl Document {
                 "requestBody": self.body::<views::SimulateBody>(),
                 "responses": simulate_r } },
             "/v1/outline": { "post": { "operationId": "outline",
-                "summary": "A scene's tank, object and hand at the start as polygons (m), from the simulator's geometry, checked as /v1/simulate checks it",
-                "requestBody": self.body::<SceneSpec>(),
+                "summary": "A scene's tank, object and hand at the start as polygons (m), or a 3D scene's faces, from the simulator's geometry, checked as /v1/simulate checks it",
+                "requestBody": self.body::<views::SimulateBody>(),
                 "responses": outline_r } },
             "/v1/example": { "get": { "operationId": "example", "summary": "The built-in example scene (contract section 2)",
                 "responses": { "200": self.ok::<SceneSpec>("the example scene") } } },

@@ -6,6 +6,7 @@
 use crate::scene::Scene3d;
 use crate::shape3d::{Pose3d, Shape3d};
 use crate::units::{Real, Vec3};
+use serde::{Deserialize, Serialize};
 use std::io::Write;
 
 /// Facets of the round shapes: around and (for a sphere) from pole to pole.
@@ -101,8 +102,8 @@ impl Surfaces {
     }
 }
 
-/// Writes the bodies of `scene` at time `t` as one legacy VTK polydata file.
-pub fn write_vtk(w: &mut dyn Write, scene: &Scene3d, t: Real) -> std::io::Result<()> {
+/// The bodies of `scene` at time `t`, polygon by polygon.
+fn surfaces_of(scene: &Scene3d, t: Real) -> Surfaces {
     let mut s = Surfaces::default();
     if let Some(o) = &scene.object {
         s.add_shape(&o.shape, &o.pose, 0);
@@ -117,6 +118,66 @@ pub fn write_vtk(w: &mut dyn Write, scene: &Scene3d, t: Real) -> std::io::Result
             s.add_box(c, h, |p| l.position(p), body);
         }
     }
+    s
+}
+
+/// A 3D scene's bodies at one instant as faces to draw (m, tank frame): what `/v1/outline`
+/// answers for a 3D scene (since 0.4.11), the same polygons as the ParaView file's.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
+pub struct SceneOutline3d {
+    pub dimension: u8,
+    /// The tank's width, height and depth (x, y, z; y up).
+    pub tank: [Real; 3],
+    /// Every face: its corners in order and its body (0 the object, 1 the palm, 2 + k finger k).
+    pub faces: Vec<Face3d>,
+    /// The object's centre of gravity.
+    pub object_cog: Option<[Real; 3]>,
+    /// The fingertips, finger by finger.
+    pub tips: Vec<[Real; 3]>,
+    /// The finger names, in the order of the bodies 2, 3, ..
+    pub fingers: Vec<String>,
+    pub time_s: Real,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
+pub struct Face3d {
+    pub body: u32,
+    pub points: Vec<[Real; 3]>,
+}
+
+/// The outline of `scene` with the hand at time `t` of its prescribed motion.
+pub fn scene_outline_3d(scene: &Scene3d, t: Real) -> SceneOutline3d {
+    let s = surfaces_of(scene, t);
+    let faces = s
+        .polygons
+        .iter()
+        .map(|(ids, body)| Face3d {
+            body: *body,
+            points: ids.iter().map(|k| s.points[*k].to_array()).collect(),
+        })
+        .collect();
+    SceneOutline3d {
+        dimension: 3,
+        tank: scene.tank.to_array(),
+        faces,
+        object_cog: scene.object.as_ref().map(|o| o.pose.origin.to_array()),
+        tips: scene
+            .hand
+            .as_ref()
+            .map(|h| h.tips_at(t).iter().map(|p| p.to_array()).collect())
+            .unwrap_or_default(),
+        fingers: scene
+            .hand
+            .as_ref()
+            .map(|h| h.fingers.iter().map(|f| f.name.clone()).collect())
+            .unwrap_or_default(),
+        time_s: t,
+    }
+}
+
+/// Writes the bodies of `scene` at time `t` as one legacy VTK polydata file.
+pub fn write_vtk(w: &mut dyn Write, scene: &Scene3d, t: Real) -> std::io::Result<()> {
+    let s = surfaces_of(scene, t);
     writeln!(w, "# vtk DataFile Version 3.0")?;
     writeln!(w, "preshape 3D scene bodies at t = {t} s")?;
     writeln!(w, "ASCII\nDATASET POLYDATA")?;
@@ -141,6 +202,39 @@ pub fn write_vtk(w: &mut dyn Write, scene: &Scene3d, t: Real) -> std::io::Result
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The outline holds the same faces as the ParaView file (the cube's six, six per bar),
+    /// each tagged with its body, the tips one per finger, every corner inside the tank.
+    #[test]
+    fn the_outline_is_the_paraview_files_faces() {
+        let path = format!(
+            "{}/../examples/scenes/cube_five_finger_3d.json",
+            env!("CARGO_MANIFEST_DIR")
+        );
+        let spec = crate::scene::parse_spec3d(&std::fs::read_to_string(path).expect("example"))
+            .expect("parses");
+        let scene = Scene3d::check(&spec).expect("checks");
+        let o = scene_outline_3d(&scene, 0.0);
+        assert_eq!(o.fingers.len(), 5);
+        assert_eq!(o.tips.len(), 5);
+        assert_eq!(o.faces.len(), 6 * (1 + 1 + 2 * 5));
+        for body in 0..(2 + 5) {
+            assert_eq!(
+                o.faces.iter().filter(|f| f.body == body).count(),
+                6 * if body < 2 { 1 } else { 2 }
+            );
+        }
+        let tank = o.tank;
+        assert!(o
+            .faces
+            .iter()
+            .flat_map(|f| &f.points)
+            .all(|p| (0..3).all(|k| p[k] > 0.0 && p[k] < tank[k])));
+        let mut vtk = Vec::new();
+        write_vtk(&mut vtk, &scene, 0.0).expect("writes");
+        let text = String::from_utf8(vtk).expect("ascii");
+        assert!(text.contains(&format!("POLYGONS {} ", o.faces.len())));
+    }
 
     /// The pinch over the cube: one polygon per face of the cube and of each of the palm's and
     /// the fingers' bars (6 x (1 + 1 + 2 x 3)), the counts the header states, every point of the

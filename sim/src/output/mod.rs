@@ -12,6 +12,7 @@ mod pictures;
 pub mod pictures3d;
 
 pub use frames::{write_vtk, FrameWriter};
+pub use geometry3d::{scene_outline_3d, Face3d, SceneOutline3d};
 pub use outline::{scene_outline, SceneOutline};
 pub use pictures::{
     draw_comparison, draw_convergence, draw_particles_in, draw_state, draw_study, register_font,

@@ -190,6 +190,137 @@ function drawScene(svg, o) {
   }
 }
 
+// ----- 3D scenes (since 0.4.11): the bodies' faces in a turnable axonometric view -----
+
+let lastOutline = null; // the outline drawn last, redrawn when the view turns
+
+function drawAnyScene(o) {
+  lastOutline = o;
+  if (o.dimension === 3) drawScene3d($("scene"), o, Number($("view-yaw").value));
+  else drawScene($("scene"), o);
+}
+
+/// A 3D outline seen from `yawDeg` about the vertical (y up) and 30 degrees above: each face
+/// filled by its body and shaded by how squarely it faces the light, drawn far to near.
+function drawScene3d(svg, o, yawDeg) {
+  svg.replaceChildren();
+  const [w, h, d] = o.tank;
+  const c = [w / 2, h / 2, d / 2];
+  const yaw = (yawDeg * Math.PI) / 180, up = Math.PI / 6;
+  const view = ([x, y, z]) => {
+    const [px, py, pz] = [x - c[0], y - c[1], z - c[2]];
+    const X = Math.cos(yaw) * px - Math.sin(yaw) * pz;
+    const Z = Math.sin(yaw) * px + Math.cos(yaw) * pz;
+    return [X, Math.cos(up) * py - Math.sin(up) * Z, Math.sin(up) * py + Math.cos(up) * Z];
+  };
+  const corners = [];
+  for (const x of [0, w]) for (const y of [0, h]) for (const z of [0, d]) corners.push([x, y, z]);
+  const seen = corners.map(view);
+  const span = Math.max(...seen.map((p) => Math.abs(p[0])), ...seen.map((p) => Math.abs(p[1])));
+  const S = 190 / span;
+  const p2 = (q) => `${(200 + q[0] * S).toFixed(2)},${(200 - q[1] * S).toFixed(2)}`;
+  svg.setAttribute("viewBox", "0 0 400 400");
+  el("rect", { x: 0, y: 0, width: 400, height: 400, fill: "#f4f6f8" }, svg);
+  // The tank's edges: corners that differ in one coordinate.
+  for (let a = 0; a < 8; a++) for (let b = a + 1; b < 8; b++) {
+    const differ = [0, 1, 2].filter((k) => corners[a][k] !== corners[b][k]).length;
+    if (differ === 1) el("line", { x1: p2(seen[a]).split(",")[0], y1: p2(seen[a]).split(",")[1], x2: p2(seen[b]).split(",")[0], y2: p2(seen[b]).split(",")[1], stroke: "#9aa5b1" }, svg);
+  }
+  const colour = (body) => (body === 0 ? [244, 162, 97] : body === 1 ? [82, 96, 109] : [123, 135, 148]);
+  const faces = o.faces.map((f) => {
+    const v = f.points.map(view);
+    const depth = v.reduce((s, q) => s + q[2], 0) / v.length;
+    // The face's normal in the view, from its first three corners.
+    const [a, b, e] = v;
+    const u1 = [b[0] - a[0], b[1] - a[1], b[2] - a[2]], u2 = [e[0] - a[0], e[1] - a[1], e[2] - a[2]];
+    const n = [u1[1] * u2[2] - u1[2] * u2[1], u1[2] * u2[0] - u1[0] * u2[2], u1[0] * u2[1] - u1[1] * u2[0]];
+    const len = Math.hypot(...n) || 1;
+    const light = 0.55 + 0.45 * Math.abs((0.3 * n[0] + 0.8 * n[1] - 0.5 * n[2]) / len);
+    return { body: f.body, v, depth, light };
+  });
+  faces.sort((x, y) => y.depth - x.depth);
+  for (const f of faces) {
+    const [r, g, b] = colour(f.body).map((x) => Math.round(x * f.light));
+    el("polygon", { points: f.v.map(p2).join(" "), fill: `rgb(${r},${g},${b})`, stroke: "#1f2933", "stroke-width": 0.3,
+      class: f.body === 0 ? "object" : "hand" }, svg);
+  }
+  for (const t of o.tips) {
+    const [cx, cy] = p2(view(t)).split(",");
+    el("circle", { cx, cy, r: 2.5, fill: "#e63946" }, svg);
+  }
+}
+
+function is3d() { return $("map").value === "preshape3d"; }
+
+function triple(id) { return [0, 1, 2].map((k) => num(`${id}[${k}]`)); }
+
+function object3dOfForm() {
+  const e = num("d3.edge");
+  return { shape: "box", size: [e, e, e], center: triple("d3.center"), orientation_deg: triple("d3.turn") };
+}
+
+function palm3dOfForm() {
+  return { position: triple("d3.palm"), orientation_deg: triple("d3.palm_turn") };
+}
+
+function queryOfForm3d() {
+  return {
+    dimension: 3,
+    desired: { moment: triple("d3.moment").map((m) => m * 1e-3) },
+    object: object3dOfForm(),
+    palm: palm3dOfForm(),
+    proof_spacing: Number($("d3.proof_spacing").value),
+  };
+}
+
+/// The 3D scene the form describes, with the five-finger hand at its built-in preshape.
+function sceneOfForm3d() {
+  return { dimension: 3, object: object3dOfForm(), hand: { builtin: "five_finger", palm: palm3dOfForm() } };
+}
+
+async function showAnswer3d(a) {
+  const v = a.validation;
+  const t = $("answer-table");
+  t.replaceChildren();
+  const mN = (m) => m.map((x) => (1e3 * x).toFixed(4)).join(", ");
+  for (const f of a.fingers) {
+    row(t, [{ v: `${f.name} (proximal, distal; deg)`, th: true }, { v: f.joints_deg.map((j) => j.toFixed(2)).join(", "), text: true }]);
+  }
+  const items = [
+    ["simulated mean moment (mN m)", mN(v.mean_moment), "answer-moment"],
+    ["miss: relative norm", (100 * v.miss.relative_norm).toFixed(1) + "%"],
+    ["miss: angle", v.miss.angle_deg.toFixed(1) + " deg"],
+    ["contact at (s)", fmt(v.contact_time_s)],
+    ["end reason", v.end_reason],
+    ["proven at", `${v.method}, ${v.spacing} m, CFL ${v.cfl} (searched at ${a.search.search_spacing} m)`],
+    ["measured error of the mean moment at that cell", v.preset_error ? (100 * v.preset_error.mean_moment_rel_error).toFixed(1) + "%" +
+      (v.preset_error.reference_uncertainty == null ? "" : ` (reference +- ${(100 * v.preset_error.reference_uncertainty).toFixed(1)}%)`) : "not measured"],
+    ["why the refinement stopped", a.search.stop_reason],
+    ["simulations", String(a.search.simulator_calls)],
+    ["model", `${a.model.name} (${a.model.version})`],
+    ["outside the training ranges", a.extrapolated.length ? a.extrapolated.join(", ") : "no"],
+  ];
+  for (const [k, val, id] of items) {
+    row(t, [{ v: k, th: true }, { v: val, text: true }]);
+    if (id) t.lastChild.lastChild.id = id;
+  }
+  const c = $("candidates");
+  c.replaceChildren();
+  $("candidates-title").textContent = "Every simulation: its cell, moment and miss";
+  row(c, ["source", "cell (m)", "mean moment (mN m)", "miss", "note"].map((h) => ({ v: h, th: true })));
+  a.search.proofs.forEach((p, k) => {
+    row(c, [{ v: p.source, text: true }, fmt(p.spacing), { v: p.mean_moment ? mN(p.mean_moment) : "—", text: true },
+      p.miss ? (100 * p.miss.relative_norm).toFixed(1) + "%" : "—", { v: p.note || "", text: true }],
+    k === a.search.chosen ? "chosen" : "");
+  });
+  $("proof-plot-title").hidden = true;
+  $("proof-plot").style.display = "none";
+  $("answer").hidden = false;
+  $("scene-title").textContent = "The answer at its start";
+  const o = await api("POST", "/v1/outline", v.scene);
+  if (o.ok) drawAnyScene(o.json);
+}
+
 // ----- the query form -----
 
 function num(id) { return Number($(id).value); }
@@ -238,16 +369,20 @@ function redraw() {
   drawTimer = setTimeout(async () => {
     const scope = $("view-ask");
     scope.querySelector('.error[data-for="scene"]').textContent = "";
-    const r = await api("POST", "/v1/outline", sceneOfForm());
-    if (r.ok) drawScene($("scene"), r.json);
+    const r = await api("POST", "/v1/outline", is3d() ? sceneOfForm3d() : sceneOfForm());
+    if (r.ok) drawAnyScene(r.json);
     else showProblem(scope, r.json, "scene");
   }, 150);
 }
 
 function showMap() {
+  const three = is3d();
   const pre = $("map").value === "preshape";
   $("palm-fields").hidden = !pre;
-  $("preshape-fields").hidden = pre;
+  $("preshape-fields").hidden = pre || three;
+  $("fields-3d").hidden = !three;
+  $("view-turn").hidden = !three;
+  for (const e of document.querySelectorAll(".two-d")) e.hidden = three;
   const circle = $("object.shape").value === "circle";
   for (const e of document.querySelectorAll(".rect")) e.hidden = circle;
   for (const e of document.querySelectorAll(".circ")) e.hidden = !circle;
@@ -278,6 +413,12 @@ async function ask(ev) {
   }, 250);
   try {
     const map = $("map").value;
+    if (is3d()) {
+      const r = await api("POST", "/v1/preshape", queryOfForm3d());
+      if (!r.ok) { showProblem(scope, r.json, "body"); return; }
+      await showAnswer3d(r.json);
+      return;
+    }
     const r = await api("POST", `/v1/${map}`, queryOfForm());
     if (!r.ok) { showProblem(scope, r.json, "body"); return; }
     await showAnswer(map, r.json);
@@ -326,10 +467,13 @@ async function showAnswer(map, a) {
     row(c, [{ v: String(cand.source), text: true }, fmt(cand.predicted_moment_z), fmt(cand.simulated_moment_z), fmt(cand.abs_error), { v: cand.note || "", text: true }],
       k === a.search.chosen ? "chosen" : "");
   });
+  $("candidates-title").textContent = "Every candidate: predicted against simulated moment";
+  $("proof-plot-title").hidden = false;
+  $("proof-plot").style.display = "";
   $("answer").hidden = false;
   $("scene-title").textContent = "The answer at its start";
   const o = await api("POST", "/v1/outline", v.scene);
-  if (o.ok) drawScene($("scene"), o.json);
+  if (o.ok) drawAnyScene(o.json);
   // The proof's moment over time: its scene simulated again gives the same run, digit for digit.
   const r = await api("POST", "/v1/simulate", v.scene);
   if (r.ok) {
@@ -457,6 +601,7 @@ async function start() {
   $("run-scene").addEventListener("click", runScene);
   for (const input of $("ask-form").querySelectorAll("input, select")) input.addEventListener("input", showMap);
   $("ask-form").addEventListener("submit", ask);
+  $("view-yaw").addEventListener("input", () => { if (lastOutline) drawAnyScene(lastOutline); });
   setInterval(() => { if (!$("view-jobs").hidden) refreshJobs(); }, 2000);
   showMap();
 }
