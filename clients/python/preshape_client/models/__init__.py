@@ -13,6 +13,7 @@ from .desired import Desired
 from .desired_3d import Desired3D
 from .diagnostics import Diagnostics
 from .end_reason import EndReason
+from .face_3d import Face3D
 from .finger_3d_spec import Finger3DSpec
 from .finger_answer import FingerAnswer
 from .fluid_3d_spec import Fluid3DSpec
@@ -65,6 +66,7 @@ from .resolution import Resolution
 from .rotation import Rotation
 from .scene_3d_spec import Scene3DSpec
 from .scene_outline import SceneOutline
+from .scene_outline_3d import SceneOutline3D
 from .scene_spec import SceneSpec
 from .search_3d_report import Search3DReport
 from .search_report import SearchReport
@@ -99,6 +101,7 @@ __all__ = (
     "Desired3D",
     "Diagnostics",
     "EndReason",
+    "Face3D",
     "Finger3DSpec",
     "FingerAnswer",
     "Fluid3DSpec",
@@ -151,6 +154,7 @@ __all__ = (
     "Rotation",
     "Scene3DSpec",
     "SceneOutline",
+    "SceneOutline3D",
     "SceneSpec",
     "Search3DReport",
     "SearchReport",

@@ -6,14 +6,16 @@ import httpx
 from ... import errors
 from ...client import AuthenticatedClient, Client
 from ...models.problem import Problem
+from ...models.scene_3d_spec import Scene3DSpec
 from ...models.scene_outline import SceneOutline
+from ...models.scene_outline_3d import SceneOutline3D
 from ...models.scene_spec import SceneSpec
 from ...types import Response
 
 
 def _get_kwargs(
     *,
-    body: SceneSpec,
+    body: Scene3DSpec | SceneSpec,
 ) -> dict[str, Any]:
     headers: dict[str, Any] = {}
 
@@ -22,7 +24,10 @@ def _get_kwargs(
         "url": "/v1/outline",
     }
 
-    _kwargs["json"] = body.to_dict()
+    if isinstance(body, SceneSpec):
+        _kwargs["json"] = body.to_dict()
+    else:
+        _kwargs["json"] = body.to_dict()
 
     headers["Content-Type"] = "application/json"
 
@@ -30,9 +35,27 @@ def _get_kwargs(
     return _kwargs
 
 
-def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Problem | SceneOutline | None:
+def _parse_response(
+    *, client: AuthenticatedClient | Client, response: httpx.Response
+) -> Problem | SceneOutline | SceneOutline3D | None:
     if response.status_code == 200:
-        response_200 = SceneOutline.from_dict(response.json())
+
+        def _parse_response_200(data: object) -> SceneOutline | SceneOutline3D:
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_outline_answer_type_0 = SceneOutline.from_dict(data)
+
+                return componentsschemas_outline_answer_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            if not isinstance(data, dict):
+                raise TypeError()
+            componentsschemas_outline_answer_type_1 = SceneOutline3D.from_dict(data)
+
+            return componentsschemas_outline_answer_type_1
+
+        response_200 = _parse_response_200(response.json())
 
         return response_200
 
@@ -74,7 +97,7 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
 
 def _build_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Response[Problem | SceneOutline]:
+) -> Response[Problem | SceneOutline | SceneOutline3D]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -86,20 +109,23 @@ def _build_response(
 def sync_detailed(
     *,
     client: AuthenticatedClient | Client,
-    body: SceneSpec,
-) -> Response[Problem | SceneOutline]:
-    """A scene's tank, object and hand at the start as polygons (m), from the simulator's geometry, checked
-    as /v1/simulate checks it
+    body: Scene3DSpec | SceneSpec,
+) -> Response[Problem | SceneOutline | SceneOutline3D]:
+    """A scene's tank, object and hand at the start as polygons (m), or a 3D scene's faces, from the
+    simulator's geometry, checked as /v1/simulate checks it
 
     Args:
-        body (SceneSpec): A whole scene file.
+        body (Scene3DSpec | SceneSpec): `POST /v1/simulate`'s body: a 2D scene (contract section
+            2) or, since 0.4.9, a 3D one (section 2a, `"dimension": 3`). The OpenAPI document's schema
+            only (since 0.4.11; it named the 2D scene alone before): the handler tells them apart by
+            `dimension`.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Problem | SceneOutline]
+        Response[Problem | SceneOutline | SceneOutline3D]
     """
 
     kwargs = _get_kwargs(
@@ -116,20 +142,23 @@ def sync_detailed(
 def sync(
     *,
     client: AuthenticatedClient | Client,
-    body: SceneSpec,
-) -> Problem | SceneOutline | None:
-    """A scene's tank, object and hand at the start as polygons (m), from the simulator's geometry, checked
-    as /v1/simulate checks it
+    body: Scene3DSpec | SceneSpec,
+) -> Problem | SceneOutline | SceneOutline3D | None:
+    """A scene's tank, object and hand at the start as polygons (m), or a 3D scene's faces, from the
+    simulator's geometry, checked as /v1/simulate checks it
 
     Args:
-        body (SceneSpec): A whole scene file.
+        body (Scene3DSpec | SceneSpec): `POST /v1/simulate`'s body: a 2D scene (contract section
+            2) or, since 0.4.9, a 3D one (section 2a, `"dimension": 3`). The OpenAPI document's schema
+            only (since 0.4.11; it named the 2D scene alone before): the handler tells them apart by
+            `dimension`.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Problem | SceneOutline
+        Problem | SceneOutline | SceneOutline3D
     """
 
     return sync_detailed(
@@ -141,20 +170,23 @@ def sync(
 async def asyncio_detailed(
     *,
     client: AuthenticatedClient | Client,
-    body: SceneSpec,
-) -> Response[Problem | SceneOutline]:
-    """A scene's tank, object and hand at the start as polygons (m), from the simulator's geometry, checked
-    as /v1/simulate checks it
+    body: Scene3DSpec | SceneSpec,
+) -> Response[Problem | SceneOutline | SceneOutline3D]:
+    """A scene's tank, object and hand at the start as polygons (m), or a 3D scene's faces, from the
+    simulator's geometry, checked as /v1/simulate checks it
 
     Args:
-        body (SceneSpec): A whole scene file.
+        body (Scene3DSpec | SceneSpec): `POST /v1/simulate`'s body: a 2D scene (contract section
+            2) or, since 0.4.9, a 3D one (section 2a, `"dimension": 3`). The OpenAPI document's schema
+            only (since 0.4.11; it named the 2D scene alone before): the handler tells them apart by
+            `dimension`.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[Problem | SceneOutline]
+        Response[Problem | SceneOutline | SceneOutline3D]
     """
 
     kwargs = _get_kwargs(
@@ -169,20 +201,23 @@ async def asyncio_detailed(
 async def asyncio(
     *,
     client: AuthenticatedClient | Client,
-    body: SceneSpec,
-) -> Problem | SceneOutline | None:
-    """A scene's tank, object and hand at the start as polygons (m), from the simulator's geometry, checked
-    as /v1/simulate checks it
+    body: Scene3DSpec | SceneSpec,
+) -> Problem | SceneOutline | SceneOutline3D | None:
+    """A scene's tank, object and hand at the start as polygons (m), or a 3D scene's faces, from the
+    simulator's geometry, checked as /v1/simulate checks it
 
     Args:
-        body (SceneSpec): A whole scene file.
+        body (Scene3DSpec | SceneSpec): `POST /v1/simulate`'s body: a 2D scene (contract section
+            2) or, since 0.4.9, a 3D one (section 2a, `"dimension": 3`). The OpenAPI document's schema
+            only (since 0.4.11; it named the 2D scene alone before): the handler tells them apart by
+            `dimension`.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Problem | SceneOutline
+        Problem | SceneOutline | SceneOutline3D
     """
 
     return (
