@@ -261,7 +261,7 @@ fn check_palm(template: &HandSpec, palm: &sim::scene::spec::PalmSpec) -> Result<
     }
 }
 
-fn model_problem(e: ModelError) -> Problem {
+pub(super) fn model_problem(e: ModelError) -> Problem {
     match e {
         ModelError::Invalid { field, reason } | ModelError::Mismatch { field, reason } => {
             Problem::unprocessable(field, reason)

@@ -5,12 +5,12 @@
 //! finer cell the 3D accuracy study measured.
 
 use super::problem::{parse_value, Problem};
-use super::recommend::ModelInfo;
+use super::recommend::{model_problem, ModelInfo};
 use super::AppState;
 use controller::dataset::MapKind;
 use controller::model::{
-    answer_3d_until, extrapolated_3d, Answer3d, Ensemble, Miss3d, ModelError, Proof3d,
-    Prove3dConfig, Query3d, SearchConfig, MOMENT_FLOOR_3D,
+    answer_3d_until, extrapolated_3d, Answer3d, Ensemble, Miss3d, Proof3d, Prove3dConfig, Query3d,
+    SearchConfig, MOMENT_FLOOR_3D,
 };
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
@@ -131,15 +131,6 @@ pub struct PreshapeAnswer3d {
     /// The question's inputs outside the surrogate's training ranges.
     pub extrapolated: Vec<String>,
     pub search: Search3dReport,
-}
-
-fn model_problem(e: ModelError) -> Problem {
-    match e {
-        ModelError::Invalid { field, reason } | ModelError::Mismatch { field, reason } => {
-            Problem::unprocessable(field, reason)
-        }
-        other => Problem::internal(other.to_string()),
-    }
 }
 
 fn check_desired(d: &Desired3d) -> Result<(), Problem> {
