@@ -243,7 +243,7 @@ fn surrogate_3d(state: &AppState, map: MapKind) -> Result<(String, Arc<Ensemble>
 fn view_of(p: &Proof3d) -> Proof3dView {
     Proof3dView {
         source: p.source.clone(),
-        spacing: p.sample.scene_3d.as_ref().map_or(0.0, |s| s.fluid.spacing),
+        spacing: p.spacing().unwrap_or(0.0),
         mean_moment: p
             .sample
             .result_3d

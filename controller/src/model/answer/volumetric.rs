@@ -62,6 +62,13 @@ pub struct Proof3d {
     pub wall_time_s: f64,
 }
 
+impl Proof3d {
+    /// The cell the proof ran at.
+    pub fn spacing(&self) -> Option<Real> {
+        self.sample.scene_3d.as_ref().map(|s| s.fluid.spacing)
+    }
+}
+
 /// How far a moment vector lies from the desired one.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct Miss3d {
@@ -651,16 +658,11 @@ pub fn answer_3d_until(
     })
 }
 
-/// The cell a proof ran at.
-fn spacing_of(proof: &Proof3d) -> Option<Real> {
-    proof.sample.scene_3d.as_ref().map(|s| s.fluid.spacing)
-}
-
 /// The proof at cell `spacing` with the smallest relative miss.
 fn best_at(proofs: &[Proof3d], spacing: Real) -> Option<usize> {
     let m = |k: usize| proofs[k].miss.map_or(Real::INFINITY, |m| m.relative_norm);
     (0..proofs.len())
-        .filter(|k| proofs[*k].miss.is_some() && spacing_of(&proofs[*k]) == Some(spacing))
+        .filter(|k| proofs[*k].miss.is_some() && proofs[*k].spacing() == Some(spacing))
         .min_by(|a, b| m(*a).total_cmp(&m(*b)))
 }
 
