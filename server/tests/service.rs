@@ -980,6 +980,141 @@ async fn bad_3d_questions_get_problems_naming_the_field() {
     }
 }
 
+/// A held-out sample of the 3D approach map as a question: its moment, its cube, its preshape.
+fn approach_3d_request() -> Value {
+    let data = repo().join("datasets/approach3d-five-finger-fast-2000");
+    let (_, samples) = controller::dataset::read_dataset(&data).expect("reads");
+    let ens = controller::model::Ensemble::load(&repo().join("models/approach3d-surrogate"))
+        .expect("loads");
+    let held_out = ens.members[0].meta.split.test[0];
+    let sample = samples
+        .iter()
+        .find(|s| s.index == held_out)
+        .expect("held out");
+    let scene = sample.scene_3d.as_ref().expect("3D");
+    let fingers = scene
+        .hand
+        .as_ref()
+        .and_then(|h| h.fingers.clone())
+        .expect("fingers");
+    json!({
+        "dimension": 3,
+        "desired": { "moment": sample.result_3d.as_ref().expect("ran").mean_moment },
+        "object": scene.object,
+        "preshape": { "distal_bend_deg": fingers[0].joints_deg[1].abs() },
+    })
+}
+
+/// A 3D approach question (since 0.4.12) is answered by the approach map's 3D surrogate and
+/// proven by a 3D run: the answer's palm, aperture and every finger's joints are the proof's
+/// scene's (each finger at the asked distal bend, the thumb's side mirrored), the miss is that
+/// run's, and the scene of record reproduces the proven moment on `/v1/simulate`. Proven at
+/// the dataset's 1 cm with a loose tolerance, so that the suite can afford it.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_3d_approach_question_is_answered_and_proven_in_3d() {
+    let t = tempfile::tempdir().expect("tmp");
+    let app = service::router(AppState::open(config(t.path())).expect("opens"));
+    let mut body = approach_3d_request();
+    body["proof_spacing"] = json!(0.01);
+    body["refine_tolerance"] = json!(0.3);
+    let (s, _, v) = call(&app, "POST", "/v1/approach", Some(&body.to_string()), None).await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    assert_eq!(v["dimension"], 3);
+    let val = &v["validation"];
+    assert_eq!(val["spacing"].as_f64(), Some(0.01), "{val}");
+    let hand = &val["scene"]["hand"];
+    assert_eq!(v["palm"], hand["palm"]);
+    let bend = body["preshape"]["distal_bend_deg"].as_f64().expect("bend");
+    let fingers = v["fingers"].as_array().expect("fingers");
+    assert_eq!(fingers.len(), 5);
+    for (answer, simulated) in fingers
+        .iter()
+        .zip(hand["fingers"].as_array().expect("fingers"))
+    {
+        assert_eq!(answer["name"], simulated["name"]);
+        assert_eq!(answer["joints_deg"], simulated["joints_deg"]);
+        let distal = answer["joints_deg"][1].as_f64().expect("distal");
+        assert!((distal.abs() - bend).abs() < 1e-9, "{answer}");
+    }
+    let aperture = v["aperture"].as_f64().expect("aperture");
+    assert!((0.1..0.6).contains(&aperture), "{aperture}");
+    let moment: Vec<f64> = serde_json::from_value(val["mean_moment"].clone()).expect("vector");
+    let desired: Vec<f64> = serde_json::from_value(body["desired"]["moment"].clone()).expect("d");
+    let miss = controller::model::Miss3d::of(
+        [moment[0], moment[1], moment[2]],
+        [desired[0], desired[1], desired[2]],
+    )
+    .expect("defined");
+    assert_eq!(
+        val["miss"]["relative_norm"].as_f64(),
+        Some(miss.relative_norm)
+    );
+    let (s, _, r) = call(
+        &app,
+        "POST",
+        "/v1/simulate",
+        Some(&val["scene"].to_string()),
+        None,
+    )
+    .await;
+    assert_eq!(s, StatusCode::OK, "{r}");
+    assert_eq!(r["mean_moment"], val["mean_moment"]);
+}
+
+/// Bad 3D approach questions get a 422 naming the field, before any simulation runs.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn bad_3d_approach_questions_get_problems_naming_the_field() {
+    let t = tempfile::tempdir().expect("tmp");
+    let app = service::router(AppState::open(config(t.path())).expect("opens"));
+    let good = approach_3d_request();
+    let with = |f: &dyn Fn(&mut Value)| {
+        let mut v = good.clone();
+        f(&mut v);
+        v.to_string()
+    };
+    let cases: Vec<(&str, String, &str)> = vec![
+        (
+            "a bend past a right angle",
+            with(&|v| v["preshape"]["distal_bend_deg"] = json!(120.0)),
+            "preshape.distal_bend_deg",
+        ),
+        (
+            "joints instead of a bend",
+            with(&|v| v["preshape"] = json!({ "joints_deg": [55.0, -55.0] })),
+            "preshape",
+        ),
+        (
+            "a palm, which the approach answers",
+            with(&|v| v["palm"] = json!({ "position": [0.3, 0.5, 0.3] })),
+            "palm",
+        ),
+        (
+            "a zero moment",
+            with(&|v| v["desired"]["moment"] = json!([0.0, 0.0, 0.0])),
+            "desired.moment",
+        ),
+        (
+            "a box that is not a cube",
+            with(&|v| v["object"]["size"] = json!([0.2, 0.1, 0.2])),
+            "object.size",
+        ),
+        (
+            "a proof cell the study did not run",
+            with(&|v| v["proof_spacing"] = json!(0.003)),
+            "proof_spacing",
+        ),
+    ];
+    for (what, body, field) in cases {
+        let (s, _, v) = call(&app, "POST", "/v1/approach", Some(&body), None).await;
+        assert_eq!(s.as_u16(), 422, "{what}: {v}");
+        assert!(
+            v["field"].as_str().is_some_and(|f| f.starts_with(field)),
+            "{what}: field {} (wanted {field}): {v}",
+            v["field"]
+        );
+    }
+}
+
 /// A request that outlives its time limit is stopped between two steps and answered 504.
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_slow_simulation_is_stopped_at_the_request_time_limit() {

@@ -2,7 +2,8 @@
 
     python3 clients/python/tests/test_client.py --url http://127.0.0.1:PORT --token TOKEN
 
-Asks for a preshape and an approach, a 3D preshape (since 0.4.11), simulates a scene, runs a small generation job and a small
+Asks for a preshape and an approach, a 3D preshape (since 0.4.11) and a 3D approach (since
+0.4.12), simulates a scene, runs a small generation job and a small
 training job to completion, lists the models and activates the new one, and gets a problem
 for a bad request. Every answer is parsed by the generated client and also checked, as raw
 JSON, against its schema in the service's own /openapi.json (JSON Schema 2020-12), so a field
@@ -34,7 +35,9 @@ from preshape_client.api.default import (
     simulate,
 )
 from preshape_client.models import (
+    ApproachAnswer3D,
     ApproachRequest,
+    ApproachRequest3D,
     Desired,
     GenerateJob,
     JobState,
@@ -152,6 +155,39 @@ def ask_preshape_3d(client: Client, schemas: Schemas) -> None:
           f"miss {v.miss.relative_norm:.3f} and {v.miss.angle_deg:.1f} deg in {len(answer.search.proofs)} runs")
 
 
+def ask_approach_3d(client: Client, schemas: Schemas) -> None:
+    """The 3D approach question: where the palm starts and how far the hand opens so that a
+    preshape of one distal bend gives the cube a desired moment vector. Proven at 1 cm with a
+    loose tolerance, as the 3D preshape above."""
+    request = ApproachRequest3D.from_dict({
+        "dimension": 3,
+        "desired": {"moment": [-6.5e-4, 1.9e-4, -1.7e-3]},
+        # A held-out sample of the committed 3D approach dataset (index 751), rounded.
+        "object": {"shape": "box", "size": [0.213, 0.213, 0.213], "center": [0.3, 0.2, 0.3],
+                   "orientation_deg": [-2.05, -18.77, -0.56]},
+        "preshape": {"distal_bend_deg": 35.0},
+        "proof_spacing": 0.01,
+        "refine_tolerance": 0.3,
+    })
+    r = approach.sync_detailed(client=client, body=request)
+    check(r.status_code == 200, f"approach 3D: status {r.status_code}: {r.content[:300]!r}")
+    schemas.validate("ApproachAnswer3d", json.loads(r.content))
+    answer = r.parsed
+    check(isinstance(answer, ApproachAnswer3D), "approach 3D: parsed as an ApproachAnswer3D")
+    v = answer.validation
+    check(list(answer.palm.position) == list(v.scene.hand.palm.position),
+          "approach 3D: the answer's palm is the proof's")
+    check(all(abs(abs(f.joints_deg[1]) - 35.0) < 1e-9 for f in answer.fingers),
+          "approach 3D: every finger keeps the asked distal bend")
+    again = simulate.sync_detailed(client=client, body=v.scene)
+    check(again.status_code == 200 and isinstance(again.parsed, Simulated3D),
+          f"re-simulating the 3D approach's proof: status {again.status_code}")
+    check(list(again.parsed.mean_moment) == list(v.mean_moment),
+          "the 3D approach's scene reproduces its moment")
+    print(f"approach 3D: palm at {answer.palm.position} turned {answer.palm.orientation_deg}, aperture "
+          f"{answer.aperture:.3f} m, proven {v.mean_moment} N m, miss {v.miss.relative_norm:.3f}")
+
+
 def run_simulation(client: Client, schemas: Schemas) -> None:
     scene = SceneSpec.from_dict({"duration_s": 0.05, "numerics": {"method": "grid"}, "preset": "fast"})
     r = simulate.sync_detailed(client=client, body=scene)
@@ -249,6 +285,7 @@ def main() -> None:
     ask_preshape(client, schemas)
     ask_approach(client, schemas)
     ask_preshape_3d(client, schemas)
+    ask_approach_3d(client, schemas)
     run_simulation(client, schemas)
     name = run_jobs(authed, schemas)
     models_and_activation(a.url, client, authed, name, schemas)

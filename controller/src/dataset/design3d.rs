@@ -300,7 +300,7 @@ pub fn symmetric_preshape(fingers: &[Finger3dSpec], a: Real, b: Real) -> Vec<Fin
 /// The proximal angle `a` in [0, 90] deg at which every finger at `[s a, -s b]` opens the hand
 /// to `aperture`, by bisection (the aperture grows with `a` over that range) from the smallest
 /// angle, in steps of 5 degrees, at which the fingers do not overlap.
-fn proximal_for_aperture(
+pub fn proximal_for_aperture(
     fingers: &[Finger3dSpec],
     palm_deg: [Real; 3],
     b: Real,
@@ -327,6 +327,63 @@ fn proximal_for_aperture(
         }
     }
     Some(0.5 * (lo + hi))
+}
+
+/// The aperture of the symmetric preshape of one distal bend as a table over the proximal
+/// angle, for inverting many times: the 3D approach answer builds a hand at every point its
+/// search and refinement visit. The design keeps [`proximal_for_aperture`]'s bisection, so
+/// that the committed datasets regenerate to the last digit.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ApertureCurve {
+    proximal_deg: Vec<Real>,
+    aperture: Vec<Real>,
+}
+
+/// The table's step in the proximal angle (degrees). The aperture's curvature over it leaves
+/// the interpolation within about a micrometre.
+const APERTURE_CURVE_STEP_DEG: Real = 0.25;
+
+impl ApertureCurve {
+    /// The table of `fingers` at distal bend `b` (degrees) over the proximal angles in
+    /// [0, 90] at which the fingers do not overlap; `None` when there are none, or when the
+    /// aperture does not grow with the angle there.
+    pub fn new(fingers: &[Finger3dSpec], b: Real) -> Option<Self> {
+        const DOWN: [Real; 3] = [0.0, 0.0, -90.0];
+        let n = (90.0 / APERTURE_CURVE_STEP_DEG).round() as usize;
+        let (mut proximal_deg, mut aperture) = (Vec::new(), Vec::new());
+        for k in 0..=n {
+            let a = APERTURE_CURVE_STEP_DEG * k as Real;
+            match hand_alone(&symmetric_preshape(fingers, a, b), DOWN) {
+                Ok(h) => {
+                    proximal_deg.push(a);
+                    aperture.push(aperture_3d(&h));
+                }
+                // The overlapping angles lie below the first that checks.
+                Err(_) if proximal_deg.is_empty() => {}
+                Err(_) => break,
+            }
+        }
+        let growing = aperture.windows(2).all(|w| w[1] > w[0]);
+        (proximal_deg.len() >= 2 && growing).then_some(ApertureCurve {
+            proximal_deg,
+            aperture,
+        })
+    }
+
+    /// The proximal angle (degrees) that opens the hand to `aperture` (m), by linear
+    /// interpolation; `None` outside the table.
+    pub fn proximal_for(&self, aperture: Real) -> Option<Real> {
+        let k = self.aperture.partition_point(|v| *v < aperture);
+        if k == 0 {
+            return (aperture == self.aperture[0]).then_some(self.proximal_deg[0]);
+        }
+        if k == self.aperture.len() {
+            return None;
+        }
+        let (a0, a1) = (self.aperture[k - 1], self.aperture[k]);
+        let t = (aperture - a0) / (a1 - a0);
+        Some(self.proximal_deg[k - 1] + t * (self.proximal_deg[k] - self.proximal_deg[k - 1]))
+    }
 }
 
 /// Most steps back [`place_clear_of_contact`] takes.
@@ -385,6 +442,28 @@ mod tests {
                 assert!((a - 55.0).abs() < 1e-9, "{hand:?} {palm:?}: {a}");
             }
             assert!(proximal_for_aperture(&fingers, DOWN, 55.0, 5.0).is_none());
+        }
+    }
+
+    /// The tabulated inverse agrees with the bisection to a small fraction of a degree (the
+    /// aperture to a micrometre) over the approach map's families and apertures, and refuses
+    /// an aperture out of reach.
+    #[test]
+    fn the_aperture_table_inverts_as_the_bisection_does() {
+        let fingers = builtin_fingers(BuiltinHand::FiveFinger);
+        for b in [35.0, 55.0, 65.0] {
+            let curve = ApertureCurve::new(&fingers, b).expect("a table");
+            for aperture in [0.22, 0.26, 0.3, 0.34] {
+                let exact = proximal_for_aperture(&fingers, DOWN, b, aperture).expect("reachable");
+                let table = curve.proximal_for(aperture).expect("in the table");
+                assert!(
+                    (table - exact).abs() < 1e-3,
+                    "{b} {aperture}: {table} vs {exact}"
+                );
+                let h = hand_alone(&symmetric_preshape(&fingers, table, b), DOWN).expect("checks");
+                assert!((aperture_3d(&h) - aperture).abs() < 2e-6, "{b} {aperture}");
+            }
+            assert!(curve.proximal_for(5.0).is_none());
         }
     }
 }

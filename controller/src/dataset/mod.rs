@@ -12,7 +12,10 @@ mod shard;
 
 pub use design::{aperture_of_spec, base_angle_for_aperture};
 pub use design::{Design, MapKind, Ranges, DATASET_METHOD};
-pub use design3d::{aperture_3d, scene_of as scene_3d_of, Ranges3d};
+pub use design3d::{
+    aperture_3d, proximal_for_aperture, scene_of as scene_3d_of, symmetric_preshape, ApertureCurve,
+    Ranges3d,
+};
 pub use error::DatasetError;
 pub use generate::{
     generate, label, label_3d, simulate_spec, simulate_spec_3d, GenerateOptions, Progress,

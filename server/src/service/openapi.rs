@@ -7,7 +7,7 @@
 
 use super::job_types::JobRequest;
 use super::problem::Problem;
-use super::recommend::{ApproachAnswer, ApproachRequest, PreshapeBody, PreshapeResponse};
+use super::recommend::{ApproachBody, ApproachResponse, PreshapeBody, PreshapeResponse};
 use super::simulate::Picture;
 use super::views;
 use axum::Json;
@@ -87,10 +87,9 @@ impl Document {
         let name = json!([{ "name": "name", "in": "path", "required": true, "schema": { "type": "string" } }]);
         let unauthorised = self.problem("missing or wrong bearer token");
         let no_job = self.problem("no such job");
-        let proven = "a proven recommendation: its re-simulation ran to a stable result";
         let r = json!({ "200": self.ok::<PreshapeResponse>("a proven recommendation: its re-simulation ran to a stable result (a 2D question's answer, or a 3D one's with dimension 3)"), "422": self.unproven() });
         let preshape_r = self.with_problems(r);
-        let r = json!({ "200": self.ok::<ApproachAnswer>(proven), "422": self.unproven() });
+        let r = json!({ "200": self.ok::<ApproachResponse>("a proven recommendation: its re-simulation ran to a stable result (a 2D question's answer, or a 3D one's with dimension 3)"), "422": self.unproven() });
         let approach_r = self.with_problems(r);
         let r = json!({ "200": self.ok::<views::SimulateAnswer>("the simulation result: a 2D scene's (contract section 3) or a 3D scene's (section 3a, dimension 3)") });
         let simulate_r = self.with_problems(r);
@@ -106,8 +105,8 @@ impl Document {
                 "requestBody": self.body::<PreshapeBody>(),
                 "responses": preshape_r } },
             "/v1/approach": { "post": { "operationId": "approach",
-                "summary": "Palm position, approach angle and aperture for a preshape, re-simulated",
-                "requestBody": self.body::<ApproachRequest>(),
+                "summary": "Palm pose and aperture for a preshape that give the desired moment (2D) or moment vector (3D, dimension 3), re-simulated",
+                "requestBody": self.body::<ApproachBody>(),
                 "responses": approach_r } },
             "/v1/simulate": { "post": { "operationId": "simulate",
                 "summary": "Simulate a scene (contract section 2, or 2a in 3D) and return its result (section 3, or 3a)",

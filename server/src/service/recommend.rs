@@ -754,10 +754,33 @@ pub async fn preshape(
     })))
 }
 
+/// `POST /v1/approach`'s answer: a 2D question's, or (since 0.4.12) a 3D one's.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(untagged)]
+pub enum ApproachResponse {
+    Planar(ApproachAnswer),
+    Volumetric(super::recommend3d::ApproachAnswer3d),
+}
+
+/// `POST /v1/approach`'s body: a 2D question, or (since 0.4.12) a 3D one (`"dimension": 3`);
+/// the OpenAPI document's schema only, as [`PreshapeBody`].
+#[derive(JsonSchema)]
+#[schemars(untagged)]
+#[allow(dead_code)]
+pub enum ApproachBody {
+    Planar(ApproachRequest),
+    Volumetric(super::recommend3d::ApproachRequest3d),
+}
+
 pub async fn approach(
     State(state): State<AppState>,
-    ApiJson(req): ApiJson<ApproachRequest>,
-) -> Result<Json<ApproachAnswer>, Problem> {
+    ApiJson(body): ApiJson<serde_json::Value>,
+) -> Result<Json<ApproachResponse>, Problem> {
+    if body.get("dimension").and_then(serde_json::Value::as_u64) == Some(3) {
+        let answer = super::recommend3d::approach_3d(&state, body).await?;
+        return Ok(Json(ApproachResponse::Volumetric(answer)));
+    }
+    let req: ApproachRequest = super::problem::parse_value(body)?;
     check_desired(&req.desired)?;
     check_object(&req.object)?;
     check_reachable(&req.object, &req.desired)?;
@@ -789,7 +812,7 @@ pub async fn approach(
     };
     let p = recommend(&state, query, hand, asked).await?;
     let h = &p.answer.hand;
-    Ok(Json(ApproachAnswer {
+    Ok(Json(ApproachResponse::Planar(ApproachAnswer {
         palm: PalmAnswer {
             position: h.palm.position,
             approach_deg: h.palm.approach_deg,
@@ -801,5 +824,5 @@ pub async fn approach(
         validation: p.validation,
         model: p.model,
         search: p.search,
-    }))
+    })))
 }

@@ -2,15 +2,19 @@
 //! question (a desired mean moment vector on a cube, the cube, the palm's pose -> every finger's
 //! two joint angles) answered by the 3D surrogate's search and refinement and proven by 3D
 //! simulations, at the surrogate's dataset's cell or, by default, continued and proven at a
-//! finer cell the 3D accuracy study measured.
+//! finer cell the 3D accuracy study measured. `POST /v1/approach` with `"dimension": 3`
+//! (since 0.4.12) is the 3D approach question (a desired moment vector, the cube, the
+//! preshape's distal bend -> the palm's pose and the aperture), answered the same way by the
+//! approach map's 3D surrogate.
 
 use super::problem::{parse_value, Problem};
 use super::recommend::{model_problem, ModelInfo};
 use super::AppState;
 use controller::dataset::MapKind;
 use controller::model::{
-    answer_3d_until, extrapolated_3d, Answer3d, Ensemble, Miss3d, Proof3d, Prove3dConfig, Query3d,
-    SearchConfig, MOMENT_FLOOR_3D,
+    answer_3d_until, answer_approach_3d_until, extrapolated_3d, extrapolated_approach_3d, Answer3d,
+    ApproachQuery3d, Ensemble, Miss3d, Proof3d, Prove3dConfig, Query3d, SearchConfig,
+    MOMENT_FLOOR_3D,
 };
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
@@ -124,6 +128,55 @@ pub struct Search3dReport {
 pub struct PreshapeAnswer3d {
     pub dimension: u8,
     /// Every finger of the model's hand, in its order, with its joints.
+    pub fingers: Vec<FingerAnswer>,
+    pub validation: Validation3d,
+    pub model: ModelInfo,
+    pub extrapolation: bool,
+    /// The question's inputs outside the surrogate's training ranges.
+    pub extrapolated: Vec<String>,
+    pub search: Search3dReport,
+}
+
+/// The preshape an approach question closes: one of the approach map's families.
+#[derive(Debug, Clone, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct Preshape3dFamily {
+    /// Every finger's distal bend (degrees, 0-90): the approach map's families are 35, 45, 55
+    /// and 65; another angle between them is the surrogate's interpolation, outside them its
+    /// extrapolation (`extrapolated` names it).
+    pub distal_bend_deg: Real,
+}
+
+/// A 3D approach question.
+#[derive(Debug, Clone, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ApproachRequest3d {
+    /// 3: a 3D question (contract section 8).
+    #[schemars(range(min = 3, max = 3))]
+    pub dimension: u8,
+    pub desired: Desired3d,
+    /// A fixed cube (a box with equal edges), as in a 3D scene (contract section 2a).
+    pub object: Object3dSpec,
+    pub preshape: Preshape3dFamily,
+    /// As in the 3D preshape question: the cell (m) the answer is proven at (default 0.005).
+    #[serde(default)]
+    pub proof_spacing: Option<Real>,
+    /// The relative miss at which the refinement stops (default 0.02).
+    #[serde(default)]
+    #[schemars(range(max = 0.5), extend("exclusiveMinimum" = 0))]
+    pub refine_tolerance: Option<Real>,
+}
+
+/// The answer to a 3D approach question: where the palm starts and how the hand is opened.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+pub struct ApproachAnswer3d {
+    pub dimension: u8,
+    /// The wrist's position (m) and the palm's orientation (degrees), as a 3D scene's palm.
+    pub palm: Palm3dSpec,
+    /// The fingertips' opening across the palm at the start (m): the fingers' side's mean
+    /// tip less the thumb's side's.
+    pub aperture: Real,
+    /// Every finger's joints in that preshape, in the model's order.
     pub fingers: Vec<FingerAnswer>,
     pub validation: Validation3d,
     pub model: ModelInfo,
@@ -256,29 +309,32 @@ fn view_of(p: &Proof3d) -> Proof3dView {
     }
 }
 
-/// `POST /v1/preshape` on a body with `"dimension": 3`.
-pub async fn preshape_3d(
+/// The 3D surrogate of `map`, the proving configuration a request asks for, and the
+/// surrogate's fingers and search cell.
+struct Setup {
+    name: String,
+    ens: Arc<Ensemble>,
+    fingers: Vec<sim::scene::spec3d::Finger3dSpec>,
+    search_spacing: Real,
+    prove: Prove3dConfig,
+}
+
+fn setup(
     state: &AppState,
-    body: serde_json::Value,
-) -> Result<PreshapeAnswer3d, Problem> {
-    let req: PreshapeRequest3d = parse_value(body)?;
-    if req.dimension != 3 {
-        return Err(Problem::unprocessable("dimension", "a 3D question has 3"));
-    }
-    check_desired(&req.desired)?;
-    check_object(&req.object)?;
-    let tank = sim::scene::spec3d::Tank3dSpec::default();
-    check_palm(&req.palm, [tank.width, tank.height, tank.depth])?;
-    let (name, ens) = surrogate_3d(state, MapKind::Preshape)?;
-    let meta = ens.members[0].meta.clone();
+    map: MapKind,
+    proof_spacing: Option<Real>,
+    refine_tolerance: Option<Real>,
+) -> Result<Setup, Problem> {
+    let (name, ens) = surrogate_3d(state, map)?;
+    let meta = &ens.members[0].meta;
     let fingers = meta.fingers_3d.clone().unwrap_or_default();
     let search_spacing = sim::scene::measured3d::preset_spacing_3d(meta.dataset.preset);
-    let proof_spacing = proof_spacing_of(req.proof_spacing, search_spacing)?;
+    let proof_spacing = proof_spacing_of(proof_spacing, search_spacing)?;
     let mut prove = Prove3dConfig::at(search_spacing, meta.duration_s, meta.min_contact_time_s);
     if proof_spacing < search_spacing * (1.0 - 1e-9) {
         prove = prove.proven_at(proof_spacing);
     }
-    if let Some(t) = req.refine_tolerance {
+    if let Some(t) = refine_tolerance {
         if !(t.is_finite() && t > 0.0 && t <= 0.5) {
             return Err(Problem::unprocessable(
                 "refine_tolerance",
@@ -287,19 +343,30 @@ pub async fn preshape_3d(
         }
         prove.tolerance = t;
     }
-    let q = Query3d {
-        desired: req.desired.moment,
-        object: req.object,
-        palm: req.palm,
-    };
-    let extrapolated = extrapolated_3d(&ens, &q).map_err(model_problem)?;
+    Ok(Setup {
+        name,
+        ens,
+        fingers,
+        search_spacing,
+        prove,
+    })
+}
+
+/// Runs `answer` on the simulation pool under the 3D time limit.
+async fn answer_on_pool(
+    state: &AppState,
+    answer: impl FnOnce(
+            &(dyn Fn() -> Option<String> + Sync),
+        ) -> Result<Answer3d, controller::model::ModelError>
+        + Send
+        + 'static,
+) -> Result<Answer3d, Problem> {
     let timeout = state.config.request_timeout_3d;
-    let (e, f, query) = (ens.clone(), fingers.clone(), q.clone());
     let answer: Answer3d = state
         .pool
         .run(timeout, move |deadline| {
             let stop = super::simulate::deadline_stop(deadline, timeout.as_secs_f64());
-            answer_3d_until(&e, &f, &query, &SearchConfig::default(), &prove, &stop)
+            answer(&stop)
         })
         .await?
         .map_err(model_problem)?;
@@ -313,6 +380,19 @@ pub async fn preshape_3d(
             p.sample.reason.clone().unwrap_or_default()
         )));
     }
+    Ok(answer)
+}
+
+/// What both 3D answers report of their proof: the chosen proof, its validation, the search's
+/// report and the model.
+struct Proven<'a> {
+    proof: &'a Proof3d,
+    validation: Validation3d,
+    search: Search3dReport,
+    model: ModelInfo,
+}
+
+fn proven<'a>(answer: &'a Answer3d, setup: &Setup) -> Result<Proven<'a>, Problem> {
     let Some((chosen, proof)) = answer.chosen.map(|k| (k, &answer.proofs[k])) else {
         let why: Vec<String> = answer
             .proofs
@@ -357,27 +437,13 @@ pub async fn preshape_3d(
         scene: scene.clone(),
         wall_time_s: proof.wall_time_s,
     };
-    let simulation_time_s = answer.proofs.iter().map(|p| p.wall_time_s).sum();
-    Ok(PreshapeAnswer3d {
-        dimension: 3,
-        fingers: fingers
-            .iter()
-            .zip(&proof.candidate.joints_deg)
-            .map(|(f, j)| FingerAnswer {
-                name: f.name.clone(),
-                joints_deg: *j,
-            })
-            .collect(),
+    let meta = &setup.ens.members[0].meta;
+    Ok(Proven {
+        proof,
         validation,
-        model: ModelInfo {
-            name: name.clone(),
-            version: meta.weights_sha256.chars().take(12).collect(),
-        },
-        extrapolation: !extrapolated.is_empty(),
-        extrapolated,
         search: Search3dReport {
             mode: "search+refine".into(),
-            search_spacing,
+            search_spacing: setup.search_spacing,
             proof_spacing: answer.proof_spacing,
             proofs: answer.proofs.iter().map(view_of).collect(),
             chosen,
@@ -385,7 +451,126 @@ pub async fn preshape_3d(
             candidates_searched: answer.candidates_searched,
             simulator_calls: answer.proofs.len(),
             search_time_s: answer.search_wall_time_s,
-            simulation_time_s,
+            simulation_time_s: answer.proofs.iter().map(|p| p.wall_time_s).sum(),
         },
+        model: ModelInfo {
+            name: setup.name.clone(),
+            version: meta.weights_sha256.chars().take(12).collect(),
+        },
+    })
+}
+
+/// Every finger's name with its joints in a proof.
+fn fingers_of(setup: &Setup, proof: &Proof3d) -> Vec<FingerAnswer> {
+    setup
+        .fingers
+        .iter()
+        .zip(&proof.candidate.joints_deg)
+        .map(|(f, j)| FingerAnswer {
+            name: f.name.clone(),
+            joints_deg: *j,
+        })
+        .collect()
+}
+
+/// `POST /v1/preshape` on a body with `"dimension": 3`.
+pub async fn preshape_3d(
+    state: &AppState,
+    body: serde_json::Value,
+) -> Result<PreshapeAnswer3d, Problem> {
+    let req: PreshapeRequest3d = parse_value(body)?;
+    if req.dimension != 3 {
+        return Err(Problem::unprocessable("dimension", "a 3D question has 3"));
+    }
+    check_desired(&req.desired)?;
+    check_object(&req.object)?;
+    let tank = sim::scene::spec3d::Tank3dSpec::default();
+    check_palm(&req.palm, [tank.width, tank.height, tank.depth])?;
+    let setup = setup(
+        state,
+        MapKind::Preshape,
+        req.proof_spacing,
+        req.refine_tolerance,
+    )?;
+    let q = Query3d {
+        desired: req.desired.moment,
+        object: req.object,
+        palm: req.palm,
+    };
+    let extrapolated = extrapolated_3d(&setup.ens, &q).map_err(model_problem)?;
+    let (e, f, prove) = (setup.ens.clone(), setup.fingers.clone(), setup.prove);
+    let answer = answer_on_pool(state, move |stop| {
+        answer_3d_until(&e, &f, &q, &SearchConfig::default(), &prove, stop)
+    })
+    .await?;
+    let p = proven(&answer, &setup)?;
+    Ok(PreshapeAnswer3d {
+        dimension: 3,
+        fingers: fingers_of(&setup, p.proof),
+        validation: p.validation,
+        model: p.model,
+        extrapolation: !extrapolated.is_empty(),
+        extrapolated,
+        search: p.search,
+    })
+}
+
+/// `POST /v1/approach` on a body with `"dimension": 3`.
+pub async fn approach_3d(
+    state: &AppState,
+    body: serde_json::Value,
+) -> Result<ApproachAnswer3d, Problem> {
+    let req: ApproachRequest3d = parse_value(body)?;
+    if req.dimension != 3 {
+        return Err(Problem::unprocessable("dimension", "a 3D question has 3"));
+    }
+    check_desired(&req.desired)?;
+    check_object(&req.object)?;
+    let bend = req.preshape.distal_bend_deg;
+    if !(bend.is_finite() && (0.0..=90.0).contains(&bend)) {
+        return Err(Problem::unprocessable(
+            "preshape.distal_bend_deg",
+            format!("{bend} must be an angle in 0..90 degrees"),
+        ));
+    }
+    let setup = setup(
+        state,
+        MapKind::Approach,
+        req.proof_spacing,
+        req.refine_tolerance,
+    )?;
+    let q = ApproachQuery3d {
+        desired: req.desired.moment,
+        object: req.object,
+        distal_bend_deg: bend,
+    };
+    let extrapolated =
+        extrapolated_approach_3d(&setup.ens, &setup.fingers, &q).map_err(model_problem)?;
+    let (e, f, prove) = (setup.ens.clone(), setup.fingers.clone(), setup.prove);
+    let answer = answer_on_pool(state, move |stop| {
+        answer_approach_3d_until(&e, &f, &q, &SearchConfig::default(), &prove, stop)
+    })
+    .await?;
+    let p = proven(&answer, &setup)?;
+    let Some(hand) = p.validation.scene.hand.as_ref() else {
+        return Err(Problem::internal("the chosen proof has no hand"));
+    };
+    let aperture = p
+        .proof
+        .sample
+        .features
+        .get("aperture")
+        .copied()
+        .ok_or_else(|| Problem::internal("the chosen proof has no aperture"))?;
+    Ok(ApproachAnswer3d {
+        dimension: 3,
+        palm: hand.palm.clone(),
+        aperture,
+        fingers: fingers_of(&setup, p.proof),
+        validation: p.validation.clone(),
+        model: p.model,
+        extrapolation: !extrapolated.is_empty(),
+        extrapolated,
+        search: p.search,
     })
 }

@@ -2,7 +2,9 @@
 
 from .activated import Activated
 from .approach_answer import ApproachAnswer
+from .approach_answer_3d import ApproachAnswer3D
 from .approach_request import ApproachRequest
+from .approach_request_3d import ApproachRequest3D
 from .body_velocity import BodyVelocity
 from .builtin_hand import BuiltinHand
 from .candidate_report import CandidateReport
@@ -53,6 +55,7 @@ from .pose import Pose
 from .preset import Preset
 from .preset_error import PresetError
 from .preshape import Preshape
+from .preshape_3d_family import Preshape3DFamily
 from .preshape_answer import PreshapeAnswer
 from .preshape_answer_3d import PreshapeAnswer3D
 from .preshape_request import PreshapeRequest
@@ -90,7 +93,9 @@ from .validation_3d import Validation3D
 __all__ = (
     "Activated",
     "ApproachAnswer",
+    "ApproachAnswer3D",
     "ApproachRequest",
+    "ApproachRequest3D",
     "BodyVelocity",
     "BuiltinHand",
     "CandidateReport",
@@ -141,6 +146,7 @@ __all__ = (
     "Preset",
     "PresetError",
     "Preshape",
+    "Preshape3DFamily",
     "PreshapeAnswer",
     "PreshapeAnswer3D",
     "PreshapeRequest",

@@ -1,14 +1,19 @@
-//! `preshape evaluate` on a 3D dataset (issue 34 item 7): the 3D preshape question asked for
-//! the surrogate's held-out samples (their simulated mean moment vectors as the desired ones,
-//! their cube and palm as given), answered by search and 3D proof, and, when a finer cell is
-//! named, each answer simulated there too: the miss against a truth finer than the proof.
+//! `preshape evaluate` on a 3D dataset (issue 34 item 7): the surrogate's own question asked
+//! for its held-out samples (their simulated mean moment vectors as the desired ones), answered
+//! by search and 3D proof, and, when a finer cell is named, each answer simulated there too:
+//! the miss against a truth finer than the proof. A preshape surrogate is given each sample's
+//! cube and palm and answers the joints; an approach surrogate (since 0.4.12) is given the
+//! cube and the preshape's distal bend and answers the palm's pose and the aperture.
 
 use super::search::SearchConfig;
-use super::volumetric::{answer_3d, Miss3d, Prove3dConfig, Query3d};
-use crate::dataset::{label_3d, read_dataset};
+use super::volumetric::{
+    answer_3d, answer_approach_3d, Answer3d, ApproachQuery3d, Miss3d, Prove3dConfig, Query3d,
+};
+use crate::dataset::{label_3d, read_dataset, MapKind};
 use crate::model::error::ModelError;
 use crate::model::learn::surrogate::Ensemble;
 use serde::{Deserialize, Serialize};
+use sim::scene::spec3d::Palm3dSpec;
 use sim::scene::Scene3d;
 use sim::units::Real;
 use std::path::Path;
@@ -22,6 +27,12 @@ pub struct Eval3dRow {
     pub desired: [Real; 3],
     /// The answer's joints, `[proximal, distal]` per finger (degrees); `None` without one.
     pub joints_deg: Option<Vec<[Real; 2]>>,
+    /// The answer's palm and aperture (m) (the approach question's answer; the preshape
+    /// question's palm is the sample's).
+    #[serde(default)]
+    pub palm: Option<Palm3dSpec>,
+    #[serde(default)]
+    pub aperture: Option<Real>,
     /// The answer's proven mean moment (N m) and its miss.
     pub proven: Option<[Real; 3]>,
     pub miss: Option<Miss3d>,
@@ -155,13 +166,32 @@ pub fn evaluate_3d(
         let (Some(object), Some(hand)) = (&scene.object, &scene.hand) else {
             continue;
         };
-        let q = Query3d {
-            desired: result.mean_moment,
-            object: object.clone(),
-            palm: hand.palm.clone(),
-        };
+        let desired = result.mean_moment;
         let t0 = Instant::now();
-        let a = answer_3d(&ens, &fingers, &q, search, &prove)?;
+        let a: Answer3d = match meta.schema.map {
+            MapKind::Preshape => {
+                let q = Query3d {
+                    desired,
+                    object: object.clone(),
+                    palm: hand.palm.clone(),
+                };
+                answer_3d(&ens, &fingers, &q, search, &prove)?
+            }
+            MapKind::Approach => {
+                // The sample's family: every finger's distal bend, the first's magnitude.
+                let bend = hand
+                    .fingers
+                    .as_ref()
+                    .and_then(|f| f.first())
+                    .map_or(0.0, |f| f.joints_deg[1].abs());
+                let q = ApproachQuery3d {
+                    desired,
+                    object: object.clone(),
+                    distal_bend_deg: bend,
+                };
+                answer_approach_3d(&ens, &fingers, &q, search, &prove)?
+            }
+        };
         let wall_time_s = t0.elapsed().as_secs_f64();
         let answer = a.answer();
         let proven = answer.and_then(|p| p.sample.result_3d.as_ref().map(|r| r.mean_moment));
@@ -174,14 +204,17 @@ pub fn evaluate_3d(
                     .and_then(|scene| sim::simulate_3d(&scene));
                 let fine = label_3d(index, spec, outcome, prove.min_contact_time_s);
                 let m = fine.result_3d.as_ref().map(|r| r.mean_moment);
-                (m, m.and_then(|m| Miss3d::of(m, q.desired)))
+                (m, m.and_then(|m| Miss3d::of(m, desired)))
             }
             _ => (None, None),
         };
         rows.push(Eval3dRow {
             index,
-            desired: q.desired,
+            desired,
             joints_deg: answer.map(|p| p.candidate.joints_deg.clone()),
+            palm: answer
+                .and_then(|p| Some(p.sample.scene_3d.as_ref()?.hand.as_ref()?.palm.clone())),
+            aperture: answer.and_then(|p| p.sample.features.get("aperture").copied()),
             proven,
             miss: answer.and_then(|p| p.miss),
             truth,

@@ -159,17 +159,30 @@ pub const FORWARD_INPUTS_3D: [&str; 10] = [
 pub const MOMENT_COLUMNS_3D: [&str; 3] = ["mean_moment_x", "mean_moment_y", "mean_moment_z"];
 
 impl FeatureSchema {
-    /// The 3D forward surrogate (since 0.4.10): everything a 3D sample varies, each finger's
-    /// proximal and distal angle by its name, to the mean moment vector. The angles vary over
-    /// a few tens of degrees, so they are linear columns.
+    /// The 3D forward surrogate (since 0.4.10): everything a 3D sample varies to the mean
+    /// moment vector. For the preshape map, each finger's proximal and distal angle by its
+    /// name; for the approach map (since 0.4.12), whose samples close one symmetric preshape
+    /// (every finger at `[s a, -s b]`, [`crate::dataset::symmetric_preshape`]), the aperture
+    /// and the first finger's distal angle (`-b` on the fingers' side), which fix every
+    /// joint. The angles vary over a few tens of degrees, so they are linear columns.
     pub fn forward_3d(map: MapKind, fingers: &[String]) -> Self {
         let mut inputs: Vec<Column> = FORWARD_INPUTS_3D
             .iter()
             .map(|c| col(c, Encoding::Linear))
             .collect();
-        for f in fingers {
-            inputs.push(col(&format!("{f}_proximal_deg"), Encoding::Linear));
-            inputs.push(col(&format!("{f}_distal_deg"), Encoding::Linear));
+        match map {
+            MapKind::Preshape => {
+                for f in fingers {
+                    inputs.push(col(&format!("{f}_proximal_deg"), Encoding::Linear));
+                    inputs.push(col(&format!("{f}_distal_deg"), Encoding::Linear));
+                }
+            }
+            MapKind::Approach => {
+                inputs.push(col("aperture", Encoding::Linear));
+                if let Some(first) = fingers.first() {
+                    inputs.push(col(&format!("{first}_distal_deg"), Encoding::Linear));
+                }
+            }
         }
         FeatureSchema {
             version: SCHEMA_VERSION,

@@ -6,14 +6,16 @@ import httpx
 from ... import errors
 from ...client import AuthenticatedClient, Client
 from ...models.approach_answer import ApproachAnswer
+from ...models.approach_answer_3d import ApproachAnswer3D
 from ...models.approach_request import ApproachRequest
+from ...models.approach_request_3d import ApproachRequest3D
 from ...models.problem import Problem
 from ...types import Response
 
 
 def _get_kwargs(
     *,
-    body: ApproachRequest,
+    body: ApproachRequest | ApproachRequest3D,
 ) -> dict[str, Any]:
     headers: dict[str, Any] = {}
 
@@ -22,7 +24,10 @@ def _get_kwargs(
         "url": "/v1/approach",
     }
 
-    _kwargs["json"] = body.to_dict()
+    if isinstance(body, ApproachRequest):
+        _kwargs["json"] = body.to_dict()
+    else:
+        _kwargs["json"] = body.to_dict()
 
     headers["Content-Type"] = "application/json"
 
@@ -32,9 +37,25 @@ def _get_kwargs(
 
 def _parse_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> ApproachAnswer | Problem | None:
+) -> ApproachAnswer | ApproachAnswer3D | Problem | None:
     if response.status_code == 200:
-        response_200 = ApproachAnswer.from_dict(response.json())
+
+        def _parse_response_200(data: object) -> ApproachAnswer | ApproachAnswer3D:
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                componentsschemas_approach_response_type_0 = ApproachAnswer.from_dict(data)
+
+                return componentsschemas_approach_response_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            if not isinstance(data, dict):
+                raise TypeError()
+            componentsschemas_approach_response_type_1 = ApproachAnswer3D.from_dict(data)
+
+            return componentsschemas_approach_response_type_1
+
+        response_200 = _parse_response_200(response.json())
 
         return response_200
 
@@ -76,7 +97,7 @@ def _parse_response(
 
 def _build_response(
     *, client: AuthenticatedClient | Client, response: httpx.Response
-) -> Response[ApproachAnswer | Problem]:
+) -> Response[ApproachAnswer | ApproachAnswer3D | Problem]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -88,19 +109,22 @@ def _build_response(
 def sync_detailed(
     *,
     client: AuthenticatedClient | Client,
-    body: ApproachRequest,
-) -> Response[ApproachAnswer | Problem]:
-    """Palm position, approach angle and aperture for a preshape, re-simulated
+    body: ApproachRequest | ApproachRequest3D,
+) -> Response[ApproachAnswer | ApproachAnswer3D | Problem]:
+    """Palm pose and aperture for a preshape that give the desired moment (2D) or moment vector (3D,
+    dimension 3), re-simulated
 
     Args:
-        body (ApproachRequest):
+        body (ApproachRequest | ApproachRequest3D): `POST /v1/approach`'s body: a 2D question, or
+            (since 0.4.12) a 3D one (`"dimension": 3`); the OpenAPI document's schema only, as
+            `PreshapeBody`.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[ApproachAnswer | Problem]
+        Response[ApproachAnswer | ApproachAnswer3D | Problem]
     """
 
     kwargs = _get_kwargs(
@@ -117,19 +141,22 @@ def sync_detailed(
 def sync(
     *,
     client: AuthenticatedClient | Client,
-    body: ApproachRequest,
-) -> ApproachAnswer | Problem | None:
-    """Palm position, approach angle and aperture for a preshape, re-simulated
+    body: ApproachRequest | ApproachRequest3D,
+) -> ApproachAnswer | ApproachAnswer3D | Problem | None:
+    """Palm pose and aperture for a preshape that give the desired moment (2D) or moment vector (3D,
+    dimension 3), re-simulated
 
     Args:
-        body (ApproachRequest):
+        body (ApproachRequest | ApproachRequest3D): `POST /v1/approach`'s body: a 2D question, or
+            (since 0.4.12) a 3D one (`"dimension": 3`); the OpenAPI document's schema only, as
+            `PreshapeBody`.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        ApproachAnswer | Problem
+        ApproachAnswer | ApproachAnswer3D | Problem
     """
 
     return sync_detailed(
@@ -141,19 +168,22 @@ def sync(
 async def asyncio_detailed(
     *,
     client: AuthenticatedClient | Client,
-    body: ApproachRequest,
-) -> Response[ApproachAnswer | Problem]:
-    """Palm position, approach angle and aperture for a preshape, re-simulated
+    body: ApproachRequest | ApproachRequest3D,
+) -> Response[ApproachAnswer | ApproachAnswer3D | Problem]:
+    """Palm pose and aperture for a preshape that give the desired moment (2D) or moment vector (3D,
+    dimension 3), re-simulated
 
     Args:
-        body (ApproachRequest):
+        body (ApproachRequest | ApproachRequest3D): `POST /v1/approach`'s body: a 2D question, or
+            (since 0.4.12) a 3D one (`"dimension": 3`); the OpenAPI document's schema only, as
+            `PreshapeBody`.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[ApproachAnswer | Problem]
+        Response[ApproachAnswer | ApproachAnswer3D | Problem]
     """
 
     kwargs = _get_kwargs(
@@ -168,19 +198,22 @@ async def asyncio_detailed(
 async def asyncio(
     *,
     client: AuthenticatedClient | Client,
-    body: ApproachRequest,
-) -> ApproachAnswer | Problem | None:
-    """Palm position, approach angle and aperture for a preshape, re-simulated
+    body: ApproachRequest | ApproachRequest3D,
+) -> ApproachAnswer | ApproachAnswer3D | Problem | None:
+    """Palm pose and aperture for a preshape that give the desired moment (2D) or moment vector (3D,
+    dimension 3), re-simulated
 
     Args:
-        body (ApproachRequest):
+        body (ApproachRequest | ApproachRequest3D): `POST /v1/approach`'s body: a 2D question, or
+            (since 0.4.12) a 3D one (`"dimension": 3`); the OpenAPI document's schema only, as
+            `PreshapeBody`.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        ApproachAnswer | Problem
+        ApproachAnswer | ApproachAnswer3D | Problem
     """
 
     return (
