@@ -308,6 +308,36 @@ async fn the_page_asks_proves_and_shows_errors_beside_their_field() {
         let proofs = b.script("return document.querySelectorAll('#candidates tr').length");
         assert!(proofs.as_u64() >= Some(2), "a header and the simulations: {proofs}");
         b.screenshot("answer3d");
+        // The 3D approach question (since 0.4.12): the cube drawn alone (the answer places the
+        // hand), a held-out sample of the approach dataset asked (index 751, rounded), the
+        // answer's palm, aperture and joints shown with its proof.
+        b.script("const m = document.getElementById('map'); m.value = 'approach3d'; m.dispatchEvent(new Event('input')); return true");
+        b.wait_for(
+            "the cube alone",
+            "return document.querySelectorAll('#scene polygon.hand').length === 0 && document.querySelectorAll('#scene polygon.object').length === 6 && !document.getElementById('d3-bend-field').hidden && document.getElementById('d3-palm-fields').hidden",
+            Duration::from_secs(30),
+        );
+        b.script(
+            "const set = (id, v) => { document.getElementById(id).value = String(v); };
+             [-0.65, 0.19, -1.7].forEach((v, k) => set(`d3.moment[${k}]`, v));
+             set('d3.edge', 0.213);
+             [-2.05, -18.77, -0.56].forEach((v, k) => set(`d3.turn[${k}]`, v));
+             set('d3.distal_bend', 35); set('d3.proof_spacing', '0.01'); return true",
+        );
+        b.click("#ask");
+        let aperture = b.wait_for(
+            "the proven 3D approach",
+            "const e = document.getElementById('answer-aperture'); return e && !document.getElementById('answer').hidden && e.textContent",
+            Duration::from_secs(300),
+        );
+        let aperture: f64 = aperture.as_str().and_then(|s| s.parse().ok()).unwrap_or(0.0);
+        assert!((0.1..0.6).contains(&aperture), "an aperture in metres: {aperture}");
+        b.wait_for(
+            "the approach's hand drawn",
+            "return document.querySelectorAll('#scene polygon.hand').length === 66",
+            Duration::from_secs(30),
+        );
+        b.screenshot("approach3d");
         // The simulate view: the built-in example, its plots and the picture at the end.
         b.click("button[data-view='simulate']");
         b.click("#run-scene");

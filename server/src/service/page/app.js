@@ -250,7 +250,8 @@ function drawScene3d(svg, o, yawDeg) {
   }
 }
 
-function is3d() { return $("map").value === "preshape3d"; }
+function is3d() { return $("map").value.endsWith("3d"); }
+function isApproach3d() { return $("map").value === "approach3d"; }
 
 function triple(id) { return [0, 1, 2].map((k) => num(`${id}[${k}]`)); }
 
@@ -264,18 +265,22 @@ function palm3dOfForm() {
 }
 
 function queryOfForm3d() {
-  return {
+  const q = {
     dimension: 3,
     desired: { moment: triple("d3.moment").map((m) => m * 1e-3) },
     object: object3dOfForm(),
-    palm: palm3dOfForm(),
     proof_spacing: Number($("d3.proof_spacing").value),
   };
+  if (isApproach3d()) q.preshape = { distal_bend_deg: num("d3.distal_bend") };
+  else q.palm = palm3dOfForm();
+  return q;
 }
 
-/// The 3D scene the form describes, with the five-finger hand at its built-in preshape.
+/// The 3D scene the form describes: the five-finger hand at its built-in preshape at the
+/// form's palm, or for the approach question, whose answer places the hand, the cube alone.
 function sceneOfForm3d() {
-  return { dimension: 3, object: object3dOfForm(), hand: { builtin: "five_finger", palm: palm3dOfForm() } };
+  const hand = isApproach3d() ? null : { builtin: "five_finger", palm: palm3dOfForm() };
+  return { dimension: 3, object: object3dOfForm(), hand };
 }
 
 async function showAnswer3d(a) {
@@ -283,6 +288,12 @@ async function showAnswer3d(a) {
   const t = $("answer-table");
   t.replaceChildren();
   const mN = (m) => m.map((x) => (1e3 * x).toFixed(4)).join(", ");
+  if (a.palm) {
+    row(t, [{ v: "wrist position (m)", th: true }, { v: a.palm.position.map((x) => x.toFixed(4)).join(", "), text: true }]);
+    row(t, [{ v: "palm roll, pitch, yaw (deg)", th: true }, { v: a.palm.orientation_deg.map((x) => x.toFixed(2)).join(", "), text: true }]);
+    row(t, [{ v: "aperture (m)", th: true }, { v: a.aperture.toFixed(4), text: true }]);
+    t.lastChild.lastChild.id = "answer-aperture";
+  }
   for (const f of a.fingers) {
     row(t, [{ v: `${f.name} (proximal, distal; deg)`, th: true }, { v: f.joints_deg.map((j) => j.toFixed(2)).join(", "), text: true }]);
   }
@@ -381,6 +392,8 @@ function showMap() {
   $("palm-fields").hidden = !pre;
   $("preshape-fields").hidden = pre || three;
   $("fields-3d").hidden = !three;
+  $("d3-palm-fields").hidden = isApproach3d();
+  $("d3-bend-field").hidden = !isApproach3d();
   $("view-turn").hidden = !three;
   for (const e of document.querySelectorAll(".two-d")) e.hidden = three;
   const circle = $("object.shape").value === "circle";
@@ -414,7 +427,7 @@ async function ask(ev) {
   try {
     const map = $("map").value;
     if (is3d()) {
-      const r = await api("POST", "/v1/preshape", queryOfForm3d());
+      const r = await api("POST", isApproach3d() ? "/v1/approach" : "/v1/preshape", queryOfForm3d());
       if (!r.ok) { showProblem(scope, r.json, "body"); return; }
       await showAnswer3d(r.json);
       return;
