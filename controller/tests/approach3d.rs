@@ -2,12 +2,13 @@
 //! surrogate learns the moment vector from the cube, the palm's pose, the aperture and the
 //! preshape's distal bend; an approach answer moves the palm and opens the hand, keeps the
 //! asked preshape, and is proven by 3D simulations whose misses are what they say; a
-//! question put to the other map's surrogate is refused naming the model.
+//! question put to the other map's surrogate is refused naming the model; the 3D inverse MLP
+//! answers in one proven run.
 
 use controller::dataset::{aperture_3d, read_dataset};
 use controller::model::{
-    self, answer_3d, answer_approach_3d, ApproachQuery3d, Ensemble, Miss3d, Prove3dConfig, Query3d,
-    SearchConfig, Target, TrainConfig,
+    self, answer_3d, answer_approach_3d, answer_mlp_approach_3d, ApproachQuery3d, Checkpoint,
+    Ensemble, Miss3d, Prove3dConfig, Query3d, Role, SearchConfig, Target, TrainConfig,
 };
 use std::path::{Path, PathBuf};
 
@@ -121,4 +122,98 @@ fn a_3d_approach_is_answered_by_moving_the_palm_and_opening_the_hand() {
     };
     let e = answer_approach_3d(&ens, &fingers, &bent, &search, &prove).expect_err("bend");
     assert!(e.to_string().contains("distal_bend_deg"), "{e}");
+}
+
+/// The 3D inverse MLP of the approach map (since 0.4.12) reads the desired moment vector, the
+/// cube and the distal bend, answers the wrist's offset, the palm's orientation and the
+/// aperture, and its answer is proven by one 3D run of the asked preshape; a checkpoint of
+/// the other map is refused naming `inverse`.
+#[test]
+fn the_3d_inverse_mlp_answers_in_one_proven_run() {
+    let t = tempfile::tempdir().expect("tmp");
+    let data = repo("datasets/approach3d-five-finger-fast-2000");
+    let out = t.path().join("mlp");
+    let config = TrainConfig {
+        role: Role::Inverse,
+        target: Target::MeanMoment,
+        max_epochs: 60,
+        ..TrainConfig::default()
+    };
+    model::train(
+        &model::TrainOptions {
+            data: data.clone(),
+            out: out.clone(),
+            config,
+            command: "test".into(),
+            stop_after_epochs: None,
+            cancel: None,
+        },
+        &|_, _| {},
+    )
+    .expect("trains");
+    let ck = Checkpoint::load(&out).expect("reloads");
+    let names = |cols: &[model::Column]| cols.iter().map(|c| c.name.clone()).collect::<Vec<_>>();
+    assert_eq!(
+        names(&ck.meta.schema.inputs),
+        [
+            "mean_moment_x",
+            "mean_moment_y",
+            "mean_moment_z",
+            "cube_edge",
+            "cube_roll_deg",
+            "cube_pitch_deg",
+            "cube_yaw_deg",
+            "index_distal_deg"
+        ]
+    );
+    assert_eq!(
+        names(&ck.meta.schema.outputs),
+        [
+            "palm_dx",
+            "palm_dy",
+            "palm_dz",
+            "palm_roll_deg",
+            "palm_pitch_deg",
+            "palm_yaw_deg",
+            "aperture"
+        ]
+    );
+    let ens = Ensemble::load(&repo("models/approach3d-surrogate")).expect("loads");
+    let fingers = ens.members[0].meta.fingers_3d.clone().expect("fingers");
+    let (_, samples) = read_dataset(&data).expect("reads");
+    let target = samples
+        .iter()
+        .find(|s| s.index == ens.members[0].meta.split.test[1])
+        .expect("held out");
+    let scene = target.scene_3d.as_ref().expect("3D");
+    let q = ApproachQuery3d {
+        desired: target.result_3d.as_ref().expect("ran").mean_moment,
+        object: scene.object.clone().expect("cube"),
+        distal_bend_deg: 55.0,
+    };
+    let prove = Prove3dConfig::at(0.01, 1.0, 0.1);
+    let a = answer_mlp_approach_3d(&ens, &ck, &fingers, &q, &prove).expect("answers");
+    assert_eq!(a.proofs.len(), 1);
+    let p = &a.proofs[0];
+    assert_eq!(p.source, "mlp");
+    let spec = p.sample.scene_3d.as_ref().expect("the MLP's hand is built");
+    for f in spec
+        .hand
+        .as_ref()
+        .and_then(|h| h.fingers.as_ref())
+        .expect("fingers")
+    {
+        assert!((f.joints_deg[1].abs() - 55.0).abs() < 1e-12, "{f:?}");
+    }
+    let own = p
+        .sample
+        .result_3d
+        .as_ref()
+        .filter(|_| p.sample.usable)
+        .and_then(|r| Miss3d::of(r.mean_moment, q.desired));
+    assert_eq!(p.miss, own);
+    assert_eq!(a.chosen, own.map(|_| 0));
+    let other = Checkpoint::load(&repo("models/preshape3d-mlp")).expect("loads");
+    let e = answer_mlp_approach_3d(&ens, &other, &fingers, &q, &prove).expect_err("other map");
+    assert!(e.to_string().contains("inverse"), "{e}");
 }

@@ -1,7 +1,7 @@
 //! The 3D controller (issue 34 items 6-7) on the committed 3D preshape dataset: the forward
 //! surrogate of the mean moment vector learns something a constant cannot, a 3D question is
 //! answered by hands that start clear of the cube and proven by 3D simulations whose misses
-//! are what they say, and what 3D models do not do yet is refused naming the setting.
+//! are what they say, and a target a dataset does not have is refused naming the setting.
 
 use controller::dataset::read_dataset;
 use controller::model::{
@@ -143,9 +143,9 @@ fn a_3d_surrogate_learns_the_moment_vector_and_its_answers_are_proven_in_3d() {
     );
 }
 
-/// What 3D models do not do yet, and a 3D target on 2D data, are refused naming the setting.
+/// A scalar target on 3D data, and a 3D target on 2D data, are refused naming the setting.
 #[test]
-fn what_3d_models_do_not_do_is_refused_naming_the_setting() {
+fn a_target_the_dataset_lacks_is_refused_naming_the_setting() {
     let t = tempfile::tempdir().expect("tmp");
     let train = |data: PathBuf, config: TrainConfig| {
         model::train(
@@ -160,13 +160,6 @@ fn what_3d_models_do_not_do_is_refused_naming_the_setting() {
             &|_, _| {},
         )
     };
-    let inverse = TrainConfig {
-        role: Role::Inverse,
-        seed: 1,
-        ..surrogate_config()
-    };
-    let e = train(data_3d(), inverse).expect_err("no 3D inverse yet");
-    assert!(e.to_string().contains("role"), "{e}");
     let scalar = TrainConfig {
         role: Role::Forward,
         target: Target::MeanMomentZ,

@@ -24,9 +24,9 @@ pub use answer::recommend::{recommend, Mode, Models, Recommendation, Settings};
 pub use answer::refine::{RefineConfig, RefineReport};
 pub use answer::search::{search, Feasible, SearchConfig};
 pub use answer::volumetric::{
-    answer_3d, answer_3d_until, answer_approach_3d, answer_approach_3d_until, extrapolated_3d,
-    extrapolated_approach_3d, search_3d, Answer3d, ApproachQuery3d, Candidate3d, Miss3d, Proof3d,
-    Prove3dConfig, Query3d, MOMENT_FLOOR_3D,
+    answer_3d, answer_3d_until, answer_approach_3d, answer_approach_3d_until, answer_mlp_3d,
+    answer_mlp_approach_3d, extrapolated_3d, extrapolated_approach_3d, search_3d, Answer3d,
+    ApproachQuery3d, Candidate3d, Miss3d, Proof3d, Prove3dConfig, Query3d, MOMENT_FLOOR_3D,
 };
 pub use error::ModelError;
 pub use learn::checkpoint::{

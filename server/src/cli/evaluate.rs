@@ -36,6 +36,10 @@ pub struct Args {
     /// Forward surrogate ensemble directory (needed by every mode but mlp).
     #[arg(long)]
     surrogate: Option<PathBuf>,
+    /// On a 3D dataset: a 3D inverse MLP of the same map, whose answers to the same targets
+    /// are run once at the proof's cell (and at `--truth-spacing`) beside the search's.
+    #[arg(long)]
+    inverse: Option<PathBuf>,
     /// Tandem inverse directory (needed by tandem; search seeds from it when given).
     #[arg(long)]
     tandem: Option<PathBuf>,
@@ -101,6 +105,7 @@ fn run_3d(a: Args) -> Result<()> {
     };
     let e = model::evaluate_3d(
         &a.model,
+        a.inverse.as_deref(),
         &a.data,
         a.limit,
         &a.only,
@@ -124,6 +129,8 @@ fn run_3d(a: Args) -> Result<()> {
         "truth_spacing": e.truth_spacing,
         "truth": e.truth,
         "median_wall_time_s": e.median_wall_time_s,
+        "mlp_proof": e.mlp_proof,
+        "mlp_truth": e.mlp_truth,
     });
     println!("{}", serde_json::to_string_pretty(&brief)?);
     Ok(())

@@ -157,6 +157,11 @@ impl Registry {
                 continue;
             }
             if let Ok(meta) = Meta::read(&e.path()) {
+                // A 3D inverse MLP (since 0.4.12) answers no 2D question, and the service
+                // answers 3D questions by the 3D surrogates' search: it is not listed.
+                if meta.fingers_3d.is_some() {
+                    continue;
+                }
                 let name = e.file_name().to_string_lossy().into_owned();
                 self.db
                     .upsert_model(

@@ -7,10 +7,12 @@
 
 use super::search::SearchConfig;
 use super::volumetric::{
-    answer_3d, answer_approach_3d, Answer3d, ApproachQuery3d, Miss3d, Prove3dConfig, Query3d,
+    answer_3d, answer_approach_3d, answer_mlp_3d, answer_mlp_approach_3d, Answer3d,
+    ApproachQuery3d, Miss3d, Proof3d, Prove3dConfig, Query3d,
 };
 use crate::dataset::{label_3d, read_dataset, MapKind};
 use crate::model::error::ModelError;
+use crate::model::learn::checkpoint::Checkpoint;
 use crate::model::learn::surrogate::Ensemble;
 use serde::{Deserialize, Serialize};
 use sim::scene::spec3d::Palm3dSpec;
@@ -18,6 +20,12 @@ use sim::scene::Scene3d;
 use sim::units::Real;
 use std::path::Path;
 use std::time::Instant;
+
+/// The question a held-out sample asks of its map's models.
+enum Question {
+    Preshape(Query3d),
+    Approach(ApproachQuery3d),
+}
 
 /// One held-out target and how its answer did.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -48,6 +56,22 @@ pub struct Eval3dRow {
     #[serde(default)]
     pub stop_reason: String,
     pub wall_time_s: f64,
+    /// The inverse MLP's answer to the same target, when one was given (since 0.4.12).
+    #[serde(default)]
+    pub mlp: Option<MlpRow>,
+}
+
+/// The inverse MLP's answer to a target: proven by one run at the proof's cell, and run at the
+/// truth's cell when one was named.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct MlpRow {
+    pub proven: Option<[Real; 3]>,
+    pub miss: Option<Miss3d>,
+    /// Why its run is not usable, when it is not.
+    pub reason: Option<String>,
+    pub truth: Option<[Real; 3]>,
+    pub truth_miss: Option<Miss3d>,
+    pub wall_time_s: f64,
 }
 
 /// Medians and shares over the rows with an answer.
@@ -77,6 +101,13 @@ pub struct Evaluation3d {
     pub proof: Miss3dSummary,
     pub truth: Option<Miss3dSummary>,
     pub median_wall_time_s: Option<f64>,
+    /// The inverse MLP's answers to the same targets (`--inverse`, since 0.4.12).
+    #[serde(default)]
+    pub mlp: Option<String>,
+    #[serde(default)]
+    pub mlp_proof: Option<Miss3dSummary>,
+    #[serde(default)]
+    pub mlp_truth: Option<Miss3dSummary>,
     pub rows: Vec<Eval3dRow>,
 }
 
@@ -106,10 +137,13 @@ fn summary(misses: &[Option<Miss3d>]) -> Miss3dSummary {
 /// Evaluates the 3D surrogate in `surrogate` on its held-out samples of `data` (the first
 /// `limit`, then only those in `only` when it is not empty), searching at the dataset's cell,
 /// proving there or, with `proof_spacing`, at that finer one, and, with `truth_spacing`,
-/// checking at a cell finer than the proof's. `on_row` sees each row as it is done (a long
-/// evaluation's rows are kept as they come).
+/// checking at a cell finer than the proof's; with `inverse`, a 3D inverse MLP of the same map
+/// answers the same targets too, each answer run once at the proof's cell (and at the truth's).
+/// `on_row` sees each row as it is done (a long evaluation's rows are kept as they come).
+#[allow(clippy::too_many_arguments)]
 pub fn evaluate_3d(
     surrogate: &Path,
+    inverse: Option<&Path>,
     data: &Path,
     limit: Option<usize>,
     only: &[usize],
@@ -119,6 +153,8 @@ pub fn evaluate_3d(
     on_row: &dyn Fn(&Eval3dRow),
 ) -> Result<Evaluation3d, ModelError> {
     let ens = Ensemble::load(surrogate)?;
+    let inverse_path = inverse;
+    let inverse = inverse.map(Checkpoint::load).transpose()?;
     let meta = &ens.members[0].meta;
     let fingers = meta.fingers_3d.clone().ok_or_else(|| {
         ModelError::invalid("model", "not a 3D surrogate (it names no 3D fingers)")
@@ -168,15 +204,12 @@ pub fn evaluate_3d(
         };
         let desired = result.mean_moment;
         let t0 = Instant::now();
-        let a: Answer3d = match meta.schema.map {
-            MapKind::Preshape => {
-                let q = Query3d {
-                    desired,
-                    object: object.clone(),
-                    palm: hand.palm.clone(),
-                };
-                answer_3d(&ens, &fingers, &q, search, &prove)?
-            }
+        let question = match meta.schema.map {
+            MapKind::Preshape => Question::Preshape(Query3d {
+                desired,
+                object: object.clone(),
+                palm: hand.palm.clone(),
+            }),
             MapKind::Approach => {
                 // The sample's family: every finger's distal bend, the first's magnitude.
                 let bend = hand
@@ -184,29 +217,64 @@ pub fn evaluate_3d(
                     .as_ref()
                     .and_then(|f| f.first())
                     .map_or(0.0, |f| f.joints_deg[1].abs());
-                let q = ApproachQuery3d {
+                Question::Approach(ApproachQuery3d {
                     desired,
                     object: object.clone(),
                     distal_bend_deg: bend,
-                };
-                answer_approach_3d(&ens, &fingers, &q, search, &prove)?
+                })
             }
+        };
+        let a: Answer3d = match &question {
+            Question::Preshape(q) => answer_3d(&ens, &fingers, q, search, &prove)?,
+            Question::Approach(q) => answer_approach_3d(&ens, &fingers, q, search, &prove)?,
         };
         let wall_time_s = t0.elapsed().as_secs_f64();
         let answer = a.answer();
         let proven = answer.and_then(|p| p.sample.result_3d.as_ref().map(|r| r.mean_moment));
-        let (truth, truth_miss) = match (truth_spacing, answer) {
-            (Some(h), Some(p)) => {
-                let mut spec = p.sample.scene_3d.clone().expect("a proof has its scene");
-                spec.fluid.spacing = h;
-                let outcome = Scene3d::check(&spec)
-                    .map_err(sim::SimError::Scene)
-                    .and_then(|scene| sim::simulate_3d(&scene));
-                let fine = label_3d(index, spec, outcome, prove.min_contact_time_s);
-                let m = fine.result_3d.as_ref().map(|r| r.mean_moment);
-                (m, m.and_then(|m| Miss3d::of(m, desired)))
+        let truth_of = |p: &Proof3d| {
+            let (Some(h), Some(mut spec)) = (truth_spacing, p.sample.scene_3d.clone()) else {
+                return (None, None);
+            };
+            spec.fluid.spacing = h;
+            let outcome = Scene3d::check(&spec)
+                .map_err(sim::SimError::Scene)
+                .and_then(|scene| sim::simulate_3d(&scene));
+            let fine = label_3d(index, spec, outcome, prove.min_contact_time_s);
+            let m = fine
+                .result_3d
+                .as_ref()
+                .filter(|_| fine.usable)
+                .map(|r| r.mean_moment);
+            (m, m.and_then(|m| Miss3d::of(m, desired)))
+        };
+        let (truth, truth_miss) = answer.map_or((None, None), truth_of);
+        let mlp = match &inverse {
+            None => None,
+            Some(ck) => {
+                let t = Instant::now();
+                let a = match &question {
+                    Question::Preshape(q) => answer_mlp_3d(&ens, ck, &fingers, q, &prove)?,
+                    Question::Approach(q) => answer_mlp_approach_3d(&ens, ck, &fingers, q, &prove)?,
+                };
+                let p = &a.proofs[0];
+                let (truth, truth_miss) = match a.answer() {
+                    Some(p) => truth_of(p),
+                    None => (None, None),
+                };
+                Some(MlpRow {
+                    proven: p
+                        .sample
+                        .result_3d
+                        .as_ref()
+                        .filter(|_| p.sample.usable)
+                        .map(|r| r.mean_moment),
+                    miss: p.miss,
+                    reason: p.sample.reason.clone(),
+                    truth,
+                    truth_miss,
+                    wall_time_s: t.elapsed().as_secs_f64(),
+                })
             }
-            _ => (None, None),
         };
         rows.push(Eval3dRow {
             index,
@@ -233,6 +301,7 @@ pub fn evaluate_3d(
                 .collect(),
             stop_reason: a.stop_reason.clone(),
             wall_time_s,
+            mlp,
         });
         if let Some(row) = rows.last() {
             on_row(row);
@@ -251,6 +320,26 @@ pub fn evaluate_3d(
         proof,
         truth,
         median_wall_time_s: quantile(rows.iter().map(|r| r.wall_time_s).collect(), 0.5),
+        mlp: inverse_path.map(|p| p.display().to_string()),
+        mlp_proof: inverse.as_ref().map(|_| {
+            summary(
+                &rows
+                    .iter()
+                    .map(|r| r.mlp.as_ref().and_then(|m| m.miss))
+                    .collect::<Vec<_>>(),
+            )
+        }),
+        mlp_truth: inverse
+            .as_ref()
+            .filter(|_| truth_spacing.is_some())
+            .map(|_| {
+                summary(
+                    &rows
+                        .iter()
+                        .map(|r| r.mlp.as_ref().and_then(|m| m.truth_miss))
+                        .collect::<Vec<_>>(),
+                )
+            }),
         rows,
     })
 }

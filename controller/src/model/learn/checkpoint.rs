@@ -11,7 +11,7 @@ use super::schema::FeatureSchema;
 use crate::dataset::sha256_hex;
 use crate::model::error::ModelError;
 use burn::module::Module;
-use burn::tensor::Device;
+use burn::tensor::{Device, Tensor, TensorData};
 use serde::{Deserialize, Serialize};
 use sim::scene::spec::HandSpec;
 use sim::scene::spec::Method;
@@ -190,7 +190,7 @@ impl Meta {
         let expected = match &meta.fingers_3d {
             Some(fingers) => {
                 let names: Vec<String> = fingers.iter().map(|f| f.name.clone()).collect();
-                FeatureSchema::forward_3d(meta.schema.map, &names)
+                FeatureSchema::for_role_3d(meta.schema.role, meta.schema.map, &names)
             }
             None => FeatureSchema::for_role(meta.schema.role, meta.schema.map, meta.schema.target),
         };
@@ -221,6 +221,29 @@ impl Meta {
 }
 
 impl Checkpoint {
+    /// The network's physical outputs for physical input rows (in the schema's columns):
+    /// encoded and standardised in, decoded out.
+    pub fn forward_physical(&self, rows: &[Vec<Real>], device: &Device) -> Vec<Vec<Real>> {
+        let meta = &self.meta;
+        let w = meta.schema.input_width();
+        let flat: Vec<f32> = rows
+            .iter()
+            .flat_map(|r| {
+                meta.input_norm
+                    .apply(&FeatureSchema::encode(&meta.schema.inputs, r))
+            })
+            .collect();
+        let x = Tensor::<2>::from_data(TensorData::new(flat, [rows.len(), w]), device);
+        let out: Vec<f32> = self.model.forward(x).into_data().iter::<f32>().collect();
+        let wo = meta.schema.output_width();
+        (0..rows.len())
+            .map(|i| {
+                let physical = meta.output_norm.invert(&out[i * wo..(i + 1) * wo]);
+                FeatureSchema::decode(&meta.schema.outputs, &physical)
+            })
+            .collect()
+    }
+
     /// Loads and checks a checkpoint: meta readable and of this version, schema as expected,
     /// weights matching their checksum and the model config. All or nothing.
     pub fn load(dir: &Path) -> Result<Checkpoint, ModelError> {

@@ -197,6 +197,42 @@ impl FeatureSchema {
         }
     }
 
+    /// The 3D inverse MLP (since 0.4.12): the desired mean moment vector (`mean_moment_x`,
+    /// `_y`, `_z`) and what the question gives to what it asks. For the preshape map the cube
+    /// and the palm's pose to every finger's two joints; for the approach map the cube and the
+    /// first finger's distal angle to the wrist's offset, the palm's orientation and the
+    /// aperture: the columns the forward surrogate of the same map reads, split the same way.
+    pub fn inverse_3d(map: MapKind, fingers: &[String]) -> Self {
+        let forward = Self::forward_3d(map, fingers);
+        let asked = |name: &str| match map {
+            MapKind::Preshape => name.ends_with("_proximal_deg") || name.ends_with("_distal_deg"),
+            MapKind::Approach => name.starts_with("palm_") || name == "aperture",
+        };
+        let (outputs, given): (Vec<Column>, Vec<Column>) =
+            forward.inputs.into_iter().partition(|c| asked(&c.name));
+        let mut inputs: Vec<Column> = MOMENT_COLUMNS_3D
+            .iter()
+            .map(|c| col(c, Encoding::Linear))
+            .collect();
+        inputs.extend(given);
+        FeatureSchema {
+            version: SCHEMA_VERSION,
+            role: Role::Inverse,
+            map,
+            target: Target::MeanMoment,
+            inputs,
+            outputs,
+        }
+    }
+
+    /// The schema of a 3D model of `role` for `map`.
+    pub fn for_role_3d(role: Role, map: MapKind, fingers: &[String]) -> Self {
+        match role {
+            Role::Forward => Self::forward_3d(map, fingers),
+            Role::Inverse => Self::inverse_3d(map, fingers),
+        }
+    }
+
     pub fn for_role(role: Role, map: MapKind, target: Target) -> Self {
         match role {
             Role::Inverse => Self::for_map(map, target),
@@ -231,6 +267,25 @@ impl FeatureSchema {
     /// The physical inputs and outputs of a sample for this schema's network.
     pub fn row_of(&self, s: &Sample) -> Option<(Vec<Real>, Vec<Real>)> {
         match self.role {
+            Role::Inverse if self.target == Target::MeanMoment => {
+                let r = s.result_3d.as_ref()?;
+                let inputs = self
+                    .inputs
+                    .iter()
+                    .map(
+                        |c| match MOMENT_COLUMNS_3D.iter().position(|m| *m == c.name) {
+                            Some(k) => Some(r.mean_moment[k]),
+                            None => s.features.get(&c.name).copied(),
+                        },
+                    )
+                    .collect::<Option<Vec<Real>>>()?;
+                let outputs = self
+                    .outputs
+                    .iter()
+                    .map(|c| s.features.get(&c.name).copied())
+                    .collect::<Option<Vec<Real>>>()?;
+                Some((inputs, outputs))
+            }
             Role::Inverse => {
                 let q = self.query_of(s)?;
                 Some((self.input_values(&q).ok()?, self.output_values(s)?))

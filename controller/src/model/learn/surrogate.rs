@@ -10,7 +10,7 @@ use super::schema::{FeatureSchema, Role, Target};
 use super::train::{train, EpochProgress, TrainOptions, TrainOutcome};
 use crate::dataset::{Manifest, MapKind};
 use crate::model::error::ModelError;
-use burn::tensor::{Device, Tensor, TensorData};
+use burn::tensor::Device;
 use serde::{Deserialize, Serialize};
 use sim::units::Real;
 use std::path::{Path, PathBuf};
@@ -175,26 +175,7 @@ impl Ensemble {
         let per_member: Vec<Vec<Vec<Real>>> = self
             .members
             .iter()
-            .map(|m| {
-                let meta = &m.meta;
-                let w = meta.schema.input_width();
-                let flat: Vec<f32> = rows
-                    .iter()
-                    .flat_map(|r| {
-                        meta.input_norm
-                            .apply(&FeatureSchema::encode(&meta.schema.inputs, r))
-                    })
-                    .collect();
-                let x = Tensor::<2>::from_data(TensorData::new(flat, [rows.len(), w]), &device);
-                let out: Vec<f32> = m.model.forward(x).into_data().iter::<f32>().collect();
-                let wo = meta.schema.output_width();
-                (0..rows.len())
-                    .map(|i| {
-                        let physical = meta.output_norm.invert(&out[i * wo..(i + 1) * wo]);
-                        FeatureSchema::decode(&meta.schema.outputs, &physical)
-                    })
-                    .collect()
-            })
+            .map(|m| m.forward_physical(rows, &device))
             .collect();
         let k = per_member.len() as Real;
         let outputs = per_member[0][0].len();

@@ -14,7 +14,7 @@ use super::checkpoint::{
 use super::config::{EpochRecord, TrainConfig};
 use super::mlp::{Mlp, MlpConfig};
 use super::normalise::Standardiser;
-use super::schema::{Encoding, FeatureSchema, Role, Target};
+use super::schema::{Encoding, FeatureSchema, Target};
 use crate::dataset::{read_dataset, Manifest, Sample};
 use crate::model::error::ModelError;
 use burn::module::Module;
@@ -105,12 +105,6 @@ fn dataset_fingers_3d(
     cfg: &TrainConfig,
     samples: &[Sample],
 ) -> Result<Vec<sim::scene::spec3d::Finger3dSpec>, ModelError> {
-    if cfg.role != Role::Forward {
-        return Err(ModelError::invalid(
-            "role",
-            "a 3D dataset trains the forward surrogate (--surrogate); 3D inverse models are not built yet",
-        ));
-    }
     if cfg.target != Target::MeanMoment {
         return Err(ModelError::invalid(
             "target",
@@ -281,7 +275,7 @@ pub fn train(opts: &TrainOptions, progress: EpochProgress) -> Result<TrainOutcom
     let schema = match &fingers_3d {
         Some(fingers) => {
             let names: Vec<String> = fingers.iter().map(|f| f.name.clone()).collect();
-            FeatureSchema::forward_3d(manifest.map, &names)
+            FeatureSchema::for_role_3d(cfg.role, manifest.map, &names)
         }
         None => FeatureSchema::for_role(cfg.role, manifest.map, cfg.target),
     };

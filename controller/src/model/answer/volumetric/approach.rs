@@ -29,7 +29,7 @@ pub struct ApproachQuery3d {
 
 impl ApproachQuery3d {
     /// The free variables, with the table of the preshape's aperture over its proximal angle.
-    fn unknowns(&self, fingers: &[Finger3dSpec]) -> Result<Unknowns, ModelError> {
+    pub(super) fn unknowns(&self, fingers: &[Finger3dSpec]) -> Result<Unknowns, ModelError> {
         if !(self.distal_bend_deg.is_finite() && (0.0..=90.0).contains(&self.distal_bend_deg)) {
             return Err(ModelError::invalid(
                 "distal_bend_deg",

@@ -245,6 +245,11 @@ impl<'a> Problem<'a> {
         })
     }
 
+    /// The value the question gives a model's input column, `None` for a free one.
+    pub fn given(&self, column: &str) -> Option<Real> {
+        self.unknowns.given(column, self.object, self.fingers)
+    }
+
     /// The hand at unit-cube point `u`.
     fn hand_at(&self, u: &[Real]) -> Option<(Palm3dSpec, Vec<Finger3dSpec>)> {
         self.unknowns
