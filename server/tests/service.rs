@@ -813,6 +813,36 @@ async fn a_3d_scene_is_simulated_and_answered_with_the_3d_result() {
 
 /// A held-out sample of the committed 3D preshape dataset, as a 3D question: its moment vector,
 /// its cube, its palm.
+/// A 3D answer's validation's miss, checked to be its own moment's against the question's.
+fn own_miss_3d(body: &Value, val: &Value) -> controller::model::Miss3d {
+    let moment: Vec<f64> = serde_json::from_value(val["mean_moment"].clone()).expect("vector");
+    let desired: Vec<f64> = serde_json::from_value(body["desired"]["moment"].clone()).expect("d");
+    let miss = controller::model::Miss3d::of(
+        [moment[0], moment[1], moment[2]],
+        [desired[0], desired[1], desired[2]],
+    )
+    .expect("defined");
+    assert_eq!(
+        val["miss"]["relative_norm"].as_f64(),
+        Some(miss.relative_norm)
+    );
+    miss
+}
+
+/// The scene of record of a 3D answer, posted to `/v1/simulate`, gives its proven moment.
+async fn reproduces_3d(app: &Router, val: &Value) {
+    let (s, _, r) = call(
+        app,
+        "POST",
+        "/v1/simulate",
+        Some(&val["scene"].to_string()),
+        None,
+    )
+    .await;
+    assert_eq!(s, StatusCode::OK, "{r}");
+    assert_eq!(r["mean_moment"], val["mean_moment"]);
+}
+
 fn preshape_3d_request() -> Value {
     let data = repo().join("datasets/preshape3d-five-finger-fast-1800");
     let (_, samples) = controller::dataset::read_dataset(&data).expect("reads");
@@ -860,17 +890,7 @@ async fn a_3d_preshape_question_is_answered_and_proven_in_3d() {
     assert!(val["preset_error"]["mean_moment_rel_error"]
         .as_f64()
         .is_some());
-    let moment: Vec<f64> = serde_json::from_value(val["mean_moment"].clone()).expect("vector");
-    let desired: Vec<f64> = serde_json::from_value(body["desired"]["moment"].clone()).expect("d");
-    let miss = controller::model::Miss3d::of(
-        [moment[0], moment[1], moment[2]],
-        [desired[0], desired[1], desired[2]],
-    )
-    .expect("defined");
-    assert_eq!(
-        val["miss"]["relative_norm"].as_f64(),
-        Some(miss.relative_norm)
-    );
+    let miss = own_miss_3d(&body, val);
     let search = &v["search"];
     let proofs = search["proofs"].as_array().expect("proofs");
     let chosen = search["chosen"].as_u64().expect("chosen") as usize;
@@ -884,16 +904,7 @@ async fn a_3d_preshape_question_is_answered_and_proven_in_3d() {
         Some(proofs.len() as u64)
     );
     // The scene of record reproduces the proven moment.
-    let (s, _, r) = call(
-        &app,
-        "POST",
-        "/v1/simulate",
-        Some(&val["scene"].to_string()),
-        None,
-    )
-    .await;
-    assert_eq!(s, StatusCode::OK, "{r}");
-    assert_eq!(r["mean_moment"], val["mean_moment"]);
+    reproduces_3d(&app, val).await;
 }
 
 /// Bad 3D questions get a 422 naming the field, before any model or simulation runs.
@@ -1038,27 +1049,8 @@ async fn a_3d_approach_question_is_answered_and_proven_in_3d() {
     }
     let aperture = v["aperture"].as_f64().expect("aperture");
     assert!((0.1..0.6).contains(&aperture), "{aperture}");
-    let moment: Vec<f64> = serde_json::from_value(val["mean_moment"].clone()).expect("vector");
-    let desired: Vec<f64> = serde_json::from_value(body["desired"]["moment"].clone()).expect("d");
-    let miss = controller::model::Miss3d::of(
-        [moment[0], moment[1], moment[2]],
-        [desired[0], desired[1], desired[2]],
-    )
-    .expect("defined");
-    assert_eq!(
-        val["miss"]["relative_norm"].as_f64(),
-        Some(miss.relative_norm)
-    );
-    let (s, _, r) = call(
-        &app,
-        "POST",
-        "/v1/simulate",
-        Some(&val["scene"].to_string()),
-        None,
-    )
-    .await;
-    assert_eq!(s, StatusCode::OK, "{r}");
-    assert_eq!(r["mean_moment"], val["mean_moment"]);
+    own_miss_3d(&body, val);
+    reproduces_3d(&app, val).await;
 }
 
 /// Bad 3D approach questions get a 422 naming the field, before any simulation runs.

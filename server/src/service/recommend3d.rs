@@ -297,12 +297,7 @@ fn view_of(p: &Proof3d) -> Proof3dView {
     Proof3dView {
         source: p.source.clone(),
         spacing: p.spacing().unwrap_or(0.0),
-        mean_moment: p
-            .sample
-            .result_3d
-            .as_ref()
-            .filter(|_| p.sample.usable)
-            .map(|r| r.mean_moment),
+        mean_moment: p.mean_moment(),
         miss: p.miss,
         note: p.sample.reason.clone(),
         wall_time_s: p.wall_time_s,

@@ -230,7 +230,7 @@ pub fn evaluate_3d(
         };
         let wall_time_s = t0.elapsed().as_secs_f64();
         let answer = a.answer();
-        let proven = answer.and_then(|p| p.sample.result_3d.as_ref().map(|r| r.mean_moment));
+        let proven = answer.and_then(Proof3d::mean_moment);
         let truth_of = |p: &Proof3d| {
             let (Some(h), Some(mut spec)) = (truth_spacing, p.sample.scene_3d.clone()) else {
                 return (None, None);
@@ -262,12 +262,7 @@ pub fn evaluate_3d(
                     None => (None, None),
                 };
                 Some(MlpRow {
-                    proven: p
-                        .sample
-                        .result_3d
-                        .as_ref()
-                        .filter(|_| p.sample.usable)
-                        .map(|r| r.mean_moment),
+                    proven: p.mean_moment(),
                     miss: p.miss,
                     reason: p.sample.reason.clone(),
                     truth,

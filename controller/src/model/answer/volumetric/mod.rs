@@ -69,6 +69,15 @@ pub struct Proof3d {
 }
 
 impl Proof3d {
+    /// The run's mean moment vector (N m), when the run is usable.
+    pub fn mean_moment(&self) -> Option<[Real; 3]> {
+        self.sample
+            .result_3d
+            .as_ref()
+            .filter(|_| self.sample.usable)
+            .map(|r| r.mean_moment)
+    }
+
     /// The cell the proof ran at.
     pub fn spacing(&self) -> Option<Real> {
         self.sample.scene_3d.as_ref().map(|s| s.fluid.spacing)

@@ -49,15 +49,6 @@ impl std::fmt::Display for Stop {
     }
 }
 
-fn moment_of(proof: &Proof3d) -> Option<[Real; 3]> {
-    proof
-        .sample
-        .result_3d
-        .as_ref()
-        .filter(|_| proof.sample.usable)
-        .map(|r| r.mean_moment)
-}
-
 /// The refinement of [`answer_3d`] at the search's cell, appending its proofs. The surrogate's
 /// Jacobian chooses three directions (its rows, orthonormalised: the joints' combinations that
 /// move the moment at all); three simulations a small step along each measure the simulator's
@@ -73,7 +64,7 @@ pub(super) fn refine(
     let Some(start) = best_at(proofs, p.prove.spacing) else {
         return (None, Stop::NoUsableRun);
     };
-    let Some(m) = moment_of(&proofs[start]) else {
+    let Some(m) = Proof3d::mean_moment(&proofs[start]) else {
         return (None, Stop::NoUsableRun);
     };
     let x = proofs[start].candidate.unit.clone();
@@ -145,7 +136,7 @@ pub(super) fn refine(
             p.prove.spacing,
         );
         let done = on_target(&proof);
-        if let Some(mk) = moment_of(&proof) {
+        if let Some(mk) = Proof3d::mean_moment(&proof) {
             (0..3).for_each(|j| newton.a[j][k] = (mk[j] - m[j]) / signed_step);
         }
         proofs.push(proof);
@@ -155,7 +146,7 @@ pub(super) fn refine(
     }
     // Newton from the best point so far.
     if let Some(b) = best_at(proofs, p.prove.spacing) {
-        if let (Some(mb), Some(mi)) = (moment_of(&proofs[b]), proofs[b].miss) {
+        if let (Some(mb), Some(mi)) = (Proof3d::mean_moment(&proofs[b]), proofs[b].miss) {
             if mi.relative_norm < newton.miss {
                 newton.x = proofs[b].candidate.unit.clone();
                 (newton.m, newton.miss) = (mb, mi.relative_norm);
@@ -196,7 +187,7 @@ pub(super) fn refine_finer(
         return Stop::Budget;
     }
     let first = p.simulate(p.candidate_at(&newton.x), "finer 1".into(), spacing);
-    let start = (moment_of(&first), first.miss);
+    let start = (Proof3d::mean_moment(&first), first.miss);
     let done = on_target(&first);
     proofs.push(first);
     if done {
@@ -258,7 +249,7 @@ fn newton_steps(
         *used += 1;
         let proof = p.simulate(p.candidate_at(&next), format!("{label} {used}"), spacing);
         let done = on_target(&proof);
-        match (moment_of(&proof), proof.miss) {
+        match (Proof3d::mean_moment(&proof), proof.miss) {
             (Some(m_new), Some(new_miss)) => {
                 // What the model promised for this step (before Broyden's update) against what
                 // the run gave: the trust region's ratio test (Nocedal & Wright 2006, Numerical
