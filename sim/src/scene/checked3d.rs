@@ -4,12 +4,18 @@
 //! whole prescribed motion up to contact. The first problem found is returned, naming its field
 //! as the 2D check does.
 
-use super::checked::{in_range as within, positive, MAX_CELLS};
+use super::checked::{in_range as within, positive};
 use super::spec3d::{Hand3dSpec, Motion3d, Object3dSpec, Scene3dSpec, Shape3dKind};
 use crate::error::SceneError;
 use crate::hand3d::{builtin_fingers, Finger3d, Hand3d};
 use crate::shape3d::{Pose3d, Shape3d};
 use crate::units::{rotation_rpy, Real, Vec3};
+
+/// Most cells one 3D run may have (since 0.4.12; it was the 2D grid's 4 M before). A 3D run
+/// peaks at 345-384 bytes per cell (`preshape bench flow`, docs/benchmarks.md), so 8 M cells
+/// is about 3 GB: the 0.6 m tank at 3.5 mm (5.0 M cells), the cell a truth finer than the
+/// 3D study's finest, 4 mm, needs.
+pub const MAX_CELLS_3D: usize = 8_000_000;
 
 /// A validated 3D scene, in SI units and radians.
 #[derive(Debug, Clone, PartialEq)]
@@ -95,11 +101,11 @@ impl Scene3d {
         let viscosity = within("fluid.viscosity", f.viscosity, 0.0, 1.0, "m^2/s")?;
         let cells = (tank / spacing).round();
         let count = cells.x * cells.y * cells.z;
-        if count > MAX_CELLS as Real {
+        if count > MAX_CELLS_3D as Real {
             return Err(err(
                 "fluid.spacing",
                 format!(
-                    "{spacing} m gives {count:.0} cells over the tank, more than the {MAX_CELLS} one run may have"
+                    "{spacing} m gives {count:.0} cells over the tank, more than the {MAX_CELLS_3D} one 3D run may have"
                 ),
             ));
         }
@@ -568,6 +574,23 @@ mod tests {
     fn example(name: &str) -> Scene3dSpec {
         let path = format!("{}/../examples/scenes/{name}", env!("CARGO_MANIFEST_DIR"));
         parse_spec3d(&std::fs::read_to_string(path).expect("example")).expect("parses")
+    }
+
+    /// The 3D cell limit: 3.5 mm in the default 0.6 m tank (5.0 M cells, over the 2D limit)
+    /// checks; 2.5 mm (13.8 M) is refused naming the spacing.
+    #[test]
+    fn a_3d_run_may_have_eight_million_cells() {
+        let mut spec = example("cube_five_finger_3d.json");
+        spec.fluid.spacing = 0.0035;
+        let scene = Scene3d::check(&spec).expect("3.5 mm checks");
+        let n: Real = scene.summary().cells.iter().product();
+        assert!(
+            n > crate::scene::MAX_CELLS as Real && n <= MAX_CELLS_3D as Real,
+            "{n}"
+        );
+        spec.fluid.spacing = 0.0025;
+        let e = Scene3d::check(&spec).expect_err("13.8 M cells");
+        assert_eq!(e.field, "fluid.spacing", "{e}");
     }
 
     /// Both built-in hands over the cube: they check, start clear of it, close onto it (the
