@@ -843,6 +843,23 @@ async fn reproduces_3d(app: &Router, val: &Value) {
     assert_eq!(r["mean_moment"], val["mean_moment"]);
 }
 
+/// Each case's body, posted to `path`, is a 422 whose problem names the case's field.
+async fn each_is_a_422_naming_its_field(
+    app: &Router,
+    path: &str,
+    cases: Vec<(&str, String, &str)>,
+) {
+    for (what, body, field) in cases {
+        let (s, _, v) = call(app, "POST", path, Some(&body), None).await;
+        assert_eq!(s.as_u16(), 422, "{what}: {v}");
+        assert!(
+            v["field"].as_str().is_some_and(|f| f.starts_with(field)),
+            "{what}: field {} (wanted {field}): {v}",
+            v["field"]
+        );
+    }
+}
+
 fn preshape_3d_request() -> Value {
     let data = repo().join("datasets/preshape3d-five-finger-fast-1800");
     let (_, samples) = controller::dataset::read_dataset(&data).expect("reads");
@@ -980,15 +997,7 @@ async fn bad_3d_questions_get_problems_naming_the_field() {
             "mode",
         ),
     ];
-    for (what, body, field) in cases {
-        let (s, _, v) = call(&app, "POST", "/v1/preshape", Some(&body), None).await;
-        assert_eq!(s.as_u16(), 422, "{what}: {v}");
-        assert!(
-            v["field"].as_str().is_some_and(|f| f.starts_with(field)),
-            "{what}: field {} (wanted {field}): {v}",
-            v["field"]
-        );
-    }
+    each_is_a_422_naming_its_field(&app, "/v1/preshape", cases).await;
 }
 
 /// A held-out sample of the 3D approach map as a question: its moment, its cube, its preshape.
@@ -1096,15 +1105,7 @@ async fn bad_3d_approach_questions_get_problems_naming_the_field() {
             "proof_spacing",
         ),
     ];
-    for (what, body, field) in cases {
-        let (s, _, v) = call(&app, "POST", "/v1/approach", Some(&body), None).await;
-        assert_eq!(s.as_u16(), 422, "{what}: {v}");
-        assert!(
-            v["field"].as_str().is_some_and(|f| f.starts_with(field)),
-            "{what}: field {} (wanted {field}): {v}",
-            v["field"]
-        );
-    }
+    each_is_a_422_naming_its_field(&app, "/v1/approach", cases).await;
 }
 
 /// A request that outlives its time limit is stopped between two steps and answered 504.
