@@ -257,10 +257,7 @@ pub fn evaluate_3d(
                     Question::Approach(q) => answer_mlp_approach_3d(&ens, ck, &fingers, q, &prove)?,
                 };
                 let p = &a.proofs[0];
-                let (truth, truth_miss) = match a.answer() {
-                    Some(p) => truth_of(p),
-                    None => (None, None),
-                };
+                let (truth, truth_miss) = a.answer().map_or((None, None), truth_of);
                 Some(MlpRow {
                     proven: p.mean_moment(),
                     miss: p.miss,

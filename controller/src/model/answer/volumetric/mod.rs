@@ -1,11 +1,13 @@
-//! The 3D preshape question (thesis section 5.1 case 1 in 3D, issue 34 item 7): which joint
-//! angles of every finger give the cube a desired mean moment *vector* from a given palm pose.
-//! Answered as in 2D: a neural-adjoint search of the 3D forward surrogate (Ren, Padilla and
-//! Malof 2020) from many starts inside the training ranges among hands that start clear of the
-//! cube, the best candidates proven by 3D simulations, then a refinement by simulations in the
-//! three joint combinations that move the moment; the answer is the proven one closest to the
+//! The two 3D questions (thesis section 5.1 in 3D, issue 34 items 6-7): *preshape*, which
+//! joint angles of every finger give the cube a desired mean moment *vector* from a given palm
+//! pose, and *approach* ([`approach`]), from where, at what orientation and aperture a given
+//! preshape should close. Both are answered as in 2D: a neural-adjoint search of the map's 3D
+//! forward surrogate (Ren, Padilla and Malof 2020) from many starts inside the training ranges
+//! among hands that start clear of the cube ([`problem`]), the best candidates proven by 3D
+//! simulations, then a refinement by simulations in the three directions of the free
+//! variables that move the moment ([`newton`]); the answer is the proven one closest to the
 //! desired vector. Its miss is the relative norm of the difference and the angle between
-//! desired and achieved.
+//! desired and achieved. The inverse MLP's one-run answer ([`inverse`]) is their baseline.
 
 mod approach;
 mod inverse;
@@ -149,7 +151,7 @@ pub struct Prove3dConfig {
     pub tolerance: Real,
     /// A finer cell that proves the answer (`None`: the answer is proven at `spacing`): the
     /// refinement's answer is run there, then Newton steps there start from the Jacobian the
-    /// first refinement measured ([`refine_finer`]).
+    /// first refinement measured (`newton::refine_finer`).
     #[serde(default)]
     pub finer_spacing: Option<Real>,
     /// Most runs at `finer_spacing`.
@@ -193,8 +195,8 @@ impl Prove3dConfig {
 
 /// Searches and proves the answer to `q`: the best search candidates whose hands close onto the
 /// cube by their kinematics are simulated, then the best of those proofs is refined by
-/// simulations ([`newton::refine`]), and, with a finer cell, refined again there
-/// ([`newton::refine_finer`]); the answer is the proof at the proving cell with the smallest
+/// simulations (`newton::refine`), and, with a finer cell, refined again there
+/// (`newton::refine_finer`); the answer is the proof at the proving cell with the smallest
 /// miss.
 pub fn answer_3d(
     ens: &Ensemble,

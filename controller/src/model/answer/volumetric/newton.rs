@@ -49,7 +49,8 @@ impl std::fmt::Display for Stop {
     }
 }
 
-/// The refinement of [`answer_3d`] at the search's cell, appending its proofs. The surrogate's
+/// The refinement of a 3D answer ([`super::answer_3d`], [`super::answer_approach_3d`]) at the
+/// search's cell, appending its proofs. The surrogate's
 /// Jacobian chooses three directions (its rows, orthonormalised: the joints' combinations that
 /// move the moment at all); three simulations a small step along each measure the simulator's
 /// own 3x3 Jacobian there (the surrogate's column where no such step keeps the hand clear of
