@@ -25,8 +25,9 @@ pub use answer::refine::{RefineConfig, RefineReport};
 pub use answer::search::{search, Feasible, SearchConfig};
 pub use answer::volumetric::{
     answer_3d, answer_3d_until, answer_approach_3d, answer_approach_3d_until, answer_mlp_3d,
-    answer_mlp_approach_3d, extrapolated_3d, extrapolated_approach_3d, search_3d, Answer3d,
-    ApproachQuery3d, Candidate3d, Miss3d, Proof3d, Prove3dConfig, Query3d, MOMENT_FLOOR_3D,
+    answer_mlp_approach_3d, answer_tandem_3d, answer_tandem_approach_3d, extrapolated_3d,
+    extrapolated_approach_3d, search_3d, Answer3d, ApproachQuery3d, Candidate3d, Miss3d, Proof3d,
+    Prove3dConfig, Query3d, MOMENT_FLOOR_3D,
 };
 pub use error::ModelError;
 pub use learn::checkpoint::{
@@ -40,4 +41,5 @@ pub use learn::objective::{Candidate, Source};
 pub use learn::schema::{Answer, Column, Encoding, FeatureSchema, Query, Role, Target};
 pub use learn::surrogate::{train_ensemble, Ensemble, EnsembleMeta, ENSEMBLE_FILE};
 pub use learn::tandem::{train_tandem, Tandem, TandemConfig, TandemMeta, TANDEM_FILE};
+pub use learn::tandem3d::{train_tandem_3d, Tandem3d, Tandem3dMeta, TANDEM_3D_FILE};
 pub use learn::train::{train, EpochProgress, TrainOptions, TrainOutcome};

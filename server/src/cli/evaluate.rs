@@ -40,7 +40,8 @@ pub struct Args {
     /// are run once at the proof's cell (and at `--truth-spacing`) beside the search's.
     #[arg(long)]
     inverse: Option<PathBuf>,
-    /// Tandem inverse directory (needed by tandem; search seeds from it when given).
+    /// Tandem inverse directory (needed by tandem; search seeds from it when given). On a 3D
+    /// dataset: a 3D tandem of the same map, whose answers are run as `--inverse`'s.
     #[arg(long)]
     tandem: Option<PathBuf>,
     /// Candidates simulated per query in the search modes.
@@ -105,7 +106,7 @@ fn run_3d(a: Args) -> Result<()> {
     };
     let e = model::evaluate_3d(
         &a.model,
-        a.inverse.as_deref(),
+        (a.inverse.as_deref(), a.tandem.as_deref()),
         &a.data,
         a.limit,
         &a.only,
@@ -131,6 +132,8 @@ fn run_3d(a: Args) -> Result<()> {
         "median_wall_time_s": e.median_wall_time_s,
         "mlp_proof": e.mlp_proof,
         "mlp_truth": e.mlp_truth,
+        "tandem_proof": e.tandem_proof,
+        "tandem_truth": e.tandem_truth,
     });
     println!("{}", serde_json::to_string_pretty(&brief)?);
     Ok(())

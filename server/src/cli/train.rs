@@ -110,20 +110,30 @@ pub fn run(a: Args) -> Result<()> {
             .map(|n| n.to_string_lossy().into_owned())
             .unwrap_or_default();
         let command = std::env::args().collect::<Vec<_>>().join(" ");
+        let progress = |r: &model::EpochRecord, max: usize| {
+            eprint!(
+                "\repoch {}/{max} train {:.4} validation {:.4}   ",
+                r.epoch, r.train_loss, r.validation_loss
+            );
+        };
+        if inverse.meta.fingers_3d.is_some() {
+            let t = model::train_tandem_3d(
+                &a.data, &inverse, &ens, &name, &a.out, &cfg, &command, &progress,
+            )?;
+            eprintln!();
+            eprintln!(
+                "{}: {} epochs, best {}, held-out surrogate relative miss median {:.3} / p95 {:.3}, {:.1} s",
+                a.out.display(),
+                t.meta.curve.len(),
+                t.meta.best_epoch,
+                t.meta.test_median_surrogate_miss,
+                t.meta.test_p95_surrogate_miss,
+                t.meta.training_wall_time_s
+            );
+            return Ok(());
+        }
         let t = model::train_tandem(
-            &a.data,
-            &inverse,
-            &ens,
-            &name,
-            &a.out,
-            &cfg,
-            &command,
-            &|r, max| {
-                eprint!(
-                    "\repoch {}/{max} train {:.4} validation {:.4}   ",
-                    r.epoch, r.train_loss, r.validation_loss
-                );
-            },
+            &a.data, &inverse, &ens, &name, &a.out, &cfg, &command, &progress,
         )?;
         eprintln!();
         eprintln!(

@@ -7,13 +7,14 @@
 
 use super::search::SearchConfig;
 use super::volumetric::{
-    answer_3d, answer_approach_3d, answer_mlp_3d, answer_mlp_approach_3d, Answer3d,
-    ApproachQuery3d, Miss3d, Proof3d, Prove3dConfig, Query3d,
+    answer_3d, answer_approach_3d, answer_mlp_3d, answer_mlp_approach_3d, answer_tandem_3d,
+    answer_tandem_approach_3d, Answer3d, ApproachQuery3d, Miss3d, Proof3d, Prove3dConfig, Query3d,
 };
 use crate::dataset::{label_3d, read_dataset, MapKind};
 use crate::model::error::ModelError;
 use crate::model::learn::checkpoint::Checkpoint;
 use crate::model::learn::surrogate::Ensemble;
+use crate::model::learn::tandem3d::Tandem3d;
 use serde::{Deserialize, Serialize};
 use sim::scene::spec3d::Palm3dSpec;
 use sim::scene::Scene3d;
@@ -52,6 +53,10 @@ pub struct Eval3dRow {
     /// Each proof's source, relative miss (`None`: not a usable run) and why a run is not
     /// usable, in order.
     pub path: Vec<(String, Option<Real>, Option<String>)>,
+    /// Each proof's angle between the desired and the proven moment (degrees; `None`: not a
+    /// usable run), in the path's order (since 0.4.13: the search's own proofs' direction).
+    #[serde(default)]
+    pub path_angle_deg: Vec<Option<Real>>,
     /// Why the answer's last refinement stopped.
     #[serde(default)]
     pub stop_reason: String,
@@ -59,10 +64,13 @@ pub struct Eval3dRow {
     /// The inverse MLP's answer to the same target, when one was given (since 0.4.12).
     #[serde(default)]
     pub mlp: Option<MlpRow>,
+    /// The 3D tandem's answer to the same target, when one was given (since 0.4.13).
+    #[serde(default)]
+    pub tandem: Option<MlpRow>,
 }
 
-/// The inverse MLP's answer to a target: proven by one run at the proof's cell, and run at the
-/// truth's cell when one was named.
+/// A one-pass network's answer to a target (the inverse MLP's or the tandem's): proven by one
+/// run at the proof's cell, and run at the truth's cell when one was named.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct MlpRow {
     pub proven: Option<[Real; 3]>,
@@ -108,6 +116,13 @@ pub struct Evaluation3d {
     pub mlp_proof: Option<Miss3dSummary>,
     #[serde(default)]
     pub mlp_truth: Option<Miss3dSummary>,
+    /// The 3D tandem's answers to the same targets (`--tandem`, since 0.4.13).
+    #[serde(default)]
+    pub tandem: Option<String>,
+    #[serde(default)]
+    pub tandem_proof: Option<Miss3dSummary>,
+    #[serde(default)]
+    pub tandem_truth: Option<Miss3dSummary>,
     pub rows: Vec<Eval3dRow>,
 }
 
@@ -119,6 +134,21 @@ fn quantile(mut v: Vec<Real>, q: Real) -> Option<Real> {
     let at = q * (v.len() - 1) as Real;
     let (lo, hi) = (at.floor() as usize, at.ceil() as usize);
     Some(v[lo] + (v[hi] - v[lo]) * (at - lo as Real))
+}
+
+/// The summary of one one-pass network's answers over the rows: their proofs' misses, or with
+/// `truth` their truth runs'.
+fn summary_of(
+    rows: &[Eval3dRow],
+    network: impl Fn(&Eval3dRow) -> Option<&MlpRow>,
+    truth: bool,
+) -> Miss3dSummary {
+    summary(
+        &rows
+            .iter()
+            .map(|r| network(r).and_then(|m| if truth { m.truth_miss } else { m.miss }))
+            .collect::<Vec<_>>(),
+    )
 }
 
 fn summary(misses: &[Option<Miss3d>]) -> Miss3dSummary {
@@ -137,13 +167,14 @@ fn summary(misses: &[Option<Miss3d>]) -> Miss3dSummary {
 /// Evaluates the 3D surrogate in `surrogate` on its held-out samples of `data` (the first
 /// `limit`, then only those in `only` when it is not empty), searching at the dataset's cell,
 /// proving there or, with `proof_spacing`, at that finer one, and, with `truth_spacing`,
-/// checking at a cell finer than the proof's; with `inverse`, a 3D inverse MLP of the same map
-/// answers the same targets too, each answer run once at the proof's cell (and at the truth's).
+/// checking at a cell finer than the proof's; with `inverse`, a 3D inverse MLP of the same map,
+/// and with `tandem`, a 3D tandem trained through the surrogate, answer the same targets too,
+/// each answer run once at the proof's cell (and at the truth's).
 /// `on_row` sees each row as it is done (a long evaluation's rows are kept as they come).
 #[allow(clippy::too_many_arguments)]
 pub fn evaluate_3d(
     surrogate: &Path,
-    inverse: Option<&Path>,
+    (inverse, tandem): (Option<&Path>, Option<&Path>),
     data: &Path,
     limit: Option<usize>,
     only: &[usize],
@@ -155,6 +186,8 @@ pub fn evaluate_3d(
     let ens = Ensemble::load(surrogate)?;
     let inverse_path = inverse;
     let inverse = inverse.map(Checkpoint::load).transpose()?;
+    let tandem_path = tandem;
+    let tandem = tandem.map(Tandem3d::load).transpose()?;
     let meta = &ens.members[0].meta;
     let fingers = meta.fingers_3d.clone().ok_or_else(|| {
         ModelError::invalid("model", "not a 3D surrogate (it names no 3D fingers)")
@@ -248,6 +281,18 @@ pub fn evaluate_3d(
             (m, m.and_then(|m| Miss3d::of(m, desired)))
         };
         let (truth, truth_miss) = answer.map_or((None, None), truth_of);
+        let one_pass = |a: Answer3d, t: Instant| {
+            let p = &a.proofs[0];
+            let (truth, truth_miss) = a.answer().map_or((None, None), truth_of);
+            MlpRow {
+                proven: p.mean_moment(),
+                miss: p.miss,
+                reason: p.sample.reason.clone(),
+                truth,
+                truth_miss,
+                wall_time_s: t.elapsed().as_secs_f64(),
+            }
+        };
         let mlp = match &inverse {
             None => None,
             Some(ck) => {
@@ -256,16 +301,20 @@ pub fn evaluate_3d(
                     Question::Preshape(q) => answer_mlp_3d(&ens, ck, &fingers, q, &prove)?,
                     Question::Approach(q) => answer_mlp_approach_3d(&ens, ck, &fingers, q, &prove)?,
                 };
-                let p = &a.proofs[0];
-                let (truth, truth_miss) = a.answer().map_or((None, None), truth_of);
-                Some(MlpRow {
-                    proven: p.mean_moment(),
-                    miss: p.miss,
-                    reason: p.sample.reason.clone(),
-                    truth,
-                    truth_miss,
-                    wall_time_s: t.elapsed().as_secs_f64(),
-                })
+                Some(one_pass(a, t))
+            }
+        };
+        let tandem = match &tandem {
+            None => None,
+            Some(net) => {
+                let t = Instant::now();
+                let a = match &question {
+                    Question::Preshape(q) => answer_tandem_3d(&ens, net, &fingers, q, &prove)?,
+                    Question::Approach(q) => {
+                        answer_tandem_approach_3d(&ens, net, &fingers, q, &prove)?
+                    }
+                };
+                Some(one_pass(a, t))
             }
         };
         rows.push(Eval3dRow {
@@ -291,9 +340,15 @@ pub fn evaluate_3d(
                     )
                 })
                 .collect(),
+            path_angle_deg: a
+                .proofs
+                .iter()
+                .map(|p| p.miss.map(|m| m.angle_deg))
+                .collect(),
             stop_reason: a.stop_reason.clone(),
             wall_time_s,
             mlp,
+            tandem,
         });
         if let Some(row) = rows.last() {
             on_row(row);
@@ -313,25 +368,21 @@ pub fn evaluate_3d(
         truth,
         median_wall_time_s: quantile(rows.iter().map(|r| r.wall_time_s).collect(), 0.5),
         mlp: inverse_path.map(|p| p.display().to_string()),
-        mlp_proof: inverse.as_ref().map(|_| {
-            summary(
-                &rows
-                    .iter()
-                    .map(|r| r.mlp.as_ref().and_then(|m| m.miss))
-                    .collect::<Vec<_>>(),
-            )
-        }),
+        mlp_proof: inverse
+            .as_ref()
+            .map(|_| summary_of(&rows, |r| r.mlp.as_ref(), false)),
         mlp_truth: inverse
             .as_ref()
             .filter(|_| truth_spacing.is_some())
-            .map(|_| {
-                summary(
-                    &rows
-                        .iter()
-                        .map(|r| r.mlp.as_ref().and_then(|m| m.truth_miss))
-                        .collect::<Vec<_>>(),
-                )
-            }),
+            .map(|_| summary_of(&rows, |r| r.mlp.as_ref(), true)),
+        tandem: tandem_path.map(|p| p.display().to_string()),
+        tandem_proof: tandem
+            .as_ref()
+            .map(|_| summary_of(&rows, |r| r.tandem.as_ref(), false)),
+        tandem_truth: tandem
+            .as_ref()
+            .filter(|_| truth_spacing.is_some())
+            .map(|_| summary_of(&rows, |r| r.tandem.as_ref(), true)),
         rows,
     })
 }

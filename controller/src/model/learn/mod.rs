@@ -14,4 +14,5 @@ pub(crate) mod objective3d;
 pub(crate) mod schema;
 pub(crate) mod surrogate;
 pub(crate) mod tandem;
+pub(crate) mod tandem3d;
 pub(crate) mod train;

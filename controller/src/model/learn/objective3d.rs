@@ -51,8 +51,9 @@ pub(crate) struct Objective3d {
     placing: Tensor<2>,
     lo: Tensor<2>,
     span: Tensor<2>,
+    /// Per row: the desired moment, and one over its squared scale.
     desired: Tensor<2>,
-    inverse_scale_squared: f32,
+    inverse_scale_squared: Tensor<2>,
     disagreement_weight: f32,
     range_weight: f32,
 }
@@ -76,26 +77,61 @@ impl Objective3d {
         fixed: &[Real],
         free: &Free3d,
         desired: [Real; 3],
-        (disagreement_weight, range_weight): (Real, Real),
+        weights: (Real, Real),
         rows: usize,
         device: &Device,
     ) -> Result<Objective3d, ModelError> {
+        let fixed_rows = vec![fixed.to_vec(); rows];
+        Objective3d::batch(
+            ens,
+            &fixed_rows,
+            free,
+            &vec![desired; rows],
+            weights,
+            device,
+        )
+    }
+
+    /// One question per row: row `r` scores its point against its own input row `fixed[r]`
+    /// (free columns ignored) and its own desired moment `desired[r]`, each miss relative to
+    /// its own desired norm (the tandem trains on many questions at once).
+    pub fn batch(
+        ens: &Ensemble,
+        fixed: &[Vec<Real>],
+        free: &Free3d,
+        desired: &[[Real; 3]],
+        (disagreement_weight, range_weight): (Real, Real),
+        device: &Device,
+    ) -> Result<Objective3d, ModelError> {
         let w = ens.schema().input_width();
-        if fixed.len() != w || free.is_empty() {
+        let rows = fixed.len();
+        if fixed.iter().any(|r| r.len() != w) || free.is_empty() || desired.len() != rows {
             return Err(ModelError::invalid(
                 "query",
-                format!("{} inputs for a surrogate of {w}", fixed.len()),
+                format!(
+                    "{} input rows of widths {:?} and {} desired moments for a surrogate of {w} inputs",
+                    rows,
+                    fixed.iter().map(Vec::len).collect::<std::collections::BTreeSet<_>>(),
+                    desired.len()
+                ),
             ));
         }
-        let mut c: Vec<f32> = fixed.iter().map(|v| *v as f32).collect();
         let mut m = vec![0.0f32; free.len() * w];
         for (k, cols) in free.columns.iter().enumerate() {
             for col in cols {
-                c[*col] = 0.0;
                 m[k * w + col] = 1.0;
             }
         }
-        let fixed_rows: Vec<f32> = (0..rows).flat_map(|_| c.iter().copied()).collect();
+        let fixed_rows: Vec<f32> = fixed
+            .iter()
+            .flat_map(|r| {
+                let mut c: Vec<f32> = r.iter().map(|v| *v as f32).collect();
+                for col in free.columns.iter().flatten() {
+                    c[*col] = 0.0;
+                }
+                c
+            })
+            .collect();
         let norms = ens
             .members
             .iter()
@@ -110,10 +146,17 @@ impl Objective3d {
                 ]
             })
             .collect();
-        let norm = desired.iter().map(|d| d * d).sum::<Real>().sqrt();
-        let scale = norm.max(SCALE_FLOOR_SHARE * ens.moment_scale()).max(1e-12);
+        let inverse_scale_squared: Vec<f32> = desired
+            .iter()
+            .map(|d| {
+                let norm = d.iter().map(|x| x * x).sum::<Real>().sqrt();
+                let scale = norm.max(SCALE_FLOOR_SHARE * ens.moment_scale()).max(1e-12);
+                (1.0 / (scale * scale)) as f32
+            })
+            .collect();
         let f32s = |v: &[Real]| v.iter().map(|x| *x as f32).collect::<Vec<f32>>();
         let span: Vec<Real> = free.lo.iter().zip(&free.hi).map(|(l, h)| h - l).collect();
+        let desired_rows: Vec<f32> = desired.iter().flat_map(|d| f32s(d)).collect();
         Ok(Objective3d {
             members: ens
                 .members
@@ -125,8 +168,11 @@ impl Objective3d {
             placing: Tensor::from_data(TensorData::new(m, [free.len(), w]), device),
             lo: row(&f32s(&free.lo), device),
             span: row(&f32s(&span), device),
-            desired: row(&f32s(&desired), device),
-            inverse_scale_squared: (1.0 / (scale * scale)) as f32,
+            desired: Tensor::from_data(TensorData::new(desired_rows, [rows, 3]), device),
+            inverse_scale_squared: Tensor::from_data(
+                TensorData::new(inverse_scale_squared, [rows, 1]),
+                device,
+            ),
             disagreement_weight: disagreement_weight as f32,
             range_weight: range_weight as f32,
         })
@@ -150,18 +196,90 @@ impl Objective3d {
         let below = activation::relu(u.clone().neg());
         let above = activation::relu(u.sub_scalar(1.0));
         let out_of_range = (below.clone() * below + above.clone() * above).sum_dim(1);
-        let objective = (miss.clone() * miss)
-            .sum_dim(1)
-            .mul_scalar(self.inverse_scale_squared)
-            + var
-                .clone()
-                .sum_dim(1)
-                .mul_scalar(self.inverse_scale_squared * self.disagreement_weight)
+        let scale = &self.inverse_scale_squared;
+        let objective = (miss.clone() * miss).sum_dim(1) * scale.clone()
+            + var.clone().sum_dim(1) * scale.clone().mul_scalar(self.disagreement_weight)
             + out_of_range.mul_scalar(self.range_weight);
         Scored3d {
             objective,
             mean,
             var,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::path::Path;
+
+    /// Two questions scored in one batch score as each does alone: each row's miss is against
+    /// its own desired vector and scale, its inputs its own fixed row.
+    #[test]
+    fn a_batch_scores_each_row_as_its_own_question() {
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../models/approach3d-surrogate");
+        let ens = Ensemble::load(&dir).expect("loads");
+        let schema = ens.schema();
+        let ranges = &ens.members[0].meta.input_ranges;
+        let free_names = ["palm_dx", "aperture"];
+        let mut free = Free3d {
+            names: Vec::new(),
+            lo: Vec::new(),
+            hi: Vec::new(),
+            columns: Vec::new(),
+        };
+        for n in free_names {
+            let [lo, hi] = ranges[n];
+            free.names.push(n.into());
+            free.lo.push(lo);
+            free.hi.push(hi);
+            free.columns.push(vec![schema
+                .inputs
+                .iter()
+                .position(|c| c.name == n)
+                .expect("col")]);
+        }
+        let row_at = |share: Real| -> Vec<Real> {
+            schema
+                .inputs
+                .iter()
+                .map(|c| {
+                    let [lo, hi] = ranges[&c.name];
+                    lo + share * (hi - lo)
+                })
+                .collect()
+        };
+        let fixed = [row_at(0.3), row_at(0.7)];
+        let desired = [[1e-4, -2e-4, 3e-4], [-5e-4, 1e-5, 2e-4]];
+        let device = Device::flex();
+        let u = [[0.2f32, 0.9], [0.6, 0.1]];
+        let score = |o: &Objective3d, rows: &[[f32; 2]]| -> (Vec<f32>, Vec<f32>) {
+            let flat: Vec<f32> = rows.iter().flatten().copied().collect();
+            let s = o.score(Tensor::from_data(
+                TensorData::new(flat, [rows.len(), 2]),
+                &device,
+            ));
+            (
+                s.objective.into_data().iter::<f32>().collect(),
+                s.mean.into_data().iter::<f32>().collect(),
+            )
+        };
+        let both =
+            Objective3d::batch(&ens, &fixed, &free, &desired, (1.0, 10.0), &device).expect("batch");
+        let (objective, mean) = score(&both, &u);
+        for r in 0..2 {
+            let alone =
+                Objective3d::new(&ens, &fixed[r], &free, desired[r], (1.0, 10.0), 1, &device)
+                    .expect("one");
+            let (o, m) = score(&alone, &u[r..r + 1]);
+            assert!(
+                (o[0] - objective[r]).abs() <= 1e-6 * o[0].abs(),
+                "{o:?} {objective:?}"
+            );
+            assert_eq!(m, mean[3 * r..3 * r + 3].to_vec());
+        }
+        assert!(objective[0] != objective[1]);
+        let e = Objective3d::batch(&ens, &fixed, &free, &desired[..1], (1.0, 0.0), &device);
+        assert!(e.is_err(), "one desired moment for two rows");
     }
 }

@@ -146,6 +146,86 @@ fn quantile(mut v: Vec<Real>, q: Real) -> Real {
     v[((v.len() - 1) as Real * q).round() as usize]
 }
 
+/// The first value of a tensor (a mean loss), NaN when it has none.
+pub(crate) fn first_value(t: Tensor<1>) -> f64 {
+    t.into_data().iter::<f32>().next().unwrap_or(f32::NAN) as f64
+}
+
+/// A network fitted through a frozen surrogate: the best weights by validation loss.
+pub(crate) struct Fitted {
+    pub best: Mlp,
+    pub best_epoch: usize,
+    pub curve: Vec<EpochRecord>,
+    pub started: Instant,
+}
+
+/// Adam on mini-batches of `train_rows` rows, each batch's loss from `batch_loss` (autodiff
+/// device), the weights of the lowest `validation_loss` kept; stopped after `cfg.patience`
+/// epochs without a better one, the learning rate halved every half of that. Shared by the 2D
+/// and the 3D tandem, which differ only in how a batch is scored.
+pub(crate) fn fit_through_surrogate(
+    mut model: Mlp,
+    cfg: &TandemConfig,
+    train_rows: usize,
+    batch_loss: &dyn Fn(&Mlp, &[usize]) -> Result<Tensor<1>, ModelError>,
+    validation_loss: &dyn Fn(&Mlp) -> f64,
+    progress: &dyn Fn(&EpochRecord, usize),
+) -> Result<Fitted, ModelError> {
+    let mut optim: ModuleOptimizer = AdamConfig::new().init();
+    let mut best = model.valid();
+    let (mut best_loss, mut best_epoch, mut since) = (f64::INFINITY, 0, 0);
+    let mut lr = cfg.learning_rate;
+    let mut curve = Vec::new();
+    let started = Instant::now();
+    for epoch in 1..=cfg.max_epochs {
+        if since >= cfg.patience {
+            break;
+        }
+        let order = epoch_order(train_rows, cfg.seed, epoch);
+        let mut loss_sum = 0.0;
+        for batch in order.chunks(cfg.batch_size) {
+            let loss = batch_loss(&model, batch)?;
+            let value = first_value(loss.clone());
+            let grads = GradientsParams::from_grads(loss.backward(), &model);
+            loss_sum += value * batch.len() as f64;
+            model = optim.step(lr, model, grads);
+        }
+        let train_loss = loss_sum / train_rows as f64;
+        let current = model.valid();
+        let validation_loss = validation_loss(&current);
+        if !(train_loss.is_finite() && validation_loss.is_finite()) {
+            return Err(ModelError::invalid(
+                "learning_rate",
+                format!("the tandem's loss became non-finite at epoch {epoch}"),
+            ));
+        }
+        if validation_loss < best_loss {
+            (best_loss, best_epoch, since) = (validation_loss, epoch, 0);
+            best = current;
+        } else {
+            since += 1;
+            if since % (cfg.patience / 2).max(1) == 0 {
+                lr *= 0.5;
+            }
+        }
+        let record = EpochRecord {
+            epoch,
+            train_loss,
+            validation_loss,
+            learning_rate: lr,
+            wall_time_s: started.elapsed().as_secs_f64(),
+        };
+        progress(&record, cfg.max_epochs);
+        curve.push(record);
+    }
+    Ok(Fitted {
+        best,
+        best_epoch,
+        curve,
+        started,
+    })
+}
+
 /// Trains a tandem inverse through the frozen `surrogate` on the training split of `inverse`
 /// (so that its held-out targets stay unseen), writing it to `out`.
 pub fn train_tandem(
@@ -242,73 +322,32 @@ pub fn train_tandem(
     };
     let device = Device::flex().autodiff();
     let plain = Device::flex();
-    let mut model = mlp.init(cfg.seed, &device);
-    let mut optim: ModuleOptimizer = AdamConfig::new().init();
     let val_x = inputs(&schema, &input_norm, &val, &plain)?;
     let val_objective =
         Objective::new(surrogate, &val, &free, cfg.disagreement_weight, 0.0, &plain)?;
-    let mut best = model.valid();
-    let (mut best_loss, mut best_epoch, mut since) = (f64::INFINITY, 0, 0);
-    let mut lr = cfg.learning_rate;
-    let mut curve = Vec::new();
-    let started = Instant::now();
-    for epoch in 1..=cfg.max_epochs {
-        if since >= cfg.patience {
-            break;
-        }
-        let order = epoch_order(train.len(), cfg.seed, epoch);
-        let mut loss_sum = 0.0;
-        for batch in order.chunks(cfg.batch_size) {
+    let fitted = fit_through_surrogate(
+        mlp.init(cfg.seed, &device),
+        cfg,
+        train.len(),
+        &|model, batch| {
             let qs: Vec<Query> = batch.iter().map(|&k| train[k].clone()).collect();
             let x = inputs(&schema, &input_norm, &qs, &device)?;
             let objective =
                 Objective::new(surrogate, &qs, &free, cfg.disagreement_weight, 0.0, &device)?;
-            let loss = objective.score(unit(&model, x)).objective.mean();
-            let value = loss
-                .clone()
-                .into_data()
-                .iter::<f32>()
-                .next()
-                .unwrap_or(f32::NAN) as f64;
-            let grads = GradientsParams::from_grads(loss.backward(), &model);
-            loss_sum += value * batch.len() as f64;
-            model = optim.step(lr, model, grads);
-        }
-        let train_loss = loss_sum / train.len() as f64;
-        let current = model.valid();
-        let validation_loss = val_objective
-            .score(unit(&current, val_x.clone()))
-            .objective
-            .mean()
-            .into_data()
-            .iter::<f32>()
-            .next()
-            .unwrap_or(f32::NAN) as f64;
-        if !(train_loss.is_finite() && validation_loss.is_finite()) {
-            return Err(ModelError::invalid(
-                "learning_rate",
-                format!("the tandem's loss became non-finite at epoch {epoch}"),
-            ));
-        }
-        if validation_loss < best_loss {
-            (best_loss, best_epoch, since) = (validation_loss, epoch, 0);
-            best = current;
-        } else {
-            since += 1;
-            if since % (cfg.patience / 2).max(1) == 0 {
-                lr *= 0.5;
-            }
-        }
-        let record = EpochRecord {
-            epoch,
-            train_loss,
-            validation_loss,
-            learning_rate: lr,
-            wall_time_s: started.elapsed().as_secs_f64(),
-        };
-        progress(&record, cfg.max_epochs);
-        curve.push(record);
-    }
+            Ok(objective.score(unit(model, x)).objective.mean())
+        },
+        &|model| {
+            first_value(
+                val_objective
+                    .score(unit(model, val_x.clone()))
+                    .objective
+                    .mean(),
+            )
+        },
+        progress,
+    )?;
+    let (best, best_epoch, curve) = (fitted.best, fitted.best_epoch, fitted.curve);
+    let started = fitted.started;
     // Held-out surrogate miss of the best weights.
     let (median, p95) = if test.is_empty() {
         (Real::NAN, Real::NAN)

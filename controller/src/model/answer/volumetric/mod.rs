@@ -17,7 +17,9 @@ mod problem;
 pub use approach::{
     answer_approach_3d, answer_approach_3d_until, extrapolated_approach_3d, ApproachQuery3d,
 };
-pub use inverse::{answer_mlp_3d, answer_mlp_approach_3d};
+pub use inverse::{
+    answer_mlp_3d, answer_mlp_approach_3d, answer_tandem_3d, answer_tandem_approach_3d,
+};
 pub use problem::search_3d;
 
 use super::search::SearchConfig;
