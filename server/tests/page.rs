@@ -282,11 +282,13 @@ async fn the_page_asks_proves_and_shows_errors_beside_their_field() {
         );
         b.screenshot("error");
         // A 3D question (since 0.4.11): the cube and the five-finger hand drawn face by face
-        // from the simulator's geometry, the view turned, the answer proven at 1 cm.
+        // from the simulator's geometry, the view turned, the answer proven at 1 cm. Since
+        // 0.4.13 only the faces toward the eye are drawn (three of the cube's; one to three of
+        // each of the hand's eleven bars), each cut into tiles painted far to near.
         b.script("const m = document.getElementById('map'); m.value = 'preshape3d'; m.dispatchEvent(new Event('input')); return true");
         b.wait_for(
             "the 3D scene drawing",
-            "return document.querySelectorAll('#scene polygon.hand').length === 66 && document.querySelectorAll('#scene polygon.object').length === 6",
+            "const faces = (c) => new Set([...document.querySelectorAll(`#scene polygon.${c}`)].map((p) => p.dataset.face)).size; return faces('object') === 3 && faces('hand') >= 11 && faces('hand') <= 33 && document.querySelectorAll('#scene polygon.object').length > 3",
             Duration::from_secs(30),
         );
         let before = b.script("return document.querySelector('#scene polygon.object').getAttribute('points')");
@@ -314,7 +316,7 @@ async fn the_page_asks_proves_and_shows_errors_beside_their_field() {
         b.script("const m = document.getElementById('map'); m.value = 'approach3d'; m.dispatchEvent(new Event('input')); return true");
         b.wait_for(
             "the cube alone",
-            "return document.querySelectorAll('#scene polygon.hand').length === 0 && document.querySelectorAll('#scene polygon.object').length === 6 && !document.getElementById('d3-bend-field').hidden && document.getElementById('d3-palm-fields').hidden",
+            "const faces = (c) => new Set([...document.querySelectorAll(`#scene polygon.${c}`)].map((p) => p.dataset.face)).size; return faces('hand') === 0 && faces('object') === 3 && !document.getElementById('d3-bend-field').hidden && document.getElementById('d3-palm-fields').hidden",
             Duration::from_secs(30),
         );
         b.script(
@@ -334,7 +336,7 @@ async fn the_page_asks_proves_and_shows_errors_beside_their_field() {
         assert!((0.1..0.6).contains(&aperture), "an aperture in metres: {aperture}");
         b.wait_for(
             "the approach's hand drawn",
-            "return document.querySelectorAll('#scene polygon.hand').length === 66",
+            "const faces = (c) => new Set([...document.querySelectorAll(`#scene polygon.${c}`)].map((p) => p.dataset.face)).size; return faces('hand') >= 11 && faces('hand') <= 33",
             Duration::from_secs(30),
         );
         b.screenshot("approach3d");

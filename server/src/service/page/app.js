@@ -200,8 +200,12 @@ function drawAnyScene(o) {
   else drawScene($("scene"), o);
 }
 
-/// A 3D outline seen from `yawDeg` about the vertical (y up) and 30 degrees above: each face
-/// filled by its body and shaded by how squarely it faces the light, drawn far to near.
+/// A 3D outline seen from `yawDeg` about the vertical (y up) and 30 degrees above. Every body
+/// is a convex box, so a face is drawn only when it faces the viewer (its normal pointing out
+/// of its body's centre and toward the eye); each drawn face is cut into tiles of at most
+/// `TILE` (m) a side, and the tiles are painted far to near. Sorting whole faces put the cube's
+/// large faces over fingers in front of them (their centres are far behind the fingers').
+const TILE = 0.02;
 function drawScene3d(svg, o, yawDeg) {
   svg.replaceChildren();
   const [w, h, d] = o.tank;
@@ -227,22 +231,51 @@ function drawScene3d(svg, o, yawDeg) {
     if (differ === 1) el("line", { x1: p2(seen[a]).split(",")[0], y1: p2(seen[a]).split(",")[1], x2: p2(seen[b]).split(",")[0], y2: p2(seen[b]).split(",")[1], stroke: "#9aa5b1" }, svg);
   }
   const colour = (body) => (body === 0 ? [244, 162, 97] : body === 1 ? [82, 96, 109] : [123, 135, 148]);
-  const faces = o.faces.map((f) => {
+  const sub = (a, b) => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
+  const mean = (ps) => [0, 1, 2].map((k) => ps.reduce((s, q) => s + q[k], 0) / ps.length);
+  // Each body's centre in the view: the mean of its faces' corners.
+  const centres = new Map();
+  for (const f of o.faces) {
+    const list = centres.get(f.body) || [];
+    list.push(...f.points.map(view));
+    centres.set(f.body, list);
+  }
+  for (const [body, ps] of centres) centres.set(body, mean(ps));
+  const tiles = [];
+  for (const [face, f] of o.faces.entries()) {
     const v = f.points.map(view);
-    const depth = v.reduce((s, q) => s + q[2], 0) / v.length;
-    // The face's normal in the view, from its first three corners.
     const [a, b, e] = v;
-    const u1 = [b[0] - a[0], b[1] - a[1], b[2] - a[2]], u2 = [e[0] - a[0], e[1] - a[1], e[2] - a[2]];
-    const n = [u1[1] * u2[2] - u1[2] * u2[1], u1[2] * u2[0] - u1[0] * u2[2], u1[0] * u2[1] - u1[1] * u2[0]];
+    const u1 = sub(b, a), u2 = sub(e, a);
+    let n = [u1[1] * u2[2] - u1[2] * u2[1], u1[2] * u2[0] - u1[0] * u2[2], u1[0] * u2[1] - u1[1] * u2[0]];
+    const out = sub(mean(v), centres.get(f.body));
+    if (n[0] * out[0] + n[1] * out[1] + n[2] * out[2] < 0) n = n.map((x) => -x);
+    // The eye looks along +z of the view: a face whose outward normal points along +z is
+    // the far side of its body.
+    if (n[2] >= 0) continue;
     const len = Math.hypot(...n) || 1;
     const light = 0.55 + 0.45 * Math.abs((0.3 * n[0] + 0.8 * n[1] - 0.5 * n[2]) / len);
-    return { body: f.body, v, depth, light };
-  });
-  faces.sort((x, y) => y.depth - x.depth);
-  for (const f of faces) {
-    const [r, g, b] = colour(f.body).map((x) => Math.round(x * f.light));
-    el("polygon", { points: f.v.map(p2).join(" "), fill: `rgb(${r},${g},${b})`, stroke: "#1f2933", "stroke-width": 0.3,
-      class: f.body === 0 ? "object" : "hand" }, svg);
+    const [r, g, bl] = colour(f.body).map((x) => Math.round(x * light));
+    const fill = `rgb(${r},${g},${bl})`;
+    const cls = f.body === 0 ? "object" : "hand";
+    if (v.length !== 4) {
+      tiles.push({ v, depth: mean(v)[2], fill, cls, face, body: f.body, edge: true });
+      continue;
+    }
+    // A quad's tiles: bilinear in its corners, `ni` x `nj` of them.
+    const size = (p, q) => Math.hypot(...sub(f.points[p], f.points[q]));
+    const ni = Math.max(1, Math.ceil(size(0, 1) / TILE)), nj = Math.max(1, Math.ceil(size(1, 2) / TILE));
+    const at = (s, t) => [0, 1, 2].map((k) =>
+      (1 - s) * (1 - t) * v[0][k] + s * (1 - t) * v[1][k] + s * t * v[2][k] + (1 - s) * t * v[3][k]);
+    for (let i = 0; i < ni; i++) for (let j = 0; j < nj; j++) {
+      const q = [at(i / ni, j / nj), at((i + 1) / ni, j / nj), at((i + 1) / ni, (j + 1) / nj), at(i / ni, (j + 1) / nj)];
+      tiles.push({ v: q, depth: mean(q)[2], fill, cls, face, body: f.body, edge: false });
+    }
+  }
+  tiles.sort((x, y) => y.depth - x.depth);
+  for (const t of tiles) {
+    // A tile is stroked in its own colour, so the seams between a face's tiles do not show.
+    el("polygon", { points: t.v.map(p2).join(" "), fill: t.fill, stroke: t.edge ? "#1f2933" : t.fill,
+      "stroke-width": t.edge ? 0.3 : 0.4, class: t.cls, "data-face": t.face, "data-body": t.body }, svg);
   }
   for (const t of o.tips) {
     const [cx, cy] = p2(view(t)).split(",");
