@@ -89,7 +89,7 @@ fn the_3d_tandem_answers_within_the_surrogates_ranges_and_beats_the_inverse_mlp(
         };
         let desired = [desired[0], desired[1], desired[2]];
         let answered = [reloaded.answer(&inputs), {
-            mlp.forward_physical(&[inputs.clone()], &burn::tensor::Device::flex())
+            mlp.forward_physical(std::slice::from_ref(&inputs), &burn::tensor::Device::flex())
                 .remove(0)
         }];
         for (k, values) in answered.iter().enumerate() {

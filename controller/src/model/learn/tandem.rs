@@ -151,6 +151,9 @@ pub(crate) fn first_value(t: Tensor<1>) -> f64 {
     t.into_data().iter::<f32>().next().unwrap_or(f32::NAN) as f64
 }
 
+/// The mean loss of a batch of training rows (by position) for the network being fitted.
+pub(crate) type BatchLoss<'a> = dyn Fn(&Mlp, &[usize]) -> Result<Tensor<1>, ModelError> + 'a;
+
 /// A network fitted through a frozen surrogate: the best weights by validation loss.
 pub(crate) struct Fitted {
     pub best: Mlp,
@@ -167,7 +170,7 @@ pub(crate) fn fit_through_surrogate(
     mut model: Mlp,
     cfg: &TandemConfig,
     train_rows: usize,
-    batch_loss: &dyn Fn(&Mlp, &[usize]) -> Result<Tensor<1>, ModelError>,
+    batch_loss: &BatchLoss,
     validation_loss: &dyn Fn(&Mlp) -> f64,
     progress: &dyn Fn(&EpochRecord, usize),
 ) -> Result<Fitted, ModelError> {

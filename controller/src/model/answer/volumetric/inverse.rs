@@ -108,7 +108,7 @@ fn answer_network(p: &Problem, network: Network) -> Result<Answer3d, ModelError>
     {
         return Err(ModelError::invalid(
             field,
-            &format!(
+            format!(
                 "not a 3D {source} of the {} map (it is a {:?} model of the {} map, target {})",
                 surrogate_map.name(),
                 schema.role,
@@ -121,7 +121,7 @@ fn answer_network(p: &Problem, network: Network) -> Result<Answer3d, ModelError>
         if !t.trained_through(p.ens) {
             return Err(ModelError::invalid(
                 "tandem",
-                &format!(
+                format!(
                     "it was trained through the surrogate {}, not this one",
                     t.meta.surrogate
                 ),
@@ -160,10 +160,7 @@ fn answer_network(p: &Problem, network: Network) -> Result<Answer3d, ModelError>
                 .iter()
                 .position(|c| c.name == *name)
                 .ok_or_else(|| {
-                    ModelError::invalid(
-                        name,
-                        &format!("the {source} does not answer this variable"),
-                    )
+                    ModelError::invalid(name, format!("the {source} does not answer this variable"))
                 })?;
             Ok((outputs[j] - p.free.lo[k]) / (p.free.hi[k] - p.free.lo[k]))
         })
