@@ -38,30 +38,22 @@ fn the_3d_tandem_answers_within_the_surrogates_ranges_and_beats_the_inverse_mlp(
         max_epochs: 120,
         ..TandemConfig::default()
     };
-    let tandem = model::train_tandem_3d(
-        &data,
-        &mlp,
-        &ens,
-        "approach3d-surrogate",
-        &out,
-        &cfg,
-        "test",
-        &|_, _| {},
-    )
-    .expect("trains");
+    let train = || {
+        model::train_tandem_3d(
+            &data,
+            &mlp,
+            &ens,
+            "approach3d-surrogate",
+            &out,
+            &cfg,
+            "test",
+            &|_, _| {},
+        )
+    };
+    let tandem = train().expect("trains");
     assert_eq!(tandem.meta.split, mlp.meta.split, "the inverse MLP's split");
     assert!(tandem.trained_through(&ens));
-    let again = model::train_tandem_3d(
-        &data,
-        &mlp,
-        &ens,
-        "approach3d-surrogate",
-        &out,
-        &cfg,
-        "test",
-        &|_, _| {},
-    )
-    .expect_err("the directory holds one");
+    let again = train().expect_err("the directory holds one");
     assert!(again.to_string().contains("out"), "{again}");
     let reloaded = Tandem3d::load(&out).expect("reloads");
 

@@ -116,34 +116,40 @@ pub fn run(a: Args) -> Result<()> {
                 r.epoch, r.train_loss, r.validation_loss
             );
         };
-        if inverse.meta.fingers_3d.is_some() {
+        // (epochs, best epoch, held-out surrogate miss median and p95 and its unit, seconds)
+        let (epochs, best, median, p95, unit, seconds) = if inverse.meta.fingers_3d.is_some() {
             let t = model::train_tandem_3d(
                 &a.data, &inverse, &ens, &name, &a.out, &cfg, &command, &progress,
             )?;
-            eprintln!();
-            eprintln!(
-                "{}: {} epochs, best {}, held-out surrogate relative miss median {:.3} / p95 {:.3}, {:.1} s",
-                a.out.display(),
-                t.meta.curve.len(),
-                t.meta.best_epoch,
-                t.meta.test_median_surrogate_miss,
-                t.meta.test_p95_surrogate_miss,
-                t.meta.training_wall_time_s
-            );
-            return Ok(());
-        }
-        let t = model::train_tandem(
-            &a.data, &inverse, &ens, &name, &a.out, &cfg, &command, &progress,
-        )?;
+            let m = t.meta;
+            let (median, p95) = (m.test_median_surrogate_miss, m.test_p95_surrogate_miss);
+            (
+                m.curve.len(),
+                m.best_epoch,
+                median,
+                p95,
+                "relative",
+                m.training_wall_time_s,
+            )
+        } else {
+            let t = model::train_tandem(
+                &a.data, &inverse, &ens, &name, &a.out, &cfg, &command, &progress,
+            )?;
+            let m = t.meta;
+            let (median, p95) = (m.test_median_surrogate_miss, m.test_p95_surrogate_miss);
+            (
+                m.curve.len(),
+                m.best_epoch,
+                median,
+                p95,
+                "N m/m",
+                m.training_wall_time_s,
+            )
+        };
         eprintln!();
         eprintln!(
-            "{}: {} epochs, best {}, held-out surrogate miss median {:.4} / p95 {:.4} N m/m, {:.1} s",
+            "{}: {epochs} epochs, best {best}, held-out surrogate miss median {median:.4} / p95 {p95:.4} ({unit}), {seconds:.1} s",
             a.out.display(),
-            t.meta.curve.len(),
-            t.meta.best_epoch,
-            t.meta.test_median_surrogate_miss,
-            t.meta.test_p95_surrogate_miss,
-            t.meta.training_wall_time_s
         );
         return Ok(());
     }

@@ -68,6 +68,43 @@ impl Default for TandemConfig {
     }
 }
 
+impl TandemConfig {
+    /// Refuses to train into a directory that already holds `what` (its file `file`), or with
+    /// a configuration that cannot train.
+    pub(crate) fn check_training(
+        &self,
+        out: &Path,
+        file: &str,
+        what: &str,
+    ) -> Result<(), ModelError> {
+        if out.join(file).exists() {
+            return Err(ModelError::invalid(
+                "out",
+                format!(
+                    "{} already holds {what}; choose another --out",
+                    out.display()
+                ),
+            ));
+        }
+        if self.batch_size == 0 || self.max_epochs == 0 || self.hidden.is_empty() {
+            return Err(ModelError::invalid(
+                "tandem",
+                "batch size, epochs and hidden layers must be at least 1",
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// The weights' sha256 of every member of `ens`, in order: what a tandem records of the
+/// surrogate it was trained through.
+pub(crate) fn member_weights(ens: &Ensemble) -> Vec<String> {
+    ens.members
+        .iter()
+        .map(|m| m.meta.weights_sha256.clone())
+        .collect()
+}
+
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct TandemMeta {
     pub version: u32,
@@ -137,7 +174,8 @@ fn unit(model: &Mlp, x: Tensor<2>) -> Tensor<2> {
     activation::sigmoid(model.forward(x))
 }
 
-fn quantile(mut v: Vec<Real>, q: Real) -> Real {
+/// The `q` quantile of the finite values of `v` (NaN when there are none).
+pub(crate) fn quantile(mut v: Vec<Real>, q: Real) -> Real {
     v.retain(|x| x.is_finite());
     if v.is_empty() {
         return Real::NAN;
@@ -241,21 +279,7 @@ pub fn train_tandem(
     command: &str,
     progress: &dyn Fn(&EpochRecord, usize),
 ) -> Result<Tandem, ModelError> {
-    if out.join(TANDEM_FILE).exists() {
-        return Err(ModelError::invalid(
-            "out",
-            format!(
-                "{} already holds a tandem; choose another --out",
-                out.display()
-            ),
-        ));
-    }
-    if cfg.batch_size == 0 || cfg.max_epochs == 0 || cfg.hidden.is_empty() {
-        return Err(ModelError::invalid(
-            "tandem",
-            "batch size, epochs and hidden layers must be at least 1",
-        ));
-    }
+    cfg.check_training(out, TANDEM_FILE, "a tandem")?;
     let (manifest, samples) = read_dataset(data)?;
     let map = manifest.map;
     if map != surrogate.meta.map || map != inverse.meta.schema.map {
@@ -388,11 +412,7 @@ pub fn train_tandem(
         free_lo: free.lo,
         free_hi: free.hi,
         surrogate: surrogate_name.to_string(),
-        surrogate_weights_sha256: surrogate
-            .members
-            .iter()
-            .map(|m| m.meta.weights_sha256.clone())
-            .collect(),
+        surrogate_weights_sha256: member_weights(surrogate),
         inverse: inverse.meta.name.clone(),
         dataset_samples_sha256: manifest.samples_sha256.clone(),
         split,
@@ -439,10 +459,7 @@ impl Tandem {
 
     /// Whether `ens` is the surrogate this tandem was trained through.
     pub fn trained_through(&self, ens: &Ensemble) -> bool {
-        ens.members
-            .iter()
-            .map(|m| &m.meta.weights_sha256)
-            .eq(self.meta.surrogate_weights_sha256.iter())
+        member_weights(ens) == self.meta.surrogate_weights_sha256
     }
 
     /// The tandem's answer to `q` for the hand `template`, scored by the surrogate `ens`.

@@ -21,7 +21,7 @@ use super::normalise::Standardiser;
 use super::objective3d::{Free3d, Objective3d};
 use super::schema::{FeatureSchema, Role, Target};
 use super::surrogate::Ensemble;
-use super::tandem::{first_value, fit_through_surrogate, TandemConfig};
+use super::tandem::{first_value, fit_through_surrogate, member_weights, quantile, TandemConfig};
 use crate::dataset::{read_dataset, MapKind};
 use crate::model::error::ModelError;
 use burn::tensor::{activation, Device, Tensor, TensorData};
@@ -128,15 +128,6 @@ fn unit(model: &Mlp, x: Tensor<2>) -> Tensor<2> {
     activation::sigmoid(model.forward(x))
 }
 
-fn quantile(mut v: Vec<Real>, q: Real) -> Real {
-    v.retain(|x| x.is_finite());
-    if v.is_empty() {
-        return Real::NAN;
-    }
-    v.sort_by(|a, b| a.total_cmp(b));
-    v[((v.len() - 1) as Real * q).round() as usize]
-}
-
 /// The objective of `rows` (their own surrogate rows and desired vectors).
 fn objective_of(
     ens: &Ensemble,
@@ -171,21 +162,7 @@ pub fn train_tandem_3d(
     command: &str,
     progress: &dyn Fn(&EpochRecord, usize),
 ) -> Result<Tandem3d, ModelError> {
-    if out.join(TANDEM_3D_FILE).exists() {
-        return Err(ModelError::invalid(
-            "out",
-            format!(
-                "{} already holds a 3D tandem; choose another --out",
-                out.display()
-            ),
-        ));
-    }
-    if cfg.batch_size == 0 || cfg.max_epochs == 0 || cfg.hidden.is_empty() {
-        return Err(ModelError::invalid(
-            "tandem",
-            "batch size, epochs and hidden layers must be at least 1",
-        ));
-    }
+    cfg.check_training(out, TANDEM_3D_FILE, "a 3D tandem")?;
     let schema = inverse.meta.schema.clone();
     let forward = surrogate.schema().clone();
     if schema.role != Role::Inverse
@@ -350,11 +327,7 @@ pub fn train_tandem_3d(
         free_lo: free.lo.clone(),
         free_hi: free.hi.clone(),
         surrogate: surrogate_name.to_string(),
-        surrogate_weights_sha256: surrogate
-            .members
-            .iter()
-            .map(|m| m.meta.weights_sha256.clone())
-            .collect(),
+        surrogate_weights_sha256: member_weights(surrogate),
         inverse: inverse.meta.name.clone(),
         dataset_samples_sha256: manifest.samples_sha256.clone(),
         split,
@@ -406,10 +379,7 @@ impl Tandem3d {
 
     /// Whether `ens` is the surrogate this tandem was trained through.
     pub fn trained_through(&self, ens: &Ensemble) -> bool {
-        ens.members
-            .iter()
-            .map(|m| &m.meta.weights_sha256)
-            .eq(self.meta.surrogate_weights_sha256.iter())
+        member_weights(ens) == self.meta.surrogate_weights_sha256
     }
 
     /// The free variables' physical values (in the schema's output order) for one physical

@@ -26,13 +26,10 @@ pub fn answer_mlp_3d(
     q: &Query3d,
     prove: &Prove3dConfig,
 ) -> Result<Answer3d, ModelError> {
-    let unknowns = Unknowns::Joints {
-        palm: q.palm.clone(),
-    };
-    let p = Problem::new(ens, fingers, &q.object, q.desired, unknowns, prove, &|| {
-        None
-    })?;
-    answer_mlp(&p, inverse)
+    answer_network(
+        &preshape_problem(ens, fingers, q, prove)?,
+        Network::Mlp(inverse),
+    )
 }
 
 /// The 3D approach question answered by `inverse` (a 3D inverse MLP of the approach map).
@@ -43,11 +40,10 @@ pub fn answer_mlp_approach_3d(
     q: &ApproachQuery3d,
     prove: &Prove3dConfig,
 ) -> Result<Answer3d, ModelError> {
-    let unknowns = q.unknowns(fingers)?;
-    let p = Problem::new(ens, fingers, &q.object, q.desired, unknowns, prove, &|| {
-        None
-    })?;
-    answer_mlp(&p, inverse)
+    answer_network(
+        &approach_problem(ens, fingers, q, prove)?,
+        Network::Mlp(inverse),
+    )
 }
 
 /// The 3D preshape question answered by a 3D tandem of the preshape map (trained through
@@ -59,13 +55,10 @@ pub fn answer_tandem_3d(
     q: &Query3d,
     prove: &Prove3dConfig,
 ) -> Result<Answer3d, ModelError> {
-    let unknowns = Unknowns::Joints {
-        palm: q.palm.clone(),
-    };
-    let p = Problem::new(ens, fingers, &q.object, q.desired, unknowns, prove, &|| {
-        None
-    })?;
-    answer_network(&p, Network::Tandem(tandem))
+    answer_network(
+        &preshape_problem(ens, fingers, q, prove)?,
+        Network::Tandem(tandem),
+    )
 }
 
 /// The 3D approach question answered by a 3D tandem of the approach map (since 0.4.13).
@@ -76,11 +69,37 @@ pub fn answer_tandem_approach_3d(
     q: &ApproachQuery3d,
     prove: &Prove3dConfig,
 ) -> Result<Answer3d, ModelError> {
+    answer_network(
+        &approach_problem(ens, fingers, q, prove)?,
+        Network::Tandem(tandem),
+    )
+}
+
+/// A one-pass answer's runs are not stopped by a deadline.
+fn never() -> Option<String> {
+    None
+}
+
+fn preshape_problem<'a>(
+    ens: &'a Ensemble,
+    fingers: &'a [Finger3dSpec],
+    q: &'a Query3d,
+    prove: &'a Prove3dConfig,
+) -> Result<Problem<'a>, ModelError> {
+    let unknowns = Unknowns::Joints {
+        palm: q.palm.clone(),
+    };
+    Problem::new(ens, fingers, &q.object, q.desired, unknowns, prove, &never)
+}
+
+fn approach_problem<'a>(
+    ens: &'a Ensemble,
+    fingers: &'a [Finger3dSpec],
+    q: &'a ApproachQuery3d,
+    prove: &'a Prove3dConfig,
+) -> Result<Problem<'a>, ModelError> {
     let unknowns = q.unknowns(fingers)?;
-    let p = Problem::new(ens, fingers, &q.object, q.desired, unknowns, prove, &|| {
-        None
-    })?;
-    answer_network(&p, Network::Tandem(tandem))
+    Problem::new(ens, fingers, &q.object, q.desired, unknowns, prove, &never)
 }
 
 /// A network that answers a 3D question in one pass.
@@ -89,10 +108,6 @@ enum Network<'a> {
     Mlp(&'a Checkpoint),
     /// The tandem, trained through the surrogate.
     Tandem(&'a Tandem3d),
-}
-
-fn answer_mlp(p: &Problem, inverse: &Checkpoint) -> Result<Answer3d, ModelError> {
-    answer_network(p, Network::Mlp(inverse))
 }
 
 fn answer_network(p: &Problem, network: Network) -> Result<Answer3d, ModelError> {
