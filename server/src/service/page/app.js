@@ -200,9 +200,9 @@ function drawAnyScene(o) {
   else drawScene($("scene"), o);
 }
 
-/// A 3D outline seen from `yawDeg` about the vertical (y up) and 30 degrees above. Every body
-/// is a convex box, so a face is drawn only when it faces the viewer (its normal pointing out
-/// of its body's centre and toward the eye); each drawn face is cut into tiles of at most
+/// A 3D outline seen from `yawDeg` about the vertical (y up) and 30 degrees above. The object
+/// and every bar of the hand are convex, so a face is drawn only when it faces the viewer (its
+/// normal pointing out of its part's centre and toward the eye); each drawn face is cut into tiles of at most
 /// `TILE` (m) a side, and the tiles are painted far to near. Sorting whole faces put the cube's
 /// large faces over fingers in front of them (their centres are far behind the fingers').
 const TILE = 0.02;
@@ -233,21 +233,24 @@ function drawScene3d(svg, o, yawDeg) {
   const colour = (body) => (body === 0 ? [244, 162, 97] : body === 1 ? [82, 96, 109] : [123, 135, 148]);
   const sub = (a, b) => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
   const mean = (ps) => [0, 1, 2].map((k) => ps.reduce((s, q) => s + q[k], 0) / ps.length);
-  // Each body's centre in the view: the mean of its faces' corners.
-  const centres = new Map();
+  // Each convex part's centre in the view: the object is one (every face of body 0); each bar
+  // of the hand is a box, six faces in a row of its body (a finger's two links share a body).
+  const partOf = [], seen6 = new Map(), centres = new Map();
   for (const f of o.faces) {
-    const list = centres.get(f.body) || [];
-    list.push(...f.points.map(view));
-    centres.set(f.body, list);
+    const k = seen6.get(f.body) || 0;
+    seen6.set(f.body, k + 1);
+    const part = f.body === 0 ? "0" : `${f.body}:${Math.floor(k / 6)}`;
+    partOf.push(part);
+    centres.set(part, (centres.get(part) || []).concat(f.points.map(view)));
   }
-  for (const [body, ps] of centres) centres.set(body, mean(ps));
+  for (const [part, ps] of centres) centres.set(part, mean(ps));
   const tiles = [];
   for (const [face, f] of o.faces.entries()) {
     const v = f.points.map(view);
     const [a, b, e] = v;
     const u1 = sub(b, a), u2 = sub(e, a);
     let n = [u1[1] * u2[2] - u1[2] * u2[1], u1[2] * u2[0] - u1[0] * u2[2], u1[0] * u2[1] - u1[1] * u2[0]];
-    const out = sub(mean(v), centres.get(f.body));
+    const out = sub(mean(v), centres.get(partOf[face]));
     if (n[0] * out[0] + n[1] * out[1] + n[2] * out[2] < 0) n = n.map((x) => -x);
     // The eye looks along +z of the view: a face whose outward normal points along +z is
     // the far side of its body.
@@ -275,7 +278,7 @@ function drawScene3d(svg, o, yawDeg) {
   for (const t of tiles) {
     // A tile is stroked in its own colour, so the seams between a face's tiles do not show.
     el("polygon", { points: t.v.map(p2).join(" "), fill: t.fill, stroke: t.edge ? "#1f2933" : t.fill,
-      "stroke-width": t.edge ? 0.3 : 0.4, class: t.cls, "data-face": t.face, "data-body": t.body }, svg);
+      "stroke-width": t.edge ? 0.3 : 0.8, class: t.cls, "data-face": t.face, "data-body": t.body }, svg);
   }
   for (const t of o.tips) {
     const [cx, cy] = p2(view(t)).split(",");
