@@ -978,7 +978,7 @@ async fn bad_3d_questions_get_problems_naming_the_field() {
         ),
         (
             "a proof cell the study did not run",
-            with(&|v| v["proof_spacing"] = json!(0.003)),
+            with(&|v| v["proof_spacing"] = json!(0.0045)),
             "proof_spacing",
         ),
         (
@@ -1101,7 +1101,7 @@ async fn bad_3d_approach_questions_get_problems_naming_the_field() {
         ),
         (
             "a proof cell the study did not run",
-            with(&|v| v["proof_spacing"] = json!(0.003)),
+            with(&|v| v["proof_spacing"] = json!(0.0045)),
             "proof_spacing",
         ),
     ];
