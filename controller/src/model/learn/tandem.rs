@@ -96,6 +96,31 @@ impl TandemConfig {
     }
 }
 
+/// The dataset's rows (by sample index) of the inverse model's training, validation and test
+/// splits, which a tandem shares; at least 20 training rows and one validation row.
+pub(crate) fn split_rows<T: Clone>(
+    by_index: &std::collections::BTreeMap<usize, T>,
+    split: &Split,
+) -> Result<(Vec<T>, Vec<T>, Vec<T>), ModelError> {
+    let pick = |ids: &[usize]| -> Vec<T> {
+        ids.iter()
+            .filter_map(|i| by_index.get(i).cloned())
+            .collect()
+    };
+    let (train, val, test) = (
+        pick(&split.train),
+        pick(&split.validation),
+        pick(&split.test),
+    );
+    if train.len() < 20 || val.is_empty() {
+        return Err(ModelError::invalid(
+            "data",
+            "the tandem needs at least 20 training and 1 validation query",
+        ));
+    }
+    Ok((train, val, test))
+}
+
 /// The weights' sha256 of every member of `ens`, in order: what a tandem records of the
 /// surrogate it was trained through.
 pub(crate) fn member_weights(ens: &Ensemble) -> Vec<String> {
@@ -301,23 +326,8 @@ pub fn train_tandem(
         .filter(|s| s.usable)
         .filter_map(|s| Some((s.index, schema.query_of(s)?)))
         .collect();
-    let pick = |ids: &[usize]| -> Vec<Query> {
-        ids.iter()
-            .filter_map(|i| by_index.get(i).cloned())
-            .collect()
-    };
     let split = inverse.meta.split.clone();
-    let (base_train, val, test) = (
-        pick(&split.train),
-        pick(&split.validation),
-        pick(&split.test),
-    );
-    if base_train.len() < 20 || val.is_empty() {
-        return Err(ModelError::invalid(
-            "data",
-            "the tandem needs at least 20 training and 1 validation query",
-        ));
-    }
+    let (base_train, val, test) = split_rows(&by_index, &split)?;
     let mut rng = ChaCha8Rng::seed_from_u64(cfg.seed ^ 0x7A4D_E300);
     let desired_pool: Vec<Real> = base_train.iter().map(Query::desired).collect();
     let mut train = base_train.clone();

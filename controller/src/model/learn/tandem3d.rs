@@ -19,9 +19,11 @@ use super::config::EpochRecord;
 use super::mlp::{Mlp, MlpConfig};
 use super::normalise::Standardiser;
 use super::objective3d::{Free3d, Objective3d};
-use super::schema::{FeatureSchema, Role, Target};
+use super::schema::{FeatureSchema, Role, Target, MOMENT_COLUMNS_3D};
 use super::surrogate::Ensemble;
-use super::tandem::{first_value, fit_through_surrogate, member_weights, quantile, TandemConfig};
+use super::tandem::{
+    first_value, fit_through_surrogate, member_weights, quantile, split_rows, TandemConfig,
+};
 use crate::dataset::{read_dataset, MapKind};
 use crate::model::error::ModelError;
 use burn::tensor::{activation, Device, Tensor, TensorData};
@@ -204,34 +206,25 @@ pub fn train_tandem_3d(
             ))
         })
         .collect();
-    let pick = |ids: &[usize]| -> Vec<Row> {
-        ids.iter()
-            .filter_map(|i| by_index.get(i).cloned())
-            .collect()
-    };
     let split = inverse.meta.split.clone();
-    let (base_train, val, test) = (
-        pick(&split.train),
-        pick(&split.validation),
-        pick(&split.test),
-    );
-    if base_train.len() < 20 || val.is_empty() {
-        return Err(ModelError::invalid(
-            "data",
-            "the tandem needs at least 20 training and 1 validation question",
-        ));
-    }
+    let (base_train, val, test) = split_rows(&by_index, &split)?;
     // Extra copies of each training question asking another training sample's moment vector:
     // the tandem needs no answer to learn from.
     let mut rng = ChaCha8Rng::seed_from_u64(cfg.seed ^ 0x7A4D_E3D0);
     let mut train = base_train.clone();
-    let moment_columns = 3;
+    // The network's columns of the desired moment vector, from the schema.
+    let moment_columns: Vec<usize> = MOMENT_COLUMNS_3D
+        .iter()
+        .filter_map(|m| schema.inputs.iter().position(|c| c.name == *m))
+        .collect();
     for _ in 0..cfg.resampled_copies {
         for r in &base_train {
             let other = &base_train[rng.random_range(0..base_train.len())];
             let mut r = r.clone();
             r.desired = other.desired;
-            r.inputs[..moment_columns].copy_from_slice(&other.desired);
+            for (k, col) in moment_columns.iter().enumerate() {
+                r.inputs[*col] = other.desired[k];
+            }
             train.push(r);
         }
     }
