@@ -87,7 +87,7 @@ pub struct Alignment {
 }
 
 impl Alignment {
-    fn of(unmoved: Real, values: &[Real]) -> Alignment {
+    pub fn of(unmoved: Real, values: &[Real]) -> Alignment {
         let n = values.len();
         let mean = values.iter().sum::<Real>() / n as Real;
         let var = if n > 1 {

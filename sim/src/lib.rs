@@ -26,6 +26,7 @@ pub mod hand;
 pub mod hand3d;
 pub mod measure;
 pub mod output;
+pub mod placement_study;
 pub mod result;
 pub mod run;
 pub mod scene;

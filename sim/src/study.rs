@@ -100,6 +100,23 @@ pub fn run_3d_at(
     crate::simulate_3d(&crate::scene::Scene3d::check(&s)?)
 }
 
+/// Runs the 3D scene `spec` unchanged at cell `dx` and CFL number `cfl` on a grid shifted under
+/// it by `grid_shift` of a cell along x, y and z: the same physics, falling differently on the
+/// cells (the hand and the object keep their places in the tank).
+pub fn run_3d_on_shifted_grid(
+    spec: &crate::scene::Scene3dSpec,
+    dx: Real,
+    cfl: Real,
+    grid_shift: [Real; 3],
+) -> Result<crate::Grid3dResult, SimError> {
+    let mut s = spec.clone();
+    s.fluid.spacing = dx;
+    s.numerics.cfl = Some(cfl);
+    let mut scene = crate::scene::Scene3d::check(&s)?;
+    scene.grid_shift = grid_shift;
+    crate::simulate_3d(&scene)
+}
+
 /// What the two-way study reads of a 3D run: the moment's component about `axis` (0, 1, 2 for
 /// x, y, z) in mN m, step by step (each step's value held over it, as in 2D), its end the last
 /// step's.

@@ -435,6 +435,34 @@ fn serial_and_parallel_3d_runs_agree_bit_for_bit() {
     assert_eq!(a.mean_moment, b.mean_moment);
 }
 
+/// The grid shifted under a scene (the placement study, `preshape study placement`) moves
+/// the cells and not the scene: a whole cell's shift is the same grid again, bit for bit (a
+/// scene moved by a whole cell would change the hand's distances to the walls), and half a
+/// cell's is a different grid under the same physics, which moves the moment by a little
+/// (measured 0.4.14 on the pinch example shortened to 0.04 s at 1 cm; required: the two differ,
+/// and by under a third, the order of the half ranges `preshape study placement` measures).
+#[test]
+fn a_grid_shifted_by_a_whole_cell_is_the_same_grid() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let text =
+        std::fs::read_to_string(root.join("examples/scenes/cube_pinch_3d.json")).expect("example");
+    let mut v: serde_json::Value = serde_json::from_str(&text).expect("JSON");
+    v["duration_s"] = serde_json::json!(0.04);
+    let spec = sim::scene::parse_spec3d(&v.to_string()).expect("parses");
+    let shifted = |shift: Real| {
+        let mut scene = sim::scene::Scene3d::check(&spec).expect("checks");
+        scene.grid_shift = [shift; 3];
+        sim::simulate_3d(&scene).expect("runs")
+    };
+    let (unshifted, whole, half) = (shifted(0.0), shifted(1.0), shifted(0.5));
+    assert_eq!(unshifted.history, whole.history);
+    assert_eq!(unshifted.mean_moment, whole.mean_moment);
+    let (a, b) = (unshifted.mean_moment[2], half.mean_moment[2]);
+    eprintln!("mean M_z unshifted {a:e}, shifted by half a cell {b:e} N m");
+    assert!(a != b && a.is_finite() && b.is_finite(), "{a} vs {b}");
+    assert!(((a - b) / a).abs() < 1.0 / 3.0, "{a} vs {b}");
+}
+
 /// A fixed sphere in a 3D channel (a study, not run by the suite: `cargo test --release --test
 /// grid3d_validation -- --ignored --nocapture`): uniform inflow `U` along x, a convective
 /// outflow, the sides periodic (a square array of spheres: with no-slip side walls the walls'

@@ -17,7 +17,13 @@ pub enum Study {
     /// with the tank's centre): how much the walls move the mean moment, extrapolated to an
     /// unbounded tank, and the smallest tank within a tolerance of it.
     Tank(TankArgs),
+    /// Run 3D scenes unchanged on grids shifted under them by shares of a cell, at every cell
+    /// of a ladder: how much the moment depends on where the scene falls on the grid, and the
+    /// shifts' mean extrapolated beside the unshifted runs.
+    Placement(placement::PlacementArgs),
 }
+
+mod placement;
 
 #[derive(clap::Args)]
 pub struct TankArgs {
@@ -88,8 +94,13 @@ fn tank(a: TankArgs) -> Result<()> {
         for &m in &margins {
             let grown = sim::tank_study::with_margin(&spec, m);
             let label = format!("{name}_margin{m}");
-            let kept = run_3d(&label, &grown, (a.spacing, a.cfl, 0.0), a.runs.as_deref())
-                .with_context(|| format!("{name} with a margin of {m} m"))?;
+            let kept = run_3d(
+                &label,
+                &grown,
+                (a.spacing, a.cfl, Placed::Hand(0.0)),
+                a.runs.as_deref(),
+            )
+            .with_context(|| format!("{name} with a margin of {m} m"))?;
             // The component studied: the largest of the first tank's mean moment.
             let mm = kept.mean_moment;
             let k = *axis.get_or_insert_with(|| {
@@ -296,32 +307,62 @@ const SPACINGS_3D: [f64; 5] = [0.01, 0.0075, 0.006, 0.005, 0.004];
 #[derive(serde::Serialize, serde::Deserialize)]
 struct Kept3dRun {
     mean_moment: [f64; 3],
+    /// The cross-check's mean moment (N m; since 0.4.14, absent from earlier runs).
+    #[serde(default)]
+    surface_mean_moment: Option<[f64; 3]>,
+    /// The mean force (N; since 0.4.14, absent from earlier runs).
+    #[serde(default)]
+    mean_force: Option<[f64; 3]>,
     components: Vec<sim::convergence::StudyRun>,
 }
 
-/// Runs `spec` at a cell, CFL number and hand offset, or reads the run from `dir` when an
+/// Where a 3D run puts the scene on its grid: the hand moved along the diagonal by a share of
+/// a cell (the two-way study's placements; 0 is the scene as written), or the whole scene
+/// unchanged on a grid shifted under it (the placement study).
+#[derive(Clone, Copy)]
+enum Placed {
+    Hand(f64),
+    Grid([f64; 3]),
+}
+
+/// Runs `spec` at a cell, CFL number and placement, or reads the run from `dir` when an
 /// earlier study kept it there (and keeps it there when it runs; a file that cannot be written
 /// is said and the study goes on).
 fn run_3d(
     name: &str,
     spec: &scene::Scene3dSpec,
-    (dx, cfl, offset): (f64, f64, f64),
+    (dx, cfl, placed): (f64, f64, Placed),
     dir: Option<&std::path::Path>,
 ) -> std::result::Result<Kept3dRun, sim::SimError> {
-    let file = dir.map(|d| d.join(format!("{name}_{dx}_{cfl}_{offset}.json")));
+    let (tag, what) = match placed {
+        Placed::Hand(o) => (o.to_string(), format!("offset {o}")),
+        Placed::Grid([x, y, z]) if x == y && y == z => {
+            (format!("g{x}"), format!("grid shifted by {x}"))
+        }
+        Placed::Grid([x, y, z]) => (
+            format!("g{x}_{y}_{z}"),
+            format!("grid shifted by ({x}, {y}, {z})"),
+        ),
+    };
+    let file = dir.map(|d| d.join(format!("{name}_{dx}_{cfl}_{tag}.json")));
     if let Some(json) = file.as_ref().and_then(|f| std::fs::read_to_string(f).ok()) {
         if let Ok(kept) = serde_json::from_str(&json) {
             eprintln!(
-                "{name}: cell {dx} cfl {cfl} offset {offset}: read from {}",
+                "{name}: cell {dx} cfl {cfl} {what}: read from {}",
                 file.as_ref()
                     .map_or(String::new(), |f| f.display().to_string())
             );
             return Ok(kept);
         }
     }
-    let r = sim::study::run_3d_at(spec, dx, cfl, offset)?;
+    let r = match placed {
+        Placed::Hand(o) => sim::study::run_3d_at(spec, dx, cfl, o)?,
+        Placed::Grid(s) => sim::study::run_3d_on_shifted_grid(spec, dx, cfl, s)?,
+    };
     let kept = Kept3dRun {
         mean_moment: r.mean_moment,
+        surface_mean_moment: Some(r.surface_mean_moment),
+        mean_force: Some(r.mean_force),
         components: (0..3)
             .map(|axis| sim::study::study_run_of_3d(&r, axis))
             .collect(),
@@ -352,12 +393,12 @@ fn convergence_3d(
         spacings.iter().copied().fold(f64::NAN, f64::max),
         cfls.iter().copied().fold(f64::NAN, f64::max),
     );
-    let m = run_3d(name, &spec, (coarsest, largest, 0.0), dir)?.mean_moment;
+    let m = run_3d(name, &spec, (coarsest, largest, Placed::Hand(0.0)), dir)?.mean_moment;
     let axis = (0..3)
         .max_by(|a, b| m[*a].abs().total_cmp(&m[*b].abs()))
         .unwrap_or(2);
     let run = |dx: f64, cfl: f64, offset: f64| {
-        let mut kept = run_3d(name, &spec, (dx, cfl, offset), dir)?;
+        let mut kept = run_3d(name, &spec, (dx, cfl, Placed::Hand(offset)), dir)?;
         Ok(kept.components.swap_remove(axis))
     };
     let label = format!("{name} (M_{})", ["x", "y", "z"][axis]);
@@ -507,6 +548,7 @@ pub fn run(s: Study) -> Result<()> {
         Study::Accuracy(a) => a,
         Study::Convergence(c) => return convergence(c),
         Study::Tank(t) => return tank(t),
+        Study::Placement(p) => return placement::placement(p),
     };
     let json = match &a.scene {
         Some(p) => std::fs::read_to_string(p)

@@ -219,7 +219,11 @@ pub fn simulate_3d_until(
     let size = scene.tank.to_array();
     let mut layout = Layout::<3>::over(size, scene.spacing);
     if let Some(o) = &scene.object {
-        layout = layout.centred_on_point(o.pose.origin.to_array());
+        let h = layout.h;
+        let centre = o.pose.origin.to_array();
+        layout = layout.centred_on_point(std::array::from_fn(|a| {
+            centre[a] + scene.grid_shift[a] * h[a]
+        }));
     }
     let nu = if scene.viscosity > 0.0 {
         scene.viscosity

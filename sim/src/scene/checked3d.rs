@@ -32,6 +32,11 @@ pub struct Scene3d {
     pub contact_gap: Real,
     /// The time step's CFL number.
     pub cfl: Real,
+    /// Where the grid falls on the scene: the grid centres a cell on the object's centre moved
+    /// by these shares of a cell along x, y and z, so that the same scene can be run on grids
+    /// shifted under it. Zero for every scene read from JSON; the placement study (`preshape
+    /// study placement`) sets it.
+    pub grid_shift: [Real; 3],
 }
 
 /// The checked object.
@@ -132,6 +137,7 @@ impl Scene3d {
             duration,
             contact_gap,
             cfl,
+            grid_shift: [0.0; 3],
         };
         scene.check_motion()?;
         Ok(scene)
