@@ -111,6 +111,19 @@ impl Alignment {
     }
 }
 
+/// What a study's placements move.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PlacementMove {
+    /// The hand along the diagonal, the object staying (the grid centres a cell on the
+    /// object): the move changes the physics a little, which the whole cell's move measures
+    /// and each placement has taken off in proportion.
+    Hand,
+    /// The grid under the unchanged scene (3D, since 0.4.14): the same physics on cells that
+    /// fall differently, so a whole cell's shift is the same grid and there is no trend.
+    Grid,
+}
+
 /// A whole study of one scene.
 #[derive(Debug, Clone, Serialize)]
 pub struct ConvergenceReport {
@@ -119,7 +132,9 @@ pub struct ConvergenceReport {
     pub unit: &'static str,
     pub t_common: Real,
     pub rows: Vec<ConvergenceRow>,
-    /// The hand's sub-cell offsets (shares of a cell along the diagonal) besides 0.
+    /// What the placements move: the hand, or the grid under the scene.
+    pub placements_move: PlacementMove,
+    /// The placements' sub-cell offsets (shares of a cell along the diagonal) besides 0.
     pub offsets: Vec<Real>,
     /// Per cell size: how much moving the hand by a whole cell along the diagonal changes the
     /// mean moment (N m/m), the trend taken off each placement in proportion.
@@ -272,7 +287,8 @@ pub fn two_way_study_of(
         for &o in offsets.iter().chain(whole.iter()) {
             let r = run(dx, cfls[0], o)?;
             progress(&format!(
-                "{name}: cell {dx} cfl {} hand moved by {o} of a cell: {} steps, {:.1} s wall",
+                "{name}: cell {dx} cfl {} placed {o} of a cell along the diagonal: {} steps, \
+                 {:.1} s wall",
                 cfls[0], r.steps, r.wall_time_s
             ));
             runs.push((dx, cfls[0], o, r));
@@ -340,6 +356,7 @@ pub fn two_way_study_of(
         unit,
         t_common,
         rows,
+        placements_move: PlacementMove::Hand,
         offsets: offsets.to_vec(),
         hand_trend,
         in_time: mean.in_time,
@@ -488,18 +505,30 @@ impl ConvergenceReport {
             self.unit,
             self.t_common,
             if placed {
-                format!(
-                    " Placements: the hand also moved by {} of a cell along the diagonal (the \
-                     grid centres a cell on the object) at CFL {}, each less that share of what \
-                     a whole cell's move does (the move's own physics, in the last column's \
-                     brackets); their mean, half their range, and the worst placement's error.",
-                    self.offsets
-                        .iter()
-                        .map(|o| o.to_string())
-                        .collect::<Vec<_>>()
-                        .join(", "),
-                    cfls[0]
-                )
+                let offsets = self
+                    .offsets
+                    .iter()
+                    .map(|o| o.to_string())
+                    .collect::<Vec<_>>()
+                    .join(", ");
+                match self.placements_move {
+                    PlacementMove::Hand => format!(
+                        " Placements: the hand also moved by {offsets} of a cell along the \
+                         diagonal (the grid centres a cell on the object) at CFL {}, each less \
+                         that share of what a whole cell's move does (the move's own physics, \
+                         in the last column's brackets); their mean, half their range, and the \
+                         worst placement's error.",
+                        cfls[0]
+                    ),
+                    PlacementMove::Grid => format!(
+                        " Placements: the same scene also run on grids shifted under it by \
+                         {offsets} of a cell along the diagonal at CFL {} (the object and the \
+                         hand where they are; a whole cell's shift is the same grid, so the \
+                         last column's brackets are zero); their mean, half their range, and \
+                         the worst placement's error.",
+                        cfls[0]
+                    ),
+                }
             } else {
                 String::new()
             }

@@ -196,14 +196,19 @@ pub struct ConvergenceArgs {
     /// CFL numbers, at least three. Default 0.5,0.25,0.125.
     #[arg(long, value_delimiter = ',')]
     cfls: Option<Vec<f64>>,
-    /// Sub-cell placements: at every cell the scene is also run with its hand moved along the
-    /// diagonal by these shares of a cell (each strictly between 0 and 1) and by a whole cell,
-    /// at the largest CFL number, each placement less its share of the whole cell's change
-    /// (the grid centres a cell on the object, so moving the whole scene changes nothing since
-    /// 0.4.3); the estimate averages over them and each preset's error is its worst
-    /// placement's. Default 0.25,0.5,0.75; `--offsets none` for the two-way study alone.
+    /// Sub-cell placements: at every cell the scene is also run, at the largest CFL number,
+    /// placed by these shares of a cell along the diagonal (each strictly between 0 and 1) as
+    /// `--placements` says; the estimate averages over them and each preset's error is its
+    /// worst placement's. Default 0.25,0.5,0.75; `--offsets none` for the two-way study alone.
     #[arg(long, value_delimiter = ',', value_parser = parse_offset)]
     offsets: Option<Vec<Option<f64>>>,
+    /// What a placement moves: `grid` (3D scenes' default since 0.4.14) runs the unchanged
+    /// scene on a grid shifted under it, the same physics on cells that fall differently;
+    /// `hand` (2D scenes' only choice, 3D's before 0.4.14) moves the hand and also by a whole
+    /// cell, taking each placement's share of that move's change off (the grid centres a cell
+    /// on the object, so moving the whole scene changes nothing).
+    #[arg(long)]
+    placements: Option<String>,
     /// Directory for convergence.md, convergence.csv, convergence.json and one PNG per scene;
     /// without it the tables are printed.
     #[arg(long)]
@@ -250,12 +255,29 @@ fn convergence(a: ConvergenceArgs) -> Result<()> {
         Some(list) => list.iter().flatten().copied().collect(),
         None => vec![0.25, 0.5, 0.75],
     };
+    let grid_placements = match a.placements.as_deref() {
+        None | Some("grid") => true,
+        Some("hand") => false,
+        Some(other) => anyhow::bail!("--placements: {other} is not grid or hand"),
+    };
     let mut reports = Vec::new();
     for (name, json) in &scenes {
         if scene::dimension_of(json) == Some(3) {
             let ladders = (&spacings_3d[..], &cfls[..], &offsets[..]);
-            reports.push(convergence_3d(name, json, ladders, a.runs.as_deref())?);
+            reports.push(convergence_3d(
+                name,
+                json,
+                ladders,
+                grid_placements,
+                a.runs.as_deref(),
+            )?);
             continue;
+        }
+        if a.placements.as_deref() == Some("grid") {
+            anyhow::bail!(
+                "--placements grid: {name} is a 2D scene, whose study moves the hand \
+                 (the grid shift is 3D's)"
+            );
         }
         let mut spec = scene::parse_spec(json).with_context(|| format!("scene {name}"))?;
         spec.numerics.method = Method::Grid;
@@ -381,11 +403,13 @@ fn run_3d(
 }
 
 /// The two-way study of a 3D scene on the grid, of the mean moment's largest component (the
-/// one the coarsest run at the largest CFL number gives), in mN m.
+/// one the coarsest run at the largest CFL number gives), in mN m; its placements shift the
+/// grid under the scene (`grid_placements`) or move the hand.
 fn convergence_3d(
     name: &str,
     json: &str,
     (spacings, cfls, offsets): (&[f64], &[f64], &[f64]),
+    grid_placements: bool,
     dir: Option<&std::path::Path>,
 ) -> Result<sim::convergence::ConvergenceReport> {
     let spec = scene::parse_spec3d(json).with_context(|| format!("scene {name}"))?;
@@ -398,19 +422,26 @@ fn convergence_3d(
         .max_by(|a, b| m[*a].abs().total_cmp(&m[*b].abs()))
         .unwrap_or(2);
     let run = |dx: f64, cfl: f64, offset: f64| {
-        let mut kept = run_3d(name, &spec, (dx, cfl, Placed::Hand(offset)), dir)?;
+        // A whole cell's grid shift is the same grid (tested bit for bit), so its run is the
+        // unmoved one's.
+        let placed = match (grid_placements, offset) {
+            (_, o) if o == 0.0 => Placed::Hand(0.0),
+            (true, o) if o == 1.0 => Placed::Hand(0.0),
+            (true, o) => Placed::Grid([o; 3]),
+            (false, o) => Placed::Hand(o),
+        };
+        let mut kept = run_3d(name, &spec, (dx, cfl, placed), dir)?;
         Ok(kept.components.swap_remove(axis))
     };
     let label = format!("{name} (M_{})", ["x", "y", "z"][axis]);
-    Ok(sim::convergence::two_way_study_of(
-        &label,
-        "mN m",
-        spacings,
-        cfls,
-        offsets,
-        run,
-        |msg| eprintln!("{msg}"),
-    )?)
+    let mut report =
+        sim::convergence::two_way_study_of(&label, "mN m", spacings, cfls, offsets, run, |msg| {
+            eprintln!("{msg}")
+        })?;
+    if grid_placements {
+        report.placements_move = sim::convergence::PlacementMove::Grid;
+    }
+    Ok(report)
 }
 
 /// One `--offsets` value: a share of a cell, or `none`.
