@@ -188,11 +188,18 @@ impl StudyRun {
 type Run = (Real, Real, Real, StudyRun);
 
 /// Richardson extrapolation of three values `f1, f2, f3` at parameters `h1 > h2 > h3` (a
-/// constant ratio is not needed: the mean ratio is used).
+/// constant ratio is not needed: the mean ratio is used). Values that move the same way are
+/// extrapolated at their observed order held to 1-2, the uncertainty 1.25 times the distance
+/// extrapolated; where the second step is not the smaller (an observed order at or below 0,
+/// as the 3D cube's placement-averaged moment from 4 to 3 mm), the order is taken as 1, the
+/// lowest the grid's immersed boundary converges at, so that a sequence still moving as fast
+/// as it did is not given the mean of its three values (until 0.4.14 it was, with 1.25 times
+/// their range, which a steady drift leaves behind). Values that turn back are not
+/// extrapolated: their mean, with 1.25 times their range.
 pub fn extrapolate(h: [Real; 3], f: [Real; 3]) -> Extrapolation {
     let r = ((h[0] / h[1]) * (h[1] / h[2])).sqrt();
     let (e12, e23) = (f[0] - f[1], f[1] - f[2]);
-    let monotone = e12 * e23 > 0.0 && e12.abs() > e23.abs() && r > 1.0;
+    let monotone = e12 * e23 > 0.0 && r > 1.0;
     if monotone {
         let p = (e12.abs() / e23.abs()).ln() / r.ln();
         let used = p.clamp(1.0, 2.0);
@@ -241,7 +248,8 @@ pub fn two_way_study(
 }
 
 /// The same study of any scene, `run(cell, cfl, offset)` running it at a cell and CFL number
-/// with its hand moved along the diagonal by `offset` of a cell, its moments in `unit`.
+/// placed `offset` of a cell along the diagonal (its hand moved, or the grid shifted under it:
+/// the caller says which in the report's `placements_move`), its moments in `unit`.
 pub fn two_way_study_of(
     name: &str,
     unit: &'static str,
@@ -590,9 +598,9 @@ impl ConvergenceReport {
             self.unit,
             100.0 * e.uncertainty / e.value.abs().max(1e-300),
             if e.monotone {
-                "Richardson extrapolation (uncertainty 1.25 x the extrapolated distance, plus the finest cell's in time)"
+                "Richardson extrapolation (the observed order held to 1-2; uncertainty 1.25 x the extrapolated distance, plus the finest cell's in time)"
             } else {
-                "not monotone: their mean (uncertainty 1.25 x their range, plus the finest cell's in time)"
+                "not monotone (turning back): their mean (uncertainty 1.25 x their range, plus the finest cell's in time)"
             },
             if placed {
                 " moved by the placements' mean (plus the finest cell's standard error over them)"
@@ -653,8 +661,8 @@ mod tests {
     use super::*;
     use std::f64::consts::PI;
 
-    /// A value converging at second order is extrapolated to its limit; an oscillating one gets
-    /// its mean and 1.25 times its range.
+    /// A value converging at second order is extrapolated to its limit, one drifting with
+    /// growing steps at first order; an oscillating one gets its mean and 1.25 times its range.
     #[test]
     fn richardson_finds_the_limit_and_says_when_it_cannot() {
         let f = |h: Real| 2.0 + 0.5 * h * h;
@@ -666,6 +674,13 @@ mod tests {
         let g = |h: Real| 1.0 - 0.3 * h;
         let e = extrapolate([0.4, 0.2, 0.1], [g(0.4), g(0.2), g(0.1)]);
         assert!((e.value - 1.0).abs() < 1e-12 && (e.uncertainty - 1.25 * 0.03).abs() < 1e-12);
+        // Steps that grow (order below 0) are extrapolated at first order, not averaged.
+        let e = extrapolate([0.4, 0.2, 0.1], [1.0, 0.99, 0.97]);
+        assert!(
+            e.monotone && e.observed_order.expect("order") < 0.0,
+            "{e:?}"
+        );
+        assert!((e.value - 0.95).abs() < 1e-12 && (e.uncertainty - 1.25 * 0.02).abs() < 1e-12);
         let o = extrapolate([0.4, 0.2, 0.1], [1.0, 1.2, 0.9]);
         assert!(!o.monotone && o.observed_order.is_none());
         assert!((o.value - 31.0 / 30.0).abs() < 1e-12 && (o.uncertainty - 0.375).abs() < 1e-12);

@@ -598,7 +598,12 @@ pub fn draw_convergence(path: &Path, report: &crate::convergence::ConvergenceRep
                     .iter()
                     .map(|p| Cross::new(*p, 4, grey.stroke_width(1))),
             )?
-            .label("the hand moved within a cell (detrended)")
+            .label(match report.placements_move {
+                crate::convergence::PlacementMove::Hand => {
+                    "the hand moved within a cell (detrended)"
+                }
+                crate::convergence::PlacementMove::Grid => "the grid shifted under the scene",
+            })
             .legend(move |(x, y)| Cross::new((x + 10, y), 4, grey.stroke_width(1)));
     }
     if band > floor {
