@@ -410,18 +410,22 @@ fn a_symmetric_pinch_gives_no_moment_and_a_mirrored_hand_the_mirrored_one() {
     assert!(sum_miss <= 1e-9 * cell_scale, "{surface_msg}");
 }
 
-/// Serial and parallel 3D runs give the same numbers bit for bit (issue 34 item 2). The pinch
-/// example's 216,000 cells take the conjugate gradients' parallel dot products (above 131,072
-/// cells) as well as the parallel convection and sampling.
-#[test]
-fn serial_and_parallel_3d_runs_agree_bit_for_bit() {
+/// The pinch example over the cube at its 1 cm cell, shortened to its first 0.04 s.
+fn short_pinch() -> sim::scene::Scene3dSpec {
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
     let text =
         std::fs::read_to_string(root.join("examples/scenes/cube_pinch_3d.json")).expect("example");
     let mut v: serde_json::Value = serde_json::from_str(&text).expect("JSON");
     v["duration_s"] = serde_json::json!(0.04);
-    let spec = sim::scene::parse_spec3d(&v.to_string()).expect("parses");
-    let scene = sim::scene::Scene3d::check(&spec).expect("checks");
+    sim::scene::parse_spec3d(&v.to_string()).expect("parses")
+}
+
+/// Serial and parallel 3D runs give the same numbers bit for bit (issue 34 item 2). The pinch
+/// example's 216,000 cells take the conjugate gradients' parallel dot products (above 131,072
+/// cells) as well as the parallel convection and sampling.
+#[test]
+fn serial_and_parallel_3d_runs_agree_bit_for_bit() {
+    let scene = sim::scene::Scene3d::check(&short_pinch()).expect("checks");
     let go = |threads: usize| {
         rayon::ThreadPoolBuilder::new()
             .num_threads(threads)
@@ -439,16 +443,12 @@ fn serial_and_parallel_3d_runs_agree_bit_for_bit() {
 /// the cells and not the scene: a whole cell's shift is the same grid again, bit for bit (a
 /// scene moved by a whole cell would change the hand's distances to the walls), and half a
 /// cell's is a different grid under the same physics, which moves the moment by a little
-/// (measured 0.4.14 on the pinch example shortened to 0.04 s at 1 cm; required: the two differ,
-/// and by under a third, the order of the half ranges `preshape study placement` measures).
+/// (measured 0.4.14 on the pinch example shortened to 0.04 s at 1 cm: mean M_z -1.313e-4 and
+/// -1.430e-4 N m, 8.9% apart; required: the two differ, and by under a third, the order of the
+/// half ranges `preshape study placement` measures).
 #[test]
 fn a_grid_shifted_by_a_whole_cell_is_the_same_grid() {
-    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
-    let text =
-        std::fs::read_to_string(root.join("examples/scenes/cube_pinch_3d.json")).expect("example");
-    let mut v: serde_json::Value = serde_json::from_str(&text).expect("JSON");
-    v["duration_s"] = serde_json::json!(0.04);
-    let spec = sim::scene::parse_spec3d(&v.to_string()).expect("parses");
+    let spec = short_pinch();
     let shifted = |shift: Real| {
         let mut scene = sim::scene::Scene3d::check(&spec).expect("checks");
         scene.grid_shift = [shift; 3];
