@@ -244,18 +244,20 @@ pub fn two_way_study(
         let (cells, r) = crate::study::run_at(scene, dx, cfl)?;
         Ok(StudyRun::of_2d(cells, &r))
     };
-    two_way_study_of(name, "N m/m", spacings, cfls, offsets, run, progress)
+    let placements = (offsets, PlacementMove::Hand);
+    two_way_study_of(name, "N m/m", spacings, cfls, placements, run, progress)
 }
 
 /// The same study of any scene, `run(cell, cfl, offset)` running it at a cell and CFL number
-/// placed `offset` of a cell along the diagonal (its hand moved, or the grid shifted under it:
-/// the caller says which in the report's `placements_move`), its moments in `unit`.
+/// placed `offset` of a cell along the diagonal as `moves` says (its hand moved, also by a
+/// whole cell for the trend; or the grid shifted under it, which has no trend), its moments in
+/// `unit`.
 pub fn two_way_study_of(
     name: &str,
     unit: &'static str,
     spacings: &[Real],
     cfls: &[Real],
-    offsets: &[Real],
+    (offsets, moves): (&[Real], PlacementMove),
     mut run: impl FnMut(Real, Real, Real) -> Result<StudyRun, SimError>,
     mut progress: impl FnMut(&str),
 ) -> Result<ConvergenceReport, SimError> {
@@ -290,8 +292,13 @@ pub fn two_way_study_of(
             ));
             runs.push((dx, cfl, 0.0, r));
         }
-        // The hand's placements, and its whole-cell move for the trend.
-        let whole = if offsets.is_empty() { None } else { Some(1.0) };
+        // The placements, and for the hand's its whole-cell move for the trend (a whole cell's
+        // grid shift is the same grid).
+        let whole = if offsets.is_empty() || moves == PlacementMove::Grid {
+            None
+        } else {
+            Some(1.0)
+        };
         for &o in offsets.iter().chain(whole.iter()) {
             let r = run(dx, cfls[0], o)?;
             progress(&format!(
@@ -364,7 +371,7 @@ pub fn two_way_study_of(
         unit,
         t_common,
         rows,
-        placements_move: PlacementMove::Hand,
+        placements_move: moves,
         offsets: offsets.to_vec(),
         hand_trend,
         in_time: mean.in_time,
@@ -531,9 +538,8 @@ impl ConvergenceReport {
                     PlacementMove::Grid => format!(
                         " Placements: the same scene also run on grids shifted under it by \
                          {offsets} of a cell along the diagonal at CFL {} (the object and the \
-                         hand where they are; a whole cell's shift is the same grid, so the \
-                         last column's brackets are zero); their mean, half their range, and \
-                         the worst placement's error.",
+                         hand where they are: the same physics, so nothing is taken off); their \
+                         mean, half their range, and the worst placement's error.",
                         cfls[0]
                     ),
                 }
@@ -578,13 +584,12 @@ impl ConvergenceReport {
                     .hand_trend
                     .iter()
                     .find(|(h, _)| h == dx)
-                    .map_or(Real::NAN, |(_, t)| *t);
+                    .map_or(String::new(), |(_, t)| format!("; a whole cell {t:+.4}"));
                 md += &format!(
-                    " {:.4} (+- {:.1}%, worst {:.1}%; a whole cell {:+.4}) |",
+                    " {:.4} (+- {:.1}%, worst {:.1}%{trend}) |",
                     a.mean,
                     100.0 * a.relative_spread(),
                     100.0 * worst,
-                    trend
                 );
             }
             md += "\n";

@@ -91,9 +91,7 @@ pub fn run_3d_at(
     cfl: Real,
     hand_offset: Real,
 ) -> Result<crate::Grid3dResult, SimError> {
-    let mut s = spec.clone();
-    s.fluid.spacing = dx;
-    s.numerics.cfl = Some(cfl);
+    let mut s = spec_3d_at(spec, dx, cfl);
     if let Some(h) = s.hand.as_mut() {
         h.palm.position = h.palm.position.map(|p| p + hand_offset * dx);
     }
@@ -109,12 +107,17 @@ pub fn run_3d_on_shifted_grid(
     cfl: Real,
     grid_shift: [Real; 3],
 ) -> Result<crate::Grid3dResult, SimError> {
+    let mut scene = crate::scene::Scene3d::check(&spec_3d_at(spec, dx, cfl))?;
+    scene.grid_shift = grid_shift;
+    crate::simulate_3d(&scene)
+}
+
+/// `spec` at cell `dx` and CFL number `cfl`.
+fn spec_3d_at(spec: &crate::scene::Scene3dSpec, dx: Real, cfl: Real) -> crate::scene::Scene3dSpec {
     let mut s = spec.clone();
     s.fluid.spacing = dx;
     s.numerics.cfl = Some(cfl);
-    let mut scene = crate::scene::Scene3d::check(&s)?;
-    scene.grid_shift = grid_shift;
-    crate::simulate_3d(&scene)
+    s
 }
 
 /// What the two-way study reads of a 3D run: the moment's component about `axis` (0, 1, 2 for

@@ -422,26 +422,29 @@ fn convergence_3d(
         .max_by(|a, b| m[*a].abs().total_cmp(&m[*b].abs()))
         .unwrap_or(2);
     let run = |dx: f64, cfl: f64, offset: f64| {
-        // A whole cell's grid shift is the same grid (tested bit for bit), so its run is the
-        // unmoved one's.
+        // The unmoved run is the scene as written, whichever the placements move.
         let placed = match (grid_placements, offset) {
-            (_, o) if o == 0.0 => Placed::Hand(0.0),
-            (true, o) if o == 1.0 => Placed::Hand(0.0),
-            (true, o) => Placed::Grid([o; 3]),
-            (false, o) => Placed::Hand(o),
+            (true, o) if o != 0.0 => Placed::Grid([o; 3]),
+            (_, o) => Placed::Hand(o),
         };
         let mut kept = run_3d(name, &spec, (dx, cfl, placed), dir)?;
         Ok(kept.components.swap_remove(axis))
     };
     let label = format!("{name} (M_{})", ["x", "y", "z"][axis]);
-    let mut report =
-        sim::convergence::two_way_study_of(&label, "mN m", spacings, cfls, offsets, run, |msg| {
-            eprintln!("{msg}")
-        })?;
-    if grid_placements {
-        report.placements_move = sim::convergence::PlacementMove::Grid;
-    }
-    Ok(report)
+    let moves = if grid_placements {
+        sim::convergence::PlacementMove::Grid
+    } else {
+        sim::convergence::PlacementMove::Hand
+    };
+    Ok(sim::convergence::two_way_study_of(
+        &label,
+        "mN m",
+        spacings,
+        cfls,
+        (offsets, moves),
+        run,
+        |msg| eprintln!("{msg}"),
+    )?)
 }
 
 /// One `--offsets` value: a share of a cell, or `none`.
