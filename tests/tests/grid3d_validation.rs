@@ -189,10 +189,12 @@ fn accelerated_body_force<const D: usize>(
     spacing: Real,
     dt: Real,
     ideal: Real,
+    immersion: sim::grid::Immersion,
 ) -> Real {
     let (r, accel, rho) = (0.05, 1.0, 1000.0);
     let l = Layout::<D>::over([side; D], spacing);
     let mut f = sim::grid::GridFlow::<D>::new(l, Boundaries::closed(), 1e-6, rho);
+    f.immersion = immersion;
     f.relaxation_time = Some(sim::grid::relaxation_time(spacing, accel * 0.1));
     let eps = sim::grid::smoothing_half_width(&l);
     let steps = (0.1 / dt).round() as usize;
@@ -248,38 +250,67 @@ impl<const D: usize> sim::grid::Solids<D> for Accelerating<D> {
 /// the surface integral's added mass to 0.2%): the flow is nearly inviscid. The band's
 /// relaxation time follows the product's rule (the final speed, 0.1 m/s).
 ///
-/// Measured: 1.156 at 1 cm, 1.139 at 5 mm (1.154 and 1.156 with 4 and 1 ms steps at 1 cm). The
-/// smoothed body acts as a larger one, as the 2D circle does (its test: 1.09 at 5 mm). An added
-/// mass goes as the radius squared in 2D and cubed in 3D, so the two give an effective radius:
-/// 4.4% too large at 5 mm in both, 0.44 cells. Required: the sphere's effective radius within
-/// 5% of the true one at 5 mm and within 0.5% of the circle's on the same cells, the error
-/// shrinking with the cell, and the force within 1% of itself from 4 ms to 1 ms steps.
+/// Measured with the zeroth-order blend: 1.156 at 1 cm, 1.139 at 5 mm (1.154 and 1.156 with 4
+/// and 1 ms steps at 1 cm). The smoothed body acts as a larger one, as the 2D circle does (its
+/// test: 1.09 at 5 mm). An added mass goes as the radius squared in 2D and cubed in 3D, so the
+/// two give an effective radius: 4.4% too large at 5 mm in both, 0.44 cells. Required: the
+/// sphere's effective radius within 5% of the true one at 5 mm and within 0.5% of the circle's
+/// on the same cells, the error shrinking with the cell, and the force within 1% of itself from
+/// 4 ms to 1 ms steps.
+///
+/// The first-order blend (the 3D grid's since 0.4.15, `Immersion::FirstOrder`) carries the
+/// fluid's profile across the band: measured 1.107 at 1 cm and 1.101 at 5 mm, an effective
+/// radius 3.45% and 3.26% too large (zeroth order: 4.95% and 4.44%). Required: at most 0.8 of
+/// the zeroth order's excess at both cells and still shrinking with the cell. In this test the
+/// band is soft (a 2 ms step is 0.04-0.08 of the relaxation time), so the first-order term acts
+/// at that share of its strength; the product's runs step at about the relaxation time.
 #[test]
 fn accelerated_sphere_feels_its_added_mass() {
+    use sim::grid::Immersion::{FirstOrder, ZerothOrder};
     let (r, rho, side) = (0.05, 1000.0, 0.3);
     let big = side * (3.0 / (4.0 * PI)).cbrt();
     let (r3, b3) = (r * r * r, big * big * big);
     let ideal = -0.5 * rho * 4.0 / 3.0 * PI * r3 * (b3 + 2.0 * r3) / (b3 - r3);
-    let sphere = |spacing, dt| accelerated_body_force::<3>(side, spacing, dt, ideal);
-    let (coarse, fine) = (sphere(0.01, 0.002), sphere(0.005, 0.002));
-    let (long, short) = (sphere(0.01, 0.004), sphere(0.01, 0.001));
+    let sphere =
+        |spacing, dt, immersion| accelerated_body_force::<3>(side, spacing, dt, ideal, immersion);
+    let (coarse, fine) = (
+        sphere(0.01, 0.002, ZerothOrder),
+        sphere(0.005, 0.002, ZerothOrder),
+    );
+    let (long, short) = (
+        sphere(0.01, 0.004, ZerothOrder),
+        sphere(0.01, 0.001, ZerothOrder),
+    );
+    let (coarse1, fine1) = (
+        sphere(0.01, 0.002, FirstOrder),
+        sphere(0.005, 0.002, FirstOrder),
+    );
     // The 2D circle in the 1 m tank (its own test's setting and confinement).
     let big2 = 1.0 / PI.sqrt();
     let ideal2 = -rho * PI * r * r * (big2 * big2 + r * r) / (big2 * big2 - r * r);
-    let circle = accelerated_body_force::<2>(1.0, 0.005, 0.002, ideal2);
-    let (radius3, radius2) = (fine.cbrt() - 1.0, circle.sqrt() - 1.0);
+    let circle = accelerated_body_force::<2>(1.0, 0.005, 0.002, ideal2, ZerothOrder);
+    let radius = |f: Real| f.cbrt() - 1.0;
+    let (radius3, radius2) = (radius(fine), circle.sqrt() - 1.0);
     let msg = format!(
         "accelerated sphere, force / confined added-mass force: {coarse:.4} (1 cm; {long:.4} and \
          {short:.4} with 4 and 1 ms steps), {fine:.4} (5 mm); effective radius {:.2}% too large \
-         at 5 mm against the circle's {:.2}%",
+         at 5 mm against the circle's {:.2}%; first order {coarse1:.4} and {fine1:.4}, radius \
+         {:.2}% and {:.2}% too large (zeroth {:.2}% and {:.2}%)",
         100.0 * radius3,
-        100.0 * radius2
+        100.0 * radius2,
+        100.0 * radius(coarse1),
+        100.0 * radius(fine1),
+        100.0 * radius(coarse),
+        100.0 * radius3,
     );
     println!("{msg}");
     assert!((fine - 1.0).abs() < (coarse - 1.0).abs(), "{msg}");
     assert!(radius3.abs() <= 0.05, "{msg}");
     assert!((radius3 - radius2).abs() <= 0.005, "{msg}");
     assert!(((long - short) / short).abs() <= 0.01, "{msg}");
+    assert!(radius(coarse1).abs() <= 0.8 * radius(coarse).abs(), "{msg}");
+    assert!(radius(fine1).abs() <= 0.8 * radius3.abs(), "{msg}");
+    assert!(radius(fine1).abs() < radius(coarse1).abs(), "{msg}");
 }
 
 /// The two-finger 3D scene of `tests/scenes/good` with its fingers' speeds changed by `edit`.

@@ -335,6 +335,10 @@ struct Kept3dRun {
     /// The mean force (N; since 0.4.14, absent from earlier runs).
     #[serde(default)]
     mean_force: Option<[f64; 3]>,
+    /// The blend that made it (since 0.4.15; absent from earlier runs, which were zeroth
+    /// order).
+    #[serde(default)]
+    immersion: sim::grid::Immersion,
     components: Vec<sim::convergence::StudyRun>,
 }
 
@@ -368,7 +372,20 @@ fn run_3d(
     };
     let file = dir.map(|d| d.join(format!("{name}_{dx}_{cfl}_{tag}.json")));
     if let Some(json) = file.as_ref().and_then(|f| std::fs::read_to_string(f).ok()) {
-        if let Ok(kept) = serde_json::from_str(&json) {
+        if let Ok(kept) = serde_json::from_str::<Kept3dRun>(&json) {
+            if kept.immersion != sim::grid::IMMERSION_3D {
+                return Err(sim::SimError::Scene(sim::SceneError::new(
+                    "--runs",
+                    format!(
+                        "{} was run with the {:?} blend, this build runs {:?}: keep the runs \
+                         of each blend in their own directory",
+                        file.as_ref()
+                            .map_or(String::new(), |f| f.display().to_string()),
+                        kept.immersion,
+                        sim::grid::IMMERSION_3D
+                    ),
+                )));
+            }
             eprintln!(
                 "{name}: cell {dx} cfl {cfl} {what}: read from {}",
                 file.as_ref()
@@ -385,6 +402,7 @@ fn run_3d(
         mean_moment: r.mean_moment,
         surface_mean_moment: Some(r.surface_mean_moment),
         mean_force: Some(r.mean_force),
+        immersion: r.immersion,
         components: (0..3)
             .map(|axis| sim::study::study_run_of_3d(&r, axis))
             .collect(),

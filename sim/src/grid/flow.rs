@@ -48,7 +48,7 @@
 
 use super::advection::{self, Unknowns};
 use super::field::{for_each_index, for_each_row, shifted, Array, Boundaries, Layout, Velocity};
-use super::immersed::FaceSolids;
+use super::immersed::{FaceSolids, Immersion};
 use super::poisson::{Poisson, SolveReport};
 use crate::units::Real;
 use std::time::{Duration, Instant};
@@ -140,6 +140,8 @@ pub struct GridFlow<const D: usize> {
     /// The blend weight `w` of the last step on every face (the fluid fraction `mu0` when
     /// `relaxation_time` is `None`).
     pub weight: Velocity<D>,
+    /// Zeroth- or first-order blend.
+    pub immersion: Immersion,
 }
 
 /// The 2D flow.
@@ -165,6 +167,7 @@ impl<const D: usize> GridFlow<D> {
             timings: FlowTimings::default(),
             relaxation_time: None,
             weight: FaceSolids::none(&layout).mu,
+            immersion: Immersion::default(),
         }
     }
 
@@ -222,15 +225,55 @@ impl<const D: usize> GridFlow<D> {
         w
     }
 
-    /// `w (fluid) + (1 - w) V` on the unknown faces, the outflow set, ghosts filled.
+    /// The first-order term of every band face, `share mu1 n . grad (fluid - V)` (central
+    /// differences), before the blend changes `fluid`. `share = (1 - w) / (1 - mu0)`, at most
+    /// 1: the part of a zeroth-order blend the penalised one applies this step, so that the term
+    /// relaxes with the band (1 at `dt = tau`, and `dt / (mu0 tau)` for short steps) instead of
+    /// being added in full however many steps a time interval is cut into.
+    fn first_order_terms(&self, fluid: &Velocity<D>) -> Vec<Real> {
+        let (s, l) = (&self.solids, &self.layout);
+        s.band
+            .iter()
+            .map(|b| {
+                let (f, v) = (&fluid.c[b.component], &s.velocity.c[b.component]);
+                let slip = |p: [isize; D]| f.get(p) - v.get(p);
+                let mut derivative = 0.0;
+                for a in 0..D {
+                    if b.moment[a] != 0.0 {
+                        let (up, down) = (shifted(b.at, a, 1), shifted(b.at, a, -1));
+                        derivative += b.moment[a] * (slip(up) - slip(down)) / (2.0 * l.h[a]);
+                    }
+                }
+                let mu0 = s.mu.c[b.component].get(b.at);
+                let w = self.weight.c[b.component].get(b.at);
+                let share = if mu0 < 1.0 { ((1.0 - w) / (1.0 - mu0)).min(1.0) } else { 0.0 };
+                share * derivative
+            })
+            .collect()
+    }
+
+    /// `w (fluid) + (1 - w) V` on the unknown faces (with the first-order term where
+    /// [`Immersion::FirstOrder`]), the outflow set, ghosts filled.
     fn blend(&self, fluid: &mut Velocity<D>, outflow: &Option<Vec<Real>>) {
         let s = &self.solids;
         let w = &self.weight;
+        let first_order = match self.immersion {
+            Immersion::FirstOrder => self.first_order_terms(fluid),
+            Immersion::ZerothOrder => Vec::new(),
+        };
         for (c, a) in fluid.c.iter_mut().enumerate() {
             a.data
                 .iter_mut()
                 .zip(w.c[c].data.iter().zip(&s.velocity.c[c].data))
                 .for_each(|(x, (m, v))| *x = m * *x + (1.0 - m) * v);
+        }
+        let unknowns = self.unknowns();
+        for (b, term) in s.band.iter().zip(&first_order) {
+            let k = unknowns[b.component];
+            if (0..D).all(|a| b.at[a] >= k.lo[a] as isize && b.at[a] < k.hi[a] as isize) {
+                let u = &mut fluid.c[b.component];
+                u.put(b.at, u.get(b.at) + term);
+            }
         }
         if let Some(out) = outflow {
             let l = self.layout;

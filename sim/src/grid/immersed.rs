@@ -2,7 +2,11 @@
 //! 2011, zeroth order): every velocity face carries the fluid fraction `mu0(d)` of a smoothed
 //! Heaviside of the signed distance `d` to the nearest solid, and each step blends the fluid's
 //! update with the solid's rigid velocity, `u = mu0 u_fluid + (1 - mu0) V`, before a projection
-//! whose Poisson coefficients are `mu0` (see [`super::poisson`]).
+//! whose Poisson coefficients are `mu0` (see [`super::poisson`]). The first-order variant
+//! (Maertens & Weymouth 2015, doi:10.1016/j.cma.2014.09.007) adds the kernel's first moment
+//! times the fluid's normal derivative, `u = V + mu0 (u_fluid - V) + mu1 d(u_fluid - V)/dn`:
+//! the band then carries the fluid's profile across the smoothed surface instead of flattening
+//! it, which is what makes a zeroth-order body act larger than it is.
 
 use super::field::{for_each_row, unflatten, Layout, Velocity};
 use crate::units::Real;
@@ -62,6 +66,20 @@ pub fn fluid_fraction(d: Real, eps: Real) -> Real {
     }
 }
 
+/// The kernel's first moment `mu1(d) = e (1/4 (1 - s^2) - (s sin(pi s) + (1 + cos(pi s)) / pi)
+/// / (2 pi))`, `s = d/e`, inside the band (Maertens & Weymouth 2015; WaterLily.jl's `kern₁`):
+/// the kernel's first moment over the fluid's side of the point, zero outside the band,
+/// `e (1/4 - 1/pi^2)` on the surface.
+#[inline]
+pub fn first_moment(d: Real, eps: Real) -> Real {
+    use std::f64::consts::PI;
+    if d.abs() >= eps {
+        return 0.0;
+    }
+    let s = d / eps;
+    eps * (0.25 * (1.0 - s * s) - (s * (PI * s).sin() + (1.0 + (PI * s).cos()) / PI) / (2.0 * PI))
+}
+
 /// `d mu0 / d d`: the smoothed delta function of the surface, integrating to 1 across it.
 #[inline]
 pub fn surface_delta(d: Real, eps: Real) -> Real {
@@ -81,6 +99,34 @@ pub struct FaceSolids<const D: usize = 2> {
     pub velocity: Velocity<D>,
     /// Owner of each face of each component, row-major (axis 0 fastest) over its interior.
     pub owner: [Vec<Owner>; D],
+    /// The faces inside the band (`|d| < e`), each with the kernel's first moment along the
+    /// surface's normal: what the first-order blend needs ([`Immersion::FirstOrder`]).
+    pub band: Vec<BandFace<D>>,
+}
+
+/// How the solids' velocity is blended into the fluid's.
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize, schemars::JsonSchema,
+)]
+#[serde(rename_all = "snake_case")]
+pub enum Immersion {
+    /// `u = V + mu0 (u_fluid - V)` (Weymouth & Yue 2011).
+    #[default]
+    ZerothOrder,
+    /// With the first moment's term `mu1 n . grad (u_fluid - V)` (Maertens & Weymouth 2015).
+    FirstOrder,
+}
+
+/// A face inside the band of the smoothed surface.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BandFace<const D: usize> {
+    /// The velocity component whose face it is.
+    pub component: usize,
+    /// The face's index among that component's faces.
+    pub at: [isize; D],
+    /// `mu1(d) n`: the kernel's first moment (m) times the unit normal of the distance field
+    /// (pointing into the fluid).
+    pub moment: [Real; D],
 }
 
 impl<const D: usize> FaceSolids<D> {
@@ -92,6 +138,7 @@ impl<const D: usize> FaceSolids<D> {
             mu,
             velocity: Velocity::zeros(l),
             owner: std::array::from_fn(|c| vec![Owner::Fluid; l.faces(c).iter().product()]),
+            band: Vec::new(),
         }
     }
 
@@ -118,9 +165,56 @@ impl<const D: usize> FaceSolids<D> {
                 }
                 k += len;
             });
+            out.band.extend(band_faces(l, c, &samples, eps));
         }
         out
     }
+}
+
+/// The faces of component `c` inside the band, from that component's `samples` (row-major over
+/// its faces): the normal is the distance's gradient by central differences between
+/// neighbouring faces (one-sided at the box's edges or where a neighbour sees no solid).
+fn band_faces<const D: usize>(
+    l: &Layout<D>,
+    c: usize,
+    samples: &[SolidSample<D>],
+    eps: Real,
+) -> Vec<BandFace<D>> {
+    let ext = l.faces(c);
+    let mut stride = [1usize; D];
+    for a in 1..D {
+        stride[a] = stride[a - 1] * ext[a - 1];
+    }
+    (0..samples.len())
+        .into_par_iter()
+        .filter(|&k| samples[k].distance.abs() < eps)
+        .map(|k| {
+            let p = unflatten(k, ext);
+            let d = samples[k].distance;
+            let mut grad = [0.0; D];
+            for a in 0..D {
+                let up = (p[a] + 1 < ext[a])
+                    .then(|| samples[k + stride[a]].distance)
+                    .filter(|x| x.is_finite());
+                let down = (p[a] > 0)
+                    .then(|| samples[k - stride[a]].distance)
+                    .filter(|x| x.is_finite());
+                grad[a] = match (down, up) {
+                    (Some(lo), Some(hi)) => (hi - lo) / (2.0 * l.h[a]),
+                    (None, Some(hi)) => (hi - d) / l.h[a],
+                    (Some(lo), None) => (d - lo) / l.h[a],
+                    (None, None) => 0.0,
+                };
+            }
+            let norm = grad.iter().map(|g| g * g).sum::<Real>().sqrt();
+            let m = if norm > 0.0 { first_moment(d, eps) / norm } else { 0.0 };
+            BandFace {
+                component: c,
+                at: p.map(|x| x as isize),
+                moment: grad.map(|g| m * g),
+            }
+        })
+        .collect()
 }
 
 #[cfg(test)]
@@ -140,5 +234,76 @@ mod tests {
         assert!(
             (fluid_fraction(0.5 * eps, eps) + fluid_fraction(-0.5 * eps, eps) - 1.0).abs() < 1e-15
         );
+    }
+
+    /// `mu1(d)` is the kernel's first moment over the fluid's side of the point,
+    /// `-int_{-e}^{d} t K(t) dt` with `K = d mu0 / d d`: zero outside the band, largest on the
+    /// surface, the same either side of it.
+    #[test]
+    fn the_first_moment_is_the_kernels() {
+        let eps = 0.01;
+        for d in [-0.9 * eps, -0.3 * eps, 0.0, 0.45 * eps, 0.8 * eps] {
+            let n = 20000;
+            let step = (d + eps) / n as Real;
+            let integral: Real = (0..n)
+                .map(|k| {
+                    let t = -eps + (k as Real + 0.5) * step;
+                    -t * surface_delta(t, eps) * step
+                })
+                .sum();
+            assert!((first_moment(d, eps) - integral).abs() < 1e-9 * eps, "{d}: {integral}");
+        }
+        assert_eq!(first_moment(-2.0 * eps, eps), 0.0);
+        assert_eq!(first_moment(eps, eps), 0.0);
+        let pi = std::f64::consts::PI;
+        assert!((first_moment(0.0, eps) - eps * (0.25 - 1.0 / (pi * pi))).abs() < 1e-15);
+        assert!((first_moment(0.4 * eps, eps) - first_moment(-0.4 * eps, eps)).abs() < 1e-15);
+    }
+
+    /// A tilted plane: every face in its band, and only those, carries `mu1(d)` along the
+    /// plane's normal, on every component's faces.
+    struct Plane {
+        normal: [Real; 3],
+        offset: Real,
+    }
+
+    impl Solids<3> for Plane {
+        fn sample(&self, x: [Real; 3]) -> SolidSample<3> {
+            let d = (0..3).map(|a| self.normal[a] * x[a]).sum::<Real>() - self.offset;
+            SolidSample {
+                distance: d,
+                velocity: [0.0; 3],
+                owner: Owner::Object,
+            }
+        }
+    }
+
+    #[test]
+    fn the_band_carries_the_first_moment_along_the_normal() {
+        let l = Layout::<3>::over([0.1; 3], 0.01);
+        let raw = [0.3, -0.5, 0.8];
+        let len = (raw.iter().map(|x: &Real| x * x).sum::<Real>()).sqrt();
+        let plane = Plane {
+            normal: raw.map(|x| x / len),
+            offset: 0.0123,
+        };
+        let eps = 0.01;
+        let s = FaceSolids::sample(&l, &plane, eps);
+        let inside: usize = (0..3)
+            .map(|c| {
+                (0..l.faces(c).iter().product())
+                    .filter(|&k| plane.sample(l.face(c, unflatten(k, l.faces(c)))).distance.abs() < eps)
+                    .count()
+            })
+            .sum();
+        assert_eq!(s.band.len(), inside);
+        assert!(inside > 100, "{inside}");
+        for b in &s.band {
+            let x = l.face(b.component, b.at.map(|p| p as usize));
+            let mu1 = first_moment(plane.sample(x).distance, eps);
+            for a in 0..3 {
+                assert!((b.moment[a] - mu1 * plane.normal[a]).abs() < 1e-12, "{b:?}");
+            }
+        }
     }
 }

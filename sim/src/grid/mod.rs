@@ -39,9 +39,10 @@ mod run3d;
 pub mod timing;
 
 pub use run::GridSimulation;
+pub use immersed::Immersion;
 pub use run3d::{
     simulate_3d, simulate_3d_until, simulate_3d_with_flow, Flow3dSnapshot, Grid3dResult,
-    Loads3dSample, Tendency3d,
+    Loads3dSample, Tendency3d, IMMERSION_3D,
 };
 // The parts the validation tests assemble flows from (the `internals` feature).
 #[cfg(feature = "internals")]

@@ -16,7 +16,7 @@
 
 use super::field::{Boundaries, Layout};
 use super::flow::Flow3;
-use super::immersed::{FaceSolids, Owner, SolidSample, Solids};
+use super::immersed::{FaceSolids, Immersion, Owner, SolidSample, Solids};
 use super::loads::forcing_load_3d;
 use super::surface::{ObjectSurface, Quadrature};
 use super::run::{
@@ -60,11 +60,23 @@ pub struct Tendency3d {
     pub translation: Option<[Real; 3]>,
 }
 
+/// The 3D grid's blend (since 0.4.15): first order. Measured on the pinch over the cube at
+/// CFL 0.5, averaged over four placements of the grid (`preshape study placement`): -0.1853,
+/// -0.1825 and -0.1770 mN m at 6, 5 and 4 mm, against the zeroth-order blend's -0.2191,
+/// -0.2133 and -0.2034, both moving toward the same limit (about -0.16 mN m), from 34% to 15%
+/// away at 5 mm; the cross-check's spread over the placements 1.9-6.6% instead of 14-33%; the
+/// accelerated sphere's effective radius 3.3% too large at 5 mm instead of 4.4%. docs/3d.md
+/// ("The first-order blend") gives the rest. The 2D grid keeps the zeroth order until its own
+/// study is run again: its datasets and models were made with it.
+pub const IMMERSION_3D: Immersion = Immersion::FirstOrder;
+
 /// What a 3D grid run produced.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, schemars::JsonSchema)]
 pub struct Grid3dResult {
     pub dimension: u32,
     pub method: &'static str,
+    /// How the solids were blended into the flow (since 0.4.15; earlier runs: zeroth order).
+    pub immersion: Immersion,
     pub end_reason: EndReason,
     pub sim_time_s: Real,
     pub steps: usize,
@@ -234,6 +246,7 @@ pub fn simulate_3d_until(
     let h = layout.h.iter().fold(layout.h[0], |m, h| m.min(*h));
     let body_speed = fastest_point_speed(scene);
     flow.relaxation_time = Some(relaxation_time(h, body_speed));
+    flow.immersion = IMMERSION_3D;
     let eps = smoothing_half_width(&layout);
     let dt_max = (cfl * h * h / (6.0 * nu)).min(scene.duration / 10.0);
     let mut growth_base = Real::INFINITY;
@@ -371,6 +384,7 @@ pub fn simulate_3d_until(
     let result = Grid3dResult {
         dimension: 3,
         method: "grid",
+        immersion: flow.immersion,
         end_reason,
         sim_time_s: time,
         steps: history.len(),

@@ -26,6 +26,7 @@ from .hand_geometry import HandGeometry
 from .hand_spec import HandSpec
 from .hand_summary import HandSummary
 from .health import Health
+from .immersion import Immersion
 from .instability_report import InstabilityReport
 from .job_list import JobList
 from .job_state import JobState
@@ -117,6 +118,7 @@ __all__ = (
     "HandSpec",
     "HandSummary",
     "Health",
+    "Immersion",
     "InstabilityReport",
     "JobList",
     "JobState",

@@ -7,6 +7,7 @@ from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
 from ..models.end_reason import EndReason
+from ..models.immersion import Immersion
 from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
@@ -44,6 +45,9 @@ class Simulated3D:
             force (list[float]): The fluid's force (N) and moment about the object's centre of gravity (N m) over the last
                 step, from the immersed-boundary forcing.
             history (list[Loads3DSample]): The loads step by step.
+            immersion (Immersion): How the solids' velocity is blended into the fluid's. `zeroth_order`: `u = V + mu0
+                (u_fluid - V)` (Weymouth & Yue 2011).; `first_order`: With the first moment's term `mu1 n . grad (u_fluid - V)`
+                (Maertens & Weymouth 2015).
             max_poisson_iterations (int):
             max_volume_error (float): Largest `|div u| dt` after any step.
             mean_force (list[float]): Their time averages over the run.
@@ -76,6 +80,7 @@ class Simulated3D:
     error_note: str
     force: list[float]
     history: list[Loads3DSample]
+    immersion: Immersion
     max_poisson_iterations: int
     max_volume_error: float
     mean_force: list[float]
@@ -126,6 +131,8 @@ class Simulated3D:
         for history_item_data in self.history:
             history_item = history_item_data.to_dict()
             history.append(history_item)
+
+        immersion = self.immersion.value
 
         max_poisson_iterations = self.max_poisson_iterations
 
@@ -184,6 +191,7 @@ class Simulated3D:
                 "error_note": error_note,
                 "force": force,
                 "history": history,
+                "immersion": immersion,
                 "max_poisson_iterations": max_poisson_iterations,
                 "max_volume_error": max_volume_error,
                 "mean_force": mean_force,
@@ -247,6 +255,8 @@ class Simulated3D:
             history_item = Loads3DSample.from_dict(history_item_data)
 
             history.append(history_item)
+
+        immersion = Immersion(d.pop("immersion"))
 
         max_poisson_iterations = d.pop("max_poisson_iterations")
 
@@ -314,6 +324,7 @@ class Simulated3D:
             error_note=error_note,
             force=force,
             history=history,
+            immersion=immersion,
             max_poisson_iterations=max_poisson_iterations,
             max_volume_error=max_volume_error,
             mean_force=mean_force,
