@@ -653,3 +653,46 @@ fn every_3d_error_is_the_one_its_study_measured() {
     assert!(grid_3d_measured_error(0.009, 0.5).is_none());
     assert!(grid_3d_measured_error(0.01, 0.25).is_none());
 }
+
+/// A hard case for the first-order blend: both example hands closing until they are 1 mm from
+/// the cube at 1 cm cells, a tenth of a cell, so the fingers' bands and the cube's overlap and
+/// a band face's neighbours belong to a solid of another velocity. Measured (0.4.15): contact at
+/// 0.788 s after 35 steps for both, every solve converged, the largest volume error per step
+/// 6.6e-8 and 5.3e-8, the last step's moment 1.05 and 0.91 of the mean. Required: contact
+/// reached, every load finite, no unconverged solve, volume errors under 1e-6 per step, and
+/// the last step's moment within three times the mean's size.
+#[test]
+fn hands_closing_to_a_tenth_of_a_cell_from_the_cube_stay_bounded() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    for name in ["cube_pinch_3d", "cube_five_finger_3d"] {
+        let path = root.join(format!("examples/scenes/{name}.json"));
+        let mut v: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(path).expect("example")).expect("JSON");
+        v["contact_gap_m"] = serde_json::json!(0.001);
+        let spec = sim::scene::parse_spec3d(&v.to_string()).expect("parses");
+        let scene = sim::scene::Scene3d::check(&spec).expect("checks");
+        let r = sim::simulate_3d(&scene).expect("runs");
+        let (mean, last) = (r.mean_moment[2], r.moment[2]);
+        println!(
+            "{name}: {:?} at {:.3} s after {} steps, volume error {:.2e}, last moment {:.2} of the mean",
+            r.end_reason,
+            r.sim_time_s,
+            r.steps,
+            r.max_volume_error,
+            last / mean
+        );
+        assert_eq!(r.end_reason, sim::result::EndReason::Contact, "{name}");
+        assert!(
+            r.history
+                .iter()
+                .all(|s| s.force.iter().chain(&s.moment).all(|x| x.is_finite())),
+            "{name}"
+        );
+        assert_eq!(r.unconverged_solves, 0, "{name}");
+        assert!(r.max_volume_error < 1e-6, "{name}: {}", r.max_volume_error);
+        assert!(
+            last.abs() <= 3.0 * mean.abs(),
+            "{name}: {last} against {mean}"
+        );
+    }
+}
