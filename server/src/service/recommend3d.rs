@@ -28,8 +28,8 @@ use std::sync::Arc;
 const MAX_DESIRED_3D: Real = 1.0;
 
 /// The cell a 3D answer is proven at unless the request names another: the 3D `standard`
-/// preset's (5 mm, measured error 50.6% against 58.9% at the search's 1 cm since 0.4.14, with the
-/// grid's placements; 14.5% and 30.0% in 0.4.13).
+/// preset's (5 mm, measured error 31.6% against 37.2% at the search's 1 cm since 0.4.15, the
+/// first-order blend; 50.6% and 58.9% in 0.4.14, 14.5% and 30.0% in 0.4.13 with one placement).
 pub const DEFAULT_PROOF_SPACING_3D: Real = 0.005;
 
 #[derive(Debug, Clone, Deserialize, JsonSchema)]

@@ -3,14 +3,14 @@
 //!
 //! The study is `preshape study convergence` on the two built-in hands over the cube, the pinch
 //! (`examples/scenes/cube_pinch_3d.json`) and the five-finger hand's cylindrical preshape
-//! (`cube_five_finger_3d.json`): cells of 10, 7.5, 6, 5, 4, 3.5 and 3 mm, each at CFL 0.5, 0.25
-//! and 0.125, and at CFL 0.5 on grids shifted under the unchanged scene by 1/4, 1/2 and 3/4 of
-//! a cell along the diagonal (since 0.4.14; until then the hand was moved instead, each
-//! placement less its share of a whole cell's move, which left the object's alignment with
-//! the cells fixed at each cell size), the mean moment's largest component (M_z) extrapolated
-//! to `dt -> 0` per cell, averaged over the placements and extrapolated to `h -> 0` over the
-//! three finest cells (`convergence.rs`). A run's error is the worst over its cell's
-//! placements against that estimate, and the worse of the two scenes.
+//! (`cube_five_finger_3d.json`): cells of 10, 7.5, 6, 5 and 4 mm, each at CFL 0.5, 0.25 and
+//! 0.125, and at CFL 0.5 on grids shifted under the unchanged scene by 1/4, 1/2 and 3/4 of a
+//! cell along the diagonal, the mean moment's largest component (M_z) extrapolated to `dt -> 0`
+//! per cell, averaged over the placements and extrapolated to `h -> 0` over the three finest
+//! cells (`convergence.rs`). A run's error is the worst over its cell's placements against that
+//! estimate, and the worse of the two scenes. Since 0.4.15 the runs are the first-order blend's
+//! (`grid::IMMERSION_3D`); the zeroth order's study (to 3 mm) is kept in
+//! `docs/accuracy/convergence3d/zeroth_order_0.4.14/`.
 
 use crate::result::PresetError;
 use crate::scene::Preset;
@@ -21,32 +21,29 @@ pub const GRID_3D_STUDY: &str = "docs/accuracy/convergence3d/convergence.md";
 /// The CFL number of the study's runs with placements (the 3D default).
 pub const GRID_3D_MEASURED_CFL: Real = 0.5;
 /// The relative uncertainty of the study's estimates of the converged mean moment, the larger
-/// of the two scenes': the five-finger hand's (-0.6923 mN m +- 33.5%). Averaged over the grid's
-/// placements both scenes' moments fall steadily from 5 to 3 mm (the pinch -0.2136, -0.2036,
-/// -0.1976, -0.1919; the five fingers -0.9419, -0.9194, -0.9035, -0.8738 mN m), so each
-/// estimate is a first-order extrapolation (the pinch's at its observed order 0.97, -0.1589
-/// +- 29.3%; the five fingers' steps do not shrink, so at order 1). The fingers' effective
-/// thickness is the cause: at 5 mm 1.6 cm fingers give the pinch 0.728 of 2 cm fingers' moment,
-/// so the cell's slope is that of a thickness 0.71 cells too large (docs/3d.md, "Where the
-/// scene falls on the grid"). (0.4.13, with the hand moved: 10.3%, around a mean of the three
-/// finest cells that the drift left behind.)
-pub const GRID_3D_REFERENCE_UNCERTAINTY: Real = 0.3352;
+/// of the two scenes': the pinch's (-0.1509 mN m +- 23.6%; the five fingers -0.7326 +- 20.5%).
+/// Averaged over the grid's placements both moments fall from 6 to 4 mm with steps that grow
+/// (the pinch -0.1854, -0.1831, -0.1772; the five fingers -0.8745, -0.8713, -0.8455 mN m,
+/// time-converged), so each estimate is a first-order extrapolation. The zeroth-order blend's
+/// estimates from 5-3 mm (-0.1589 and -0.6923) and the retraction experiment's (-0.158 and
+/// -0.719) lie within both bars (docs/3d.md, "The first-order blend"). (0.4.14, zeroth order:
+/// 33.5%.)
+pub const GRID_3D_REFERENCE_UNCERTAINTY: Real = 0.2357;
 /// Per cell (m): the mean moment's and the last step's moment's relative errors at
 /// [`GRID_3D_MEASURED_CFL`], the worst over the scenes and their four grid placements. The
 /// last step's moment is the one a run lands on at contact, which the cell moves a lot.
-const GRID_3D_MEASURED_CELLS: [(Real, Real, Real); 7] = [
-    (0.01, 0.5890, 1.0625),
-    (0.0075, 0.5903, 0.7990),
-    (0.006, 0.4768, 0.5984),
-    (0.005, 0.5065, 0.6230),
-    (0.004, 0.3799, 0.4992),
-    (0.0035, 0.4066, 0.4369),
-    (0.003, 0.3003, 0.3505),
+/// (0.4.14, zeroth order: 58.9%, 59.0%, 47.7%, 50.6% and 38.0% from 1 cm to 4 mm.)
+const GRID_3D_MEASURED_CELLS: [(Real, Real, Real); 5] = [
+    (0.01, 0.3720, 1.0238),
+    (0.0075, 0.3524, 0.5254),
+    (0.006, 0.2900, 0.5360),
+    (0.005, 0.3164, 0.4541),
+    (0.004, 0.2308, 0.3281),
 ];
-/// The presets' cells: `fast` 1 cm (58.9%; 5.5 s for the pinch and 4.7 s for the five-finger
-/// hand on 2 cores), `standard` 5 mm (50.6%; 32 s and 36 s), `accurate` 4 mm (38.0%; 61 s and
-/// 84 s). 3 mm is closer (30.0%) at three to four times 4 mm's cost (3-4 min a run); the
-/// presets stay where they were until the fingers' thickness is corrected (docs/3d.md).
+/// The presets' cells: `fast` 1 cm (37.2%; about 7 s for either example on 2 cores), `standard`
+/// 5 mm (31.6%; 34 s and 52 s), `accurate` 4 mm (23.1%; 66 s and 100-250 s). The first-order
+/// study stops at 4 mm; the zeroth order's reached 3 mm (30.0% there), at three to four times
+/// 4 mm's cost.
 const GRID_3D_FAST: Real = 0.01;
 const GRID_3D_STANDARD: Real = 0.005;
 const GRID_3D_ACCURATE: Real = 0.004;
@@ -65,12 +62,13 @@ pub fn grid_3d_measured_error(spacing: Real, cfl: Real) -> Option<PresetError> {
         moment_z_rel_error: end,
         source: GRID_3D_STUDY.into(),
         measured_against: "the estimate of the converged mean moment's largest component in \
-                           space, time and placement (cells 4, 3.5 and 3 mm, each at CFL 0.5, \
+                           space, time and placement (cells 6, 5 and 4 mm, each at CFL 0.5, \
                            0.25 and 0.125 and on grids shifted under the scene by 1/4, 1/2 and \
-                           3/4 of a cell; a first-order extrapolation, 1.25 times its distance \
-                           as its uncertainty), the worse of two scenes (the pinch and the \
-                           five-finger hand over the cube), each run's the worst of its cell's \
-                           four grid placements; moment_z_rel_error is the last step's moment's"
+                           3/4 of a cell, the first-order blend; a first-order extrapolation, \
+                           1.25 times its distance as its uncertainty), the worse of two scenes \
+                           (the pinch and the five-finger hand over the cube), each run's the \
+                           worst of its cell's four grid placements; moment_z_rel_error is the \
+                           last step's moment's"
             .into(),
         reference_uncertainty: Some(GRID_3D_REFERENCE_UNCERTAINTY),
     })
