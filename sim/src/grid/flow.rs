@@ -31,15 +31,18 @@
 //! projection's coefficient. At `dt = tau` it is zeroth-order BDIM (to rounding); as `dt -> 0` it
 //! converges to one semi-discrete equation, so refining the step at a fixed cell converges
 //! (measured: the same pinch within 0.8% from CFL 0.5 to 0.125, the plate within 0.1%). The
-//! solid's inside (`mu0 = 0`) stays exactly rigid at every step. Routes weighed and not taken: the
-//! first-order BDIM term `mu1 n . grad(u* - V)` (Maertens & Weymouth 2015), carried into the
-//! penalised blend as `(1 - w) / (1 - mu0)` of itself (so that it is BDIM's at `dt = tau` and
-//! converges as the step shrinks: measured within 0.9% from CFL 0.5 to 0.125 at 5 mm), helps the
+//! solid's inside (`mu0 = 0`) stays exactly rigid at every step. The first-order BDIM term
+//! `mu1 n . grad(u* - V)` (Maertens & Weymouth 2015), carried into the penalised blend as
+//! `(1 - w) / (1 - mu0)` of itself (so that it is BDIM's at `dt = tau` and converges as the step
+//! shrinks: measured within 0.9% from CFL 0.5 to 0.125 at 5 mm), is [`Immersion::FirstOrder`]:
+//! the 3D grid's since 0.4.15 (`run3d::IMMERSION_3D`), not the 2D grid's. In 2D it helps the
 //! validation bodies (the accelerated circle's added mass 6.7% high at 5 mm against 9.0%;
 //! Schafer-Turek's surface-integral drag 0.7% low against 2.8%, its lift of the right sign) but not
 //! the product's moments: on the four study scenes the placements' means at 5 mm drop by 6-7% and
-//! at 1.8 mm by 2.5-3.2%, so 5 mm sits 11-16% from 1.8 mm against 7-14% (the moving-hand scenes),
-//! and the forcing's Schafer-Turek drag goes 4.4% low; direct forcing at the
+//! at 1.8 mm by 2.5-3.2%, so 5 mm sits 11-16% from 1.8 mm against 7-14% (the moving-hand scenes;
+//! their moments converge from below), and the forcing's Schafer-Turek drag goes 4.4% low. In 3D
+//! both hands' moments converge from above, and the same drop brings the pinch at 5 mm from 34%
+//! to 15-21% of its limit (docs/3d.md). Routes weighed and not taken: direct forcing at the
 //! surface (Uhlmann 2005; Breugem 2012) needs Lagrangian markers spread and interpolated as the
 //! hand moves; keeping `mu0` as the projection's coefficient with the fixed-rate blend (the
 //! pressure seeing the unsmeared body) left 2% between CFL 0.5 and 0.125 on the pinch and the
