@@ -6,6 +6,7 @@ from typing import TYPE_CHECKING, Any, TypeVar, cast
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
 
+from ..models.immersion import Immersion
 from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
@@ -23,6 +24,9 @@ class Validation3D:
 
     Attributes:
         cfl (float):
+        immersion (Immersion): How the solids' velocity is blended into the fluid's. `zeroth_order`: `u = V + mu0
+            (u_fluid - V)` (Weymouth & Yue 2011).; `first_order`: With the first moment's term `mu1 n . grad (u_fluid - V)`
+            (Maertens & Weymouth 2015).
         mean_moment (list[float]): The simulated mean moment vector over the approach (N m), the surrogate's target.
         method (str):
         miss (Miss3D): How far a moment vector lies from the desired one.
@@ -36,6 +40,7 @@ class Validation3D:
     """
 
     cfl: float
+    immersion: Immersion
     mean_moment: list[float]
     method: str
     miss: Miss3D
@@ -51,6 +56,8 @@ class Validation3D:
         from ..models.preset_error import PresetError  # noqa: PLC0415
 
         cfl = self.cfl
+
+        immersion = self.immersion.value
 
         mean_moment = self.mean_moment
 
@@ -89,6 +96,7 @@ class Validation3D:
         field_dict.update(
             {
                 "cfl": cfl,
+                "immersion": immersion,
                 "mean_moment": mean_moment,
                 "method": method,
                 "miss": miss,
@@ -114,6 +122,8 @@ class Validation3D:
 
         d = dict(src_dict)
         cfl = d.pop("cfl")
+
+        immersion = Immersion(d.pop("immersion"))
 
         mean_moment = cast(list[float], d.pop("mean_moment"))
 
@@ -164,6 +174,7 @@ class Validation3D:
 
         validation_3d = cls(
             cfl=cfl,
+            immersion=immersion,
             mean_moment=mean_moment,
             method=method,
             miss=miss,
