@@ -56,7 +56,7 @@ pub use grid::poisson::timing::{pressure_solves, SolveTiming};
 pub use grid::timing::{flow_steps, FlowTiming};
 pub use grid::{
     simulate_3d, simulate_3d_until, simulate_3d_with_flow, Flow3dSnapshot, Grid3dResult,
-    GridSimulation, Loads3dSample, Tendency3d,
+    GridSimulation, Immersion, Loads3dSample, Tendency3d, IMMERSION_3D,
 };
 pub use result::SimResult;
 pub use run::{run_spec, start};

@@ -338,7 +338,7 @@ struct Kept3dRun {
     /// The blend that made it (since 0.4.15; absent from earlier runs, which were zeroth
     /// order).
     #[serde(default)]
-    immersion: sim::grid::Immersion,
+    immersion: sim::Immersion,
     components: Vec<sim::convergence::StudyRun>,
 }
 
@@ -373,7 +373,7 @@ fn run_3d(
     let file = dir.map(|d| d.join(format!("{name}_{dx}_{cfl}_{tag}.json")));
     if let Some(json) = file.as_ref().and_then(|f| std::fs::read_to_string(f).ok()) {
         if let Ok(kept) = serde_json::from_str::<Kept3dRun>(&json) {
-            if kept.immersion != sim::grid::IMMERSION_3D {
+            if kept.immersion != sim::IMMERSION_3D {
                 return Err(sim::SimError::Scene(sim::SceneError::new(
                     "--runs",
                     format!(
@@ -382,7 +382,7 @@ fn run_3d(
                         file.as_ref()
                             .map_or(String::new(), |f| f.display().to_string()),
                         kept.immersion,
-                        sim::grid::IMMERSION_3D
+                        sim::IMMERSION_3D
                     ),
                 )));
             }

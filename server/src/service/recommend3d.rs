@@ -87,7 +87,7 @@ pub struct Validation3d {
     pub method: String,
     /// How the proof blended the solids into the flow: this build's 3D blend, which every proof
     /// runs (since 0.4.15: `first_order`).
-    pub immersion: sim::grid::Immersion,
+    pub immersion: sim::Immersion,
     /// How far a 3D grid run at that cell was from the converged value in the committed 3D
     /// accuracy study (contract section 3a); `None` at a cell the study did not run.
     pub preset_error: Option<PresetError>,
@@ -432,7 +432,7 @@ fn proven<'a>(answer: &'a Answer3d, setup: &Setup) -> Result<Proven<'a>, Problem
         spacing: scene.fluid.spacing,
         cfl,
         method: "grid".into(),
-        immersion: sim::grid::IMMERSION_3D,
+        immersion: sim::IMMERSION_3D,
         preset_error: sim::scene::measured3d::grid_3d_measured_error(scene.fluid.spacing, cfl),
         scene: scene.clone(),
         wall_time_s: proof.wall_time_s,
