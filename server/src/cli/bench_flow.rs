@@ -3,7 +3,9 @@
 //! nanoseconds per cell and step, with the shares of the pressure solve, convection, the blend
 //! and sampling the solids, CG iterations per solve and the peak memory per cell. The step uses
 //! every thread for convection and sampling (`RAYON_NUM_THREADS=1` gives one thread's cost, the
-//! unit of WaterLily.jl's 146-268 ns per cell-step). Nothing is asserted.
+//! unit of WaterLily.jl's 146-268 ns per cell-step). The sphere runs with the 3D grid's
+//! first-order blend, then the zeroth order, then the first again, for the term's cost as a
+//! ratio in one run (since 0.4.15). Nothing is asserted.
 
 use anyhow::Result;
 
@@ -36,16 +38,17 @@ pub fn run(a: Args) -> Result<()> {
         return Ok(());
     }
     println!(
-        "threads: {}\n\n| dimension | cells | steps | wall ns per cell-step | Poisson | convection | blend and rest | sampling | CG iterations per solve | peak bytes per cell |",
+        "threads: {}\n\n| dimension | blend | cells | steps | wall ns per cell-step | Poisson | convection | blend and rest | sampling | CG iterations per solve | peak bytes per cell |",
         rayon::current_num_threads()
     );
-    println!("|---|---|---|---|---|---|---|---|---|---|");
+    println!("|---|---|---|---|---|---|---|---|---|---|---|");
     for r in rows {
         let cells: Vec<String> = r.cells.iter().map(|c| c.to_string()).collect();
         let pct = |x: f64| format!("{:.0}%", 100.0 * x);
         println!(
-            "| {}D | {} | {} | {:.0} | {} | {} | {} | {} | {:.1} | {} |",
+            "| {}D | {:?} | {} | {} | {:.0} | {} | {} | {} | {} | {:.1} | {} |",
             r.dimension,
+            r.immersion,
             cells.join(" x "),
             r.steps,
             r.ns_per_cell_step,

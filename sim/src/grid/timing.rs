@@ -7,7 +7,8 @@
 
 use super::field::{Boundaries, Layout};
 use super::flow::GridFlow;
-use super::immersed::{FaceSolids, Owner, SolidSample, Solids};
+use super::immersed::{FaceSolids, Immersion, Owner, SolidSample, Solids};
+use super::run3d::IMMERSION_3D;
 use super::run::{relaxation_time, smoothing_half_width, WATER_VISCOSITY};
 use crate::units::Real;
 use std::time::{Duration, Instant};
@@ -16,6 +17,8 @@ use std::time::{Duration, Instant};
 #[derive(Debug, Clone, serde::Serialize)]
 pub struct FlowTiming {
     pub dimension: usize,
+    /// The blend the step used (since 0.4.15).
+    pub immersion: Immersion,
     pub cells: Vec<usize>,
     pub steps: usize,
     /// Wall time of the steps (s), sampling the solids included.
@@ -62,8 +65,9 @@ fn status_bytes(field: &str) -> Option<f64> {
     Some(kb * 1024.0)
 }
 
-/// The towed ball on `n` cells a side in `D` dimensions over `steps` steps.
-pub fn towed_ball<const D: usize>(n: usize, steps: usize) -> FlowTiming {
+/// The towed ball on `n` cells a side in `D` dimensions over `steps` steps, blended in by
+/// `immersion`.
+pub fn towed_ball<const D: usize>(n: usize, steps: usize, immersion: Immersion) -> FlowTiming {
     // Peak memory from here on: Linux resets the high-water mark on writing 5 to clear_refs.
     let reset = std::fs::write("/proc/self/clear_refs", "5").is_ok();
     let before = status_bytes("VmRSS:");
@@ -72,6 +76,7 @@ pub fn towed_ball<const D: usize>(n: usize, steps: usize) -> FlowTiming {
     let mut flow = GridFlow::<D>::new(l, Boundaries::closed(), WATER_VISCOSITY, 1000.0);
     let h = l.h[0];
     flow.relaxation_time = Some(relaxation_time(h, speed));
+    flow.immersion = immersion;
     let eps = smoothing_half_width(&l);
     let dt = 0.5 * h / speed;
     let (mut sampling, mut iterations) = (Duration::ZERO, 0);
@@ -100,6 +105,7 @@ pub fn towed_ball<const D: usize>(n: usize, steps: usize) -> FlowTiming {
     };
     FlowTiming {
         dimension: D,
+        immersion,
         cells: l.n.to_vec(),
         steps,
         seconds,
@@ -113,10 +119,15 @@ pub fn towed_ball<const D: usize>(n: usize, steps: usize) -> FlowTiming {
     }
 }
 
-/// The towed circle on `n2` cells a side and the towed sphere on `n3`, `steps` steps each.
+/// The towed circle on `n2` cells a side (the 2D grid's zeroth-order blend) and the towed sphere
+/// on `n3` with each blend, the 3D grid's first order ([`IMMERSION_3D`]) before and after the
+/// zeroth order, `steps` steps each: the first order's rows against the zeroth's between them
+/// give its cost.
 pub fn flow_steps(n2: usize, n3: usize, steps: usize) -> Vec<FlowTiming> {
     vec![
-        towed_ball::<2>(n2, steps),
-        towed_ball::<3>(n3, steps),
+        towed_ball::<2>(n2, steps, Immersion::ZerothOrder),
+        towed_ball::<3>(n3, steps, IMMERSION_3D),
+        towed_ball::<3>(n3, steps, Immersion::ZerothOrder),
+        towed_ball::<3>(n3, steps, IMMERSION_3D),
     ]
 }
