@@ -194,7 +194,6 @@ fn accelerated_body_force<const D: usize>(
     let (r, accel, rho) = (0.05, 1.0, 1000.0);
     let l = Layout::<D>::over([side; D], spacing);
     let mut f = sim::grid::GridFlow::<D>::new(l, Boundaries::closed(), 1e-6, rho);
-    f.immersion = immersion;
     f.relaxation_time = Some(sim::grid::relaxation_time(spacing, accel * 0.1));
     let eps = sim::grid::smoothing_half_width(&l);
     let steps = (0.1 / dt).round() as usize;
@@ -208,7 +207,7 @@ fn accelerated_body_force<const D: usize>(
             radius: r,
             speed: accel * t,
         };
-        f.solids = sim::grid::FaceSolids::sample(&l, &body, eps);
+        f.solids = sim::grid::FaceSolids::sample_for(&l, &body, eps, immersion);
         let rep = f.step(dt);
         assert!(rep.poisson.iter().all(|p| p.converged), "{rep:?}");
         let mut force = [0.0; D];

@@ -34,7 +34,8 @@
 //! solid's inside (`mu0 = 0`) stays exactly rigid at every step. The first-order BDIM term
 //! `mu1 n . grad(u* - V)` (Maertens & Weymouth 2015), carried into the penalised blend as
 //! `(1 - w) / (1 - mu0)` of itself (so that it is BDIM's at `dt = tau` and converges as the step
-//! shrinks: measured within 0.9% from CFL 0.5 to 0.125 at 5 mm), is [`Immersion::FirstOrder`]:
+//! shrinks: measured within 0.9% from CFL 0.5 to 0.125 at 5 mm), is [`Immersion::FirstOrder`],
+//! the blend of solids sampled with `FaceSolids::sample_for(.., Immersion::FirstOrder)`:
 //! the 3D grid's since 0.4.15 (`run3d::IMMERSION_3D`), not the 2D grid's. In 2D it helps the
 //! validation bodies (the accelerated circle's added mass 6.7% high at 5 mm against 9.0%;
 //! Schafer-Turek's surface-integral drag 0.7% low against 2.8%, its lift of the right sign) but not
@@ -143,8 +144,6 @@ pub struct GridFlow<const D: usize> {
     /// The blend weight `w` of the last step on every face (the fluid fraction `mu0` when
     /// `relaxation_time` is `None`).
     pub weight: Velocity<D>,
-    /// Zeroth- or first-order blend.
-    pub immersion: Immersion,
 }
 
 /// The 2D flow.
@@ -170,7 +169,6 @@ impl<const D: usize> GridFlow<D> {
             timings: FlowTimings::default(),
             relaxation_time: None,
             weight: FaceSolids::none(&layout).mu,
-            immersion: Immersion::default(),
         }
     }
 
@@ -255,12 +253,12 @@ impl<const D: usize> GridFlow<D> {
             .collect()
     }
 
-    /// `w (fluid) + (1 - w) V` on the unknown faces (with the first-order term where
-    /// [`Immersion::FirstOrder`]), the outflow set, ghosts filled.
+    /// `w (fluid) + (1 - w) V` on the unknown faces (with the first-order term where the solids
+    /// were sampled for [`Immersion::FirstOrder`]), the outflow set, ghosts filled.
     fn blend(&self, fluid: &mut Velocity<D>, outflow: &Option<Vec<Real>>) {
         let s = &self.solids;
         let w = &self.weight;
-        let first_order = match self.immersion {
+        let first_order = match s.immersion {
             Immersion::FirstOrder => self.first_order_terms(fluid),
             Immersion::ZerothOrder => Vec::new(),
         };

@@ -99,8 +99,11 @@ pub struct FaceSolids<const D: usize = 2> {
     pub velocity: Velocity<D>,
     /// Owner of each face of each component, row-major (axis 0 fastest) over its interior.
     pub owner: [Vec<Owner>; D],
+    /// The blend these samples are for: the band below is listed only for the first order.
+    pub immersion: Immersion,
     /// The faces inside the band (`|d| < e`), each with the kernel's first moment along the
-    /// surface's normal: what the first-order blend needs ([`Immersion::FirstOrder`]).
+    /// surface's normal: what the first-order blend needs ([`Immersion::FirstOrder`]); empty
+    /// for the zeroth order.
     pub band: Vec<BandFace<D>>,
 }
 
@@ -138,13 +141,21 @@ impl<const D: usize> FaceSolids<D> {
             mu,
             velocity: Velocity::zeros(l),
             owner: std::array::from_fn(|c| vec![Owner::Fluid; l.faces(c).iter().product()]),
+            immersion: Immersion::ZerothOrder,
             band: Vec::new(),
         }
     }
 
-    /// Samples `solids` on every face with smoothing half-width `eps`.
+    /// Samples `solids` on every face with smoothing half-width `eps`, for the zeroth-order blend.
     pub fn sample(l: &Layout<D>, solids: &dyn Solids<D>, eps: Real) -> FaceSolids<D> {
+        FaceSolids::sample_for(l, solids, eps, Immersion::ZerothOrder)
+    }
+
+    /// Samples `solids` on every face with smoothing half-width `eps`, for the blend
+    /// `immersion`: the first order also lists the band's faces with their first moments.
+    pub fn sample_for(l: &Layout<D>, solids: &dyn Solids<D>, eps: Real, immersion: Immersion) -> FaceSolids<D> {
         let mut out = FaceSolids::none(l);
+        out.immersion = immersion;
         for c in 0..D {
             let ext = l.faces(c);
             let samples: Vec<SolidSample<D>> = (0..ext.iter().product())
@@ -165,7 +176,9 @@ impl<const D: usize> FaceSolids<D> {
                 }
                 k += len;
             });
-            out.band.extend(band_faces(l, c, &samples, eps));
+            if immersion == Immersion::FirstOrder {
+                out.band.extend(band_faces(l, c, &samples, eps));
+            }
         }
         out
     }
@@ -288,7 +301,8 @@ mod tests {
             offset: 0.0123,
         };
         let eps = 0.01;
-        let s = FaceSolids::sample(&l, &plane, eps);
+        let s = FaceSolids::sample_for(&l, &plane, eps, Immersion::FirstOrder);
+        assert!(FaceSolids::sample(&l, &plane, eps).band.is_empty());
         let inside: usize = (0..3)
             .map(|c| {
                 (0..l.faces(c).iter().product())

@@ -246,7 +246,6 @@ pub fn simulate_3d_until(
     let h = layout.h.iter().fold(layout.h[0], |m, h| m.min(*h));
     let body_speed = fastest_point_speed(scene);
     flow.relaxation_time = Some(relaxation_time(h, body_speed));
-    flow.immersion = IMMERSION_3D;
     let eps = smoothing_half_width(&layout);
     let dt_max = (cfl * h * h / (6.0 * nu)).min(scene.duration / 10.0);
     let mut growth_base = Real::INFINITY;
@@ -256,7 +255,7 @@ pub fn simulate_3d_until(
             hand: scene.hand.as_ref().map(|hd| hd.placed(hd.state_at(t))),
             band: FAR_BAND * eps,
         };
-        FaceSolids::sample(&layout, &solids, eps)
+        FaceSolids::sample_for(&layout, &solids, eps, IMMERSION_3D)
     };
     let cog = scene.object.as_ref().map_or(Vec3::ZERO, |o| o.pose.origin);
     // The object is held: its surface band is found once.
@@ -384,7 +383,7 @@ pub fn simulate_3d_until(
     let result = Grid3dResult {
         dimension: 3,
         method: "grid",
-        immersion: flow.immersion,
+        immersion: IMMERSION_3D,
         end_reason,
         sim_time_s: time,
         steps: history.len(),

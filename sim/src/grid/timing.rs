@@ -76,7 +76,6 @@ pub fn towed_ball<const D: usize>(n: usize, steps: usize, immersion: Immersion) 
     let mut flow = GridFlow::<D>::new(l, Boundaries::closed(), WATER_VISCOSITY, 1000.0);
     let h = l.h[0];
     flow.relaxation_time = Some(relaxation_time(h, speed));
-    flow.immersion = immersion;
     let eps = smoothing_half_width(&l);
     let dt = 0.5 * h / speed;
     let (mut sampling, mut iterations) = (Duration::ZERO, 0);
@@ -90,7 +89,7 @@ pub fn towed_ball<const D: usize>(n: usize, steps: usize, immersion: Immersion) 
             speed,
         };
         let ts = Instant::now();
-        flow.solids = FaceSolids::sample(&l, &ball, eps);
+        flow.solids = FaceSolids::sample_for(&l, &ball, eps, immersion);
         sampling += ts.elapsed();
         let report = flow.step(dt);
         iterations += report.poisson.iter().map(|p| p.iterations).sum::<usize>();
