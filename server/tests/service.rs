@@ -764,6 +764,7 @@ async fn a_3d_scene_is_simulated_and_answered_with_the_3d_result() {
         (Some(3), Some("grid"))
     );
     assert_eq!(v["end_reason"], "contact", "{v}");
+    assert!(v["free_body"].is_null(), "a held cube: {}", v["free_body"]);
     let m = v["mean_moment"][2].as_f64().expect("M_z");
     assert!(m < 0.0, "turns about -z: {m}");
     let cells = v["cell_moments"].as_array().expect("cells");
@@ -778,6 +779,13 @@ async fn a_3d_scene_is_simulated_and_answered_with_the_3d_result() {
         .decode(v["picture_png"].as_str().expect("picture"))
         .expect("base64");
     assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n");
+    // Since 0.4.16 a free cube is simulated too: the same pinch turns it about -z.
+    let mut free = scene.clone();
+    free["object"]["motion"] = json!("free");
+    let (s, _, v) = call(&app, "POST", "/v1/simulate", Some(&free.to_string()), None).await;
+    assert_eq!(s, StatusCode::OK, "{v}");
+    let turn = &v["free_body"]["rotation_vector_deg"];
+    assert!(turn[2].as_f64().is_some_and(|z| z < 0.0), "{turn}");
     let (s, _, v) = call(
         &app,
         "POST",

@@ -88,6 +88,54 @@ impl Shape3d {
         2.0 * self.half_extents().min_element()
     }
 
+    /// The shape's volume (m^3).
+    pub fn volume(&self) -> Real {
+        match *self {
+            Shape3d::Box { half } => 8.0 * half.x * half.y * half.z,
+            Shape3d::Sphere { radius } => 4.0 / 3.0 * std::f64::consts::PI * radius.powi(3),
+            Shape3d::Cylinder {
+                radius,
+                half_length,
+            } => std::f64::consts::PI * radius * radius * 2.0 * half_length,
+        }
+    }
+
+    /// The principal moments of inertia about the centre, along the shape's own axes, per unit
+    /// density (m^5): a box of edges `a, b, c` has `V (b^2 + c^2) / 12` about x; a sphere
+    /// `2 V r^2 / 5`; a cylinder of length `L` `V r^2 / 2` about its axis and
+    /// `V (r^2 / 4 + L^2 / 12)` across it.
+    pub fn unit_inertia(&self) -> Vec3 {
+        let v = self.volume();
+        match *self {
+            Shape3d::Box { half } => {
+                let e2 = (2.0 * half) * (2.0 * half);
+                Vec3::new(e2.y + e2.z, e2.x + e2.z, e2.x + e2.y) * (v / 12.0)
+            }
+            Shape3d::Sphere { radius } => Vec3::splat(0.4 * v * radius * radius),
+            Shape3d::Cylinder {
+                radius,
+                half_length,
+            } => {
+                let across = v * (radius * radius / 4.0 + half_length * half_length / 3.0);
+                Vec3::new(across, across, 0.5 * v * radius * radius)
+            }
+        }
+    }
+
+    /// How far the shape reaches from its centre along the unit direction `u` of its own frame
+    /// (its support function): exact for all three shapes, so a turned body's extent along a
+    /// wall's normal is known without sampling its surface.
+    pub fn reach_along(&self, u: Vec3) -> Real {
+        match *self {
+            Shape3d::Box { half } => (u.abs() * half).element_sum(),
+            Shape3d::Sphere { radius } => radius * u.length(),
+            Shape3d::Cylinder {
+                radius,
+                half_length,
+            } => radius * u.truncate().length() + half_length * u.z.abs(),
+        }
+    }
+
     /// How many surface cells the shape's surface is split into, `n` along each edge of each
     /// face of a box (`6 n^2`); a sphere or a cylinder is one cell.
     pub fn surface_cells(&self, n: usize) -> usize {
@@ -201,6 +249,55 @@ mod tests {
         assert!((cy.sdf(Vec3::ZERO) + 0.1).abs() < 1e-15);
         for p in box_surface_points(Vec3::ZERO, Vec3::new(0.1, 0.2, 0.3), 0.02) {
             assert!(b.sdf(p).abs() < 1e-12, "{p}");
+        }
+    }
+
+    /// Volumes and inertias against the textbook formulas, and each shape's reach along a
+    /// direction against the farthest of many surface points.
+    #[test]
+    fn volumes_inertias_and_reaches_are_the_textbook_ones() {
+        let pi = std::f64::consts::PI;
+        let b = Shape3d::Box {
+            half: Vec3::new(0.1, 0.2, 0.3),
+        };
+        assert!((b.volume() - 0.048).abs() < 1e-15);
+        // m (b^2 + c^2) / 12 with edges 0.2, 0.4, 0.6.
+        let i = b.unit_inertia();
+        assert!((i.x - 0.048 * (0.16 + 0.36) / 12.0).abs() < 1e-15, "{i}");
+        assert!((i.z - 0.048 * (0.04 + 0.16) / 12.0).abs() < 1e-15, "{i}");
+        let s = Shape3d::Sphere { radius: 0.1 };
+        assert!((s.volume() - 4.0 / 3.0 * pi * 1e-3).abs() < 1e-15);
+        assert!((s.unit_inertia().y - 0.4 * s.volume() * 0.01).abs() < 1e-15);
+        let c = Shape3d::Cylinder {
+            radius: 0.1,
+            half_length: 0.2,
+        };
+        assert!((c.volume() - pi * 0.01 * 0.4).abs() < 1e-15);
+        let ic = c.unit_inertia();
+        assert!((ic.z - 0.5 * c.volume() * 0.01).abs() < 1e-15);
+        assert!((ic.x - c.volume() * (0.01 / 4.0 + 0.16 / 12.0)).abs() < 1e-15);
+        // The farthest points along u: a box's are among its corners, a cylinder's on its
+        // rims, a sphere's at r u; every such point lies on the surface.
+        let u = rotation_rpy([0.4, -0.9, 2.1]) * Vec3::X;
+        let corners = b.bounding_corners();
+        let rims: Vec<Vec3> = (0..3600)
+            .flat_map(|k| {
+                let a = k as Real * pi / 1800.0;
+                [-0.2, 0.2].map(|z| Vec3::new(0.1 * a.cos(), 0.1 * a.sin(), z))
+            })
+            .collect();
+        let on_sphere = [u * 0.1];
+        for (shape, points) in [(b, &corners[..]), (c, &rims[..]), (s, &on_sphere[..])] {
+            assert!(
+                points.iter().all(|p| shape.sdf(*p).abs() < 1e-12),
+                "{shape:?}"
+            );
+            let farthest = points.iter().map(|p| p.dot(u)).fold(Real::MIN, Real::max);
+            let reach = shape.reach_along(u);
+            assert!(
+                farthest <= reach + 1e-12 && farthest > reach - 1e-5,
+                "{shape:?}: {farthest} against {reach}"
+            );
         }
     }
 

@@ -440,6 +440,94 @@ fn a_symmetric_pinch_gives_no_moment_and_a_mirrored_hand_the_mirrored_one() {
     assert!(sum_miss <= 1e-9 * cell_scale, "{surface_msg}");
 }
 
+/// A free cube (issue 34 item 1: a 6-DOF rigid body with the added-mass correction) in the
+/// two-finger scene above, with the thumb at half the index's speed unless `symmetric`.
+fn free_cube(density: Real, symmetric: bool) -> sim::Grid3dResult {
+    let scene = two_finger_scene(|v| {
+        v["object"]["motion"] = serde_json::json!("free");
+        v["object"]["density"] = serde_json::json!(density);
+        if !symmetric {
+            v["hand"]["fingers"][1]["joint_speeds_rad_s"] = serde_json::json!([0.2, 0.0]);
+        }
+    });
+    sim::simulate_3d(&scene).expect("runs")
+}
+
+/// The free cube obeys the scene's mirrors and the held cube's moment, and the limits of its
+/// density (issue 34 items 1 and 4). The symmetric pinch only pushes it along the approach; the
+/// asymmetric one turns it about the fingers' plane's normal in the sense of the held cube's
+/// moment; a cube 100 times the water's density feels the held cube's moment and barely
+/// moves; one at a twentieth of it (the added-mass correction's hard case, where a plain
+/// partitioned coupling diverges) turns more than the water-density cube and stays bounded.
+/// Measured at 1 cm (every run ends at contact at 0.262 s, 25 steps): the symmetric pinch's
+/// turn 1.1e-6 degrees against the asymmetric one's 3.14e-3 (3.4e-4 of it), its sideways
+/// drift 2.7e-4 of its 40 um along the approach; the asymmetric turn's x and y parts 1.7e-4 of
+/// its z; the heavy cube's mean moment 0.27% from the held cube's -1.129e-4 N m, its turn
+/// 0.011 of the water-density cube's; the light cube's turn 9.6 times that, its fastest point
+/// at 0.4 mm/s against the fingertips' 80 mm/s. Required: 1e-3 (the mirrors), 1% (the held
+/// moment), a tenth of the turn (the heavy cube), twice (the light one), the fingertips' speed.
+/// The water-density cube's mean moment is 0.80 of the held one's (-9.02e-5 N m): the water
+/// it turns with no longer pushes back on it.
+#[test]
+fn a_free_cube_keeps_the_mirrors_and_the_held_moment_and_its_density_limits() {
+    let norm = |v: [Real; 3]| v.iter().map(|x| x * x).sum::<Real>().sqrt();
+    let held = sim::simulate_3d(&two_finger_scene(|v| {
+        v["hand"]["fingers"][1]["joint_speeds_rad_s"] = serde_json::json!([0.2, 0.0]);
+    }))
+    .expect("runs");
+    let runs: Vec<(Real, bool)> =
+        vec![(1000.0, true), (1000.0, false), (1e5, false), (50.0, false)];
+    let results: Vec<_> = runs.iter().map(|&(d, s)| free_cube(d, s)).collect();
+    let body = |k: usize| results[k].free_body.as_ref().expect("a free body");
+    let (symmetric, neutral, heavy, light) = (body(0), body(1), body(2), body(3));
+    let msg = format!(
+        "held mean moment {:?}; symmetric turn {:?} deg, drift {:?} m; water-density turn {:?} \
+         (mean moment {:?}); heavy turn {:?} (mean moment {:?}); light turn {:?}, velocity {:?}, \
+         angular {:?}",
+        held.mean_moment,
+        symmetric.rotation_vector_deg,
+        symmetric.displacement,
+        neutral.rotation_vector_deg,
+        results[1].mean_moment,
+        heavy.rotation_vector_deg,
+        results[2].mean_moment,
+        light.rotation_vector_deg,
+        light.velocity,
+        light.angular_velocity_rad_s
+    );
+    println!("{msg}");
+    assert!(held.free_body.is_none(), "{msg}");
+    for r in &results {
+        assert_eq!(r.end_reason, sim::result::EndReason::Contact, "{msg}");
+        assert!(
+            r.max_volume_error < 1e-5 && r.unconverged_solves == 0,
+            "{msg}"
+        );
+    }
+    let turn = norm(neutral.rotation_vector_deg);
+    assert!(turn > 0.0, "{msg}");
+    assert!(norm(symmetric.rotation_vector_deg) <= 1e-3 * turn, "{msg}");
+    let d = symmetric.displacement;
+    assert!(
+        d[1] < 0.0 && d[0].abs().max(d[2].abs()) <= 1e-3 * d[1].abs(),
+        "{msg}"
+    );
+    let r = neutral.rotation_vector_deg;
+    assert!(r[0].abs().max(r[1].abs()) <= 1e-3 * r[2].abs(), "{msg}");
+    assert!(r[2].signum() == held.mean_moment[2].signum(), "{msg}");
+    let held_norm = norm(held.mean_moment);
+    let heavy_miss = norm(std::array::from_fn(|k| {
+        results[2].mean_moment[k] - held.mean_moment[k]
+    }));
+    assert!(heavy_miss <= 0.01 * held_norm, "{msg}");
+    assert!(norm(heavy.rotation_vector_deg) <= 0.1 * turn, "{msg}");
+    assert!(norm(light.rotation_vector_deg) >= 2.0 * turn, "{msg}");
+    // The cube's corners are 0.1 * sqrt(3) m from its centre; the fingertips, 0.2 m from their
+    // joints, close at 0.4 rad/s.
+    let fastest = norm(light.velocity) + norm(light.angular_velocity_rad_s) * 0.1 * 3f64.sqrt();
+    assert!(fastest.is_finite() && fastest < 0.4 * 0.2, "{msg}");
+}
+
 /// The pinch example over the cube at its 1 cm cell, shortened to its first 0.04 s.
 fn short_pinch() -> sim::scene::Scene3dSpec {
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");

@@ -71,7 +71,8 @@ fn run_3d(a: &Args, json: &str) -> Result<()> {
         sim::output::flow3d::write_flow_vtk(&mut vtk, &flow)?;
         let mut bodies =
             std::io::BufWriter::new(std::fs::File::create(dir.join("bodies_end.vtk"))?);
-        sim::output::geometry3d::write_vtk(&mut bodies, &checked, result.sim_time_s)?;
+        let at_end = result.scene_at_end(&checked);
+        sim::output::geometry3d::write_vtk(&mut bodies, &at_end, result.sim_time_s)?;
         write_pictures_3d(dir, &checked, &result, &flow)?;
     }
     println!("{text}");

@@ -242,7 +242,8 @@ fn check_object(object: &Object3dSpec) -> Result<(), Problem> {
     if object.motion != Motion3d::Fixed {
         return Err(Problem::unprocessable(
             "object.motion",
-            "a free object is not simulated in 3D yet; the question is about a fixed cube",
+            "the 3D models were trained on a held cube, so the question is about a fixed one \
+             (a free cube's motion is simulated by POST /v1/simulate)",
         ));
     }
     Ok(())

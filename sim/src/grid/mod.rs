@@ -33,6 +33,7 @@ pub mod immersed;
 pub mod loads;
 pub mod poisson;
 pub mod rigid;
+pub mod rigid3d;
 pub mod surface;
 mod run;
 mod run3d;

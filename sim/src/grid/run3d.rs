@@ -6,8 +6,11 @@
 //! shares from the surface integral of pressure and traction ([`super::surface::ObjectSurface`],
 //! the same code as 2D's).
 //!
-//! What it does not do yet, and refuses rather than fakes: a free object (6-DOF coupling). The
-//! time step follows the 2D grid's rules in their simplest form: the CFL number
+//! A free object (since 0.4.16) is a 6-DOF rigid body ([`super::rigid3d`]) moved by the
+//! forcing's load (with the water inside it accelerating as it does): each step the body drifts to the step's end at its velocities,
+//! the flow steps with the body's rigid velocity on the faces it owns, the surface band is found
+//! anew where the body now is, and its load kicks the velocities. The run ends when it comes
+//! within a cell of a wall (`object_at_wall`). The time step follows the 2D grid's rules in their simplest form: the CFL number
 //! (`numerics.cfl`, default 0.5) of the faster of the flow and the hand's fastest point, the
 //! viscous limit, a step taken again shorter when the Courant number passes 1, no point of the
 //! hand changing its velocity by more than a tenth of its top speed in a step (at CFL 0.5),
@@ -18,12 +21,13 @@ use super::field::{Boundaries, Layout};
 use super::flow::Flow3;
 use super::immersed::{FaceSolids, Immersion, Owner, SolidSample, Solids};
 use super::loads::forcing_load_3d;
+use super::rigid3d::{FreeBody3d, FreeBody3dReport};
 use super::surface::{ObjectSurface, Quadrature};
 use super::run::{
     relaxation_time, smoothing_half_width, ACCEL_STEP_SHARE, DT_GROWTH, WATER_VISCOSITY,
 };
 use crate::hand3d::{Hand3d, Link3d};
-use crate::error::{Instability, SceneError, SimError};
+use crate::error::{Instability, SimError};
 use crate::hand3d::PlacedHand3d;
 use crate::result::EndReason;
 use crate::scene::{measured3d, Object3d, Scene3d};
@@ -115,11 +119,28 @@ pub struct Grid3dResult {
     pub preset_error: Option<crate::result::PresetError>,
     /// What `preset_error` covers, or why it is null.
     pub error_note: String,
+    /// What a free object did (since 0.4.16; `None` for a held one).
+    pub free_body: Option<FreeBody3dReport>,
+}
+
+impl Grid3dResult {
+    /// `scene` with a free object where this run left it (the scene itself for a held one):
+    /// what the bodies at the run's end are drawn from.
+    pub fn scene_at_end(&self, scene: &Scene3d) -> Scene3d {
+        let mut at_end = scene.clone();
+        if let (Some(o), Some(b)) = (at_end.object.as_mut(), &self.free_body) {
+            o.pose.origin = Vec3::from_array(b.center);
+            o.pose.rotation = crate::units::rotation_rpy(b.orientation_deg.map(Real::to_radians));
+        }
+        at_end
+    }
 }
 
 /// The object and the hand at one instant, as the faces see them.
 struct Scene3dSolids<'a> {
     object: Option<&'a Object3d>,
+    /// The object's rigid motion when it is free.
+    free: Option<&'a FreeBody3d>,
     hand: Option<PlacedHand3d<'a>>,
     band: Real,
 }
@@ -135,7 +156,10 @@ impl Solids<3> for Scene3dSolids<'_> {
         if let Some(o) = self.object {
             best = SolidSample {
                 distance: o.sdf(p),
-                velocity: [0.0; 3],
+                velocity: self
+                    .free
+                    .map_or(Vec3::ZERO, |b| b.velocity_at(&o.pose, p))
+                    .to_array(),
                 owner: Owner::Object,
             };
         }
@@ -218,15 +242,12 @@ pub fn simulate_3d_until(
     stop: &(dyn Fn() -> Option<String> + Sync),
 ) -> Result<(Grid3dResult, Flow3dSnapshot), SimError> {
     let started = Instant::now();
-    if let Some(o) = &scene.object {
-        if o.motion == Motion3d::Free {
-            return Err(SimError::Scene(SceneError::new(
-                "object.motion",
-                "a free object is not simulated in 3D yet (the 6-DOF coupling is issue 34's \
-                 next step): hold it (\"fixed\")",
-            )));
-        }
-    }
+    // The object where it is now (a free one moves) and its rigid-body state.
+    let mut object = scene.object.clone();
+    let mut free = object
+        .as_ref()
+        .filter(|o| o.motion == Motion3d::Free)
+        .map(|o| FreeBody3d::new(o, scene.density));
     let cfl = scene.cfl;
     let size = scene.tank.to_array();
     let mut layout = Layout::<3>::over(size, scene.spacing);
@@ -249,17 +270,18 @@ pub fn simulate_3d_until(
     let eps = smoothing_half_width(&layout);
     let dt_max = (cfl * h * h / (6.0 * nu)).min(scene.duration / 10.0);
     let mut growth_base = Real::INFINITY;
-    let solids_at = |t: Real| {
+    let solids_at = |t: Real, object: Option<&Object3d>, free: Option<&FreeBody3d>| {
         let solids = Scene3dSolids {
-            object: scene.object.as_ref(),
+            object,
+            free,
             hand: scene.hand.as_ref().map(|hd| hd.placed(hd.state_at(t))),
             band: FAR_BAND * eps,
         };
         FaceSolids::sample_for(&layout, &solids, eps, IMMERSION_3D)
     };
-    let cog = scene.object.as_ref().map_or(Vec3::ZERO, |o| o.pose.origin);
-    // The object is held: its surface band is found once.
-    let surface = scene.object.as_ref().map(|o| ObjectSurface::<3>::new(&layout, o, eps, Quadrature::AtSurface));
+    // A held object's surface band is found once, a free one's every step where it has moved.
+    let surface_of = |o: &Object3d| ObjectSurface::<3>::new(&layout, o, eps, Quadrature::AtSurface);
+    let mut surface = object.as_ref().map(surface_of);
     let cells = surface.as_ref().map_or(0, ObjectSurface::cells);
     let (mut cell_force_integral, mut cell_moment_integral) =
         (vec![Vec3::ZERO; cells], vec![Vec3::ZERO; cells]);
@@ -271,12 +293,15 @@ pub fn simulate_3d_until(
         (0.0 as Real, 0, 0, 0);
     let mut flow_speed: Real = 0.0;
     let end_reason = loop {
-        let gap = scene.gap_of(&hand_points, time);
+        let gap = scene.gap_to(object.as_ref(), &hand_points, time);
         if gap.is_some_and(|g| g <= scene.contact_gap) {
             break EndReason::Contact;
         }
         if time >= scene.duration * (1.0 - 1e-12) {
             break EndReason::MaxTime;
+        }
+        if free.is_some() && object.as_ref().is_some_and(|o| at_wall(o, size, h)) {
+            break EndReason::ObjectAtWall;
         }
         if let Some(reason) = stop() {
             return Err(SimError::Stopped {
@@ -306,14 +331,24 @@ pub fn simulate_3d_until(
         }
         let dt = dt.max(1e-12);
         let saved = flow.saved_state();
+        let (pose_before, free_before) = (object.clone(), free.clone());
         let mut dt_taken = dt;
         let mut report;
         let mut retries = 0;
         loop {
-            flow.solids = solids_at(time + dt_taken);
+            // A free object drifts to the step's end at its velocities, as the hand is placed
+            // there by its motion.
+            if let (Some(b), Some(o)) = (free.as_mut(), object.as_mut()) {
+                b.drift(o, dt_taken);
+            }
+            flow.solids = solids_at(time + dt_taken, object.as_ref(), free.as_ref());
             report = flow.step(dt_taken);
             let vmax = flow.vel.max_centre_speed(&layout);
-            let courant = vmax.max(body_speed) * dt_taken / h;
+            let object_speed = match (&free, &object) {
+                (Some(b), Some(o)) => b.fastest_speed(o.shape.half_extents().length()),
+                _ => 0.0,
+            };
+            let courant = vmax.max(body_speed).max(object_speed) * dt_taken / h;
             if !vmax.is_finite() {
                 return Err(SimError::Unstable(Instability {
                     step: history.len() as u64,
@@ -329,7 +364,8 @@ pub fn simulate_3d_until(
             retries += 1;
             rejected += 1;
             flow.restore(saved.clone());
-            dt_taken = cfl * h / vmax;
+            (object, free) = (pose_before.clone(), free_before.clone());
+            dt_taken = cfl * h / vmax.max(object_speed);
         }
         time += dt_taken;
         max_volume_error = max_volume_error.max(report.volume_error);
@@ -337,12 +373,26 @@ pub fn simulate_3d_until(
             max_iterations = max_iterations.max(r.iterations);
             unconverged += usize::from(!r.converged);
         }
-        let (force, moment) = if scene.object.is_some() {
-            forcing_load_3d(&flow, Owner::Object, cog, dt_taken, |_| Vec3::ZERO)
-        } else {
-            (Vec3::ZERO, Vec3::ZERO)
+        let (force, moment) = match &object {
+            // Inside a free body the grid's water moves with it: the forcing that takes is
+            // added back.
+            Some(o) => forcing_load_3d(&flow, Owner::Object, o.pose.origin, dt_taken, |x| {
+                free.as_ref().map_or(Vec3::ZERO, |b| b.acceleration_at(&o.pose, x))
+            }),
+            None => (Vec3::ZERO, Vec3::ZERO),
         };
+        if free.is_some() {
+            surface = object.as_ref().map(surface_of);
+        }
         let on_surface = surface.as_ref().map(|s| s.surface_loads(&flow)).unwrap_or_default();
+        // A free object is moved by the forcing's load, its record (the 2D grid's is moved by
+        // the surface integral): the surface integral of a box jumps when the box turns by a
+        // rounding error, as its band's cells on the diagonal planes inside the edges change
+        // face (docs/3d.md "A free object").
+        if let (Some(b), Some(o)) = (free.as_mut(), object.as_ref()) {
+            b.kick(force, moment, dt_taken);
+            b.record(time, &o.pose);
+        }
         for (sum, f) in cell_force_integral.iter_mut().zip(&on_surface.cell_forces) {
             *sum += *f * dt_taken;
         }
@@ -379,7 +429,7 @@ pub fn simulate_3d_until(
             .collect()
     };
     let last = history.last().copied();
-    let snapshot = snapshot(scene, &flow, time);
+    let snapshot = snapshot(scene, object.as_ref(), &flow, time);
     let result = Grid3dResult {
         dimension: 3,
         method: "grid",
@@ -412,12 +462,28 @@ pub fn simulate_3d_until(
         // cells may adjust by a fraction of a cell's share (`spacing` reports the one run).
         preset_error: measured3d::grid_3d_measured_error(scene.spacing, cfl),
         error_note: error_note(scene.spacing, cfl),
+        free_body: match (&free, &object) {
+            (Some(b), Some(o)) => Some(b.report(&o.pose)),
+            _ => None,
+        },
     };
     Ok((result, snapshot))
 }
 
+/// Whether the object comes within `margin` of a wall of the tank `[0, size]` (its reach along
+/// each axis from [`crate::shape3d::Shape3d::reach_along`], exact for a turned body).
+fn at_wall(o: &Object3d, size: [Real; 3], margin: Real) -> bool {
+    (0..3).any(|a| {
+        let mut axis = Vec3::ZERO;
+        axis[a] = 1.0;
+        let reach = o.shape.reach_along(o.pose.rotation.transpose() * axis);
+        let c = o.pose.origin[a];
+        c - reach < margin || c + reach > size[a] - margin
+    })
+}
+
 /// The flow's cell-centred fields at `time`, with the solids where they are then.
-fn snapshot(scene: &Scene3d, flow: &Flow3, time: Real) -> Flow3dSnapshot {
+fn snapshot(scene: &Scene3d, object: Option<&Object3d>, flow: &Flow3, time: Real) -> Flow3dSnapshot {
     let l = flow.layout;
     let hand = scene.hand.as_ref().map(|hd| hd.placed(hd.state_at(time)));
     let cells: usize = l.n.iter().product();
@@ -427,7 +493,7 @@ fn snapshot(scene: &Scene3d, flow: &Flow3, time: Real) -> Flow3dSnapshot {
             for i in 0..l.n[0] {
                 velocity.push(flow.vel.centre([i, j, k]));
                 let x = Vec3::from_array(l.centre([i, j, k]));
-                let object = scene.object.as_ref().map_or(Real::INFINITY, |o| o.sdf(x));
+                let object = object.map_or(Real::INFINITY, |o| o.sdf(x));
                 let fingers = hand.as_ref().map_or(Real::INFINITY, |h| h.sample(x, Real::INFINITY).0);
                 solid_distance.push(object.min(fingers));
             }
@@ -460,5 +526,34 @@ fn error_note(spacing: Real, cfl: Real) -> String {
             cells.join(", "),
             measured3d::GRID_3D_MEASURED_CFL
         )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::shape3d::{Pose3d, Shape3d};
+    use crate::units::rotation_rpy;
+
+    /// A cube 0.12 m from a wall clears it square on and touches it turned by 45 degrees
+    /// (its edge then reaches 0.1 sqrt(2) = 0.141 m).
+    #[test]
+    fn a_turned_cube_reaches_the_wall_its_corners_reach() {
+        let cube = |yaw_deg: Real| Object3d {
+            shape: Shape3d::Box {
+                half: Vec3::splat(0.1),
+            },
+            pose: Pose3d {
+                origin: Vec3::new(0.12, 0.3, 0.3),
+                rotation: rotation_rpy([0.0, 0.0, yaw_deg.to_radians()]),
+            },
+            motion: Motion3d::Free,
+            density: 1000.0,
+            cells_per_edge: 4,
+        };
+        let size = [0.6; 3];
+        assert!(!at_wall(&cube(0.0), size, 0.01));
+        assert!(at_wall(&cube(45.0), size, 0.01));
+        assert!(at_wall(&cube(0.0), size, 0.03));
     }
 }

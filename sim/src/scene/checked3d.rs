@@ -158,7 +158,17 @@ impl Scene3d {
 
     /// [`Scene3d::gap_at`] measured from the points `surface` of [`Scene3d::hand_surface`].
     pub(crate) fn gap_of(&self, surface: &[(usize, Vec3)], t: Real) -> Option<Real> {
-        let (hand, object) = (self.hand.as_ref()?, self.object.as_ref()?);
+        self.gap_to(self.object.as_ref(), surface, t)
+    }
+
+    /// [`Scene3d::gap_of`] to `object` where it is now (a free object moves).
+    pub(crate) fn gap_to(
+        &self,
+        object: Option<&Object3d>,
+        surface: &[(usize, Vec3)],
+        t: Real,
+    ) -> Option<Real> {
+        let (hand, object) = (self.hand.as_ref()?, object?);
         let state = hand.state_at(t);
         Some(
             hand.surface_in(&state, surface)

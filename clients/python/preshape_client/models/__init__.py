@@ -20,6 +20,7 @@ from .finger_3d_spec import Finger3DSpec
 from .finger_answer import FingerAnswer
 from .fluid_3d_spec import Fluid3DSpec
 from .fluid_spec import FluidSpec
+from .free_body_3d_report import FreeBody3DReport
 from .generate_job import GenerateJob
 from .hand_3d_spec import Hand3DSpec
 from .hand_geometry import HandGeometry
@@ -53,6 +54,7 @@ from .palm_spec import PalmSpec
 from .particle_counts import ParticleCounts
 from .picture import Picture
 from .pose import Pose
+from .pose_3d_sample import Pose3DSample
 from .preset import Preset
 from .preset_error import PresetError
 from .preshape import Preshape
@@ -112,6 +114,7 @@ __all__ = (
     "FingerAnswer",
     "Fluid3DSpec",
     "FluidSpec",
+    "FreeBody3DReport",
     "GenerateJob",
     "Hand3DSpec",
     "HandGeometry",
@@ -145,6 +148,7 @@ __all__ = (
     "ParticleCounts",
     "Picture",
     "Pose",
+    "Pose3DSample",
     "Preset",
     "PresetError",
     "Preshape",

@@ -11,6 +11,7 @@ from ..models.immersion import Immersion
 from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
+    from ..models.free_body_3d_report import FreeBody3DReport
     from ..models.loads_3d_sample import Loads3DSample
     from ..models.preset_error import PresetError
     from ..models.tendency_3d import Tendency3D
@@ -65,6 +66,7 @@ class Simulated3D:
                 of rotation) and the mean force's direction.
             unconverged_solves (int):
             wall_time_s (float):
+            free_body (FreeBody3DReport | None | Unset): What a free object did (since 0.4.16; `None` for a held one).
             picture_png (None | str | Unset): The speed at the end on the planes through the object normal to z and to x, a
                 base64 PNG.
             preset_error (None | PresetError | Unset): How far this resolution is from converged, as the committed 3D study
@@ -96,11 +98,13 @@ class Simulated3D:
     tendency: Tendency3D
     unconverged_solves: int
     wall_time_s: float
+    free_body: FreeBody3DReport | None | Unset = UNSET
     picture_png: None | str | Unset = UNSET
     preset_error: None | PresetError | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
+        from ..models.free_body_3d_report import FreeBody3DReport  # noqa: PLC0415
         from ..models.preset_error import PresetError  # noqa: PLC0415
 
         cell_forces = []
@@ -164,6 +168,14 @@ class Simulated3D:
 
         wall_time_s = self.wall_time_s
 
+        free_body: dict[str, Any] | None | Unset
+        if isinstance(self.free_body, Unset):
+            free_body = UNSET
+        elif isinstance(self.free_body, FreeBody3DReport):
+            free_body = self.free_body.to_dict()
+        else:
+            free_body = self.free_body
+
         picture_png: None | str | Unset
         if isinstance(self.picture_png, Unset):
             picture_png = UNSET
@@ -209,6 +221,8 @@ class Simulated3D:
                 "wall_time_s": wall_time_s,
             }
         )
+        if free_body is not UNSET:
+            field_dict["free_body"] = free_body
         if picture_png is not UNSET:
             field_dict["picture_png"] = picture_png
         if preset_error is not UNSET:
@@ -218,6 +232,7 @@ class Simulated3D:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.free_body_3d_report import FreeBody3DReport  # noqa: PLC0415
         from ..models.loads_3d_sample import Loads3DSample  # noqa: PLC0415
         from ..models.preset_error import PresetError  # noqa: PLC0415
         from ..models.tendency_3d import Tendency3D  # noqa: PLC0415
@@ -288,6 +303,23 @@ class Simulated3D:
 
         wall_time_s = d.pop("wall_time_s")
 
+        def _parse_free_body(data: object) -> FreeBody3DReport | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                free_body_type_0 = FreeBody3DReport.from_dict(data)
+
+                return free_body_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(FreeBody3DReport | None | Unset, data)
+
+        free_body = _parse_free_body(d.pop("free_body", UNSET))
+
         def _parse_picture_png(data: object) -> None | str | Unset:
             if data is None:
                 return data
@@ -340,6 +372,7 @@ class Simulated3D:
             tendency=tendency,
             unconverged_solves=unconverged_solves,
             wall_time_s=wall_time_s,
+            free_body=free_body,
             picture_png=picture_png,
             preset_error=preset_error,
         )
