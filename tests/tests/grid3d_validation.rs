@@ -457,17 +457,17 @@ fn free_cube(density: Real, symmetric: bool) -> sim::Grid3dResult {
 /// density (issue 34 items 1 and 4). The symmetric pinch only pushes it along the approach; the
 /// asymmetric one turns it about the fingers' plane's normal in the sense of the held cube's
 /// moment; a cube 100 times the water's density feels the held cube's moment and barely
-/// moves; one at a twentieth of it (the added-mass correction's hard case, where a plain
-/// partitioned coupling diverges) turns more than the water-density cube and stays bounded.
-/// Measured at 1 cm (every run ends at contact at 0.262 s, 25 steps): the symmetric pinch's
-/// turn 1.1e-6 degrees against the asymmetric one's 3.14e-3 (3.4e-4 of it), its sideways
-/// drift 2.7e-4 of its 40 um along the approach; the asymmetric turn's x and y parts 1.7e-4 of
-/// its z; the heavy cube's mean moment 0.27% from the held cube's -1.129e-4 N m, its turn
-/// 0.011 of the water-density cube's; the light cube's turn 9.6 times that, its fastest point
-/// at 0.4 mm/s against the fingertips' 80 mm/s. Required: 1e-3 (the mirrors), 1% (the held
-/// moment), a tenth of the turn (the heavy cube), twice (the light one), the fingertips' speed.
-/// The water-density cube's mean moment is 0.80 of the held one's (-9.02e-5 N m): the water
-/// it turns with no longer pushes back on it.
+/// moves; one at a twentieth of it (the added-mass correction's hard case: with the correction
+/// taken out, the same run's flow was no longer finite at step 41) turns more than the
+/// water-density cube and stays bounded. Measured at 1 cm (every run ends at contact at 0.262
+/// s, 25 steps): the symmetric pinch's turn 1.9e-6 degrees against the asymmetric one's
+/// 3.47e-3 (5.4e-4 of it), its sideways drift 1.3e-4 of its 37 um along the approach; the
+/// asymmetric turn's x and y parts 3.3e-4 of its z; the heavy cube's mean moment 0.26% from
+/// the held cube's -1.129e-4 N m, its turn 0.010 of the water-density cube's; the light
+/// cube's turn 4.9 times that, its fastest point under 1 mm/s against the fingertips' 80 mm/s.
+/// Required: 1e-3 (the mirrors), 1% (the held moment), a tenth of the turn (the heavy cube),
+/// twice (the light one), the fingertips' speed. The water-density cube's mean moment is 0.78
+/// of the held one's (-8.76e-5 N m): it turns with the water that pushes it.
 #[test]
 fn a_free_cube_keeps_the_mirrors_and_the_held_moment_and_its_density_limits() {
     let norm = |v: [Real; 3]| v.iter().map(|x| x * x).sum::<Real>().sqrt();
@@ -526,6 +526,77 @@ fn a_free_cube_keeps_the_mirrors_and_the_held_moment_and_its_density_limits() {
     // joints, close at 0.4 rad/s.
     let fastest = norm(light.velocity) + norm(light.angular_velocity_rad_s) * 0.1 * 3f64.sqrt();
     assert!(fastest.is_finite() && fastest < 0.4 * 0.2, "{msg}");
+}
+
+/// A light free sphere (a tenth of the water's density, radius 6 cm) in a closed 0.4 m tank
+/// whose water a uniform body force `g` accelerates (the water alone): the water's pressure
+/// gradient pushes the sphere with `-rho_f V g` and its added mass holds it back, so from rest
+/// `a = -g rho_f / (rho_s + C_a rho_f)`. Unbounded `C_a = 1/2`; inside a concentric sphere of
+/// radius `R`, `C_a = (R^3 + 2 r^3) / (2 (R^3 - r^3))` (Lamb 1932, Hydrodynamics, section 92),
+/// and the cube lies between its inscribed and circumscribed spheres (`C_a` 0.508-0.542). The
+/// partitioned coupling's first steps lag behind that acceleration (the body starts each step
+/// at the last one's), so the reference replays the same coupling, step for step at the run's
+/// steps, on an ideal fluid whose reaction is `-C_a rho_f V` times the step's acceleration.
+/// Measured after 0.1 s: 0.1369 m/s at 1 cm (10 steps) and 0.1402 at 5 mm (18), against the
+/// replayed ideal's 0.1447-0.1512 and 0.1494-0.1568 (0.1558-0.1645 without the lag): from below,
+/// 5.4% and 6.2% under the replay's lower end (the band's effective radius, 3.3% too large at
+/// 5 mm by the accelerated sphere above, adds about 10% to the added mass). With the forcing driving the body instead, 0.114
+/// and 0.120: the forcing reads an accelerating body's added mass high. Required: faster at
+/// 5 mm than at 1 cm, below the replayed ideal's upper end, within 10% of its lower end, and
+/// no sideways drift (1e-4 of the speed).
+#[test]
+fn a_light_free_sphere_accelerates_with_its_added_mass() {
+    let (g, r, side, rho_s) = (1.0, 0.06, 0.4, 100.0);
+    let run = |spacing: Real| {
+        let json = serde_json::json!({
+            "dimension": 3,
+            "tank": { "width": side, "height": side, "depth": side },
+            "fluid": { "spacing": spacing, "body_force": [0.0, g, 0.0] },
+            "object": { "shape": "sphere", "radius": r, "center": [0.2, 0.2, 0.2],
+                        "motion": "free", "density": rho_s },
+            "duration_s": 0.1
+        });
+        let spec = sim::scene::parse_spec3d(&json.to_string()).expect("parses");
+        let result =
+            sim::simulate_3d(&sim::scene::Scene3d::check(&spec).expect("checks")).expect("runs");
+        assert_eq!(result.end_reason, sim::result::EndReason::MaxTime);
+        let v = result.free_body.as_ref().expect("free").velocity;
+        assert!(
+            v[0].abs().max(v[2].abs()) <= 1e-4 * v[1].abs(),
+            "sideways: {v:?}"
+        );
+        let steps: Vec<Real> = std::iter::once(0.0)
+            .chain(result.history.iter().map(|h| h.time_s))
+            .collect::<Vec<_>>()
+            .windows(2)
+            .map(|w| w[1] - w[0])
+            .collect();
+        (-v[1], steps)
+    };
+    let volume = 4.0 / 3.0 * PI * r * r * r;
+    let (m, m_a, buoyant) = (rho_s * volume, 1000.0 * volume, 1000.0 * volume * g);
+    // The coupling on an ideal fluid: the step's load `rho_f V g - C_a rho_f V a_step`, the
+    // body's acceleration over the step being the one the last kick gave.
+    let replayed = |c_a: Real, steps: &[Real]| {
+        let (mut v, mut last) = (0.0, 0.0);
+        for dt in steps {
+            let force = buoyant - c_a * 1000.0 * volume * last;
+            last = (force + m_a * last) / (m + m_a);
+            v += last * dt;
+        }
+        v
+    };
+    let c_a = |big: Real| (big.powi(3) + 2.0 * r.powi(3)) / (2.0 * (big.powi(3) - r.powi(3)));
+    let (inscribed, circumscribed) = (c_a(0.5 * side), c_a(0.5 * side * 3f64.sqrt()));
+    let ((coarse, coarse_steps), (fine, fine_steps)) = (run(0.01), run(0.005));
+    let bounds = |steps: &[Real]| (replayed(inscribed, steps), replayed(circumscribed, steps));
+    let ((lo_c, hi_c), (lo, hi)) = (bounds(&coarse_steps), bounds(&fine_steps));
+    println!(
+        "light sphere after 0.1 s: {coarse:.4} m/s at 1 cm (replayed ideal {lo_c:.4}-{hi_c:.4}), \
+         {fine:.4} at 5 mm ({lo:.4}-{hi:.4}); C_a {inscribed:.4}-{circumscribed:.4}"
+    );
+    assert!(coarse < fine && fine < hi, "{coarse} {fine} {hi}");
+    assert!(fine >= 0.9 * lo, "{fine} vs {lo}");
 }
 
 /// The pinch example over the cube at its 1 cm cell, shortened to its first 0.04 s.

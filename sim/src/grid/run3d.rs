@@ -6,11 +6,14 @@
 //! shares from the surface integral of pressure and traction ([`super::surface::ObjectSurface`],
 //! the same code as 2D's).
 //!
-//! A free object (since 0.4.16) is a 6-DOF rigid body ([`super::rigid3d`]) moved by the
-//! forcing's load (with the water inside it accelerating as it does): each step the body drifts to the step's end at its velocities,
-//! the flow steps with the body's rigid velocity on the faces it owns, the surface band is found
-//! anew where the body now is, and its load kicks the velocities. The run ends when it comes
-//! within a cell of a wall (`object_at_wall`). The time step follows the 2D grid's rules in their simplest form: the CFL number
+//! A free object (since 0.4.16) is a 6-DOF rigid body ([`super::rigid3d`]) moved by the surface
+//! integral at the cells, as the 2D grid's is: each step the body drifts to the step's end at
+//! its velocities, the flow steps with the body's rigid velocity on the faces it owns, the
+//! surface band is found anew where the body now is, and its load kicks the velocities. The run
+//! ends when it comes within a cell of a wall (`object_at_wall`). `fluid.body_force` accelerates
+//! the water alone, so its pressure gradient pushes a free object as buoyancy would.
+//!
+//! The time step follows the 2D grid's rules in their simplest form: the CFL number
 //! (`numerics.cfl`, default 0.5) of the faster of the flow and the hand's fastest point, the
 //! viscous limit, a step taken again shorter when the Courant number passes 1, no point of the
 //! hand changing its velocity by more than a tenth of its top speed in a step (at CFL 0.5),
@@ -200,6 +203,20 @@ fn fastest_point_speed(scene: &Scene3d) -> Real {
     .max(1e-3)
 }
 
+/// A free object's buoyant speed under the body force on the water (m/s),
+/// `sqrt(|g| D |rho_s - rho_f| / max(rho_s, rho_f))` over its bounding diameter `D`, as the 2D
+/// grid's; zero without both.
+fn buoyant_speed(scene: &Scene3d) -> Real {
+    match (&scene.object, scene.body_force) {
+        (Some(o), Some(g)) if o.motion == Motion3d::Free => {
+            let size = 2.0 * o.shape.half_extents().length();
+            let contrast = (o.density - scene.density).abs() / o.density.max(scene.density);
+            (g.length() * size * contrast).sqrt()
+        }
+        _ => 0.0,
+    }
+}
+
 fn to_array(v: Vec3) -> [Real; 3] {
     v.to_array()
 }
@@ -264,8 +281,10 @@ pub fn simulate_3d_until(
         WATER_VISCOSITY
     };
     let mut flow = Flow3::new(layout, Boundaries::closed(), nu, scene.density);
+    let g = scene.body_force.unwrap_or(Vec3::ZERO);
+    flow.body_force = g.to_array();
     let h = layout.h.iter().fold(layout.h[0], |m, h| m.min(*h));
-    let body_speed = fastest_point_speed(scene);
+    let body_speed = fastest_point_speed(scene).max(buoyant_speed(scene));
     flow.relaxation_time = Some(relaxation_time(h, body_speed));
     let eps = smoothing_half_width(&layout);
     let dt_max = (cfl * h * h / (6.0 * nu)).min(scene.duration / 10.0);
@@ -279,8 +298,15 @@ pub fn simulate_3d_until(
         };
         FaceSolids::sample_for(&layout, &solids, eps, IMMERSION_3D)
     };
-    // A held object's surface band is found once, a free one's every step where it has moved.
-    let surface_of = |o: &Object3d| ObjectSurface::<3>::new(&layout, o, eps, Quadrature::AtSurface);
+    // A held object's surface band is found once, a free one's every step where it has moved,
+    // at the cells: the exact-surface quadrature's patches jump as the body moves (docs/3d.md
+    // "A free object").
+    let quadrature = if free.is_some() {
+        Quadrature::AtCells
+    } else {
+        Quadrature::AtSurface
+    };
+    let surface_of = |o: &Object3d| ObjectSurface::<3>::new(&layout, o, eps, quadrature);
     let mut surface = object.as_ref().map(surface_of);
     let cells = surface.as_ref().map_or(0, ObjectSurface::cells);
     let (mut cell_force_integral, mut cell_moment_integral) =
@@ -374,10 +400,10 @@ pub fn simulate_3d_until(
             unconverged += usize::from(!r.converged);
         }
         let (force, moment) = match &object {
-            // Inside a free body the grid's water moves with it: the forcing that takes is
-            // added back.
+            // Inside the object the grid's water moves with it (held, or free) against the body
+            // force on the water: the forcing that takes is added back.
             Some(o) => forcing_load_3d(&flow, Owner::Object, o.pose.origin, dt_taken, |x| {
-                free.as_ref().map_or(Vec3::ZERO, |b| b.acceleration_at(&o.pose, x))
+                free.as_ref().map_or(Vec3::ZERO, |b| b.acceleration_at(&o.pose, x)) - g
             }),
             None => (Vec3::ZERO, Vec3::ZERO),
         };
@@ -385,12 +411,10 @@ pub fn simulate_3d_until(
             surface = object.as_ref().map(surface_of);
         }
         let on_surface = surface.as_ref().map(|s| s.surface_loads(&flow)).unwrap_or_default();
-        // A free object is moved by the forcing's load, its record (the 2D grid's is moved by
-        // the surface integral): the surface integral of a box jumps when the box turns by a
-        // rounding error, as its band's cells on the diagonal planes inside the edges change
-        // face (docs/3d.md "A free object").
+        // A free object is moved by the surface integral, as the 2D grid's is: the forcing
+        // reads an accelerating body's added mass high (loads.rs; docs/3d.md "A free object").
         if let (Some(b), Some(o)) = (free.as_mut(), object.as_ref()) {
-            b.kick(force, moment, dt_taken);
+            b.kick(on_surface.force, on_surface.moment, dt_taken);
             b.record(time, &o.pose);
         }
         for (sum, f) in cell_force_integral.iter_mut().zip(&on_surface.cell_forces) {

@@ -26,6 +26,8 @@ pub struct Scene3d {
     /// The grid's cell size (m).
     pub spacing: Real,
     pub viscosity: Real,
+    /// The uniform acceleration on the water (m/s^2), if any.
+    pub body_force: Option<Vec3>,
     pub object: Option<Object3d>,
     pub hand: Option<Hand3d>,
     pub duration: Real,
@@ -104,6 +106,22 @@ impl Scene3d {
         let density = positive("fluid.density", f.density, 1e5, "kg/m^3")?;
         let spacing = positive("fluid.spacing", f.spacing, tank.min_element() / 8.0, "m")?;
         let viscosity = within("fluid.viscosity", f.viscosity, 0.0, 1.0, "m^2/s")?;
+        let body_force = f
+            .body_force
+            .map(|g| -> Result<Vec3, SceneError> {
+                let mut out = Vec3::ZERO;
+                for (k, v) in g.iter().enumerate() {
+                    out[k] = within(
+                        &format!("fluid.body_force[{k}]"),
+                        *v,
+                        -100.0,
+                        100.0,
+                        "m/s^2",
+                    )?;
+                }
+                Ok(out)
+            })
+            .transpose()?;
         let cells = (tank / spacing).round();
         let count = cells.x * cells.y * cells.z;
         if count > MAX_CELLS_3D as Real {
@@ -132,6 +150,7 @@ impl Scene3d {
             density,
             spacing,
             viscosity,
+            body_force,
             object,
             hand,
             duration,
@@ -657,6 +676,14 @@ mod tests {
             ("tank.depth", Box::new(|s| s.tank.depth = -1.0)),
             ("fluid.spacing", Box::new(|s| s.fluid.spacing = 0.0)),
             ("fluid.spacing", Box::new(|s| s.fluid.spacing = 0.001)),
+            (
+                "fluid.body_force[1]",
+                Box::new(|s| s.fluid.body_force = Some([0.0, 500.0, 0.0])),
+            ),
+            (
+                "fluid.body_force[2]",
+                Box::new(|s| s.fluid.body_force = Some([0.0, 0.0, f64::NAN])),
+            ),
             ("duration_s", Box::new(|s| s.duration_s = f64::NAN)),
             (
                 "object.radius",

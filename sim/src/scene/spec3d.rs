@@ -90,6 +90,11 @@ pub struct Fluid3dSpec {
     pub spacing: Real,
     /// Kinematic viscosity (m^2/s), default 0 (as the 2D datasets).
     pub viscosity: Real,
+    /// (ours, since 0.4.16) A uniform acceleration on the water alone (m/s^2), as the 2D
+    /// scene's: its pressure gradient pushes a free object as buoyancy would; default `null`
+    /// (none).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub body_force: Option<[Real; 3]>,
 }
 
 impl Default for Fluid3dSpec {
@@ -98,6 +103,7 @@ impl Default for Fluid3dSpec {
             density: 1000.0,
             spacing: 0.01,
             viscosity: 0.0,
+            body_force: None,
         }
     }
 }
