@@ -349,6 +349,24 @@ async fn the_page_asks_proves_and_shows_errors_beside_their_field() {
             Duration::from_secs(120),
         );
         b.screenshot("simulate");
+        // A 3D scene pasted in (since 0.4.16 shown as a 3D result): the asymmetric two-finger pinch
+        // over a free cube, its moment vector over time, the face cells, and how far the cube moved.
+        let scene3d = std::fs::read_to_string(repo().join("tests/scenes/good/two_finger_3d.json"))
+            .expect("the 3D test scene");
+        let mut scene3d: serde_json::Value = serde_json::from_str(&scene3d).expect("JSON");
+        scene3d["object"]["motion"] = json!("free");
+        scene3d["hand"]["fingers"][1]["joint_speeds_rad_s"] = json!([0.2, 0.0]);
+        b.script(&format!(
+            "document.getElementById('scene-json').value = {}; return true",
+            serde_json::to_string(&scene3d.to_string()).expect("a JS string")
+        ));
+        b.click("#run-scene");
+        b.wait_for(
+            "the simulated 3D result",
+            "const e = document.getElementById('sim-free-moved'); return e && !document.getElementById('sim-result').hidden && document.querySelectorAll('#cell-plot rect.bar').length === 96 && e.textContent",
+            Duration::from_secs(120),
+        );
+        b.screenshot("simulate3d");
         // Jobs and models: the registry lists the committed models, one active per map.
         b.click("button[data-view='jobs']");
         b.wait_for(

@@ -551,6 +551,7 @@ async function runScene() {
     const r = await api("POST", "/v1/simulate?picture=speed", scene);
     if (!r.ok) { showProblem(scope, Object.assign({}, r.json, { field: "sim-scene." + (r.json.field || "") }), "sim-scene"); return; }
     const res = r.json;
+    if (res.dimension === 3) { show3dResult(res); return; }
     const t = $("sim-table");
     t.replaceChildren();
     for (const [k, v] of [["end reason", res.end_reason], ["contact at (s)", fmt(res.contact_time_s)], ["mean moment (N m/m)", fmt(res.mean_moment_z)],
@@ -567,6 +568,42 @@ async function runScene() {
   } finally {
     $("sim-progress").hidden = true;
   }
+}
+
+/// A 3D run's result (contract section 3a): the moment vector and its cross-check, how far
+/// the cell is from converged, a free object's motion, the moment over time and the face
+/// cells' moments about the mean moment's largest axis.
+function show3dResult(res) {
+  const mN = (m) => m.map((x) => (1e3 * x).toPrecision(4)).join(", ");
+  const t = $("sim-table");
+  t.replaceChildren();
+  const m = res.mean_moment;
+  const axis = [0, 1, 2].reduce((a, k) => (Math.abs(m[k]) > Math.abs(m[a]) ? k : a), 0);
+  const items = [
+    ["end reason", res.end_reason],
+    ["mean moment (mN m)", mN(m)],
+    ["surface integral's (the cross-check; mN m)", mN(res.surface_mean_moment)],
+    ["turning axis", res.tendency.rotation_axis ? res.tendency.rotation_axis.map((x) => x.toFixed(3)).join(", ") : "none"],
+    ["steps", String(res.steps)],
+    ["method", `${res.method} (${res.immersion}) at ${res.spacing} m, CFL ${res.cfl}, ${res.cells.join(" x ")} cells`],
+    ["measured error of the mean moment at that cell", res.preset_error ? (100 * res.preset_error.mean_moment_rel_error).toFixed(1) + "%" : "not measured: " + res.error_note],
+  ];
+  const b = res.free_body;
+  if (b) {
+    items.push(["free object: turn since the start (axis x angle, deg)", b.rotation_vector_deg.map((x) => x.toExponential(3)).join(", ")]);
+    items.push(["free object: moved (mm)", b.displacement.map((x) => (1e3 * x).toExponential(3)).join(", "), "sim-free-moved"]);
+  }
+  items.push(["wall time (s)", fmt(res.wall_time_s, 2)]);
+  for (const [k, v, id] of items) {
+    row(t, [{ v: k, th: true }, { v: String(v), text: true }]);
+    if (id) t.lastChild.lastChild.id = id;
+  }
+  const x = res.history.map((h) => h.time_s);
+  const colours = ["#b91c1c", "#15803d", "#1d4ed8"];
+  linePlot($("sim-plot"), ["x", "y", "z"].map((name, k) => ({ x, y: res.history.map((h) => h.moment[k]), colour: colours[k], label: "M_" + name })), "t (s)", "M (N m)");
+  barPlot($("cell-plot"), res.cell_moments.map((c) => c[axis]), `M_${"xyz"[axis]} (N m)`);
+  if (res.picture_png) $("sim-picture").src = "data:image/png;base64," + res.picture_png;
+  $("sim-result").hidden = false;
 }
 
 // ----- jobs and models -----
