@@ -3,10 +3,12 @@
 //! for each run the table gives the steps, the wall time, the time per step and the time the
 //! effect's own stage took. A free surface also changes the step (the sound speed must exceed
 //! the fall speed of the water), which is why its steps are reported separately from its stage
-//! time. Nothing is asserted; the numbers belong to this machine.
+//! time. `--dimension 3` measures the 3D grid's one optional effect, a free object, against the
+//! held one ([`run_3d`]). Nothing is asserted; the numbers belong to this machine.
 
 use anyhow::Result;
 use sim::scene::spec::ComplianceSpec;
+use sim::scene::spec3d::Motion3d;
 use sim::scene::{self, Motion, Preset, SceneSpec};
 
 #[derive(clap::Args)]
@@ -20,6 +22,73 @@ pub struct Args {
     /// Print JSON instead of a table.
     #[arg(long)]
     json: bool,
+    /// 3: the 3D grid's optional effect instead, a free object's rigid-body coupling (the pinch
+    /// example over the cube at 1 cm, held and free in alternation).
+    #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u8).range(2..=3))]
+    dimension: u8,
+    /// With `--dimension 3`: how many held-free pairs to run.
+    #[arg(long, default_value_t = 3)]
+    pairs: usize,
+}
+
+/// The 3D pinch example over the cube (contract section 2a) held, then free, `pairs` times in
+/// alternation, so that the machine's drift falls on both: each run's steps and wall time per
+/// step, and the free object's cost as the ratio of the two medians. The free object's extra
+/// work is its surface band found anew every step and its rigid motion in the forcing.
+fn run_3d(a: &Args) -> Result<()> {
+    let base = scene::parse_spec3d(include_str!("../../../examples/scenes/cube_pinch_3d.json"))?;
+    let mut rows = Vec::new();
+    let (mut held, mut free) = (Vec::new(), Vec::new());
+    for pair in 0..a.pairs.max(1) {
+        for motion in [Motion3d::Fixed, Motion3d::Free] {
+            let mut spec = base.clone();
+            if let Some(o) = spec.object.as_mut() {
+                o.motion = motion;
+            }
+            let r = sim::simulate_3d(&sim::scene::Scene3d::check(&spec)?)?;
+            let ms = 1e3 * r.wall_time_s / r.steps.max(1) as f64;
+            match motion {
+                Motion3d::Fixed => held.push(ms),
+                Motion3d::Free => free.push(ms),
+            }
+            rows.push(serde_json::json!({
+                "pair": pair,
+                "object": if motion == Motion3d::Free { "free" } else { "held" },
+                "steps": r.steps,
+                "wall_time_s": r.wall_time_s,
+                "ms_per_step": ms,
+            }));
+        }
+    }
+    let median = |v: &mut Vec<f64>| {
+        v.sort_by(f64::total_cmp);
+        v[v.len() / 2]
+    };
+    let (h, f) = (median(&mut held), median(&mut free));
+    let threads = rayon::current_num_threads();
+    if a.json {
+        let out = serde_json::json!({ "threads": threads, "runs": rows, "free_over_held": f / h });
+        println!("{}", serde_json::to_string_pretty(&out)?);
+        return Ok(());
+    }
+    println!("threads: {threads}; the 3D pinch example over the cube at 1 cm, to contact\n");
+    println!("| pair | object | steps | wall (s) | ms/step |");
+    println!("|---|---|---|---|---|");
+    for r in &rows {
+        println!(
+            "| {} | {} | {} | {:.2} | {:.1} |",
+            r["pair"],
+            r["object"].as_str().unwrap_or(""),
+            r["steps"],
+            r["wall_time_s"].as_f64().unwrap_or(0.0),
+            r["ms_per_step"].as_f64().unwrap_or(0.0),
+        );
+    }
+    println!(
+        "\nmedian ms/step: held {h:.1}, free {f:.1}; free / held {:.2}",
+        f / h
+    );
+    Ok(())
 }
 
 /// `(name of the effect, how the example is changed to ask for it)`.
@@ -58,6 +127,9 @@ const VARIANTS: [Variant; 6] = [
 ];
 
 pub fn run(a: Args) -> Result<()> {
+    if a.dimension == 3 {
+        return run_3d(&a);
+    }
     let mut base = scene::parse_spec(scene::EXAMPLE_SCENE_JSON)?;
     // SPH's effects: the example names no method and would run the grid where it can.
     base.numerics.method = sim::scene::Method::Sph;
