@@ -18,6 +18,14 @@ pub fn rotation_rpy([roll, pitch, yaw]: [Real; 3]) -> Mat3 {
     Mat3::from_rotation_z(yaw) * Mat3::from_rotation_y(pitch) * Mat3::from_rotation_x(roll)
 }
 
+/// A body's buoyant speed scale (m/s), `sqrt(g D |rho_s - rho_f| / max(rho_s, rho_f))` under
+/// the acceleration `g` over its size `D`: what a free object's motion under a body force is
+/// measured against, in 2D and 3D.
+pub fn buoyant_speed(g: Real, size: Real, body_density: Real, fluid_density: Real) -> Real {
+    let contrast = (body_density - fluid_density).abs() / body_density.max(fluid_density);
+    (g * size * contrast).sqrt()
+}
+
 /// The z component of the 2D cross product `a x b` (a moment arm times a force gives N*m/m).
 #[inline]
 pub fn cross(a: Vec2, b: Vec2) -> Real {

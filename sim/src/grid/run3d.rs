@@ -203,15 +203,14 @@ fn fastest_point_speed(scene: &Scene3d) -> Real {
     .max(1e-3)
 }
 
-/// A free object's buoyant speed under the body force on the water (m/s),
-/// `sqrt(|g| D |rho_s - rho_f| / max(rho_s, rho_f))` over its bounding diameter `D`, as the 2D
-/// grid's; zero without both.
+/// A free object's buoyant speed under the body force on the water (m/s,
+/// [`crate::units::buoyant_speed`] over its bounding diameter), as the 2D grid's; zero without
+/// both.
 fn buoyant_speed(scene: &Scene3d) -> Real {
     match (&scene.object, scene.body_force) {
         (Some(o), Some(g)) if o.motion == Motion3d::Free => {
             let size = 2.0 * o.shape.half_extents().length();
-            let contrast = (o.density - scene.density).abs() / o.density.max(scene.density);
-            (g.length() * size * contrast).sqrt()
+            crate::units::buoyant_speed(g.length(), size, o.density, scene.density)
         }
         _ => 0.0,
     }

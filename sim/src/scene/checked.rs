@@ -155,8 +155,7 @@ impl Object {
             return 0.0;
         }
         let size = 2.0 * self.shape.bounding_radius();
-        let contrast = (self.density - fluid_density).abs() / self.density.max(fluid_density);
-        (g * size * contrast).sqrt()
+        crate::units::buoyant_speed(g, size, self.density, fluid_density)
     }
     /// The centre of gravity in the world: the area centroid.
     pub fn center_of_gravity(&self) -> Vec2 {
