@@ -210,6 +210,7 @@ pub fn scene_of(
         contact_gap_m: sim::scene::DEFAULT_CONTACT_GAP_M,
         numerics: Numerics3dSpec {
             cfl: Some(GRID_3D_MEASURED_CFL),
+            grid_shift: None,
         },
     }
 }

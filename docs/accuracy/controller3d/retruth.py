@@ -10,6 +10,8 @@ one, every finger's joints, and `fluid.spacing` set to SPACING; `preshape simula
 (the release build, or the binary $PRESHAPE names) runs it. The output keeps, per row, the desired vector, the evaluation's
 proven and truth moments, the new run's mean moment, its cells, wall time and peak memory, and
 both misses (relative norm and angle). Rows already in OUT.json are kept (the script resumes).
+With GRID_SHIFT=sx,sy,sz in the environment (shares of a cell, since 0.4.17) every run is made
+on the grid shifted so under the scene (`numerics.grid_shift`), and OUT.json records it.
 """
 import json
 import math
@@ -43,6 +45,10 @@ def main():
         "spacing": spacing,
         "rows": [],
     }
+    shift = os.environ.get("GRID_SHIFT")
+    shift = [float(v) for v in shift.split(",")] if shift else None
+    if shift:
+        done["grid_shift"] = shift
     have = {r["index"] for r in done["rows"]}
     binary = os.environ.get("PRESHAPE", os.path.join(REPO, "target", "release", "preshape"))
     for r in rows:
@@ -54,6 +60,8 @@ def main():
         for f, joints in zip(scene["hand"]["fingers"], r["joints_deg"]):
             f["joints_deg"] = joints
         scene["fluid"]["spacing"] = spacing
+        if shift:
+            scene.setdefault("numerics", {})["grid_shift"] = shift
         with tempfile.NamedTemporaryFile("w", suffix=".json", delete=False) as f:
             json.dump(scene, f)
             path = f.name

@@ -91,6 +91,9 @@ pub struct Grid3dResult {
     pub cells: [usize; 3],
     pub spacing: Real,
     pub cfl: Real,
+    /// The shares of a cell by which the grid was shifted under the scene along x, y and z
+    /// (since 0.4.17; zero unless the scene's `numerics.grid_shift` or a placement study set it).
+    pub grid_shift: [Real; 3],
     /// The fluid's force (N) and moment about the object's centre of gravity (N m) over the
     /// last step, from the immersed-boundary forcing.
     pub force: [Real; 3],
@@ -463,6 +466,7 @@ pub fn simulate_3d_until(
         cells: layout.n,
         spacing: h,
         cfl,
+        grid_shift: scene.grid_shift,
         force: last.map_or([0.0; 3], |s| s.force),
         moment: last.map_or([0.0; 3], |s| s.moment),
         mean_force: to_array(mean_force),

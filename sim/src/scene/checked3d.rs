@@ -36,8 +36,8 @@ pub struct Scene3d {
     pub cfl: Real,
     /// Where the grid falls on the scene: the grid centres a cell on the object's centre moved
     /// by these shares of a cell along x, y and z, so that the same scene can be run on grids
-    /// shifted under it. Zero for every scene read from JSON; the placement study (`preshape
-    /// study placement`) sets it.
+    /// shifted under it: the scene's `numerics.grid_shift` (zero when absent); the placement
+    /// study (`preshape study placement`) sets it too.
     pub grid_shift: [Real; 3],
 }
 
@@ -135,6 +135,13 @@ impl Scene3d {
         let duration = positive("duration_s", spec.duration_s, 60.0, "s")?;
         let contact_gap = positive("contact_gap_m", spec.contact_gap_m, 0.2, "m")?;
         let cfl = positive("numerics.cfl", spec.numerics.cfl.unwrap_or(0.5), 0.5, "")?;
+        let mut grid_shift = [0.0; 3];
+        if let Some(shift) = spec.numerics.grid_shift {
+            for (k, v) in shift.iter().enumerate() {
+                grid_shift[k] =
+                    within(&format!("numerics.grid_shift[{k}]"), *v, 0.0, 1.0, "cells")?;
+            }
+        }
         let object = spec
             .object
             .as_ref()
@@ -156,7 +163,7 @@ impl Scene3d {
             duration,
             contact_gap,
             cfl,
-            grid_shift: [0.0; 3],
+            grid_shift,
         };
         scene.check_motion()?;
         Ok(scene)
@@ -666,6 +673,18 @@ mod tests {
         }
     }
 
+    /// A scene's grid shift reaches the checked scene; absent, the grid is unshifted.
+    #[test]
+    fn a_3d_scene_may_shift_its_grid() {
+        let mut spec = example("cube_pinch_3d.json");
+        assert_eq!(Scene3d::check(&spec).expect("checks").grid_shift, [0.0; 3]);
+        spec.numerics.grid_shift = Some([0.25, 0.5, 1.0]);
+        assert_eq!(
+            Scene3d::check(&spec).expect("checks").grid_shift,
+            [0.25, 0.5, 1.0]
+        );
+    }
+
     /// Bad 3D scenes are refused naming the field at fault.
     #[test]
     fn bad_3d_scenes_name_their_field() {
@@ -683,6 +702,14 @@ mod tests {
             (
                 "fluid.body_force[2]",
                 Box::new(|s| s.fluid.body_force = Some([0.0, 0.0, f64::NAN])),
+            ),
+            (
+                "numerics.grid_shift[2]",
+                Box::new(|s| s.numerics.grid_shift = Some([0.25, 0.5, 1.5])),
+            ),
+            (
+                "numerics.grid_shift[0]",
+                Box::new(|s| s.numerics.grid_shift = Some([-0.1, 0.0, 0.0])),
             ),
             ("duration_s", Box::new(|s| s.duration_s = f64::NAN)),
             (

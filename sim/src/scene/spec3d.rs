@@ -50,6 +50,13 @@ pub struct Scene3dSpec {
 pub struct Numerics3dSpec {
     /// The CFL number, in (0, 0.5] as in 2D; absent: 0.5.
     pub cfl: Option<Real>,
+    /// Where the grid falls on the scene (since 0.4.17): the grid centres a cell on the
+    /// object's centre moved by these shares of a cell along x, y and z, each 0 to 1 (a whole
+    /// cell is the unshifted grid); absent: none. The same scene on shifted grids measures how
+    /// much a result owes to where the cells fall (docs/3d.md, "Where the scene falls on the
+    /// grid").
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub grid_shift: Option<[Real; 3]>,
 }
 
 fn default_duration() -> Real {

@@ -45,6 +45,8 @@ class Simulated3D:
             error_note (str): What `preset_error` covers, or why it is null.
             force (list[float]): The fluid's force (N) and moment about the object's centre of gravity (N m) over the last
                 step, from the immersed-boundary forcing.
+            grid_shift (list[float]): The shares of a cell by which the grid was shifted under the scene along x, y and z
+                (since 0.4.17; zero unless the scene's `numerics.grid_shift` or a placement study set it).
             history (list[Loads3DSample]): The loads step by step.
             immersion (Immersion): How the solids' velocity is blended into the fluid's. `zeroth_order`: `u = V + mu0
                 (u_fluid - V)` (Weymouth & Yue 2011).; `first_order`: With the first moment's term `mu1 n . grad (u_fluid - V)`
@@ -81,6 +83,7 @@ class Simulated3D:
     end_reason: EndReason
     error_note: str
     force: list[float]
+    grid_shift: list[float]
     history: list[Loads3DSample]
     immersion: Immersion
     max_poisson_iterations: int
@@ -130,6 +133,8 @@ class Simulated3D:
         error_note = self.error_note
 
         force = self.force
+
+        grid_shift = self.grid_shift
 
         history = []
         for history_item_data in self.history:
@@ -202,6 +207,7 @@ class Simulated3D:
                 "end_reason": end_reason,
                 "error_note": error_note,
                 "force": force,
+                "grid_shift": grid_shift,
                 "history": history,
                 "immersion": immersion,
                 "max_poisson_iterations": max_poisson_iterations,
@@ -263,6 +269,8 @@ class Simulated3D:
         error_note = d.pop("error_note")
 
         force = cast(list[float], d.pop("force"))
+
+        grid_shift = cast(list[float], d.pop("grid_shift"))
 
         history = []
         _history = d.pop("history")
@@ -355,6 +363,7 @@ class Simulated3D:
             end_reason=end_reason,
             error_note=error_note,
             force=force,
+            grid_shift=grid_shift,
             history=history,
             immersion=immersion,
             max_poisson_iterations=max_poisson_iterations,
