@@ -26,8 +26,8 @@ pub use answer::search::{search, Feasible, SearchConfig};
 pub use answer::volumetric::{
     answer_3d, answer_3d_until, answer_approach_3d, answer_approach_3d_until, answer_mlp_3d,
     answer_mlp_approach_3d, answer_tandem_3d, answer_tandem_approach_3d, extrapolated_3d,
-    extrapolated_approach_3d, search_3d, Answer3d, ApproachQuery3d, Candidate3d, Miss3d, Proof3d,
-    Prove3dConfig, Query3d, MOMENT_FLOOR_3D,
+    extrapolated_approach_3d, search_3d, Answer3d, ApproachQuery3d, Candidate3d, FinerSteps,
+    Miss3d, Proof3d, Prove3dConfig, Query3d, MOMENT_FLOOR_3D,
 };
 pub use error::ModelError;
 pub use learn::checkpoint::{

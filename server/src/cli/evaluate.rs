@@ -74,6 +74,21 @@ pub struct Args {
     /// The CFL number of the correction's runs.
     #[arg(long, default_value_t = 0.5, requires = "correct_spacing")]
     correct_cfl: f64,
+    /// On a 3D dataset: how the refinement goes on at `--correct-spacing`: `newton` (Newton
+    /// steps at that cell, the service's) or `reaim` (the dataset's cell's Newton steps re-aimed
+    /// by the two cells' offset; since 0.4.17)
+    #[arg(long, default_value = "newton", value_parser = parse_finer_steps, requires = "correct_spacing")]
+    finer_steps: model::FinerSteps,
+}
+
+fn parse_finer_steps(s: &str) -> Result<model::FinerSteps, String> {
+    match s {
+        "newton" => Ok(model::FinerSteps::Newton),
+        "reaim" => Ok(model::FinerSteps::Reaim),
+        _ => Err(format!(
+            "unknown finer steps '{s}'; expected newton or reaim"
+        )),
+    }
 }
 
 fn parse_mode(s: &str) -> Result<Mode, String> {
@@ -110,7 +125,7 @@ fn run_3d(a: Args) -> Result<()> {
         &a.data,
         a.limit,
         &a.only,
-        a.correct_spacing,
+        (a.correct_spacing, a.finer_steps),
         a.truth_spacing,
         &model::SearchConfig::default(),
         &on_row,

@@ -8,7 +8,8 @@
 use super::search::SearchConfig;
 use super::volumetric::{
     answer_3d, answer_approach_3d, answer_mlp_3d, answer_mlp_approach_3d, answer_tandem_3d,
-    answer_tandem_approach_3d, Answer3d, ApproachQuery3d, Miss3d, Proof3d, Prove3dConfig, Query3d,
+    answer_tandem_approach_3d, Answer3d, ApproachQuery3d, FinerSteps, Miss3d, Proof3d,
+    Prove3dConfig, Query3d,
 };
 use crate::dataset::{label_3d, read_dataset, MapKind};
 use crate::model::error::ModelError;
@@ -105,6 +106,9 @@ pub struct Evaluation3d {
     pub search_spacing: Real,
     /// The cell of the runs that answer (the search's, or `--correct-spacing`).
     pub proof_spacing: Real,
+    /// How the refinement went on at the proof's cell (since 0.4.17; `newton` before).
+    #[serde(default)]
+    pub finer_steps: FinerSteps,
     pub truth_spacing: Option<Real>,
     pub proof: Miss3dSummary,
     pub truth: Option<Miss3dSummary>,
@@ -166,7 +170,8 @@ fn summary(misses: &[Option<Miss3d>]) -> Miss3dSummary {
 
 /// Evaluates the 3D surrogate in `surrogate` on its held-out samples of `data` (the first
 /// `limit`, then only those in `only` when it is not empty), searching at the dataset's cell,
-/// proving there or, with `proof_spacing`, at that finer one, and, with `truth_spacing`,
+/// proving there or, with `proof_spacing`, at that finer one (the refinement going on there as
+/// `finer_steps` says), and, with `truth_spacing`,
 /// checking at a cell finer than the proof's; with `inverse`, a 3D inverse MLP of the same map,
 /// and with `tandem`, a 3D tandem trained through the surrogate, answer the same targets too,
 /// each answer run once at the proof's cell (and at the truth's).
@@ -178,7 +183,7 @@ pub fn evaluate_3d(
     data: &Path,
     limit: Option<usize>,
     only: &[usize],
-    proof_spacing: Option<Real>,
+    (proof_spacing, finer_steps): (Option<Real>, FinerSteps),
     truth_spacing: Option<Real>,
     search: &SearchConfig,
     on_row: &dyn Fn(&Eval3dRow),
@@ -209,6 +214,7 @@ pub fn evaluate_3d(
     if let Some(h) = proof_spacing {
         prove = prove.proven_at(h);
     }
+    prove.finer_steps = finer_steps;
     if let Some(h) = truth_spacing {
         if !(h.is_finite() && h > 0.0 && h < prove.proof_spacing()) {
             return Err(ModelError::invalid(
@@ -363,6 +369,7 @@ pub fn evaluate_3d(
         targets: rows.len(),
         search_spacing: manifest.spacing,
         proof_spacing: prove.proof_spacing(),
+        finer_steps,
         truth_spacing,
         proof,
         truth,

@@ -26,7 +26,7 @@ use super::search::SearchConfig;
 use crate::dataset::Sample;
 use crate::model::error::ModelError;
 use crate::model::learn::surrogate::Ensemble;
-use newton::{refine, refine_finer};
+use newton::{reaim_finer, refine, refine_finer};
 use problem::{search_problem, Problem, Unknowns};
 use serde::{Deserialize, Serialize};
 use sim::scene::spec3d::{Finger3dSpec, Object3dSpec, Palm3dSpec};
@@ -159,10 +159,26 @@ pub struct Prove3dConfig {
     /// Most runs at `finer_spacing`.
     #[serde(default = "default_finer_simulations")]
     pub finer_simulations: usize,
+    /// How the refinement goes on at `finer_spacing`.
+    #[serde(default)]
+    pub finer_steps: FinerSteps,
 }
 
 fn default_finer_simulations() -> usize {
     4
+}
+
+/// How the refinement goes on at the finer cell (since 0.4.17).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FinerSteps {
+    /// Newton steps at the finer cell, from the coarse cell's Jacobian, updated by Broyden's
+    /// rule (`newton::refine_finer`; the only way until 0.4.16).
+    #[default]
+    Newton,
+    /// The coarse cell's Newton steps re-aimed by the cells' offset, the finer cell only
+    /// measuring it (`newton::reaim_finer`).
+    Reaim,
 }
 
 impl Prove3dConfig {
@@ -178,6 +194,7 @@ impl Prove3dConfig {
             tolerance: 0.02,
             finer_spacing: None,
             finer_simulations: default_finer_simulations(),
+            finer_steps: FinerSteps::Newton,
         }
     }
 
@@ -283,7 +300,12 @@ fn answer_problem<'a>(
     let (newton, mut stop) = refine(&p, &mut proofs, &on_target);
     if let Some(h) = prove.finer_spacing {
         match newton {
-            Some(newton) => stop = refine_finer(&p, newton, h, &mut proofs, &on_target),
+            Some(newton) => {
+                stop = match prove.finer_steps {
+                    FinerSteps::Newton => refine_finer(&p, newton, h, &mut proofs, &on_target),
+                    FinerSteps::Reaim => reaim_finer(&p, newton, h, &mut proofs, &on_target),
+                }
+            }
             // No subspace to refine in: the best coarse proof is still proven at the finer cell.
             None => {
                 if let Some(b) = best_at(&proofs, prove.spacing) {
@@ -316,6 +338,92 @@ pub(super) fn best_at(proofs: &[Proof3d], spacing: Real) -> Option<usize> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::path::Path;
+
+    fn distance(a: [Real; 3], b: [Real; 3]) -> Real {
+        (0..3).map(|k| (a[k] - b[k]).powi(2)).sum::<Real>().sqrt()
+    }
+
+    /// The refinement at a finer cell keeps its Newton steps at the coarse cell, aimed at the
+    /// desired vector less the two cells' offset at the hand the finer cell last ran: a
+    /// held-out preshape target of the committed model, searched at its 1 cm and proven at
+    /// 8 mm with a tolerance tight enough that it re-aims. After every finer run that misses,
+    /// the coarse runs that follow (`reaim N`) are compared with that aim, and the next finer
+    /// run is the hand among them (and the one the finer cell ran) nearest to it; the answer is
+    /// a finer run.
+    #[test]
+    fn the_finer_cell_re_aims_the_coarse_one_by_their_offset() {
+        let repo = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+        let ens = Ensemble::load(&repo.join("models/preshape3d-surrogate")).expect("loads");
+        let meta = &ens.members[0].meta;
+        let fingers = meta.fingers_3d.clone().expect("3D");
+        let (manifest, samples) =
+            crate::dataset::read_dataset(&repo.join("datasets/preshape3d-five-finger-fast-1800"))
+                .expect("reads");
+        let held_out = meta.split.test[1];
+        let sample = samples
+            .iter()
+            .find(|s| s.index == held_out)
+            .expect("held out");
+        let scene = sample.scene_3d.as_ref().expect("3D");
+        let q = Query3d {
+            desired: sample.result_3d.as_ref().expect("ran").mean_moment,
+            object: scene.object.clone().expect("object"),
+            palm: scene.hand.as_ref().expect("hand").palm.clone(),
+        };
+        let mut prove =
+            Prove3dConfig::at(manifest.spacing, meta.duration_s, meta.min_contact_time_s)
+                .proven_at(0.008);
+        (
+            prove.refine_simulations,
+            prove.finer_simulations,
+            prove.tolerance,
+        ) = (4, 3, 0.002);
+        let a = answer_3d(&ens, &fingers, &q, &SearchConfig::default(), &prove).expect("answers");
+        let p = &a.proofs;
+        let at = |k: usize| p[k].spacing().expect("scene");
+        let finer: Vec<usize> = (0..p.len()).filter(|k| at(*k) == 0.008).collect();
+        assert!(
+            finer.len() >= 2,
+            "it re-aimed at least once: {:?}",
+            a.stop_reason
+        );
+        for w in finer.windows(2) {
+            let (f, next) = (w[0], w[1]);
+            let fine = p[f].mean_moment().expect("usable");
+            // The coarse run of the hand the finer cell ran.
+            let coarse = (0..f)
+                .rev()
+                .find(|k| at(*k) == 0.01 && p[*k].candidate.unit == p[f].candidate.unit)
+                .expect("the finer cell runs a hand the coarse cell ran");
+            let aim: [Real; 3] = std::array::from_fn(|k| {
+                q.desired[k] - (fine[k] - p[coarse].mean_moment().expect("usable")[k])
+            });
+            let reaimed: Vec<usize> = (f + 1..next).collect();
+            assert!(!reaimed.is_empty());
+            assert!(reaimed
+                .iter()
+                .all(|k| at(*k) == 0.01 && p[*k].source.starts_with("reaim")));
+            let nearest = std::iter::once(coarse)
+                .chain(reaimed.iter().copied())
+                .filter(|k| p[*k].mean_moment().is_some())
+                .min_by(|a, b| {
+                    let d = |k: usize| distance(p[k].mean_moment().expect("usable"), aim);
+                    d(*a).total_cmp(&d(*b))
+                })
+                .expect("a usable coarse run");
+            assert_eq!(
+                p[next].candidate.unit, p[nearest].candidate.unit,
+                "finer run {next}"
+            );
+        }
+        let chosen = a.chosen.expect("answered");
+        assert_eq!(at(chosen), 0.008);
+        assert!(finer
+            .iter()
+            .all(|k| p[*k].miss.map_or(Real::INFINITY, |m| m.relative_norm)
+                >= p[chosen].miss.expect("usable").relative_norm));
+    }
 
     /// The miss is the difference's norm over the desired norm and the angle between the two;
     /// a vector below the floor has no direction, so no miss.

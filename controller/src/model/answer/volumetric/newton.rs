@@ -4,7 +4,7 @@
 //! search's cell and then, as a space mapping, at a finer one.
 
 use super::problem::Problem;
-use super::{best_at, Proof3d};
+use super::{best_at, Miss3d, Proof3d};
 use sim::units::Real;
 
 /// The unit-cube step of the finite differences that measure the refinement's Jacobian
@@ -160,6 +160,7 @@ pub(super) fn refine(
     let stop = newton_steps(
         p,
         &mut newton,
+        p.desired,
         (&mut used, budget),
         p.prove.spacing,
         "refine",
@@ -169,7 +170,8 @@ pub(super) fn refine(
     (Some(newton), stop)
 }
 
-/// The refinement at the finer cell `spacing` (a space mapping with the coarse cell's Jacobian
+/// The refinement at the finer cell `spacing` with `FinerSteps::Newton`, the default (a
+/// space mapping with the coarse cell's Jacobian
 /// as the first model of the fine one's: Bandler et al. 1994, IEEE Trans. Microw. Theory
 /// Tech. 42(12)): the first refinement's answer is run there; unless within the tolerance,
 /// Newton steps start there from the Jacobian the first refinement measured (in the same
@@ -202,6 +204,7 @@ pub(super) fn refine_finer(
     newton_steps(
         p,
         &mut newton,
+        p.desired,
         (&mut used, budget),
         spacing,
         "finer",
@@ -210,15 +213,98 @@ pub(super) fn refine_finer(
     )
 }
 
+/// The coarse cell's runs the refinement at a finer cell may make between two of its runs.
+const REAIM_SIMULATIONS: usize = 4;
+
+/// The refinement at the finer cell `spacing` with `FinerSteps::Reaim`, an output space
+/// mapping (Bandler et al. 2004,
+/// IEEE Trans. Microw. Theory Tech. 52(1), "Space mapping: the state of the art"; the 2D
+/// correction's form, `correct.rs`): the first refinement's answer is run there; unless within
+/// the tolerance, the offset between the two cells' moments at that hand is taken as the
+/// coarse cell's error, and the coarse cell's Newton steps go on (the same directions and
+/// Jacobian) aimed at the desired vector less that offset, up to [`REAIM_SIMULATIONS`] runs or
+/// within half the tolerance of the new aim; the hand they end at is run at the finer cell
+/// again, and so on until the finer cell's runs are spent. The Newton steps stay at the cheap
+/// cell, where the moment's dependence on the joints is what the Jacobian measured; the finer
+/// cell only measures the offset, which changes slowly from one hand to the next.
+///
+/// The default ([`refine_finer`]) takes the Newton steps at the finer cell itself. On ten
+/// held-out preshape targets at 5 mm eight of its answers stopped with their four runs spent,
+/// a median 6.1% from the desired vector, the runs moving by 5-20% between neighbouring hands
+/// (docs/3d.md, "What the preshape answers' misses are made of"); this one is measured beside
+/// it there.
+pub(super) fn reaim_finer(
+    p: &Problem,
+    mut newton: Newton,
+    spacing: Real,
+    proofs: &mut Vec<Proof3d>,
+    on_target: &impl Fn(&Proof3d) -> bool,
+) -> Stop {
+    let budget = p.prove.finer_simulations;
+    let mut coarse_used = 0;
+    let mut stop = Stop::Budget;
+    for used in 1..=budget {
+        let fine = p.simulate(p.candidate_at(&newton.x), format!("finer {used}"), spacing);
+        let done = on_target(&fine);
+        let moment = Proof3d::mean_moment(&fine);
+        proofs.push(fine);
+        if done {
+            return Stop::OnTarget;
+        }
+        let Some(fine_moment) = moment else {
+            return Stop::NoUsableRun;
+        };
+        if used == budget {
+            break;
+        }
+        // The coarse cell aimed at the desired vector less the cells' offset at this hand.
+        let aim: [Real; 3] = std::array::from_fn(|k| p.desired[k] - (fine_moment[k] - newton.m[k]));
+        let Some(miss) = Miss3d::of(newton.m, aim) else {
+            return Stop::NoUsableRun;
+        };
+        (newton.miss, newton.radius) = (miss.relative_norm, 0.15);
+        let start = newton.x.clone();
+        let tolerance = 0.5 * p.prove.tolerance;
+        let near_aim = |proof: &Proof3d| {
+            Proof3d::mean_moment(proof)
+                .and_then(|m| Miss3d::of(m, aim))
+                .is_some_and(|m| m.relative_norm <= tolerance)
+        };
+        if newton.miss > tolerance {
+            let coarse_budget = coarse_used + REAIM_SIMULATIONS;
+            stop = newton_steps(
+                p,
+                &mut newton,
+                aim,
+                (&mut coarse_used, coarse_budget),
+                p.prove.spacing,
+                "reaim",
+                proofs,
+                &near_aim,
+            );
+        }
+        // No coarse hand nearer the new aim: the finer cell would run the same hand again.
+        if newton.x == start {
+            return stop;
+        }
+        stop = Stop::Budget;
+    }
+    stop
+}
+
 /// Newton steps in the refinement's subspace at cell `spacing`, each simulated, until `used`
 /// reaches the budget: the Jacobian updated by Broyden's rule from each, the step the linear
 /// model's best within a trust radius ([`trust_region_step`]) that halves when a run gives less
 /// than a quarter of what the model promised and doubles when it gives more than three
 /// quarters at the radius, pulled back to hands that start clear of the cube; the best point
-/// moves only to a run that misses less. The proofs are named `label N`, N counting `used`.
+/// moves only to a run that misses less. The steps aim at `aim` (the desired vector, or the
+/// re-aimed one of [`refine_finer`]), and the misses they compare are from it. The proofs are
+/// named `label N`, N counting `used`.
+#[allow(clippy::too_many_arguments)]
 fn newton_steps(
     p: &Problem,
     n: &mut Newton,
+    aim: [Real; 3],
     (used, budget): (&mut usize, usize),
     spacing: Real,
     label: &str,
@@ -226,7 +312,7 @@ fn newton_steps(
     on_target: &impl Fn(&Proof3d) -> bool,
 ) -> Stop {
     while *used < budget {
-        let residual: [Real; 3] = std::array::from_fn(|k| p.desired[k] - n.m[k]);
+        let residual: [Real; 3] = std::array::from_fn(|k| aim[k] - n.m[k]);
         let Some(c) = trust_region_step(n.a, residual, n.radius) else {
             return Stop::Singular;
         };
@@ -250,7 +336,8 @@ fn newton_steps(
         *used += 1;
         let proof = p.simulate(p.candidate_at(&next), format!("{label} {used}"), spacing);
         let done = on_target(&proof);
-        match (Proof3d::mean_moment(&proof), proof.miss) {
+        let moment = Proof3d::mean_moment(&proof);
+        match (moment, moment.and_then(|m| Miss3d::of(m, aim))) {
             (Some(m_new), Some(new_miss)) => {
                 // What the model promised for this step (before Broyden's update) against what
                 // the run gave: the trust region's ratio test (Nocedal & Wright 2006, Numerical
@@ -260,8 +347,7 @@ fn newton_steps(
                     - norm3(std::array::from_fn(|j| {
                         residual[j] - (0..3).map(|k| n.a[j][k] * taken[k]).sum::<Real>()
                     }));
-                let gained =
-                    norm3(residual) - norm3(std::array::from_fn(|j| p.desired[j] - m_new[j]));
+                let gained = norm3(residual) - norm3(std::array::from_fn(|j| aim[j] - m_new[j]));
                 let ratio = if promised > 0.0 {
                     gained / promised
                 } else {
