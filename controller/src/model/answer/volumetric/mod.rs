@@ -379,6 +379,7 @@ mod tests {
             prove.finer_simulations,
             prove.tolerance,
         ) = (4, 3, 0.002);
+        prove.finer_steps = FinerSteps::Reaim;
         let a = answer_3d(&ens, &fingers, &q, &SearchConfig::default(), &prove).expect("answers");
         let p = &a.proofs;
         let at = |k: usize| p[k].spacing().expect("scene");
