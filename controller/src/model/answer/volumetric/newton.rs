@@ -217,9 +217,8 @@ pub(super) fn refine_finer(
 const REAIM_SIMULATIONS: usize = 4;
 
 /// The refinement at the finer cell `spacing` with `FinerSteps::Reaim`, an output space
-/// mapping (Bandler et al. 2004,
-/// IEEE Trans. Microw. Theory Tech. 52(1), "Space mapping: the state of the art"; the 2D
-/// correction's form, `correct.rs`): the first refinement's answer is run there; unless within
+/// mapping (Bandler et al. 2004, IEEE Trans. Microw. Theory Tech. 52(1), "Space mapping: the
+/// state of the art"; the 2D correction's form, `correct.rs`): the first refinement's answer is run there; unless within
 /// the tolerance, the offset between the two cells' moments at that hand is taken as the
 /// coarse cell's error, and the coarse cell's Newton steps go on (the same directions and
 /// Jacobian) aimed at the desired vector less that offset, up to [`REAIM_SIMULATIONS`] runs or
@@ -298,7 +297,7 @@ pub(super) fn reaim_finer(
 /// than a quarter of what the model promised and doubles when it gives more than three
 /// quarters at the radius, pulled back to hands that start clear of the cube; the best point
 /// moves only to a run that misses less. The steps aim at `aim` (the desired vector, or the
-/// re-aimed one of [`refine_finer`]), and the misses they compare are from it. The proofs are
+/// re-aimed one of [`reaim_finer`]), and the misses they compare are from it. The proofs are
 /// named `label N`, N counting `used`.
 #[allow(clippy::too_many_arguments)]
 fn newton_steps(
