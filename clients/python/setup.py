@@ -7,7 +7,7 @@ long_description = (here / "README.md").read_text(encoding="utf-8")
 
 setup(
     name="preshape-client",
-    version="0.4.17",
+    version="0.4.18",
     description="A client library for accessing preshape",
     long_description=long_description,
     long_description_content_type="text/markdown",

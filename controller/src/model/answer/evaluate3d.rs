@@ -58,6 +58,10 @@ pub struct Eval3dRow {
     /// usable run), in the path's order (since 0.4.13: the search's own proofs' direction).
     #[serde(default)]
     pub path_angle_deg: Vec<Option<Real>>,
+    /// Each proof's relative miss of the vector it was re-aimed at (`None`: not re-aimed, or
+    /// not a usable run), in the path's order (since 0.4.18; `--finer-steps reaim`).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub path_aim_miss: Vec<Option<Real>>,
     /// Why the answer's last refinement stopped.
     #[serde(default)]
     pub stop_reason: String,
@@ -351,6 +355,14 @@ pub fn evaluate_3d(
                 .iter()
                 .map(|p| p.miss.map(|m| m.angle_deg))
                 .collect(),
+            path_aim_miss: if a.proofs.iter().any(|p| p.aim.is_some()) {
+                a.proofs
+                    .iter()
+                    .map(|p| p.aim_miss().map(|m| m.relative_norm))
+                    .collect()
+            } else {
+                Vec::new()
+            },
             stop_reason: a.stop_reason.clone(),
             wall_time_s,
             mlp,

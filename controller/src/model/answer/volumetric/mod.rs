@@ -70,6 +70,11 @@ pub struct Proof3d {
     #[serde(default)]
     pub stopped: bool,
     pub wall_time_s: f64,
+    /// The moment vector the run was aimed at when that was not the desired one: a re-aimed
+    /// refinement's run ([`FinerSteps::Reaim`]) aims at the desired vector less the cells'
+    /// offset (N m).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub aim: Option<[Real; 3]>,
 }
 
 impl Proof3d {
@@ -80,6 +85,11 @@ impl Proof3d {
             .as_ref()
             .filter(|_| self.sample.usable)
             .map(|r| r.mean_moment)
+    }
+
+    /// The run's miss of its aim ([`Proof3d::aim`]), when it was re-aimed and is usable.
+    pub fn aim_miss(&self) -> Option<Miss3d> {
+        Miss3d::of(self.mean_moment()?, self.aim?)
     }
 
     /// The cell the proof ran at.
@@ -405,6 +415,14 @@ mod tests {
             assert!(reaimed
                 .iter()
                 .all(|k| at(*k) == 0.01 && p[*k].source.starts_with("reaim")));
+            // Each re-aimed run records the vector it was aimed at.
+            for k in &reaimed {
+                let recorded = p[*k].aim.expect("a re-aimed run records its aim");
+                assert!(
+                    distance(recorded, aim) <= 1e-9 * distance(aim, [0.0; 3]),
+                    "run {k}"
+                );
+            }
             let nearest = std::iter::once(coarse)
                 .chain(reaimed.iter().copied())
                 .filter(|k| p[*k].mean_moment().is_some())
@@ -418,6 +436,10 @@ mod tests {
                 "finer run {next}"
             );
         }
+        assert!(p
+            .iter()
+            .filter(|proof| !proof.source.starts_with("reaim"))
+            .all(|proof| proof.aim.is_none()));
         let chosen = a.chosen.expect("answered");
         assert_eq!(at(chosen), 0.008);
         assert!(finer

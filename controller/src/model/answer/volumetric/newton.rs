@@ -33,6 +33,7 @@ pub(super) enum Stop {
     Singular,
     NoFeasibleStep,
     TrustRegion,
+    CoarseAtAim,
 }
 
 impl std::fmt::Display for Stop {
@@ -45,6 +46,9 @@ impl std::fmt::Display for Stop {
             Stop::Singular => "no step in the subspace improves the linear model",
             Stop::NoFeasibleStep => "no step keeps the hand clear of the cube",
             Stop::TrustRegion => "the trust radius shrank below 0.005 without progress",
+            Stop::CoarseAtAim => {
+                "the search's cell is at the re-aimed vector and the finer cell still misses"
+            }
         })
     }
 }
@@ -218,12 +222,14 @@ const REAIM_SIMULATIONS: usize = 4;
 
 /// The refinement at the finer cell `spacing` with `FinerSteps::Reaim`, an output space
 /// mapping (Bandler et al. 2004, IEEE Trans. Microw. Theory Tech. 52(1), "Space mapping: the
-/// state of the art"; the 2D correction's form, `correct.rs`): the first refinement's answer is run there; unless within
-/// the tolerance, the offset between the two cells' moments at that hand is taken as the
+/// state of the art"; the 2D correction's form, `correct.rs`): the first refinement's answer
+/// is run there; unless within the tolerance, the offset between the two cells' moments at that hand is taken as the
 /// coarse cell's error, and the coarse cell's Newton steps go on (the same directions and
 /// Jacobian) aimed at the desired vector less that offset, up to [`REAIM_SIMULATIONS`] runs or
 /// within half the tolerance of the new aim; the hand they end at is run at the finer cell
-/// again, and so on until the finer cell's runs are spent. The Newton steps stay at the cheap
+/// again, and so on until the finer cell's runs are spent, or until the coarse cell is already
+/// within half the tolerance of the new aim ([`Stop::CoarseAtAim`]: the finer cell would run
+/// the same hand again). Each re-aimed run records its aim ([`Proof3d::aim`]). The Newton steps stay at the cheap
 /// cell, where the moment's dependence on the joints is what the Jacobian measured; the finer
 /// cell only measures the offset, which changes slowly from one hand to the next.
 ///
@@ -269,18 +275,23 @@ pub(super) fn reaim_finer(
                 .and_then(|m| Miss3d::of(m, aim))
                 .is_some_and(|m| m.relative_norm <= tolerance)
         };
-        if newton.miss > tolerance {
-            let coarse_budget = coarse_used + REAIM_SIMULATIONS;
-            stop = newton_steps(
-                p,
-                &mut newton,
-                aim,
-                (&mut coarse_used, coarse_budget),
-                p.prove.spacing,
-                "reaim",
-                proofs,
-                &near_aim,
-            );
+        if newton.miss <= tolerance {
+            return Stop::CoarseAtAim;
+        }
+        let coarse_budget = coarse_used + REAIM_SIMULATIONS;
+        let first_reaimed = proofs.len();
+        stop = newton_steps(
+            p,
+            &mut newton,
+            aim,
+            (&mut coarse_used, coarse_budget),
+            p.prove.spacing,
+            "reaim",
+            proofs,
+            &near_aim,
+        );
+        for proof in &mut proofs[first_reaimed..] {
+            proof.aim = Some(aim);
         }
         // No coarse hand nearer the new aim: the finer cell would run the same hand again.
         if newton.x == start {

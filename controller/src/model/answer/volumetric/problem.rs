@@ -406,6 +406,7 @@ impl<'a> Problem<'a> {
                 miss: None,
                 stopped: false,
                 wall_time_s: t.elapsed().as_secs_f64(),
+                aim: None,
             };
         };
         let outcome = Scene3d::check(&spec)
@@ -425,6 +426,7 @@ impl<'a> Problem<'a> {
             miss,
             stopped,
             wall_time_s: t.elapsed().as_secs_f64(),
+            aim: None,
         }
     }
 }
