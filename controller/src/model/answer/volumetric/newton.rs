@@ -223,15 +223,18 @@ const REAIM_SIMULATIONS: usize = 4;
 /// The refinement at the finer cell `spacing` with `FinerSteps::Reaim`, an output space
 /// mapping (Bandler et al. 2004, IEEE Trans. Microw. Theory Tech. 52(1), "Space mapping: the
 /// state of the art"; the 2D correction's form, `correct.rs`): the first refinement's answer
-/// is run there; unless within the tolerance, the offset between the two cells' moments at that hand is taken as the
-/// coarse cell's error, and the coarse cell's Newton steps go on (the same directions and
-/// Jacobian) aimed at the desired vector less that offset, up to [`REAIM_SIMULATIONS`] runs or
-/// within half the tolerance of the new aim; the hand they end at is run at the finer cell
-/// again, and so on until the finer cell's runs are spent, or until the coarse cell is already
-/// within half the tolerance of the new aim ([`Stop::CoarseAtAim`]: the finer cell would run
-/// the same hand again). Each re-aimed run records its aim ([`Proof3d::aim`]). The Newton steps stay at the cheap
-/// cell, where the moment's dependence on the joints is what the Jacobian measured; the finer
-/// cell only measures the offset, which changes slowly from one hand to the next.
+/// is run there; unless within the tolerance, the offset between the two cells' moments at
+/// that hand is taken as the coarse cell's error, and the coarse cell's Newton steps go on
+/// (the same directions and Jacobian) aimed at the desired vector less that offset, up to
+/// [`REAIM_SIMULATIONS`] runs or within half the tolerance of the new aim; the hand they end
+/// at is run at the finer cell again, and so on until the finer cell's runs are spent, or
+/// until the coarse cell is already within half the tolerance of the new aim
+/// ([`Stop::CoarseAtAim`]: the finer cell would run the same hand again). Each re-aimed run
+/// records its aim ([`Proof3d::aim`]). The Newton steps stay at the cheap cell, where the
+/// moment's dependence on the joints is what the Jacobian measured; the finer cell only
+/// measures the offset, which this assumes changes slowly from one hand to the next. Between
+/// 1 cm and 5 mm it mostly does; between 1 cm and 4 mm it did not on two answers measured
+/// (docs/3d.md, "The re-aimed refinement on all ten").
 ///
 /// The default ([`refine_finer`]) takes the Newton steps at the finer cell itself. On ten
 /// held-out preshape targets at 5 mm eight of its answers stopped with their four runs spent,
