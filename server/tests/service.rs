@@ -917,6 +917,8 @@ async fn a_3d_preshape_question_is_answered_and_proven_in_3d() {
         .is_some());
     let miss = own_miss_3d(&body, val);
     let search = &v["search"];
+    // Proven at the search's cell: there is no finer cell's refinement to name.
+    assert!(search["finer_steps"].is_null(), "{search}");
     let proofs = search["proofs"].as_array().expect("proofs");
     let chosen = search["chosen"].as_u64().expect("chosen") as usize;
     assert_eq!(proofs[chosen]["mean_moment"], val["mean_moment"]);

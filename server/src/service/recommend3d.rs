@@ -13,7 +13,7 @@ use super::AppState;
 use controller::dataset::MapKind;
 use controller::model::{
     answer_3d_until, answer_approach_3d_until, extrapolated_3d, extrapolated_approach_3d, Answer3d,
-    ApproachQuery3d, Ensemble, Miss3d, Proof3d, Prove3dConfig, Query3d, SearchConfig,
+    ApproachQuery3d, Ensemble, FinerSteps, Miss3d, Proof3d, Prove3dConfig, Query3d, SearchConfig,
     MOMENT_FLOOR_3D,
 };
 use schemars::JsonSchema;
@@ -100,7 +100,9 @@ pub struct Validation3d {
 /// One simulation of the answer's search and refinement.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 pub struct Proof3dView {
-    /// `search`, `refine N` (at the search's cell) or `finer N` (at the proof's).
+    /// `search`, `refine N` (at the search's cell), `finer N` (at the proof's) or, with
+    /// `finer_steps` `reaim`, `reaim N` (at the search's cell, aimed at the desired vector less
+    /// the cells' offset that the last `finer` run measured).
     pub source: String,
     pub spacing: Real,
     pub mean_moment: Option<[Real; 3]>,
@@ -117,6 +119,11 @@ pub struct Search3dReport {
     pub search_spacing: Real,
     /// The cell whose runs answer.
     pub proof_spacing: Real,
+    /// How the refinement went on at `proof_spacing` when that is finer than the search's cell
+    /// (since 0.4.18; `None` otherwise): Newton steps there (`newton`, the approach
+    /// question's) or the search cell's steps re-aimed by the two cells' offset (`reaim`, the
+    /// preshape question's since 0.4.18).
+    pub finer_steps: Option<FinerSteps>,
     /// Every simulation in order; `chosen` indexes the answer's.
     pub proofs: Vec<Proof3dView>,
     pub chosen: usize,
@@ -334,6 +341,7 @@ fn setup(
     if proof_spacing < search_spacing * (1.0 - 1e-9) {
         prove = prove.proven_at(proof_spacing);
     }
+    prove.finer_steps = finer_steps_of(map);
     if let Some(t) = refine_tolerance {
         if !(t.is_finite() && t > 0.0 && t <= 0.5) {
             return Err(Problem::unprocessable(
@@ -350,6 +358,18 @@ fn setup(
         search_spacing,
         prove,
     })
+}
+
+/// How each question's refinement goes on at a finer proof cell, each the one measured
+/// better on its held-out targets (docs/3d.md, "The re-aimed refinement on all ten"). The
+/// preshape question re-aims (against a 4 mm truth its answers missed by a median 6.9%,
+/// Newton steps at 5 mm 8.6%, on the same nine of ten targets); the approach question keeps
+/// Newton steps, which meet the bar there (2.9%, section "The approach map at first order").
+fn finer_steps_of(map: MapKind) -> FinerSteps {
+    match map {
+        MapKind::Preshape => FinerSteps::Reaim,
+        MapKind::Approach => FinerSteps::Newton,
+    }
 }
 
 /// Runs `answer` on the simulation pool under the 3D time limit.
@@ -446,6 +466,7 @@ fn proven<'a>(answer: &'a Answer3d, setup: &Setup) -> Result<Proven<'a>, Problem
             mode: "search+refine".into(),
             search_spacing: setup.search_spacing,
             proof_spacing: answer.proof_spacing,
+            finer_steps: setup.prove.finer_spacing.map(|_| setup.prove.finer_steps),
             proofs: answer.proofs.iter().map(view_of).collect(),
             chosen,
             stop_reason: answer.stop_reason.clone(),

@@ -16,6 +16,7 @@ from .desired_3d import Desired3D
 from .diagnostics import Diagnostics
 from .end_reason import EndReason
 from .face_3d import Face3D
+from .finer_steps import FinerSteps
 from .finger_3d_spec import Finger3DSpec
 from .finger_answer import FingerAnswer
 from .fluid_3d_spec import Fluid3DSpec
@@ -110,6 +111,7 @@ __all__ = (
     "Diagnostics",
     "EndReason",
     "Face3D",
+    "FinerSteps",
     "Finger3DSpec",
     "FingerAnswer",
     "Fluid3DSpec",

@@ -20,7 +20,9 @@ class Proof3DView:
     """One simulation of the answer's search and refinement.
 
     Attributes:
-        source (str): `search`, `refine N` (at the search's cell) or `finer N` (at the proof's).
+        source (str): `search`, `refine N` (at the search's cell), `finer N` (at the proof's) or, with `finer_steps`
+            `reaim`, `reaim N` (at the search's cell, aimed at the desired vector less the cells' offset that the last
+            `finer` run measured).
         spacing (float):
         wall_time_s (float):
         mean_moment (list[float] | None | Unset):

@@ -1,10 +1,13 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import TYPE_CHECKING, Any, TypeVar
+from typing import TYPE_CHECKING, Any, TypeVar, cast
 
 from attrs import define as _attrs_define
 from attrs import field as _attrs_field
+
+from ..models.finer_steps import FinerSteps
+from ..types import UNSET, Unset
 
 if TYPE_CHECKING:
     from ..models.proof_3d_view import Proof3DView
@@ -27,6 +30,9 @@ class Search3DReport:
         simulation_time_s (float):
         simulator_calls (int):
         stop_reason (str):
+        finer_steps (FinerSteps | None | Unset): How the refinement went on at `proof_spacing` when that is finer than
+            the search's cell (since 0.4.18; `None` otherwise): Newton steps there (`newton`, the approach question's) or
+            the search cell's steps re-aimed by the two cells' offset (`reaim`, the preshape question's since 0.4.18).
     """
 
     candidates_searched: int
@@ -39,6 +45,7 @@ class Search3DReport:
     simulation_time_s: float
     simulator_calls: int
     stop_reason: str
+    finer_steps: FinerSteps | None | Unset = UNSET
     additional_properties: dict[str, Any] = _attrs_field(init=False, factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
@@ -65,6 +72,14 @@ class Search3DReport:
 
         stop_reason = self.stop_reason
 
+        finer_steps: None | str | Unset
+        if isinstance(self.finer_steps, Unset):
+            finer_steps = UNSET
+        elif isinstance(self.finer_steps, FinerSteps):
+            finer_steps = self.finer_steps.value
+        else:
+            finer_steps = self.finer_steps
+
         field_dict: dict[str, Any] = {}
         field_dict.update(self.additional_properties)
         field_dict.update(
@@ -81,6 +96,8 @@ class Search3DReport:
                 "stop_reason": stop_reason,
             }
         )
+        if finer_steps is not UNSET:
+            field_dict["finer_steps"] = finer_steps
 
         return field_dict
 
@@ -114,6 +131,23 @@ class Search3DReport:
 
         stop_reason = d.pop("stop_reason")
 
+        def _parse_finer_steps(data: object) -> FinerSteps | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, str):
+                    raise TypeError()
+                finer_steps_type_0 = FinerSteps(data)
+
+                return finer_steps_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(FinerSteps | None | Unset, data)
+
+        finer_steps = _parse_finer_steps(d.pop("finer_steps", UNSET))
+
         search_3d_report = cls(
             candidates_searched=candidates_searched,
             chosen=chosen,
@@ -125,6 +159,7 @@ class Search3DReport:
             simulation_time_s=simulation_time_s,
             simulator_calls=simulator_calls,
             stop_reason=stop_reason,
+            finer_steps=finer_steps,
         )
 
         search_3d_report.additional_properties = d

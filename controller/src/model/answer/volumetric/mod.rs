@@ -179,7 +179,9 @@ fn default_finer_simulations() -> usize {
 }
 
 /// How the refinement goes on at the finer cell (since 0.4.17).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, schemars::JsonSchema,
+)]
 #[serde(rename_all = "snake_case")]
 pub enum FinerSteps {
     /// Newton steps at the finer cell, from the coarse cell's Jacobian, updated by Broyden's
