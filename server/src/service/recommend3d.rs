@@ -362,9 +362,10 @@ fn setup(
 
 /// How each question's refinement goes on at a finer proof cell, each the one measured
 /// better on its held-out targets (docs/3d.md, "The re-aimed refinement on all ten"). The
-/// preshape question re-aims (against a 4 mm truth its answers missed by a median 6.9%,
-/// Newton steps at 5 mm 8.6%, on the same nine of ten targets); the approach question keeps
-/// Newton steps, which meet the bar there (2.9%, section "The approach map at first order").
+/// preshape question re-aims (on ten held-out targets its 5 mm proofs missed by a median 2.4%
+/// and a 4 mm truth by 6.7%, Newton steps at 5 mm by 6.1% and 8.8%); the approach question
+/// keeps Newton steps, which meet the bar there (2.9%, section "The approach map at first
+/// order").
 fn finer_steps_of(map: MapKind) -> FinerSteps {
     match map {
         MapKind::Preshape => FinerSteps::Reaim,

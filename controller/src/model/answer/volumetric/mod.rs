@@ -162,8 +162,7 @@ pub struct Prove3dConfig {
     /// A proof within this relative miss ends the answer.
     pub tolerance: Real,
     /// A finer cell that proves the answer (`None`: the answer is proven at `spacing`): the
-    /// refinement's answer is run there, then Newton steps there start from the Jacobian the
-    /// first refinement measured (`newton::refine_finer`).
+    /// refinement's answer is run there, then the refinement goes on as `finer_steps` says.
     #[serde(default)]
     pub finer_spacing: Option<Real>,
     /// Most runs at `finer_spacing`.
