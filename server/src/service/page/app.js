@@ -342,6 +342,9 @@ async function showAnswer3d(a) {
     ["proven at", `${v.method}, ${v.spacing} m, CFL ${v.cfl} (searched at ${a.search.search_spacing} m)`],
     ["measured error of the mean moment at that cell", v.preset_error ? (100 * v.preset_error.mean_moment_rel_error).toFixed(1) + "%" +
       (v.preset_error.reference_uncertainty == null ? "" : ` (reference +- ${(100 * v.preset_error.reference_uncertainty).toFixed(1)}%)`) : "not measured"],
+    ["refinement at the proof's cell", a.search.finer_steps === "reaim"
+      ? "the search cell's steps re-aimed by the two cells' offset"
+      : a.search.finer_steps === "newton" ? "Newton steps at that cell" : "none (proven at the search's cell)"],
     ["why the refinement stopped", a.search.stop_reason],
     ["simulations", String(a.search.simulator_calls)],
     ["model", `${a.model.name} (${a.model.version})`],
